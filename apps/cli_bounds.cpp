@@ -1,0 +1,46 @@
+/** @file
+ * @brief `bounds`: the Fig. 9 table of the bounds of R_a against Phi.
+ */
+#include <boost/program_options.hpp>
+#include <iostream>
+
+#include "apps/run.hpp"
+#include "core/common/errors.hpp"
+#include "core/io/roughness_report.hpp"
+
+namespace po = boost::program_options;
+
+namespace dem::apps {
+
+template <int Dim>
+int bounds_command(const std::string& program, const std::vector<std::string>& args) {
+  double phi_min = 0.1, phi_max = 3.0, phi_step = 0.1;
+  std::string convention = "geometric";
+  po::options_description opts(program + " bounds: bounds of R_a against Phi (paper Fig. 9)");
+  opts.add_options()("help,h", "this help")(
+      "phi-min", po::value(&phi_min)->default_value(phi_min), "smallest size ratio Phi = d_p/d")(
+      "phi-max", po::value(&phi_max)->default_value(phi_max), "largest Phi")(
+      "phi-step", po::value(&phi_step)->default_value(phi_step), "step of Phi")(
+      "convention", po::value(&convention)->default_value(convention),
+      "geometric|printed (3D most stable void, see README)")(
+      "json", "one JSON object instead of a table");
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(opts).run(), vm);
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return 0;
+  }
+  po::notify(vm);
+  if (!(phi_min > 0.0)) throw InputError("--phi-min must be positive");
+  if (!(phi_max >= phi_min)) throw InputError("--phi-max must not be below --phi-min");
+  if (!(phi_step > 0.0)) throw InputError("--phi-step must be positive");
+  if ((phi_max - phi_min) / phi_step > 1e6) throw InputError("--phi-step: more than 10^6 rows");
+  write_bounds<Dim>(std::cout, phi_min, phi_max, phi_step, parse_convention(convention),
+                    vm.count("json") > 0);
+  return 0;
+}
+
+template int bounds_command<2>(const std::string&, const std::vector<std::string>&);
+template int bounds_command<3>(const std::string&, const std::vector<std::string>&);
+
+}  // namespace dem::apps

@@ -1,0 +1,131 @@
+/** @file
+ * @brief `roughness`: R_a, R_p and the slip class of a base.
+ */
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "apps/run.hpp"
+#include "core/bases/base_checks.hpp"
+#include "core/bases/lattice.hpp"
+#include "core/common/errors.hpp"
+#include "core/io/base_csv.hpp"
+#include "core/io/roughness_report.hpp"
+
+namespace po = boost::program_options;
+
+namespace dem::apps {
+
+template <int Dim>
+int roughness_command(const std::string& program, const std::vector<std::string>& args) {
+  std::string input, convention = "geometric", critical = "standard", substrate = "flat",
+                     triangulation = "images", thresholds_file;
+  double phi = 0.0, dp = 0.0, delta = 1.0, tolerance = 0.5, box_x = 0.0, box_z = 0.0;
+  po::options_description opts(
+      program + " roughness: roughness indicator R_a of a base (paper Eq. 1-11)");
+  auto add = opts.add_options();
+  add("help,h", "this help");
+  add("input", po::value(&input),
+      Dim == 2 ? "base file, CSV with header x,y,d[,layer] (default: the built-in example)"
+               : "base file, CSV with header x,y,z,d[,layer] (default: the built-in example)");
+  add("phi", po::value(&phi), "size ratio Phi = d_p/d of flow to base particles");
+  add("dp", po::value(&dp), "flow-particle diameter d_p in m (instead of --phi)");
+  add("box-x", po::value(&box_x), "periodic length L along x, m (else from '# box' in the file)");
+  if constexpr (Dim == 3)
+    add("box-z", po::value(&box_z), "periodic width W along z, m (else from '# box' in the file)");
+  add("convention", po::value(&convention)->default_value(convention),
+      "geometric|printed: reading of the 3D most stable void (README)");
+  if constexpr (Dim == 2) {
+    add("critical", po::value(&critical)->default_value(critical),
+        "critical void length: standard (Eq. 6) | arcs (Eq. 14) | staggered (Eq. 15)");
+    add("delta", po::value(&delta)->default_value(delta),
+        "height (arcs) or thickness (staggered) of the base over d");
+  }
+  add("substrate", po::value(&substrate)->default_value(substrate),
+      "flat: the flat plane under the base (layer 1) | repeat: the lowest layer continues below");
+  add("layer-tolerance", po::value(&tolerance)->default_value(tolerance),
+      "layer rule: centroids within this many d above a layer's lowest join it");
+  if constexpr (Dim == 3)
+    add("triangulation", po::value(&triangulation)->default_value(triangulation),
+        "images (plain Delaunay + periodic images) | periodic (CGAL periodic, square domains)");
+  add("mean-diameter", "accept a polydisperse base, using the mean diameter as d");
+  add("thresholds", po::value(&thresholds_file),
+      "slip-class thresholds (JSON; default data/slip_thresholds.json)");
+  add("json", "print one JSON object instead of the readable report");
+
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(opts).run(), vm);
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return 0;
+  }
+  po::notify(vm);
+
+  std::vector<std::string> warnings;
+  Base<Dim> base;
+  bool has_box = false;
+  if (vm.count("input")) {
+    BaseFile<Dim> file = read_base_csv<Dim>(input);
+    base = std::move(file.base);
+    has_box = file.has_box;
+  } else {
+    base = example_base<Dim>();
+    has_box = true;
+  }
+  auto set_length = [&](const char* option, int k, double value) {
+    if (!vm.count(option)) return;
+    if (!(value > 0.0) || !std::isfinite(value))
+      throw InputError(std::string("--") + option + " must be positive, got " +
+                       std::to_string(value));
+    if (has_box && std::abs(base.box.length[k] - value) > 1e-12 * value) {
+      std::ostringstream msg;
+      msg << "--" << option << " " << value << " replaces the box length " << base.box.length[k]
+          << " given by " << base.origin;
+      warnings.push_back(msg.str());
+    }
+    base.box.length[k] = value;
+  };
+  const bool box_given = vm.count("box-x") && (Dim == 2 || vm.count("box-z"));
+  if (!has_box && !box_given)
+    throw InputError(base.origin + ": no periodic box: give --box-x" +
+                     std::string(Dim == 3 ? " and --box-z" : "") + " or a '# box' line");
+  set_length("box-x", 0, box_x);
+  if constexpr (Dim == 3) set_length("box-z", 1, box_z);
+
+  const double d = check_base(base, vm.count("mean-diameter") > 0, warnings);
+
+  RoughnessOptions options;
+  if (vm.count("phi") && vm.count("dp")) throw InputError("give --phi or --dp, not both");
+  if (vm.count("dp")) {
+    if (!(dp > 0.0)) throw InputError("--dp must be positive");
+    options.phi = dp / d;
+  } else if (vm.count("phi")) {
+    options.phi = phi;
+  } else if (vm.count("input")) {
+    throw InputError("give the flow particles' size: --phi (d_p/d) or --dp (m)");
+  }  // the built-in example is evaluated at Phi = 1, the ratio it is optimal for
+  options.convention = parse_convention(convention);
+  options.critical.kind = parse_critical_kind(critical);
+  options.critical.delta = delta;
+  options.substrate = parse_substrate(substrate);
+  options.layer_tolerance = tolerance;
+  if (triangulation == "images") options.triangulation = Triangulation::images;
+  else if (triangulation == "periodic") options.triangulation = Triangulation::periodic;
+  else
+    throw InputError("--triangulation: unknown method '" + triangulation +
+                     "' (expected 'images' or 'periodic')");
+
+  const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
+  RoughnessReport<Dim> report = compute_roughness(base, d, options, thresholds);
+  report.warnings = warnings;
+  for (const auto& w : warnings) std::cerr << program << " roughness: warning: " << w << "\n";
+  if (vm.count("json")) std::cout << roughness_json(report) << "\n";
+  else write_roughness_text(std::cout, report);
+  return 0;
+}
+
+template int roughness_command<2>(const std::string&, const std::vector<std::string>&);
+template int roughness_command<3>(const std::string&, const std::vector<std::string>&);
+
+}  // namespace dem::apps

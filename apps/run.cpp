@@ -1,0 +1,64 @@
+#include "apps/run.hpp"
+
+#include <boost/program_options/errors.hpp>
+#include <exception>
+#include <iostream>
+
+#include "core/common/errors.hpp"
+
+namespace dem::apps {
+
+namespace {
+
+template <int Dim>
+void usage(std::ostream& out, const std::string& program) {
+  out << "usage: " << program << " <command> [options]\n\n"
+      << "Base roughness of granular chute flows (Jing, Kwok, Leung & Sobral), "
+      << (Dim == 2 ? "2D: bases of discs" : "3D: bases of spheres") << ".\n\n"
+      << "commands:\n"
+      << "  roughness   R_a, R_p and the slip class of a base (file, or the built-in example)\n"
+      << "  bounds      the bounds of R_a against Phi (Fig. 9), optimal packings\n\n"
+      << "'" << program << " <command> --help' lists the options of a command.\n";
+}
+
+}  // namespace
+
+template <int Dim>
+int run(int argc, char** argv) {
+  const std::string program = Dim == 2 ? "dem2d" : "dem3d";
+  if (argc < 2) {
+    usage<Dim>(std::cerr, program);
+    return 2;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  const std::string where = program + " " + command;
+  try {
+    if (command == "roughness") return roughness_command<Dim>(program, args);
+    if (command == "bounds") return bounds_command<Dim>(program, args);
+    if (command == "--help" || command == "-h" || command == "help") {
+      usage<Dim>(std::cout, program);
+      return 0;
+    }
+    std::cerr << program << ": unknown command '" << command << "'\n";
+    usage<Dim>(std::cerr, program);
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << where << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const boost::program_options::error& e) {
+    std::cerr << where << ": error: " << e.what() << " (see '" << where << " --help')\n";
+    return 2;
+  } catch (const IoError& e) {
+    std::cerr << where << ": error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << where << ": internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+template int run<2>(int, char**);
+template int run<3>(int, char**);
+
+}  // namespace dem::apps

@@ -1,0 +1,50 @@
+#pragma once
+/** @file
+ * @brief Checks of a base before its roughness is computed: one diameter,
+ *  particles inside the box, no overlaps.
+ */
+#include <string>
+#include <vector>
+
+#include "core/bases/base.hpp"
+
+namespace dem {
+
+/** @brief The base diameter `d`. The definition of R_a assumes one `d`: a
+ *  base whose diameters differ by more than 1e-6 relatively is refused,
+ *  unless `allow_mean`, when the mean is used and a warning says so.
+ *  @throws InputError for an empty base or a refused polydisperse one. */
+template <int Dim>
+double base_diameter(const Base<Dim>& base, bool allow_mean, std::vector<std::string>& warnings);
+
+/** @brief Wraps lateral coordinates into the box; returns how many particles
+ *  were outside. @throws InputError for a non-positive box length. */
+template <int Dim>
+std::size_t wrap_into_box(Base<Dim>& base);
+
+/** @brief Overlapping pairs (centre distance below `d (1 - 1e-6)`, periodic
+ *  minimum image), found with a cell list. */
+struct OverlapReport {
+  std::size_t n_pairs = 0;
+  double max_overlap = 0.0;  ///< largest overlap, in units of d
+  int first_i = -1, first_j = -1;
+};
+
+template <int Dim>
+OverlapReport find_overlaps(const Base<Dim>& base, double d);
+
+/** @brief Runs the three checks and appends warnings for wrapped particles
+ *  and overlaps; returns d. */
+template <int Dim>
+double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& warnings);
+
+extern template double base_diameter<2>(const Base<2>&, bool, std::vector<std::string>&);
+extern template double base_diameter<3>(const Base<3>&, bool, std::vector<std::string>&);
+extern template std::size_t wrap_into_box<2>(Base<2>&);
+extern template std::size_t wrap_into_box<3>(Base<3>&);
+extern template OverlapReport find_overlaps<2>(const Base<2>&, double);
+extern template OverlapReport find_overlaps<3>(const Base<3>&, double);
+extern template double check_base<2>(Base<2>&, bool, std::vector<std::string>&);
+extern template double check_base<3>(Base<3>&, bool, std::vector<std::string>&);
+
+}  // namespace dem

@@ -1,0 +1,100 @@
+#include "core/bases/lattice.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/common/errors.hpp"
+#include "dim2/critical_length.hpp"
+
+namespace dem {
+
+Base<3> hexagonal_layer(double d, double side, int n_rows, int n_per_row, HexOrientation o,
+                        DimTraits<3>::Lateral origin, double height) {
+  if (n_rows <= 0 || n_per_row <= 0 || n_rows % 2 != 0)
+    throw InputError("hexagonal layer: the row count must be even and positive, got " +
+                     std::to_string(n_rows) + " rows of " + std::to_string(n_per_row));
+  if (!(side >= d * (1.0 - 1e-12)))
+    throw InputError("hexagonal layer: spacing below the particle diameter");
+  const double row_gap = side * std::numbers::sqrt3 / 2.0;
+  Base<3> base;
+  base.origin = std::string("hexagonal layer (") +
+                (o == HexOrientation::streamwise ? "stream-wise" : "span-wise") + ")";
+  // a: across the rows, b: along a row.
+  const int a_axis = o == HexOrientation::streamwise ? 0 : 1;  // lateral index (x=0, z=1)
+  const int b_axis = 1 - a_axis;
+  DimTraits<3>::Lateral length;
+  length[a_axis] = n_rows * row_gap;
+  length[b_axis] = n_per_row * side;
+  base.box.length = length;
+  for (int r = 0; r < n_rows; ++r)
+    for (int k = 0; k < n_per_row; ++k) {
+      DimTraits<3>::Lateral p;
+      p[a_axis] = origin[a_axis] + r * row_gap;
+      p[b_axis] = origin[b_axis] + (k + (r % 2 == 1 ? 0.5 : 0.0)) * side;
+      BaseParticle<3> q;
+      q.centre = {PeriodicBox<3>::wrap(p[0], length[0]), height,
+                  PeriodicBox<3>::wrap(p[1], length[1])};
+      q.diameter = d;
+      base.particles.push_back(q);
+    }
+  return base;
+}
+
+Base<2> disc_line(double d, double spacing, int n, double x0, double height) {
+  if (n <= 0) throw InputError("disc line: the particle count must be positive");
+  if (!(spacing >= d * (1.0 - 1e-12)))
+    throw InputError("disc line: spacing below the particle diameter");
+  Base<2> base;
+  base.origin = "line of discs";
+  base.box.length[0] = n * spacing;
+  for (int i = 0; i < n; ++i) {
+    BaseParticle<2> q;
+    q.centre = {PeriodicBox<2>::wrap(x0 + i * spacing, base.box.length[0]), height};
+    q.diameter = d;
+    base.particles.push_back(q);
+  }
+  return base;
+}
+
+Base<2> staggered_rows(double d, double delta, int n) {
+  const double spacing = dim2::staggered_spacing(delta, d);
+  Base<2> base = disc_line(d, spacing, n, 0.0, d / 2.0);
+  const Base<2> upper = disc_line(d, spacing, n, spacing / 2.0, d / 2.0 + (delta - 1.0) * d);
+  for (auto& p : base.particles) p.label = 0;
+  for (auto p : upper.particles) {
+    p.label = 1;
+    base.particles.push_back(p);
+  }
+  base.origin = "staggered rows, delta = " + std::to_string(delta);
+  return base;
+}
+
+template <>
+Base<3> example_base<3>() {
+  const double d = 0.005;
+  const int k = 4;  // box 24 rows x 12 = 0.104 m x 0.06 m
+  Base<3> lower = hexagonal_layer(d, d, 6 * k, 3 * k, HexOrientation::streamwise, {0.0, 0.0},
+                                  d / 2.0);
+  // The sqrt(3) x sqrt(3) lattice of one kind of pocket, rotated by 30 deg.
+  const DimTraits<3>::Lateral pocket{std::numbers::sqrt3 / 6.0 * d, d / 2.0};
+  const Base<3> upper =
+      hexagonal_layer(d, std::numbers::sqrt3 * d, 2 * k, 3 * k, HexOrientation::spanwise, pocket,
+                      d / 2.0 + std::sqrt(2.0 / 3.0) * d);
+  lower.particles.insert(lower.particles.end(), upper.particles.begin(), upper.particles.end());
+  lower.origin = "built-in example: two-layer optimal base of Fig. 10b (Phi = 1), d = 5 mm";
+  return lower;
+}
+
+template <>
+Base<2> example_base<2>() {
+  const double d = 0.005;
+  const int n = 15;  // box 30 d = 0.15 m
+  Base<2> lower = disc_line(d, d, 2 * n, 0.0, d / 2.0);
+  const Base<2> upper = disc_line(d, 2.0 * d, n, d / 2.0, d / 2.0 + std::sqrt(3.0) / 2.0 * d);
+  lower.particles.insert(lower.particles.end(), upper.particles.begin(), upper.particles.end());
+  lower.origin = "built-in example: two-layer optimal base of Fig. 10d (Phi = 1), d = 5 mm";
+  return lower;
+}
+
+}  // namespace dem

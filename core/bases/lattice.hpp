@@ -1,0 +1,51 @@
+#pragma once
+/** @file
+ * @brief Ordered bases: hexagonal layers (3D, Fig. 2g-i), lines and staggered
+ *  rows of discs (2D, Fig. 2j-l, Fig. 18c), and the built-in example bases.
+ */
+#include "core/bases/base.hpp"
+
+namespace dem {
+
+/** @brief Orientation of a hexagonal layer with respect to the flow (x):
+ *  `streamwise` (Fig. 2g, POB1): triangle edges at 30 and 90 deg to x, rows
+ *  along z; `spanwise` (Fig. 2h, POB2): edges at 0 and 60 deg, rows along x. */
+enum class HexOrientation { streamwise, spanwise };
+
+/** @brief A hexagonal (equilateral-triangle) layer of spheres with coplanar
+ *  centroids.
+ *  @param[in] d particle diameter
+ *  @param[in] side lattice spacing (centre distance), >= d
+ *  @param[in] n_rows number of rows (even, so that the layer is periodic)
+ *  @param[in] n_per_row particles per row
+ *  @param[in] o orientation
+ *  @param[in] origin lateral position (x, z) of the first particle
+ *  @param[in] height centroid height y
+ *  The box is set to the lattice period: streamwise `L = n_rows side sqrt(3)/2`,
+ *  `W = n_per_row side`; spanwise the other way round.
+ *  @throws InputError on an odd row count, a side below d, or empty counts. */
+Base<3> hexagonal_layer(double d, double side, int n_rows, int n_per_row, HexOrientation o,
+                        DimTraits<3>::Lateral origin, double height);
+
+/** @brief A line of `n` discs of diameter `d` at centre distance `spacing`
+ *  (spacing `eps = spacing/d - 1`), first centre at `x0`, centres at height
+ *  `height`; box length `n * spacing`. */
+Base<2> disc_line(double d, double spacing, int n, double x0, double height);
+
+/** @brief Two staggered rows of `n` discs each, thickness `delta*d` (Fig. 18c):
+ *  the upper row rests on the lower one, spacing from Eq. (16). Labels 0
+ *  (lower row) and 1 (upper row). */
+Base<2> staggered_rows(double d, double delta, int n);
+
+/** @brief The built-in example base of each dimension, for a first run:
+ *  3D, the two-layer optimal base of Fig. 10b (an optimal layer in the
+ *  pockets of a close-packed stream-wise layer, optimal for Phi = 1,
+ *  thickness 1.82d); 2D, its side view Fig. 10d (discs at spacing 2d in
+ *  the pockets of a touching line, 1.87d). `d` = 5 mm. */
+template <int Dim>
+Base<Dim> example_base();
+
+template <> Base<2> example_base<2>();
+template <> Base<3> example_base<3>();
+
+}  // namespace dem

@@ -1,0 +1,30 @@
+#pragma once
+/** @file
+ * @brief Error types of the library and the debug-only assertion macro.
+ *
+ * Library code never prints or exits: bad input and failed I/O throw, and
+ * only `main` (apps/) catches, reports and returns non-zero.
+ */
+#include <cassert>
+#include <stdexcept>
+#include <string>
+
+namespace dem {
+
+/** @brief Bad user input: an option value, a malformed file line, ... The
+ *  message names the option or the file and line, and what was wrong. */
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/** @brief A file could not be opened, read or written. */
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace dem
+
+/** Programming-error check, active in debug builds only. */
+#define DEM_ASSERT(cond, msg) assert((cond) && (msg))

@@ -1,0 +1,64 @@
+#pragma once
+/** @file
+ * @brief The two conventions for the 3D most stable void (roughness notes, §1)
+ * and the critical-void models of the paper's section IV.D.
+ */
+#include <string>
+#include <string_view>
+
+namespace dem {
+
+/** @brief How the 3D most stable void `A_m` and the local roughness are read.
+ *
+ * - `geometric` (default): \f$A_m = \frac{3\sqrt3}{16}(1+\Phi)^2 d^2\f$ (the
+ *   triangle of circumradius \f$(1+\Phi)d/2\f$) and \f$R_{ai} = \sqrt{A_i/A_m}\f$;
+ *   reproduces the paper's reported numbers (R_a = 0.58 of a dense layer at
+ *   Phi = 1, Phi_0 = 0.155).
+ * - `printed`: Eq. (2b) and Eq. (1)/(3) as printed,
+ *   \f$A_m = \frac{\sqrt3}{4}(1+\Phi)^2 d^2\f$, \f$R_{ai} = A_i/A_m\f$.
+ *
+ * In 2D both conventions coincide (Eq. 4).
+ */
+enum class Convention { geometric, printed };
+
+std::string to_string(Convention c);
+/** @throws InputError naming `option` when `text` is not a convention. */
+Convention parse_convention(std::string_view text, std::string_view option = "--convention");
+
+/** @brief Which critical void size applies to a layer (paper Eq. 5/6, and
+ *  the 2D extensions of section IV.D).
+ *
+ * - `standard`: Eq. (5) in 3D, Eq. (6) in 2D: the reference plane lies
+ *   under the layer's particles (a layer resting on a flat plane or on a
+ *   lower layer with little staggering).
+ * - `arcs` (2D): a line of circular arcs of height `delta*d`, Eq. (14),
+ *   `0 < delta <= 1`.
+ * - `staggered` (2D): circles on a staggered lattice of thickness
+ *   `delta*d`, Eq. (15), `1 <= delta <= 2`; applies to a row that rests on
+ *   a staggered row (the reference line is the top of the lower half layer).
+ */
+struct CriticalModel {
+  enum class Kind { standard, arcs, staggered };
+  Kind kind = Kind::standard;
+  double delta = 1.0;
+};
+
+std::string to_string(CriticalModel::Kind k);
+/** @throws InputError naming `option` when `text` is not a model name. */
+CriticalModel::Kind parse_critical_kind(std::string_view text,
+                                        std::string_view option = "--critical");
+
+/** @brief What lies under the lowest particle layer in the fold (Eq. 9).
+ *
+ * - `flat`: the paper's layer 1, a flat plane with R = 0 and w = 1.
+ * - `repeat`: the base continues downwards as copies of its lowest layer
+ *   (a deep stack); the fold then starts at its fixed point, the lowest
+ *   layer's own mean R_aj.
+ */
+enum class Substrate { flat, repeat };
+
+std::string to_string(Substrate s);
+/** @throws InputError naming `option` when `text` is not a substrate. */
+Substrate parse_substrate(std::string_view text, std::string_view option = "--substrate");
+
+}  // namespace dem

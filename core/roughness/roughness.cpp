@@ -1,0 +1,151 @@
+#include "core/roughness/roughness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/common/errors.hpp"
+#include "core/roughness/fold.hpp"
+#include "core/roughness/layers.hpp"
+#include "core/roughness/local_roughness.hpp"
+#include "core/roughness/packing.hpp"
+
+namespace dem {
+
+namespace {
+
+/// The critical model of particle layer `j` (0 = lowest): a staggered row
+/// lying on the flat plane has the flat plane as reference, Eq. (6).
+CriticalModel layer_model(const CriticalModel& model, int j, Substrate substrate) {
+  if (model.kind == CriticalModel::Kind::staggered && j == 0 && substrate == Substrate::flat)
+    return CriticalModel{};
+  return model;
+}
+
+template <int Dim>
+void validate(const RoughnessOptions& o) {
+  if (!(o.phi > 0.0) || !std::isfinite(o.phi))
+    throw InputError("--phi: the size ratio Phi = d_p/d must be positive, got " +
+                     std::to_string(o.phi));
+  // Checks the model and its delta for this dimension (throws if invalid).
+  (void)critical_void<Dim>(o.phi, 1.0, o.convention, o.critical);
+}
+
+}  // namespace
+
+template <int Dim>
+RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
+                                       const RoughnessOptions& options,
+                                       const SlipThresholds& thresholds) {
+  validate<Dim>(options);
+  RoughnessReport<Dim> report;
+  report.options = options;
+  report.d = d;
+  report.box = base.box;
+  report.n_particles = base.n_particles();
+  report.thresholds = thresholds;
+  report.origin = base.origin;
+  report.most_stable_void = most_stable_void<Dim>(options.phi, d, options.convention);
+
+  int n_layers = 0;
+  report.particle_layer = assign_layers(base, d, options.layer_tolerance, n_layers);
+  std::vector<std::vector<int>> members(n_layers);
+  for (std::size_t i = 0; i < base.n_particles(); ++i)
+    members[report.particle_layer[i]].push_back(static_cast<int>(i));
+
+  std::vector<LayerMean> ra_means, rp_means;
+  std::vector<LayerRoughness> stats;
+  for (int j = 0; j < n_layers; ++j) {
+    const CriticalModel model = layer_model(options.critical, j, options.substrate);
+    const VoidScale<Dim> scale(options.phi, d, options.convention, model);
+    std::vector<typename DimTraits<Dim>::Lateral> centres;
+    centres.reserve(members[j].size());
+    double height = 0.0;
+    for (int i : members[j]) {
+      typename DimTraits<Dim>::Lateral c;
+      for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
+        c[k] = base.particles[i].centre[DimTraits<Dim>::lateral_axes[k]];
+      centres.push_back(c);
+      height += base.particles[i].centre[DimTraits<Dim>::vertical_axis];
+    }
+    VoidSet<Dim> voids;
+    try {
+      voids = find_voids<Dim>(centres, base.box, options.triangulation);
+    } catch (const InputError& e) {
+      throw InputError(base.origin + ": layer " + std::to_string(j + 2) + " (paper numbering) at y = " +
+                       std::to_string(height / members[j].size()) + " m: " + e.what());
+    }
+    const std::size_t nv = voids.n_voids();
+    std::vector<double> r(nv), w(nv);
+    double sum_r = 0.0, sum_r2 = 0.0, sum_w = 0.0, sum_rai = 0.0;
+    double r_min = std::numeric_limits<double>::infinity(), r_max = 0.0;
+    std::size_t n_capped = 0;
+#pragma omp parallel for reduction(+ : sum_r, sum_r2, sum_w, sum_rai, n_capped) \
+    reduction(min : r_min) reduction(max : r_max) schedule(static)
+    for (std::size_t v = 0; v < nv; ++v) {
+      const double size = voids.size[v];
+      const double rai = scale.local(size);
+      r[v] = std::min(rai, scale.cap);
+      w[v] = scale.weight(size);
+      sum_rai += rai;
+      sum_r += r[v];
+      sum_r2 += r[v] * r[v];
+      sum_w += w[v];
+      n_capped += size > scale.critical ? 1 : 0;
+      r_min = std::min(r_min, r[v]);
+      r_max = std::max(r_max, r[v]);
+    }
+    LayerRoughness s;
+    s.index = j + 2;
+    s.n_particles = members[j].size();
+    s.n_voids = nv;
+    s.height = height / static_cast<double>(s.n_particles);
+    s.critical_void = scale.critical;
+    const double n = static_cast<double>(nv);
+    s.ra_mean = sum_r / n;
+    s.ra_std = std::sqrt(std::max(0.0, sum_r2 / n - s.ra_mean * s.ra_mean));
+    s.ra_min = r_min;
+    s.ra_max = r_max;
+    s.rai_mean = sum_rai / n;
+    s.capped_fraction = static_cast<double>(n_capped) / n;
+    s.w = sum_w / n;
+    s.eta = packing_density<Dim>(s.n_particles, d, base.box);
+    s.c = compactness<Dim>(s.n_particles, d, base.box);
+    // Eq. (11): the layer as a whole, one equivalent regular void.
+    const double a_eq = equivalent_void<Dim>(s.eta, d);
+    s.rp = scale.capped(a_eq);
+    s.wp = scale.weight(a_eq);
+    ra_means.push_back({s.ra_mean, s.w});
+    rp_means.push_back({s.rp, s.wp});
+    stats.push_back(s);
+    if (options.keep_voids)
+      report.voids.push_back({members[j], std::move(voids), std::move(r), std::move(w)});
+  }
+  const std::vector<double> ra_after = fold_layers(ra_means, options.substrate);
+  const std::vector<double> rp_after = fold_layers(rp_means, options.substrate);
+  if (options.substrate == Substrate::flat) {
+    LayerRoughness flat;
+    flat.index = 1;
+    flat.flat_plane = true;
+    flat.height = std::numeric_limits<double>::quiet_NaN();
+    report.layers.push_back(flat);
+  }
+  for (int j = 0; j < n_layers; ++j) {
+    stats[j].ra_folded = ra_after[j];
+    stats[j].rp_folded = rp_after[j];
+    report.layers.push_back(stats[j]);
+  }
+  report.ra = ra_after.empty() ? 0.0 : ra_after.back();
+  report.rp = rp_after.empty() ? 0.0 : rp_after.back();
+  report.slip_class = classify_ra(report.ra, thresholds);
+  report.rp_non_slip = rp_predicts_non_slip(report.rp, thresholds);
+  return report;
+}
+
+template RoughnessReport<2> compute_roughness<2>(const Base<2>&, double, const RoughnessOptions&,
+                                                 const SlipThresholds&);
+template RoughnessReport<3> compute_roughness<3>(const Base<3>&, double, const RoughnessOptions&,
+                                                 const SlipThresholds&);
+
+}  // namespace dem

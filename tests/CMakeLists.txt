@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: typed over Dim = 2, 3 where the physics is shared (tests/dims.hpp),
+# plain TESTs in dim2/ and dim3/ for what exists in one dimension only.
+add_executable(dem_tests
+  core/roughness/roughness_invariance_test.cpp
+  core/roughness/closed_forms_test.cpp
+  core/roughness/layers_test.cpp
+  core/io/base_csv_test.cpp
+  dim2/critical_length_test.cpp
+  dim3/delaunay_voids_test.cpp
+)
+target_include_directories(dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dem_tests PRIVATE dem_core GTest::gtest GTest::gtest_main)
+target_compile_options(dem_tests PRIVATE ${DEM_WARNINGS})
+target_compile_definitions(dem_tests PRIVATE DEM_TEST_DATA_DIR="${DEM_DATA_DIR}")
+gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
+
+# Command-line tests: the executables on good and bad input (exit codes,
+# messages, JSON keys).
+add_test(NAME cli.roughness_and_bounds
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh
+                 $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
