@@ -49,7 +49,6 @@ endforeach()
 target_link_libraries(dem_dim3 PRIVATE CGAL::CGAL)
 
 add_library(dem_core STATIC
-  core/roughness/convention.cpp
   core/roughness/layers.cpp
   core/roughness/fold.cpp
   core/roughness/bounds.cpp

@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/common/errors.hpp"
+
 namespace dem {
 
 /** @brief How the 3D most stable void `A_m` and the local roughness are read.
@@ -21,9 +23,6 @@ namespace dem {
  */
 enum class Convention { geometric, printed };
 
-std::string to_string(Convention c);
-/** @throws InputError naming `option` when `text` is not a convention. */
-Convention parse_convention(std::string_view text, std::string_view option = "--convention");
 
 /** @brief Which critical void size applies to a layer (paper Eq. 5/6, and
  *  the 2D extensions of section IV.D).
@@ -43,10 +42,6 @@ struct CriticalModel {
   double delta = 1.0;
 };
 
-std::string to_string(CriticalModel::Kind k);
-/** @throws InputError naming `option` when `text` is not a model name. */
-CriticalModel::Kind parse_critical_kind(std::string_view text,
-                                        std::string_view option = "--critical");
 
 /** @brief What lies under the lowest particle layer in the fold (Eq. 9).
  *
@@ -57,8 +52,46 @@ CriticalModel::Kind parse_critical_kind(std::string_view text,
  */
 enum class Substrate { flat, repeat };
 
-std::string to_string(Substrate s);
-/** @throws InputError naming `option` when `text` is not a substrate. */
-Substrate parse_substrate(std::string_view text, std::string_view option = "--substrate");
+
+// Names and parsers; the parsers throw InputError naming the option.
+
+
+inline std::string to_string(Convention c) {
+  return c == Convention::geometric ? "geometric" : "printed";
+}
+
+inline Convention parse_convention(std::string_view text, std::string_view option = "--convention") {
+  if (text == "geometric") return Convention::geometric;
+  if (text == "printed") return Convention::printed;
+  throw InputError(std::string(option) + ": unknown convention '" + std::string(text) +
+                   "' (expected 'geometric' or 'printed')");
+}
+
+inline std::string to_string(CriticalModel::Kind k) {
+  switch (k) {
+    case CriticalModel::Kind::standard: return "standard";
+    case CriticalModel::Kind::arcs: return "arcs";
+    case CriticalModel::Kind::staggered: return "staggered";
+  }
+  return "?";
+}
+
+inline CriticalModel::Kind parse_critical_kind(std::string_view text,
+                                               std::string_view option = "--critical") {
+  if (text == "standard") return CriticalModel::Kind::standard;
+  if (text == "arcs") return CriticalModel::Kind::arcs;
+  if (text == "staggered") return CriticalModel::Kind::staggered;
+  throw InputError(std::string(option) + ": unknown critical-void model '" + std::string(text) +
+                   "' (expected 'standard', 'arcs' or 'staggered')");
+}
+
+inline std::string to_string(Substrate s) { return s == Substrate::flat ? "flat" : "repeat"; }
+
+inline Substrate parse_substrate(std::string_view text, std::string_view option = "--substrate") {
+  if (text == "flat") return Substrate::flat;
+  if (text == "repeat") return Substrate::repeat;
+  throw InputError(std::string(option) + ": unknown substrate '" + std::string(text) +
+                   "' (expected 'flat' or 'repeat')");
+}
 
 }  // namespace dem

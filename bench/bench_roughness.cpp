@@ -1,0 +1,171 @@
+/** @file
+ * @brief Timing of the roughness indicator on random monolayers.
+ *
+ * 3D: N spheres of d = 0.005 m, centres uniform at random in a square box
+ * L x L sized for a packing density eta = N pi d^2 / (6 L^2) = 0.3, all at
+ * y = d/2 (one layer; overlaps are irrelevant here). Timed:
+ *  - `BM_Roughness3D`: dem::compute_roughness<3>, triangulation included;
+ *  - `BM_FindVoids3D`: dem::find_voids<3> alone (image method), so that the
+ *    triangulation's share of the above is visible;
+ *  - `BM_FindVoids3DPeriodic`: the same with CGAL's periodic triangulation.
+ * 2D: `BM_Roughness2D`, 10^6 discs on a line, eta = N pi d / (4 L) = 0.3.
+ *
+ * Bases are built once per size, outside the timed loops (fixed seed). Times
+ * are wall-clock (UseRealTime), since the per-void loop of compute_roughness
+ * runs under OpenMP; set OMP_NUM_THREADS to compare thread counts.
+ */
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/bases/base.hpp"
+#include "core/roughness/roughness.hpp"
+#include "core/roughness/convention.hpp"
+#include "core/roughness/slip_class.hpp"
+#include "core/roughness/void_model.hpp"
+
+namespace {
+
+constexpr double d = 0.005;   // particle diameter, m
+constexpr double eta = 0.3;   // packing density of the layer
+constexpr std::uint64_t seed = 20240611ull;
+
+const dem::SlipThresholds& thresholds() {
+  static const dem::SlipThresholds t = dem::load_slip_thresholds();
+  return t;
+}
+
+/// The options in words, for the benchmark label. (Calling
+/// dem::to_string(CriticalModel::Kind) here also makes the linker take
+/// convention.cpp.o out of libdem_core.a: libdem_dim3.a needs it and comes
+/// after libdem_core.a on the link line.)
+std::string describe(const dem::RoughnessOptions& o) {
+  return dem::to_string(o.convention) + " " +
+         dem::to_string(o.critical.kind) + " " + dem::to_string(o.substrate);
+}
+
+/// A random 3D monolayer of n spheres (cached: built once per size).
+const dem::Base<3>& base3(std::size_t n) {
+  static std::map<std::size_t, dem::Base<3>> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  dem::Base<3> b;
+  const double side = std::sqrt(static_cast<double>(n) * std::numbers::pi * d * d / (6.0 * eta));
+  b.box.length = dem::DimTraits<3>::Lateral(side, side);
+  std::mt19937_64 rng(seed + n);
+  std::uniform_real_distribution<double> u(0.0, side);
+  b.particles.resize(n);
+  for (auto& p : b.particles) {
+    const double x = u(rng);
+    const double z = u(rng);
+    p.centre = dem::DimTraits<3>::Vec(x, d / 2.0, z);
+    p.diameter = d;
+  }
+  b.origin = "random 3D monolayer, N = " + std::to_string(n);
+  return cache.emplace(n, std::move(b)).first->second;
+}
+
+/// Lateral (x, z) centres of base3(n), as compute_roughness hands them to find_voids.
+const std::vector<dem::DimTraits<3>::Lateral>& centres3(std::size_t n) {
+  static std::map<std::size_t, std::vector<dem::DimTraits<3>::Lateral>> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  const dem::Base<3>& b = base3(n);
+  std::vector<dem::DimTraits<3>::Lateral> c;
+  c.reserve(n);
+  for (const auto& p : b.particles) c.emplace_back(p.centre[0], p.centre[2]);
+  return cache.emplace(n, std::move(c)).first->second;
+}
+
+/// A random 2D monolayer of n discs on a line (cached).
+const dem::Base<2>& base2(std::size_t n) {
+  static std::map<std::size_t, dem::Base<2>> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  dem::Base<2> b;
+  const double length = static_cast<double>(n) * std::numbers::pi * d / (4.0 * eta);
+  b.box.length[0] = length;
+  std::mt19937_64 rng(seed + n + 1);
+  std::uniform_real_distribution<double> u(0.0, length);
+  b.particles.resize(n);
+  for (auto& p : b.particles) {
+    p.centre = dem::DimTraits<2>::Vec(u(rng), d / 2.0);
+    p.diameter = d;
+  }
+  b.origin = "random 2D monolayer, N = " + std::to_string(n);
+  return cache.emplace(n, std::move(b)).first->second;
+}
+
+void BM_Roughness3D(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const dem::Base<3>& base = base3(n);
+  const dem::RoughnessOptions options;  // images triangulation, Phi = 1
+  state.SetLabel(describe(options));
+  for (auto _ : state) {
+    auto report = dem::compute_roughness<3>(base, d, options, thresholds());
+    benchmark::DoNotOptimize(report.ra);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(n));
+}
+
+template <dem::Triangulation method>
+void BM_FindVoids3D(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto& centres = centres3(n);
+  const dem::PeriodicBox<3> box = base3(n).box;
+  std::size_t n_voids = 0;
+  for (auto _ : state) {
+    auto voids = dem::find_voids<3>(centres, box, method);
+    n_voids = voids.n_voids();
+    benchmark::DoNotOptimize(voids.size.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(n));
+  state.counters["voids_per_particle"] = static_cast<double>(n_voids) / static_cast<double>(n);
+}
+
+void BM_Roughness2D(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const dem::Base<2>& base = base2(n);
+  const dem::RoughnessOptions options;
+  state.SetLabel(describe(options));
+  for (auto _ : state) {
+    auto report = dem::compute_roughness<2>(base, d, options, thresholds());
+    benchmark::DoNotOptimize(report.ra);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(n));
+}
+
+// Common settings; 10^4 and 10^5 let the library choose the iteration count,
+// 10^6 runs three iterations.
+void common(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+}  // namespace
+
+BENCHMARK(BM_Roughness3D)->Apply(common)->Arg(10'000)->Arg(100'000);
+BENCHMARK(BM_Roughness3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
+BENCHMARK(BM_FindVoids3D<dem::Triangulation::images>)
+    ->Name("BM_FindVoids3D")->Apply(common)->Arg(10'000)->Arg(100'000);
+BENCHMARK(BM_FindVoids3D<dem::Triangulation::images>)
+    ->Name("BM_FindVoids3D")->Apply(common)->Arg(1'000'000)->Iterations(3);
+BENCHMARK(BM_FindVoids3D<dem::Triangulation::periodic>)
+    ->Name("BM_FindVoids3DPeriodic")->Apply(common)->Arg(10'000)->Arg(100'000);
+BENCHMARK(BM_FindVoids3D<dem::Triangulation::periodic>)
+    ->Name("BM_FindVoids3DPeriodic")->Apply(common)->Arg(1'000'000)->Iterations(3);
+BENCHMARK(BM_Roughness2D)->Apply(common)->Arg(1'000'000)->Iterations(3);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,333 @@
+#!/usr/bin/env bash
+# Command-line tests of dem2d / dem3d: exit codes, messages and JSON keys on
+# good and bad input.
+#
+#   bash cli_test.sh <dem2d> <dem3d> <data_dir>
+#
+# Prints one line per check (PASS/FAIL) and a summary; exits non-zero when
+# any check failed.
+set -u
+
+if [ $# -ne 3 ]; then
+  echo "usage: $0 <dem2d> <dem3d> <data_dir>" >&2
+  exit 2
+fi
+DEM2D=$1
+DEM3D=$2
+DATA_DIR=$3
+for exe in "$DEM2D" "$DEM3D"; do
+  if [ ! -x "$exe" ]; then
+    echo "FAIL: $exe is not an executable" >&2
+    exit 1
+  fi
+done
+if ! command -v python3 >/dev/null 2>&1; then
+  echo "FAIL: python3 is needed to parse the JSON output" >&2
+  exit 1
+fi
+# The data files (slip thresholds) come from the source tree.
+export DEM_DATA_DIR="$DATA_DIR"
+
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/dem_cli_test.XXXXXX") || exit 1
+trap 'rm -rf "$WORK"' EXIT
+OUT=$WORK/stdout
+ERR=$WORK/stderr
+
+n_pass=0
+n_fail=0
+failed=()
+
+pass() {
+  echo "PASS: $1"
+  n_pass=$((n_pass + 1))
+}
+
+# fail NAME REASON: reports the failure with the last command's output.
+fail() {
+  echo "FAIL: $1: $2"
+  echo "      command: ${LAST_CMD:-}"
+  echo "      exit code: ${RC:-}"
+  if [ -s "$OUT" ]; then
+    echo "      stdout (first lines):"
+    head -n 15 "$OUT" | sed 's/^/        /'
+  fi
+  if [ -s "$ERR" ]; then
+    echo "      stderr (first lines):"
+    head -n 15 "$ERR" | sed 's/^/        /'
+  fi
+  n_fail=$((n_fail + 1))
+  failed+=("$1")
+}
+
+# run CMD ARGS...: runs the command, stdout to $OUT, stderr to $ERR, exit code in RC.
+run() {
+  LAST_CMD="$*"
+  "$@" >"$OUT" 2>"$ERR"
+  RC=$?
+}
+
+# expect_ok NAME CMD...: exit code 0.
+expect_ok() {
+  local name=$1
+  shift
+  run "$@"
+  if [ "$RC" -eq 0 ]; then pass "$name"; else fail "$name" "expected exit code 0"; fi
+}
+
+# expect_ok_stdout NAME WORD CMD...: exit code 0 and WORD on stdout.
+expect_ok_stdout() {
+  local name=$1 word=$2
+  shift 2
+  run "$@"
+  if [ "$RC" -ne 0 ]; then
+    fail "$name" "expected exit code 0"
+  elif ! grep -qF -- "$word" "$OUT"; then
+    fail "$name" "stdout does not contain '$word'"
+  else
+    pass "$name"
+  fi
+}
+
+# expect_warning NAME WORD CMD...: exit code 0, a report on stdout and WORD on stderr.
+expect_warning() {
+  local name=$1 word=$2
+  shift 2
+  run "$@"
+  if [ "$RC" -ne 0 ]; then
+    fail "$name" "expected exit code 0"
+  elif ! grep -qiF -- "$word" "$ERR"; then
+    fail "$name" "stderr does not mention '$word'"
+  elif ! grep -qF -- "warning" "$ERR"; then
+    fail "$name" "stderr does not say 'warning'"
+  elif [ ! -s "$OUT" ]; then
+    fail "$name" "no report on stdout"
+  else
+    pass "$name"
+  fi
+}
+
+# expect_input_error NAME "WORD1|WORD2|..." CMD...: exit code 2, nothing on
+# stdout, and every word (case-insensitive, '|'-separated, may be empty) on stderr.
+expect_input_error() {
+  local name=$1 words=$2
+  shift 2
+  run "$@"
+  local w missing=""
+  if [ -n "$words" ]; then
+    local IFS='|'
+    for w in $words; do
+      grep -qiF -- "$w" "$ERR" || missing="$missing '$w'"
+    done
+  fi
+  if [ "$RC" -ne 2 ]; then
+    fail "$name" "expected exit code 2 (bad input)"
+  elif [ -s "$OUT" ]; then
+    fail "$name" "expected nothing on stdout"
+  elif [ ! -s "$ERR" ]; then
+    fail "$name" "expected a message on stderr"
+  elif [ -n "$missing" ]; then
+    fail "$name" "stderr does not mention$missing"
+  else
+    pass "$name"
+  fi
+}
+
+# json_check NAME PYTHON: runs PYTHON with `j` the JSON object parsed from the
+# last command's stdout; the check passes when it exits 0 (use assert).
+json_check() {
+  local name=$1 code=$2
+  local msg
+  if [ "$RC" -ne 0 ]; then
+    fail "$name" "expected exit code 0"
+    return
+  fi
+  if msg=$(python3 -c '
+import json, math, sys
+with open(sys.argv[1]) as f:
+    j = json.load(f)
+exec(sys.argv[2])
+' "$OUT" "$code" 2>&1); then
+    pass "$name"
+  else
+    fail "$name" "JSON check failed: $(echo "$msg" | tail -n 3 | tr '\n' ' ')"
+  fi
+}
+
+# The keys of the roughness report and of each of its layers.
+ROUGHNESS_KEYS='
+for k in ("convention", "dim", "phi", "Ra", "Rp", "class", "layers"):
+    assert k in j, "missing key " + k
+assert isinstance(j["layers"], list) and len(j["layers"]) >= 2, "layers: %r" % (j["layers"],)
+for l in j["layers"]:
+    for k in ("index", "particles", "voids", "Ra_mean", "Ra_std", "Ra_min", "Ra_max", "w", "eta"):
+        assert k in l, "layer %r: missing key %s" % (l.get("index"), k)
+for k in ("phi", "Ra", "Rp"):
+    assert isinstance(j[k], (int, float)) and math.isfinite(j[k]), k
+'
+
+# --- Built-in examples ----------------------------------------------------------
+
+expect_ok_stdout "dem3d roughness (built-in example) prints R_a" "R_a" "$DEM3D" roughness
+expect_ok_stdout "dem2d roughness (built-in example) prints R_a" "R_a" "$DEM2D" roughness
+
+run "$DEM3D" roughness --json
+json_check "dem3d roughness --json: keys" "$ROUGHNESS_KEYS
+assert j[\"dim\"] == 3, j[\"dim\"]
+assert j[\"convention\"] == \"geometric\", j[\"convention\"]"
+
+run "$DEM2D" roughness --json
+json_check "dem2d roughness --json: keys" "$ROUGHNESS_KEYS
+assert j[\"dim\"] == 2, j[\"dim\"]"
+
+# --- A dense stream-wise hexagonal layer: R_a = 1/sqrt(3) (geometric), 1/4 (printed)
+
+DENSE=$WORK/dense.csv
+read -r LX LZ < <(python3 - "$DENSE" <<'EOF'
+import math, sys
+d = 0.005
+gap = d * math.sqrt(3) / 2
+rows, per_row = 6, 4
+with open(sys.argv[1], "w") as f:
+    f.write("x,y,z,d\n")
+    for r in range(rows):
+        for k in range(per_row):
+            z = (k + (0.5 if r % 2 else 0.0)) * d
+            f.write("%.17g,%.17g,%.17g,%.17g\n" % (r * gap, 0.0025, z, d))
+print("%.17g %.17g" % (rows * gap, per_row * d))
+EOF
+)
+LAYER2='
+layer = [l for l in j["layers"] if l["index"] == 2]
+assert len(layer) == 1, "no layer 2 in %r" % ([l["index"] for l in j["layers"]],)
+layer = layer[0]
+assert layer["particles"] == 24, layer["particles"]
+'
+run "$DEM3D" roughness --input "$DENSE" --phi 1 --box-x "$LX" --box-z "$LZ" --json
+json_check "dem3d dense hexagonal layer: Ra_mean = 1/sqrt(3)" "$LAYER2
+assert abs(layer[\"Ra_mean\"] - 1 / math.sqrt(3)) <= 1e-9, layer[\"Ra_mean\"]"
+run "$DEM3D" roughness --input "$DENSE" --phi 1 --box-x "$LX" --box-z "$LZ" --convention printed --json
+json_check "dem3d dense hexagonal layer, --convention printed: Ra_mean = 0.25" "$LAYER2
+assert j[\"convention\"] == \"printed\", j[\"convention\"]
+assert abs(layer[\"Ra_mean\"] - 0.25) <= 1e-9, layer[\"Ra_mean\"]"
+
+# --- Bad input: exit code 2, a message naming the file and line, nothing on stdout
+
+# bad_file NAME CONTENT: writes a 3D base file (box line added) and prints its path.
+bad_file() {
+  local f=$WORK/$1
+  printf '%b' "$2" >"$f"
+  echo "$f"
+}
+GOOD_ROWS='0.001,0.0025,0.0025,0.005\n0.006,0.0025,0.0025,0.005\n0.0035,0.0025,0.007,0.005\n'
+
+f=$(bad_file nonnumber.csv "# box 0.05 0.05\nx,y,z,d\n0.001,0.0025,0.0025,0.005\n0.006,abc,0.0025,0.005\n")
+expect_input_error "non-number in a row" "nonnumber.csv:4:|abc|number" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+f=$(bad_file missingcol.csv "# box 0.05 0.05\nx,y,d\n0.001,0.0025,0.005\n")
+expect_input_error "missing column" "missingcol.csv:2:|missing|'z'" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+f=$(bad_file extracol.csv "# box 0.05 0.05\nx,y,z,d,colour\n0.001,0.0025,0.0025,0.005,1\n")
+expect_input_error "extra column" "extracol.csv:2:|colour" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+f=$(bad_file nan.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}NaN,0.0025,0.0025,0.005\n")
+expect_input_error "NaN coordinate" "nan.csv:6:|'NaN'" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+f=$(bad_file negd.csv "# box 0.05 0.05\nx,y,z,d\n0.001,0.0025,0.0025,-0.005\n")
+expect_input_error "negative diameter" "negd.csv:3:|positive" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+f=$(bad_file negd2d.csv "# box 0.05\nx,y,d\n0.001,0.0025,-0.005\n")
+expect_input_error "negative diameter (2D)" "negd2d.csv:3:|positive" \
+  "$DEM2D" roughness --input "$f" --phi 1
+
+expect_input_error "unknown --convention value" "--convention|foo" \
+  "$DEM3D" roughness --convention foo
+expect_input_error "--phi 0" "--phi" "$DEM3D" roughness --phi 0
+expect_input_error "--phi -1" "--phi" "$DEM3D" roughness --phi -1
+expect_input_error "--phi 0 (2D)" "--phi" "$DEM2D" roughness --phi 0
+
+GOOD=$(bad_file good.csv "# box 0.05 0.05\nx,y,z,d\n$GOOD_ROWS")
+expect_input_error "missing --phi with --input" "--phi" \
+  "$DEM3D" roughness --input "$GOOD"
+
+f=$(bad_file nobox.csv "x,y,z,d\n$GOOD_ROWS")
+expect_input_error "no box given" "nobox.csv|box" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+f=$(bad_file twoparticles.csv "# box 0.05 0.05\nx,y,z,d\n0.01,0.0025,0.01,0.005\n0.02,0.0025,0.01,0.005\n")
+expect_input_error "3D layer with only two particles" "twoparticles.csv|three" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+f=$(bad_file poly.csv "# box 0.05 0.05\nx,y,z,d\n0.01,0.0025,0.01,0.005\n0.02,0.0025,0.01,0.006\n0.015,0.0025,0.03,0.005\n")
+expect_input_error "polydisperse base" "poly.csv|polydisperse" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+run "$DEM3D" roughness --input "$WORK/does_not_exist.csv" --phi 1
+if [ "$RC" -eq 0 ]; then
+  fail "missing input file" "expected a non-zero exit code"
+elif ! grep -qF "does_not_exist.csv" "$ERR"; then
+  fail "missing input file" "stderr does not name the file"
+elif [ -s "$OUT" ]; then
+  fail "missing input file" "expected nothing on stdout"
+else
+  pass "missing input file (exit code $RC)"
+fi
+
+expect_input_error "unknown command" "frobnicate" "$DEM3D" frobnicate
+expect_input_error "unknown command (2D)" "frobnicate" "$DEM2D" frobnicate
+expect_input_error "dem3d bounds --phi-step 0" "--phi-step" "$DEM3D" bounds --phi-step 0
+
+# --- Warnings ------------------------------------------------------------------
+
+f=$(bad_file outside.csv "# box 0.05 0.05\nx,y,z,d\n0.001,0.0025,0.0025,0.005\n0.056,0.0025,0.0025,0.005\n0.0035,0.0025,0.007,0.005\n")
+expect_warning "particle outside the box is wrapped" "wrapped" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+f=$(bad_file overlap.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.002,0.0025,0.0025,0.005\n")
+expect_warning "overlapping particles warn" "overlapping" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
+# --- bounds --------------------------------------------------------------------
+
+expect_ok_stdout "dem3d bounds prints a table with 'phi'" "phi" "$DEM3D" bounds
+expect_ok_stdout "dem2d bounds prints a table with 'phi'" "phi" "$DEM2D" bounds
+
+run "$DEM3D" bounds --json --phi-min 1 --phi-max 1
+json_check "dem3d bounds --json at Phi = 1: upper 1, lower 1/sqrt(3)" '
+assert j["dim"] == 3, j["dim"]
+assert len(j["rows"]) == 1, len(j["rows"])
+r = j["rows"][0]
+assert abs(r["phi"] - 1) <= 1e-12, r["phi"]
+assert abs(r["upper"] - 1) <= 1e-12, r["upper"]
+assert abs(r["lower"] - 1 / math.sqrt(3)) <= 1e-9, r["lower"]
+'
+
+run "$DEM2D" bounds --json --phi-min 1 --phi-max 1
+json_check "dem2d bounds --json at Phi = 1: lower 0.5, eta_optimal pi/8" '
+assert j["dim"] == 2, j["dim"]
+assert len(j["rows"]) == 1, len(j["rows"])
+r = j["rows"][0]
+assert abs(r["lower"] - 0.5) <= 1e-12, r["lower"]
+assert abs(r["eta_optimal"] - math.pi / 8) <= 1e-9, r["eta_optimal"]
+'
+
+# --- Help ----------------------------------------------------------------------
+
+expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help
+expect_ok_stdout "dem3d bounds --help" "--phi-step" "$DEM3D" bounds --help
+expect_ok_stdout "dem2d roughness --help" "--phi" "$DEM2D" roughness --help
+expect_ok_stdout "dem2d bounds --help" "--phi-step" "$DEM2D" bounds --help
+
+# --- Summary -------------------------------------------------------------------
+
+echo
+echo "cli_test: $n_pass passed, $n_fail failed"
+if [ "$n_fail" -ne 0 ]; then
+  for name in "${failed[@]}"; do echo "  failed: $name"; done
+  exit 1
+fi
+exit 0
