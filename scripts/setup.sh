@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project needs (only those missing),
+# then configures and builds it in build/. Sourced by example.sh and test.sh.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${DEM_BUILD_DIR:-$root/build}"
+
+packages=(
+  cmake make g++ pkg-config python3
+  libeigen3-dev libcgal-dev libboost-program-options-dev nlohmann-json3-dev
+  libgtest-dev libbenchmark-dev libvtk9-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  # --no-install-recommends: libvtk9-dev must not pull in ParaView's python
+  # module, which conflicts with python3-vtk9 (see README).
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+jobs="$(nproc 2>/dev/null || echo 2)"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j "$jobs" >/dev/null
