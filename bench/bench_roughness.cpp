@@ -7,7 +7,8 @@
  *  - `BM_Roughness3D`: dem::compute_roughness<3>, triangulation included;
  *  - `BM_FindVoids3D`: dem::find_voids<3> alone (image method), so that the
  *    triangulation's share of the above is visible;
- *  - `BM_FindVoids3DPeriodic`: the same with CGAL's periodic triangulation.
+ *  - `BM_FindVoids3DPeriodic`: the same with CGAL's periodic triangulation
+ *    (10^4 and 10^5 only).
  * 2D: `BM_Roughness2D`, 10^6 discs on a line, eta = N pi d / (4 L) = 0.3.
  *
  * Bases are built once per size, outside the timed loops (fixed seed). Times
@@ -164,8 +165,8 @@ BENCHMARK(BM_FindVoids3D<dem::Triangulation::images>)
     ->Name("BM_FindVoids3D")->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_FindVoids3D<dem::Triangulation::periodic>)
     ->Name("BM_FindVoids3DPeriodic")->Apply(common)->Arg(10'000)->Arg(100'000);
-BENCHMARK(BM_FindVoids3D<dem::Triangulation::periodic>)
-    ->Name("BM_FindVoids3DPeriodic")->Apply(common)->Arg(1'000'000)->Iterations(3);
+// No 10^6 case for the periodic triangulation: over a minute per call (points
+// inserted one by one, without spatial sorting), against a few seconds above.
 BENCHMARK(BM_Roughness2D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 
 BENCHMARK_MAIN();
