@@ -4,6 +4,7 @@
 #include <boost/program_options.hpp>
 #include <iostream>
 
+#include "apps/cli_parse.hpp"
 #include "apps/run.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/roughness_report.hpp"
@@ -25,12 +26,7 @@ int bounds_command(const std::string& program, const std::vector<std::string>& a
       "geometric|printed (3D most stable void, see README)")(
       "json", "one JSON object instead of a table");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(opts).run(), vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_options(opts, args, vm)) return 0;
   if (!(phi_min > 0.0)) throw InputError("--phi-min must be positive");
   if (!(phi_max >= phi_min)) throw InputError("--phi-max must not be below --phi-min");
   if (!(phi_step > 0.0)) throw InputError("--phi-step must be positive");

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "apps/cli_parse.hpp"
 #include "apps/run.hpp"
 #include "core/bases/base_checks.hpp"
 #include "core/bases/lattice.hpp"
@@ -55,12 +56,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   add("json", "print one JSON object instead of the readable report");
 
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(opts).run(), vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_options(opts, args, vm)) return 0;
 
   std::vector<std::string> warnings;
   Base<Dim> base;

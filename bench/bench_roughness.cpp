@@ -43,10 +43,7 @@ const dem::SlipThresholds& thresholds() {
   return t;
 }
 
-/// The options in words, for the benchmark label. (Calling
-/// dem::to_string(CriticalModel::Kind) here also makes the linker take
-/// convention.cpp.o out of libdem_core.a: libdem_dim3.a needs it and comes
-/// after libdem_core.a on the link line.)
+/// The options in words, for the benchmark label.
 std::string describe(const dem::RoughnessOptions& o) {
   return dem::to_string(o.convention) + " " +
          dem::to_string(o.critical.kind) + " " + dem::to_string(o.substrate);
@@ -165,8 +162,8 @@ BENCHMARK(BM_FindVoids3D<dem::Triangulation::images>)
     ->Name("BM_FindVoids3D")->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_FindVoids3D<dem::Triangulation::periodic>)
     ->Name("BM_FindVoids3DPeriodic")->Apply(common)->Arg(10'000)->Arg(100'000);
-// No 10^6 case for the periodic triangulation: over a minute per call (points
-// inserted one by one, without spatial sorting), against a few seconds above.
+BENCHMARK(BM_FindVoids3D<dem::Triangulation::periodic>)
+    ->Name("BM_FindVoids3DPeriodic")->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_Roughness2D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 
 BENCHMARK_MAIN();
