@@ -54,15 +54,18 @@ add_library(dem_core STATIC
   core/roughness/bounds.cpp
   core/roughness/slip_class.cpp
   core/roughness/roughness.cpp
+  core/engine/neighbor_list.cpp
+  core/engine/contact_forces.cpp
+  core/engine/velocity_verlet.cpp
+  core/engine/simulation.cpp
   core/bases/lattice.cpp
   core/bases/base_checks.cpp
   core/io/base_csv.cpp
   core/io/roughness_report.cpp
 )
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dem_core PUBLIC Eigen3::Eigen dem_dim2 dem_dim3
-                               PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-)
+target_link_libraries(dem_core PUBLIC Eigen3::Eigen dem_dim2 dem_dim3 OpenMP::OpenMP_CXX
+                               PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(dem_core PRIVATE DEM_DATA_DIR="${DEM_DATA_DIR}")
 target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
 

@@ -8,6 +8,9 @@ add_executable(dem_tests
   core/roughness/closed_forms_test.cpp
   core/roughness/layers_test.cpp
   core/io/base_csv_test.cpp
+  core/engine/contact_law_test.cpp
+  core/engine/conservation_test.cpp
+  core/engine/boundaries_test.cpp
   dim2/critical_length_test.cpp
   dim3/delaunay_voids_test.cpp
 )

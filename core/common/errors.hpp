@@ -24,6 +24,14 @@ class IoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/** @brief A run that failed: blow-up (non-finite state, overlap beyond the
+ *  limit, a particle jumping past the neighbour skin). The message names the
+ *  step and the particle. */
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace dem
 
 /** Programming-error check, active in debug builds only. */

@@ -8,6 +8,7 @@
  * *lateral* axes, x (2D) or x and z (3D); those are the periodic ones.
  */
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <numbers>
 
@@ -29,6 +30,15 @@ struct DimTraits<2> {
   static constexpr double particle_volume(double d) { return std::numbers::pi * d * d / 4.0; }
   /// Measure of the projection of a particle on the base line: its diameter.
   static constexpr double particle_shadow(double d) { return d; }
+
+  /// Angular velocity and torque: one component, about z.
+  using Omega = double;
+  static Omega zero_omega() { return 0.0; }
+  /// omega x r for omega along z.
+  static Vec cross(Omega w, const Vec& r) { return Vec(-w * r.y(), w * r.x()); }
+  /// r x f, the z component.
+  static Omega cross(const Vec& r, const Vec& f) { return r.x() * f.y() - r.y() * f.x(); }
+  static double squared_norm(Omega w) { return w * w; }
 };
 
 template <>
@@ -46,6 +56,12 @@ struct DimTraits<3> {
   }
   /// Area of the great circle, the projection of a sphere on the base plane.
   static constexpr double particle_shadow(double d) { return std::numbers::pi * d * d / 4.0; }
+
+  /// Angular velocity and torque: a vector.
+  using Omega = Eigen::Vector3d;
+  static Omega zero_omega() { return Omega::Zero(); }
+  static Vec cross(const Omega& w, const Vec& r) { return w.cross(r); }
+  static double squared_norm(const Omega& w) { return w.squaredNorm(); }
 };
 
 }  // namespace dem

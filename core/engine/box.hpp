@@ -1,0 +1,42 @@
+#pragma once
+/** @file
+ * @brief SimulationBox<Dim>: which axes are periodic and their lengths.
+ */
+#include <array>
+#include <cmath>
+
+#include "core/geometry/dim_traits.hpp"
+
+namespace dem {
+
+/** @brief The simulation box. A chute box is periodic along x (and z) and
+ *  open along y; tests may make every axis periodic. Periodic axis `a`
+ *  spans `[lower[a], lower[a] + length[a])`. */
+template <int Dim>
+struct SimulationBox {
+  using Vec = typename DimTraits<Dim>::Vec;
+  Vec lower = Vec::Zero();
+  Vec length = Vec::Ones();
+  std::array<bool, Dim> periodic{};
+
+  /** Wraps periodic coordinates of `x` into the box. */
+  void wrap(Vec& x) const {
+    for (int a = 0; a < Dim; ++a)
+      if (periodic[a]) {
+        double u = std::fmod(x[a] - lower[a], length[a]);
+        if (u < 0.0) u += length[a];
+        if (u >= length[a]) u -= length[a];
+        x[a] = lower[a] + u;
+      }
+  }
+
+  /** A chute box: periodic along the lateral axes, open along y. */
+  static SimulationBox chute(const Vec& lengths) {
+    SimulationBox b;
+    b.length = lengths;
+    for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) b.periodic[DimTraits<Dim>::lateral_axes[k]] = true;
+    return b;
+  }
+};
+
+}  // namespace dem

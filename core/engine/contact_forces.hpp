@@ -1,0 +1,59 @@
+#pragma once
+/** @file
+ * @brief The contact force loop: particle pairs of the neighbour list and
+ *  particle-wall contacts, Hertz-Mindlin (hertz_mindlin.hpp), in parallel.
+ */
+#include <vector>
+
+#include "core/engine/hertz_mindlin.hpp"
+#include "core/engine/material.hpp"
+#include "core/engine/neighbor_list.hpp"
+#include "core/engine/particles.hpp"
+#include "core/engine/plane_wall.hpp"
+
+namespace dem {
+
+/** @brief What a force pass saw: the deepest overlap (relative to the
+ *  smaller diameter) and its pair, for blow-up detection. */
+struct ContactStats {
+  double max_overlap = 0.0;  ///< overlap / smaller diameter
+  int i = -1, j = -1;        ///< j = -1 - wall index for a wall contact
+  std::size_t n_contacts = 0;
+};
+
+/** @brief Adds the contact forces and torques to `p.f` and `p.torque`.
+ *
+ * OpenMP over particles, each thread summing into its own force buffer; the
+ * buffers are added in thread order, so the same input and thread count give
+ * bitwise identical forces. */
+template <int Dim>
+class ContactForces {
+ public:
+  using Vec = typename DimTraits<Dim>::Vec;
+
+  explicit ContactForces(const InteractionTable& table);
+
+  /** @brief Computes every contact force of this step and advances the
+   *  tangential springs by `dt`. */
+  ContactStats compute(Particles<Dim>& p, NeighborList<Dim>& list,
+                       const std::vector<PlaneWall>& walls, double dt);
+
+  /** @brief Energy stored in the normal and tangential springs of every
+   *  contact at the current positions (changes nothing). */
+  double elastic_energy(const Particles<Dim>& p, const NeighborList<Dim>& list,
+                        const std::vector<PlaneWall>& walls) const;
+
+  const HertzMindlinPair& coefficients(int a, int b) const { return coeff_[a * n_species_ + b]; }
+
+ private:
+  int n_species_;
+  std::vector<HertzMindlinPair> coeff_;
+  std::vector<std::vector<Vec>> f_buf_;
+  std::vector<std::vector<typename DimTraits<Dim>::Omega>> t_buf_;
+  std::vector<std::vector<Vec>> wall_xi_;  ///< per wall, per particle
+};
+
+extern template class ContactForces<2>;
+extern template class ContactForces<3>;
+
+}  // namespace dem

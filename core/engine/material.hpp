@@ -1,0 +1,72 @@
+#pragma once
+/** @file
+ * @brief Materials (species) and the contact properties of each species pair.
+ */
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/common/errors.hpp"
+
+namespace dem {
+
+/** @brief Elastic properties and density of a species (paper II.A defaults). */
+struct Material {
+  double youngs_modulus = 5e9;  ///< E, Pa
+  double poisson_ratio = 0.35;  ///< nu
+  double density = 2500.0;      ///< rho, kg/m^3
+  /// Shear modulus G = E / (2 (1 + nu)).
+  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
+
+/** @brief Contact properties of a pair of species (paper IV.B varies them
+ *  between flow and base only). */
+struct PairProperties {
+  double restitution = 0.5;  ///< e, in (0, 1]
+  double friction = 0.5;     ///< mu >= 0
+  /// Tangential damping, as a fraction of the normal damping coefficient
+  /// (0: none, the paper's choice).
+  double tangential_damping = 0.0;
+};
+
+/** @brief Species materials and the symmetric table of pair properties. */
+class InteractionTable {
+ public:
+  /** @brief `n` species of material `m`, every pair with properties `p`. */
+  InteractionTable(int n_species = 1, const Material& m = {}, const PairProperties& p = {})
+      : materials_(n_species, m), pairs_(n_species * n_species, p) {}
+
+  int n_species() const { return static_cast<int>(materials_.size()); }
+  const Material& material(int s) const { return materials_[s]; }
+  const PairProperties& pair(int a, int b) const { return pairs_[a * n_species() + b]; }
+
+  void set_material(int s, const Material& m) { materials_.at(s) = m; }
+  /** @brief Sets the properties of the pair (a, b) and (b, a). */
+  void set_pair(int a, int b, const PairProperties& p) {
+    pairs_.at(a * n_species() + b) = p;
+    pairs_.at(b * n_species() + a) = p;
+  }
+
+  /** @throws InputError naming the bad value. */
+  void validate() const {
+    for (const Material& m : materials_) {
+      if (!(m.youngs_modulus > 0.0)) throw InputError("Young's modulus E must be positive");
+      if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5))
+        throw InputError("Poisson's ratio nu must lie in (-1, 0.5)");
+      if (!(m.density > 0.0)) throw InputError("density rho must be positive");
+    }
+    for (const PairProperties& p : pairs_) {
+      if (!(p.restitution > 0.0 && p.restitution <= 1.0))
+        throw InputError("restitution e must lie in (0, 1], got " + std::to_string(p.restitution));
+      if (!(p.friction >= 0.0)) throw InputError("friction mu must not be negative");
+      if (!(p.tangential_damping >= 0.0))
+        throw InputError("tangential damping must not be negative");
+    }
+  }
+
+ private:
+  std::vector<Material> materials_;
+  std::vector<PairProperties> pairs_;
+};
+
+}  // namespace dem

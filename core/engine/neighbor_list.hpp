@@ -1,0 +1,73 @@
+#pragma once
+/** @file
+ * @brief Verlet neighbour list with a skin, built from linked cells, with
+ *  periodic images and the tangential contact history of every pair.
+ */
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/engine/box.hpp"
+#include "core/engine/particles.hpp"
+
+namespace dem {
+
+/** @brief Half neighbour list (each pair once, under its lower index) of the
+ *  pairs closer than the sum of their radii plus a skin. Rebuilt when a
+ *  particle has moved more than half the skin since the last build; at a
+ *  build, positions are wrapped into the periodic box and each pair gets
+ *  the periodic image it interacts through (minimum image). The tangential
+ *  displacement of each pair lives beside its entry and is carried over
+ *  from list to list, so a contact keeps its history across rebuilds and
+ *  periodic wraps. Pairs of two fixed particles are left out. Memory is
+ *  linear in the number of particles. */
+template <int Dim>
+class NeighborList {
+ public:
+  using Vec = typename DimTraits<Dim>::Vec;
+
+  /** @param[in] skin extra distance beyond contact, > 0 */
+  explicit NeighborList(double skin = 0.0) : skin_(skin) {}
+
+  /** @brief Wraps the positions and builds the list, keeping the history of
+   *  the pairs that stay in it. @throws InputError for a periodic length
+   *  below twice the interaction range. */
+  void build(Particles<Dim>& p, const SimulationBox<Dim>& box);
+
+  /** @brief True when some particle moved more than half the skin since the
+   *  last build (or none was done, or the particle count changed). */
+  bool needs_rebuild(const Particles<Dim>& p) const;
+
+  double skin() const { return skin_; }
+  std::size_t begin(std::size_t i) const { return offsets_[i]; }
+  std::size_t end(std::size_t i) const { return offsets_[i + 1]; }
+  int neighbor(std::size_t e) const { return j_[e]; }
+  /// Offset to add to the neighbour's position for entry e.
+  const Vec& shift(std::size_t e) const { return shifts_[image_[e]]; }
+  Vec& spring(std::size_t e) { return xi_[e]; }
+  const Vec& spring(std::size_t e) const { return xi_[e]; }
+  std::size_t n_entries() const { return j_.size(); }
+  long n_builds() const { return n_builds_; }
+  /// Bytes held by the list (entries, history, cells, reference positions).
+  std::size_t memory_bytes() const;
+
+ private:
+  double skin_;
+  long n_builds_ = 0;
+  std::vector<std::size_t> offsets_;
+  std::vector<int> j_;
+  std::vector<std::uint8_t> image_;
+  std::vector<Vec> xi_;
+  std::vector<Vec> x_build_;
+  std::array<Vec, 27> shifts_{};
+  // scratch kept between builds
+  std::vector<int> cell_of_, cell_start_, cell_particles_;
+  std::vector<std::size_t> old_offsets_;
+  std::vector<int> old_j_;
+  std::vector<Vec> old_xi_;
+};
+
+extern template class NeighborList<2>;
+extern template class NeighborList<3>;
+
+}  // namespace dem

@@ -1,0 +1,60 @@
+#pragma once
+/** @file
+ * @brief Particles<Dim>: the state of every particle, as arrays.
+ */
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "core/geometry/dim_traits.hpp"
+
+namespace dem {
+
+/** @brief Moment of inertia of a particle: a sphere's, 2/5 m r^2 (default,
+ *  also LAMMPS's in 2D), or, in 2D, a disc's, 1/2 m r^2. The mass is always
+ *  that of a sphere of the same diameter. */
+enum class Inertia { sphere, disc };
+
+/** @brief Structure of arrays of positions, velocities, angular velocities,
+ *  forces, torques and per-particle constants. Fixed particles (the base)
+ *  have zero inverse mass and inertia: they never move but take part in
+ *  contacts, where the effective mass is the moving particle's. */
+template <int Dim>
+struct Particles {
+  using Vec = typename DimTraits<Dim>::Vec;
+  using Omega = typename DimTraits<Dim>::Omega;
+
+  std::vector<Vec> x, v, f;
+  std::vector<Omega> w, torque;
+  std::vector<double> radius, inv_mass, inv_inertia;
+  std::vector<int> species;
+  std::vector<std::uint8_t> fixed;
+
+  std::size_t size() const { return x.size(); }
+
+  /** @brief Appends a particle of diameter `d` and density `rho`; returns its index. */
+  std::size_t add(const Vec& position, const Vec& velocity, double d, double rho, int s,
+                  bool is_fixed, Inertia inertia) {
+    const double r = d / 2.0;
+    const double m = rho * std::numbers::pi * d * d * d / 6.0;
+    const double kappa = inertia == Inertia::disc ? 0.5 : 0.4;
+    x.push_back(position);
+    v.push_back(is_fixed ? Vec::Zero() : velocity);
+    f.push_back(Vec::Zero());
+    w.push_back(DimTraits<Dim>::zero_omega());
+    torque.push_back(DimTraits<Dim>::zero_omega());
+    radius.push_back(r);
+    inv_mass.push_back(is_fixed ? 0.0 : 1.0 / m);
+    inv_inertia.push_back(is_fixed ? 0.0 : 1.0 / (kappa * m * r * r));
+    species.push_back(s);
+    fixed.push_back(is_fixed ? 1 : 0);
+    return x.size() - 1;
+  }
+
+  double mass(std::size_t i, double rho) const {
+    const double d = 2.0 * radius[i];
+    return fixed[i] ? rho * std::numbers::pi * d * d * d / 6.0 : 1.0 / inv_mass[i];
+  }
+};
+
+}  // namespace dem

@@ -1,0 +1,168 @@
+#include "core/engine/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "core/common/errors.hpp"
+#include "core/engine/velocity_verlet.hpp"
+
+namespace dem {
+
+void SimulationConfig::validate() const {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw InputError("--dt must be positive");
+  if (!(skin >= 0.0)) throw InputError("--skin must not be negative");
+  if (!(overlap_limit > 0.0 && overlap_limit < 1.0))
+    throw InputError("--overlap-limit must lie in (0, 1)");
+}
+
+template <int Dim>
+Simulation<Dim>::Simulation(const SimulationBox<Dim>& box, const InteractionTable& table,
+                            const SimulationConfig& config)
+    : box_(box), table_(table), config_(config), list_(config.skin), forces_(table) {
+  config_.validate();
+  table_.validate();
+  if constexpr (Dim == 3)
+    if (config_.inertia == Inertia::disc)
+      throw InputError("the disc moment of inertia is a 2D option");
+}
+
+template <int Dim>
+std::size_t Simulation<Dim>::add_particle(const Vec& x, const Vec& v, double d, int species,
+                                          bool fixed) {
+  if (!(d > 0.0)) throw InputError("particle diameter must be positive");
+  if (species < 0 || species >= table_.n_species())
+    throw InputError("unknown species " + std::to_string(species));
+  forces_valid_ = false;
+  if (config_.skin == 0.0) {  // a tenth of the largest diameter
+    double d_max = d;
+    for (double r : p_.radius) d_max = std::max(d_max, 2.0 * r);
+    list_ = NeighborList<Dim>(0.1 * d_max);
+  }
+  return p_.add(x, v, d, table_.material(species).density, species, fixed, config_.inertia);
+}
+
+template <int Dim>
+void Simulation<Dim>::add_wall(const PlaneWall& wall) {
+  if (wall.axis < 0 || wall.axis >= Dim || box_.periodic[wall.axis])
+    throw InputError("a wall must be normal to an open (non-periodic) axis");
+  if (wall.species < 0 || wall.species >= table_.n_species())
+    throw InputError("unknown wall species " + std::to_string(wall.species));
+  walls_.push_back(wall);
+  forces_valid_ = false;
+}
+
+template <int Dim>
+void Simulation<Dim>::set_gravity(double g, double theta_rad) {
+  gravity_ = Vec::Zero();
+  gravity_[0] = g * std::sin(theta_rad);
+  gravity_[1] = -g * std::cos(theta_rad);
+}
+
+template <int Dim>
+void Simulation<Dim>::blow_up(const std::string& what, int i) const {
+  std::ostringstream msg;
+  msg << "blow-up at step " << steps_ << " (t = " << time_ << " s): " << what;
+  if (i >= 0)
+    msg << "; particle " << i << " at (" << p_.x[i].transpose() << "), velocity ("
+        << p_.v[i].transpose() << ")";
+  msg << ". Reduce --dt (now " << config_.dt << " s).";
+  throw SimulationError(msg.str());
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_forces() {
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.f[i] = p_.fixed[i] ? Vec::Zero() : Vec(gravity_ / p_.inv_mass[i]);
+    p_.torque[i] = DimTraits<Dim>::zero_omega();
+  }
+  if (list_.needs_rebuild(p_)) list_.build(p_, box_);
+  stats_ = forces_.compute(p_, list_, walls_, config_.dt);
+  if (stats_.max_overlap > config_.overlap_limit) {
+    std::ostringstream what;
+    what << "overlap " << stats_.max_overlap << " d exceeds the limit " << config_.overlap_limit
+         << " d between particle " << stats_.i << " and "
+         << (stats_.j >= 0 ? "particle " + std::to_string(stats_.j)
+                           : "wall " + std::to_string(-1 - stats_.j));
+    blow_up(what.str(), stats_.i);
+  }
+  forces_valid_ = true;
+}
+
+template <int Dim>
+void Simulation<Dim>::step() {
+  if (!forces_valid_) compute_forces();
+  const double v2_max = VelocityVerlet<Dim>::kick_drift(p_, config_.dt);
+  ++steps_;
+  time_ += config_.dt;
+  if (!(v2_max <= std::numeric_limits<double>::max())) {  // NaN or infinite
+    int bad = -1;
+    for (std::size_t i = 0; i < p_.size() && bad < 0; ++i)
+      if (!p_.x[i].allFinite() || !p_.v[i].allFinite()) bad = static_cast<int>(i);
+    blow_up("non-finite position or velocity", bad);
+  }
+  if (std::sqrt(v2_max) * config_.dt > 0.5 * list_.skin()) {
+    int fast = -1;
+    for (std::size_t i = 0; i < p_.size() && fast < 0; ++i)
+      if (p_.v[i].squaredNorm() == v2_max) fast = static_cast<int>(i);
+    blow_up("a particle moved more than half the neighbour skin in one step", fast);
+  }
+  compute_forces();
+  VelocityVerlet<Dim>::kick(p_, config_.dt);
+}
+
+template <int Dim>
+Energy Simulation<Dim>::energy() {
+  if (!forces_valid_) compute_forces();
+  Energy e;
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.fixed[i]) continue;
+    const double m = 1.0 / p_.inv_mass[i];
+    e.translational += 0.5 * m * p_.v[i].squaredNorm();
+    e.rotational += 0.5 / p_.inv_inertia[i] * DimTraits<Dim>::squared_norm(p_.w[i]);
+    e.potential -= m * gravity_.dot(p_.x[i]);
+  }
+  e.elastic = forces_.elastic_energy(p_, list_, walls_);
+  return e;
+}
+
+template <int Dim>
+std::vector<std::string> Simulation<Dim>::time_step_warnings() const {
+  std::vector<std::string> out;
+  if (p_.size() == 0) return out;
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < p_.size(); ++i)
+    if (p_.radius[i] < p_.radius[k]) k = i;
+  const Material& m = table_.material(p_.species[k]);
+  const double r = p_.radius[k];
+  const double nu = m.poisson_ratio;
+  const double rayleigh = std::numbers::pi * r * std::sqrt(m.density / m.shear_modulus()) /
+                          (0.1631 * nu + 0.8766);
+  const HertzMindlinPair c = HertzMindlinPair::make(m, m, table_.pair(p_.species[k], p_.species[k]));
+  const double mass = m.density * std::numbers::pi * 8.0 * r * r * r / 6.0;
+  const double hertz = hertz_collision_time(mass / 2.0, r / 2.0, c.e_star, 1.0);
+  std::ostringstream msg;
+  if (config_.dt > 0.2 * rayleigh) {
+    msg << "time step " << config_.dt << " s is " << 100.0 * config_.dt / rayleigh
+        << " % of the Rayleigh time of the smallest particle (d = " << 2.0 * r
+        << " m); 20 % or less is safe";
+    out.push_back(msg.str());
+    msg.str("");
+  }
+  if (config_.dt > 0.1 * hertz) {
+    msg << "time step " << config_.dt << " s is " << 100.0 * config_.dt / hertz
+        << " % of the Hertz collision time at 1 m/s of the smallest particle; 10 % or less is safe";
+    out.push_back(msg.str());
+  }
+  return out;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace dem

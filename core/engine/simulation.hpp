@@ -1,0 +1,97 @@
+#pragma once
+/** @file
+ * @brief Simulation<Dim>: particles, neighbour list, contact forces, walls,
+ *  gravity and the integrator composed into a time step.
+ */
+#include <string>
+#include <vector>
+
+#include "core/engine/box.hpp"
+#include "core/engine/contact_forces.hpp"
+#include "core/engine/material.hpp"
+#include "core/engine/neighbor_list.hpp"
+#include "core/engine/particles.hpp"
+#include "core/engine/plane_wall.hpp"
+
+namespace dem {
+
+/** @brief Run parameters (SI units; defaults of the paper, section II.A). */
+struct SimulationConfig {
+  double dt = 1e-5;             ///< time step, s
+  double skin = 0.0;            ///< neighbour skin, m; 0: a tenth of the largest diameter
+  double overlap_limit = 0.2;   ///< blow-up: overlap above this fraction of d
+  Inertia inertia = Inertia::sphere;
+  /** @throws InputError naming the bad value. */
+  void validate() const;
+};
+
+/** @brief Energies of the system, J. */
+struct Energy {
+  double translational = 0.0, rotational = 0.0, potential = 0.0, elastic = 0.0;
+  double total() const { return translational + rotational + potential + elastic; }
+  double kinetic() const { return translational + rotational; }
+};
+
+/** @brief A DEM simulation of spheres (3D) or discs (2D). */
+template <int Dim>
+class Simulation {
+ public:
+  using Vec = typename DimTraits<Dim>::Vec;
+
+  Simulation(const SimulationBox<Dim>& box, const InteractionTable& table,
+             const SimulationConfig& config);
+
+  /** @brief Adds a particle of diameter `d` and the given species;
+   *  `fixed` particles never move. @return its index. */
+  std::size_t add_particle(const Vec& x, const Vec& v, double d, int species, bool fixed = false);
+  void add_wall(const PlaneWall& wall);
+  /** @brief Gravity of magnitude g tilted by theta in the x-y plane:
+   *  \f$g(\sin\theta, -\cos\theta[, 0])\f$. Can change during a run. */
+  void set_gravity(double g, double theta_rad);
+  void set_gravity(const Vec& g) { gravity_ = g; }
+
+  /** @brief One velocity-Verlet step. @throws SimulationError on a blow-up. */
+  void step();
+  void run(long n_steps) {
+    for (long s = 0; s < n_steps; ++s) step();
+  }
+
+  double time() const { return time_; }
+  long n_steps() const { return steps_; }
+  double dt() const { return config_.dt; }
+  /** @brief Energies now (computes the forces first if they are stale). */
+  Energy energy();
+  Particles<Dim>& particles() { return p_; }
+  const Particles<Dim>& particles() const { return p_; }
+  const SimulationBox<Dim>& box() const { return box_; }
+  const ContactStats& contact_stats() const { return stats_; }
+  const NeighborList<Dim>& neighbor_list() const { return list_; }
+  const ContactForces<Dim>& contact_forces() const { return forces_; }
+
+  /** @brief Warnings when dt exceeds a safe fraction of the Rayleigh time
+   *  (0.2) or of the Hertz collision time at 1 m/s (0.1) of the smallest
+   *  particle. */
+  std::vector<std::string> time_step_warnings() const;
+
+ private:
+  void compute_forces();
+  [[noreturn]] void blow_up(const std::string& what, int i) const;
+
+  SimulationBox<Dim> box_;
+  InteractionTable table_;
+  SimulationConfig config_;
+  Particles<Dim> p_;
+  NeighborList<Dim> list_;
+  ContactForces<Dim> forces_;
+  std::vector<PlaneWall> walls_;
+  Vec gravity_ = Vec::Zero();
+  ContactStats stats_;
+  bool forces_valid_ = false;
+  double time_ = 0.0;
+  long steps_ = 0;
+};
+
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
+}  // namespace dem

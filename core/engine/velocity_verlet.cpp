@@ -1,0 +1,38 @@
+#include "core/engine/velocity_verlet.hpp"
+
+#include <algorithm>
+
+namespace dem {
+
+template <int Dim>
+double VelocityVerlet<Dim>::kick_drift(Particles<Dim>& p, double dt) {
+  const std::size_t n = p.size();
+  const double h = 0.5 * dt;
+  double v2_max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : v2_max)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.fixed[i]) continue;
+    p.v[i] += (h * p.inv_mass[i]) * p.f[i];
+    p.w[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    p.x[i] += dt * p.v[i];
+    v2_max = std::max(v2_max, p.v[i].squaredNorm());
+  }
+  return v2_max;
+}
+
+template <int Dim>
+void VelocityVerlet<Dim>::kick(Particles<Dim>& p, double dt) {
+  const std::size_t n = p.size();
+  const double h = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.fixed[i]) continue;
+    p.v[i] += (h * p.inv_mass[i]) * p.f[i];
+    p.w[i] += (h * p.inv_inertia[i]) * p.torque[i];
+  }
+}
+
+template struct VelocityVerlet<2>;
+template struct VelocityVerlet<3>;
+
+}  // namespace dem

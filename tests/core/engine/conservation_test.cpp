@@ -1,0 +1,105 @@
+/** @file
+ * @brief Conservation laws and reproducibility of the engine, in both
+ *  dimensions: energy and momentum of an elastic frictionless periodic box,
+ *  bitwise repeatable runs.
+ */
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "dims.hpp"
+#include "engine_setup.hpp"
+
+namespace dem {
+namespace {
+
+using testing::DimNames;
+using testing::Dims;
+using testing::dp;
+using testing::vec;
+
+template <class D>
+class Conservation : public ::testing::Test {};
+TYPED_TEST_SUITE(Conservation, Dims, DimNames);
+
+/// A dense, fully periodic box of particles on a jittered lattice with random
+/// velocities (no gravity).
+template <int Dim>
+Simulation<Dim> periodic_gas(double e, double mu, double dt, int per_side, unsigned seed) {
+  SimulationBox<Dim> box;
+  const double spacing = 1.02 * dp;
+  box.length = DimTraits<Dim>::Vec::Constant(per_side * spacing);
+  box.periodic.fill(true);
+  Simulation<Dim> sim(box, testing::one_species(e, mu), testing::config_with_dt(dt));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = Dim == 2 ? per_side * per_side : per_side * per_side * per_side;
+  for (int k = 0; k < n; ++k) {
+    typename DimTraits<Dim>::Vec x, v;
+    int rest = k;
+    for (int a = 0; a < Dim; ++a, rest /= per_side) {
+      x[a] = (rest % per_side + 0.5) * spacing + 0.005 * dp * u(rng);
+      v[a] = 0.1 * u(rng);
+    }
+    sim.add_particle(x, v, dp, 0);
+  }
+  return sim;
+}
+
+template <int Dim>
+typename DimTraits<Dim>::Vec momentum(const Particles<Dim>& p) {
+  typename DimTraits<Dim>::Vec m = DimTraits<Dim>::Vec::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) m += p.v[i] / p.inv_mass[i];
+  return m;
+}
+
+TYPED_TEST(Conservation, ElasticFrictionlessBoxConservesEnergyAndMomentum) {
+  constexpr int Dim = TypeParam::value;
+  const double dt = 1e-6;
+  Simulation<Dim> sim = periodic_gas<Dim>(1.0, 0.0, dt, Dim == 2 ? 18 : 7, 1);
+  ASSERT_GE(sim.particles().size(), 300u);
+  const double e0 = sim.energy().total();
+  const auto p0 = momentum(sim.particles());
+  double scale = 0.0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    scale += sim.particles().v[i].norm() / sim.particles().inv_mass[i];
+  sim.run(100000);
+  const Energy e1 = sim.energy();
+  EXPECT_GT(sim.neighbor_list().n_builds(), 10);  // particles did move around
+  EXPECT_LT(std::abs(e1.total() - e0) / e0, 1e-4);
+  EXPECT_LT((momentum(sim.particles()) - p0).norm(), 1e-12 * scale);
+}
+
+TYPED_TEST(Conservation, FrictionalInelasticBoxConservesMomentumAndLosesEnergy) {
+  constexpr int Dim = TypeParam::value;
+  Simulation<Dim> sim = periodic_gas<Dim>(0.5, 0.5, 2e-6, Dim == 2 ? 12 : 5, 2);
+  const double e0 = sim.energy().total();
+  const auto p0 = momentum(sim.particles());
+  double scale = 0.0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    scale += sim.particles().v[i].norm() / sim.particles().inv_mass[i];
+  double previous = e0;
+  for (int k = 0; k < 10; ++k) {
+    sim.run(2000);
+    const double now = sim.energy().total();
+    EXPECT_LE(now, previous * (1.0 + 1e-9));
+    previous = now;
+  }
+  EXPECT_LT(previous, 0.9 * e0);
+  EXPECT_LT((momentum(sim.particles()) - p0).norm(), 1e-12 * scale);
+}
+
+TYPED_TEST(Conservation, SameInputGivesBitwiseIdenticalTrajectories) {
+  constexpr int Dim = TypeParam::value;
+  Simulation<Dim> a = periodic_gas<Dim>(0.5, 0.5, 2e-6, 6, 3);
+  Simulation<Dim> b = periodic_gas<Dim>(0.5, 0.5, 2e-6, 6, 3);
+  a.run(3000);
+  b.run(3000);
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    EXPECT_EQ(a.particles().x[i], b.particles().x[i]);
+    EXPECT_EQ(a.particles().v[i], b.particles().v[i]);
+  }
+}
+
+}  // namespace
+}  // namespace dem

@@ -1,0 +1,223 @@
+/** @file
+ * @brief The contact law against closed forms, in both dimensions: head-on
+ *  restitution and Hertz contact time, oblique impact on a wall (sliding and
+ *  sticking), a sphere rolling or sliding down a frictional incline.
+ */
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "dims.hpp"
+#include "engine_setup.hpp"
+
+namespace dem {
+namespace {
+
+using testing::DimNames;
+using testing::Dims;
+using testing::dp;
+using testing::vec;
+
+template <class D>
+class ContactLaw : public ::testing::Test {};
+TYPED_TEST_SUITE(ContactLaw, Dims, DimNames);
+
+/// Head-on collision of two free particles at relative speed v: measured
+/// restitution and contact duration.
+template <int Dim>
+std::pair<double, double> head_on(double e, double v) {
+  const double dt = testing::fine_dt(v);
+  Simulation<Dim> sim(SimulationBox<Dim>{}, testing::one_species(e, 0.5), testing::config_with_dt(dt));
+  const double gap = 0.02 * dp;
+  sim.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.5 * v, 0.0), dp, 0);
+  sim.add_particle(vec<Dim>(dp + gap, 0.0), vec<Dim>(-0.5 * v, 0.0), dp, 0);
+  long in_contact = 0;
+  bool touched = false;
+  for (long s = 0; s < 100000; ++s) {
+    sim.step();
+    const auto& p = sim.particles();
+    const bool contact = (p.x[1] - p.x[0]).norm() < dp;
+    in_contact += contact ? 1 : 0;
+    touched = touched || contact;
+    if (touched && !contact) break;
+  }
+  const auto& p = sim.particles();
+  const double restitution = (p.v[1][0] - p.v[0][0]) / v;
+  return {restitution, in_contact * dt};
+}
+
+TYPED_TEST(ContactLaw, HeadOnRestitutionIsTheOneAskedFor) {
+  constexpr int Dim = TypeParam::value;
+  for (double e : {0.1, 0.5, 0.9})
+    for (double v : {0.01, 0.1, 1.0}) {
+      const auto [measured, duration] = head_on<Dim>(e, v);
+      EXPECT_NEAR(measured, e, 0.02 * e) << "e " << e << " v " << v;
+    }
+}
+
+TYPED_TEST(ContactLaw, ElasticContactLastsTheHertzTime) {
+  constexpr int Dim = TypeParam::value;
+  const Material m;
+  const double e_star = m.youngs_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
+  const double mass = m.density * std::numbers::pi * dp * dp * dp / 6.0;
+  for (double v : {0.01, 0.1, 1.0}) {
+    // Hertz: t_c = 2.9432 delta_max / v, delta_max = (5 m* v^2 / (4 K))^{2/5},
+    // K = 4/3 E* sqrt(R*) (Johnson, Contact Mechanics, 11.2).
+    const double k = 4.0 / 3.0 * e_star * std::sqrt(dp / 4.0);
+    const double delta_max = std::pow(5.0 * (mass / 2.0) * v * v / (4.0 * k), 0.4);
+    const double t_c = 2.9432 * delta_max / v;
+    const auto [measured, duration] = head_on<Dim>(0.999, v);
+    EXPECT_NEAR(duration, t_c, 0.05 * t_c) << "v " << v;
+    EXPECT_NEAR(measured, 0.999, 0.002);
+  }
+}
+
+/// A particle resting on a plane wall y = 0 under gravity tilted by theta.
+template <int Dim>
+double incline_acceleration(double theta_deg, double mu, Inertia inertia) {
+  const double dt = 2e-6;
+  SimulationConfig c = testing::config_with_dt(dt);
+  c.inertia = inertia;
+  SimulationBox<Dim> box;
+  Simulation<Dim> sim(box, testing::one_species(0.5, mu), c);
+  sim.add_particle(vec<Dim>(0.0, 0.5 * dp), vec<Dim>(0.0, 0.0), dp, 0);
+  sim.add_wall(PlaneWall{1, 0.0, 1, 0});
+  sim.set_gravity(9.81, 0.0);
+  sim.run(20000);  // settle on the plane
+  sim.set_gravity(9.81, theta_deg * std::numbers::pi / 180.0);
+  sim.run(5000);
+  const double v1 = sim.particles().v[0][0];
+  const double t1 = sim.time();
+  sim.run(50000);
+  return (sim.particles().v[0][0] - v1) / (sim.time() - t1);
+}
+
+TYPED_TEST(ContactLaw, SphereRollsWithoutSlipOnAFrictionalIncline) {
+  constexpr int Dim = TypeParam::value;
+  const double theta = 20.0, g = 9.81, s = std::sin(theta * std::numbers::pi / 180.0);
+  // mu = 0.5 > 2/7 tan(20 deg) = 0.104: rolling, a = 5/7 g sin(theta).
+  EXPECT_NEAR(incline_acceleration<Dim>(theta, 0.5, Inertia::sphere), 5.0 / 7.0 * g * s,
+              0.01 * g * s);
+}
+
+TYPED_TEST(ContactLaw, SphereSlidesBelowTheFrictionThreshold) {
+  constexpr int Dim = TypeParam::value;
+  const double theta = 20.0, g = 9.81;
+  const double s = std::sin(theta * std::numbers::pi / 180.0);
+  const double c = std::cos(theta * std::numbers::pi / 180.0);
+  const double mu = 0.05;  // below 2/7 tan(theta) = 0.104
+  EXPECT_NEAR(incline_acceleration<Dim>(theta, mu, Inertia::sphere), g * (s - mu * c),
+              0.01 * g * s);
+}
+
+TEST(ContactLaw2D, DiscInertiaRollsAtTwoThirds) {
+  const double theta = 20.0, g = 9.81, s = std::sin(theta * std::numbers::pi / 180.0);
+  EXPECT_NEAR(incline_acceleration<2>(theta, 0.5, Inertia::disc), 2.0 / 3.0 * g * s,
+              0.01 * g * s);
+}
+
+/// Oblique impact of a non-spinning particle on the plane y = 0 with e = 1.
+template <int Dim>
+struct Rebound {
+  double vx, vy, omega, mass, inertia;
+};
+
+template <int Dim>
+Rebound<Dim> oblique_impact(double vt, double vn, double mu, double dt_fraction = 1.0 / 200.0) {
+  const double dt = testing::fine_dt(vn, dt_fraction);
+  Simulation<Dim> sim(SimulationBox<Dim>{}, testing::one_species(1.0, mu), testing::config_with_dt(dt));
+  sim.add_particle(vec<Dim>(0.0, 0.51 * dp), vec<Dim>(vt, -vn), dp, 0);
+  sim.add_wall(PlaneWall{1, 0.0, 1, 0});
+  bool touched = false;
+  for (long s = 0; s < 200000; ++s) {
+    sim.step();
+    const bool contact = sim.particles().x[0][1] < 0.5 * dp;
+    touched = touched || contact;
+    if (touched && !contact) break;
+  }
+  const auto& p = sim.particles();
+  double omega_z;
+  if constexpr (Dim == 2) omega_z = p.w[0];
+  else omega_z = p.w[0][2];
+  return {p.v[0][0], p.v[0][1], omega_z, 1.0 / p.inv_mass[0], 1.0 / p.inv_inertia[0]};
+}
+
+TYPED_TEST(ContactLaw, ObliqueImpactSlidingFollowsCoulomb) {
+  constexpr int Dim = TypeParam::value;
+  const double vn = 0.1, vt = 1.0, mu = 0.3, r = dp / 2.0;
+  // Gross sliding (vt/vn = 10 > 2 mu (1 + 1/kappa) = 2.1): tangential impulse mu J_n.
+  const Rebound<Dim> b = oblique_impact<Dim>(vt, vn, mu);
+  EXPECT_NEAR(b.vy, vn, 1e-3 * vn);  // e = 1
+  EXPECT_NEAR(b.vx, vt - mu * 2.0 * vn, 2e-3 * vt);
+  EXPECT_NEAR(b.omega, -mu * 2.0 * vn * b.mass * r / b.inertia, 5e-3 * std::abs(b.omega));
+}
+
+/// Reference for the sticking regime: the same law (e = 1, no sliding) for a
+/// particle on a plane, integrated by RK4 with a step 50 times finer.
+/// State: y, vy, x, vx, omega_z, xi (tangential displacement of the contact).
+std::array<double, 3> sticking_reference(double vt, double vn, double mass, double inertia,
+                                         double dt) {
+  const Material m;
+  // The wall has the particle's material: E* = E / (2 (1 - nu^2)),
+  // G* = E / (4 (2 - nu)(1 + nu)).
+  const double nu = m.poisson_ratio;
+  const double e_star = m.youngs_modulus / (2.0 * (1.0 - nu * nu));
+  const double g_star = m.youngs_modulus / (4.0 * (2.0 - nu) * (1.0 + nu));
+  const double r = dp / 2.0;
+  using State = std::array<double, 6>;
+  auto rhs = [&](const State& s) {
+    const double overlap = std::max(0.0, r - s[0]);
+    const double fn = 4.0 / 3.0 * e_star * std::sqrt(r) * std::pow(overlap, 1.5);
+    const double ft = -8.0 * g_star * std::sqrt(r * overlap) * s[5];
+    const double v_cp = s[3] + r * s[4];
+    return State{s[1], fn / mass, s[3], ft / mass, r * ft / inertia, overlap > 0.0 ? v_cp : 0.0};
+  };
+  State s{0.5 * dp, -vn, 0.0, vt, 0.0, 0.0};
+  const double h = dt / 50.0;
+  bool touched = false;
+  for (long k = 0; k < 10000000; ++k) {
+    auto add = [](const State& a, const State& b, double c) {
+      State o;
+      for (int i = 0; i < 6; ++i) o[i] = a[i] + c * b[i];
+      return o;
+    };
+    const State k1 = rhs(s), k2 = rhs(add(s, k1, h / 2)), k3 = rhs(add(s, k2, h / 2)),
+                k4 = rhs(add(s, k3, h));
+    for (int i = 0; i < 6; ++i) s[i] += h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    touched = touched || s[0] < r;
+    if (touched && s[0] >= r) break;
+  }
+  return {s[3], s[1], s[4]};
+}
+
+TYPED_TEST(ContactLaw, ObliqueImpactStickingFollowsTheMindlinSpring) {
+  constexpr int Dim = TypeParam::value;
+  const double vn = 0.1, r = dp / 2.0;
+  for (double vt : {0.02, 0.1}) {
+    // mu large: no sliding. The rebound is the small remainder of a
+    // tangential oscillation: a finer step than elsewhere.
+    const Rebound<Dim> b = oblique_impact<Dim>(vt, vn, 10.0, 1.0 / 1000.0);
+    const auto ref = sticking_reference(vt, vn, b.mass, b.inertia, testing::fine_dt(vn, 1.0 / 1000.0));
+    EXPECT_NEAR(b.vx, ref[0], 1e-3 * vt) << vt;
+    EXPECT_NEAR(b.vy, ref[1], 1e-3 * vn) << vt;
+    EXPECT_NEAR(b.omega * r, ref[2] * r, 2.5e-3 * vt) << vt;
+    // Angular momentum about the contact point: m v_x - (I / r) omega_z.
+    EXPECT_NEAR(b.mass * b.vx - b.inertia / r * b.omega, b.mass * vt, 1e-6 * b.mass * vt);
+    // The tangential impulse stays below mu J_n and differs from sliding's.
+    EXPECT_GT(b.vx, vt - 10.0 * 2.0 * vn);
+  }
+}
+
+TYPED_TEST(ContactLaw, ObliqueImpactSlidingConservesContactAngularMomentum) {
+  constexpr int Dim = TypeParam::value;
+  const double r = dp / 2.0;
+  for (double vt : {0.05, 0.2, 1.0}) {
+    const Rebound<Dim> b = oblique_impact<Dim>(vt, 0.1, 0.3);
+    EXPECT_NEAR(b.mass * b.vx - b.inertia / r * b.omega, b.mass * vt, 1e-6 * b.mass * vt) << vt;
+  }
+}
+
+}  // namespace
+}  // namespace dem
