@@ -1,3 +1,4 @@
+#include "core/engine/threads.hpp"
 #include "core/engine/contact_forces.hpp"
 
 #include <omp.h>
@@ -22,7 +23,7 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
   using Traits = DimTraits<Dim>;
   using Omega = typename Traits::Omega;
   const std::size_t n = p.size();
-  const int n_threads = omp_get_max_threads();
+  const int n_threads = threads_for(n);
   if (static_cast<int>(f_buf_.size()) != n_threads) {
     f_buf_.assign(n_threads, {});
     t_buf_.assign(n_threads, {});
@@ -85,7 +86,7 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
     }
   }
   // Sum the buffers in thread order: deterministic for a given thread count.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Vec f = Vec::Zero();
     Omega t = Traits::zero_omega();
@@ -115,7 +116,7 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
     nrm[wall.axis] = wall.normal_sign;
     double max_overlap = 0.0;
     std::size_t contacts = 0;
-#pragma omp parallel for schedule(static) reduction(+ : contacts) reduction(max : max_overlap)
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static) reduction(+ : contacts) reduction(max : max_overlap)
     for (std::size_t i = 0; i < n; ++i) {
       if (p.fixed[i]) continue;
       const double ri = p.radius[i];

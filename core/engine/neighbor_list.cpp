@@ -1,3 +1,4 @@
+#include "core/engine/threads.hpp"
 #include "core/engine/neighbor_list.hpp"
 
 #include <algorithm>
@@ -15,7 +16,7 @@ bool NeighborList<Dim>::needs_rebuild(const Particles<Dim>& p) const {
   const double limit2 = 0.25 * skin_ * skin_;
   const std::size_t n = p.size();
   bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static)
+#pragma omp parallel for num_threads(threads_for(n)) reduction(|| : moved) schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     if ((p.x[i] - x_build_[i]).squaredNorm() > limit2) moved = true;
   return moved;
@@ -150,7 +151,7 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   };
 
   std::vector<std::size_t> count(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for num_threads(threads_for(n)) schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t k = 0;
     visit(i, [&](int, int) { ++k; });
@@ -162,7 +163,7 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   j_.resize(n_entries);
   image_.resize(n_entries);
   xi_.assign(n_entries, Vec::Zero());
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for num_threads(threads_for(n)) schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t e = offsets_[i];
     visit(i, [&](int j, int code) {

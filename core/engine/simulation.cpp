@@ -1,3 +1,4 @@
+#include "core/engine/threads.hpp"
 #include "core/engine/simulation.hpp"
 
 #include <algorithm>
@@ -75,7 +76,7 @@ void Simulation<Dim>::blow_up(const std::string& what, int i) const {
 template <int Dim>
 void Simulation<Dim>::compute_forces() {
   const std::size_t n = p_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     p_.f[i] = p_.fixed[i] ? Vec::Zero() : Vec(gravity_ / p_.inv_mass[i]);
     p_.torque[i] = DimTraits<Dim>::zero_omega();

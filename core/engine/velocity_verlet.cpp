@@ -1,3 +1,4 @@
+#include "core/engine/threads.hpp"
 #include "core/engine/velocity_verlet.hpp"
 
 #include <algorithm>
@@ -9,7 +10,7 @@ double VelocityVerlet<Dim>::kick_drift(Particles<Dim>& p, double dt) {
   const std::size_t n = p.size();
   const double h = 0.5 * dt;
   double v2_max = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : v2_max)
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static) reduction(max : v2_max)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.fixed[i]) continue;
     p.v[i] += (h * p.inv_mass[i]) * p.f[i];
@@ -24,7 +25,7 @@ template <int Dim>
 void VelocityVerlet<Dim>::kick(Particles<Dim>& p, double dt) {
   const std::size_t n = p.size();
   const double h = 0.5 * dt;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.fixed[i]) continue;
     p.v[i] += (h * p.inv_mass[i]) * p.f[i];

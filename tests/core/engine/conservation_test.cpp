@@ -5,6 +5,8 @@
  */
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <random>
 
 #include "dims.hpp"
@@ -99,6 +101,25 @@ TYPED_TEST(Conservation, SameInputGivesBitwiseIdenticalTrajectories) {
     EXPECT_EQ(a.particles().x[i], b.particles().x[i]);
     EXPECT_EQ(a.particles().v[i], b.particles().v[i]);
   }
+}
+
+TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
+  constexpr int Dim = TypeParam::value;
+  // Enough particles for two threads (threads_for: one per 1024).
+  const int per_side = Dim == 2 ? 48 : 13;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  Simulation<Dim> one = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 4);
+  one.run(300);
+  omp_set_num_threads(2);
+  Simulation<Dim> two = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 4);
+  two.run(300);
+  omp_set_num_threads(saved);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < one.particles().size(); ++i)
+    worst = std::max(worst, (one.particles().v[i] - two.particles().v[i]).norm());
+  EXPECT_LT(worst, 1e-10);  // speeds are ~0.1 m/s
+  EXPECT_GT(one.contact_stats().n_contacts, 20u);
 }
 
 }  // namespace
