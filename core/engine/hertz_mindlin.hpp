@@ -56,7 +56,8 @@ struct HertzMindlinPair {
    *  @param[in,out] xi tangential displacement of the contact
    *  @return total force on i (on j: its opposite) */
   template <class Vec>
-  Vec force(double overlap, const Vec& n, const Vec& v_rel, double r_eff, double m_eff, double dt,
+  [[gnu::always_inline]] inline Vec force(double overlap, const Vec& n, const Vec& v_rel, double r_eff,
+                                         double m_eff, double dt,
             Vec& xi) const {
     const double sqrt_rd = std::sqrt(r_eff * overlap);
     const double vn = v_rel.dot(n);

@@ -1,0 +1,147 @@
+/** @file
+ * @brief bench_engine: throughput of the DEM engine on the paper's chute
+ *  cases, in particle-steps per second.
+ *
+ *   bench_engine --case chute3d|chute2d|chute3d-large [--threads N[,M...]]
+ *                [--steps N] [--settle-steps N] [--develop-steps N]
+ *
+ * chute3d: box 30 d x 10 d, ~13,700 spheres (flow height ~40 d at packing
+ * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: ~1,000 discs,
+ * box 30 d, theta = 25 deg. chute3d-large: the settled chute3d sample tiled
+ * 9 x 9 in x and z (~1.1 million particles), a few hundred steps. The sample
+ * settles under normal gravity, is tilted and develops before the timed
+ * steps. Prints one line per case and thread count.
+ */
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "chute_case.hpp"
+
+namespace {
+
+using namespace dem;
+
+struct Options {
+  std::string name = "chute3d";
+  std::vector<int> threads{1};
+  long steps = 20000, settle = 20000, develop = 5000;
+};
+
+[[noreturn]] void usage(const char* why) {
+  std::fprintf(stderr,
+               "bench_engine: %s\nusage: bench_engine --case chute3d|chute2d|chute3d-large "
+               "[--threads 1,2] [--steps N] [--settle-steps N] [--develop-steps N]\n",
+               why);
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  bool steps_given = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) usage(("missing value after " + a).c_str());
+    const std::string v = argv[++i];
+    if (a == "--case") o.name = v;
+    else if (a == "--threads") {
+      o.threads.clear();
+      std::stringstream ss(v);
+      std::string t;
+      while (std::getline(ss, t, ',')) o.threads.push_back(std::stoi(t));
+    } else if (a == "--steps") o.steps = std::stol(v), steps_given = true;
+    else if (a == "--settle-steps") o.settle = std::stol(v);
+    else if (a == "--develop-steps") o.develop = std::stol(v);
+    else usage(("unknown option " + a).c_str());
+  }
+  if (o.name == "chute3d-large" && !steps_given) o.steps = 300;
+  if (o.name != "chute3d" && o.name != "chute2d" && o.name != "chute3d-large") usage("unknown case");
+  return o;
+}
+
+long peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss * 1024L;
+}
+
+template <int Dim>
+void time_steps(Simulation<Dim>& sim, const std::string& name, const Options& o, bool memory) {
+  for (int t : o.threads) {
+    omp_set_num_threads(t);
+    Simulation<Dim> copy = sim;  // every thread count runs the same steps
+    copy.step();  // build the list and buffers outside the timing
+    const auto start = std::chrono::steady_clock::now();
+    copy.run(o.steps);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::size_t n = copy.particles().size();
+    std::printf("case=%s threads=%d particles=%zu steps=%ld seconds=%.3f particle_steps_per_s=%.4g",
+                name.c_str(), t, n, o.steps, s, static_cast<double>(n) * o.steps / s);
+    if (memory)
+      std::printf(" peak_rss_bytes_per_particle=%.0f",
+                  static_cast<double>(peak_rss_bytes()) / static_cast<double>(n));
+    std::printf(" contacts=%zu list_builds=%ld\n", copy.contact_stats().n_contacts,
+                copy.neighbor_list().n_builds());
+    std::fflush(stdout);
+  }
+}
+
+template <int Dim>
+Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o) {
+  omp_set_num_threads(o.threads.back());
+  Simulation<Dim> sim = bench::chute<Dim>(30, 10, n_flow);
+  sim.run(o.settle);
+  sim.set_gravity(9.81, theta_deg * std::numbers::pi / 180.0);
+  sim.run(o.develop);
+  return sim;
+}
+
+/// The settled sample tiled `k` x `k` in x and z.
+Simulation<3> tiled(const Simulation<3>& small, int k) {
+  using Vec = Eigen::Vector3d;
+  Vec length = small.box().length;
+  length[0] *= k;
+  length[2] *= k;
+  Simulation<3> big(SimulationBox<3>::chute(length), bench::paper_table(), SimulationConfig{});
+  const auto& p = small.particles();
+  for (int a = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b)
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec shift(a * small.box().length[0], 0.0, b * small.box().length[2]);
+        const std::size_t j =
+            big.add_particle(p.x[i] + shift, p.v[i], 2.0 * p.radius[i], p.species[i], p.fixed[i]);
+        big.particles().w[j] = p.w[i];
+      }
+  big.set_gravity(9.81, 30.0 * std::numbers::pi / 180.0);
+  return big;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  try {
+    if (o.name == "chute2d") {
+      Simulation<2> sim = developed<2>(1000, 25.0, o);
+      time_steps(sim, o.name, o, false);
+    } else if (o.name == "chute3d") {
+      Simulation<3> sim = developed<3>(13700, 30.0, o);
+      time_steps(sim, o.name, o, false);
+    } else {
+      Simulation<3> sim = developed<3>(13700, 30.0, o);
+      Simulation<3> big = tiled(sim, 9);
+      time_steps(big, o.name, o, true);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_engine: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,58 @@
+#pragma once
+/** @file
+ * @brief The benchmark chute cases: a fixed dense base, flowing particles on
+ *  a jittered lattice above it, settled under normal gravity, then tilted.
+ */
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "core/engine/simulation.hpp"
+
+namespace dem::bench {
+
+constexpr double d = 0.005;  ///< the paper's d_p, and the base's d (Phi = 1)
+
+/** Species 0: flow, 1: base; paper parameters for both and their pair. */
+inline InteractionTable paper_table() { return InteractionTable(2); }
+
+/** @brief A chute of `n_x` x `n_z` diameters (n_z ignored in 2D) over a
+ *  fixed close-packed base (a hexagonal layer in 3D, touching discs in 2D),
+ *  filled with `n_flow` particles on a lattice of spacing 1.1 d with a small
+ *  random jitter and random velocities. Gravity normal to the base. */
+template <int Dim>
+Simulation<Dim> chute(int n_x, int n_z, std::size_t n_flow, unsigned seed = 1) {
+  using Vec = typename DimTraits<Dim>::Vec;
+  Vec length = Vec::Constant(1.0);
+  const double row = std::sqrt(3.0) / 2.0 * d;
+  length[0] = Dim == 3 ? 2 * ((n_x * d / row + 1) / 2) * row : n_x * d;  // whole rows
+  if constexpr (Dim == 3) length[2] = n_z * d;
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(length), paper_table(), SimulationConfig{});
+  // Base: centroids at y = -d/2, top at y = 0.
+  if constexpr (Dim == 3) {
+    const int n_rows = static_cast<int>(std::round(length[0] / row));
+    for (int r = 0; r < n_rows; ++r)
+      for (int k = 0; k < n_z; ++k)
+        sim.add_particle(Vec(r * row, -d / 2.0, (k + 0.5 * (r % 2)) * d), Vec::Zero(), d, 1, true);
+  } else {
+    for (int k = 0; k < n_x; ++k) sim.add_particle(Vec(k * d, -d / 2.0), Vec::Zero(), d, 1, true);
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double s = 1.1 * d;
+  const int nx = static_cast<int>(length[0] / s);
+  const int nz = Dim == 3 ? static_cast<int>(length[2] / s) : 1;
+  for (std::size_t k = 0; k < n_flow; ++k) {
+    const std::size_t layer = k / (nx * nz), in = k % (nx * nz);
+    Vec x, v;
+    x[0] = (in % nx + 0.5) * s + 0.02 * d * u(rng);
+    x[1] = (layer + 0.6) * s + 0.02 * d * u(rng);
+    if constexpr (Dim == 3) x[2] = (in / nx + 0.5) * s + 0.02 * d * u(rng);
+    for (int a = 0; a < Dim; ++a) v[a] = 0.05 * u(rng);
+    sim.add_particle(x, v, d, 0);
+  }
+  sim.set_gravity(9.81, 0.0);
+  return sim;
+}
+
+}  // namespace dem::bench
