@@ -4,13 +4,15 @@
  *
  *   bench_engine --case chute3d|chute2d|chute3d-large [--threads N[,M...]]
  *                [--steps N] [--settle-steps N] [--develop-steps N]
+ *                [--write-data FILE]
  *
  * chute3d: box 30 d x 10 d, ~13,700 spheres (flow height ~40 d at packing
  * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: ~1,000 discs,
  * box 30 d, theta = 25 deg. chute3d-large: the settled chute3d sample tiled
  * 9 x 9 in x and z (~1.1 million particles), a few hundred steps. The sample
  * settles under normal gravity, is tilted and develops before the timed
- * steps. Prints one line per case and thread count.
+ * steps. Prints one line per case and thread count. --write-data writes the
+ * developed state for the LAMMPS and LIGGGHTS decks of bench/peers/.
  */
 #include <omp.h>
 #include <sys/resource.h>
@@ -24,6 +26,7 @@
 #include <vector>
 
 #include "chute_case.hpp"
+#include "peer_data.hpp"
 
 namespace {
 
@@ -32,13 +35,15 @@ using namespace dem;
 struct Options {
   std::string name = "chute3d";
   std::vector<int> threads{1};
-  long steps = 20000, settle = 20000, develop = 5000;
+  long steps = 20000, settle = 30000, develop = 5000;
+  std::string write_data;  ///< write the developed state for LAMMPS / LIGGGHTS
 };
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "bench_engine: %s\nusage: bench_engine --case chute3d|chute2d|chute3d-large "
-               "[--threads 1,2] [--steps N] [--settle-steps N] [--develop-steps N]\n",
+               "[--threads 1,2] [--steps N] [--settle-steps N] [--develop-steps N] "
+               "[--write-data FILE]\n",
                why);
   std::exit(2);
 }
@@ -59,6 +64,7 @@ Options parse(int argc, char** argv) {
     } else if (a == "--steps") o.steps = std::stol(v), steps_given = true;
     else if (a == "--settle-steps") o.settle = std::stol(v);
     else if (a == "--develop-steps") o.develop = std::stol(v);
+    else if (a == "--write-data") o.write_data = v;
     else usage(("unknown option " + a).c_str());
   }
   if (o.name == "chute3d-large" && !steps_given) o.steps = 300;
@@ -100,6 +106,7 @@ Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o
   sim.run(o.settle);
   sim.set_gravity(9.81, theta_deg * std::numbers::pi / 180.0);
   sim.run(o.develop);
+  if (!o.write_data.empty()) bench::write_peer_data(sim, o.write_data, Material{}.density);
   return sim;
 }
 

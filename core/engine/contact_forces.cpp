@@ -18,84 +18,91 @@ ContactForces<Dim>::ContactForces(const InteractionTable& table) : n_species_(ta
 }
 
 template <int Dim>
+void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
+                                     std::size_t i_end, double dt, Vec* f_out, Omega* t_out,
+                                     ContactStats& st) const {
+  using Traits = DimTraits<Dim>;
+  for (std::size_t i = i_begin; i < i_end; ++i) {
+    const Vec xi = p.x[i];
+    const Vec vi = p.v[i];
+    const Omega wi = p.w[i];
+    const double ri = p.radius[i];
+    const int si = p.species[i] * n_species_;
+    Vec fi = Vec::Zero();
+    Omega ti = Traits::zero_omega();
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      const int j = list.neighbor(e);
+      const Vec dx = xi - p.x[j] - list.shift(e);
+      const double rj = p.radius[j];
+      const double rsum = ri + rj;
+      const double r2 = dx.squaredNorm();
+      Vec& spring = list.spring(e);
+      if (r2 >= rsum * rsum) {
+        if (spring.squaredNorm() != 0.0) spring.setZero();  // not in contact: no history
+        continue;
+      }
+      const double r = std::sqrt(r2);
+      const Vec nrm = dx * (1.0 / r);
+      const double overlap = rsum - r;
+      const Vec v_rel = vi - p.v[j] - Traits::cross(Omega(ri * wi + rj * p.w[j]), nrm);
+      const HertzMindlinPair& c = coeff_[si + p.species[j]];
+      const Vec force = c.force(overlap, nrm, v_rel, list.r_eff(e), list.m_eff(e), dt, spring);
+      fi += force;
+      f_out[j] -= force;
+      const Omega tn = Traits::cross(nrm, force);
+      ti -= ri * tn;
+      t_out[j] -= rj * tn;
+      ++st.n_contacts;
+      const double d_min = 2.0 * std::min(ri, rj);
+      if (overlap > st.max_overlap * d_min) {
+        st.max_overlap = overlap / d_min;
+        st.i = static_cast<int>(i);
+        st.j = j;
+      }
+    }
+    f_out[i] += fi;
+    t_out[i] += ti;
+  }
+}
+
+template <int Dim>
 ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& list,
                                          const std::vector<PlaneWall>& walls, double dt) {
   using Traits = DimTraits<Dim>;
-  using Omega = typename Traits::Omega;
   const std::size_t n = p.size();
   const int n_threads = threads_for(n);
-  if (static_cast<int>(f_buf_.size()) != n_threads) {
-    f_buf_.assign(n_threads, {});
-    t_buf_.assign(n_threads, {});
-  }
   ContactStats stats;
   std::vector<ContactStats> per_thread(n_threads);
-
+  if (n_threads == 1) {
+    pair_forces(p, list, 0, n, dt, p.f.data(), p.torque.data(), per_thread[0]);
+  } else {
+    // Thread 0 adds into the particles' forces, thread k > 0 into buffer k;
+    // the particle range of each thread depends on n and the thread count only.
+    f_buf_.resize(n_threads);
+    t_buf_.resize(n_threads);
 #pragma omp parallel num_threads(n_threads)
-  {
-    const int tid = omp_get_thread_num();
-    auto& fb = f_buf_[tid];
-    auto& tb = t_buf_[tid];
-    fb.assign(n, Vec::Zero());
-    tb.assign(n, Traits::zero_omega());
-    ContactStats& st = per_thread[tid];
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec xi = p.x[i];
-      const Vec vi = p.v[i];
-      const Omega wi = p.w[i];
-      const double ri = p.radius[i];
-      const double inv_mi = p.inv_mass[i];
-      const int si = p.species[i] * n_species_;
-      Vec fi = Vec::Zero();
-      Omega ti = Traits::zero_omega();
-      for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
-        const int j = list.neighbor(e);
-        const Vec dx = xi - p.x[j] - list.shift(e);
-        const double rj = p.radius[j];
-        const double rsum = ri + rj;
-        const double r2 = dx.squaredNorm();
-        Vec& spring = list.spring(e);
-        if (r2 >= rsum * rsum) {
-          spring.setZero();  // not in contact: no history
-          continue;
-        }
-        const double r = std::sqrt(r2);
-        const Vec nrm = dx / r;
-        const double overlap = rsum - r;
-        const Vec v_rel = vi - p.v[j] - Traits::cross(Omega(ri * wi + rj * p.w[j]), nrm);
-        const double r_eff = ri * rj / rsum;
-        const double m_eff = 1.0 / (inv_mi + p.inv_mass[j]);
-        const HertzMindlinPair& c = coeff_[si + p.species[j]];
-        const Vec force = c.force(overlap, nrm, v_rel, r_eff, m_eff, dt, spring);
-        fi += force;
-        fb[j] -= force;
-        const Omega tn = Traits::cross(nrm, force);
-        ti -= ri * tn;
-        tb[j] -= rj * tn;
-        ++st.n_contacts;
-        const double rel = overlap / (2.0 * std::min(ri, rj));
-        if (rel > st.max_overlap) {
-          st.max_overlap = rel;
-          st.i = static_cast<int>(i);
-          st.j = j;
-        }
+    {
+      const int tid = omp_get_thread_num();
+      Vec* f_out = p.f.data();
+      Omega* t_out = p.torque.data();
+      if (tid > 0) {
+        f_buf_[tid].assign(n, Vec::Zero());
+        t_buf_[tid].assign(n, Traits::zero_omega());
+        f_out = f_buf_[tid].data();
+        t_out = t_buf_[tid].data();
       }
-      fb[i] += fi;
-      tb[i] += ti;
+      const std::size_t b = n * tid / n_threads, e = n * (tid + 1) / n_threads;
+#pragma omp barrier
+      pair_forces(p, list, b, e, dt, f_out, t_out, per_thread[tid]);
+#pragma omp barrier
+      // Sum the buffers in thread order: deterministic for a given thread count.
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 1; k < n_threads; ++k) {
+          p.f[i] += f_buf_[k][i];
+          p.torque[i] += t_buf_[k][i];
+        }
     }
-  }
-  // Sum the buffers in thread order: deterministic for a given thread count.
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec f = Vec::Zero();
-    Omega t = Traits::zero_omega();
-    for (int k = 0; k < n_threads; ++k) {
-      f += f_buf_[k][i];
-      t += t_buf_[k][i];
-    }
-    p.f[i] += f;
-    p.torque[i] += t;
   }
   for (int k = 0; k < n_threads; ++k) {
     stats.n_contacts += per_thread[k].n_contacts;

@@ -23,13 +23,14 @@ struct ContactStats {
 
 /** @brief Adds the contact forces and torques to `p.f` and `p.torque`.
  *
- * OpenMP over particles, each thread summing into its own force buffer; the
- * buffers are added in thread order, so the same input and thread count give
- * bitwise identical forces. */
+ * OpenMP over particles: thread 0 sums into the particles' forces, every
+ * other thread into its own buffer; the buffers are added in thread order,
+ * so the same input and thread count give bitwise identical forces. */
 template <int Dim>
 class ContactForces {
  public:
   using Vec = typename DimTraits<Dim>::Vec;
+  using Omega = typename DimTraits<Dim>::Omega;
 
   explicit ContactForces(const InteractionTable& table);
 
@@ -46,6 +47,10 @@ class ContactForces {
   const HertzMindlinPair& coefficients(int a, int b) const { return coeff_[a * n_species_ + b]; }
 
  private:
+  /// Pair forces of particles [i_begin, i_end), added into f_out / t_out.
+  void pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
+                   std::size_t i_end, double dt, Vec* f_out, Omega* t_out, ContactStats& st) const;
+
   int n_species_;
   std::vector<HertzMindlinPair> coeff_;
   std::vector<std::vector<Vec>> f_buf_;

@@ -57,21 +57,26 @@ struct HertzMindlinPair {
    *  @return total force on i (on j: its opposite) */
   template <class Vec>
   [[gnu::always_inline]] inline Vec force(double overlap, const Vec& n, const Vec& v_rel, double r_eff,
-                                         double m_eff, double dt,
-            Vec& xi) const {
+                                         double m_eff, double dt, Vec& xi) const {
     const double sqrt_rd = std::sqrt(r_eff * overlap);
     const double vn = v_rel.dot(n);
-    const double s_n = 2.0 * e_star * sqrt_rd;
-    const double gamma_n = -2.0 * 0.9128709291752769 * beta * std::sqrt(s_n * m_eff);  // sqrt(5/6)
-    const double fn = 2.0 / 3.0 * s_n * overlap - gamma_n * vn;  // 4/3 E* sqrt(R*) d^1.5 = 2/3 S_n d
+    // S_n = 2 E* sqrt(R* d); gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*).
+    const double gamma_n = damping_factor() * std::sqrt(sqrt_rd * m_eff);
+    const double fn = 4.0 / 3.0 * e_star * sqrt_rd * overlap - gamma_n * vn;
     // Tangential displacement: rotate the stored spring into the current
-    // tangent plane (keeping its length), then add this step's slip.
+    // tangent plane keeping its length, then add this step's slip.
     const Vec vt = v_rel - vn * n;
-    const double xi_len2 = xi.squaredNorm();
-    if (xi_len2 > 0.0) {
-      xi -= xi.dot(n) * n;
-      const double new_len2 = xi.squaredNorm();
-      if (new_len2 > 0.0) xi *= std::sqrt(xi_len2 / new_len2);
+    const double xn = xi.dot(n);
+    if (xn != 0.0) {
+      const double len2 = xi.squaredNorm();
+      xi -= xn * n;
+      // |xi|_old / |xi|_new = 1/sqrt(1 - q), q = xn^2/len2, tiny per step:
+      // its series to q^2 is exact to round-off for q < 1e-5.
+      // A spring left along n (round-off of a head-on contact) is dropped.
+      const double q = xn * xn / len2;
+      if (q < 1e-5) xi *= 1.0 + q * (0.5 + 0.375 * q);
+      else if (q < 1.0 - 1e-12) xi *= 1.0 / std::sqrt(1.0 - q);
+      else xi.setZero();
     }
     xi += vt * dt;
     const double k_t = 8.0 * g_star * sqrt_rd;
@@ -82,10 +87,13 @@ struct HertzMindlinPair {
     if (ft2 > ft_max * ft_max) {
       // Sliding: Coulomb cap, spring truncated to the force it carries.
       ft *= ft_max / std::sqrt(ft2);
-      xi = -ft / k_t;
+      xi = ft * (-1.0 / k_t);
     }
     return fn * n + ft;
   }
+
+  /// -2 sqrt(5/6) beta sqrt(2 E*): gamma_n = this * sqrt(sqrt(R* d) m*).
+  double damping_factor() const { return -2.0 * 0.9128709291752769 * beta * std::sqrt(2.0 * e_star); }
 
   /** @brief Elastic energy stored in the normal spring, 8/15 E* sqrt(R*) d^{5/2}. */
   double normal_energy(double overlap, double r_eff) const {

@@ -1,6 +1,8 @@
 #include "core/engine/threads.hpp"
 #include "core/engine/neighbor_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -106,77 +108,125 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   old_xi_.swap(xi_);
   const bool have_old = old_offsets_.size() == n + 1;
 
-  // Candidate pairs of particle i: the unique cells around its cell.
-  auto visit = [&](std::size_t i, auto&& accept) {
-    const std::array<int, Dim> c0 = cell_coords(p.x[i]);
-    std::array<int, 27> seen{};
-    int n_seen = 0;
+  // Pairs from a half stencil of cells: each cell with itself (pairs in
+  // list order) and with the 13 cells "after" it (a neighbour offset whose
+  // first non-zero component is positive); each pair is stored under its
+  // lower index. A periodic axis of one or two cells makes the stencil meet
+  // the same cell twice: the duplicates are removed below.
+  std::vector<std::array<int, Dim>> stencil;
+  {
     std::array<int, Dim> off{};
     off.fill(-1);
     while (true) {
-      std::array<int, Dim> c = c0;
-      bool inside = true;
-      for (int a = 0; a < Dim; ++a) {
-        c[a] += off[a];
-        if (box.periodic[a]) c[a] = (c[a] + n_cells[a]) % n_cells[a];
-        else if (c[a] < 0 || c[a] >= n_cells[a]) inside = false;
-      }
-      if (inside) {
-        const int k = cell_index(c);
-        if (std::find(seen.begin(), seen.begin() + n_seen, k) == seen.begin() + n_seen) {
-          seen[n_seen++] = k;
-          for (int q = cell_start_[k]; q < cell_start_[k + 1]; ++q) {
-            const int j = cell_particles_[q];
-            if (static_cast<std::size_t>(j) <= i || (p.fixed[i] && p.fixed[j])) continue;
-            Vec dx = p.x[i] - p.x[j];
-            int code = 0, pow3 = 1;
-            for (int a = 0; a < Dim; ++a, pow3 *= 3) {
-              int s = 0;
-              if (box.periodic[a]) {
-                s = static_cast<int>(std::round(dx[a] / box.length[a]));
-                dx[a] -= s * box.length[a];
-              }
-              code += (s + 1) * pow3;
-            }
-            const double reach = p.radius[i] + p.radius[j] + skin_;
-            if (dx.squaredNorm() < reach * reach) accept(j, code);
-          }
-        }
-      }
+      int first = 0;
+      for (int a = Dim - 1; a >= 0 && first == 0; --a) first = off[a];
+      if (first > 0) stencil.push_back(off);
       int a = 0;
       while (a < Dim && off[a] == 1) off[a++] = -1;
       if (a == Dim) break;
       ++off[a];
     }
-  };
-
-  std::vector<std::size_t> count(n + 1, 0);
-#pragma omp parallel for num_threads(threads_for(n)) schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = 0;
-    visit(i, [&](int, int) { ++k; });
-    count[i + 1] = k;
   }
-  offsets_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + count[i + 1];
-  const std::size_t n_entries = offsets_[n];
-  j_.resize(n_entries);
-  image_.resize(n_entries);
-  xi_.assign(n_entries, Vec::Zero());
-#pragma omp parallel for num_threads(threads_for(n)) schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t e = offsets_[i];
-    visit(i, [&](int j, int code) {
-      j_[e] = j;
-      image_[e] = static_cast<std::uint8_t>(code);
-      ++e;
-    });
-    // Sort the entries of i by neighbour index (insertion sort: few entries).
-    for (std::size_t a = offsets_[i] + 1; a < offsets_[i + 1]; ++a)
-      for (std::size_t b = a; b > offsets_[i] && j_[b - 1] > j_[b]; --b) {
-        std::swap(j_[b - 1], j_[b]);
-        std::swap(image_[b - 1], image_[b]);
+  const int n_threads = threads_for(n);
+  auto& found = found_;  // per thread, capacity kept between builds
+  found.resize(n_threads);
+  auto test_pair = [&](int a, int b, std::vector<Found>& out) {
+    if (p.fixed[a] && p.fixed[b]) return;
+    const int i = std::min(a, b), j = std::max(a, b);
+    Vec dx = p.x[i] - p.x[j];
+    int code = 0, pow3 = 1;
+    for (int ax = 0; ax < Dim; ++ax, pow3 *= 3) {
+      int s = 0;
+      if (box.periodic[ax]) {
+        const double half = 0.5 * box.length[ax];
+        if (dx[ax] > half) s = 1;
+        else if (dx[ax] < -half) s = -1;
+        dx[ax] -= s * box.length[ax];
       }
+      code += (s + 1) * pow3;
+    }
+    const double reach = p.radius[i] + p.radius[j] + skin_;
+    if (dx.squaredNorm() < reach * reach) out.push_back({i, j, static_cast<std::uint8_t>(code)});
+  };
+#pragma omp parallel num_threads(n_threads)
+  {
+    auto& out = found[omp_get_thread_num()];
+    out.clear();
+#pragma omp for schedule(static)
+    for (std::size_t c = 0; c < total; ++c) {
+      const int b0 = cell_start_[c], b1 = cell_start_[c + 1];
+      if (b0 == b1) continue;
+      for (int qa = b0; qa < b1; ++qa)
+        for (int qb = qa + 1; qb < b1; ++qb) test_pair(cell_particles_[qa], cell_particles_[qb], out);
+      std::array<int, Dim> cc{};
+      int rest = static_cast<int>(c);
+      for (int a = 0; a < Dim; ++a) {
+        cc[a] = rest % n_cells[a];
+        rest /= n_cells[a];
+      }
+      for (const auto& off : stencil) {
+        std::array<int, Dim> nb = cc;
+        bool inside = true;
+        for (int a = 0; a < Dim; ++a) {
+          nb[a] += off[a];
+          if (box.periodic[a]) nb[a] = (nb[a] + n_cells[a]) % n_cells[a];
+          else if (nb[a] < 0 || nb[a] >= n_cells[a]) inside = false;
+        }
+        if (!inside) continue;
+        const int k = cell_index(nb);
+        for (int qa = b0; qa < b1; ++qa)
+          for (int qb = cell_start_[k]; qb < cell_start_[k + 1]; ++qb)
+            if (cell_particles_[qa] != cell_particles_[qb])
+              test_pair(cell_particles_[qa], cell_particles_[qb], out);
+      }
+    }
+  }
+  // Counting sort by lower index, in thread order (deterministic).
+  offsets_.assign(n + 1, 0);
+  for (const auto& out : found)
+    for (const Found& f : out) ++offsets_[f.i + 1];
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  const std::size_t n_found = offsets_[n];
+  j_.resize(n_found);
+  image_.resize(n_found);
+  {
+    std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
+    for (const auto& out : found)
+      for (const Found& f : out) {
+        j_[fill[f.i]] = f.j;
+        image_[fill[f.i]] = f.image;
+        ++fill[f.i];
+      }
+  }
+  // Per particle: sort by neighbour index, drop duplicates, compact.
+  std::size_t write = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t b = offsets_[i], e = offsets_[i + 1];
+    for (std::size_t a = b + 1; a < e; ++a)
+      for (std::size_t c = a; c > b && j_[c - 1] > j_[c]; --c) {
+        std::swap(j_[c - 1], j_[c]);
+        std::swap(image_[c - 1], image_[c]);
+      }
+    offsets_[i] = write;
+    for (std::size_t a = b; a < e; ++a)
+      if (a == b || j_[a] != j_[a - 1]) {
+        j_[write] = j_[a];
+        image_[write] = image_[a];
+        ++write;
+      }
+  }
+  offsets_[n] = write;
+  j_.resize(write);
+  image_.resize(write);
+  xi_.assign(write, Vec::Zero());
+  pair_.resize(write);
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
+      const int j = j_[a];
+      pair_[a].r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+      pair_[a].m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+    }
     if (have_old) {  // carry the history over (both lists sorted by j)
       std::size_t o = old_offsets_[i];
       for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
@@ -193,6 +243,7 @@ template <int Dim>
 std::size_t NeighborList<Dim>::memory_bytes() const {
   return offsets_.capacity() * sizeof(std::size_t) + j_.capacity() * sizeof(int) +
          image_.capacity() + xi_.capacity() * sizeof(Vec) + x_build_.capacity() * sizeof(Vec) +
+         pair_.capacity() * sizeof(PairConstants) +
          (cell_of_.capacity() + cell_start_.capacity() + cell_particles_.capacity() +
           old_j_.capacity()) * sizeof(int) +
          old_offsets_.capacity() * sizeof(std::size_t) + old_xi_.capacity() * sizeof(Vec);

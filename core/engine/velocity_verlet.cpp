@@ -2,6 +2,7 @@
 #include "core/engine/velocity_verlet.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dem {
 
@@ -9,16 +10,19 @@ template <int Dim>
 double VelocityVerlet<Dim>::kick_drift(Particles<Dim>& p, double dt) {
   const std::size_t n = p.size();
   const double h = 0.5 * dt;
-  double v2_max = 0.0;
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static) reduction(max : v2_max)
+  double v2_max = 0.0, v2_sum = 0.0;  // the sum carries a NaN, max would drop it
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static) reduction(max : v2_max) \
+    reduction(+ : v2_sum)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.fixed[i]) continue;
     p.v[i] += (h * p.inv_mass[i]) * p.f[i];
     p.w[i] += (h * p.inv_inertia[i]) * p.torque[i];
     p.x[i] += dt * p.v[i];
-    v2_max = std::max(v2_max, p.v[i].squaredNorm());
+    const double v2 = p.v[i].squaredNorm() + p.x[i].squaredNorm() * 0.0;  // NaN in x too
+    v2_max = std::max(v2_max, v2);
+    v2_sum += v2;
   }
-  return v2_max;
+  return std::isfinite(v2_sum) ? v2_max : v2_sum;
 }
 
 template <int Dim>

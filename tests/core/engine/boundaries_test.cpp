@@ -4,6 +4,7 @@
  */
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "core/common/errors.hpp"
@@ -131,6 +132,22 @@ TYPED_TEST(Boundaries, BlowUpIsCaughtAtItsFirstStepNamingTheParticle) {
     EXPECT_NE(what.find("step"), std::string::npos) << what;
     EXPECT_NE(what.find("particle"), std::string::npos) << what;
     EXPECT_LT(sim.n_steps(), 5) << what;
+  }
+}
+
+TYPED_TEST(Boundaries, NonFiniteStateIsCaught) {
+  constexpr int Dim = TypeParam::value;
+  Simulation<Dim> sim(SimulationBox<Dim>{}, testing::one_species(0.5, 0.5), SimulationConfig{});
+  sim.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), dp, 0);
+  sim.add_particle(vec<Dim>(3 * dp, 0.0), vec<Dim>(0.0, 0.0), dp, 0);
+  sim.step();
+  sim.particles().v[1][0] = std::nan("");
+  try {
+    sim.step();
+    FAIL() << "NaN not detected";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("particle 1"), std::string::npos) << e.what();
   }
 }
 
