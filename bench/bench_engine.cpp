@@ -106,7 +106,10 @@ Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o
   sim.run(o.settle);
   sim.set_gravity(9.81, theta_deg * std::numbers::pi / 180.0);
   sim.run(o.develop);
-  if (!o.write_data.empty()) bench::write_peer_data(sim, o.write_data, Material{}.density);
+  if (!o.write_data.empty()) {  // FILE for LAMMPS, FILE.liggghts for LIGGGHTS
+    bench::write_peer_data(sim, o.write_data, Material{}.density, false);
+    bench::write_peer_data(sim, o.write_data + ".liggghts", Material{}.density, true);
+  }
   return sim;
 }
 

@@ -15,8 +15,10 @@
 
 namespace dem::bench {
 
+/** @param[in] areal in 2D, write the density per area (LIGGGHTS reads it so;
+ *  LAMMPS 2022 reads a volume density in 2D as in 3D) */
 template <int Dim>
-void write_peer_data(const Simulation<Dim>& sim, const std::string& path, double rho) {
+void write_peer_data(const Simulation<Dim>& sim, const std::string& path, double rho, bool areal) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write");
   const auto& p = sim.particles();
@@ -33,8 +35,8 @@ void write_peer_data(const Simulation<Dim>& sim, const std::string& path, double
   else std::fprintf(f, "-0.005 0.005 zlo zhi\n\nAtoms\n\n");
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double d = 2.0 * p.radius[i];
-    // In 2D LAMMPS reads an areal density: that of our sphere mass over the disc area.
-    const double density = Dim == 3 ? rho : rho * 2.0 * d / 3.0;
+    // An areal density: our sphere's mass over the disc's area.
+    const double density = Dim == 2 && areal ? rho * 2.0 * d / 3.0 : rho;
     std::fprintf(f, "%zu %d %.17g %.17g %.17g %.17g %.17g\n", i + 1, p.fixed[i] ? 2 : 1, d, density,
                  p.x[i][0], p.x[i][1], Dim == 3 ? p.x[i][Dim - 1] : 0.0);
   }
