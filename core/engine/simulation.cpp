@@ -37,11 +37,8 @@ std::size_t Simulation<Dim>::add_particle(const Vec& x, const Vec& v, double d, 
   if (species < 0 || species >= table_.n_species())
     throw InputError("unknown species " + std::to_string(species));
   forces_valid_ = false;
-  if (config_.skin == 0.0) {  // a tenth of the largest diameter
-    double d_max = d;
-    for (double r : p_.radius) d_max = std::max(d_max, 2.0 * r);
-    list_ = NeighborList<Dim>(0.1 * d_max);
-  }
+  if (config_.skin == 0.0 && d > d_max_) list_ = NeighborList<Dim>(0.1 * d);  // a tenth of the largest d
+  d_max_ = std::max(d_max_, d);
   return p_.add(x, v, d, table_.material(species).density, species, fixed, config_.inertia);
 }
 

@@ -87,6 +87,7 @@ class Simulation {
   Vec gravity_ = Vec::Zero();
   ContactStats stats_;
   bool forces_valid_ = false;
+  double d_max_ = 0.0;  ///< largest diameter so far
   double time_ = 0.0;
   long steps_ = 0;
 };
