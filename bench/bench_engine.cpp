@@ -119,7 +119,7 @@ Simulation<3> tiled(const Simulation<3>& small, int k) {
   Vec length = small.box().length;
   length[0] *= k;
   length[2] *= k;
-  Simulation<3> big(SimulationBox<3>::chute(length), bench::paper_table(), SimulationConfig{});
+  Simulation<3> big(SimulationBox<3>::chute(length), bench::paper_table(), bench::config());
   const auto& p = small.particles();
   for (int a = 0; a < k; ++a)
     for (int b = 0; b < k; ++b)

@@ -13,6 +13,13 @@ namespace dem::bench {
 
 constexpr double d = 0.005;  ///< the paper's d_p, and the base's d (Phi = 1)
 
+/** Paper time step; particles sorted spatially every 20 list builds. */
+inline SimulationConfig config() {
+  SimulationConfig c;
+  c.reorder_interval = 20;
+  return c;
+}
+
 /** Species 0: flow, 1: base; paper parameters for both and their pair. */
 inline InteractionTable paper_table() { return InteractionTable(2); }
 
@@ -27,7 +34,7 @@ Simulation<Dim> chute(int n_x, int n_z, std::size_t n_flow, unsigned seed = 1) {
   const double row = std::sqrt(3.0) / 2.0 * d;
   length[0] = Dim == 3 ? 2 * ((n_x * d / row + 1) / 2) * row : n_x * d;  // whole rows
   if constexpr (Dim == 3) length[2] = n_z * d;
-  Simulation<Dim> sim(SimulationBox<Dim>::chute(length), paper_table(), SimulationConfig{});
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(length), paper_table(), config());
   // Base: centroids at y = -d/2, top at y = 0.
   if constexpr (Dim == 3) {
     const int n_rows = static_cast<int>(std::round(length[0] / row));

@@ -44,6 +44,15 @@ class ContactForces {
   double elastic_energy(const Particles<Dim>& p, const NeighborList<Dim>& list,
                         const std::vector<PlaneWall>& walls) const;
 
+  /** @brief Follows a reordering of the particles (wall springs). */
+  void permute(const std::vector<std::size_t>& order) {
+    for (auto& springs : wall_xi_) {
+      if (springs.size() != order.size()) continue;
+      const auto copy = springs;
+      for (std::size_t k = 0; k < order.size(); ++k) springs[k] = copy[order[k]];
+    }
+  }
+
   const HertzMindlinPair& coefficients(int a, int b) const { return coeff_[a * n_species_ + b]; }
 
  private:

@@ -240,6 +240,46 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
 }
 
 template <int Dim>
+void NeighborList<Dim>::permute(const std::vector<std::size_t>& order) {
+  const std::size_t n = order.size();
+  if (offsets_.size() != n + 1) return;  // no list yet
+  std::vector<std::size_t> new_of_old(n);
+  for (std::size_t k = 0; k < n; ++k) new_of_old[order[k]] = k;
+  constexpr int mirror = Dim == 2 ? 8 : 26;  // image code of the opposite shift
+  struct Entry {
+    std::size_t owner;
+    int other;
+    std::uint8_t image;
+    PairConstants c;
+    Vec xi;
+  };
+  std::vector<Entry> all;
+  all.reserve(j_.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
+      const std::size_t a = new_of_old[i], b = new_of_old[j_[e]];
+      if (a < b) all.push_back({a, static_cast<int>(b), image_[e], pair_[e], xi_[e]});
+      else  // the pair changes hands: seen from the other particle
+        all.push_back({b, static_cast<int>(a), static_cast<std::uint8_t>(mirror - image_[e]),
+                       pair_[e], Vec(-xi_[e])});
+    }
+  std::sort(all.begin(), all.end(), [](const Entry& p, const Entry& q) {
+    return p.owner < q.owner || (p.owner == q.owner && p.other < q.other);
+  });
+  offsets_.assign(n + 1, 0);
+  for (std::size_t e = 0; e < all.size(); ++e) {
+    ++offsets_[all[e].owner + 1];
+    j_[e] = all[e].other;
+    image_[e] = all[e].image;
+    pair_[e] = all[e].c;
+    xi_[e] = all[e].xi;
+  }
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  std::vector<Vec> x_old = x_build_;
+  for (std::size_t k = 0; k < n; ++k) x_build_[k] = x_old[order[k]];
+}
+
+template <int Dim>
 std::size_t NeighborList<Dim>::memory_bytes() const {
   return offsets_.capacity() * sizeof(std::size_t) + j_.capacity() * sizeof(int) +
          image_.capacity() + xi_.capacity() * sizeof(Vec) + x_build_.capacity() * sizeof(Vec) +

@@ -34,6 +34,11 @@ class NeighborList {
    *  below twice the interaction range. */
   void build(Particles<Dim>& p, const SimulationBox<Dim>& box);
 
+  /** @brief Follows a reordering of the particles (Particles::permute with
+   *  the same `order`): entries, history and reference positions are moved
+   *  to the new indices, each pair again under its lower index. */
+  void permute(const std::vector<std::size_t>& order);
+
   /** @brief True when some particle moved more than half the skin since the
    *  last build (or none was done, or the particle count changed). */
   bool needs_rebuild(const Particles<Dim>& p) const;

@@ -29,8 +29,20 @@ struct Particles {
   std::vector<double> radius, inv_mass, inv_inertia;
   std::vector<int> species;
   std::vector<std::uint8_t> fixed;
+  /// Insertion index of each particle: stable across spatial reordering.
+  std::vector<std::size_t> id;
 
   std::size_t size() const { return x.size(); }
+
+  /** @brief Reorders every array: particle `order[k]` becomes particle `k`. */
+  void permute(const std::vector<std::size_t>& order) {
+    auto apply = [&](auto& a) {
+      auto copy = a;
+      for (std::size_t k = 0; k < order.size(); ++k) a[k] = copy[order[k]];
+    };
+    apply(x), apply(v), apply(f), apply(w), apply(torque), apply(radius), apply(inv_mass);
+    apply(inv_inertia), apply(species), apply(fixed), apply(id);
+  }
 
   /** @brief Appends a particle of diameter `d` and density `rho`; returns its index. */
   std::size_t add(const Vec& position, const Vec& velocity, double d, double rho, int s,
@@ -48,6 +60,7 @@ struct Particles {
     inv_inertia.push_back(is_fixed ? 0.0 : 1.0 / (kappa * m * r * r));
     species.push_back(s);
     fixed.push_back(is_fixed ? 1 : 0);
+    id.push_back(id.size());
     return x.size() - 1;
   }
 

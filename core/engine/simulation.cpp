@@ -2,6 +2,8 @@
 #include "core/engine/simulation.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <utility>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -15,6 +17,7 @@ namespace dem {
 void SimulationConfig::validate() const {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw InputError("--dt must be positive");
   if (!(skin >= 0.0)) throw InputError("--skin must not be negative");
+  if (reorder_interval < 0) throw InputError("--reorder-interval must not be negative");
   if (!(overlap_limit > 0.0 && overlap_limit < 1.0))
     throw InputError("--overlap-limit must lie in (0, 1)");
 }
@@ -78,7 +81,11 @@ void Simulation<Dim>::compute_forces() {
     p_.f[i] = p_.fixed[i] ? Vec::Zero() : Vec(gravity_ / p_.inv_mass[i]);
     p_.torque[i] = DimTraits<Dim>::zero_omega();
   }
-  if (list_.needs_rebuild(p_)) list_.build(p_, box_);
+  if (list_.needs_rebuild(p_)) {
+    if (config_.reorder_interval > 0 && builds_since_reorder_++ % config_.reorder_interval == 0)
+      reorder();
+    list_.build(p_, box_);
+  }
   stats_ = forces_.compute(p_, list_, walls_, config_.dt);
   if (stats_.max_overlap > config_.overlap_limit) {
     std::ostringstream what;
@@ -89,6 +96,28 @@ void Simulation<Dim>::compute_forces() {
     blow_up(what.str(), stats_.i);
   }
   forces_valid_ = true;
+}
+
+template <int Dim>
+void Simulation<Dim>::reorder() {
+  // Order of the cells of side 2 d_max, x fastest; ties by current index.
+  const std::size_t n = p_.size();
+  Vec lo = p_.x.empty() ? Vec::Zero() : p_.x[0];
+  for (const auto& x : p_.x) lo = lo.cwiseMin(x);
+  const double cell = 2.0 * d_max_;
+  std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t k = 0;
+    for (int a = Dim - 1; a >= 0; --a)
+      k = k * 1048576u + static_cast<std::uint64_t>(std::max(0.0, (p_.x[i][a] - lo[a]) / cell));
+    key[i] = {k, i};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = key[k].second;
+  p_.permute(order);
+  list_.permute(order);
+  forces_.permute(order);
 }
 
 template <int Dim>

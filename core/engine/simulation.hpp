@@ -21,6 +21,10 @@ struct SimulationConfig {
   double skin = 0.0;            ///< neighbour skin, m; 0: a tenth of the largest diameter
   double overlap_limit = 0.2;   ///< blow-up: overlap above this fraction of d
   Inertia inertia = Inertia::sphere;
+  /// Sort the particles spatially every this many neighbour-list builds
+  /// (0: never). Keeps memory access local in large systems; particle
+  /// indices then change, `Particles::id` does not.
+  int reorder_interval = 0;
   /** @throws InputError naming the bad value. */
   void validate() const;
 };
@@ -75,6 +79,7 @@ class Simulation {
 
  private:
   void compute_forces();
+  void reorder();
   [[noreturn]] void blow_up(const std::string& what, int i) const;
 
   SimulationBox<Dim> box_;
@@ -88,6 +93,7 @@ class Simulation {
   ContactStats stats_;
   bool forces_valid_ = false;
   double d_max_ = 0.0;  ///< largest diameter so far
+  long builds_since_reorder_ = 0;
   double time_ = 0.0;
   long steps_ = 0;
 };

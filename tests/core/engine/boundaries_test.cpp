@@ -84,6 +84,37 @@ TYPED_TEST(Boundaries, ParticleCrossingTheBoundaryKeepsItsContactHistory) {
   EXPECT_LT(std::min(b.x[0][0], b.x[1][0]), 0.5 * length);
 }
 
+TYPED_TEST(Boundaries, ReorderedListGivesTheSameForces) {
+  constexpr int Dim = TypeParam::value;
+  const double length = 10 * dp;
+  // A sheared pair across the boundary, so that the spring and the image
+  // both matter; several steps build up the tangential history.
+  Simulation<Dim> sim = sheared_pair<Dim>(length - 0.6 * dp, length);
+  sim.run(20);
+  ASSERT_GT(sim.contact_stats().n_contacts, 0u);
+  Particles<Dim> p = sim.particles();
+  NeighborList<Dim> list = sim.neighbor_list();
+  Particles<Dim> q = p;
+  NeighborList<Dim> reversed = list;
+  const std::vector<std::size_t> order{1, 0};  // the pair changes hands
+  q.permute(order);
+  reversed.permute(order);
+  ContactForces<Dim> forces(testing::one_species(0.5, 0.5));
+  for (auto* s : {&p, &q})
+    for (std::size_t i = 0; i < 2; ++i) {
+      s->f[i].setZero();
+      s->torque[i] = DimTraits<Dim>::zero_omega();
+    }
+  forces.compute(p, list, {}, sim.dt());
+  forces.compute(q, reversed, {}, sim.dt());
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::size_t i = q.id[k];
+    EXPECT_NEAR((q.f[k] - p.f[i]).norm(), 0.0, 1e-12 * p.f[i].norm());
+    EXPECT_NEAR(DimTraits<Dim>::squared_norm(q.torque[k] - p.torque[i]), 0.0,
+                1e-20 * (1.0 + DimTraits<Dim>::squared_norm(p.torque[i])));
+  }
+}
+
 TYPED_TEST(Boundaries, FixedParticlesNeverMoveAndPairPropertiesApplyToTheirPairs) {
   constexpr int Dim = TypeParam::value;
   InteractionTable table(2);

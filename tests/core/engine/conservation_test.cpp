@@ -7,6 +7,7 @@
 
 #include <omp.h>
 
+#include <numbers>
 #include <random>
 
 #include "dims.hpp"
@@ -27,12 +28,15 @@ TYPED_TEST_SUITE(Conservation, Dims, DimNames);
 /// A dense, fully periodic box of particles on a jittered lattice with random
 /// velocities (no gravity).
 template <int Dim>
-Simulation<Dim> periodic_gas(double e, double mu, double dt, int per_side, unsigned seed) {
+Simulation<Dim> periodic_gas(double e, double mu, double dt, int per_side, unsigned seed,
+                             int reorder_interval = 0) {
   SimulationBox<Dim> box;
   const double spacing = 1.02 * dp;
   box.length = DimTraits<Dim>::Vec::Constant(per_side * spacing);
   box.periodic.fill(true);
-  Simulation<Dim> sim(box, testing::one_species(e, mu), testing::config_with_dt(dt));
+  SimulationConfig config = testing::config_with_dt(dt);
+  config.reorder_interval = reorder_interval;
+  Simulation<Dim> sim(box, testing::one_species(e, mu), config);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const int n = Dim == 2 ? per_side * per_side : per_side * per_side * per_side;
@@ -120,6 +124,60 @@ TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
     worst = std::max(worst, (one.particles().v[i] - two.particles().v[i]).norm());
   EXPECT_LT(worst, 1e-10);  // speeds are ~0.1 m/s
   EXPECT_GT(one.contact_stats().n_contacts, 20u);
+}
+
+/// A pile on a plane wall under gravity tilted by 25 deg, box periodic along
+/// x (and z): long-lasting frictional contacts. A small skin rebuilds the
+/// neighbour list (and, with `reorder_interval`, sorts the particles) often.
+template <int Dim>
+Simulation<Dim> creeping_pile(int reorder_interval) {
+  typename DimTraits<Dim>::Vec length = DimTraits<Dim>::Vec::Constant(8 * dp);
+  SimulationConfig c = testing::config_with_dt(2e-6);
+  c.skin = 0.01 * dp;
+  c.reorder_interval = reorder_interval;
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(length), testing::one_species(0.5, 0.5), c);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int nz = Dim == 3 ? 7 : 1;
+  for (int k = 0; k < 7 * 5 * nz; ++k) {
+    typename DimTraits<Dim>::Vec x;
+    x[0] = (k % 7 + 0.5) * 1.12 * dp + 0.01 * dp * u(rng);
+    x[1] = (0.6 + (k / 7) % 5) * 1.12 * dp;
+    if constexpr (Dim == 3) x[2] = (k / 35 + 0.5) * 1.12 * dp;
+    sim.add_particle(x, DimTraits<Dim>::Vec::Zero(), dp, 0);
+  }
+  sim.add_wall(PlaneWall{1, 0.0, 1, 0});
+  sim.set_gravity(9.81, 0.0);
+  sim.run(15000);  // settle
+  sim.set_gravity(9.81, 25.0 * std::numbers::pi / 180.0);
+  return sim;
+}
+
+TYPED_TEST(Conservation, SpatialReorderingKeepsTrajectoriesAndContactHistory) {
+  constexpr int Dim = TypeParam::value;
+  Simulation<Dim> plain = creeping_pile<Dim>(0);
+  Simulation<Dim> sorted = creeping_pile<Dim>(1);
+  const long builds = sorted.neighbor_list().n_builds();
+  plain.run(3000);
+  sorted.run(3000);
+  const auto& a = plain.particles();
+  const auto& b = sorted.particles();
+  ASSERT_GT(sorted.neighbor_list().n_builds() - builds, 5);
+  ASSERT_GE(plain.contact_stats().n_contacts, a.size() * 9 / 10);  // lasting contacts
+  std::vector<std::size_t> where(b.size());
+  bool moved = false;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    where[b.id[k]] = k;
+    moved = moved || b.id[k] != k;
+  }
+  EXPECT_TRUE(moved);  // the order did change
+  double worst = 0.0, speed = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    worst = std::max(worst, (a.v[i] - b.v[where[i]]).norm());
+    speed = std::max(speed, a.v[i].norm());
+  }
+  EXPECT_GT(speed, 1e-3);  // it does flow
+  EXPECT_LT(worst, 1e-9 + 1e-8 * speed);
 }
 
 }  // namespace
