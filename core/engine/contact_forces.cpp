@@ -19,9 +19,10 @@ ContactForces<Dim>::ContactForces(const InteractionTable& table) : n_species_(ta
 
 template <int Dim>
 void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
-                                     std::size_t i_end, double dt, Vec* f_out, Omega* t_out,
-                                     ContactStats& st) const {
+                                     std::size_t i_end, double dt, std::vector<Remote>& remote,
+                                     ContactStats& out) const {
   using Traits = DimTraits<Dim>;
+  ContactStats st;  // local: the threads' results share a cache line
   for (std::size_t i = i_begin; i < i_end; ++i) {
     const Vec xi = p.x[i];
     const Vec vi = p.v[i];
@@ -48,10 +49,14 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
       const HertzMindlinPair& c = coeff_[si + p.species[j]];
       const Vec force = c.force(overlap, nrm, v_rel, list.r_eff(e), list.m_eff(e), dt, spring);
       fi += force;
-      f_out[j] -= force;
       const Omega tn = Traits::cross(nrm, force);
       ti -= ri * tn;
-      t_out[j] -= rj * tn;
+      if (static_cast<std::size_t>(j) < i_end) {  // j > i: in this range unless beyond its end
+        p.f[j] -= force;
+        p.torque[j] -= rj * tn;
+      } else {
+        remote.push_back({j, Vec(-force), Omega(-rj * tn)});
+      }
       ++st.n_contacts;
       const double d_min = 2.0 * std::min(ri, rj);
       if (overlap > st.max_overlap * d_min) {
@@ -60,9 +65,10 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
         st.j = j;
       }
     }
-    f_out[i] += fi;
-    t_out[i] += ti;
+    p.f[i] += fi;
+    p.torque[i] += ti;
   }
+  out = st;
 }
 
 template <int Dim>
@@ -73,35 +79,38 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
   const int n_threads = threads_for(n);
   ContactStats stats;
   std::vector<ContactStats> per_thread(n_threads);
-  if (n_threads == 1) {
-    pair_forces(p, list, 0, n, dt, p.f.data(), p.torque.data(), per_thread[0]);
-  } else {
-    // Thread 0 adds into the particles' forces, thread k > 0 into buffer k;
-    // the particle range of each thread depends on n and the thread count only.
-    f_buf_.resize(n_threads);
-    t_buf_.resize(n_threads);
+  // Each thread takes a range of particles holding an equal share of the
+  // list entries (a function of the list and the thread count only) and adds
+  // straight into the forces of its own range; contributions to particles of
+  // a later range are queued and added after the pass, queue by queue in
+  // thread order: deterministic.
+  remote_.resize(n_threads);
+  std::vector<std::size_t> split(n_threads + 1, n);
+  split[0] = 0;
+  for (int t = 1; t < n_threads; ++t) {
+    const std::size_t target = list.n_entries() * t / n_threads;
+    std::size_t lo = split[t - 1], hi = n;  // first i with begin(i) >= target
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (list.begin(mid) < target) lo = mid + 1;
+      else hi = mid;
+    }
+    split[t] = lo;
+  }
 #pragma omp parallel num_threads(n_threads)
-    {
-      const int tid = omp_get_thread_num();
-      Vec* f_out = p.f.data();
-      Omega* t_out = p.torque.data();
-      if (tid > 0) {
-        f_buf_[tid].assign(n, Vec::Zero());
-        t_buf_[tid].assign(n, Traits::zero_omega());
-        f_out = f_buf_[tid].data();
-        t_out = t_buf_[tid].data();
-      }
-      const std::size_t b = n * tid / n_threads, e = n * (tid + 1) / n_threads;
+  {
+    const int tid = omp_get_thread_num();
+    const std::size_t b = split[tid], e = split[tid + 1];
+    remote_[tid].clear();
+    pair_forces(p, list, b, e, dt, remote_[tid], per_thread[tid]);
+    if (n_threads > 1) {
 #pragma omp barrier
-      pair_forces(p, list, b, e, dt, f_out, t_out, per_thread[tid]);
-#pragma omp barrier
-      // Sum the buffers in thread order: deterministic for a given thread count.
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i)
-        for (int k = 1; k < n_threads; ++k) {
-          p.f[i] += f_buf_[k][i];
-          p.torque[i] += t_buf_[k][i];
-        }
+      for (int k = 0; k < n_threads; ++k)
+        for (const Remote& r : remote_[k])
+          if (static_cast<std::size_t>(r.j) >= b && static_cast<std::size_t>(r.j) < e) {
+            p.f[r.j] += r.f;
+            p.torque[r.j] += r.t;
+          }
     }
   }
   for (int k = 0; k < n_threads; ++k) {

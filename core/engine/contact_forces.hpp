@@ -23,9 +23,10 @@ struct ContactStats {
 
 /** @brief Adds the contact forces and torques to `p.f` and `p.torque`.
  *
- * OpenMP over particles: thread 0 sums into the particles' forces, every
- * other thread into its own buffer; the buffers are added in thread order,
- * so the same input and thread count give bitwise identical forces. */
+ * OpenMP over fixed particle ranges: each thread adds into the forces of
+ * its own range and queues its contributions to later ranges, which are
+ * added after the pass in thread order; so the same input and thread count
+ * give bitwise identical forces. */
 template <int Dim>
 class ContactForces {
  public:
@@ -56,14 +57,20 @@ class ContactForces {
   const HertzMindlinPair& coefficients(int a, int b) const { return coeff_[a * n_species_ + b]; }
 
  private:
-  /// Pair forces of particles [i_begin, i_end), added into f_out / t_out.
+  /// A contribution to a particle beyond the range of the thread computing it.
+  struct Remote {
+    int j;
+    Vec f;
+    Omega t;
+  };
+  /// Pair forces of particles [i_begin, i_end): added into p.f / p.torque
+  /// for particles of that range, queued in `remote` for the others.
   void pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
-                   std::size_t i_end, double dt, Vec* f_out, Omega* t_out, ContactStats& st) const;
+                   std::size_t i_end, double dt, std::vector<Remote>& remote, ContactStats& st) const;
 
   int n_species_;
   std::vector<HertzMindlinPair> coeff_;
-  std::vector<std::vector<Vec>> f_buf_;
-  std::vector<std::vector<typename DimTraits<Dim>::Omega>> t_buf_;
+  std::vector<std::vector<Remote>> remote_;  ///< per thread
   std::vector<std::vector<Vec>> wall_xi_;  ///< per wall, per particle
 };
 
