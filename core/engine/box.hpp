@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/geometry/dim_traits.hpp"
+#include "core/geometry/periodic_box.hpp"
 
 namespace dem {
 
@@ -22,12 +23,7 @@ struct SimulationBox {
   /** Wraps periodic coordinates of `x` into the box. */
   void wrap(Vec& x) const {
     for (int a = 0; a < Dim; ++a)
-      if (periodic[a]) {
-        double u = std::fmod(x[a] - lower[a], length[a]);
-        if (u < 0.0) u += length[a];
-        if (u >= length[a]) u -= length[a];
-        x[a] = lower[a] + u;
-      }
+      if (periodic[a]) x[a] = lower[a] + PeriodicBox<Dim>::wrap(x[a] - lower[a], length[a]);
   }
 
   /** A chute box: periodic along the lateral axes, open along y. */

@@ -198,8 +198,10 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
         ++fill[f.i];
       }
   }
-  // Per particle: sort by neighbour index, drop duplicates, compact.
-  std::size_t write = 0;
+  // Per particle: sort by neighbour index and count the distinct ones
+  // (in parallel), then compact in order.
+  std::vector<std::size_t> kept(n + 1, 0);
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t b = offsets_[i], e = offsets_[i + 1];
     for (std::size_t a = b + 1; a < e; ++a)
@@ -207,7 +209,24 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
         std::swap(j_[c - 1], j_[c]);
         std::swap(image_[c - 1], image_[c]);
       }
+    std::size_t k = 0;
+    for (std::size_t a = b; a < e; ++a) k += (a == b || j_[a] != j_[a - 1]) ? 1 : 0;
+    kept[i + 1] = k;
+  }
+  std::size_t write = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t b = offsets_[i], e = offsets_[i + 1];
     offsets_[i] = write;
+    if (kept[i + 1] == e - b) {  // no duplicates (the usual case): move the block
+      if (write != b)
+        for (std::size_t a = b; a < e; ++a, ++write) {
+          j_[write] = j_[a];
+          image_[write] = image_[a];
+        }
+      else
+        write = e;
+      continue;
+    }
     for (std::size_t a = b; a < e; ++a)
       if (a == b || j_[a] != j_[a - 1]) {
         j_[write] = j_[a];

@@ -15,6 +15,10 @@ namespace dem {
  *  that of a sphere of the same diameter. */
 enum class Inertia { sphere, disc };
 
+/** @brief Mass of a particle of diameter `d` and density `rho`: a sphere's, in
+ *  both dimensions. */
+inline double particle_mass(double d, double rho) { return rho * DimTraits<3>::particle_volume(d); }
+
 /** @brief Structure of arrays of positions, velocities, angular velocities,
  *  forces, torques and per-particle constants. Fixed particles (the base)
  *  have zero inverse mass and inertia: they never move but take part in
@@ -48,7 +52,7 @@ struct Particles {
   std::size_t add(const Vec& position, const Vec& velocity, double d, double rho, int s,
                   bool is_fixed, Inertia inertia) {
     const double r = d / 2.0;
-    const double m = rho * std::numbers::pi * d * d * d / 6.0;
+    const double m = particle_mass(d, rho);
     const double kappa = inertia == Inertia::disc ? 0.5 : 0.4;
     x.push_back(position);
     v.push_back(is_fixed ? Vec::Zero() : velocity);
@@ -65,8 +69,7 @@ struct Particles {
   }
 
   double mass(std::size_t i, double rho) const {
-    const double d = 2.0 * radius[i];
-    return fixed[i] ? rho * std::numbers::pi * d * d * d / 6.0 : 1.0 / inv_mass[i];
+    return fixed[i] ? particle_mass(2.0 * radius[i], rho) : 1.0 / inv_mass[i];
   }
 };
 

@@ -171,7 +171,7 @@ std::vector<std::string> Simulation<Dim>::time_step_warnings() const {
   const double rayleigh = std::numbers::pi * r * std::sqrt(m.density / m.shear_modulus()) /
                           (0.1631 * nu + 0.8766);
   const HertzMindlinPair c = HertzMindlinPair::make(m, m, table_.pair(p_.species[k], p_.species[k]));
-  const double mass = m.density * std::numbers::pi * 8.0 * r * r * r / 6.0;
+  const double mass = particle_mass(2.0 * r, m.density);
   const double hertz = hertz_collision_time(mass / 2.0, r / 2.0, c.e_star, 1.0);
   std::ostringstream msg;
   if (config_.dt > 0.2 * rayleigh) {
