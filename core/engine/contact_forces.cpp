@@ -78,14 +78,16 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
   const std::size_t n = p.size();
   const int n_threads = threads_for(n);
   ContactStats stats;
-  std::vector<ContactStats> per_thread(n_threads);
+  auto& per_thread = per_thread_;  // members: no allocation per step
+  per_thread.assign(n_threads, ContactStats{});
   // Each thread takes a range of particles holding an equal share of the
   // list entries (a function of the list and the thread count only) and adds
   // straight into the forces of its own range; contributions to particles of
   // a later range are queued and added after the pass, queue by queue in
   // thread order: deterministic.
   remote_.resize(n_threads);
-  std::vector<std::size_t> split(n_threads + 1, n);
+  auto& split = split_;
+  split.assign(n_threads + 1, n);
   split[0] = 0;
   for (int t = 1; t < n_threads; ++t) {
     const std::size_t target = list.n_entries() * t / n_threads;

@@ -71,6 +71,8 @@ class ContactForces {
   int n_species_;
   std::vector<HertzMindlinPair> coeff_;
   std::vector<std::vector<Remote>> remote_;  ///< per thread
+  std::vector<ContactStats> per_thread_;
+  std::vector<std::size_t> split_;  ///< particle ranges of the threads
   std::vector<std::vector<Vec>> wall_xi_;  ///< per wall, per particle
 };
 
