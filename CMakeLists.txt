@@ -21,7 +21,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(OpenMP REQUIRED)
-# VTK is configured now; the XML writers are used by the base and chute outputs.
+# VTK's XML writers and readers: ParaView output of bases (core/io only).
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 set(DEM_WARNINGS -Wall -Wextra -Wpedantic)
@@ -62,10 +62,11 @@ add_library(dem_core STATIC
   core/bases/base_checks.cpp
   core/io/base_csv.cpp
   core/io/roughness_report.cpp
+  core/io/base_vtk.cpp
 )
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_core PUBLIC Eigen3::Eigen dem_dim2 dem_dim3 OpenMP::OpenMP_CXX
-                               PRIVATE nlohmann_json::nlohmann_json)
+                               PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 target_compile_definitions(dem_core PRIVATE DEM_DATA_DIR="${DEM_DATA_DIR}")
 target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
 

@@ -12,6 +12,7 @@
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/base_csv.hpp"
+#include "core/io/base_vtk.hpp"
 #include "core/io/roughness_report.hpp"
 
 namespace po = boost::program_options;
@@ -54,6 +55,9 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   add("thresholds", po::value(&thresholds_file),
       "slip-class thresholds (JSON; default data/slip_thresholds.json)");
   add("json", "print one JSON object instead of the readable report");
+  add("vtk", po::value<std::string>(),
+      Dim == 3 ? "write the particles to FILE.vtp and the voids to FILE_voids.vtp (ParaView)"
+               : "write the particles to FILE.vtp (ParaView)");
 
   po::variables_map vm;
   if (!parse_options(opts, args, vm)) return 0;
@@ -106,6 +110,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   options.critical.delta = delta;
   options.substrate = parse_substrate(substrate);
   options.layer_tolerance = tolerance;
+  options.keep_voids = vm.count("vtk") > 0;
   if (triangulation == "images") options.triangulation = Triangulation::images;
   else if (triangulation == "periodic") options.triangulation = Triangulation::periodic;
   else
@@ -116,6 +121,13 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   RoughnessReport<Dim> report = compute_roughness(base, d, options, thresholds);
   report.warnings = warnings;
   for (const auto& w : warnings) std::cerr << program << " roughness: warning: " << w << "\n";
+  if (vm.count("vtk")) {
+    std::string path = vm["vtk"].as<std::string>();
+    if (path.size() < 4 || path.substr(path.size() - 4) != ".vtp")
+      throw InputError("--vtk: the file name must end in .vtp, got '" + path + "'");
+    write_base_vtp(base, report, path);
+    if constexpr (Dim == 3) write_voids_vtp(base, report, path.substr(0, path.size() - 4) + "_voids.vtp");
+  }
   if (vm.count("json")) std::cout << roughness_json(report) << "\n";
   else write_roughness_text(std::cout, report);
   return 0;

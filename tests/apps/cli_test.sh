@@ -315,6 +315,22 @@ assert abs(r["lower"] - 0.5) <= 1e-12, r["lower"]
 assert abs(r["eta_optimal"] - math.pi / 8) <= 1e-9, r["eta_optimal"]
 '
 
+# --- ParaView output --------------------------------------------------------------
+
+expect_ok "dem3d roughness --vtk writes particles and voids" "$DEM3D" roughness --vtk "$WORK/ex.vtp"
+if [ -s "$WORK/ex.vtp" ] && [ -s "$WORK/ex_voids.vtp" ] && grep -q "Ra_mean" "$WORK/ex.vtp" \
+   && grep -q '"w"' "$WORK/ex_voids.vtp"; then
+  pass "the .vtp files exist and carry Ra_mean and w"
+else
+  fail "the .vtp files exist and carry Ra_mean and w" "missing file or array"
+fi
+expect_ok "dem2d roughness --vtk writes particles" "$DEM2D" roughness --vtk "$WORK/ex2.vtp"
+if [ -s "$WORK/ex2.vtp" ] && [ ! -e "$WORK/ex2_voids.vtp" ]; then pass "2D: one .vtp file"
+else fail "2D: one .vtp file" "expected ex2.vtp only"; fi
+expect_input_error "--vtk without .vtp" "--vtk|.vtp" "$DEM3D" roughness --vtk "$WORK/ex.txt"
+if [ ! -e "$WORK/ex.txt" ]; then pass "--vtk refused: nothing written"
+else fail "--vtk refused: nothing written" "ex.txt exists"; fi
+
 # --- Help ----------------------------------------------------------------------
 
 expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help

@@ -1,0 +1,142 @@
+#include "core/io/base_vtk.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/common/errors.hpp"
+
+namespace dem {
+
+namespace {
+
+/// Writes with VTK's XML writer to a temporary file, then renames it.
+void write_polydata(vtkPolyData* data, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(tmp.c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  if (writer->Write() != 1) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": VTK could not write the file");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": cannot rename the temporary file into place: " + ec.message());
+  }
+}
+
+vtkNew<vtkDoubleArray> double_array(const char* name, vtkIdType n) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfValues(n);
+  return a;
+}
+
+vtkNew<vtkIntArray> int_array(const char* name, vtkIdType n) {
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfValues(n);
+  return a;
+}
+
+}  // namespace
+
+template <int Dim>
+void write_base_vtp(const Base<Dim>& base, const RoughnessReport<Dim>& report,
+                    const std::string& path) {
+  const vtkIdType n = static_cast<vtkIdType>(base.n_particles());
+  // Mean capped local roughness of the voids each particle spans.
+  std::vector<double> sum(n, 0.0);
+  std::vector<int> count(n, 0);
+  for (const auto& layer : report.voids)
+    for (std::size_t v = 0; v < layer.voids.n_voids(); ++v)
+      for (int k : layer.voids.vertices[v]) {
+        sum[layer.particles[k]] += layer.roughness[v];
+        ++count[layer.particles[k]];
+      }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts;
+  auto diameter = double_array("diameter", n);
+  auto ra = double_array("Ra_mean", n);
+  auto layer = int_array("layer", n);
+  auto fixed = int_array("fixed", n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    const auto& c = base.particles[i].centre;
+    points->InsertNextPoint(c[0], c[1], Dim == 3 ? c[Dim - 1] : 0.0);
+    verts->InsertNextCell(1, &i);
+    diameter->SetValue(i, base.particles[i].diameter);
+    ra->SetValue(i, count[i] > 0 ? sum[i] / count[i] : 0.0);
+    layer->SetValue(i, i < static_cast<vtkIdType>(report.particle_layer.size())
+                           ? report.particle_layer[i] + 2
+                           : 0);
+    fixed->SetValue(i, 1);
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetVerts(verts);
+  data->GetPointData()->AddArray(diameter);
+  data->GetPointData()->AddArray(layer);
+  data->GetPointData()->AddArray(fixed);
+  data->GetPointData()->AddArray(ra);
+  write_polydata(data, path);
+}
+
+void write_voids_vtp(const Base<3>& base, const RoughnessReport<3>& report, const std::string& path) {
+  vtkIdType n_voids = 0;
+  for (const auto& layer : report.voids) n_voids += static_cast<vtkIdType>(layer.voids.n_voids());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> triangles;
+  auto ra = double_array("Ra", n_voids);
+  auto w = double_array("w", n_voids);
+  auto area = double_array("area", n_voids);
+  auto layer_id = int_array("layer", n_voids);
+  vtkIdType cell = 0;
+  for (std::size_t j = 0; j < report.voids.size(); ++j) {
+    const auto& layer = report.voids[j];
+    for (std::size_t v = 0; v < layer.voids.n_voids(); ++v, ++cell) {
+      // Vertices unwrapped to the periodic image nearest the first one.
+      const auto& first = base.particles[layer.particles[layer.voids.vertices[v][0]]].centre;
+      vtkIdType ids[3];
+      for (int k = 0; k < 3; ++k) {
+        Eigen::Vector3d c = base.particles[layer.particles[layer.voids.vertices[v][k]]].centre;
+        c[0] = first[0] + base.box.minimum_image(c[0] - first[0], 0);
+        c[2] = first[2] + base.box.minimum_image(c[2] - first[2], 1);
+        ids[k] = points->InsertNextPoint(c[0], c[1], c[2]);
+      }
+      triangles->InsertNextCell(3, ids);
+      ra->SetValue(cell, layer.roughness[v]);
+      w->SetValue(cell, layer.weight[v]);
+      area->SetValue(cell, layer.voids.size[v]);
+      layer_id->SetValue(cell, static_cast<int>(j) + 2);
+    }
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetPolys(triangles);
+  data->GetCellData()->AddArray(ra);
+  data->GetCellData()->AddArray(w);
+  data->GetCellData()->AddArray(area);
+  data->GetCellData()->AddArray(layer_id);
+  write_polydata(data, path);
+}
+
+template void write_base_vtp<2>(const Base<2>&, const RoughnessReport<2>&, const std::string&);
+template void write_base_vtp<3>(const Base<3>&, const RoughnessReport<3>&, const std::string&);
+
+}  // namespace dem

@@ -1,0 +1,107 @@
+/** @file
+ * @brief ParaView output read back with VTK's own XML reader.
+ */
+#include <gtest/gtest.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+
+#include "core/bases/lattice.hpp"
+#include "core/io/base_vtk.hpp"
+#include "core/roughness/roughness.hpp"
+#include "dims.hpp"
+
+namespace dem {
+namespace {
+
+using testing::DimNames;
+using testing::Dims;
+
+template <int Dim>
+RoughnessReport<Dim> report_of(const Base<Dim>& base) {
+  RoughnessOptions o;
+  o.phi = 1.0;
+  o.keep_voids = true;
+  return compute_roughness(base, 0.005, o, load_slip_thresholds(DEM_TEST_DATA_DIR "/slip_thresholds.json"));
+}
+
+vtkSmartPointer<vtkPolyData> read(const std::string& path) {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+template <class D>
+class BaseVtk : public ::testing::Test {};
+TYPED_TEST_SUITE(BaseVtk, Dims, DimNames);
+
+TYPED_TEST(BaseVtk, ParticlesReadBackWithTheirArrays) {
+  constexpr int Dim = TypeParam::value;
+  const Base<Dim> base = example_base<Dim>();
+  const auto report = report_of(base);
+  const std::string path = ::testing::TempDir() + "/base_" + std::to_string(Dim) + ".vtp";
+  write_base_vtp(base, report, path);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  auto data = read(path);
+  ASSERT_EQ(data->GetNumberOfPoints(), static_cast<vtkIdType>(base.n_particles()));
+  EXPECT_EQ(data->GetNumberOfVerts(), static_cast<vtkIdType>(base.n_particles()));
+  auto* diameter = data->GetPointData()->GetArray("diameter");
+  auto* layer = data->GetPointData()->GetArray("layer");
+  auto* fixed = data->GetPointData()->GetArray("fixed");
+  auto* ra = data->GetPointData()->GetArray("Ra_mean");
+  ASSERT_TRUE(diameter && layer && fixed && ra);
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i) {
+    double x[3];
+    data->GetPoint(i, x);
+    const auto& c = base.particles[i].centre;
+    EXPECT_DOUBLE_EQ(x[0], c[0]);
+    EXPECT_DOUBLE_EQ(x[1], c[1]);
+    EXPECT_DOUBLE_EQ(x[2], Dim == 3 ? c[Dim - 1] : 0.0);
+    EXPECT_DOUBLE_EQ(diameter->GetTuple1(i), 0.005);
+    EXPECT_EQ(layer->GetTuple1(i), c[1] > 0.005 ? 3 : 2);
+    EXPECT_EQ(fixed->GetTuple1(i), 1);
+    // The example's layers are regular: every void of a layer has its R_aij.
+    const int j = c[1] > 0.005 ? 2 : 1;
+    EXPECT_NEAR(ra->GetTuple1(i), report.layers[j].ra_mean, 1e-12);
+  }
+}
+
+TEST(BaseVtk3D, VoidsReadBackWithRoughnessAndWeight) {
+  const Base<3> base = example_base<3>();
+  const auto report = report_of(base);
+  const std::string path = ::testing::TempDir() + "/voids.vtp";
+  write_voids_vtp(base, report, path);
+  auto data = read(path);
+  const std::size_t n_voids = report.layers[1].n_voids + report.layers[2].n_voids;
+  ASSERT_EQ(data->GetNumberOfPolys(), static_cast<vtkIdType>(n_voids));
+  auto* ra = data->GetCellData()->GetArray("Ra");
+  auto* w = data->GetCellData()->GetArray("w");
+  auto* area = data->GetCellData()->GetArray("area");
+  auto* layer = data->GetCellData()->GetArray("layer");
+  ASSERT_TRUE(ra && w && area && layer);
+  double total = 0.0;
+  for (vtkIdType c = 0; c < data->GetNumberOfPolys(); ++c) {
+    const int j = static_cast<int>(layer->GetTuple1(c)) - 1;  // index into report.layers
+    EXPECT_NEAR(ra->GetTuple1(c), report.layers[j].ra_mean, 1e-12);
+    EXPECT_NEAR(w->GetTuple1(c), report.layers[j].w, 1e-12);
+    total += area->GetTuple1(c);
+  }
+  // The voids of each of the two layers tile the base once.
+  EXPECT_NEAR(total, 2.0 * base.box.lateral_measure(), 1e-9 * base.box.lateral_measure());
+  // Unwrapped triangles: no edge longer than the widest void.
+  for (vtkIdType p = 0; p + 1 < data->GetNumberOfPoints(); p += 3) {
+    double a[3], b[3];
+    data->GetPoint(p, a);
+    data->GetPoint(p + 1, b);
+    EXPECT_LT(std::hypot(a[0] - b[0], a[2] - b[2]), 2.0 * 0.005);
+  }
+}
+
+}  // namespace
+}  // namespace dem
