@@ -57,6 +57,29 @@ TYPED_TEST(ContactLaw, HeadOnRestitutionIsTheOneAskedFor) {
     }
 }
 
+TYPED_TEST(ContactLaw, WallRestitutionIsTheWallPairs) {
+  constexpr int Dim = TypeParam::value;
+  // Species 0 the particle, 1 the wall: the wall's pair has its own e.
+  for (double e : {0.2, 0.7})
+    for (double v : {0.05, 0.5}) {
+      InteractionTable table(2);
+      PairProperties wall_pair;
+      wall_pair.restitution = e;
+      table.set_pair(0, 1, wall_pair);
+      Simulation<Dim> sim(SimulationBox<Dim>{}, table, testing::config_with_dt(testing::fine_dt(v)));
+      sim.add_particle(vec<Dim>(0.0, 0.501 * dp), vec<Dim>(0.0, -v), dp, 0);
+      sim.add_wall(PlaneWall{1, 0.0, 1, 1});
+      bool touched = false;
+      for (long s = 0; s < 200000; ++s) {
+        sim.step();
+        const bool contact = sim.particles().x[0][1] < 0.5 * dp;
+        touched = touched || contact;
+        if (touched && !contact) break;
+      }
+      EXPECT_NEAR(sim.particles().v[0][1] / v, e, 0.02 * e) << "e " << e << " v " << v;
+    }
+}
+
 TYPED_TEST(ContactLaw, ElasticContactLastsTheHertzTime) {
   constexpr int Dim = TypeParam::value;
   const Material m;
