@@ -57,6 +57,19 @@ TYPED_TEST(ContactLaw, HeadOnRestitutionIsTheOneAskedFor) {
     }
 }
 
+/// Steps particle 0 through one impact on the plane y = 0, until it leaves.
+template <int Dim>
+void run_one_wall_impact(Simulation<Dim>& sim) {
+  bool touched = false;
+  for (long s = 0; s < 200000; ++s) {
+    sim.step();
+    const bool contact = sim.particles().x[0][1] < 0.5 * dp;
+    touched = touched || contact;
+    if (touched && !contact) return;
+  }
+  FAIL() << "the particle did not leave the wall";
+}
+
 TYPED_TEST(ContactLaw, WallRestitutionIsTheWallPairs) {
   constexpr int Dim = TypeParam::value;
   // Species 0 the particle, 1 the wall: the wall's pair has its own e.
@@ -69,13 +82,7 @@ TYPED_TEST(ContactLaw, WallRestitutionIsTheWallPairs) {
       Simulation<Dim> sim(SimulationBox<Dim>{}, table, testing::config_with_dt(testing::fine_dt(v)));
       sim.add_particle(vec<Dim>(0.0, 0.501 * dp), vec<Dim>(0.0, -v), dp, 0);
       sim.add_wall(PlaneWall{1, 0.0, 1, 1});
-      bool touched = false;
-      for (long s = 0; s < 200000; ++s) {
-        sim.step();
-        const bool contact = sim.particles().x[0][1] < 0.5 * dp;
-        touched = touched || contact;
-        if (touched && !contact) break;
-      }
+      run_one_wall_impact(sim);
       EXPECT_NEAR(sim.particles().v[0][1] / v, e, 0.02 * e) << "e " << e << " v " << v;
     }
 }
@@ -153,13 +160,7 @@ Rebound<Dim> oblique_impact(double vt, double vn, double mu, double dt_fraction 
   Simulation<Dim> sim(SimulationBox<Dim>{}, testing::one_species(1.0, mu), testing::config_with_dt(dt));
   sim.add_particle(vec<Dim>(0.0, 0.51 * dp), vec<Dim>(vt, -vn), dp, 0);
   sim.add_wall(PlaneWall{1, 0.0, 1, 0});
-  bool touched = false;
-  for (long s = 0; s < 200000; ++s) {
-    sim.step();
-    const bool contact = sim.particles().x[0][1] < 0.5 * dp;
-    touched = touched || contact;
-    if (touched && !contact) break;
-  }
+  run_one_wall_impact(sim);
   const auto& p = sim.particles();
   double omega_z;
   if constexpr (Dim == 2) omega_z = p.w[0];
