@@ -12,6 +12,7 @@ add_executable(dem_tests
   core/engine/contact_law_test.cpp
   core/engine/conservation_test.cpp
   core/engine/boundaries_test.cpp
+  core/chute/sample_test.cpp
   dim2/critical_length_test.cpp
   dim3/delaunay_voids_test.cpp
 )
