@@ -60,9 +60,14 @@ add_library(dem_core STATIC
   core/engine/simulation.cpp
   core/bases/lattice.cpp
   core/bases/base_checks.cpp
+  core/bases/random_layer.cpp
+  core/bases/poured.cpp
+  core/bases/generate.cpp
+  core/bases/design.cpp
   core/io/base_csv.cpp
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp
+  core/io/base_report.cpp
   core/chute/sample.cpp
 )
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -72,7 +77,7 @@ target_compile_definitions(dem_core PRIVATE DEM_DATA_DIR="${DEM_DATA_DIR}")
 target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
 
 # --- Applications: one core, instantiated twice --------------------------------
-add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp)
+add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp apps/cli_base.cpp)
 target_link_libraries(dem_apps PUBLIC dem_core PRIVATE Boost::program_options)
 target_compile_options(dem_apps PRIVATE ${DEM_WARNINGS})
 foreach(dim 2 3)

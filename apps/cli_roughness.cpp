@@ -4,6 +4,7 @@
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "apps/cli_parse.hpp"
@@ -93,13 +94,15 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   set_length("box-x", 0, box_x);
   if constexpr (Dim == 3) set_length("box-z", 1, box_z);
 
-  const double d = check_base(base, vm.count("mean-diameter") > 0, warnings);
+  // The flat base (no particle, only the plane) has R_a = 0 for any flow.
+  const double d = base.particles.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                          : check_base(base, vm.count("mean-diameter") > 0, warnings);
 
   RoughnessOptions options;
   if (vm.count("phi") && vm.count("dp")) throw InputError("give --phi or --dp, not both");
   if (vm.count("dp")) {
     if (!(dp > 0.0)) throw InputError("--dp must be positive");
-    options.phi = dp / d;
+    options.phi = base.particles.empty() ? 1.0 : dp / d;
   } else if (vm.count("phi")) {
     options.phi = phi;
   } else if (vm.count("input")) {

@@ -17,6 +17,8 @@ template <int Dim>
 int roughness_command(const std::string& program, const std::vector<std::string>& args);
 template <int Dim>
 int bounds_command(const std::string& program, const std::vector<std::string>& args);
+template <int Dim>
+int base_command(const std::string& program, const std::vector<std::string>& args);
 
 extern template int run<2>(int, char**);
 extern template int run<3>(int, char**);
@@ -24,5 +26,7 @@ extern template int roughness_command<2>(const std::string&, const std::vector<s
 extern template int roughness_command<3>(const std::string&, const std::vector<std::string>&);
 extern template int bounds_command<2>(const std::string&, const std::vector<std::string>&);
 extern template int bounds_command<3>(const std::string&, const std::vector<std::string>&);
+extern template int base_command<2>(const std::string&, const std::vector<std::string>&);
+extern template int base_command<3>(const std::string&, const std::vector<std::string>&);
 
 }  // namespace dem::apps

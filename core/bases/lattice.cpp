@@ -1,6 +1,8 @@
 #include "core/bases/lattice.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -69,6 +71,95 @@ Base<2> staggered_rows(double d, double delta, int n) {
   base.origin = "staggered rows, delta = " + std::to_string(delta);
   return base;
 }
+
+LatticeFit fit_triangular_lattice(double d, double area_per_particle, DimTraits<3>::Lateral box,
+                                  HexOrientation o) {
+  const int a_axis = o == HexOrientation::streamwise ? 0 : 1;
+  const int b_axis = 1 - a_axis;
+  const double side = std::sqrt(2.0 * area_per_particle / std::numbers::sqrt3);
+  const double ideal = std::numbers::sqrt3 / 2.0;  // row gap / spacing of an equilateral lattice
+  LatticeFit best;
+  best.score = std::numeric_limits<double>::infinity();
+  const int max_rows = static_cast<int>(2.0 * box[a_axis] / (ideal * side)) + 2;
+  const int max_per = static_cast<int>(2.0 * box[b_axis] / side) + 2;
+  for (int rows = 2; rows <= max_rows; rows += 2)
+    for (int per = 1; per <= max_per; ++per) {
+      const double gap = box[a_axis] / rows, along = box[b_axis] / per;
+      const double distortion = std::abs(gap / along / ideal - 1.0);
+      const double nearest = std::min(along, std::hypot(gap, along / 2.0));
+      if (distortion > 0.15 || nearest < d * (1.0 - 1e-12)) continue;
+      const double score = std::abs(gap * along / area_per_particle - 1.0) + 0.01 * distortion;
+      if (score < best.score) best = {rows, per, score};
+    }
+  return best;
+}
+
+Base<3> fitted_triangular_layer(double d, double area_per_particle, DimTraits<3>::Lateral box,
+                                HexOrientation o, DimTraits<3>::Lateral origin, double height) {
+  const int a_axis = o == HexOrientation::streamwise ? 0 : 1;
+  const int b_axis = 1 - a_axis;
+  const LatticeFit fit = fit_triangular_lattice(d, area_per_particle, box, o);
+  if (fit.n_rows == 0)
+    throw InputError("no triangular lattice of " + std::to_string(area_per_particle / (d * d)) +
+                     " d^2 per particle fits the box");
+  const int best_rows = fit.n_rows, best_per = fit.n_per_row;
+  Base<3> base = hexagonal_layer(d, d, best_rows, best_per, o, {0.0, 0.0}, height);
+  const double gap = box[a_axis] / best_rows, along = box[b_axis] / best_per;
+  for (int r = 0, i = 0; r < best_rows; ++r)
+    for (int k = 0; k < best_per; ++k, ++i) {
+      DimTraits<3>::Lateral p;
+      p[a_axis] = origin[a_axis] + r * gap;
+      p[b_axis] = origin[b_axis] + (k + (r % 2 == 1 ? 0.5 : 0.0)) * along;
+      base.particles[i].centre[0] = PeriodicBox<3>::wrap(p[0], box[0]);
+      base.particles[i].centre[2] = PeriodicBox<3>::wrap(p[1], box[1]);
+    }
+  base.box.length = box;
+  base.origin = "fitted triangular layer";
+  return base;
+}
+
+template <int Dim>
+void add_resting(Base<Dim>& base, const std::vector<typename DimTraits<Dim>::Lateral>& positions,
+                 double d, double wall, int label) {
+  constexpr int y = DimTraits<Dim>::vertical_axis;
+  const std::size_t n_below = base.particles.size();
+  for (const auto& q : positions) {
+    double height = wall + d / 2.0;
+    for (std::size_t j = 0; j < n_below; ++j) {
+      const auto& p = base.particles[j];
+      double r2 = 0.0;
+      for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
+        const double dx =
+            base.box.minimum_image(q[k] - p.centre[DimTraits<Dim>::lateral_axes[k]], k);
+        r2 += dx * dx;
+      }
+      const double contact = (d + p.diameter) / 2.0;
+      if (r2 < contact * contact)
+        height = std::max(height, p.centre[y] + std::sqrt(contact * contact - r2));
+    }
+    BaseParticle<Dim> b;
+    for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
+      b.centre[DimTraits<Dim>::lateral_axes[k]] = PeriodicBox<Dim>::wrap(q[k], base.box.length[k]);
+    b.centre[y] = height;
+    b.diameter = d;
+    b.label = label;
+    base.particles.push_back(b);
+  }
+}
+
+template <int Dim>
+void set_top(Base<Dim>& base, double top) {
+  const double shift = top - base.top_height();
+  for (auto& p : base.particles) p.centre[DimTraits<Dim>::vertical_axis] += shift;
+  base.wall = base.wall_height() + (base.wall ? shift : 0.0);
+}
+
+template void add_resting<2>(Base<2>&, const std::vector<DimTraits<2>::Lateral>&, double, double,
+                             int);
+template void add_resting<3>(Base<3>&, const std::vector<DimTraits<3>::Lateral>&, double, double,
+                             int);
+template void set_top<2>(Base<2>&, double);
+template void set_top<3>(Base<3>&, double);
 
 template <>
 Base<3> example_base<3>() {

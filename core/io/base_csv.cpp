@@ -86,6 +86,12 @@ BaseFile<Dim> read_base_csv(const std::string& path) {
       std::istringstream words{std::string(line.substr(1))};
       std::string word;
       words >> word;
+      if (word == "wall") {
+        std::string tok, extra;
+        if (!(words >> tok) || (words >> extra)) at.fail("'# wall' needs one height (y of the flat plane)");
+        file.base.wall = parse_number(tok, "wall", at);
+        continue;
+      }
       if (word != "box") continue;  // an ordinary comment
       std::vector<double> lengths;
       std::string tok;
@@ -149,7 +155,8 @@ BaseFile<Dim> read_base_csv(const std::string& path) {
   if (in.bad()) throw IoError(path + ": read error");
   if (!have_header) throw InputError(path + ": no header row (expected " +
                                      std::string(Dim == 2 ? "x,y,d[,layer]" : "x,y,z,d[,layer]") + ")");
-  if (file.base.particles.empty()) throw InputError(path + ": no particles after the header");
+  if (file.base.particles.empty() && !file.base.wall)
+    throw InputError(path + ": no particles after the header (a flat base needs a '# wall Y' line)");
   return file;
 }
 
@@ -159,6 +166,7 @@ void write_base_csv(const Base<Dim>& base, const std::string& path) {
     out << std::setprecision(17);
     out << "# " << base.origin << "\n# box";
     for (int k = 0; k < Dim - 1; ++k) out << ' ' << base.box.length[k];
+    if (base.wall) out << "\n# wall " << *base.wall;
     out << '\n' << (Dim == 2 ? "x,y,d" : "x,y,z,d") << (base.has_labels() ? ",layer" : "") << '\n';
     for (const auto& p : base.particles) {
       for (int a = 0; a < Dim; ++a) out << p.centre[a] << ',';

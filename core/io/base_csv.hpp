@@ -4,7 +4,9 @@
  *  or `x,y,d[,layer]` (2D) in any order, SI units, y vertical.
  *
  * Lines starting with `#` are comments; `# box L W` (3D) or `# box L` (2D)
- * gives the periodic box lengths. Blank lines are ignored.
+ * gives the periodic box lengths, `# wall Y` the height of the flat plane
+ * under the base (optional; a file with no particle must give it: the flat
+ * base of Set 9). Blank lines are ignored.
  */
 #include <string>
 

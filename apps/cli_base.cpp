@@ -1,0 +1,142 @@
+/** @file
+ * @brief `base`: generates a base of Table I (or designs one for a target
+ *  R_a), reports its geometry and roughness, writes it as CSV and VTK.
+ */
+#include <boost/program_options.hpp>
+#include <iostream>
+#include <omp.h>
+#include <optional>
+#include <sstream>
+
+#include "apps/cli_parse.hpp"
+#include "apps/run.hpp"
+#include "core/bases/design.hpp"
+#include "core/bases/generate.hpp"
+#include "core/common/errors.hpp"
+#include "core/io/base_csv.hpp"
+#include "core/io/base_report.hpp"
+#include "core/io/base_vtk.hpp"
+
+namespace po = boost::program_options;
+
+namespace dem::apps {
+
+namespace {
+
+std::string ends_with_or_fail(const std::string& path, const std::string& ext, const char* option) {
+  if (path.size() < ext.size() || path.compare(path.size() - ext.size(), ext.size(), ext) != 0)
+    throw InputError(std::string("--") + option + ": the file name must end in " + ext + ", got '" + path + "'");
+  return path;
+}
+
+}  // namespace
+
+template <int Dim>
+int base_command(const std::string& program, const std::vector<std::string>& args) {
+  BaseRequest r;
+  std::string type, orientation = "streamwise", out_csv, out_vtk, thresholds_file, target;
+  int threads = 0;
+  po::options_description opts(program + " base: generate a base of the paper's Table I, "
+                                         "report its H_b, eta and R_a, write it for the engine and ParaView");
+  auto add = opts.add_options();
+  add("help,h", "this help");
+  add("type", po::value(&type),
+      Dim == 3 ? "poured|layer|two-layer|hex|optimal|flat (README: Table I)"
+               : "line|staggered|arcs|optimal|poured|flat (README: Table I)");
+  add("phi", po::value(&r.phi)->default_value(r.phi), "size ratio Phi = d_p/d");
+  add("d", po::value(&r.d), "base particle diameter d, m (default d_p/Phi with the paper's d_p = 5 mm)");
+  add("box-x", po::value(&r.box_x), "box length L along x, m (default 30 d_p)");
+  if constexpr (Dim == 3) add("box-z", po::value(&r.box_z), "box width W along z, m (default 10 d_p)");
+  add("hb", po::value(&r.hb)->default_value(r.hb), "poured: base thickness H_b/d, wall at y = -H_b");
+  if constexpr (Dim == 3) {
+    add("eta", po::value(&r.eta)->default_value(r.eta),
+        "layer: packing density eta; two-layer: eta_s of the upper layer");
+    add("orientation", po::value(&orientation)->default_value(orientation),
+        "hex, optimal: streamwise (Fig. 2g) | spanwise (Fig. 2h)");
+    add("mc-sweeps", po::value(&r.mc_sweeps)->default_value(r.mc_sweeps),
+        "layer: hard-disc Monte Carlo sweeps that randomise the layer");
+  }
+  add("eps", po::value(&r.eps)->default_value(r.eps),
+      Dim == 3 ? "hex: spacing eps (L_ij = (1 + eps) d)" : "line, arcs: spacing eps (L_ij = (1 + eps) d)");
+  if constexpr (Dim == 2)
+    add("delta", po::value(&r.delta)->default_value(r.delta),
+        "staggered: thickness delta*d (1..1.866); arcs: height delta*d (0..1]");
+  add("layers", po::value(&r.layers)->default_value(r.layers),
+      Dim == 3 ? "hex, optimal: 1 on the flat plane, 2 resting on a dense layer"
+               : "line, optimal: 1 on the flat plane, 2 resting on a dense line");
+  add("seed", po::value(&r.seed)->default_value(r.seed), "random types: seed");
+  add("target-ra", po::value(&target),
+      "design mode: a wanted R_a, or 'optimal' (the roughest base at this Phi); replaces --type");
+  add("threads", po::value(&threads), "OpenMP threads (poured; default OMP_NUM_THREADS)");
+  add("out", po::value(&out_csv), "write the base to FILE.csv (x,y[,z],d,layer; '# box', '# wall')");
+  add("vtk", po::value(&out_vtk),
+      Dim == 3 ? "write the particles to FILE.vtp and the voids to FILE_voids.vtp (ParaView)"
+               : "write the particles to FILE.vtp (ParaView)");
+  add("thresholds", po::value(&thresholds_file), "slip-class thresholds (JSON; default data/slip_thresholds.json)");
+  add("json", "print one JSON object instead of the readable report");
+
+  po::variables_map vm;
+  if (!parse_options(opts, args, vm)) return 0;
+  if (vm.count("target-ra") && vm.count("type"))
+    throw InputError("give --type or --target-ra (the design mode chooses the type), not both");
+  if (!vm.count("target-ra") && !vm.count("type"))
+    throw InputError("give --type (" + std::string(Dim == 3 ? "poured|layer|two-layer|hex|optimal|flat"
+                                                            : "line|staggered|arcs|optimal|poured|flat") +
+                     ") or --target-ra");
+  if (orientation == "streamwise") r.orientation = HexOrientation::streamwise;
+  else if (orientation == "spanwise") r.orientation = HexOrientation::spanwise;
+  else throw InputError("--orientation: expected 'streamwise' or 'spanwise', got '" + orientation + "'");
+  if (vm.count("out")) ends_with_or_fail(out_csv, ".csv", "out");
+  if (vm.count("vtk")) ends_with_or_fail(out_vtk, ".vtp", "vtk");
+  if (vm.count("threads")) {
+    if (threads < 1) throw InputError("--threads must be at least 1");
+    omp_set_num_threads(threads);
+  }
+  const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
+
+  GeneratedBase<Dim> g;
+  RoughnessReport<Dim> report;
+  std::string design_json;
+  if (vm.count("target-ra")) {
+    std::optional<double> wanted;
+    if (target != "optimal") {
+      std::size_t used = 0;
+      try {
+        wanted = std::stod(target, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != target.size())
+        throw InputError("--target-ra: expected a number or 'optimal', got '" + target + "'");
+    }
+    Design<Dim> design = design_base<Dim>(r, wanted, thresholds);
+    g = std::move(design.base);
+    report = std::move(design.report);
+    g.notes.insert(g.notes.begin(), "design: " + design.message);
+    std::ostringstream j;
+    j << "{\"design\": {\"target\": " << (wanted ? std::to_string(*wanted) : std::string("\"optimal\""))
+      << ", \"reached\": " << (design.reached ? "true" : "false") << ", \"tolerance\": " << design.tolerance
+      << ", \"largest\": " << design.largest << ", \"evaluations\": " << design.evaluations << "}}";
+    design_json = j.str();
+    if (!design.reached) std::cerr << program << " base: warning: " << design.message << "\n";
+  } else {
+    r.type = parse_base_type<Dim>(type);
+    g = generate_base<Dim>(r);
+  }
+  report = measure_base(g, thresholds, vm.count("vtk") > 0);
+  if (vm.count("out")) write_base_csv(g.base, out_csv);
+  if (vm.count("vtk")) {
+    write_base_vtp(g.base, report, out_vtk);
+    if constexpr (Dim == 3)
+      if (!g.base.particles.empty())
+        write_voids_vtp(g.base, report, out_vtk.substr(0, out_vtk.size() - 4) + "_voids.vtp");
+  }
+  if (vm.count("json")) std::cout << base_json(g, report, design_json) << "\n";
+  else write_base_text(std::cout, g, report);
+  return 0;
+}
+
+template int base_command<2>(const std::string&, const std::vector<std::string>&);
+template int base_command<3>(const std::string&, const std::vector<std::string>&);
+
+}  // namespace dem::apps

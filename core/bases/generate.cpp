@@ -1,0 +1,338 @@
+#include "core/bases/generate.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "core/bases/poured.hpp"
+#include "core/bases/random_layer.hpp"
+#include "core/common/errors.hpp"
+#include "core/roughness/bounds.hpp"
+#include "dim2/critical_length.hpp"
+
+namespace dem {
+
+namespace {
+
+struct TypeName {
+  BaseType type;
+  const char* name;
+  int dims;  ///< 2, 3, or 5 for both
+};
+constexpr TypeName type_names[] = {
+    {BaseType::poured, "poured", 5},   {BaseType::layer, "layer", 3},
+    {BaseType::two_layer, "two-layer", 3}, {BaseType::hex, "hex", 3},
+    {BaseType::optimal, "optimal", 5}, {BaseType::flat, "flat", 5},
+    {BaseType::line, "line", 2},       {BaseType::staggered, "staggered", 2},
+    {BaseType::arcs, "arcs", 2},
+};
+bool valid_in(const TypeName& t, int dim) { return t.dims == 5 || t.dims == dim; }
+
+std::string number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+/** The requested box, defaulting to the paper's 30 d_p x 10 d_p. */
+template <int Dim>
+typename DimTraits<Dim>::Lateral requested_box(const BaseRequest& r) {
+  typename DimTraits<Dim>::Lateral box;
+  box[0] = r.box_x > 0.0 ? r.box_x : 30.0 * r.flow_diameter();
+  if constexpr (Dim == 3) box[1] = r.box_z > 0.0 ? r.box_z : 10.0 * r.flow_diameter();
+  return box;
+}
+
+template <int Dim>
+void note_box(GeneratedBase<Dim>& g, const typename DimTraits<Dim>::Lateral& wanted) {
+  const auto& got = g.base.box.length;
+  if (((got - wanted).array().abs() <= 1e-9 * wanted.array()).all()) return;
+  std::ostringstream s;
+  s << "box adjusted to the lattice:";
+  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) s << ' ' << got[k];
+  s << " m (requested";
+  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) s << ' ' << wanted[k];
+  s << " m)";
+  g.notes.push_back(s.str());
+}
+
+/** A hexagonal layer of spacing `side` in the box closest to `box`, centroids at -d/2. */
+Base<3> hex_in_box(double d, double side, DimTraits<3>::Lateral box, HexOrientation o) {
+  const int across = o == HexOrientation::streamwise ? 0 : 1;
+  const int rows = std::max(2, 2 * static_cast<int>(std::lround(box[across] / (std::numbers::sqrt3 * side))));
+  const int per = std::max(1, static_cast<int>(std::lround(box[1 - across] / side)));
+  return hexagonal_layer(d, side, rows, per, o, {0.0, 0.0}, -d / 2.0);
+}
+
+/** Optimal side of a regular layer (Eq. 10: voids of area A_cr; dense below Phi_0). */
+template <int Dim>
+double optimal_side(double phi, double d) {
+  return (1.0 + roughness_bounds<Dim>(phi, Convention::geometric).optimal_spacing) * d;
+}
+
+/** Fig. 10b generalised: an optimal layer resting on a dense stream-wise
+ *  layer; the box (within 15 % of the request) chosen so that the optimal
+ *  lattice fits the dense one's period best. */
+Base<3> optimal_on_dense(double d, double side, DimTraits<3>::Lateral box, GeneratedBase<3>& g) {
+  const double area = std::numbers::sqrt3 / 2.0 * side * side;
+  const double row = std::numbers::sqrt3 / 2.0 * d;
+  double best = std::numeric_limits<double>::infinity();
+  int best_rows = 0, best_per = 0;
+  const int r0 = static_cast<int>(0.85 * box[0] / row), r1 = static_cast<int>(1.15 * box[0] / row) + 1;
+  const int p0 = static_cast<int>(0.85 * box[1] / d), p1 = static_cast<int>(1.15 * box[1] / d) + 1;
+  for (int r = std::max(2, r0 + r0 % 2); r <= std::max(2, r1); r += 2)
+    for (int p = std::max(1, p0); p <= std::max(1, p1); ++p) {
+      const DimTraits<3>::Lateral b(r * row, p * d);
+      const LatticeFit fit = fit_triangular_lattice(d, area, b, HexOrientation::spanwise);
+      const double score = fit.score + 0.02 * std::abs(std::log(b[0] * b[1] / (box[0] * box[1])));
+      if (score < best) best = score, best_rows = r, best_per = p;
+    }
+  if (best_rows == 0) throw InputError("optimal two-layer base: no lattice fits this box");
+  Base<3> base = hexagonal_layer(d, d, best_rows, best_per, HexOrientation::streamwise,
+                                 {0.0, 0.0}, -d / 2.0);
+  for (auto& p : base.particles) p.label = 0;
+  // The upper lattice starts in a pocket (rotated by 30 deg, as Fig. 10b).
+  const DimTraits<3>::Lateral pocket{std::numbers::sqrt3 / 6.0 * d, d / 2.0};
+  const Base<3> upper = fitted_triangular_layer(d, area, base.box.length, HexOrientation::spanwise,
+                                                pocket, 0.0);
+  std::vector<DimTraits<3>::Lateral> at;
+  for (const auto& p : upper.particles) at.emplace_back(p.centre[0], p.centre[2]);
+  add_resting(base, at, d, -d, 1);
+  const double got = base.box.length.prod() / static_cast<double>(upper.n_particles());
+  if (std::abs(got / area - 1.0) > 1e-6)
+    g.notes.push_back("optimal layer on the dense layer's period: area per particle " +
+                      number(got / (d * d)) + " d^2 (optimal " + number(area / (d * d)) + " d^2)");
+  return base;
+}
+
+/** Fig. 10d generalised: discs at the optimal spacing resting on a touching line. */
+Base<2> optimal_on_dense(double d, double spacing, DimTraits<2>::Lateral box, GeneratedBase<2>& g) {
+  double best = std::numeric_limits<double>::infinity();
+  int best_n = 0, best_up = 0;
+  const int n0 = std::max(1, static_cast<int>(0.85 * box[0] / d));
+  const int n1 = std::max(n0, static_cast<int>(1.15 * box[0] / d) + 1);
+  for (int n = n0; n <= n1; ++n) {
+    const int up = std::max(1, static_cast<int>(std::lround(n * d / spacing)));
+    if (n * d / up < d) continue;
+    const double score = std::abs(n * d / up / spacing - 1.0) + 0.02 * std::abs(std::log(n * d / box[0]));
+    if (score < best) best = score, best_n = n, best_up = up;
+  }
+  if (best_n == 0) throw InputError("optimal two-layer base: no spacing fits this box");
+  Base<2> base = disc_line(d, d, best_n, 0.0, -d / 2.0);
+  for (auto& p : base.particles) p.label = 0;
+  const double s = best_n * d / best_up;
+  std::vector<DimTraits<2>::Lateral> at;
+  for (int k = 0; k < best_up; ++k) at.emplace_back(d / 2.0 + k * s);
+  add_resting(base, at, d, -d, 1);
+  if (std::abs(s / spacing - 1.0) > 1e-6)
+    g.notes.push_back("upper spacing on the dense line's period: " + number(s / d) + " d (optimal " +
+                      number(spacing / d) + " d)");
+  return base;
+}
+
+}  // namespace
+
+std::string base_type_name(BaseType t) {
+  for (const auto& n : type_names)
+    if (n.type == t) return n.name;
+  return "?";
+}
+
+template <int Dim>
+BaseType parse_base_type(const std::string& name) {
+  std::string valid;
+  for (const auto& n : type_names) {
+    if (!valid_in(n, Dim)) continue;
+    if (name == n.name) return n.type;
+    if (!valid.empty()) valid += '|';
+    valid += n.name;
+  }
+  throw InputError("--type: unknown " + std::string(DimTraits<Dim>::name) + " base type '" + name +
+                   "' (expected " + valid + ")");
+}
+
+template <int Dim>
+void BaseRequest::validate() const {
+  bool known = false;
+  for (const auto& n : type_names) known = known || (n.type == type && valid_in(n, Dim));
+  if (!known)
+    throw InputError("--type " + base_type_name(type) + " is not a " + DimTraits<Dim>::name + " base type");
+  if (!(phi > 0.0) || !std::isfinite(phi))
+    throw InputError("--phi must be positive, got " + number(phi));
+  if (!(d >= 0.0) || !std::isfinite(d)) throw InputError("--d must be positive, got " + number(d));
+  const double dd = base_diameter();
+  for (auto [option, value] : {std::pair{"--box-x", box_x}, std::pair{"--box-z", box_z}}) {
+    if (Dim == 2 && std::string(option) == "--box-z") continue;
+    if (!(value >= 0.0) || !std::isfinite(value))
+      throw InputError(std::string(option) + " must be positive, got " + number(value));
+    if (value > 0.0 && value < dd)
+      throw InputError(std::string(option) + " " + number(value) +
+                       " m is smaller than a base particle (d = " + number(dd) + " m)");
+  }
+  switch (type) {
+    case BaseType::poured:
+      if (!(hb >= 1.0))
+        throw InputError("--hb must be at least 1 (H_b >= d: one particle layer), got " + number(hb));
+      if (!(hb <= 10.0)) throw InputError("--hb above 10 d is not a base, got " + number(hb));
+      break;
+    case BaseType::layer:
+    case BaseType::two_layer: {
+      const double close = std::numbers::pi / (3.0 * std::numbers::sqrt3);
+      if (!(eta > 0.0)) throw InputError("--eta must be positive, got " + number(eta));
+      if (!(eta <= close))
+        throw InputError("--eta " + number(eta) +
+                         " is above the close packing of a layer, pi/(3 sqrt 3) = 0.6046");
+      break;
+    }
+    case BaseType::hex:
+    case BaseType::line:
+      if (!(eps >= 0.0) || !std::isfinite(eps))
+        throw InputError("--eps must be >= 0 (spacing L_ij = (1 + eps) d), got " + number(eps));
+      break;
+    case BaseType::arcs:
+      if (!(eps >= 0.0) || !std::isfinite(eps)) throw InputError("--eps must be >= 0, got " + number(eps));
+      if (!(delta > 0.0 && delta <= 1.0))
+        throw InputError("--delta of arcs must lie in (0, 1] (height delta*d), got " + number(delta));
+      break;
+    case BaseType::staggered:
+      if (!(delta >= 1.0 && delta <= 1.0 + std::numbers::sqrt3 / 2.0))
+        throw InputError("--delta of a staggered layer must lie in [1, 1.866] (Eq. 16: up to close packing), got " +
+                         number(delta));
+      break;
+    case BaseType::optimal:
+      break;
+    case BaseType::flat:
+      break;
+  }
+  if ((type == BaseType::optimal || type == BaseType::hex || type == BaseType::line) && layers != 1 &&
+      layers != 2)
+    throw InputError("--layers must be 1 (on the flat plane) or 2 (on a dense layer), got " +
+                     std::to_string(layers));
+  if (mc_sweeps < 0) throw InputError("--mc-sweeps must not be negative");
+}
+
+template <int Dim>
+GeneratedBase<Dim> generate_base(const BaseRequest& r) {
+  r.validate<Dim>();
+  GeneratedBase<Dim> g;
+  g.request = r;
+  const double d = g.d = r.base_diameter();
+  const auto box = requested_box<Dim>(r);
+  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
+    if (box[k] < d)
+      throw InputError("the box (" + number(box[k]) + " m) is smaller than a base particle (d = " +
+                       number(d) + " m)");
+  g.roughness.phi = r.phi;
+  Base<Dim>& base = g.base;
+  switch (r.type) {
+    case BaseType::flat:
+      base.box.length = box;
+      base.wall = 0.0;
+      g.method = "flat plane (Set 9): the wall at y = 0, no particle";
+      break;
+    case BaseType::poured: {
+      PouredBase<Dim> p = poured_base<Dim>(d, r.hb * d, box, r.seed);
+      base = std::move(p.base);
+      g.method = p.method;
+      g.notes.insert(g.notes.end(), p.notes.begin(), p.notes.end());
+      break;
+    }
+    case BaseType::optimal:
+    case BaseType::hex:
+    case BaseType::line: {
+      const bool optimal = r.type == BaseType::optimal;
+      const double side = optimal ? optimal_side<Dim>(r.phi, d) : (1.0 + r.eps) * d;
+      if (optimal && side <= d * (1.0 + 1e-12))
+        g.notes.push_back("Phi <= Phi_0: the critical void is smaller than a dense layer's; the optimal layer is dense");
+      const std::string what = (optimal ? "optimal layer (Eq. 10), spacing " : "regular layer, spacing ") +
+                               number(side / d) + " d";
+      if (r.layers == 2) {
+        base = optimal_on_dense(d, side, box, g);
+        g.method = what + ", resting on a dense layer (Fig. 10" + (Dim == 3 ? "b" : "d") + ")";
+      } else {
+        if constexpr (Dim == 3) {
+          base = hex_in_box(d, side, box, r.orientation);
+          g.method = what + (r.orientation == HexOrientation::streamwise ? ", stream-wise (Fig. 2g)"
+                                                                         : ", span-wise (Fig. 2h)");
+        } else {
+          base = disc_line(d, side, std::max(1, static_cast<int>(std::lround(box[0] / side))), 0.0, -d / 2.0);
+          g.method = what + ", a line of discs (Set 11)";
+        }
+        g.method += ", on the flat plane";
+        base.wall = -d;
+      }
+      break;
+    }
+    default:
+      if constexpr (Dim == 3) {
+        if (r.type == BaseType::layer) {
+          const RandomLayer layer = random_layer(d, r.eta, box, r.seed, r.mc_sweeps);
+          base.box.length = layer.box;
+          for (const auto& c : layer.centres) {
+            BaseParticle<3> p;
+            p.centre = {c[0], -d / 2.0, c[1]};
+            p.diameter = d;
+            base.particles.push_back(p);
+          }
+          base.wall = -d;
+          g.psi6 = layer.psi6;
+          g.psi6_local = layer.psi6_local;
+          g.method = "random layer (Set 7) at eta = " + number(r.eta) + ": " + layer.method + ", then " +
+                     std::to_string(layer.mc_sweeps) + " hard-disc Monte Carlo sweeps";
+        } else {  // two-layer
+          base = hex_in_box(d, d, box, HexOrientation::streamwise);
+          for (auto& p : base.particles) p.label = 0;
+          const double area = base.box.length.prod();
+          const auto n = static_cast<std::size_t>(std::llround(r.eta * 6.0 * area / (std::numbers::pi * d * d)));
+          if (n == 0) throw InputError("--eta " + number(r.eta) + " gives no particle in this box");
+          add_resting(base, random_pockets(base, d, n, r.seed), d, -d, 1);
+          g.method = "two layers (Set 7): a random layer of eta_s = " + number(r.eta) +
+                     " in the pockets of a dense layer";
+        }
+      } else {
+        const double spacing = r.type == BaseType::staggered ? dim2::staggered_spacing(r.delta, d)
+                                                             : (1.0 + r.eps) * d;
+        const int n = std::max(1, static_cast<int>(std::lround(box[0] / spacing)));
+        if (r.type == BaseType::staggered) {
+          base = staggered_rows(d, r.delta, n);
+          base.wall = base.wall_height();
+          g.roughness.critical = {CriticalModel::Kind::staggered, r.delta};
+          g.method = "staggered layer of thickness " + number(r.delta) + " d (Fig. 18c), spacing " +
+                     number(spacing / d) + " d (Eq. 16)";
+        } else {  // arcs
+          base = disc_line(d, spacing, n, 0.0, -d / 2.0);
+          base.wall = -r.delta * d;
+          g.roughness.critical = {CriticalModel::Kind::arcs, r.delta};
+          g.method = "arcs of height " + number(r.delta) + " d (Fig. 17a): discs cut by the plane, spacing " +
+                     number(1.0 + r.eps) + " d";
+        }
+      }
+      break;
+  }
+  if (!base.particles.empty()) set_top(base, 0.0);
+  note_box<Dim>(g, box);
+  std::ostringstream origin;
+  origin << "generated " << base_type_name(r.type) << " base (" << g.method << "), d = " << d << " m";
+  base.origin = origin.str();
+  return g;
+}
+
+template <int Dim>
+RoughnessReport<Dim> measure_base(const GeneratedBase<Dim>& g, const SlipThresholds& thresholds,
+                                  bool keep_voids) {
+  RoughnessOptions options = g.roughness;
+  options.keep_voids = keep_voids;
+  return compute_roughness(g.base, g.d, options, thresholds);
+}
+
+template RoughnessReport<2> measure_base<2>(const GeneratedBase<2>&, const SlipThresholds&, bool);
+template RoughnessReport<3> measure_base<3>(const GeneratedBase<3>&, const SlipThresholds&, bool);
+template BaseType parse_base_type<2>(const std::string&);
+template BaseType parse_base_type<3>(const std::string&);
+template void BaseRequest::validate<2>() const;
+template void BaseRequest::validate<3>() const;
+template GeneratedBase<2> generate_base<2>(const BaseRequest&);
+template GeneratedBase<3> generate_base<3>(const BaseRequest&);
+
+}  // namespace dem

@@ -1,0 +1,91 @@
+#pragma once
+/** @file
+ * @brief Every base of the paper's Table I from one request: the generator
+ *  of each type, the box made commensurate where a lattice needs it, the top
+ *  of the base at y = 0 and the flat plane under it.
+ */
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/bases/base.hpp"
+#include "core/bases/lattice.hpp"
+#include "core/roughness/roughness.hpp"
+
+namespace dem {
+
+/** @brief The base types. 3D: poured (Sets 1-6, 10), layer and two-layer
+ *  (Set 7), hex and optimal (Set 8), flat (Set 9). 2D: line (Set 11),
+ *  staggered and arcs (section IV.D, Fig. 17-18), optimal, poured, flat.
+ *  `optimal` is `hex` (3D) or `line` (2D) at the optimal spacing of Eq. 10. */
+enum class BaseType { poured, layer, two_layer, hex, optimal, flat, line, staggered, arcs };
+
+/** @brief The name of a type as the command line spells it ("two-layer"). */
+std::string base_type_name(BaseType t);
+/** @brief Parses a type valid in dimension `Dim`.
+ *  @throws InputError naming the types of that dimension. */
+template <int Dim>
+BaseType parse_base_type(const std::string& name);
+
+/** @brief What to generate (SI units; the paper's names). */
+struct BaseRequest {
+  BaseType type = BaseType::optimal;
+  double phi = 1.0;    ///< size ratio Phi = d_p / d
+  /// Base particle diameter d, m; 0: d_p / Phi with the paper's d_p = 5 mm.
+  double d = 0.0;
+  /// Box L (x) and W (z, 3D), m; 0: the paper's 30 d_p and 10 d_p.
+  double box_x = 0.0, box_z = 0.0;
+  double hb = 1.8;     ///< poured: H_b / d, the wall at y = -H_b
+  double eta = 0.3;    ///< layer: eta; two-layer: eta_s of the upper layer
+  HexOrientation orientation = HexOrientation::streamwise;  ///< hex, optimal
+  double eps = 0.0;    ///< spacing eps = L_ij / d - 1 (hex, line, arcs)
+  double delta = 1.2;  ///< staggered: thickness / d; arcs: height / d
+  /// hex, line, optimal: 1, the regular layer on the flat plane; 2, resting
+  /// on a dense layer (rotated by 30 deg in 3D, as Fig. 10b)
+  int layers = 1;
+  unsigned seed = 1;   ///< random types
+  long mc_sweeps = 2000;  ///< layer: hard-disc Monte Carlo sweeps
+
+  double base_diameter() const { return d > 0.0 ? d : 0.005 / phi; }
+  double flow_diameter() const { return phi * base_diameter(); }
+  /** @throws InputError naming the bad value (negative eta, eta above close
+   *  packing, H_b < d, a box smaller than a particle, ...). */
+  template <int Dim>
+  void validate() const;
+};
+
+/** @brief A generated base with what the generator knows about it. */
+template <int Dim>
+struct GeneratedBase {
+  Base<Dim> base;
+  BaseRequest request;
+  double d = 0.0;
+  std::string method;              ///< how it was made, in words
+  std::vector<std::string> notes;  ///< box adjustments, departures from the request
+  std::optional<double> psi6;      ///< random layer: global hexatic order
+  std::optional<double> psi6_local;
+  /// The options that measure this base (critical model of arcs/staggered).
+  RoughnessOptions roughness;
+};
+
+/** @brief Generates the base of `request` (validated first).
+ *  @throws InputError on a bad request, SimulationError if pouring fails. */
+template <int Dim>
+GeneratedBase<Dim> generate_base(const BaseRequest& request);
+
+/** @brief R_a, R_p and the class of a generated base, measured with its own
+ *  options (the critical model of arcs and staggered layers). */
+template <int Dim>
+RoughnessReport<Dim> measure_base(const GeneratedBase<Dim>& g, const SlipThresholds& thresholds,
+                                  bool keep_voids = false);
+
+extern template RoughnessReport<2> measure_base<2>(const GeneratedBase<2>&, const SlipThresholds&, bool);
+extern template RoughnessReport<3> measure_base<3>(const GeneratedBase<3>&, const SlipThresholds&, bool);
+extern template BaseType parse_base_type<2>(const std::string&);
+extern template BaseType parse_base_type<3>(const std::string&);
+extern template void BaseRequest::validate<2>() const;
+extern template void BaseRequest::validate<3>() const;
+extern template GeneratedBase<2> generate_base<2>(const BaseRequest&);
+extern template GeneratedBase<3> generate_base<3>(const BaseRequest&);
+
+}  // namespace dem

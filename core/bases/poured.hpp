@@ -1,0 +1,46 @@
+#pragma once
+/** @file
+ * @brief Poured and trimmed random bases (Sets 1-6 and 10): particles poured
+ *  with the DEM engine onto a wall at y = -H_b, the ones reaching above
+ *  y = 0 removed, the rest fixed.
+ */
+#include <string>
+#include <vector>
+
+#include "core/bases/base.hpp"
+
+namespace dem {
+
+/** @brief A poured base and how the pour went. */
+template <int Dim>
+struct PouredBase {
+  Base<Dim> base;
+  std::string method;
+  std::vector<std::string> notes;
+  std::size_t n_poured = 0;   ///< particles poured before trimming
+  double settle_time = 0.0;   ///< simulated time to rest, s
+  bool at_rest = false;
+};
+
+/** @brief Pours spheres (3D) or discs (2D) of diameter `d` onto a flat wall at
+ *  `y = -hb` in the periodic box `box`, and trims them.
+ *
+ *  Enough particles for a packing of 0.6 up to `hb + 1.5 d` are inserted at
+ *  random (no overlap) above the wall and settled under gravity normal to
+ *  the wall with the paper's contact law (E = 5 GPa, nu = 0.35, e = 0.5,
+ *  mu = 0.5, rho = 2500 kg/m^3), time step 1e-5 s scaled by d / 5 mm (the
+ *  paper's fraction of the Rayleigh time at every size), until the kinetic
+ *  energy per particle is below 1e-5 m g d (a mean speed of ~1 mm/s) or 2 s have passed. Trimming rule:
+ *  a particle is removed when its *top* is above y = 0 (so the measured H_b,
+ *  the height of the bounding box of the kept particles, never exceeds the
+ *  requested one; with the centroid rule it would, by up to d/2).
+ *  @throws InputError for hb < d or a box smaller than a particle;
+ *  SimulationError if the pour blows up. */
+template <int Dim>
+PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Lateral box,
+                            unsigned seed);
+
+extern template PouredBase<2> poured_base<2>(double, double, DimTraits<2>::Lateral, unsigned);
+extern template PouredBase<3> poured_base<3>(double, double, DimTraits<3>::Lateral, unsigned);
+
+}  // namespace dem
