@@ -331,12 +331,58 @@ expect_input_error "--vtk without .vtp" "--vtk|.vtp" "$DEM3D" roughness --vtk "$
 if [ ! -e "$WORK/ex.txt" ]; then pass "--vtk refused: nothing written"
 else fail "--vtk refused: nothing written" "ex.txt exists"; fi
 
+# --- base: generators of Table I ---------------------------------------------------
+
+BASE_KEYS='
+for k in ("type", "method", "d", "phi", "box", "particles", "Hb", "Hb_over_d", "wall", "top", "eta", "psi6", "Ra", "Rp", "class", "roughness"):
+    assert k in j, "missing key " + k
+'
+run "$DEM3D" base --type hex --json --out "$WORK/hex.csv" --vtk "$WORK/hex.vtp"
+json_check "dem3d base --type hex --json: keys and closed form" "$BASE_KEYS
+assert j[\"type\"] == \"hex\"
+assert abs(j[\"Ra\"] - 0.57735) < 1e-4, j[\"Ra\"]
+assert abs(j[\"eta\"][0] - 0.6046) < 1e-4, j[\"eta\"]
+assert abs(j[\"Hb_over_d\"] - 1.0) < 1e-12, j[\"Hb_over_d\"]"
+if [ -s "$WORK/hex.csv" ] && [ -s "$WORK/hex.vtp" ] && [ -s "$WORK/hex_voids.vtp" ]; then pass "base --out/--vtk write the files"
+else fail "base --out/--vtk write the files" "missing hex.csv, hex.vtp or hex_voids.vtp"; fi
+run "$DEM3D" roughness --input "$WORK/hex.csv" --phi 1 --json
+json_check "the written base reads back with the same R_a" "assert abs(j[\"Ra\"] - 0.57735) < 1e-4, j[\"Ra\"]"
+run "$DEM3D" base --type layer --eta 0.3 --seed 3 --json
+json_check "dem3d base --type layer: eta within 1 %, psi6 reported" "$BASE_KEYS
+assert abs(j[\"eta\"][0] / 0.3 - 1) < 0.01, j[\"eta\"]
+assert j[\"psi6\"] is not None and 0 <= j[\"psi6\"] <= 1"
+run "$DEM2D" base --type staggered --delta 1.2 --json
+json_check "dem2d base --type staggered: thickness delta*d" "assert abs(j[\"Hb_over_d\"] - 1.2) < 1e-9, j[\"Hb_over_d\"]
+assert j[\"roughness\"][\"critical\"][\"model\"] == \"staggered\", j[\"roughness\"][\"critical\"]"
+run "$DEM3D" base --target-ra 0.7 --json
+json_check "dem3d base --target-ra 0.7 reaches it" "assert j[\"design\"][\"reached\"] is True, j[\"design\"]
+assert abs(j[\"Ra\"] - 0.7) <= 0.02, j[\"Ra\"]"
+run "$DEM3D" base --type flat --out "$WORK/flat.csv"
+run "$DEM3D" roughness --input "$WORK/flat.csv" --phi 1 --json
+json_check "a flat base file has R_a = 0" "assert j[\"Ra\"] == 0 and j[\"class\"] == \"slip\", j[\"Ra\"]"
+expect_warning "--target-ra beyond the bounds warns" "not reachable" "$DEM2D" base --target-ra 1.5
+
+for bad in "layer|--eta|--type layer --eta -0.1" "layer|close packing|--type layer --eta 0.7" \
+           "poured|--hb|--type poured --hb 0.5" "box|smaller|--type hex --box-x 0.001" \
+           "pyramid|--type|--type pyramid" "target|number|--target-ra abc" "hex|--type|--type hex --target-ra 0.5"; do
+  IFS='|' read -r label words args <<<"$bad"
+  rm -f "$WORK/bad.csv"
+  # shellcheck disable=SC2086
+  expect_input_error "dem3d base $args" "$words" "$DEM3D" base $args --out "$WORK/bad.csv"
+  if [ ! -e "$WORK/bad.csv" ]; then pass "dem3d base $args: no file"
+  else fail "dem3d base $args: no file" "bad.csv was written"; fi
+done
+expect_input_error "dem2d base --type staggered --delta 2" "--delta|1.866" "$DEM2D" base --type staggered --delta 2
+expect_input_error "dem2d base --type hex (3D only)" "--type|line" "$DEM2D" base --type hex
+
 # --- Help ----------------------------------------------------------------------
 
 expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help
 expect_ok_stdout "dem3d bounds --help" "--phi-step" "$DEM3D" bounds --help
 expect_ok_stdout "dem2d roughness --help" "--phi" "$DEM2D" roughness --help
 expect_ok_stdout "dem2d bounds --help" "--phi-step" "$DEM2D" bounds --help
+expect_ok_stdout "dem3d base --help" "--target-ra" "$DEM3D" base --help
+expect_ok_stdout "dem2d base --help" "--delta" "$DEM2D" base --help
 
 # --- Summary -------------------------------------------------------------------
 
