@@ -3,6 +3,7 @@
  * @brief The contact force loop: particle pairs of the neighbour list and
  *  particle-wall contacts, Hertz-Mindlin (hertz_mindlin.hpp), in parallel.
  */
+#include <utility>
 #include <vector>
 
 #include "core/engine/hertz_mindlin.hpp"
@@ -53,6 +54,11 @@ class ContactForces {
       for (std::size_t k = 0; k < order.size(); ++k) springs[k] = copy[order[k]];
     }
   }
+
+  /** @brief Tangential springs of the wall contacts: per wall, per particle
+   *  index (empty before the first pass). For checkpoints. */
+  const std::vector<std::vector<Vec>>& wall_springs() const { return wall_xi_; }
+  void set_wall_springs(std::vector<std::vector<Vec>> springs) { wall_xi_ = std::move(springs); }
 
   const HertzMindlinPair& coefficients(int a, int b) const { return coeff_[a * n_species_ + b]; }
 

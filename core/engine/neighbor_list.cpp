@@ -299,6 +299,53 @@ void NeighborList<Dim>::permute(const std::vector<std::size_t>& order) {
 }
 
 template <int Dim>
+std::vector<PairSpring<Dim>> NeighborList<Dim>::springs(const Particles<Dim>& p) const {
+  std::vector<PairSpring<Dim>> out;
+  if (offsets_.size() != p.size() + 1) return out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e)
+      if (xi_[e] != Vec::Zero()) out.push_back({p.id[i], p.id[j_[e]], xi_[e]});
+  return out;
+}
+
+template <int Dim>
+void NeighborList<Dim>::set_history(const Particles<Dim>& p, const std::vector<PairSpring<Dim>>& h) {
+  const std::size_t n = p.size();
+  std::vector<std::size_t> index_of_id(n, n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.id[i] < n) index_of_id[p.id[i]] = i;
+  struct Entry {
+    std::size_t i;
+    int j;
+    Vec xi;
+  };
+  std::vector<Entry> all;
+  all.reserve(h.size());
+  for (const PairSpring<Dim>& s : h) {
+    const std::size_t a = s.id_i < n ? index_of_id[s.id_i] : n;
+    const std::size_t b = s.id_j < n ? index_of_id[s.id_j] : n;
+    if (a >= n || b >= n || a == b) continue;
+    if (a < b) all.push_back({a, static_cast<int>(b), s.xi});
+    else all.push_back({b, static_cast<int>(a), Vec(-s.xi)});
+  }
+  std::sort(all.begin(), all.end(), [](const Entry& x, const Entry& y) {
+    return x.i < y.i || (x.i == y.i && x.j < y.j);
+  });
+  offsets_.assign(n + 1, 0);
+  j_.resize(all.size());
+  xi_.resize(all.size());
+  image_.assign(all.size(), 0);
+  pair_.assign(all.size(), PairConstants{0.0, 0.0});
+  for (std::size_t e = 0; e < all.size(); ++e) {
+    ++offsets_[all[e].i + 1];
+    j_[e] = all[e].j;
+    xi_[e] = all[e].xi;
+  }
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  x_build_.clear();  // needs_rebuild() is true until the next build
+}
+
+template <int Dim>
 std::size_t NeighborList<Dim>::memory_bytes() const {
   return offsets_.capacity() * sizeof(std::size_t) + j_.capacity() * sizeof(int) +
          image_.capacity() + xi_.capacity() * sizeof(Vec) + x_build_.capacity() * sizeof(Vec) +

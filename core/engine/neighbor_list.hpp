@@ -12,6 +12,15 @@
 
 namespace dem {
 
+/** @brief The tangential spring of one pair, keyed by the particles' stable
+ *  ids (Particles::id); `xi` is oriented as seen from `id_i` (the pair's
+ *  lower index when it was taken). */
+template <int Dim>
+struct PairSpring {
+  std::size_t id_i = 0, id_j = 0;
+  typename DimTraits<Dim>::Vec xi;
+};
+
 /** @brief Half neighbour list (each pair once, under its lower index) of the
  *  pairs closer than the sum of their radii plus a skin. Rebuilt when a
  *  particle has moved more than half the skin since the last build; at a
@@ -42,6 +51,13 @@ class NeighborList {
   /** @brief True when some particle moved more than half the skin since the
    *  last build (or none was done, or the particle count changed). */
   bool needs_rebuild(const Particles<Dim>& p) const;
+
+  /** @brief The non-zero tangential springs of the list, keyed by ids. */
+  std::vector<PairSpring<Dim>> springs(const Particles<Dim>& p) const;
+  /** @brief Replaces the list by the history `h` (ids of `p`): the next
+   *  build (which needs_rebuild() then asks for) carries these springs over
+   *  exactly as it would from a list holding them. For a restart. */
+  void set_history(const Particles<Dim>& p, const std::vector<PairSpring<Dim>>& h);
 
   double skin() const { return skin_; }
   std::size_t begin(std::size_t i) const { return offsets_[i]; }

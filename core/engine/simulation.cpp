@@ -81,7 +81,8 @@ void Simulation<Dim>::compute_forces() {
     p_.f[i] = p_.fixed[i] ? Vec::Zero() : Vec(gravity_ / p_.inv_mass[i]);
     p_.torque[i] = DimTraits<Dim>::zero_omega();
   }
-  if (list_.needs_rebuild(p_)) {
+  if (rebuild_requested_ || list_.needs_rebuild(p_)) {
+    rebuild_requested_ = false;
     if (config_.reorder_interval > 0 && builds_since_reorder_++ % config_.reorder_interval == 0)
       reorder();
     list_.build(p_, box_);
@@ -140,6 +141,37 @@ void Simulation<Dim>::step() {
   }
   compute_forces();
   VelocityVerlet<Dim>::kick(p_, config_.dt);
+}
+
+template <int Dim>
+ContactHistory<Dim> Simulation<Dim>::contact_history() const {
+  ContactHistory<Dim> h;
+  h.pairs = list_.springs(p_);
+  const std::size_t n = p_.size();
+  for (const auto& springs : forces_.wall_springs()) {
+    std::vector<Vec> by_id(n, Vec::Zero());
+    for (std::size_t i = 0; i < n && i < springs.size(); ++i) by_id[p_.id[i]] = springs[i];
+    h.walls.push_back(std::move(by_id));
+  }
+  return h;
+}
+
+template <int Dim>
+void Simulation<Dim>::restore(double time, long n_steps, const ContactHistory<Dim>& history) {
+  const std::size_t n = p_.size();
+  time_ = time;
+  steps_ = n_steps;
+  list_.set_history(p_, history.pairs);
+  std::vector<std::vector<Vec>> walls;
+  for (const auto& by_id : history.walls) {
+    if (by_id.size() != n) throw InputError("restore: wall springs do not match the particles");
+    std::vector<Vec> springs(n);
+    for (std::size_t i = 0; i < n; ++i) springs[i] = by_id[p_.id[i]];
+    walls.push_back(std::move(springs));
+  }
+  forces_.set_wall_springs(std::move(walls));
+  forces_valid_ = true;
+  rebuild_requested_ = true;
 }
 
 template <int Dim>

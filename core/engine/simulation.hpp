@@ -36,6 +36,14 @@ struct Energy {
   double kinetic() const { return translational + rotational; }
 };
 
+/** @brief The contact history of a simulation, keyed by particle ids:
+ *  pair springs and, per wall, the spring of each particle (index = id). */
+template <int Dim>
+struct ContactHistory {
+  std::vector<PairSpring<Dim>> pairs;
+  std::vector<std::vector<typename DimTraits<Dim>::Vec>> walls;
+};
+
 /** @brief A DEM simulation of spheres (3D) or discs (2D). */
 template <int Dim>
 class Simulation {
@@ -59,6 +67,21 @@ class Simulation {
   void run(long n_steps) {
     for (long s = 0; s < n_steps; ++s) step();
   }
+
+  /** @brief The next force computation rebuilds the neighbour list (and
+   *  wraps the positions) whether or not a particle moved far enough. A run
+   *  that does this at every checkpoint continues bitwise like one restarted
+   *  from that checkpoint (see restore()). */
+  void request_rebuild() { rebuild_requested_ = true; }
+  /** @brief The springs of every contact now, keyed by particle ids. */
+  ContactHistory<Dim> contact_history() const;
+  /** @brief Restart: sets the clock and the contact history (applied at the
+   *  next list build, which then happens at the next force computation).
+   *  The caller has restored every array of particles() (same particles,
+   *  forces and torques of the last step included): they are taken as the
+   *  current forces, as after an uninterrupted step. */
+  void restore(double time, long n_steps, const ContactHistory<Dim>& history);
+  const Vec& gravity() const { return gravity_; }
 
   double time() const { return time_; }
   long n_steps() const { return steps_; }
@@ -92,6 +115,7 @@ class Simulation {
   Vec gravity_ = Vec::Zero();
   ContactStats stats_;
   bool forces_valid_ = false;
+  bool rebuild_requested_ = false;
   double d_max_ = 0.0;  ///< largest diameter so far
   long builds_since_reorder_ = 0;
   double time_ = 0.0;
