@@ -64,6 +64,13 @@ add_library(dem_core STATIC
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp
   core/chute/sample.cpp
+  core/chute/chute_config.cpp
+  core/chute/order_parameter.cpp
+  core/chute/profiles.cpp
+  core/chute/measures.cpp
+  core/chute/steady_state.cpp
+  core/chute/chute_experiment.cpp
+  core/io/checkpoint.cpp
 )
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_core PUBLIC Eigen3::Eigen dem_dim2 dem_dim3 OpenMP::OpenMP_CXX

@@ -13,6 +13,7 @@ add_executable(dem_tests
   core/engine/conservation_test.cpp
   core/engine/boundaries_test.cpp
   core/chute/sample_test.cpp
+  core/chute/chute_experiment_test.cpp
   dim2/critical_length_test.cpp
   dim3/delaunay_voids_test.cpp
 )

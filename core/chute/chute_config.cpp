@@ -1,0 +1,56 @@
+#include "core/chute/chute_config.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/common/errors.hpp"
+
+namespace dem {
+
+namespace {
+
+void require(bool ok, const char* option, double value, const char* what) {
+  if (ok && std::isfinite(value)) return;
+  std::ostringstream msg;
+  msg << "--" << option << " " << what << ", got " << value;
+  throw InputError(msg.str());
+}
+
+}  // namespace
+
+double ChuteConfig::time_unit() const { return std::sqrt(dp / g); }
+
+void ChuteConfig::validate() const {
+  require(dp > 0.0, "dp", dp, "must be positive");
+  require(length_dp > 0.0, "length", length_dp, "(in d_p) must be positive");
+  require(width_dp > 0.0, "width", width_dp, "(in d_p) must be positive");
+  require(height_dp > 0.0, "height", height_dp, "(flow height in d_p) must be positive");
+  require(packing > 0.0 && packing < 0.9, "packing", packing, "must lie in (0, 0.9)");
+  require(theta_deg == 0.0 || (theta_deg > 0.0 && theta_deg < 90.0), "theta", theta_deg,
+          "(degrees) must lie in (0, 90)");
+  require(g > 0.0, "g", g, "must be positive");
+  require(dt > 0.0, "dt", dt, "must be positive");
+  require(mu_flow >= 0.0, "mu-flow", mu_flow, "must not be negative");
+  require(mu_base >= 0.0, "mu-base", mu_base, "must not be negative");
+  require(e_flow > 0.0 && e_flow <= 1.0, "e-flow", e_flow, "must lie in (0, 1]");
+  require(e_base > 0.0 && e_base <= 1.0, "e-base", e_base, "must lie in (0, 1]");
+  require(settle_tolerance > 0.0, "settle-tolerance", settle_tolerance, "must be positive");
+  require(settle_max_time > 0.0, "settle-time", settle_max_time, "must be positive");
+  require(max_time > 0.0, "time", max_time, "must be positive");
+  require(steady_window > 0.0, "steady-window", steady_window, "must be positive");
+  require(steady_tolerance > 0.0, "steady-tolerance", steady_tolerance, "must be positive");
+  require(measure_window > 0.0, "measure-window", measure_window, "must be positive");
+  require(sample_interval > 0.0 && sample_interval <= steady_window / 4.0, "sample-interval",
+          sample_interval, "must be positive and at most a quarter of --steady-window");
+  require(snapshot_interval >= 0.0, "snapshot-interval", snapshot_interval, "must not be negative");
+  require(checkpoint_interval >= 0.0, "checkpoint-interval", checkpoint_interval,
+          "must not be negative");
+  require(profile_spacing > 0.0 && profile_spacing <= 1.0, "profile-spacing", profile_spacing,
+          "must lie in (0, 1]");
+  require(kernel_width > 0.0 && kernel_width <= 5.0, "kernel-width", kernel_width,
+          "must lie in (0, 5]");
+  if (dt * 10.0 > sample_interval * time_unit())
+    throw InputError("--dt must be at most a tenth of the sample interval");
+}
+
+}  // namespace dem

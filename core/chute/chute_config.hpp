@@ -1,0 +1,52 @@
+#pragma once
+/** @file
+ * @brief ChuteConfig: every parameter of a chute-flow experiment, with the
+ *  paper's defaults (section II.A), and its validation.
+ */
+#include <cstdint>
+#include <string>
+
+namespace dem {
+
+/** @brief A chute-flow experiment (SI units; lengths of the box and the fill
+ *  height in flow-particle diameters). Plain struct; `validate()` checks it.
+ *  Species: 0 flow particles, 1 base particles and the flat plane under the
+ *  base. */
+struct ChuteConfig {
+  double dp = 0.005;            ///< flow-particle diameter d_p, m
+  double length_dp = 30.0;      ///< box length L along x, in d_p (ignored with a base box)
+  double width_dp = 10.0;       ///< (3D) box width W along z, in d_p (ignored with a base box)
+  double height_dp = 40.0;      ///< flow height H to fill, in d_p
+  double packing = 0.6;         ///< packing fraction used to count the particles of H
+  double theta_deg = 0.0;       ///< inclination; 0: the default of the dimension (30 3D, 25 2D)
+  double g = 9.81;              ///< gravity, m/s^2
+  double dt = 1e-5;             ///< time step, s
+  double mu_flow = 0.5, e_flow = 0.5;  ///< flow-flow friction and restitution
+  double mu_base = 0.5, e_base = 0.5;  ///< flow-base (and flow-plane) friction and restitution
+  std::uint64_t seed = 1;       ///< random insertion
+
+  // Sampling (settling under gravity normal to the base).
+  double settle_tolerance = 1e-4;  ///< at rest: kinetic energy per particle below this m g d_p
+  double settle_max_time = 3.0;    ///< s
+
+  // Flow.
+  double max_time = 10.0;  ///< longest search for a steady state after the tilt, s
+  /// Steady-state window, in sqrt(d_p/g) (20: 0.45 s for d_p = 5 mm).
+  double steady_window = 20.0;
+  double steady_tolerance = 0.02;   ///< relative change allowed over the window
+  double measure_window = 40.0;     ///< averaging window once steady, in sqrt(d_p/g)
+  double sample_interval = 0.25;    ///< between samples (time series, profiles), in sqrt(d_p/g)
+  double snapshot_interval = 0.25;  ///< VTK snapshots, s of simulated time (0: none)
+  double checkpoint_interval = 0.5; ///< s of simulated time (0: only at the end)
+  double profile_spacing = 0.1;     ///< profile grid spacing, in d_p
+  double kernel_width = 0.5;        ///< Gaussian coarse-graining width, in d_p
+
+  /** @brief The inclination in degrees for dimension `dim` (default resolved). */
+  double theta_for(int dim) const { return theta_deg > 0.0 ? theta_deg : (dim == 3 ? 30.0 : 25.0); }
+  /** @brief sqrt(d_p/g), the time unit of the windows. */
+  double time_unit() const;
+  /** @throws InputError naming the option and the bad value. */
+  void validate() const;
+};
+
+}  // namespace dem

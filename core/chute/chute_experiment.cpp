@@ -1,0 +1,419 @@
+#include "core/chute/chute_experiment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "core/chute/order_parameter.hpp"
+#include "core/chute/sample.hpp"
+#include "core/common/errors.hpp"
+#include "core/io/checkpoint.hpp"
+
+namespace dem {
+
+std::string to_string(ChutePhase p) {
+  switch (p) {
+    case ChutePhase::settle: return "settling";
+    case ChutePhase::flow: return "flowing";
+    case ChutePhase::measure: return "measuring";
+    case ChutePhase::done: return "done";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr int flow_species = 0, base_species = 1;
+constexpr double loose_packing = 0.3;  ///< insertion packing, below RSA jamming in 2D and 3D
+constexpr double arrest_level = 1e-6;  ///< kinetic energy per particle / (m g d_p): stopped
+constexpr double order_cutoff = 1.2;   ///< neighbours for the order parameter, in d_p
+
+long steps_for(double seconds, double dt) {
+  return std::max(1L, static_cast<long>(std::llround(seconds / dt)));
+}
+
+}  // namespace
+
+template <int Dim>
+Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, const Base<Dim>& base,
+                                                      double& base_top, double& base_bottom) {
+  using Vec = typename DimTraits<Dim>::Vec;
+  c.validate();
+  Vec length = Vec::Zero();
+  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
+    const double L = base.box.length[k];
+    if (!(L > 0.0)) throw InputError("the base has no periodic box");
+    if (L < 2.2 * c.dp)
+      throw InputError("the box (" + std::to_string(L) + " m) is narrower than 2.2 d_p");
+    length[DimTraits<Dim>::lateral_axes[k]] = L;
+  }
+  length[1] = 1.0;
+  InteractionTable table(2);
+  PairProperties flow, with_base;
+  flow.friction = c.mu_flow, flow.restitution = c.e_flow;
+  with_base.friction = c.mu_base, with_base.restitution = c.e_base;
+  table.set_pair(flow_species, flow_species, flow);
+  table.set_pair(flow_species, base_species, with_base);
+  table.set_pair(base_species, base_species, with_base);
+  SimulationConfig sc;
+  sc.dt = c.dt;
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(length), table, sc);
+  base_top = 0.0;
+  double bottom = 0.0;
+  if (!base.particles.empty()) {
+    base_top = -std::numeric_limits<double>::infinity();
+    bottom = std::numeric_limits<double>::infinity();
+    for (const auto& bp : base.particles) {
+      base_top = std::max(base_top, bp.centre[1] + bp.diameter / 2.0);
+      bottom = std::min(bottom, bp.centre[1] - bp.diameter / 2.0);
+    }
+  }
+  for (const auto& bp : base.particles) {
+    Vec x = bp.centre;
+    for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
+      const int a = DimTraits<Dim>::lateral_axes[k];
+      if (x[a] < -1e-9 * length[a] || x[a] > length[a] * (1 + 1e-9)) {
+        std::ostringstream msg;
+        msg << "the base is wider than the box: a base particle at " << x[a] << " m along "
+            << (a == 0 ? "x" : "z") << " lies outside [0, " << length[a] << ")";
+        throw InputError(msg.str());
+      }
+    }
+    x[1] -= base_top;
+    sim.add_particle(x, Vec::Zero(), bp.diameter, base_species, true);
+  }
+  base_bottom = bottom - base_top;
+  // The flat plane under the base (the paper's layer 1), or the whole base.
+  sim.add_wall(PlaneWall{1, base_bottom, 1, base_species});
+  sim.set_gravity(c.g, 0.0);
+  return sim;
+}
+
+template <int Dim>
+ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>& base)
+    : ChuteExperiment(config, base, true) {}
+
+template <int Dim>
+ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>& base, bool insert)
+    : config_(config),
+      base_(base),
+      sim_(make_simulation(config, base, result_.base_top, result_.base_bottom)) {
+  const ChuteConfig& c = config_;
+  const double tu = c.time_unit();
+  steps_per_sample_ = steps_for(c.sample_interval * tu, c.dt);
+  const double sample_s = steps_per_sample_ * c.dt;
+  samples_per_checkpoint_ =
+      c.checkpoint_interval > 0.0 ? std::max(1L, std::lround(c.checkpoint_interval / sample_s)) : 0;
+  samples_per_snapshot_ =
+      c.snapshot_interval > 0.0 ? std::max(1L, std::lround(c.snapshot_interval / sample_s)) : 0;
+  result_.n_base = base.particles.size();
+  const double area = base.box.lateral_measure();
+  const double volume = DimTraits<Dim>::particle_volume(c.dp);
+  const double n_real = c.packing * c.height_dp * c.dp * area / volume;
+  if (n_real < 1.0 || c.height_dp < 1.0) {
+    std::ostringstream msg;
+    msg << "--height " << c.height_dp << " d_p cannot hold one flow particle (" << n_real
+        << " particles at packing " << c.packing << " over the base)";
+    throw InputError(msg.str());
+  }
+  const std::size_t n = static_cast<std::size_t>(std::llround(n_real));
+  result_.n_flow = n;
+  for (const auto& w : sim_.time_step_warnings()) result_.warnings.push_back(w);
+  if (!insert) return;
+  std::mt19937_64 rng(c.seed);
+  InsertionSpec spec;
+  spec.d = c.dp;
+  spec.species = flow_species;
+  spec.gap = 0.01;
+  spec.max_attempts = 2000;
+  const double slab = n * volume / (loose_packing * area);
+  spec.y_min = 0.5 * c.dp * 1.02;
+  spec.y_max = spec.y_min + slab;
+  std::size_t placed = 0;
+  for (int round = 0; round < 20 && placed < n; ++round) {
+    spec.n = n - placed;
+    placed += insert_random(sim_, spec, rng);
+    spec.y_min = spec.y_max;
+    spec.y_max += slab / 2.0;
+  }
+  if (placed < n) throw SimulationError("could not insert the flow particles");
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::record() {
+  const Particles<Dim>& p = sim_.particles();
+  TimeseriesRow r;
+  r.time = sim_.time();
+  r.phase = static_cast<int>(phase_);
+  double kinetic = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i])
+      kinetic += 0.5 / p.inv_mass[i] * p.v[i].squaredNorm() +
+                 0.5 / p.inv_inertia[i] * DimTraits<Dim>::squared_norm(p.w[i]);
+  r.kinetic = kinetic;
+  r.energy_ratio = kinetic_energy_ratio(sim_, config_.g);
+  r.flow_rate = mass_flow_rate(sim_);
+  std::size_t trapped = 0;
+  flow_counts(sim_, r.mean_vx, trapped);
+  r.n_trapped = static_cast<double>(trapped);
+  const std::vector<double> order = local_order(sim_, flow_species, order_cutoff * config_.dp);
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i]) sum += order[i], ++count;
+  r.order = count ? sum / count : 0.0;
+  r.max_overlap = sim_.contact_stats().max_overlap;
+  rows_.push_back(r);
+  if (phase_ == ChutePhase::measure) {
+    acc_.add(sim_, order);
+    measure_q_ += r.flow_rate, measure_order_ += r.order, measure_trapped_ += r.n_trapped;
+    if (measure_n_ == 0) measure_e_first_ = r.energy_ratio;
+    ++measure_n_;
+  }
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::advance() {
+  if (done()) return;
+  const ChuteConfig& c = config_;
+  const double tu = c.time_unit();
+  sim_.run(steps_per_sample_);
+  ++n_samples_;
+  record();
+  const double t = sim_.time();
+  switch (phase_) {
+    case ChutePhase::settle: {
+      const double ratio = rows_.back().energy_ratio;
+      const bool rest = ratio < c.settle_tolerance;
+      if (rest || t >= c.settle_max_time) {
+        result_.settled = rest;
+        result_.settle_time = t;
+        if (!rest) {
+          std::ostringstream msg;
+          msg << "the sample did not come to rest in " << c.settle_max_time
+              << " s (kinetic energy per particle " << ratio << " m g d_p, tolerance "
+              << c.settle_tolerance << "); tilted anyway";
+          result_.warnings.push_back(msg.str());
+        }
+        sim_.set_gravity(c.g, c.theta_for(Dim) * std::numbers::pi / 180.0);
+        result_.tilt_time = t;
+        phase_ = ChutePhase::flow;
+      }
+      break;
+    }
+    case ChutePhase::flow: {
+      t_.push_back(t);
+      e_.push_back(rows_.back().energy_ratio);
+      q_.push_back(rows_.back().flow_rate);
+      const bool last = t - result_.tilt_time >= c.max_time;
+      verdict_ = steady_state(t_, e_, q_, result_.tilt_time, c.steady_window * tu,
+                              c.steady_tolerance, arrest_level, last);
+      if (verdict_.state == FlowState::steady) {
+        result_.state = FlowState::steady;
+        result_.steady_time = t - result_.tilt_time;
+        result_.measure_start = t;
+        const Particles<Dim>& p = sim_.particles();
+        double y_hi = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+          if (!p.fixed[i]) y_hi = std::max(y_hi, p.x[i][1]);
+        acc_ = ProfileAccumulator<Dim>(result_.base_bottom, y_hi + 2.0 * c.dp,
+                                       c.profile_spacing * c.dp, c.kernel_width * c.dp,
+                                       base_.box.lateral_measure());
+        phase_ = ChutePhase::measure;
+      } else if (verdict_.state != FlowState::running) {
+        result_.state = verdict_.state;
+        finish_profile();
+        phase_ = ChutePhase::done;
+      }
+      break;
+    }
+    case ChutePhase::measure:
+      if (t - result_.measure_start >= c.measure_window * tu * (1.0 - 1e-9)) {
+        result_.measure_end = t;
+        finish_profile();
+        phase_ = ChutePhase::done;
+      }
+      break;
+    case ChutePhase::done: break;
+  }
+  checkpoint_due_ = samples_per_checkpoint_ > 0 && n_samples_ % samples_per_checkpoint_ == 0;
+  snapshot_due_ = samples_per_snapshot_ > 0 && n_samples_ % samples_per_snapshot_ == 0;
+  if (checkpoint_due_) sim_.request_rebuild();
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::finish_profile() {
+  const ChuteConfig& c = config_;
+  if (acc_.empty()) {  // not steady: the instantaneous profile of the last state
+    const Particles<Dim>& p = sim_.particles();
+    double y_hi = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed[i]) y_hi = std::max(y_hi, p.x[i][1]);
+    acc_ = ProfileAccumulator<Dim>(result_.base_bottom, y_hi + 2.0 * c.dp, c.profile_spacing * c.dp,
+                                   c.kernel_width * c.dp, base_.box.lateral_measure());
+    acc_.add(sim_, local_order(sim_, flow_species, order_cutoff * c.dp));
+    result_.profile_averaged = false;
+    result_.flow_rate = rows_.back().flow_rate;
+    result_.order_mean = rows_.back().order;
+    result_.n_trapped = rows_.back().n_trapped;
+  } else {
+    result_.profile_averaged = true;
+    result_.flow_rate = measure_q_ / measure_n_;
+    result_.order_mean = measure_order_ / measure_n_;
+    result_.n_trapped = measure_trapped_ / measure_n_;
+    result_.energy_drift =
+        measure_e_first_ > 0.0 ? rows_.back().energy_ratio / measure_e_first_ - 1.0 : 0.0;
+  }
+  result_.profile = acc_.profile();
+  result_.measures = measure_profile(result_.profile, c.dp);
+}
+
+template <int Dim>
+ChuteResult ChuteExperiment<Dim>::result() const {
+  ChuteResult r = result_;
+  r.steps = sim_.n_steps();
+  r.particle_steps_per_second =
+      r.wall_seconds > 0.0 ? static_cast<double>(sim_.particles().size()) * r.steps / r.wall_seconds
+                           : 0.0;
+  return r;
+}
+
+template <int Dim>
+double ChuteExperiment<Dim>::progress() const {
+  const ChuteConfig& c = config_;
+  const double tu = c.time_unit();
+  const double t = sim_.time();
+  switch (phase_) {
+    case ChutePhase::settle: return 0.1 * std::min(1.0, t / c.settle_max_time);
+    case ChutePhase::flow: return 0.1 + 0.8 * std::min(1.0, (t - result_.tilt_time) / c.max_time);
+    case ChutePhase::measure:
+      return 0.9 + 0.1 * std::min(1.0, (t - result_.measure_start) / (c.measure_window * tu));
+    case ChutePhase::done: return 1.0;
+  }
+  return 0.0;
+}
+
+namespace {
+
+template <int Dim>
+void put_base(ByteWriter& out, const Base<Dim>& b) {
+  out.put<std::uint64_t>(b.particles.size());
+  for (const auto& p : b.particles) {
+    out.put(p.centre);
+    out.put(p.diameter);
+    out.put(p.label);
+  }
+  out.put(b.box.length);
+  out.put_string(b.origin);
+}
+
+template <int Dim>
+Base<Dim> get_base(ByteReader& in) {
+  Base<Dim> b;
+  const auto n = in.get<std::uint64_t>();
+  if (n > (1u << 28)) throw InputError("checkpoint: implausible base size");
+  b.particles.resize(n);
+  for (auto& p : b.particles) {
+    in.get_into(p.centre);
+    in.get_into(p.diameter);
+    in.get_into(p.label);
+  }
+  in.get_into(b.box.length);
+  b.origin = in.get_string();
+  return b;
+}
+
+void put_rows(ByteWriter& out, const std::vector<TimeseriesRow>& rows) {
+  out.put<std::uint64_t>(rows.size());
+  for (const auto& r : rows) out.put_pod(r);
+}
+void get_rows(ByteReader& in, std::vector<TimeseriesRow>& rows) {
+  const auto n = in.get<std::uint64_t>();
+  if (n > (1u << 30)) throw InputError("checkpoint: implausible time series");
+  rows.resize(n);
+  for (auto& r : rows) in.get_pod(r);
+}
+
+}  // namespace
+
+template <int Dim>
+std::string ChuteExperiment<Dim>::save() const {
+  ByteWriter out;
+  out.put_pod(config_);
+  put_base(out, base_);
+  save_simulation(out, sim_);
+  out.put(static_cast<int>(phase_));
+  out.put<std::int64_t>(n_samples_);
+  put_rows(out, rows_);
+  out.put_vector(t_);
+  out.put_vector(e_);
+  out.put_vector(q_);
+  out.put_pod(verdict_);
+  out.put(acc_.y_lo_), out.put(acc_.spacing_), out.put(acc_.width_), out.put(acc_.measure_);
+  out.put<std::uint64_t>(acc_.n_), out.put<std::uint64_t>(acc_.n_samples_);
+  out.put_vector(acc_.sums_);
+  out.put(measure_q_), out.put(measure_order_), out.put(measure_trapped_);
+  out.put<std::int64_t>(measure_n_);
+  out.put(measure_e_first_);
+  const ChuteResult& r = result_;
+  out.put(r.settled), out.put(r.settle_time), out.put(r.tilt_time), out.put(static_cast<int>(r.state));
+  out.put(r.steady_time), out.put(r.measure_start), out.put(r.measure_end), out.put(r.wall_seconds);
+  out.put<std::uint64_t>(r.warnings.size());
+  for (const auto& w : r.warnings) out.put_string(w);
+  out.put<std::uint64_t>(snapshots_.size());
+  for (const auto& s : snapshots_) {
+    out.put(s.first);
+    out.put_string(s.second);
+  }
+  return out.bytes();
+}
+
+template <int Dim>
+ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes) {
+  ByteReader in(bytes, "checkpoint");
+  ChuteConfig config;
+  in.get_pod(config);
+  const Base<Dim> base = get_base<Dim>(in);
+  ChuteExperiment e(config, base, false);
+  load_simulation(in, e.sim_);
+  e.phase_ = static_cast<ChutePhase>(in.get<int>());
+  e.n_samples_ = static_cast<long>(in.get<std::int64_t>());
+  get_rows(in, e.rows_);
+  in.get_vector(e.t_);
+  in.get_vector(e.e_);
+  in.get_vector(e.q_);
+  in.get_pod(e.verdict_);
+  in.get_into(e.acc_.y_lo_), in.get_into(e.acc_.spacing_), in.get_into(e.acc_.width_);
+  in.get_into(e.acc_.measure_);
+  e.acc_.n_ = in.get<std::uint64_t>(), e.acc_.n_samples_ = in.get<std::uint64_t>();
+  in.get_vector(e.acc_.sums_);
+  in.get_into(e.measure_q_), in.get_into(e.measure_order_), in.get_into(e.measure_trapped_);
+  e.measure_n_ = static_cast<long>(in.get<std::int64_t>());
+  in.get_into(e.measure_e_first_);
+  ChuteResult& r = e.result_;
+  in.get_into(r.settled), in.get_into(r.settle_time), in.get_into(r.tilt_time);
+  r.state = static_cast<FlowState>(in.get<int>());
+  in.get_into(r.steady_time), in.get_into(r.measure_start), in.get_into(r.measure_end);
+  in.get_into(r.wall_seconds);
+  const auto n_warn = in.get<std::uint64_t>();
+  if (n_warn > 4096) throw InputError("checkpoint: implausible warning list");
+  r.warnings.clear();
+  for (std::uint64_t k = 0; k < n_warn; ++k) r.warnings.push_back(in.get_string());
+  const auto n_snap = in.get<std::uint64_t>();
+  if (n_snap > (1u << 24)) throw InputError("checkpoint: implausible snapshot list");
+  for (std::uint64_t k = 0; k < n_snap; ++k) {
+    const double t = in.get<double>();
+    e.snapshots_.emplace_back(t, in.get_string());
+  }
+  if (!in.at_end()) throw InputError("checkpoint: unexpected data after the state (corrupt)");
+  if (e.phase_ == ChutePhase::done) e.finish_profile();
+  return e;
+}
+
+template class ChuteExperiment<2>;
+template class ChuteExperiment<3>;
+
+}  // namespace dem

@@ -1,0 +1,138 @@
+#pragma once
+/** @file
+ * @brief ChuteExperiment<Dim>: a base, flow particles sampled above it and
+ *  settled, the tilt, the run to a steady state and the measurement window.
+ *
+ * A scenario composed of the engine and core/chute's pieces, stepped by a
+ * driver (core/io/chute_output.hpp) that writes the outputs. Its whole state
+ * can be saved and restored (save()/load()): a restarted experiment
+ * continues bitwise like an unbroken one at the same thread count.
+ */
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "core/bases/base.hpp"
+#include "core/chute/chute_config.hpp"
+#include "core/chute/measures.hpp"
+#include "core/chute/profiles.hpp"
+#include "core/chute/steady_state.hpp"
+#include "core/engine/simulation.hpp"
+#include "core/io/binary_stream.hpp"
+
+namespace dem {
+
+enum class ChutePhase : int { settle = 0, flow = 1, measure = 2, done = 3 };
+std::string to_string(ChutePhase p);
+
+/** @brief One row of the time series (one sample). */
+struct TimeseriesRow {
+  double time = 0.0;         ///< simulated time, s
+  int phase = 0;             ///< ChutePhase
+  double kinetic = 0.0;      ///< kinetic energy of the flow particles, J
+  double energy_ratio = 0.0; ///< kinetic energy per particle / (m g d_p)
+  double flow_rate = 0.0;    ///< mass_flow_rate()
+  double mean_vx = 0.0;      ///< mean x velocity of the flow particles, m/s
+  double order = 0.0;        ///< mean order parameter of the flow particles
+  double n_trapped = 0.0;    ///< flow particles with centre below the base top
+  double max_overlap = 0.0;  ///< largest overlap / d of the last force pass
+};
+
+/** @brief Everything the summary reports. */
+struct ChuteResult {
+  bool settled = false;          ///< the sample came to rest before settle_max_time
+  double settle_time = 0.0;      ///< s of settling
+  double tilt_time = 0.0;        ///< simulated time of the tilt, s
+  FlowState state = FlowState::running;
+  double steady_time = 0.0;      ///< time after the tilt when steady, s (0: never)
+  double measure_start = 0.0, measure_end = 0.0;  ///< window averaged, simulated s
+  Profile profile;               ///< averaged over the window (steady) or the last state
+  bool profile_averaged = false; ///< false: instantaneous profile of the last state
+  FlowMeasures measures;
+  double flow_rate = 0.0;        ///< mean over the window (or last value)
+  double energy_drift = 0.0;     ///< relative change of the kinetic energy over the window
+  double order_mean = 0.0;       ///< mean order parameter over the window
+  double n_trapped = 0.0;        ///< mean over the window
+  std::size_t n_flow = 0, n_base = 0;
+  double base_top = 0.0;         ///< y of the base top before shifting it to 0 (m, input frame)
+  double base_bottom = 0.0;      ///< y of the flat plane in the chute frame (<= 0)
+  double wall_seconds = 0.0;     ///< wall-clock time of the run (all restarts), s
+  long steps = 0;                ///< time steps taken
+  double particle_steps_per_second = 0.0;
+  std::vector<std::string> warnings;
+};
+
+template <int Dim>
+class ChuteExperiment {
+ public:
+  using Lateral = typename DimTraits<Dim>::Lateral;
+
+  /** @brief Builds the chute: the base (shifted so that its top is y = 0)
+   *  over the flat plane, the box of the base, and `n` flow particles for
+   *  a height `H` at the configured packing, inserted at random above the
+   *  base (seeded) at a loose packing of 0.3 and left to settle under
+   *  gravity normal to the base.
+   *  @throws InputError on a bad config or base. */
+  ChuteExperiment(const ChuteConfig& config, const Base<Dim>& base);
+
+  /** @brief Rebuilds an experiment from save()'s bytes. */
+  static ChuteExperiment load(const std::string& bytes);
+  /** @brief The whole state (config, base, simulation, accumulators). */
+  std::string save() const;
+
+  /** @brief Runs one sample interval and updates the phase. */
+  void advance();
+  bool done() const { return phase_ == ChutePhase::done; }
+  /** @brief True right after the advance() that ended on a checkpoint step
+   *  (the neighbour list is then rebuilt at the next step, in unbroken and
+   *  restarted runs alike). */
+  bool checkpoint_due() const { return checkpoint_due_; }
+  bool snapshot_due() const { return snapshot_due_; }
+
+  ChutePhase phase() const { return phase_; }
+  const ChuteConfig& config() const { return config_; }
+  const Base<Dim>& base() const { return base_; }
+  const Simulation<Dim>& simulation() const { return sim_; }
+  Simulation<Dim>& simulation() { return sim_; }
+  const std::vector<TimeseriesRow>& timeseries() const { return rows_; }
+  /** @brief The result so far (final once done()). */
+  ChuteResult result() const;
+  /** @brief Rough fraction of the work done, for an ETA (0..1). */
+  double progress() const;
+  /** @brief Latest steady-state verdict. */
+  const SteadyVerdict& verdict() const { return verdict_; }
+  /** @brief Adds wall-clock seconds to the run's total (the driver times). */
+  void add_wall_seconds(double s) { result_.wall_seconds += s; }
+  /** @brief Snapshots written so far (time, file), for the .pvd. */
+  std::vector<std::pair<double, std::string>>& snapshots() { return snapshots_; }
+  const std::vector<std::pair<double, std::string>>& snapshots() const { return snapshots_; }
+
+ private:
+  explicit ChuteExperiment(const ChuteConfig& config, const Base<Dim>& base, bool insert);
+  static Simulation<Dim> make_simulation(const ChuteConfig& config, const Base<Dim>& base,
+                                         double& base_top, double& base_bottom);
+  void record();
+  void finish_profile();
+
+  ChuteConfig config_;
+  Base<Dim> base_;
+  Simulation<Dim> sim_;
+  ChutePhase phase_ = ChutePhase::settle;
+  long steps_per_sample_ = 1, samples_per_checkpoint_ = 0, samples_per_snapshot_ = 0;
+  long n_samples_ = 0;
+  bool checkpoint_due_ = false, snapshot_due_ = false;
+  std::vector<TimeseriesRow> rows_;
+  std::vector<double> t_, e_, q_;  ///< samples after the tilt
+  SteadyVerdict verdict_;
+  ProfileAccumulator<Dim> acc_;
+  double measure_q_ = 0.0, measure_order_ = 0.0, measure_trapped_ = 0.0;
+  long measure_n_ = 0;
+  double measure_e_first_ = 0.0;
+  ChuteResult result_;
+  std::vector<std::pair<double, std::string>> snapshots_;
+};
+
+extern template class ChuteExperiment<2>;
+extern template class ChuteExperiment<3>;
+
+}  // namespace dem

@@ -1,0 +1,130 @@
+#include "core/chute/order_parameter.hpp"
+
+#include <array>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <unordered_map>
+
+namespace dem {
+
+namespace {
+
+/// Calls visit(i, j, r_ij) for every pair of moving particles of `species`
+/// closer than `cutoff` (each pair twice, once from each side), r_ij = x_j - x_i
+/// by minimum image along the periodic axes.
+template <int Dim, class Visit>
+void for_each_neighbour(const Simulation<Dim>& sim, int species, double cutoff, Visit visit) {
+  using Vec = typename DimTraits<Dim>::Vec;
+  const Particles<Dim>& p = sim.particles();
+  const SimulationBox<Dim>& box = sim.box();
+  std::array<int, Dim> n_cells{};
+  std::array<double, Dim> cell{}, lo{};
+  for (int a = 0; a < Dim; ++a) {
+    if (box.periodic[a]) {
+      n_cells[a] = std::max(1, static_cast<int>(std::floor(box.length[a] / cutoff)));
+      cell[a] = box.length[a] / n_cells[a];
+      lo[a] = box.lower[a];
+    } else {
+      n_cells[a] = 0;
+      cell[a] = cutoff;
+      lo[a] = 0.0;
+    }
+  }
+  auto coords = [&](const Vec& x) {
+    std::array<long long, Dim> c{};
+    for (int a = 0; a < Dim; ++a) {
+      long long k = static_cast<long long>(std::floor((x[a] - lo[a]) / cell[a]));
+      if (box.periodic[a]) k = ((k % n_cells[a]) + n_cells[a]) % n_cells[a];
+      c[a] = k;
+    }
+    return c;
+  };
+  auto key = [](const std::array<long long, Dim>& c) {
+    long long k = 0;
+    for (int a = 0; a < Dim; ++a) k = k * 2000003LL + c[a];
+    return k;
+  };
+  std::unordered_map<long long, std::vector<int>> cells;
+  std::vector<int> members;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i] && p.species[i] == species) {
+      cells[key(coords(p.x[i]))].push_back(static_cast<int>(i));
+      members.push_back(static_cast<int>(i));
+    }
+  const double c2 = cutoff * cutoff;
+  for (int i : members) {
+    const auto c = coords(p.x[i]);
+    std::array<int, Dim> off{};
+    off.fill(-1);
+    // Periodic axes with fewer than three cells would visit a cell twice.
+    while (true) {
+      bool skip = false;
+      std::array<long long, Dim> nb{};
+      for (int a = 0; a < Dim; ++a) {
+        nb[a] = c[a] + off[a];
+        if (box.periodic[a]) {
+          if (n_cells[a] < 3 && off[a] != 0 && (n_cells[a] == 1 || off[a] == 1)) skip = true;
+          nb[a] = ((nb[a] % n_cells[a]) + n_cells[a]) % n_cells[a];
+        }
+      }
+      if (!skip) {
+        const auto it = cells.find(key(nb));
+        if (it != cells.end())
+          for (int j : it->second) {
+            if (j == i) continue;
+            Vec r = p.x[j] - p.x[i];
+            for (int a = 0; a < Dim; ++a)
+              if (box.periodic[a]) r[a] -= box.length[a] * std::round(r[a] / box.length[a]);
+            if (r.squaredNorm() < c2) visit(i, j, r);
+          }
+      }
+      int a = 0;
+      while (a < Dim && off[a] == 1) off[a++] = -1;
+      if (a == Dim) break;
+      ++off[a];
+    }
+  }
+}
+
+}  // namespace
+
+template <>
+std::vector<double> local_order<2>(const Simulation<2>& sim, int species, double cutoff) {
+  const std::size_t n = sim.particles().size();
+  std::vector<std::complex<double>> sum(n, 0.0);
+  std::vector<int> count(n, 0);
+  for_each_neighbour<2>(sim, species, cutoff, [&](int i, int, const Eigen::Vector2d& r) {
+    sum[i] += std::polar(1.0, 6.0 * std::atan2(r.y(), r.x()));
+    ++count[i];
+  });
+  std::vector<double> out(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (count[i] >= 2) out[i] = std::abs(sum[i]) / count[i];
+  return out;
+}
+
+template <>
+std::vector<double> local_order<3>(const Simulation<3>& sim, int species, double cutoff) {
+  const std::size_t n = sim.particles().size();
+  std::vector<std::array<std::complex<double>, 7>> q(n);  // m = 0..6
+  std::vector<int> count(n, 0);
+  for_each_neighbour<3>(sim, species, cutoff, [&](int i, int, const Eigen::Vector3d& r) {
+    const double len = r.norm();
+    const double theta = std::acos(std::clamp(r.y() / len, -1.0, 1.0));  // polar axis y
+    const double phi = std::atan2(r.z(), r.x());
+    for (unsigned m = 0; m <= 6; ++m)
+      q[i][m] += std::sph_legendre(6u, m, theta) * std::polar(1.0, m * phi);
+    ++count[i];
+  });
+  std::vector<double> out(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (count[i] < 2) continue;
+    double s = std::norm(q[i][0]);
+    for (int m = 1; m <= 6; ++m) s += 2.0 * std::norm(q[i][m]);  // |q_{6,-m}| = |q_{6m}|
+    out[i] = std::sqrt(4.0 * std::numbers::pi / 13.0 * s) / count[i];
+  }
+  return out;
+}
+
+}  // namespace dem

@@ -1,0 +1,106 @@
+#pragma once
+/** @file
+ * @brief ByteWriter / ByteReader: the payload of a checkpoint, as raw
+ *  native-endian bytes (a checkpoint is read back by the same build).
+ */
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/common/errors.hpp"
+
+namespace dem {
+
+/** @brief Appends values to a byte string. */
+class ByteWriter {
+ public:
+  template <class T>
+  void put(const T& v) {
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+      const char* b = reinterpret_cast<const char*>(&v);
+      buf_.append(b, sizeof(T));
+    } else {  // an Eigen fixed-size vector
+      for (Eigen::Index k = 0; k < v.size(); ++k) put(v[k]);
+    }
+  }
+  template <class T>
+  void put_vector(const std::vector<T>& v) {
+    put<std::uint64_t>(v.size());
+    for (const T& x : v) put(x);
+  }
+  void put_string(const std::string& s) {
+    put<std::uint64_t>(s.size());
+    buf_.append(s);
+  }
+  /** @brief Raw bytes of a trivially copyable struct. */
+  template <class T>
+  void put_pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    buf_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  const std::string& bytes() const { return buf_; }
+
+ private:
+  std::string buf_;
+};
+
+/** @brief Reads values back in the order they were written.
+ *  @throws InputError when the payload ends early (a truncated checkpoint). */
+class ByteReader {
+ public:
+  ByteReader(const std::string& bytes, std::string what) : buf_(bytes), what_(std::move(what)) {}
+
+  template <class T>
+  T get() {
+    T v{};
+    get_into(v);
+    return v;
+  }
+  template <class T>
+  void get_into(T& v) {
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+      need(sizeof(T));
+      std::memcpy(&v, buf_.data() + pos_, sizeof(T));
+      pos_ += sizeof(T);
+    } else {
+      for (Eigen::Index k = 0; k < v.size(); ++k) get_into(v[k]);
+    }
+  }
+  template <class T>
+  void get_vector(std::vector<T>& v) {
+    const auto n = get<std::uint64_t>();
+    if (n > buf_.size()) fail();
+    v.resize(n);
+    for (T& x : v) get_into(x);
+  }
+  std::string get_string() {
+    const auto n = get<std::uint64_t>();
+    need(n);
+    std::string s = buf_.substr(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  template <class T>
+  void get_pod(T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    need(sizeof(T));
+    std::memcpy(&v, buf_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+  }
+  bool at_end() const { return pos_ == buf_.size(); }
+
+ private:
+  void need(std::size_t n) const {
+    if (pos_ + n > buf_.size()) fail();
+  }
+  [[noreturn]] void fail() const { throw InputError(what_ + ": the checkpoint data end early (corrupt)"); }
+  const std::string& buf_;
+  std::string what_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace dem

@@ -1,0 +1,52 @@
+#pragma once
+/** @file
+ * @brief Binary checkpoints: a file container (magic, version, dimension,
+ *  payload size, checksum) and the state of a Simulation in it.
+ *
+ * Layout: 8 bytes magic `DEMCKPT1`, uint32 format version, uint32 dimension,
+ * uint64 payload size, uint64 FNV-1a checksum of the payload, the payload.
+ * Written atomically (temporary file, then rename).
+ */
+#include <cstdint>
+#include <string>
+
+#include "core/engine/simulation.hpp"
+#include "core/io/binary_stream.hpp"
+
+namespace dem {
+
+inline constexpr std::uint32_t checkpoint_version = 1;
+
+/** @brief FNV-1a, 64 bits. */
+std::uint64_t fnv1a64(const std::string& bytes);
+
+/** @brief Writes `payload` for dimension `dim` to `path`, atomically.
+ *  @throws IoError */
+void write_checkpoint(const std::string& path, int dim, const std::string& payload);
+
+/** @brief Reads a checkpoint written by write_checkpoint for dimension `dim`.
+ *  @throws IoError when it cannot be read; InputError naming the file when it
+ *  is not a checkpoint, of another version or dimension, truncated, or its
+ *  checksum does not match. */
+std::string read_checkpoint(const std::string& path, int dim);
+
+/** @brief Appends the full state of `sim` (particles with forces, clock,
+ *  contact history) to `out`. Call between steps. */
+template <int Dim>
+void save_simulation(ByteWriter& out, const Simulation<Dim>& sim);
+
+/** @brief Restores the state saved by save_simulation into `sim`, built
+ *  the same way (same box, table, config, walls) and holding the first
+ *  particles of the saved run (the fixed base, say): the others are added.
+ *  The next step continues bitwise like the saved run did when that run
+ *  requested a neighbour-list rebuild at the save (Simulation::request_rebuild).
+ *  @throws InputError when the saved particles do not match. */
+template <int Dim>
+void load_simulation(ByteReader& in, Simulation<Dim>& sim);
+
+extern template void save_simulation<2>(ByteWriter&, const Simulation<2>&);
+extern template void save_simulation<3>(ByteWriter&, const Simulation<3>&);
+extern template void load_simulation<2>(ByteReader&, Simulation<2>&);
+extern template void load_simulation<3>(ByteReader&, Simulation<3>&);
+
+}  // namespace dem

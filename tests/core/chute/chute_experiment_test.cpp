@@ -1,0 +1,109 @@
+/** @file
+ * @brief The chute experiment on tiny systems: bitwise restart, plug flow on
+ *  a flat frictionless base, bad input. Runs are short (a few hundred
+ *  particles, fractions of a second of simulated time).
+ */
+#include <gtest/gtest.h>
+
+#include "core/bases/lattice.hpp"
+#include "core/chute/chute_experiment.hpp"
+#include "tests/dims.hpp"
+
+namespace dem::testing {
+namespace {
+
+/** A flat base: no particles, the plane only, box of n_x (x n_z) d_p. */
+template <int Dim>
+Base<Dim> flat_base(double dp, double n_x, double n_z) {
+  Base<Dim> b;
+  b.box.length[0] = n_x * dp;
+  if constexpr (Dim == 3) b.box.length[1] = n_z * dp;
+  b.origin = "flat plane";
+  return b;
+}
+
+/** A tiny, fast configuration. */
+inline ChuteConfig tiny_config() {
+  ChuteConfig c;
+  c.height_dp = 3.0;
+  c.settle_max_time = 0.15;
+  c.settle_tolerance = 1e-3;
+  c.max_time = 0.3;
+  c.steady_window = 4.0;
+  c.measure_window = 2.0;
+  c.sample_interval = 0.5;
+  c.checkpoint_interval = 0.05;
+  c.snapshot_interval = 0.0;
+  return c;
+}
+
+template <class D>
+class ChuteExperimentTest : public ::testing::Test {};
+TYPED_TEST_SUITE(ChuteExperimentTest, Dims, DimNames);
+
+TYPED_TEST(ChuteExperimentTest, RestartContinuesBitwise) {
+  constexpr int Dim = TypeParam::value;
+  ChuteConfig c = tiny_config();
+  c.mu_base = 0.5;
+  const Base<Dim> base = flat_base<Dim>(c.dp, 8, 5);
+  ChuteExperiment<Dim> a(c, base);
+  std::string saved;
+  int n_checkpoints = 0;
+  // Past the tilt, stop at the second checkpoint after it.
+  while (!a.done()) {
+    a.advance();
+    if (a.checkpoint_due() && a.phase() != ChutePhase::settle && ++n_checkpoints == 2) {
+      saved = a.save();
+      break;
+    }
+  }
+  ASSERT_FALSE(saved.empty());
+  ChuteExperiment<Dim> b = ChuteExperiment<Dim>::load(saved);
+  for (int k = 0; k < 12 && !a.done(); ++k) {
+    a.advance();
+    b.advance();
+  }
+  const auto& pa = a.simulation().particles();
+  const auto& pb = b.simulation().particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_EQ(a.simulation().n_steps(), b.simulation().n_steps());
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    ASSERT_EQ(pa.x[i], pb.x[i]) << "particle " << i;
+    ASSERT_EQ(pa.v[i], pb.v[i]) << "particle " << i;
+    ASSERT_EQ(DimTraits<Dim>::squared_norm(pa.w[i] - pb.w[i]), 0.0) << "particle " << i;
+  }
+  EXPECT_EQ(a.timeseries().size(), b.timeseries().size());
+  EXPECT_EQ(a.timeseries().back().kinetic, b.timeseries().back().kinetic);
+}
+
+TYPED_TEST(ChuteExperimentTest, FlatFrictionlessBaseGivesPlugFlow) {
+  constexpr int Dim = TypeParam::value;
+  ChuteConfig c = tiny_config();
+  c.mu_base = 0.0;
+  c.max_time = 0.2;
+  ChuteExperiment<Dim> e(c, flat_base<Dim>(c.dp, 8, 5));
+  while (!e.done()) e.advance();
+  const ChuteResult r = e.result();
+  // Nothing holds the flow back: it keeps accelerating, as a plug.
+  EXPECT_EQ(r.state, FlowState::accelerating);
+  EXPECT_GT(r.measures.v_xs, 0.1);
+  EXPECT_NEAR(r.measures.ratio, 1.0, 0.05);
+}
+
+TYPED_TEST(ChuteExperimentTest, BadInputIsRefused) {
+  constexpr int Dim = TypeParam::value;
+  ChuteConfig c = tiny_config();
+  const Base<Dim> base = flat_base<Dim>(c.dp, 8, 5);
+  c.theta_deg = 95;
+  EXPECT_THROW(ChuteExperiment<Dim>(c, base), InputError);
+  c = tiny_config();
+  c.height_dp = 0.01;
+  EXPECT_THROW(ChuteExperiment<Dim>(c, base), InputError);
+  c = tiny_config();
+  Base<Dim> wide = example_base<Dim>();
+  wide.box.length *= 0.5;  // particles beyond the box
+  EXPECT_THROW(ChuteExperiment<Dim>(c, wide), InputError);
+}
+
+}  // namespace
+}  // namespace dem::testing
