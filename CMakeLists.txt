@@ -71,6 +71,8 @@ add_library(dem_core STATIC
   core/chute/steady_state.cpp
   core/chute/chute_experiment.cpp
   core/io/checkpoint.cpp
+  core/io/particles_vtk.cpp
+  core/io/chute_output.cpp
 )
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_core PUBLIC Eigen3::Eigen dem_dim2 dem_dim3 OpenMP::OpenMP_CXX
@@ -79,7 +81,8 @@ target_compile_definitions(dem_core PRIVATE DEM_DATA_DIR="${DEM_DATA_DIR}")
 target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
 
 # --- Applications: one core, instantiated twice --------------------------------
-add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp)
+add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp
+                     apps/cli_chute.cpp apps/resolve_base.cpp)
 target_link_libraries(dem_apps PUBLIC dem_core PRIVATE Boost::program_options)
 target_compile_options(dem_apps PRIVATE ${DEM_WARNINGS})
 foreach(dim 2 3)

@@ -17,7 +17,8 @@ void usage(std::ostream& out, const std::string& program) {
       << (Dim == 2 ? "2D: bases of discs" : "3D: bases of spheres") << ".\n\n"
       << "commands:\n"
       << "  roughness   R_a, R_p and the slip class of a base (file, or the built-in example)\n"
-      << "  bounds      the bounds of R_a against Phi (Fig. 9), optimal packings\n\n"
+      << "  bounds      the bounds of R_a against Phi (Fig. 9), optimal packings\n"
+      << "  chute       a chute flow over a base to a steady state: v_xb/v_xs, profiles, VTK\n\n"
       << "'" << program << " <command> --help' lists the options of a command.\n";
 }
 
@@ -36,6 +37,7 @@ int run(int argc, char** argv) {
   try {
     if (command == "roughness") return roughness_command<Dim>(program, args);
     if (command == "bounds") return bounds_command<Dim>(program, args);
+    if (command == "chute") return chute_command<Dim>(program, args);
     if (command == "--help" || command == "-h" || command == "help") {
       usage<Dim>(std::cout, program);
       return 0;
@@ -49,6 +51,9 @@ int run(int argc, char** argv) {
   } catch (const boost::program_options::error& e) {
     std::cerr << where << ": error: " << e.what() << " (see '" << where << " --help')\n";
     return 2;
+  } catch (const SimulationError& e) {
+    std::cerr << where << ": error: " << e.what() << "\n";
+    return 1;
   } catch (const IoError& e) {
     std::cerr << where << ": error: " << e.what() << "\n";
     return 1;

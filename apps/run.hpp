@@ -18,11 +18,16 @@ int roughness_command(const std::string& program, const std::vector<std::string>
 template <int Dim>
 int bounds_command(const std::string& program, const std::vector<std::string>& args);
 
+template <int Dim>
+int chute_command(const std::string& program, const std::vector<std::string>& args);
+
 extern template int run<2>(int, char**);
 extern template int run<3>(int, char**);
 extern template int roughness_command<2>(const std::string&, const std::vector<std::string>&);
 extern template int roughness_command<3>(const std::string&, const std::vector<std::string>&);
 extern template int bounds_command<2>(const std::string&, const std::vector<std::string>&);
 extern template int bounds_command<3>(const std::string&, const std::vector<std::string>&);
+extern template int chute_command<2>(const std::string&, const std::vector<std::string>&);
+extern template int chute_command<3>(const std::string&, const std::vector<std::string>&);
 
 }  // namespace dem::apps

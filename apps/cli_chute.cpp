@@ -1,0 +1,209 @@
+/** @file
+ * @brief `chute`: a chute flow over a base, to a steady state and a
+ *  measured slip ratio v_xb/v_xs (issue 5).
+ */
+#include <omp.h>
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "apps/cli_parse.hpp"
+#include "apps/resolve_base.hpp"
+#include "apps/run.hpp"
+#include "core/bases/base_checks.hpp"
+#include "core/chute/chute_experiment.hpp"
+#include "core/common/errors.hpp"
+#include "core/io/checkpoint.hpp"
+#include "core/io/chute_output.hpp"
+#include "core/roughness/roughness.hpp"
+#include "core/roughness/slip_class.hpp"
+
+namespace po = boost::program_options;
+
+namespace dem::apps {
+
+namespace {
+
+/// Every option that is part of the configuration (command line or --config file).
+template <int Dim>
+void add_config_options(po::options_description& opts, ChuteConfig& c, double& phi) {
+  auto add = opts.add_options();
+  add("phi", po::value(&phi), "size ratio Phi = d_p/d (sets d_p from the base's d; else --dp)");
+  add("dp", po::value(&c.dp)->default_value(c.dp), "flow-particle diameter d_p, m");
+  add("height", po::value(&c.height_dp)->default_value(c.height_dp), "flow height H to fill, in d_p");
+  add("packing", po::value(&c.packing)->default_value(c.packing), "packing fraction counting the particles of H");
+  add("theta", po::value(&c.theta_deg)->default_value(Dim == 3 ? 30.0 : 25.0), "inclination, degrees, in (0, 90)");
+  add("g", po::value(&c.g)->default_value(c.g), "gravity, m/s^2");
+  add("dt", po::value(&c.dt)->default_value(c.dt), "time step, s");
+  add("mu-flow", po::value(&c.mu_flow)->default_value(c.mu_flow), "flow-flow friction");
+  add("e-flow", po::value(&c.e_flow)->default_value(c.e_flow), "flow-flow restitution");
+  add("mu-base", po::value(&c.mu_base)->default_value(c.mu_base), "flow-base friction");
+  add("e-base", po::value(&c.e_base)->default_value(c.e_base), "flow-base restitution");
+  add("seed", po::value(&c.seed)->default_value(c.seed), "random seed of the insertion");
+  add("settle-tolerance", po::value(&c.settle_tolerance)->default_value(c.settle_tolerance),
+      "at rest below this kinetic energy per particle, in m g d_p");
+  add("settle-time", po::value(&c.settle_max_time)->default_value(c.settle_max_time), "longest settling, s");
+  add("time", po::value(&c.max_time)->default_value(c.max_time), "longest run after the tilt to reach a steady state, s");
+  add("steady-window", po::value(&c.steady_window)->default_value(c.steady_window), "steady-state window, in sqrt(d_p/g)");
+  add("steady-tolerance", po::value(&c.steady_tolerance)->default_value(c.steady_tolerance),
+      "relative change of kinetic energy and flow rate allowed over the window");
+  add("measure-window", po::value(&c.measure_window)->default_value(c.measure_window), "averaging window once steady, in sqrt(d_p/g)");
+  add("sample-interval", po::value(&c.sample_interval)->default_value(c.sample_interval), "between samples, in sqrt(d_p/g)");
+  add("snapshot-interval", po::value(&c.snapshot_interval)->default_value(c.snapshot_interval), "VTK snapshots, s (0: none)");
+  add("checkpoint-interval", po::value(&c.checkpoint_interval)->default_value(c.checkpoint_interval), "checkpoints, s (0: only at the end)");
+  add("kernel-width", po::value(&c.kernel_width)->default_value(c.kernel_width), "Gaussian coarse-graining width, in d_p");
+  add("profile-spacing", po::value(&c.profile_spacing)->default_value(c.profile_spacing), "profile grid spacing, in d_p");
+}
+
+template <int Dim>
+void print_config(std::ostream& out, const po::variables_map& vm, const ChuteConfig& c) {
+  out << "# dem" << Dim << "d chute: effective configuration (usable as --config FILE)\n";
+  if (vm.count("base")) out << "base = " << vm["base"].as<std::string>() << "\n";
+  if (vm.count("length")) out << "length = " << vm["length"].as<double>() << "\n";
+  if (vm.count("width")) out << "width = " << vm["width"].as<double>() << "\n";
+  out.precision(12);
+  out << "dp = " << c.dp << "\nheight = " << c.height_dp << "\npacking = " << c.packing
+      << "\ntheta = " << c.theta_for(Dim) << "\ng = " << c.g << "\ndt = " << c.dt
+      << "\nmu-flow = " << c.mu_flow << "\ne-flow = " << c.e_flow << "\nmu-base = " << c.mu_base
+      << "\ne-base = " << c.e_base << "\nseed = " << c.seed
+      << "\nsettle-tolerance = " << c.settle_tolerance << "\nsettle-time = " << c.settle_max_time
+      << "\ntime = " << c.max_time << "\nsteady-window = " << c.steady_window
+      << "\nsteady-tolerance = " << c.steady_tolerance << "\nmeasure-window = " << c.measure_window
+      << "\nsample-interval = " << c.sample_interval << "\nsnapshot-interval = " << c.snapshot_interval
+      << "\ncheckpoint-interval = " << c.checkpoint_interval << "\nkernel-width = " << c.kernel_width
+      << "\nprofile-spacing = " << c.profile_spacing << "\n";
+}
+
+}  // namespace
+
+template <int Dim>
+int chute_command(const std::string& program, const std::vector<std::string>& args) {
+  ChuteConfig c;
+  double phi = 0.0;
+  int threads = 1;
+  std::string out_dir, restart_dir, config_file;
+  po::options_description config_opts("configuration (command line or --config file)");
+  add_base_options<Dim>(config_opts);
+  add_config_options<Dim>(config_opts, c, phi);
+  po::options_description run_opts(program + " chute: a chute flow over a base to a steady state, "
+                                   "and its slip ratio v_xb/v_xs (README, 'Chute flows')");
+  auto add = run_opts.add_options();
+  add("help,h", "this help");
+  add("out", po::value(&out_dir), "output directory (required unless --print-config)");
+  add("config", po::value(&config_file), "read options from this file (key = value lines)");
+  add("print-config", "print the full effective configuration and exit");
+  add("restart", po::value(&restart_dir), "continue the run whose checkpoint is in DIR (writes there unless --out)");
+  add("threads", po::value(&threads)->default_value(threads), "OpenMP threads (restart bitwise at the same count)");
+  add("quiet", "no progress line");
+  add("no-plots", "do not run gnuplot");
+  run_opts.add(config_opts);
+
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(run_opts).run(), vm);
+  if (vm.count("help")) {
+    std::cout << run_opts << "\n";
+    return 0;
+  }
+  if (vm.count("config")) {
+    const std::string file = vm["config"].as<std::string>();
+    std::ifstream in(file);
+    if (!in) throw IoError(file + ": cannot open the configuration file");
+    try {
+      po::store(po::parse_config_file(in, config_opts), vm);
+    } catch (const po::error& e) {
+      throw InputError(file + ": " + e.what());
+    }
+  }
+  po::notify(vm);
+  if (threads < 1) throw InputError("--threads must be at least 1");
+  omp_set_num_threads(threads);
+  const bool progress = !vm.count("quiet") && isatty(fileno(stderr));
+  ChuteOutputOptions options;
+  options.threads = threads;
+  options.plots = !vm.count("no-plots");
+  if (progress)
+    options.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
+
+  auto report = [&](const ChuteResult& r) {
+    if (progress) std::cerr << "\n";
+    for (const auto& w : r.warnings) std::cerr << program << " chute: warning: " << w << "\n";
+    std::cout << "flow: " << to_string(r.state);
+    if (r.state == FlowState::steady)
+      std::cout << " after " << r.steady_time << " s; v_xb = " << r.measures.v_xb
+                << " m/s, v_xs = " << r.measures.v_xs << " m/s, v_xb/v_xs = " << r.measures.ratio
+                << ", flow height " << r.measures.height / c.dp << " d_p";
+    std::cout << "\nrun time " << r.wall_seconds << " s, " << r.particle_steps_per_second
+              << " particle-steps/s\noutputs in " << options.dir
+              << " (summary.json, profile.csv, timeseries.csv, chute.pvd for ParaView, plots *.svg)\n";
+  };
+
+  if (vm.count("restart")) {
+    options.dir = out_dir.empty() ? restart_dir : out_dir;
+    const std::string payload = read_checkpoint(checkpoint_path(restart_dir), Dim);
+    ChuteExperiment<Dim> e = ChuteExperiment<Dim>::load(payload);
+    c = e.config();
+    // The roughness of the saved base, for the summary.
+    std::vector<std::string> warnings;
+    Base<Dim> base = e.base();
+    const double d = base.particles.empty() ? c.dp : check_base(base, true, warnings);
+    if (!base.particles.empty()) {
+      RoughnessOptions ro;
+      ro.phi = c.dp / d;
+      const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
+      options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip};
+    }
+    if (out_dir != "" && out_dir != restart_dir) {
+      std::error_code ec;
+      std::filesystem::create_directories(out_dir, ec);
+      std::filesystem::copy(std::filesystem::path(restart_dir) / "snapshots",
+                            std::filesystem::path(out_dir) / "snapshots",
+                            std::filesystem::copy_options::recursive |
+                                std::filesystem::copy_options::skip_existing, ec);
+    }
+    report(run_chute(e, options));
+    return 0;
+  }
+
+  if (vm["theta"].defaulted()) c.theta_deg = 0.0;  // the dimension's default
+  else if (!(c.theta_deg > 0.0 && c.theta_deg < 90.0))
+    throw InputError("--theta must lie in (0, 90) degrees, got " + std::to_string(c.theta_deg));
+  if (vm.count("phi") && !(phi > 0.0 && std::isfinite(phi)))
+    throw InputError("--phi must be positive, got " + std::to_string(phi));
+  std::vector<std::string> warnings;
+  // The base, its d, then d_p (from --phi) and the box in d_p.
+  Base<Dim> base = resolve_base<Dim>(vm);
+  std::vector<std::string> repeated;  // check_base below reports them once
+  double d = base_diameter(base, true, repeated);
+  if (vm.count("phi")) c.dp = phi * d;
+  fit_base_to_box<Dim>(base, vm, c.dp, warnings);
+  d = check_base(base, true, warnings);
+  c.validate();
+  if (vm.count("print-config")) {
+    print_config<Dim>(std::cout, vm, c);
+    return 0;
+  }
+  if (out_dir.empty()) throw InputError("--out DIR is required");
+  RoughnessOptions ro;
+  ro.phi = c.dp / d;
+  const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
+  options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip};
+  ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
+  options.dir = out_dir;
+  std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "
+            << ro.phi << ", R_a = " << rr.ra << ", R_p = " << rr.rp << ", predicted "
+            << to_string(rr.slip_class) << "\nflow: " << e.result().n_flow << " particles of d_p = "
+            << c.dp << " m, theta = " << c.theta_for(Dim) << " deg\n";
+  for (const auto& w : warnings) std::cerr << program << " chute: warning: " << w << "\n";
+  report(run_chute(e, options));
+  return 0;
+}
+
+template int chute_command<2>(const std::string&, const std::vector<std::string>&);
+template int chute_command<3>(const std::string&, const std::vector<std::string>&);
+
+}  // namespace dem::apps

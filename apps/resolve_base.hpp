@@ -1,0 +1,45 @@
+#pragma once
+/** @file
+ * @brief The one place where a subcommand turns its options into a base:
+ *  `--base FILE` or the built-in example, fitted to the chute box. Later
+ *  base sources (`--base-type`, `--set N` presets) belong here.
+ */
+#include <boost/program_options.hpp>
+#include <string>
+#include <vector>
+
+#include "core/bases/base.hpp"
+
+namespace dem::apps {
+
+/** @brief Declares the base options (`--base`, `--length`, `--width`). */
+template <int Dim>
+void add_base_options(boost::program_options::options_description& opts);
+
+/** @brief The base of a run, as its options name it: `--base FILE` (CSV,
+ *  core/io/base_csv.hpp) or, without it, the built-in example
+ *  (example_base<Dim>()). A file without a `# box` line gives a box of
+ *  zero lengths (fit_base_to_box() then needs `--length`).
+ *  @throws InputError, IoError naming the file. */
+template <int Dim>
+Base<Dim> resolve_base(const boost::program_options::variables_map& vm);
+
+/** @brief Fits the base to the chute box. The chute box is the base's box,
+ *  unless `--length L` (`--width W` in 3D), in flow-particle diameters
+ *  `dp`, ask for another: a base wider than that box is refused, a base
+ *  whose box divides it a whole number of times is repeated (with a
+ *  warning), anything else refused. @throws InputError naming the option. */
+template <int Dim>
+void fit_base_to_box(Base<Dim>& base, const boost::program_options::variables_map& vm, double dp,
+                     std::vector<std::string>& warnings);
+
+extern template void add_base_options<2>(boost::program_options::options_description&);
+extern template void add_base_options<3>(boost::program_options::options_description&);
+extern template Base<2> resolve_base<2>(const boost::program_options::variables_map&);
+extern template Base<3> resolve_base<3>(const boost::program_options::variables_map&);
+extern template void fit_base_to_box<2>(Base<2>&, const boost::program_options::variables_map&,
+                                        double, std::vector<std::string>&);
+extern template void fit_base_to_box<3>(Base<3>&, const boost::program_options::variables_map&,
+                                        double, std::vector<std::string>&);
+
+}  // namespace dem::apps

@@ -1,0 +1,247 @@
+#include "core/io/chute_output.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/chute/order_parameter.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/checkpoint.hpp"
+#include "core/io/particles_vtk.hpp"
+
+namespace dem {
+
+namespace fs = std::filesystem;
+
+std::string checkpoint_path(const std::string& dir) { return (fs::path(dir) / "checkpoint.bin").string(); }
+
+namespace {
+
+std::string join(const std::string& dir, const std::string& name) {
+  return (fs::path(dir) / name).string();
+}
+
+void write_timeseries(const std::string& path, const std::vector<TimeseriesRow>& rows, int dim) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << "time_s,phase,kinetic_energy_J,kinetic_per_particle_mgd,flow_rate,mean_vx_m_s,"
+        << order_parameter_name(dim) << ",n_trapped,max_overlap_d\n";
+    out << std::setprecision(10);
+    for (const auto& r : rows)
+      out << r.time << ',' << to_string(static_cast<ChutePhase>(r.phase)) << ',' << r.kinetic << ','
+          << r.energy_ratio << ',' << r.flow_rate << ',' << r.mean_vx << ',' << r.order << ','
+          << r.n_trapped << ',' << r.max_overlap << '\n';
+  });
+}
+
+void write_profile(const std::string& path, const Profile& p, double dp, int dim) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << "y_m,y_over_dp,phi,phi_base,vx_m_s,vy_m_s,vz_m_s,temperature_m2_s2,"
+        << order_parameter_name(dim) << ",kernel_number\n";
+    out << std::setprecision(10);
+    for (std::size_t k = 0; k < p.size(); ++k)
+      out << p.y[k] << ',' << p.y[k] / dp << ',' << p.phi[k] << ',' << p.phi_base[k] << ','
+          << p.vx[k] << ',' << p.vy[k] << ',' << p.vz[k] << ',' << p.temperature[k] << ','
+          << p.order[k] << ',' << p.number[k] << '\n';
+  });
+}
+
+/// Runs gnuplot on the profile and time series; returns a warning or "".
+std::string make_plots(const std::string& dir, const ChuteResult& r, double dp) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+    return "gnuplot not found: plots skipped (install gnuplot-nox)";
+  const std::string script = join(dir, "plots.gp");
+  const double h = r.measures.height / dp;
+  write_atomically(script, [&](std::ostream& out) {
+    out << "# gnuplot script written by dem chute; rerun with: gnuplot plots.gp\n"
+        << "set datafile separator ','\nset terminal svg size 640,480 dynamic\n"
+        << "set output 'velocity_profile.svg.tmp'\n"
+        << "set title 'Velocity profile (" << (r.profile_averaged ? "averaged over the steady window"
+                                                                  : "last state, not steady")
+        << ")'\nset xlabel 'v_x (m/s)'\nset ylabel 'y / d_p (base top at 0)'\n"
+        << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'red' lw 2\n"
+        << "set label 1 'base top' at graph 0.02, first 0.4 tc rgb 'red'\n";
+    if (h > 0) out << "set arrow 2 from graph 0, first " << h << " to graph 1, first " << h
+                   << " nohead dt 2 lc rgb 'blue'\nset label 2 'free surface' at graph 0.02, first "
+                   << h + 0.4 << " tc rgb 'blue'\n";
+    out << "plot 'profile.csv' every ::1 using 5:2 with lines lw 2 title 'v_x', "
+        << "'' every ::1 using ($3):2 with lines lc rgb 'gray' axes x2y1 title 'phi (top axis)'\n"
+        << "set output\n"
+        << "unset arrow\nunset label\nset output 'energy.svg.tmp'\nset title 'Kinetic energy'\n"
+        << "set xlabel 'time (s)'\nset ylabel 'kinetic energy per particle / (m g d_p)'\n"
+        << "set logscale y\nplot 'timeseries.csv' every ::1 using 1:4 with lines lw 2 title 'E_k'\n"
+        << "set output\n";
+  });
+  const std::string cmd = "cd '" + dir + "' && gnuplot plots.gp >plots.log 2>&1";
+  if (std::system(cmd.c_str()) != 0) return "gnuplot failed: see plots.log; plots skipped";
+  for (const char* name : {"velocity_profile.svg", "energy.svg"}) {
+    std::error_code ec;
+    fs::rename(join(dir, std::string(name) + ".tmp"), join(dir, name), ec);
+    if (ec) return std::string("gnuplot did not write ") + name;
+  }
+  std::remove(join(dir, "plots.log").c_str());
+  return "";
+}
+
+nlohmann::json number_or_null(bool ok, double v) { return ok ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+template <int Dim>
+std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult& r,
+                               const ChuteOutputOptions& options) {
+  using nlohmann::json;
+  const ChuteConfig& c = e.config();
+  json inputs = {{"dp", c.dp},
+                 {"height_dp", c.height_dp},
+                 {"packing", c.packing},
+                 {"theta_deg", c.theta_for(Dim)},
+                 {"g", c.g},
+                 {"dt", c.dt},
+                 {"mu_flow", c.mu_flow},
+                 {"e_flow", c.e_flow},
+                 {"mu_base", c.mu_base},
+                 {"e_base", c.e_base},
+                 {"seed", c.seed},
+                 {"max_time", c.max_time},
+                 {"settle_tolerance", c.settle_tolerance},
+                 {"settle_max_time", c.settle_max_time},
+                 {"steady_window_tu", c.steady_window},
+                 {"steady_tolerance", c.steady_tolerance},
+                 {"measure_window_tu", c.measure_window},
+                 {"sample_interval_tu", c.sample_interval},
+                 {"kernel_width_dp", c.kernel_width},
+                 {"profile_spacing_dp", c.profile_spacing},
+                 {"time_unit_s", c.time_unit()},
+                 {"base", e.base().origin},
+                 {"box", std::vector<double>(e.base().box.length.data(),
+                                             e.base().box.length.data() + Dim - 1)},
+                 {"threads", options.threads}};
+  const bool steady = r.state == FlowState::steady;
+  const FlowMeasures& m = r.measures;
+  json j = {{"dim", Dim},
+            {"inputs", inputs},
+            {"phi", number_or_null(options.base.has_roughness, options.base.phi)},
+            {"Ra", number_or_null(options.base.has_roughness, options.base.ra)},
+            {"Rp", number_or_null(options.base.has_roughness, options.base.rp)},
+            {"predicted_class", options.base.has_roughness ? json(options.base.predicted_class) : json()},
+            {"Rp_non_slip", options.base.has_roughness ? json(options.base.rp_non_slip) : json()},
+            {"n_flow", r.n_flow},
+            {"n_base", r.n_base},
+            {"settled", r.settled},
+            {"settle_time", r.settle_time},
+            {"tilt_time", r.tilt_time},
+            {"flow_state", to_string(r.state)},
+            {"steady", steady},
+            {"steady_time", number_or_null(steady, r.steady_time)},
+            {"measure_window", steady ? json::array({r.measure_start, r.measure_end}) : json()},
+            {"profile_averaged", r.profile_averaged},
+            {"v_xb", number_or_null(steady, m.v_xb)},
+            {"v_xs", number_or_null(steady, m.v_xs)},
+            {"ratio", number_or_null(steady && m.v_xs != 0.0, m.ratio)},
+            {"flow_height", number_or_null(steady, m.height)},
+            {"flow_height_dp", number_or_null(steady, m.height / c.dp)},
+            {"phi_bulk", number_or_null(steady, m.phi_bulk)},
+            {"flow_rate", number_or_null(steady, r.flow_rate)},
+            {"flow_rate_unit", Dim == 3 ? "kg/(m s)" : "kg/s (sphere masses, per 2D strip)"},
+            {"non_slip_measured", steady ? json(m.ratio < non_slip_ratio) : json()},
+            {"bagnold",
+             steady ? json{{"A", m.bagnold.a},
+                           {"u_b", m.bagnold.u_b},
+                           {"r2", m.bagnold.r2},
+                           {"points", m.bagnold.n_points},
+                           {"applicable", m.ratio < non_slip_ratio}}
+                    : json()},
+            {"last_state",
+             {{"v_xb", m.v_xb}, {"v_xs", m.v_xs}, {"ratio", m.ratio}, {"flow_height", m.height},
+              {"flow_rate", r.flow_rate}}},
+            {"energy_drift_in_window", number_or_null(steady, r.energy_drift)},
+            {"order_parameter", {{"name", order_parameter_name(Dim)}, {"mean", r.order_mean}}},
+            {"n_trapped", r.n_trapped},
+            {"simulated_time", e.simulation().time()},
+            {"steps", r.steps},
+            {"run_time", r.wall_seconds},
+            {"particle_steps_per_second", r.particle_steps_per_second},
+            {"warnings", r.warnings},
+            {"files",
+             {"summary.json", "profile.csv", "timeseries.csv", "chute.pvd", "snapshots/",
+              "checkpoint.bin", "velocity_profile.svg", "energy.svg"}}};
+  return j.dump(2);
+}
+
+template <int Dim>
+ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
+  using clock = std::chrono::steady_clock;
+  std::error_code ec;
+  fs::create_directories(fs::path(o.dir) / "snapshots", ec);
+  if (ec) throw IoError(o.dir + ": cannot create the output directory: " + ec.message());
+  const double dp = e.config().dp;
+  auto snapshot = [&]() {
+    std::ostringstream name;
+    name << "snapshots/chute_" << std::setw(6) << std::setfill('0') << e.snapshots().size() << ".vtp";
+    write_particles_vtp(e.simulation(), join(o.dir, name.str()));
+    e.snapshots().emplace_back(e.simulation().time(), name.str());
+    write_pvd(join(o.dir, "chute.pvd"), e.snapshots());
+  };
+  if (e.snapshots().empty() && e.config().snapshot_interval > 0.0) snapshot();
+  auto t_last = clock::now(), t_report = t_last;
+  const double wall_at_start = e.result().wall_seconds;
+  const double progress_at_start = e.progress();
+  auto line = [&](bool final) {
+    if (!o.progress) return;
+    const double done = e.progress();
+    const double spent = e.result().wall_seconds - wall_at_start;
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3) << "t = " << e.simulation().time() << " s, "
+      << to_string(e.phase());
+    if (e.phase() == ChutePhase::flow)
+      s << " (dE/E = " << std::setprecision(3) << e.verdict().energy_change
+        << ", dQ/Q = " << e.verdict().flow_change << ")";
+    if (!final && done > progress_at_start && spent > 0.0)
+      s << ", ETA <= " << std::setprecision(0)
+        << spent * (1.0 - done) / (done - progress_at_start) << " s";
+    o.progress(s.str());
+  };
+  while (!e.done()) {
+    e.advance();
+    const auto now = clock::now();
+    e.add_wall_seconds(std::chrono::duration<double>(now - t_last).count());
+    t_last = now;
+    if (e.snapshot_due()) snapshot();
+    if (e.checkpoint_due() && !e.done()) {
+      write_timeseries(join(o.dir, "timeseries.csv"), e.timeseries(), Dim);
+      write_checkpoint(checkpoint_path(o.dir), Dim, e.save());
+    }
+    if (std::chrono::duration<double>(now - t_report).count() >= 1.0) {
+      line(false);
+      t_report = now;
+    }
+  }
+  line(true);
+  if (e.config().snapshot_interval > 0.0 &&
+      (e.snapshots().empty() || e.snapshots().back().first != e.simulation().time()))
+    snapshot();
+  write_checkpoint(checkpoint_path(o.dir), Dim, e.save());
+  ChuteResult r = e.result();
+  write_timeseries(join(o.dir, "timeseries.csv"), e.timeseries(), Dim);
+  write_profile(join(o.dir, "profile.csv"), r.profile, dp, Dim);
+  if (o.plots) {
+    const std::string w = make_plots(o.dir, r, dp);
+    if (!w.empty()) r.warnings.push_back(w);
+  }
+  write_atomically(join(o.dir, "summary.json"),
+                   [&](std::ostream& out) { out << chute_summary_json(e, r, o) << "\n"; });
+  return r;
+}
+
+template ChuteResult run_chute<2>(ChuteExperiment<2>&, const ChuteOutputOptions&);
+template ChuteResult run_chute<3>(ChuteExperiment<3>&, const ChuteOutputOptions&);
+template std::string chute_summary_json<2>(const ChuteExperiment<2>&, const ChuteResult&,
+                                           const ChuteOutputOptions&);
+template std::string chute_summary_json<3>(const ChuteExperiment<3>&, const ChuteResult&,
+                                           const ChuteOutputOptions&);
+
+}  // namespace dem

@@ -1,0 +1,59 @@
+#pragma once
+/** @file
+ * @brief The driver of a chute experiment and its outputs: summary.json,
+ *  profile.csv, timeseries.csv, the VTK time series (chute.pvd +
+ *  snapshots/chute_NNNNNN.vtp), checkpoint.bin and gnuplot plots, all written
+ *  atomically into one directory.
+ */
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/chute/chute_experiment.hpp"
+
+namespace dem {
+
+/** @brief What the summary reports about the base besides the run. */
+struct BaseSummary {
+  bool has_roughness = false;
+  double phi = 0.0, ra = 0.0, rp = 0.0;
+  std::string predicted_class;  ///< slip / transition / non-slip
+  bool rp_non_slip = false;
+};
+
+/** @brief Where and how to write. */
+struct ChuteOutputOptions {
+  std::string dir;           ///< output directory (created)
+  bool plots = true;         ///< run gnuplot at the end (skipped with a warning when missing)
+  int threads = 1;           ///< reported
+  BaseSummary base;
+  /// Called about once per wall second and at the end with a progress line.
+  std::function<void(const std::string&)> progress;
+};
+
+/** @brief A measured v_xb/v_xs below this counts as non-slip (the Bagnold
+ *  fit is then reported as applicable). */
+inline constexpr double non_slip_ratio = 0.1;
+
+/** @brief Runs `e` to the end, writing snapshots and checkpoints on the
+ *  way and every output at the end. Works for a fresh and for a restored
+ *  experiment alike. @return the final result. @throws IoError, SimulationError */
+template <int Dim>
+ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& options);
+
+/** @brief Path of the checkpoint in an output directory. */
+std::string checkpoint_path(const std::string& dir);
+
+/** @brief The summary as a JSON string (also written by run_chute). */
+template <int Dim>
+std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult& r,
+                               const ChuteOutputOptions& options);
+
+extern template ChuteResult run_chute<2>(ChuteExperiment<2>&, const ChuteOutputOptions&);
+extern template ChuteResult run_chute<3>(ChuteExperiment<3>&, const ChuteOutputOptions&);
+extern template std::string chute_summary_json<2>(const ChuteExperiment<2>&, const ChuteResult&,
+                                                  const ChuteOutputOptions&);
+extern template std::string chute_summary_json<3>(const ChuteExperiment<3>&, const ChuteResult&,
+                                                  const ChuteOutputOptions&);
+
+}  // namespace dem

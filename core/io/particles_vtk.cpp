@@ -1,0 +1,108 @@
+#include "core/io/particles_vtk.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+
+#include "core/common/errors.hpp"
+#include "core/io/atomic_file.hpp"
+
+namespace dem {
+
+namespace {
+
+void omega3(double w, double out[3]) { out[0] = 0.0, out[1] = 0.0, out[2] = w; }
+void omega3(const Eigen::Vector3d& w, double out[3]) { out[0] = w[0], out[1] = w[1], out[2] = w[2]; }
+
+}  // namespace
+
+template <int Dim>
+void write_particles_vtp(const Simulation<Dim>& sim, const std::string& path) {
+  const Particles<Dim>& p = sim.particles();
+  const vtkIdType n = static_cast<vtkIdType>(p.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkDoubleArray> velocity, omega, diameter;
+  velocity->SetName("velocity");
+  velocity->SetNumberOfComponents(3);
+  velocity->SetNumberOfTuples(n);
+  omega->SetName("angular_velocity");
+  omega->SetNumberOfComponents(3);
+  omega->SetNumberOfTuples(n);
+  diameter->SetName("diameter");
+  diameter->SetNumberOfValues(n);
+  vtkNew<vtkIntArray> species, fixed, id;
+  species->SetName("species");
+  species->SetNumberOfValues(n);
+  fixed->SetName("fixed");
+  fixed->SetNumberOfValues(n);
+  id->SetName("id");
+  id->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    double x[3] = {0, 0, 0}, v[3] = {0, 0, 0}, w[3];
+    for (int a = 0; a < Dim; ++a) x[a] = p.x[i][a], v[a] = p.v[i][a];
+    omega3(p.w[i], w);
+    points->SetPoint(i, x);
+    velocity->SetTuple(i, v);
+    omega->SetTuple(i, w);
+    diameter->SetValue(i, 2.0 * p.radius[i]);
+    species->SetValue(i, p.species[i]);
+    fixed->SetValue(i, p.fixed[i]);
+    id->SetValue(i, static_cast<int>(p.id[i]));
+    verts->InsertNextCell(1);
+    verts->InsertCellPoint(i);
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetVerts(verts);
+  data->GetPointData()->AddArray(velocity);
+  data->GetPointData()->AddArray(omega);
+  data->GetPointData()->AddArray(diameter);
+  data->GetPointData()->AddArray(species);
+  data->GetPointData()->AddArray(fixed);
+  data->GetPointData()->AddArray(id);
+  const std::string tmp = path + ".tmp";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(tmp.c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  if (writer->Write() != 1) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": VTK could not write the file");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": cannot rename the temporary file into place: " + ec.message());
+  }
+}
+
+void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "  <Collection>\n";
+    out << std::setprecision(10);
+    for (const auto& [t, file] : snapshots)
+      out << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+    out << "  </Collection>\n</VTKFile>\n";
+  });
+}
+
+template void write_particles_vtp<2>(const Simulation<2>&, const std::string&);
+template void write_particles_vtp<3>(const Simulation<3>&, const std::string&);
+
+}  // namespace dem
