@@ -409,7 +409,10 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes) {
     e.snapshots_.emplace_back(t, in.get_string());
   }
   if (!in.at_end()) throw InputError("checkpoint: unexpected data after the state (corrupt)");
-  if (e.phase_ == ChutePhase::done) e.finish_profile();
+  if (e.phase_ == ChutePhase::done) {  // the result again, from the same state
+    if (e.measure_n_ == 0) e.acc_ = ProfileAccumulator<Dim>();
+    e.finish_profile();
+  }
   return e;
 }
 

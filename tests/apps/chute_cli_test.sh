@@ -1,0 +1,132 @@
+#!/usr/bin/env bash
+# Command-line tests of `dem2d chute` / `dem3d chute`: a tiny run writes
+# every output with consistent contents, --print-config round-trips through
+# --config, --restart continues from a checkpoint, a damaged checkpoint is
+# refused, and bad input exits 2 with a clear message and writes nothing.
+#
+#   bash chute_cli_test.sh <dem2d> <dem3d> <data_dir>
+set -u
+if [ $# -ne 3 ]; then
+  echo "usage: $0 <dem2d> <dem3d> <data_dir>" >&2
+  exit 2
+fi
+DEM2D=$1
+DEM3D=$2
+export DEM_DATA_DIR=$3
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/dem_chute_test.XXXXXX") || exit 1
+trap 'rm -rf "$WORK"' EXIT
+n_pass=0
+n_fail=0
+pass() { echo "PASS: $1"; n_pass=$((n_pass + 1)); }
+fail() { echo "FAIL: $1: $2"; [ -s "$WORK/err" ] && sed 's/^/      stderr: /' "$WORK/err" | head -5; n_fail=$((n_fail + 1)); }
+
+# A tiny run: 3 d_p of flow over the built-in base, windows of a few sqrt(d_p/g).
+TINY=(--settle-time 0.1 --settle-tolerance 1e-3 --time 0.15 --steady-window 2
+      --measure-window 1 --sample-interval 0.5 --snapshot-interval 0.05 --checkpoint-interval 0.05
+      --quiet)
+
+for dim in 2 3; do
+  exe=$DEM2D
+  [ $dim -eq 3 ] && exe=$DEM3D
+  out=$WORK/run$dim
+  "$exe" chute --height 3 "${TINY[@]}" --out "$out" >"$WORK/out" 2>"$WORK/err"
+  rc=$?
+  if [ $rc -ne 0 ]; then fail "${dim}D tiny run" "exit $rc"; continue; fi
+  missing=""
+  for f in summary.json profile.csv timeseries.csv chute.pvd checkpoint.bin; do
+    [ -s "$out/$f" ] || missing="$missing $f"
+  done
+  if command -v gnuplot >/dev/null 2>&1; then
+    for f in velocity_profile.svg energy.svg; do [ -s "$out/$f" ] || missing="$missing $f"; done
+  fi
+  if [ -n "$missing" ]; then fail "${dim}D outputs" "missing$missing"; else pass "${dim}D every output written"; fi
+  if python3 - "$out" "$dim" <<'PY'
+import csv, json, os, sys, re
+out, dim = sys.argv[1], int(sys.argv[2])
+s = json.load(open(os.path.join(out, "summary.json")))
+for k in ["inputs", "Ra", "Rp", "predicted_class", "steady", "flow_state", "v_xb", "v_xs", "ratio",
+          "flow_height", "flow_rate", "run_time", "particle_steps_per_second", "n_flow", "order_parameter"]:
+    assert k in s, k
+assert s["dim"] == dim
+assert s["predicted_class"] in ("slip", "transition", "non-slip")
+assert s["flow_state"] in ("steady", "accelerating", "unsteady", "arrested")
+assert (s["v_xb"] is None) == (not s["steady"])
+ts = list(csv.DictReader(open(os.path.join(out, "timeseries.csv"))))
+assert abs(float(ts[-1]["time_s"]) - s["simulated_time"]) < 1e-9, "time series ends at the summary's time"
+assert ts[0]["phase"] == "settling"
+prof = list(csv.DictReader(open(os.path.join(out, "profile.csv"))))
+assert len(prof) > 10 and ("psi6" if dim == 2 else "q6") in prof[0]
+assert max(float(r["phi"]) for r in prof) > 0.1
+files = re.findall(r'file="([^"]+)"', open(os.path.join(out, "chute.pvd")).read())
+assert len(files) >= 2 and all(os.path.exists(os.path.join(out, f)) for f in files)
+assert not [f for f in os.listdir(out) if f.endswith(".tmp")], "temporary files left"
+PY
+  then pass "${dim}D outputs consistent"; else fail "${dim}D outputs consistent" "see above"; fi
+done
+
+# --print-config gives a file that --config reads back to the same configuration.
+"$DEM2D" chute --height 3 "${TINY[@]}" --theta 27 --mu-base 0.3 --print-config >"$WORK/cfg" 2>"$WORK/err"
+"$DEM2D" chute --config "$WORK/cfg" --print-config >"$WORK/cfg2" 2>>"$WORK/err"
+if cmp -s "$WORK/cfg" "$WORK/cfg2" && grep -q "theta = 27" "$WORK/cfg"; then pass "print-config round trip"
+else fail "print-config round trip" "configurations differ"; fi
+
+# Restart from the final checkpoint of the 2D run into another directory.
+"$DEM2D" chute --restart "$WORK/run2" --out "$WORK/re2" --quiet >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && python3 -c "
+import json,sys
+a=json.load(open('$WORK/run2/summary.json')); b=json.load(open('$WORK/re2/summary.json'))
+sys.exit(0 if a['simulated_time']==b['simulated_time'] and a['last_state']==b['last_state'] else 1)"; then
+  pass "restart from a checkpoint"
+else fail "restart from a checkpoint" "exit $rc or different results"; fi
+
+# Damaged checkpoints are refused (exit 2, a clear message).
+mkdir -p "$WORK/bad"
+head -c 200 "$WORK/run2/checkpoint.bin" >"$WORK/bad/checkpoint.bin"
+"$DEM2D" chute --restart "$WORK/bad" --quiet >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "truncated" "$WORK/err"; then pass "truncated checkpoint refused"
+else fail "truncated checkpoint refused" "exit $rc"; fi
+cp "$WORK/run2/checkpoint.bin" "$WORK/bad/checkpoint.bin"
+printf '\x55' | dd of="$WORK/bad/checkpoint.bin" bs=1 seek=100 conv=notrunc 2>/dev/null
+"$DEM2D" chute --restart "$WORK/bad" --quiet >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "checksum" "$WORK/err"; then pass "corrupt checkpoint refused"
+else fail "corrupt checkpoint refused" "exit $rc"; fi
+echo "garbage" >"$WORK/bad/checkpoint.bin"
+"$DEM3D" chute --restart "$WORK/bad" --quiet >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "not a checkpoint" "$WORK/err"; then pass "non-checkpoint refused"
+else fail "non-checkpoint refused" "exit $rc"; fi
+
+# Bad input: exit 2, the option named, nothing written.
+bad() {  # bad NAME PATTERN EXE ARGS...
+  local name=$1 pattern=$2 exe=$3
+  shift 3
+  local out=$WORK/never
+  rm -rf "$out"
+  "$exe" chute "${TINY[@]}" "$@" --out "$out" >"$WORK/out" 2>"$WORK/err"
+  local rc=$?
+  if [ $rc -ne 2 ]; then fail "$name" "exit $rc, expected 2"
+  elif ! grep -q -- "$pattern" "$WORK/err"; then fail "$name" "message lacks '$pattern'"
+  elif [ -e "$out" ]; then fail "$name" "output directory written"
+  else pass "$name"; fi
+}
+bad "theta 0 refused" "--theta" "$DEM2D" --height 3 --theta 0
+bad "theta 90 refused" "--theta" "$DEM3D" --height 3 --theta 90
+bad "theta -5 refused" "--theta" "$DEM2D" --height 3 --theta -5
+bad "Phi 0 refused" "--phi" "$DEM3D" --height 3 --phi 0
+bad "Phi < 0 refused" "--phi" "$DEM2D" --height 3 --phi -1
+bad "base wider than the box" "wider than the box" "$DEM2D" --height 3 --length 10
+bad "base wider than the box (3D)" "wider than the box" "$DEM3D" --height 3 --width 5
+bad "flow height holding no particle" "cannot hold one flow particle" "$DEM2D" --height 0.01
+bad "unknown option" "unrecognised\|unknown" "$DEM2D" --height 3 --no-such-option 1
+rm -rf "$WORK/never"
+"$DEM2D" chute --base "$WORK/none.csv" --out "$WORK/never" --quiet >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 1 ] && grep -q "cannot open" "$WORK/err" && [ ! -e "$WORK/never" ]; then
+  pass "missing base file: I/O error (exit 1), nothing written"
+else fail "missing base file" "exit $rc"; fi
+
+echo "chute CLI: $n_pass passed, $n_fail failed"
+[ $n_fail -eq 0 ]
