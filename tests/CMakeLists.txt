@@ -15,6 +15,7 @@ add_executable(dem_tests
   core/chute/sample_test.cpp
   core/bases/generate_test.cpp
   core/bases/design_test.cpp
+  core/chute/chute_experiment_test.cpp
   dim2/critical_length_test.cpp
   dim3/delaunay_voids_test.cpp
 )
@@ -28,4 +29,7 @@ gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
 # messages, JSON keys).
 add_test(NAME cli.roughness_and_bounds
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh
+                 $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
+add_test(NAME cli.chute
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/chute_cli_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
