@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "apps/cli_parse.hpp"
+#include "apps/resolve_base.hpp"
 #include "apps/run.hpp"
 #include "core/bases/design.hpp"
 #include "core/bases/generate.hpp"
@@ -34,7 +35,7 @@ std::string ends_with_or_fail(const std::string& path, const std::string& ext, c
 template <int Dim>
 int base_command(const std::string& program, const std::vector<std::string>& args) {
   BaseRequest r;
-  std::string type, orientation = "streamwise", out_csv, out_vtk, thresholds_file, target;
+  std::string type, out_csv, out_vtk, thresholds_file, target;
   int threads = 0;
   po::options_description opts(program + " base: generate a base of the paper's Table I, "
                                          "report its H_b, eta and R_a, write it for the engine and ParaView");
@@ -47,23 +48,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   add("d", po::value(&r.d), "base particle diameter d, m (default d_p/Phi with the paper's d_p = 5 mm)");
   add("box-x", po::value(&r.box_x), "box length L along x, m (default 30 d_p)");
   if constexpr (Dim == 3) add("box-z", po::value(&r.box_z), "box width W along z, m (default 10 d_p)");
-  add("hb", po::value(&r.hb)->default_value(r.hb), "poured: base thickness H_b/d, wall at y = -H_b");
-  if constexpr (Dim == 3) {
-    add("eta", po::value(&r.eta)->default_value(r.eta),
-        "layer: packing density eta; two-layer: eta_s of the upper layer");
-    add("orientation", po::value(&orientation)->default_value(orientation),
-        "hex, optimal: streamwise (Fig. 2g) | spanwise (Fig. 2h)");
-    add("mc-sweeps", po::value(&r.mc_sweeps)->default_value(r.mc_sweeps),
-        "layer: hard-disc Monte Carlo sweeps that randomise the layer");
-  }
-  add("eps", po::value(&r.eps)->default_value(r.eps),
-      Dim == 3 ? "hex: spacing eps (L_ij = (1 + eps) d)" : "line, arcs: spacing eps (L_ij = (1 + eps) d)");
-  if constexpr (Dim == 2)
-    add("delta", po::value(&r.delta)->default_value(r.delta),
-        "staggered: thickness delta*d (1..1.866); arcs: height delta*d (0..1]");
-  add("layers", po::value(&r.layers)->default_value(r.layers),
-      Dim == 3 ? "hex, optimal: 1 on the flat plane, 2 resting on a dense layer"
-               : "line, optimal: 1 on the flat plane, 2 resting on a dense line");
+  add_generator_options<Dim>(opts);
   add("seed", po::value(&r.seed)->default_value(r.seed), "random types: seed");
   add("target-ra", po::value(&target),
       "design mode: a wanted R_a, or 'optimal' (the roughest base at this Phi); replaces --type");
@@ -83,9 +68,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
     throw InputError("give --type (" + std::string(Dim == 3 ? "poured|layer|two-layer|hex|optimal|flat"
                                                             : "line|staggered|arcs|optimal|poured|flat") +
                      ") or --target-ra");
-  if (orientation == "streamwise") r.orientation = HexOrientation::streamwise;
-  else if (orientation == "spanwise") r.orientation = HexOrientation::spanwise;
-  else throw InputError("--orientation: expected 'streamwise' or 'spanwise', got '" + orientation + "'");
+  read_generator_options(vm, r);
   if (vm.count("out")) ends_with_or_fail(out_csv, ".csv", "out");
   if (vm.count("vtk")) ends_with_or_fail(out_vtk, ".vtp", "vtk");
   if (vm.count("threads")) {

@@ -176,12 +176,16 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     throw InputError("--phi must be positive, got " + std::to_string(phi));
   std::vector<std::string> warnings;
   // The base, its d, then d_p (from --phi) and the box in d_p.
-  Base<Dim> base = resolve_base<Dim>(vm);
+  // A generated base (--base-type) is made for d_p and Phi, in the box of
+  // --length/--width; a file or the example gives d, and d_p = Phi d.
+  Base<Dim> base = resolve_base<Dim>(vm, c.dp, vm.count("phi") ? phi : 0.0);
+  const bool generated = vm.count("base-type") > 0;
   std::vector<std::string> repeated;  // check_base below reports them once
-  double d = base_diameter(base, true, repeated);
-  if (vm.count("phi")) c.dp = phi * d;
-  fit_base_to_box<Dim>(base, vm, c.dp, warnings);
-  d = check_base(base, true, warnings);
+  double d = base.particles.empty() ? c.dp / (vm.count("phi") ? phi : 1.0)
+                                    : base_diameter(base, true, repeated);
+  if (vm.count("phi") && !generated) c.dp = phi * d;
+  if (!generated) fit_base_to_box<Dim>(base, vm, c.dp, warnings);
+  if (!base.particles.empty()) d = check_base(base, true, warnings);
   c.validate();
   if (vm.count("print-config")) {
     print_config<Dim>(std::cout, vm, c);

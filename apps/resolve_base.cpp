@@ -12,18 +12,73 @@ namespace po = boost::program_options;
 namespace dem::apps {
 
 template <int Dim>
+void add_generator_options(po::options_description& opts) {
+  const BaseRequest r;
+  auto add = opts.add_options();
+  add("hb", po::value<double>()->default_value(r.hb), "poured: base thickness H_b/d, wall at y = -H_b");
+  if constexpr (Dim == 3) {
+    add("eta", po::value<double>()->default_value(r.eta),
+        "layer: packing density eta; two-layer: eta_s of the upper layer");
+    add("orientation", po::value<std::string>()->default_value("streamwise"),
+        "hex, optimal: streamwise (Fig. 2g) | spanwise (Fig. 2h)");
+    add("mc-sweeps", po::value<long>()->default_value(r.mc_sweeps),
+        "layer: hard-disc Monte Carlo sweeps that randomise the layer");
+  }
+  add("eps", po::value<double>()->default_value(r.eps),
+      Dim == 3 ? "hex: spacing eps (L_ij = (1 + eps) d)" : "line, arcs: spacing eps (L_ij = (1 + eps) d)");
+  if constexpr (Dim == 2)
+    add("delta", po::value<double>()->default_value(r.delta),
+        "staggered: thickness delta*d (1..1.866); arcs: height delta*d (0..1]");
+  add("layers", po::value<int>()->default_value(r.layers),
+      Dim == 3 ? "hex, optimal: 1 on the flat plane, 2 resting on a dense layer"
+               : "line, optimal: 1 on the flat plane, 2 resting on a dense line");
+}
+
+void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
+  r.hb = vm["hb"].as<double>();
+  if (vm.count("eta")) r.eta = vm["eta"].as<double>();
+  if (vm.count("mc-sweeps")) r.mc_sweeps = vm["mc-sweeps"].as<long>();
+  r.eps = vm["eps"].as<double>();
+  if (vm.count("delta")) r.delta = vm["delta"].as<double>();
+  r.layers = vm["layers"].as<int>();
+  if (vm.count("orientation")) {
+    const std::string o = vm["orientation"].as<std::string>();
+    if (o == "streamwise") r.orientation = HexOrientation::streamwise;
+    else if (o == "spanwise") r.orientation = HexOrientation::spanwise;
+    else throw InputError("--orientation: expected 'streamwise' or 'spanwise', got '" + o + "'");
+  }
+}
+
+template <int Dim>
 void add_base_options(po::options_description& opts) {
   auto add = opts.add_options();
   add("base", po::value<std::string>(),
       Dim == 2 ? "base file, CSV x,y,d[,layer] with '# box L' (default: the built-in example)"
                : "base file, CSV x,y,z,d[,layer] with '# box L W' (default: the built-in example)");
+  add("base-type", po::value<std::string>(),
+      Dim == 2 ? "generate the base: line|staggered|arcs|optimal|poured|flat (options as 'dem2d base')"
+               : "generate the base: poured|layer|two-layer|hex|optimal|flat (options as 'dem3d base')");
+  add("base-seed", po::value<unsigned>()->default_value(1), "seed of a generated random base");
   add("length", po::value<double>(), "chute box length L along x, in d_p (default: the base's box)");
   if constexpr (Dim == 3)
     add("width", po::value<double>(), "chute box width W along z, in d_p (default: the base's box)");
+  add_generator_options<Dim>(opts);
 }
 
 template <int Dim>
-Base<Dim> resolve_base(const po::variables_map& vm) {
+Base<Dim> resolve_base(const po::variables_map& vm, double dp, double phi) {
+  if (vm.count("base") && vm.count("base-type")) throw InputError("give --base or --base-type, not both");
+  if (vm.count("base-type")) {
+    BaseRequest r;
+    r.type = parse_base_type<Dim>(vm["base-type"].as<std::string>());
+    r.phi = phi > 0.0 ? phi : 1.0;
+    r.d = dp / r.phi;
+    r.box_x = (vm.count("length") ? vm["length"].as<double>() : 30.0) * dp;
+    if (Dim == 3) r.box_z = (vm.count("width") ? vm["width"].as<double>() : 10.0) * dp;
+    r.seed = vm["base-seed"].as<unsigned>();
+    read_generator_options(vm, r);
+    return generate_base<Dim>(r).base;
+  }
   if (!vm.count("base")) return example_base<Dim>();
   BaseFile<Dim> file = read_base_csv<Dim>(vm["base"].as<std::string>());
   if (!file.has_box) file.base.box.length.setZero();
@@ -79,8 +134,10 @@ void fit_base_to_box(Base<Dim>& base, const po::variables_map& vm, double dp,
 
 template void add_base_options<2>(po::options_description&);
 template void add_base_options<3>(po::options_description&);
-template Base<2> resolve_base<2>(const po::variables_map&);
-template Base<3> resolve_base<3>(const po::variables_map&);
+template void add_generator_options<2>(po::options_description&);
+template void add_generator_options<3>(po::options_description&);
+template Base<2> resolve_base<2>(const po::variables_map&, double, double);
+template Base<3> resolve_base<3>(const po::variables_map&, double, double);
 template void fit_base_to_box<2>(Base<2>&, const po::variables_map&, double, std::vector<std::string>&);
 template void fit_base_to_box<3>(Base<3>&, const po::variables_map&, double, std::vector<std::string>&);
 

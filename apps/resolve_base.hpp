@@ -9,20 +9,36 @@
 #include <vector>
 
 #include "core/bases/base.hpp"
+#include "core/bases/generate.hpp"
 
 namespace dem::apps {
 
-/** @brief Declares the base options (`--base`, `--length`, `--width`). */
+/** @brief Declares the base options (`--base`, `--base-type` with the
+ *  generator options, `--base-seed`, `--length`, `--width`). */
 template <int Dim>
 void add_base_options(boost::program_options::options_description& opts);
 
+/** @brief Declares the parameters of the generators (`--hb`, `--eta`,
+ *  `--orientation`, `--mc-sweeps`, `--eps`, `--delta`, `--layers`), shared by
+ *  `base` and `chute`, with the defaults of BaseRequest. */
+template <int Dim>
+void add_generator_options(boost::program_options::options_description& opts);
+
+/** @brief The generator parameters of `vm` in `r` (type, Phi, d, box and
+ *  seed are the caller's). @throws InputError for a bad orientation. */
+void read_generator_options(const boost::program_options::variables_map& vm, BaseRequest& r);
+
 /** @brief The base of a run, as its options name it: `--base FILE` (CSV,
- *  core/io/base_csv.hpp) or, without it, the built-in example
+ *  core/io/base_csv.hpp), `--base-type T` (generated, core/bases/generate.hpp,
+ *  with `d = d_p / Phi` and the box `--length x --width` d_p, default
+ *  30 x 10), or, without either, the built-in example
  *  (example_base<Dim>()). A file without a `# box` line gives a box of
  *  zero lengths (fit_base_to_box() then needs `--length`).
+ *  @param[in] dp flow-particle diameter, m; @param[in] phi Phi (0: 1)
  *  @throws InputError, IoError naming the file. */
 template <int Dim>
-Base<Dim> resolve_base(const boost::program_options::variables_map& vm);
+Base<Dim> resolve_base(const boost::program_options::variables_map& vm, double dp = 0.005,
+                       double phi = 0.0);
 
 /** @brief Fits the base to the chute box. The chute box is the base's box,
  *  unless `--length L` (`--width W` in 3D), in flow-particle diameters
@@ -35,8 +51,10 @@ void fit_base_to_box(Base<Dim>& base, const boost::program_options::variables_ma
 
 extern template void add_base_options<2>(boost::program_options::options_description&);
 extern template void add_base_options<3>(boost::program_options::options_description&);
-extern template Base<2> resolve_base<2>(const boost::program_options::variables_map&);
-extern template Base<3> resolve_base<3>(const boost::program_options::variables_map&);
+extern template void add_generator_options<2>(boost::program_options::options_description&);
+extern template void add_generator_options<3>(boost::program_options::options_description&);
+extern template Base<2> resolve_base<2>(const boost::program_options::variables_map&, double, double);
+extern template Base<3> resolve_base<3>(const boost::program_options::variables_map&, double, double);
 extern template void fit_base_to_box<2>(Base<2>&, const boost::program_options::variables_map&,
                                         double, std::vector<std::string>&);
 extern template void fit_base_to_box<3>(Base<3>&, const boost::program_options::variables_map&,

@@ -144,7 +144,9 @@ double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& wa
   for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
     if (base.box.length[k] < d)
       throw InputError(base.origin + ": the periodic box is smaller than one particle");
-  if (const OverlapReport o = find_overlaps(base, d); o.n_pairs > 0) {
+  // A poured base keeps the elastic overlaps of its contacts (~1e-5 d):
+  // those are not worth a warning.
+  if (const OverlapReport o = find_overlaps(base, d); o.max_overlap > contact_overlap) {
     std::ostringstream msg;
     msg << base.origin << ": " << o.n_pairs << " overlapping pair(s) of particles, largest overlap "
         << o.max_overlap << " d (first: particles " << o.first_i + 1 << " and " << o.first_j + 1

@@ -33,8 +33,11 @@ struct OverlapReport {
 template <int Dim>
 OverlapReport find_overlaps(const Base<Dim>& base, double d);
 
+/// Overlaps up to this fraction of d are contacts (a poured base keeps them), not warned about.
+inline constexpr double contact_overlap = 1e-3;
+
 /** @brief Runs the three checks and appends warnings for wrapped particles
- *  and overlaps; returns d. */
+ *  and overlaps beyond `contact_overlap`; returns d. */
 template <int Dim>
 double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& warnings);
 

@@ -61,16 +61,9 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
   SimulationConfig sc;
   sc.dt = c.dt;
   Simulation<Dim> sim(SimulationBox<Dim>::chute(length), table, sc);
-  base_top = 0.0;
-  double bottom = 0.0;
-  if (!base.particles.empty()) {
-    base_top = -std::numeric_limits<double>::infinity();
-    bottom = std::numeric_limits<double>::infinity();
-    for (const auto& bp : base.particles) {
-      base_top = std::max(base_top, bp.centre[1] + bp.diameter / 2.0);
-      bottom = std::min(bottom, bp.centre[1] - bp.diameter / 2.0);
-    }
-  }
+  // The base's top and its flat plane (given, or under the lowest particle).
+  base_top = base.top_height();
+  const double bottom = base.wall_height();
   for (const auto& bp : base.particles) {
     Vec x = bp.centre;
     for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
