@@ -68,7 +68,7 @@ add_library(dem_core STATIC
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp
   core/io/base_report.cpp
-  core/chute/sample.cpp
+  core/engine/sampling.cpp
   core/chute/chute_config.cpp
   core/chute/order_parameter.cpp
   core/chute/profiles.cpp

@@ -12,7 +12,7 @@ add_executable(dem_tests
   core/engine/contact_law_test.cpp
   core/engine/conservation_test.cpp
   core/engine/boundaries_test.cpp
-  core/chute/sample_test.cpp
+  core/engine/sampling_test.cpp
   core/bases/generate_test.cpp
   core/bases/design_test.cpp
   core/chute/chute_experiment_test.cpp

@@ -4,7 +4,7 @@
 #include <random>
 #include <sstream>
 
-#include "core/chute/sample.hpp"
+#include "core/engine/sampling.hpp"
 #include "core/common/errors.hpp"
 #include "core/engine/simulation.hpp"
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/chute/order_parameter.hpp"
-#include "core/chute/sample.hpp"
+#include "core/engine/sampling.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
 

@@ -1,4 +1,4 @@
-#include "core/chute/sample.hpp"
+#include "core/engine/sampling.hpp"
 
 #include <algorithm>
 #include <array>

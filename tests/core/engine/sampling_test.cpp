@@ -1,11 +1,11 @@
 /** @file
- * @brief Random insertion and settling (core/chute/sample.hpp).
+ * @brief Random insertion and settling (core/engine/sampling.hpp).
  */
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "core/chute/sample.hpp"
+#include "core/engine/sampling.hpp"
 #include "tests/dims.hpp"
 #include "tests/engine_setup.hpp"
 
