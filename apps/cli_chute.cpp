@@ -67,6 +67,17 @@ void print_config(std::ostream& out, const po::variables_map& vm, const ChuteCon
   if (vm.count("length")) out << "length = " << vm["length"].as<double>() << "\n";
   if (vm.count("width")) out << "width = " << vm["width"].as<double>() << "\n";
   out.precision(12);
+  if (vm.count("phi")) out << "phi = " << vm["phi"].as<double>() << "\n";
+  if (vm.count("base-type")) {
+    // The generator's parameters (every one, defaults included).
+    out << "base-type = " << vm["base-type"].as<std::string>() << "\nbase-seed = "
+        << vm["base-seed"].as<unsigned>() << "\nhb = " << vm["hb"].as<double>() << "\neps = "
+        << vm["eps"].as<double>() << "\nlayers = " << vm["layers"].as<int>() << "\n";
+    if (vm.count("eta")) out << "eta = " << vm["eta"].as<double>() << "\n";
+    if (vm.count("orientation")) out << "orientation = " << vm["orientation"].as<std::string>() << "\n";
+    if (vm.count("mc-sweeps")) out << "mc-sweeps = " << vm["mc-sweeps"].as<long>() << "\n";
+    if (vm.count("delta")) out << "delta = " << vm["delta"].as<double>() << "\n";
+  }
   out << "dp = " << c.dp << "\nheight = " << c.height_dp << "\npacking = " << c.packing
       << "\ntheta = " << c.theta_for(Dim) << "\ng = " << c.g << "\ndt = " << c.dt
       << "\nmu-flow = " << c.mu_flow << "\ne-flow = " << c.e_flow << "\nmu-base = " << c.mu_base
@@ -99,6 +110,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   add("print-config", "print the full effective configuration and exit");
   add("restart", po::value(&restart_dir), "continue the run whose checkpoint is in DIR (writes there unless --out)");
   add("threads", po::value(&threads)->default_value(threads), "OpenMP threads (restart bitwise at the same count)");
+  add("set", po::value<int>(), "preset of the paper's Table I set N (data/presets/); options given win");
   add("quiet", "no progress line");
   add("no-plots", "do not run gnuplot");
   run_opts.add(config_opts);
@@ -117,6 +129,28 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
       po::store(po::parse_config_file(in, config_opts), vm);
     } catch (const po::error& e) {
       throw InputError(file + ": " + e.what());
+    }
+  }
+  if (vm.count("set")) {
+    // A preset is a config file stored last: what the command line or
+    // --config gave wins (Boost keeps the first value stored).
+    const int set = vm["set"].as<int>();
+    const std::string dir = data_directory() + "/presets/";
+    const std::string name = "/set" + std::to_string(set) + ".cfg";
+    const std::string mine = dir + (Dim == 2 ? "2d" : "3d") + name;
+    const std::string other = dir + (Dim == 2 ? "3d" : "2d") + name;
+    std::ifstream in(mine);
+    if (!in) {
+      if (std::ifstream(other))
+        throw InputError("--set " + std::to_string(set) + " is a " + (Dim == 2 ? "3D" : "2D") +
+                         " set of Table I: run it with " + (Dim == 2 ? "dem3d" : "dem2d"));
+      throw InputError("--set " + std::to_string(set) + ": Table I has no such " +
+                       (Dim == 2 ? "2D set (2D: 11)" : "3D set (3D: 1-10)"));
+    }
+    try {
+      po::store(po::parse_config_file(in, config_opts), vm);
+    } catch (const po::error& e) {
+      throw InputError(mine + ": " + e.what());
     }
   }
   po::notify(vm);

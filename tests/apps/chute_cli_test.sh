@@ -121,6 +121,26 @@ bad "base wider than the box" "wider than the box" "$DEM2D" --height 3 --length 
 bad "base wider than the box (3D)" "wider than the box" "$DEM3D" --height 3 --width 5
 bad "flow height holding no particle" "cannot hold one flow particle" "$DEM2D" --height 0.01
 bad "unknown option" "unrecognised\|unknown" "$DEM2D" --height 3 --no-such-option 1
+bad "a 3D preset in 2D" "3D set" "$DEM2D" --set 4
+bad "unknown preset" "no such" "$DEM3D" --set 12
+bad "--base and --base-type" "not both" "$DEM2D" --base "$WORK/none.csv" --base-type line
+
+# Presets of Table I: the set's values, overridden by the options given.
+"$DEM3D" chute --set 4 --hb 1.4 --print-config >"$WORK/set4" 2>"$WORK/err"
+if grep -q "base-type = poured" "$WORK/set4" && grep -q "hb = 1.4" "$WORK/set4" \
+   && grep -q "theta = 30" "$WORK/set4" && grep -q "phi = 1" "$WORK/set4"; then pass "--set 4 --hb 1.4"
+else fail "--set 4 --hb 1.4" "$(tr '\n' ' ' <"$WORK/set4")"; fi
+"$DEM2D" chute --set 11 --phi 2 --eps 0.8 --print-config >"$WORK/set11" 2>"$WORK/err"
+if grep -q "base-type = line" "$WORK/set11" && grep -q "phi = 2" "$WORK/set11" \
+   && grep -q "eps = 0.8" "$WORK/set11" && grep -q "theta = 25" "$WORK/set11"; then pass "--set 11 --phi 2 --eps 0.8"
+else fail "--set 11 --phi 2 --eps 0.8" "$(tr '\n' ' ' <"$WORK/set11")"; fi
+
+# A generated base runs: a short 2D chute over a line of discs.
+rm -rf "$WORK/gen"
+"$DEM2D" chute --base-type line --eps 0.4 --height 3 "${TINY[@]}" --out "$WORK/gen" >"$WORK/out" 2>"$WORK/err"
+if [ -s "$WORK/gen/summary.json" ] && grep -q "line" "$WORK/out"; then pass "chute --base-type line"
+else fail "chute --base-type line" "no summary"; fi
+
 rm -rf "$WORK/never"
 "$DEM2D" chute --base "$WORK/none.csv" --out "$WORK/never" --quiet >"$WORK/out" 2>"$WORK/err"
 rc=$?
