@@ -16,6 +16,7 @@ add_executable(dem_tests
   core/bases/generate_test.cpp
   core/bases/design_test.cpp
   core/chute/chute_experiment_test.cpp
+  core/chute/steady_state_test.cpp
   dim2/critical_length_test.cpp
   dim3/delaunay_voids_test.cpp
 )

@@ -169,6 +169,13 @@ void ChuteExperiment<Dim>::record() {
 }
 
 template <int Dim>
+void ChuteExperiment<Dim>::push_sample() {
+  t_.push_back(rows_.back().time);
+  e_.push_back(rows_.back().energy_ratio);
+  q_.push_back(rows_.back().flow_rate);
+}
+
+template <int Dim>
 void ChuteExperiment<Dim>::advance() {
   if (done()) return;
   const ChuteConfig& c = config_;
@@ -198,9 +205,7 @@ void ChuteExperiment<Dim>::advance() {
       break;
     }
     case ChutePhase::flow: {
-      t_.push_back(t);
-      e_.push_back(rows_.back().energy_ratio);
-      q_.push_back(rows_.back().flow_rate);
+      push_sample();
       const bool last = t - result_.tilt_time >= c.max_time;
       verdict_ = steady_state(t_, e_, q_, result_.tilt_time, c.steady_window * tu,
                               c.steady_tolerance, arrest_level, last);
@@ -223,13 +228,41 @@ void ChuteExperiment<Dim>::advance() {
       }
       break;
     }
-    case ChutePhase::measure:
-      if (t - result_.measure_start >= c.measure_window * tu * (1.0 - 1e-9)) {
+    case ChutePhase::measure: {
+      push_sample();
+      const double window = c.measure_window * tu;
+      if (t - result_.measure_start < window * (1.0 - 1e-9)) break;
+      // The averaged window must itself pass the steady-state test: a flow
+      // that still drifts is not averaged, the search goes on.
+      const SteadyVerdict check = steady_state(t_, e_, q_, result_.measure_start, window,
+                                               c.steady_tolerance, arrest_level, false);
+      if (check.state == FlowState::steady) {
         result_.measure_end = t;
         finish_profile();
         phase_ = ChutePhase::done;
+        break;
+      }
+      std::ostringstream msg;
+      msg << "the measurement window from " << result_.measure_start - result_.tilt_time << " s to "
+          << t - result_.tilt_time << " s after the tilt was not steady (kinetic energy changed by "
+          << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
+          << " % between its halves): discarded";
+      acc_ = ProfileAccumulator<Dim>();
+      measure_q_ = measure_order_ = measure_trapped_ = 0.0;
+      measure_n_ = 0;
+      if (t - result_.tilt_time >= c.max_time) {
+        result_.state = check.energy_change > c.steady_tolerance ? FlowState::accelerating
+                                                                  : FlowState::unsteady;
+        result_.warnings.push_back(msg.str() + "; the maximum time is reached");
+        finish_profile();
+        phase_ = ChutePhase::done;
+      } else {
+        result_.warnings.push_back(msg.str() + "; the search for a steady state goes on");
+        result_.state = FlowState::running;
+        phase_ = ChutePhase::flow;
       }
       break;
+    }
     case ChutePhase::done: break;
   }
   checkpoint_due_ = samples_per_checkpoint_ > 0 && n_samples_ % samples_per_checkpoint_ == 0;

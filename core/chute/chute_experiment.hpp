@@ -112,6 +112,8 @@ class ChuteExperiment {
   static Simulation<Dim> make_simulation(const ChuteConfig& config, const Base<Dim>& base,
                                          double& base_top, double& base_bottom);
   void record();
+  /** Appends the last sample to the steady-state series (t_, e_, q_). */
+  void push_sample();
   void finish_profile();
 
   ChuteConfig config_;

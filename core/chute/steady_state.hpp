@@ -28,9 +28,12 @@ struct SteadyVerdict {
 /** @brief The criterion. Over the samples of the last `window` seconds
  *  (`t`, increasing; the window must be filled, i.e. `t.back() - t0 >=
  *  window` where `t0` is the tilt), split into two halves by time: the flow
- *  is steady when the means of the kinetic energy `e` and of the flow rate
- *  `q` over the two halves differ by at most `tolerance` times their mean
- *  over the window. Arrested when the window's mean `e` is below
+ *  is steady when, for both the kinetic energy `e` and the flow rate `q`,
+ *  the means over the two halves differ by at most `tolerance` times their
+ *  mean over the window, or by at most two standard errors of that
+ *  difference (estimated, with 16 samples or more, from the scatter of
+ *  eight block means about their straight-line fit): a change that the
+ *  fluctuations of a small system explain is not a trend. Arrested when the window's mean `e` is below
  *  `arrest_level`. Otherwise running; with `final = true` (max time
  *  reached) accelerating when `e` grew by more than the tolerance, else
  *  unsteady. */
