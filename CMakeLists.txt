@@ -68,6 +68,8 @@ add_library(dem_core STATIC
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp
   core/io/base_report.cpp
+  core/io/gnuplot.cpp
+  core/io/sweep_results.cpp
   core/engine/sampling.cpp
   core/chute/chute_config.cpp
   core/chute/order_parameter.cpp
@@ -75,6 +77,7 @@ add_library(dem_core STATIC
   core/chute/measures.cpp
   core/chute/steady_state.cpp
   core/chute/chute_experiment.cpp
+  core/chute/sweep_plan.cpp
   core/io/checkpoint.cpp
   core/io/particles_vtk.cpp
   core/io/chute_output.cpp
@@ -87,7 +90,7 @@ target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
 
 # --- Applications: one core, instantiated twice --------------------------------
 add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp
-                     apps/cli_base.cpp apps/cli_chute.cpp apps/resolve_base.cpp)
+                     apps/cli_base.cpp apps/cli_chute.cpp apps/cli_sweep.cpp apps/resolve_base.cpp)
 target_link_libraries(dem_apps PUBLIC dem_core PRIVATE Boost::program_options)
 target_compile_options(dem_apps PRIVATE ${DEM_WARNINGS})
 foreach(dim 2 3)

@@ -134,19 +134,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   if (vm.count("set")) {
     // A preset is a config file stored last: what the command line or
     // --config gave wins (Boost keeps the first value stored).
-    const int set = vm["set"].as<int>();
-    const std::string dir = data_directory() + "/presets/";
-    const std::string name = "/set" + std::to_string(set) + ".cfg";
-    const std::string mine = dir + (Dim == 2 ? "2d" : "3d") + name;
-    const std::string other = dir + (Dim == 2 ? "3d" : "2d") + name;
+    const std::string mine = preset_path(Dim, vm["set"].as<int>());
     std::ifstream in(mine);
-    if (!in) {
-      if (std::ifstream(other))
-        throw InputError("--set " + std::to_string(set) + " is a " + (Dim == 2 ? "3D" : "2D") +
-                         " set of Table I: run it with " + (Dim == 2 ? "dem3d" : "dem2d"));
-      throw InputError("--set " + std::to_string(set) + ": Table I has no such " +
-                       (Dim == 2 ? "2D set (2D: 11)" : "3D set (3D: 1-10)"));
-    }
+    if (!in) throw IoError(mine + ": cannot open the preset");
     try {
       po::store(po::parse_config_file(in, config_opts), vm);
     } catch (const po::error& e) {

@@ -1,11 +1,13 @@
 #include "apps/resolve_base.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/base_csv.hpp"
+#include "core/roughness/slip_class.hpp"
 
 namespace po = boost::program_options;
 
@@ -32,6 +34,18 @@ void add_generator_options(po::options_description& opts) {
   add("layers", po::value<int>()->default_value(r.layers),
       Dim == 3 ? "hex, optimal: 1 on the flat plane, 2 resting on a dense layer"
                : "line, optimal: 1 on the flat plane, 2 resting on a dense line");
+}
+
+std::string preset_path(int dim, int set) {
+  const std::string dir = data_directory() + "/presets/";
+  const std::string name = "/set" + std::to_string(set) + ".cfg";
+  const std::string mine = dir + (dim == 2 ? "2d" : "3d") + name;
+  if (std::filesystem::exists(mine)) return mine;
+  if (std::filesystem::exists(dir + (dim == 2 ? "3d" : "2d") + name))
+    throw InputError("--set " + std::to_string(set) + " is a " + (dim == 2 ? "3D" : "2D") +
+                     " set of Table I: run it with " + (dim == 2 ? "dem3d" : "dem2d"));
+  throw InputError("--set " + std::to_string(set) + ": Table I has no such " +
+                   (dim == 2 ? "2D set (2D: 11)" : "3D set (3D: 1-10)"));
 }
 
 void read_generator_options(const po::variables_map& vm, BaseRequest& r) {

@@ -18,6 +18,11 @@ namespace dem::apps {
 template <int Dim>
 void add_base_options(boost::program_options::options_description& opts);
 
+/** @brief The preset file of Table I's Set `set` for dimension `dim`
+ *  (`data/presets/2d|3d/setN.cfg`). @throws InputError naming the
+ *  dimension that has the set, or that Table I has none such. */
+std::string preset_path(int dim, int set);
+
 /** @brief Declares the parameters of the generators (`--hb`, `--eta`,
  *  `--orientation`, `--mc-sweeps`, `--eps`, `--delta`, `--layers`), shared by
  *  `base` and `chute`, with the defaults of BaseRequest. */

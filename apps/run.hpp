@@ -21,6 +21,8 @@ template <int Dim>
 int base_command(const std::string& program, const std::vector<std::string>& args);
 
 template <int Dim>
+int sweep_command(const std::string& program, const std::vector<std::string>& args);
+template <int Dim>
 int chute_command(const std::string& program, const std::vector<std::string>& args);
 
 extern template int run<2>(int, char**);
@@ -31,6 +33,8 @@ extern template int bounds_command<2>(const std::string&, const std::vector<std:
 extern template int bounds_command<3>(const std::string&, const std::vector<std::string>&);
 extern template int base_command<2>(const std::string&, const std::vector<std::string>&);
 extern template int base_command<3>(const std::string&, const std::vector<std::string>&);
+extern template int sweep_command<2>(const std::string&, const std::vector<std::string>&);
+extern template int sweep_command<3>(const std::string&, const std::vector<std::string>&);
 extern template int chute_command<2>(const std::string&, const std::vector<std::string>&);
 extern template int chute_command<3>(const std::string&, const std::vector<std::string>&);
 

@@ -11,6 +11,7 @@
 #include "core/chute/order_parameter.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/checkpoint.hpp"
+#include "core/io/gnuplot.hpp"
 #include "core/io/particles_vtk.hpp"
 
 namespace dem {
@@ -51,11 +52,8 @@ void write_profile(const std::string& path, const Profile& p, double dp, int dim
 
 /// Runs gnuplot on the profile and time series; returns a warning or "".
 std::string make_plots(const std::string& dir, const ChuteResult& r, double dp) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
-    return "gnuplot not found: plots skipped (install gnuplot-nox)";
-  const std::string script = join(dir, "plots.gp");
   const double h = r.measures.height / dp;
-  write_atomically(script, [&](std::ostream& out) {
+  return run_gnuplot(dir, "plots.gp", [&](std::ostream& out) {
     out << "# gnuplot script written by dem chute; rerun with: gnuplot plots.gp\n"
         << "set datafile separator ','\nset terminal svg size 640,480 dynamic\n"
         << "set output 'velocity_profile.svg.tmp'\n"
@@ -74,16 +72,7 @@ std::string make_plots(const std::string& dir, const ChuteResult& r, double dp) 
         << "set xlabel 'time (s)'\nset ylabel 'kinetic energy per particle / (m g d_p)'\n"
         << "set logscale y\nplot 'timeseries.csv' every ::1 using 1:4 with lines lw 2 title 'E_k'\n"
         << "set output\n";
-  });
-  const std::string cmd = "cd '" + dir + "' && gnuplot plots.gp >plots.log 2>&1";
-  if (std::system(cmd.c_str()) != 0) return "gnuplot failed: see plots.log; plots skipped";
-  for (const char* name : {"velocity_profile.svg", "energy.svg"}) {
-    std::error_code ec;
-    fs::rename(join(dir, std::string(name) + ".tmp"), join(dir, name), ec);
-    if (ec) return std::string("gnuplot did not write ") + name;
-  }
-  std::remove(join(dir, "plots.log").c_str());
-  return "";
+  }, {"velocity_profile.svg", "energy.svg"});
 }
 
 nlohmann::json number_or_null(bool ok, double v) { return ok ? nlohmann::json(v) : nlohmann::json(); }

@@ -1,0 +1,213 @@
+/** @file
+ * @brief `sweep`: a Table I set's parameter list (and several seeds) as
+ *  `chute` runs, several at once, resumable, collected into results.csv and
+ *  the paper's figures.
+ *
+ * Each case is this program run as `chute` in its own process and directory
+ * (`DIR/cases/NAME`), so cases run in parallel on the cores, a failed case
+ * does not stop the others, and a sweep killed at any moment resumes: a
+ * case with a summary is done, one with only a checkpoint is restarted.
+ */
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "apps/cli_parse.hpp"
+#include "apps/resolve_base.hpp"
+#include "apps/run.hpp"
+#include "core/chute/sweep_plan.hpp"
+#include "core/common/errors.hpp"
+#include "core/io/sweep_results.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace dem::apps {
+
+namespace {
+
+std::vector<unsigned> parse_seeds(const std::string& text) {
+  std::vector<unsigned> seeds;
+  std::stringstream in(text);
+  for (std::string s; std::getline(in, s, ',');) {
+    std::size_t used = 0;
+    unsigned long v = 0;
+    try {
+      v = std::stoul(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (s.empty() || used != s.size()) throw InputError("--seeds: '" + s + "' is not a seed (expected 1,2,3)");
+    seeds.push_back(static_cast<unsigned>(v));
+  }
+  return seeds;
+}
+
+std::string joined(const std::vector<std::string>& args) {
+  std::string s;
+  for (const auto& a : args) {
+    if (!s.empty()) s += ' ';
+    s += a;
+  }
+  return s;
+}
+
+/** Starts `exe args...` with stdout and stderr into `log`; returns its pid. */
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid < 0) throw IoError("sweep: cannot start a process");
+  if (pid == 0) {
+    if (std::freopen(log.c_str(), "w", stdout) == nullptr) _exit(1);
+    dup2(fileno(stdout), fileno(stderr));
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv("/proc/self/exe", argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+}  // namespace
+
+template <int Dim>
+int sweep_command(const std::string& program, const std::vector<std::string>& args) {
+  int set = 0, jobs = 0;
+  std::string out_dir, seeds_text = "1";
+  std::vector<std::string> vary;
+  po::options_description opts(
+      program + " sweep: a Table I set's parameter list as chute runs, several at once, resumable; "
+                "results.csv and figures. Options it does not know go to every chute run.");
+  auto add = opts.add_options();
+  add("help,h", "this help");
+  add("set", po::value(&set), "the Table I set (data/presets: its parameter list, '#@' lines)");
+  add("vary", po::value(&vary)->composing(),
+      "NAME=V1,V2,...: vary a chute option (replaces the set's axis of that name; repeatable)");
+  add("seeds", po::value(&seeds_text)->default_value(seeds_text), "seeds of every case (insertion and base)");
+  add("jobs", po::value(&jobs), "cases at once (default: the number of cores)");
+  add("out", po::value(&out_dir), "sweep directory: cases/NAME/, results.csv, figures");
+  add("list", "print the cases and exit");
+  po::variables_map vm;
+  const po::parsed_options parsed = po::command_line_parser(args).options(opts).allow_unregistered().run();
+  po::store(parsed, vm);
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return 0;
+  }
+  po::notify(vm);
+  const std::vector<std::string> passthrough = po::collect_unrecognized(parsed.options, po::include_positional);
+  for (const char* own : {"--out", "--restart", "--set", "--seed", "--base-seed", "--config"})
+    for (const auto& a : passthrough)
+      if (a == own || a.rfind(std::string(own) + "=", 0) == 0)
+        throw InputError(std::string(own) + " is set by the sweep for each case; remove it");
+  if (!vm.count("set")) throw InputError("--set N is required (the Table I set to sweep)");
+  const std::string preset = preset_path(Dim, set);
+  std::vector<SweepAxis> axes;
+  for (const auto& v : vary) axes.push_back(parse_sweep_axis(v));
+  const std::vector<SweepCase> cases = plan_sweep(read_sweep_definition(preset), axes, parse_seeds(seeds_text));
+  if (vm.count("list")) {
+    for (const auto& c : cases) std::cout << c.name << ": chute --set " << set << ' ' << joined(c.args) << "\n";
+    std::cout << cases.size() << " cases\n";
+    return 0;
+  }
+  if (out_dir.empty()) throw InputError("--out DIR is required");
+  if (!vm.count("jobs")) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (jobs < 1) throw InputError("--jobs must be at least 1");
+
+  // The command of each case, and what is already there (resume).
+  struct Job {
+    const SweepCase* c;
+    std::string dir;
+    std::vector<std::string> argv;
+  };
+  std::vector<Job> todo;
+  std::size_t done_before = 0;
+  for (const auto& c : cases) {
+    const std::string dir = (fs::path(out_dir) / "cases" / c.name).string();
+    std::vector<std::string> argv{program, "chute", "--set", std::to_string(set)};
+    argv.insert(argv.end(), c.args.begin(), c.args.end());
+    argv.insert(argv.end(), passthrough.begin(), passthrough.end());
+    const std::string command = joined(argv);
+    const fs::path args_file = fs::path(dir) / "command.txt";
+    if (fs::exists(args_file)) {
+      std::ifstream in(args_file);
+      std::string before;
+      std::getline(in, before);
+      if (before != command)
+        throw InputError(out_dir + " holds another sweep: case " + c.name + " was run as '" + before +
+                         "', now '" + command + "'; use another --out");
+      if (fs::exists(fs::path(dir) / "summary.json")) {
+        ++done_before;
+        continue;
+      }
+    }
+    std::vector<std::string> run_argv = argv;
+    if (fs::exists(fs::path(dir) / "checkpoint.bin")) run_argv = {program, "chute", "--restart", dir};
+    else run_argv.insert(run_argv.end(), {"--out", dir});
+    run_argv.push_back("--quiet");
+    todo.push_back({&c, dir, run_argv});
+    fs::create_directories(dir);
+    std::ofstream(args_file) << command << "\n";
+  }
+  std::cout << program << " sweep: set " << set << ", " << cases.size() << " cases (" << done_before
+            << " done before, " << todo.size() << " to run), " << jobs << " at once, in " << out_dir
+            << std::endl;
+
+  // Run them, `jobs` at a time.
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  std::map<pid_t, const Job*> running;
+  std::size_t next = 0, finished = 0, failed = 0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
+      const Job& j = todo[next++];
+      running[spawn(j.argv, (fs::path(j.dir) / "log.txt").string())] = &j;
+    }
+    int status = 0;
+    const pid_t pid = wait(&status);
+    if (pid < 0) break;
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Job& j = *it->second;
+    running.erase(it);
+    ++finished;
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    failed += ok ? 0 : 1;
+    const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
+    const double eta = elapsed / finished * (todo.size() - finished);
+    const SweepRow row = read_sweep_row(j.dir, *j.c);
+    std::cout << "[" << finished << "/" << todo.size() << "] " << j.c->name << ": ";
+    if (!ok) std::cout << "FAILED (exit " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1) << ", see "
+                       << (fs::path(j.dir) / "log.txt").string() << ")";
+    else std::cout << row.flow_state << (std::isfinite(row.ratio) ? ", v_xb/v_xs = " + std::to_string(row.ratio) : "");
+    std::cout << "; " << static_cast<long>(elapsed) << " s, ETA " << static_cast<long>(eta) << " s" << std::endl;
+  }
+
+  std::vector<SweepRow> rows;
+  for (const auto& c : cases) rows.push_back(read_sweep_row((fs::path(out_dir) / "cases" / c.name).string(), c));
+  write_sweep_results((fs::path(out_dir) / "results.csv").string(), rows);
+  const std::string warning = write_sweep_figures(out_dir, rows, load_slip_thresholds(), Dim);
+  if (!warning.empty()) std::cerr << program << " sweep: warning: " << warning << "\n";
+  std::cout << "results: " << (fs::path(out_dir) / "results.csv").string() << "; figures: " << out_dir
+            << "/*.svg\n";
+  if (failed > 0) {
+    std::cerr << program << " sweep: error: " << failed << " of " << todo.size()
+              << " cases failed (their log.txt says why); rerun the same command to retry them\n";
+    return 1;
+  }
+  return 0;
+}
+
+template int sweep_command<2>(const std::string&, const std::vector<std::string>&);
+template int sweep_command<3>(const std::string&, const std::vector<std::string>&);
+
+}  // namespace dem::apps

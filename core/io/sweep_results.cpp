@@ -1,0 +1,216 @@
+#include "core/io/sweep_results.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "core/io/atomic_file.hpp"
+#include "core/io/chute_output.hpp"
+#include "core/io/gnuplot.hpp"
+
+namespace dem {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double number(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : nan;
+}
+
+std::string text(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
+}
+
+std::string field(double x) {
+  if (!std::isfinite(x)) return "";
+  std::ostringstream s;
+  s << std::setprecision(8) << x;
+  return s.str();
+}
+
+std::string parameter(const SweepRow& r, const std::string& name) {
+  for (const auto& [k, v] : r.parameters)
+    if (k == name) return v;
+  return "";
+}
+
+std::string csv_quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+/** Distinct values of a parameter over the rows (empty: not varied). */
+std::set<std::string> distinct(const std::vector<SweepRow>& rows, const std::string& name) {
+  std::set<std::string> v;
+  for (const auto& r : rows) v.insert(parameter(r, name));
+  return v;
+}
+
+/** One plot: series of (x, y) points, written as gnuplot data blocks. */
+struct Plot {
+  std::string file, title, xlabel, ylabel;
+  std::map<std::string, std::vector<std::pair<double, double>>> series;
+  std::string extra;  ///< gnuplot commands before the plot (arrows, ranges)
+  std::string style = "points pt 7 ps 0.8";
+};
+
+void write_plot(std::ostream& out, const Plot& p, int& block) {
+  const int first = block;
+  for (const auto& [label, points] : p.series) {
+    out << "$S" << block++ << " << EOD\n";
+    for (const auto& [x, y] : points) out << x << ' ' << y << '\n';
+    out << "EOD\n";
+  }
+  out << "set output '" << p.file << ".tmp'\nset title '" << p.title << "'\nset xlabel '" << p.xlabel
+      << "'\nset ylabel '" << p.ylabel << "'\n" << p.extra << "plot ";
+  int k = first;
+  bool comma = false;
+  for (const auto& [label, points] : p.series) {
+    out << (comma ? ", " : "") << "$S" << k++ << " using 1:2 with " << p.style << " title '" << label << "'";
+    comma = true;
+  }
+  out << "\nset output\nunset arrow\nunset label\nset autoscale\n";
+}
+
+}  // namespace
+
+SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c) {
+  SweepRow r;
+  r.name = c.name;
+  r.parameters = c.parameters;
+  const std::string path = (std::filesystem::path(case_dir) / "summary.json").string();
+  std::ifstream in(path);
+  if (!in) {
+    r.error = "no summary.json";
+    return r;
+  }
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    r.error = std::string("unreadable summary.json: ") + e.what();
+    return r;
+  }
+  r.finished = true;
+  const nlohmann::json inputs = j.value("inputs", nlohmann::json::object());
+  r.flow_state = text(j, "flow_state");
+  r.phi = number(j, "phi");
+  r.theta = number(inputs, "theta_deg");
+  r.mu_base = number(inputs, "mu_base");
+  r.e_base = number(inputs, "e_base");
+  r.ra = number(j, "Ra");
+  r.rp = number(j, "Rp");
+  r.predicted_class = text(j, "predicted_class");
+  r.v_xb = number(j, "v_xb");
+  r.v_xs = number(j, "v_xs");
+  r.ratio = number(j, "ratio");
+  r.flow_height_dp = number(j, "flow_height_dp");
+  r.flow_rate = number(j, "flow_rate");
+  r.order = j.contains("order_parameter") ? number(j["order_parameter"], "mean") : nan;
+  r.steady_time = number(j, "steady_time");
+  r.run_time = number(j, "run_time");
+  return r;
+}
+
+void write_sweep_results(const std::string& path, const std::vector<SweepRow>& rows) {
+  std::vector<std::string> names;
+  for (const auto& r : rows)
+    for (const auto& [k, v] : r.parameters)
+      if (std::find(names.begin(), names.end(), k) == names.end()) names.push_back(k);
+  write_atomically(path, [&](std::ostream& out) {
+    out << "case";
+    for (const auto& n : names) out << ',' << n;
+    out << ",Phi,theta_deg,mu_base,e_base,Ra,Rp,predicted_class,flow_state,v_xb,v_xs,ratio,"
+           "flow_height_dp,flow_rate,order,steady_time,run_time,error\n";
+    for (const auto& r : rows) {
+      out << csv_quoted(r.name);
+      for (const auto& n : names) out << ',' << csv_quoted(parameter(r, n));
+      out << ',' << field(r.phi) << ',' << field(r.theta) << ',' << field(r.mu_base) << ','
+          << field(r.e_base) << ',' << field(r.ra) << ',' << field(r.rp) << ',' << r.predicted_class
+          << ',' << r.flow_state << ',' << field(r.v_xb) << ',' << field(r.v_xs) << ','
+          << field(r.ratio) << ',' << field(r.flow_height_dp) << ',' << field(r.flow_rate) << ','
+          << field(r.order) << ',' << field(r.steady_time) << ',' << field(r.run_time) << ','
+          << csv_quoted(r.error) << '\n';
+    }
+  });
+}
+
+std::string write_sweep_figures(const std::string& dir, const std::vector<SweepRow>& rows,
+                                const SlipThresholds& thresholds, int dim) {
+  std::vector<SweepRow> ok;
+  for (const auto& r : rows)
+    if (r.finished && std::isfinite(r.ratio) && std::isfinite(r.ra)) ok.push_back(r);
+  if (ok.empty()) return "no steady case: no figures";
+  std::set<double> thetas, phis;
+  for (const auto& r : ok) thetas.insert(r.theta), phis.insert(r.phi);
+  auto phi_label = [](double phi) {
+    std::ostringstream s;
+    s << "Phi = " << phi;
+    return s.str();
+  };
+  const std::string marks = "set arrow from " + field(thresholds.slip_below) +
+                            ", graph 0 to " + field(thresholds.slip_below) +
+                            ", graph 1 nohead dt 2 lc rgb 'gray'\nset arrow from " +
+                            field(thresholds.non_slip_from) + ", graph 0 to " +
+                            field(thresholds.non_slip_from) + ", graph 1 nohead dt 2 lc rgb 'gray'\n";
+  std::vector<Plot> plots;
+  {
+    Plot p{"ratio_vs_Ra.svg", std::string(dim == 3 ? "3D" : "2D") + ": base velocity against R_a (Fig. 11, 12)",
+           "R_a", "v_xb / v_xs", {}, marks + "set yrange [-0.05:1.05]\n"};
+    for (const auto& r : ok) {
+      std::ostringstream label;
+      if (thetas.size() > 1) label << "theta = " << r.theta;
+      else label << phi_label(r.phi);
+      p.series[label.str()].emplace_back(r.ra, r.ratio);
+    }
+    plots.push_back(p);
+  }
+  for (const char* name : {"hb", "eta", "eps"}) {
+    if (distinct(ok, name).size() < 2) continue;
+    const std::string xl = std::string(name) == "hb" ? "H_b / d" : std::string(name) == "eta" ? "eta (eta_s)" : "eps";
+    Plot p{std::string("ratio_vs_") + name + ".svg", "base velocity against " + xl + " (Fig. 4)", xl,
+           "v_xb / v_xs", {}, "set yrange [-0.05:1.05]\n", "linespoints pt 7 ps 0.8"};
+    for (const auto& r : ok) {
+      const std::string type = parameter(r, "base-type");
+      p.series[type.empty() ? phi_label(r.phi) : type + ", " + phi_label(r.phi)].emplace_back(
+          std::stod(parameter(r, name)), r.ratio);
+    }
+    for (auto& [label, points] : p.series) std::sort(points.begin(), points.end());
+    plots.push_back(p);
+  }
+  {
+    Plot p{"phase_diagram.svg", "measured basal condition (Fig. 13)", "R_a", "theta (deg)", {}, marks};
+    for (const auto& r : ok)
+      p.series[r.ratio < non_slip_ratio ? "non-slip (v_xb/v_xs < 0.1)" : "slip"].emplace_back(r.ra, r.theta);
+    plots.push_back(p);
+  }
+  if (distinct(ok, "mu-base").size() > 1 || distinct(ok, "e-base").size() > 1) {
+    Plot p{"sensitivity_mu_e.svg", "flow-base mu and e (Fig. 15)", "R_a", "v_xb / v_xs", {},
+           marks + "set yrange [-0.05:1.05]\n"};
+    for (const auto& r : ok) {
+      std::ostringstream label;
+      label << "mu = " << r.mu_base << ", e = " << r.e_base;
+      p.series[label.str()].emplace_back(r.ra, r.ratio);
+    }
+    plots.push_back(p);
+  }
+  std::vector<std::string> files;
+  for (const auto& p : plots) files.push_back(p.file);
+  return run_gnuplot(dir, "figures.gp", [&](std::ostream& out) {
+    out << "# gnuplot script written by dem sweep; rerun with: gnuplot figures.gp\n"
+        << "set terminal svg size 720,520 dynamic\nset key outside right\nset grid\n";
+    int block = 0;
+    for (const auto& p : plots) write_plot(out, p, block);
+  }, files);
+}
+
+}  // namespace dem
