@@ -116,7 +116,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   run_opts.add(config_opts);
 
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(run_opts).run(), vm);
+  po::store(po::command_line_parser(args).options(run_opts).style(exact_options_style).run(), vm);
   if (vm.count("help")) {
     std::cout << run_opts << "\n";
     return 0;

@@ -9,6 +9,12 @@
 
 namespace dem::apps {
 
+/** @brief Boost's command-line style without prefix guessing: `--seed`
+ *  must not silently mean `--seeds`, nor `--e` `--e-base`. */
+inline constexpr int exact_options_style =
+    boost::program_options::command_line_style::default_style &
+    ~boost::program_options::command_line_style::allow_guessing;
+
 /** @brief Parses `args` into `vm`; prints the options and returns false on
  *  `--help`. Unknown options and bad values throw boost's errors, which
  *  run<Dim> reports as bad input. */
@@ -16,7 +22,7 @@ inline bool parse_options(const boost::program_options::options_description& opt
                           const std::vector<std::string>& args,
                           boost::program_options::variables_map& vm) {
   namespace po = boost::program_options;
-  po::store(po::command_line_parser(args).options(opts).run(), vm);
+  po::store(po::command_line_parser(args).options(opts).style(exact_options_style).run(), vm);
   if (vm.count("help")) {
     std::cout << opts << "\n";
     return false;

@@ -97,7 +97,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   add("out", po::value(&out_dir), "sweep directory: cases/NAME/, results.csv, figures");
   add("list", "print the cases and exit");
   po::variables_map vm;
-  const po::parsed_options parsed = po::command_line_parser(args).options(opts).allow_unregistered().run();
+  const po::parsed_options parsed = po::command_line_parser(args).options(opts).style(exact_options_style).allow_unregistered().run();
   po::store(parsed, vm);
   if (vm.count("help")) {
     std::cout << opts << "\n";

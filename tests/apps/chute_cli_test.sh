@@ -148,5 +148,41 @@ if [ $rc -eq 1 ] && grep -q "cannot open" "$WORK/err" && [ ! -e "$WORK/never" ];
   pass "missing base file: I/O error (exit 1), nothing written"
 else fail "missing base file" "exit $rc"; fi
 
+# --- sweep: cases in parallel, results.csv, resume ---------------------------------
+
+SWEEP=(--set 11 --vary phi=1 --vary eps=0.2,0.6 --height 3 --settle-time 0.1 --settle-tolerance 1e-3
+       --time 0.15 --steady-window 2 --measure-window 1 --sample-interval 0.5 --snapshot-interval 0
+       --checkpoint-interval 0.05 --no-plots --jobs 2 --out "$WORK/sweep")
+rm -rf "$WORK/sweep"
+"$DEM2D" sweep "${SWEEP[@]}" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && [ "$(wc -l <"$WORK/sweep/results.csv")" -eq 3 ] \
+   && grep -q "^phi-1_eps-0.2_seed1,1,0.2,1," "$WORK/sweep/results.csv" \
+   && [ -s "$WORK/sweep/cases/phi-1_eps-0.6_seed1/summary.json" ]; then pass "sweep: two cases, results.csv"
+else fail "sweep: two cases, results.csv" "exit $rc"; fi
+"$DEM2D" sweep "${SWEEP[@]}" >"$WORK/out" 2>"$WORK/err"
+if grep -q "2 done before, 0 to run" "$WORK/out"; then pass "sweep: a rerun finds both cases done"
+else fail "sweep: a rerun finds both cases done" "$(head -1 "$WORK/out")"; fi
+rm "$WORK/sweep/cases/phi-1_eps-0.6_seed1/summary.json"
+"$DEM2D" sweep "${SWEEP[@]}" >"$WORK/out" 2>"$WORK/err"
+if grep -q "1 done before, 1 to run" "$WORK/out" && [ -s "$WORK/sweep/cases/phi-1_eps-0.6_seed1/summary.json" ] \
+   && [ "$(wc -l <"$WORK/sweep/results.csv")" -eq 3 ]; then pass "sweep: resumes the unfinished case from its checkpoint"
+else fail "sweep: resumes the unfinished case" "$(head -1 "$WORK/out")"; fi
+"$DEM2D" sweep "${SWEEP[@]}" --theta 27 >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "another sweep" "$WORK/err"; then pass "sweep: another sweep in the same directory is refused"
+else fail "sweep: another sweep in the same directory" "exit $rc"; fi
+"$DEM2D" sweep --set 4 --out "$WORK/sweep4" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "3D set" "$WORK/err" && [ ! -e "$WORK/sweep4" ]; then pass "sweep: a 3D set in 2D, nothing written"
+else fail "sweep: a 3D set in 2D" "exit $rc"; fi
+"$DEM2D" sweep --set 11 --seed 3 --out "$WORK/sweep5" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "set by the sweep" "$WORK/err"; then pass "sweep: --seed is the sweep's (use --seeds)"
+else fail "sweep: --seed is the sweep's" "exit $rc"; fi
+"$DEM3D" sweep --set 7 --list >"$WORK/out" 2>"$WORK/err"
+if grep -q "^8 cases" "$WORK/out" && grep -q "two-layer" "$WORK/out"; then pass "sweep --list: Set 7 has its 8 cases"
+else fail "sweep --list: Set 7" "$(tail -1 "$WORK/out")"; fi
+
 echo "chute CLI: $n_pass passed, $n_fail failed"
 [ $n_fail -eq 0 ]

@@ -1,0 +1,100 @@
+/** @file
+ * @brief Sweep plans: the cases of a preset's parameter list, extra axes and
+ *  seeds; the results table and figures from case summaries.
+ */
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/chute/sweep_plan.hpp"
+#include "core/common/errors.hpp"
+#include "core/io/sweep_results.hpp"
+
+namespace dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(SweepPlan, AxesMultiplyAndSeedsRepeat) {
+  const auto def = read_sweep_definition(write_file("p1.cfg", "phi = 1\n#@ axis phi = 0.5 1 2\n#@ axis eps = 0 0.4\n"));
+  ASSERT_EQ(def.axes.size(), 2u);
+  const auto cases = plan_sweep(def, {}, {1, 2});
+  ASSERT_EQ(cases.size(), 12u);
+  EXPECT_EQ(cases.front().name, "phi-0.5_eps-0_seed1");
+  EXPECT_EQ(cases[1].name, "phi-0.5_eps-0_seed2");
+  const std::vector<std::string> args{"--phi", "0.5", "--eps", "0", "--seed", "1", "--base-seed", "1"};
+  EXPECT_EQ(cases.front().args, args);
+  EXPECT_EQ(cases.back().name, "phi-2_eps-0.4_seed2");
+}
+
+TEST(SweepPlan, ExtraAxisReplacesOrAdds) {
+  const auto def = read_sweep_definition(write_file("p2.cfg", "#@ axis hb = 1.0 1.2 1.4 1.8\n"));
+  const auto replaced = plan_sweep(def, {parse_sweep_axis("hb=1.8")}, {1});
+  ASSERT_EQ(replaced.size(), 1u);
+  EXPECT_EQ(replaced[0].name, "hb-1.8_seed1");
+  const auto added = plan_sweep(def, {parse_sweep_axis("--mu-base=0.2,0.8")}, {1});
+  EXPECT_EQ(added.size(), 8u);
+  EXPECT_EQ(added[1].parameters[1], (std::pair<std::string, std::string>{"mu-base", "0.2"}));
+}
+
+TEST(SweepPlan, ExplicitCasesNameThemselves) {
+  const auto def = read_sweep_definition(
+      write_file("p3.cfg", "#@ case = --base-type layer --eta 0.2\n#@ case = --base-type two-layer --eta 0.2\n"));
+  const auto cases = plan_sweep(def, {}, {3});
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_EQ(cases[0].name, "base-type-layer_eta-0.2_seed3");
+  EXPECT_EQ(cases[1].name, "base-type-two-layer_eta-0.2_seed3");
+  EXPECT_EQ(plan_sweep(read_sweep_definition(write_file("p4.cfg", "theta = 30\n")), {}, {1}).size(), 1u);
+}
+
+TEST(SweepPlan, BadDefinitionsAreRefusedWithTheirLine) {
+  try {
+    read_sweep_definition(write_file("bad.cfg", "phi = 1\n#@ axis hb =\n"));
+    FAIL() << "an axis without values was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.cfg:2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_sweep_definition(write_file("bad2.cfg", "#@ sweep hb 1\n")), InputError);
+  EXPECT_THROW(parse_sweep_axis("hb"), InputError);
+  EXPECT_THROW(parse_sweep_axis("hb="), InputError);
+  EXPECT_THROW(plan_sweep({}, {}, {}), InputError);
+  EXPECT_THROW(read_sweep_definition(::testing::TempDir() + "/none.cfg"), IoError);
+}
+
+TEST(SweepResults, RowsFromSummariesIntoTheTable) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "sweep_rows";
+  fs::create_directories(dir / "a");
+  std::ofstream(dir / "a" / "summary.json")
+      << R"({"inputs": {"theta_deg": 25, "mu_base": 0.5, "e_base": 0.5}, "phi": 1, "Ra": 0.7,
+            "Rp": 0.7, "predicted_class": "non-slip", "flow_state": "steady", "v_xb": 0.1,
+            "v_xs": 2.0, "ratio": 0.05, "flow_height_dp": 16, "flow_rate": 0.4,
+            "order_parameter": {"name": "psi6", "mean": 0.6}, "steady_time": 3, "run_time": 9})";
+  SweepCase a{"a", {}, {{"eps", "0.4"}, {"seed", "1"}}};
+  SweepCase b{"b", {}, {{"eps", "0.8"}, {"seed", "1"}}};
+  const SweepRow ra = read_sweep_row((dir / "a").string(), a);
+  const SweepRow rb = read_sweep_row((dir / "b").string(), b);
+  EXPECT_TRUE(ra.finished);
+  EXPECT_DOUBLE_EQ(ra.ratio, 0.05);
+  EXPECT_DOUBLE_EQ(ra.theta, 25.0);
+  EXPECT_FALSE(rb.finished);
+  EXPECT_EQ(rb.error, "no summary.json");
+  const std::string csv = (dir / "results.csv").string();
+  write_sweep_results(csv, {ra, rb});
+  std::ifstream in(csv);
+  std::string header, line1, line2;
+  std::getline(in, header), std::getline(in, line1), std::getline(in, line2);
+  EXPECT_EQ(header.rfind("case,eps,seed,Phi,theta_deg,", 0), 0u) << header;
+  EXPECT_NE(line1.find(",0.05,"), std::string::npos) << line1;
+  EXPECT_NE(line2.find("no summary.json"), std::string::npos) << line2;
+}
+
+}  // namespace
+}  // namespace dem
