@@ -1,5 +1,7 @@
 #include "core/chute/order_parameter.hpp"
 
+#include "core/geometry/bond_order.hpp"
+
 #include <array>
 #include <cmath>
 #include <complex>
@@ -95,7 +97,7 @@ std::vector<double> local_order<2>(const Simulation<2>& sim, int species, double
   std::vector<std::complex<double>> sum(n, 0.0);
   std::vector<int> count(n, 0);
   for_each_neighbour<2>(sim, species, cutoff, [&](int i, int, const Eigen::Vector2d& r) {
-    sum[i] += std::polar(1.0, 6.0 * std::atan2(r.y(), r.x()));
+    sum[i] += hexatic_phase(r);
     ++count[i];
   });
   std::vector<double> out(n, 0.0);

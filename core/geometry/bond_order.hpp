@@ -12,6 +12,13 @@
 
 namespace dem {
 
+/** @brief The hexatic phase of one bond \f$\mathbf r\f$ in the plane,
+ *  \f$e^{6i\theta}\f$: the term of every psi_6 of this code (base layers
+ *  here, 2D flows in core/chute/order_parameter.cpp). */
+inline std::complex<double> hexatic_phase(const Eigen::Vector2d& r) {
+  return std::polar(1.0, 6.0 * std::atan2(r[1], r[0]));
+}
+
 /** @brief psi_6 of a point set: global \f$|\frac1N\sum_j\psi_{6,j}|\f$ (1 for a
  *  perfect triangular lattice, about \f$1/\sqrt N\f$ for a liquid) and the mean
  *  local \f$|\psi_{6,j}|\f$. */
@@ -47,7 +54,7 @@ inline BondOrder hexatic_order(const std::vector<Eigen::Vector2d>& points,
                       [](const auto& a, const auto& b) { return a.first < b.first; });
     std::complex<double> psi = 0.0;
     for (int q = 0; q < 6; ++q)
-      psi += std::polar(1.0, 6.0 * std::atan2(near[q].second[1], near[q].second[0]));
+      psi += hexatic_phase(near[q].second);
     psi /= 6.0;
     sum_global += psi;
     sum_local += std::abs(psi);
