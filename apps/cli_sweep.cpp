@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
@@ -95,6 +96,8 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   add("seeds", po::value(&seeds_text)->default_value(seeds_text), "seeds of every case (insertion and base)");
   add("jobs", po::value(&jobs), "cases at once (default: the number of cores)");
   add("out", po::value(&out_dir), "sweep directory: cases/NAME/, results.csv, figures");
+  add("only", po::value<std::vector<std::string>>()->composing(),
+      "run only the cases whose name contains this (repeatable: any of them)");
   add("list", "print the cases and exit");
   po::variables_map vm;
   const po::parsed_options parsed = po::command_line_parser(args).options(opts).style(exact_options_style).allow_unregistered().run();
@@ -113,7 +116,15 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   const std::string preset = preset_path(Dim, set);
   std::vector<SweepAxis> axes;
   for (const auto& v : vary) axes.push_back(parse_sweep_axis(v));
-  const std::vector<SweepCase> cases = plan_sweep(read_sweep_definition(preset), axes, parse_seeds(seeds_text));
+  std::vector<SweepCase> cases = plan_sweep(read_sweep_definition(preset), axes, parse_seeds(seeds_text));
+  if (vm.count("only")) {
+    const auto only = vm["only"].as<std::vector<std::string>>();
+    std::erase_if(cases, [&](const SweepCase& c) {
+      return std::none_of(only.begin(), only.end(),
+                          [&](const std::string& o) { return c.name.find(o) != std::string::npos; });
+    });
+    if (cases.empty()) throw InputError("--only: no case of set " + std::to_string(set) + " matches");
+  }
   if (vm.count("list")) {
     for (const auto& c : cases) std::cout << c.name << ": chute --set " << set << ' ' << joined(c.args) << "\n";
     std::cout << cases.size() << " cases\n";

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Reproduces data/results/: the 2D Set 11 sweep at 25 deg (Fig. 11b) in full
+# and the 3D subset at the paper's size (Phi = 0.5, 1, 2 with H_b = 1.0 d and
+# 1.8 d; the dense hexagonal base in both orientations, Fig. 16), then copies
+# the results, figures and each case's summary, profile and plots (not the
+# snapshots and checkpoints) into data/results/.
+#
+#   bash scripts/paper_results.sh [work_dir]     # resumable: rerun to continue
+#
+# Wall time on the 2-core development machine: Set 11, 35 cases, about 45
+# min with one job; each 3D case about 40 min on one core (see
+# data/results/README.md for the measured times).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/scripts/setup.sh"
+work="${1:-$build/paper_results}"
+mkdir -p "$work"
+
+"$build/dem2d" sweep --set 11 --time 15 --snapshot-interval 0 --out "$work/set11_2d" || true
+"$build/dem3d" sweep --set 4 --vary phi=1,2,0.5 --vary hb=1.8,1.0 --time 6 --snapshot-interval 0.5 \
+  --out "$work/subset_3d" || true
+"$build/dem3d" sweep --set 8 --only base-type-hex --time 6 --snapshot-interval 0.5 \
+  --out "$work/hex_3d" || true
+
+copy() {  # copy SWEEP_DIR DEST: the tables, figures and per-case results
+  local from=$1 to=$2
+  mkdir -p "$to"
+  cp "$from"/results.csv "$to"/ 2>/dev/null || true
+  cp "$from"/*.svg "$from"/figures.gp "$to"/ 2>/dev/null || true
+  for c in "$from"/cases/*/; do
+    local name
+    name=$(basename "$c")
+    [ -s "$c/summary.json" ] || continue
+    mkdir -p "$to/cases/$name"
+    cp "$c"/summary.json "$c"/profile.csv "$c"/command.txt "$to/cases/$name/"
+    cp "$c"/*.svg "$to/cases/$name/" 2>/dev/null || true
+  done
+}
+copy "$work/set11_2d" "$root/data/results/set11_2d"
+copy "$work/subset_3d" "$root/data/results/subset_3d"
+copy "$work/hex_3d" "$root/data/results/hex_3d"
+echo "data/results updated from $work"
