@@ -148,6 +148,30 @@ if [ $rc -eq 1 ] && grep -q "cannot open" "$WORK/err" && [ ! -e "$WORK/never" ];
   pass "missing base file: I/O error (exit 1), nothing written"
 else fail "missing base file" "exit $rc"; fi
 
+# A run killed (SIGKILL) part-way and restarted ends as an unbroken run does:
+# the same profile, bit for bit (same thread count).
+KILL=(--height 6 --settle-time 0.3 --settle-tolerance 1e-3 --time 1.0 --steady-window 4
+      --measure-window 4 --sample-interval 0.5 --snapshot-interval 0 --checkpoint-interval 0.05
+      --no-plots --quiet)
+rm -rf "$WORK/whole" "$WORK/killed"
+"$DEM2D" chute "${KILL[@]}" --out "$WORK/whole" >/dev/null 2>&1
+"$DEM2D" chute "${KILL[@]}" --out "$WORK/killed" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 200); do
+  [ -s "$WORK/killed/checkpoint.bin" ] && break
+  sleep 0.05
+done
+sleep 0.3
+kill -9 $pid 2>/dev/null
+wait $pid 2>/dev/null
+was_killed=0
+[ -e "$WORK/killed/summary.json" ] || was_killed=1
+"$DEM2D" chute --restart "$WORK/killed" --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && [ $was_killed -eq 1 ] && cmp -s "$WORK/whole/profile.csv" "$WORK/killed/profile.csv" \
+   && [ -s "$WORK/killed/summary.json" ]; then pass "a killed run restarts to the unbroken run's profile"
+else fail "a killed run restarts to the unbroken run's profile" "exit $rc, killed before the end: $was_killed"; fi
+
 # --- sweep: cases in parallel, results.csv, resume ---------------------------------
 
 SWEEP=(--set 11 --vary phi=1 --vary eps=0.2,0.6 --height 3 --settle-time 0.1 --settle-tolerance 1e-3
