@@ -67,6 +67,7 @@ add_library(dem_core STATIC
   core/io/base_csv.cpp
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp
+  core/io/polydata_file.cpp
   core/io/base_report.cpp
   core/io/gnuplot.cpp
   core/io/sweep_results.cpp

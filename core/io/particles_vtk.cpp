@@ -7,7 +7,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +14,7 @@
 
 #include "core/common/errors.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/polydata_file.hpp"
 
 namespace dem {
 
@@ -72,22 +72,7 @@ void write_particles_vtp(const Simulation<Dim>& sim, const std::string& path) {
   data->GetPointData()->AddArray(species);
   data->GetPointData()->AddArray(fixed);
   data->GetPointData()->AddArray(id);
-  const std::string tmp = path + ".tmp";
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  if (writer->Write() != 1) {
-    std::remove(tmp.c_str());
-    throw IoError(path + ": VTK could not write the file");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw IoError(path + ": cannot rename the temporary file into place: " + ec.message());
-  }
+  write_polydata(data, path);
 }
 
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots) {
