@@ -39,31 +39,25 @@ class DiscGrid {
   }
   /** True when a disc at `x` overlaps a disc of `points` other than `skip`. */
   bool overlaps(const Lateral& x, const std::vector<Lateral>& points, int skip) const {
-    const int c = cell(x);
-    const int cx = c / n_[1], cz = c % n_[1];
-    // Three cells around along an axis, or all of them when it has fewer.
-    const int lo_x = n_[0] < 3 ? 0 : cx - 1, hi_x = n_[0] < 3 ? n_[0] - 1 : cx + 1;
-    const int lo_z = n_[1] < 3 ? 0 : cz - 1, hi_z = n_[1] < 3 ? n_[1] - 1 : cz + 1;
-    for (int a = lo_x; a <= hi_x; ++a)
-      for (int b = lo_z; b <= hi_z; ++b) {
-        const int ix = (a + n_[0]) % n_[0], iz = (b + n_[1]) % n_[1];
-        for (int j : cells_[ix * n_[1] + iz]) {
-          if (j == skip) continue;
-          double r2 = 0.0;
-          for (int k = 0; k < 2; ++k) {
-            double dx = x[k] - points[j][k];
-            dx -= box_[k] * std::round(dx / box_[k]);
-            r2 += dx * dx;
-          }
-          if (r2 < d2_) return true;
-        }
-      }
-    return false;
+    return visit_near(x, points, skip, [&](int, double r2) { return r2 < d2_; });
   }
   /** Indices of `points` (other than `skip`) within `radius` <= cell side of `x`. */
   std::vector<int> within(const Lateral& x, const std::vector<Lateral>& points, double radius,
                           int skip) const {
     std::vector<int> found;
+    visit_near(x, points, skip, [&](int j, double r2) {
+      if (r2 <= radius * radius) found.push_back(j);
+      return false;
+    });
+    return found;
+  }
+
+ private:
+  /** Calls stop(j, r2) for the points of the 3 x 3 cells around `x` (all
+   *  cells along an axis of fewer than 3), r2 the squared minimum-image
+   *  distance; returns true as soon as `stop` does. */
+  template <class Stop>
+  bool visit_near(const Lateral& x, const std::vector<Lateral>& points, int skip, Stop stop) const {
     const int c = cell(x);
     const int cx = c / n_[1], cz = c % n_[1];
     const int lo_x = n_[0] < 3 ? 0 : cx - 1, hi_x = n_[0] < 3 ? n_[0] - 1 : cx + 1;
@@ -78,12 +72,11 @@ class DiscGrid {
             dx -= box_[k] * std::round(dx / box_[k]);
             r2 += dx * dx;
           }
-          if (r2 <= radius * radius) found.push_back(j);
+          if (stop(j, r2)) return true;
         }
-    return found;
+    return false;
   }
 
- private:
   Lateral box_;
   double d2_;
   int n_[2];
