@@ -99,6 +99,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   add("only", po::value<std::vector<std::string>>()->composing(),
       "run only the cases whose name contains this (repeatable: any of them)");
   add("list", "print the cases and exit");
+  add("collect", "run nothing: write results.csv and the figures from the cases already in --out");
   po::variables_map vm;
   const po::parsed_options parsed = po::command_line_parser(args).options(opts).style(exact_options_style).allow_unregistered().run();
   po::store(parsed, vm);
@@ -134,6 +135,9 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   if (!vm.count("jobs")) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (jobs < 1) throw InputError("--jobs must be at least 1");
 
+  if (vm.count("collect")) {
+    if (!fs::exists(out_dir)) throw InputError("--collect: " + out_dir + " does not exist");
+  }
   // The command of each case, and what is already there (resume).
   struct Job {
     const SweepCase* c;
@@ -161,6 +165,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
         continue;
       }
     }
+    if (vm.count("collect")) continue;
     std::vector<std::string> run_argv = argv;
     if (fs::exists(fs::path(dir) / "checkpoint.bin")) run_argv = {program, "chute", "--restart", dir};
     else run_argv.insert(run_argv.end(), {"--out", dir});

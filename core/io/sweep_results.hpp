@@ -3,6 +3,7 @@
  * @brief The results of a sweep: one row per case from its summary.json,
  *  the table `results.csv`, and the paper's figures (gnuplot).
  */
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,11 +21,12 @@ struct SweepRow {
   bool finished = false;   ///< summary.json was read
   std::string error;       ///< why not, when not
   std::string flow_state;  ///< steady, accelerating, ...
-  double phi = 0, theta = 0, mu_base = 0, e_base = 0;
-  double ra = 0, rp = 0;
+  static constexpr double none = std::numeric_limits<double>::quiet_NaN();
+  double phi = none, theta = none, mu_base = none, e_base = none;
+  double ra = none, rp = none;
   std::string predicted_class;
-  double v_xb = 0, v_xs = 0, ratio = 0, flow_height_dp = 0, flow_rate = 0, order = 0;
-  double steady_time = 0, run_time = 0;
+  double v_xb = none, v_xs = none, ratio = none, flow_height_dp = none, flow_rate = none, order = none;
+  double steady_time = none, run_time = none;
 };
 
 /** @brief Reads `case_dir/summary.json` into a row (finished = false with

@@ -192,6 +192,12 @@ rm "$WORK/sweep/cases/phi-1_eps-0.6_seed1/summary.json"
 if grep -q "1 done before, 1 to run" "$WORK/out" && [ -s "$WORK/sweep/cases/phi-1_eps-0.6_seed1/summary.json" ] \
    && [ "$(wc -l <"$WORK/sweep/results.csv")" -eq 3 ]; then pass "sweep: resumes the unfinished case from its checkpoint"
 else fail "sweep: resumes the unfinished case" "$(head -1 "$WORK/out")"; fi
+cp "$WORK/sweep/results.csv" "$WORK/results_before.csv"
+rm "$WORK/sweep/results.csv"
+"$DEM2D" sweep "${SWEEP[@]}" --collect >"$WORK/out" 2>"$WORK/err"
+if cmp -s "$WORK/sweep/results.csv" "$WORK/results_before.csv" && grep -q "0 to run" "$WORK/out"; then
+  pass "sweep --collect: the same results.csv, nothing run"
+else fail "sweep --collect" "$(head -1 "$WORK/out")"; fi
 "$DEM2D" sweep "${SWEEP[@]}" --theta 27 >"$WORK/out" 2>"$WORK/err"
 rc=$?
 if [ $rc -eq 2 ] && grep -q "another sweep" "$WORK/err"; then pass "sweep: another sweep in the same directory is refused"
