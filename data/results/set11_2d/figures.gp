@@ -1,0 +1,151 @@
+# gnuplot script written by dem sweep; rerun with: gnuplot figures.gp
+set terminal svg size 720,520 dynamic
+set key outside right
+set grid
+$S0 << EOD
+0.666667 0.0195625
+0.8 0.0241956
+0.933333 0.0671094
+0.9375 0.035106
+0.833333 0.0236035
+0.789474 0.0288577
+0.75 0.0649646
+EOD
+$S1 << EOD
+0.598802 0.0682271
+0.838323 0.0128276
+0.958084 0.0720923
+0.878947 0.0225015
+0.835 0.0145978
+EOD
+$S2 << EOD
+0.5 0.148286
+0.6 0.069848
+0.7 0.040269
+0.8 0.0124535
+0.95 0.00163053
+EOD
+$S3 << EOD
+0.444444 0.16132
+0.533333 0.105491
+0.622222 0.0620681
+0.711111 0.0380681
+0.8 0.0246033
+0.844444 0.0144684
+0.888889 0.00516011
+EOD
+$S4 << EOD
+0.333333 0.257112
+0.4 0.192736
+0.533333 0.101659
+0.6 0.0726843
+0.633333 0.0608853
+0.666667 0.019271
+EOD
+set output 'ratio_vs_Ra.svg.tmp'
+set title '2D: base velocity against R_a (Fig. 11, 12)'
+set xlabel 'R_a'
+set ylabel 'v_xb / v_xs'
+set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
+set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
+set yrange [-0.05:1.05]
+plot $S0 using 1:2 with points pt 7 ps 0.8 title 'Phi = 0.5', $S1 using 1:2 with points pt 7 ps 0.8 title 'Phi = 0.67', $S2 using 1:2 with points pt 7 ps 0.8 title 'Phi = 1', $S3 using 1:2 with points pt 7 ps 0.8 title 'Phi = 1.25', $S4 using 1:2 with points pt 7 ps 0.8 title 'Phi = 2'
+set output
+unset arrow
+unset label
+set autoscale
+$S5 << EOD
+0 0.0195625
+0.2 0.0241956
+0.4 0.0671094
+0.6 0.035106
+0.8 0.0236035
+0.9 0.0288577
+1 0.0649646
+EOD
+$S6 << EOD
+0 0.0682271
+0.4 0.0128276
+0.6 0.0720923
+0.9 0.0225015
+1 0.0145978
+EOD
+$S7 << EOD
+0 0.148286
+0.2 0.069848
+0.4 0.040269
+0.6 0.0124535
+0.9 0.00163053
+EOD
+$S8 << EOD
+0 0.16132
+0.2 0.105491
+0.4 0.0620681
+0.6 0.0380681
+0.8 0.0246033
+0.9 0.0144684
+1 0.00516011
+EOD
+$S9 << EOD
+0 0.257112
+0.2 0.192736
+0.6 0.101659
+0.8 0.0726843
+0.9 0.0608853
+1 0.019271
+EOD
+set output 'ratio_vs_eps.svg.tmp'
+set title 'base velocity against eps (Fig. 4)'
+set xlabel 'eps'
+set ylabel 'v_xb / v_xs'
+set yrange [-0.05:1.05]
+plot $S5 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 0.5', $S6 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 0.67', $S7 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1', $S8 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1.25', $S9 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 2'
+set output
+unset arrow
+unset label
+set autoscale
+$S10 << EOD
+0.666667 25
+0.598802 25
+0.8 25
+0.6 25
+0.933333 25
+0.838323 25
+0.7 25
+0.622222 25
+0.9375 25
+0.958084 25
+0.8 25
+0.711111 25
+0.833333 25
+0.8 25
+0.6 25
+0.789474 25
+0.878947 25
+0.95 25
+0.844444 25
+0.633333 25
+0.75 25
+0.835 25
+0.888889 25
+0.666667 25
+EOD
+$S11 << EOD
+0.5 25
+0.444444 25
+0.333333 25
+0.533333 25
+0.4 25
+0.533333 25
+EOD
+set output 'phase_diagram.svg.tmp'
+set title 'measured basal condition (Fig. 13)'
+set xlabel 'R_a'
+set ylabel 'theta (deg)'
+set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
+set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
+plot $S10 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_xb/v_xs < 0.1)', $S11 using 1:2 with points pt 7 ps 0.8 title 'slip'
+set output
+unset arrow
+unset label
+set autoscale
