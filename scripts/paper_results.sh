@@ -17,6 +17,10 @@ work="${1:-$build/paper_results}"
 mkdir -p "$work"
 
 "$build/dem2d" sweep --set 11 --time 15 --snapshot-interval 0 --out "$work/set11_2d" || true
+# The one Set 11 case that blows up at dt = 1e-5 s (2.5 mm base discs), at 5e-6 s.
+[ -s "$work/set11_rerun/phi-2_eps-0.4_seed1_dt5e-6/summary.json" ] ||
+  "$build/dem2d" chute --set 11 --phi 2 --eps 0.4 --dt 5e-6 --time 15 --snapshot-interval 0 --quiet \
+    --out "$work/set11_rerun/phi-2_eps-0.4_seed1_dt5e-6"
 "$build/dem3d" sweep --set 4 --vary phi=1,2,0.5 --vary hb=1.8,1.0 --time 6 --snapshot-interval 0.5 \
   --out "$work/subset_3d" || true
 "$build/dem3d" sweep --set 8 --only base-type-hex --time 6 --snapshot-interval 0.5 \
@@ -37,6 +41,9 @@ copy() {  # copy SWEEP_DIR DEST: the tables, figures and per-case results
   done
 }
 copy "$work/set11_2d" "$root/data/results/set11_2d"
+mkdir -p "$root/data/results/set11_2d_dt5e-6/cases"
+cp -r "$work/set11_rerun/phi-2_eps-0.4_seed1_dt5e-6" "$root/data/results/set11_2d_dt5e-6/cases/"
+rm -rf "$root/data/results/set11_2d_dt5e-6/cases/phi-2_eps-0.4_seed1_dt5e-6/"{snapshots,checkpoint.bin,timeseries.csv,chute.pvd}
 copy "$work/subset_3d" "$root/data/results/subset_3d"
 copy "$work/hex_3d" "$root/data/results/hex_3d"
 echo "data/results updated from $work"
