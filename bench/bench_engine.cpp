@@ -4,7 +4,7 @@
  *
  *   bench_engine --case chute3d|chute2d|chute3d-large [--threads N[,M...]]
  *                [--steps N] [--settle-steps N] [--develop-steps N]
- *                [--write-data FILE]
+ *                [--write-data FILE] [--state FILE]
  *
  * chute3d: box 30 d x 10 d, ~13,700 spheres (flow height ~40 d at packing
  * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: ~1,000 discs,
@@ -13,19 +13,25 @@
  * settles under normal gravity, is tilted and develops before the timed
  * steps. Prints one line per case and thread count. --write-data writes the
  * developed state for the LAMMPS and LIGGGHTS decks of bench/peers/.
+ * --state FILE reads the developed state from the checkpoint FILE when it
+ * exists, and otherwise writes it there after developing it (quick
+ * comparisons of builds on the same state).
  */
 #include <omp.h>
 #include <sys/resource.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "chute_case.hpp"
+#include "core/io/checkpoint.hpp"
 #include "peer_data.hpp"
 
 namespace {
@@ -37,13 +43,14 @@ struct Options {
   std::vector<int> threads{1};
   long steps = 20000, settle = 30000, develop = 5000;
   std::string write_data;  ///< write the developed state for LAMMPS / LIGGGHTS
+  std::string state;       ///< checkpoint of the developed state (read or written)
 };
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "bench_engine: %s\nusage: bench_engine --case chute3d|chute2d|chute3d-large "
                "[--threads 1,2] [--steps N] [--settle-steps N] [--develop-steps N] "
-               "[--write-data FILE]\n",
+               "[--write-data FILE] [--state FILE]\n",
                why);
   std::exit(2);
 }
@@ -65,6 +72,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--settle-steps") o.settle = std::stol(v);
     else if (a == "--develop-steps") o.develop = std::stol(v);
     else if (a == "--write-data") o.write_data = v;
+    else if (a == "--state") o.state = v;
     else usage(("unknown option " + a).c_str());
   }
   if (o.name == "chute3d-large" && !steps_given) o.steps = 300;
@@ -78,18 +86,29 @@ long peak_rss_bytes() {
   return u.ru_maxrss * 1024L;
 }
 
+/// CPU time of the process, all threads (on a shared machine, one thread's
+/// CPU time is a steadier measure of its work than the wall time).
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 template <int Dim>
 void time_steps(Simulation<Dim>& sim, const std::string& name, const Options& o, bool memory) {
   for (int t : o.threads) {
     omp_set_num_threads(t);
     Simulation<Dim> copy = sim;  // every thread count runs the same steps
     copy.step();  // build the list and buffers outside the timing
+    const double cpu_start = cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
     copy.run(o.steps);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu = cpu_seconds() - cpu_start;
     const std::size_t n = copy.particles().size();
-    std::printf("case=%s threads=%d particles=%zu steps=%ld seconds=%.3f particle_steps_per_s=%.4g",
-                name.c_str(), t, n, o.steps, s, static_cast<double>(n) * o.steps / s);
+    std::printf("case=%s threads=%d particles=%zu steps=%ld seconds=%.3f particle_steps_per_s=%.4g"
+                " cpu_seconds=%.3f",
+                name.c_str(), t, n, o.steps, s, static_cast<double>(n) * o.steps / s, cpu);
     if (memory)
       std::printf(" peak_rss_bytes_per_particle=%.0f",
                   static_cast<double>(peak_rss_bytes()) / static_cast<double>(n));
@@ -102,10 +121,23 @@ void time_steps(Simulation<Dim>& sim, const std::string& name, const Options& o,
 template <int Dim>
 Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o) {
   omp_set_num_threads(o.threads.back());
+  if (!o.state.empty() && std::filesystem::exists(o.state)) {
+    Simulation<Dim> sim = bench::empty_chute<Dim>(30, 10);
+    const std::string bytes = read_checkpoint(o.state, Dim);
+    ByteReader in(bytes, o.state);
+    load_simulation(in, sim);
+    sim.set_gravity(9.81, theta_deg * std::numbers::pi / 180.0);
+    return sim;
+  }
   Simulation<Dim> sim = bench::chute<Dim>(30, 10, n_flow);
   sim.run(o.settle);
   sim.set_gravity(9.81, theta_deg * std::numbers::pi / 180.0);
   sim.run(o.develop);
+  if (!o.state.empty()) {
+    ByteWriter out;
+    save_simulation(out, sim);
+    write_checkpoint(o.state, Dim, out.bytes());
+  }
   if (!o.write_data.empty()) {  // FILE for LAMMPS, FILE.liggghts for LIGGGHTS
     bench::write_peer_data(sim, o.write_data, Material{}.density, false);
     bench::write_peer_data(sim, o.write_data + ".liggghts", Material{}.density, true);

@@ -27,14 +27,24 @@ inline InteractionTable paper_table() { return InteractionTable(2); }
  *  fixed close-packed base (a hexagonal layer in 3D, touching discs in 2D),
  *  filled with `n_flow` particles on a lattice of spacing 1.1 d with a small
  *  random jitter and random velocities. Gravity normal to the base. */
+/** @brief The empty chute of `n_x` x `n_z` diameters (n_z ignored in 2D):
+ *  box, paper table and bench config, no particles, no gravity. */
 template <int Dim>
-Simulation<Dim> chute(int n_x, int n_z, std::size_t n_flow, unsigned seed = 1) {
+Simulation<Dim> empty_chute(int n_x, int n_z) {
   using Vec = typename DimTraits<Dim>::Vec;
   Vec length = Vec::Constant(1.0);
   const double row = std::sqrt(3.0) / 2.0 * d;
   length[0] = Dim == 3 ? 2 * ((n_x * d / row + 1) / 2) * row : n_x * d;  // whole rows
   if constexpr (Dim == 3) length[2] = n_z * d;
-  Simulation<Dim> sim(SimulationBox<Dim>::chute(length), paper_table(), config());
+  return Simulation<Dim>(SimulationBox<Dim>::chute(length), paper_table(), config());
+}
+
+template <int Dim>
+Simulation<Dim> chute(int n_x, int n_z, std::size_t n_flow, unsigned seed = 1) {
+  using Vec = typename DimTraits<Dim>::Vec;
+  Simulation<Dim> sim = empty_chute<Dim>(n_x, n_z);
+  const Vec length = sim.box().length;
+  const double row = std::sqrt(3.0) / 2.0 * d;
   // Base: centroids at y = -d/2, top at y = 0.
   if constexpr (Dim == 3) {
     const int n_rows = static_cast<int>(std::round(length[0] / row));

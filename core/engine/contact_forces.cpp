@@ -42,7 +42,7 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
         if (spring.squaredNorm() != 0.0) spring.setZero();  // not in contact: no history
         continue;
       }
-      const double r = std::sqrt(r2);
+      const double r = sqrt_nonneg(r2);
       const Vec nrm = dx * (1.0 / r);
       const double overlap = rsum - r;
       const Vec v_rel = vi - p.v[j] - Traits::cross(Omega(ri * wi + rj * p.w[j]), nrm);

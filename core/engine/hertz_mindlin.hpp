@@ -4,12 +4,25 @@
  *  Mindlin tangential spring with Coulomb friction (spec section II.A).
  */
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <numbers>
 
 #include "core/engine/material.hpp"
 #include "core/geometry/dim_traits.hpp"
 
 namespace dem {
+
+/** @brief Square root of `x >= 0` without the errno check of std::sqrt
+ *  (same value: IEEE square root). */
+[[gnu::always_inline]] inline double sqrt_nonneg(double x) {
+#if defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_setzero_pd(), _mm_set_sd(x)));
+#else
+  return std::sqrt(x);
+#endif
+}
 
 /** @brief Coefficients of one species pair, computed once.
  *
@@ -29,6 +42,9 @@ struct HertzMindlinPair {
   double beta = 0.0;    ///< damping ratio from e (<= 0)
   double mu = 0.0;
   double tangential_damping = 0.0;
+  double k_n = 0.0;      ///< 4/3 E*: elastic normal force k_n sqrt(R* d) d
+  double k_t = 0.0;      ///< 8 G*: tangential stiffness k_t sqrt(R* d)
+  double damping = 0.0;  ///< damping_factor(), cached
 
   static double beta_of(double e) {
     if (e >= 1.0) return 0.0;
@@ -45,6 +61,9 @@ struct HertzMindlinPair {
     c.beta = beta_of(p.restitution);
     c.mu = p.friction;
     c.tangential_damping = p.tangential_damping;
+    c.k_n = 4.0 / 3.0 * c.e_star;
+    c.k_t = 8.0 * c.g_star;
+    c.damping = c.damping_factor();
     return c;
   }
 
@@ -58,11 +77,11 @@ struct HertzMindlinPair {
   template <class Vec>
   [[gnu::always_inline]] inline Vec force(double overlap, const Vec& n, const Vec& v_rel, double r_eff,
                                          double m_eff, double dt, Vec& xi) const {
-    const double sqrt_rd = std::sqrt(r_eff * overlap);
+    const double sqrt_rd = sqrt_nonneg(r_eff * overlap);
     const double vn = v_rel.dot(n);
     // S_n = 2 E* sqrt(R* d); gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*).
-    const double gamma_n = damping_factor() * std::sqrt(sqrt_rd * m_eff);
-    const double fn = 4.0 / 3.0 * e_star * sqrt_rd * overlap - gamma_n * vn;
+    const double gamma_n = damping * sqrt_nonneg(sqrt_rd * m_eff);
+    const double fn = k_n * sqrt_rd * overlap - gamma_n * vn;
     // Tangential displacement: rotate the stored spring into the current
     // tangent plane keeping its length, then add this step's slip.
     const Vec vt = v_rel - vn * n;
@@ -75,19 +94,19 @@ struct HertzMindlinPair {
       // A spring left along n (round-off of a head-on contact) is dropped.
       const double q = xn * xn / len2;
       if (q < 1e-5) xi *= 1.0 + q * (0.5 + 0.375 * q);
-      else if (q < 1.0 - 1e-12) xi *= 1.0 / std::sqrt(1.0 - q);
+      else if (q < 1.0 - 1e-12) xi *= 1.0 / sqrt_nonneg(1.0 - q);
       else xi.setZero();
     }
     xi += vt * dt;
-    const double k_t = 8.0 * g_star * sqrt_rd;
-    Vec ft = -k_t * xi;
+    const double kt = k_t * sqrt_rd;
+    Vec ft = -kt * xi;
     if (tangential_damping > 0.0) ft -= tangential_damping * gamma_n * vt;
     const double ft_max = mu * std::abs(fn);
     const double ft2 = ft.squaredNorm();
     if (ft2 > ft_max * ft_max) {
       // Sliding: Coulomb cap, spring truncated to the force it carries.
-      ft *= ft_max / std::sqrt(ft2);
-      xi = ft * (-1.0 / k_t);
+      ft *= ft_max / sqrt_nonneg(ft2);
+      xi = ft * (-1.0 / kt);
     }
     return fn * n + ft;
   }

@@ -294,6 +294,7 @@ void NeighborList<Dim>::permute(const std::vector<std::size_t>& order) {
     xi_[e] = all[e].xi;
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  if (x_build_.size() != n) return;  // after set_history: no reference positions yet
   std::vector<Vec> x_old = x_build_;
   for (std::size_t k = 0; k < n; ++k) x_build_[k] = x_old[order[k]];
 }

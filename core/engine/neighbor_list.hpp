@@ -51,6 +51,15 @@ class NeighborList {
   /** @brief True when some particle moved more than half the skin since the
    *  last build (or none was done, or the particle count changed). */
   bool needs_rebuild(const Particles<Dim>& p) const;
+  /** @brief needs_rebuild() for `n` particles whose largest squared
+   *  displacement from reference_positions() is `d2_max` (measured by the
+   *  caller, e.g. during the drift). */
+  bool needs_rebuild(std::size_t n, double d2_max) const {
+    return x_build_.size() != n || n_builds_ == 0 || d2_max > 0.25 * skin_ * skin_;
+  }
+  /** @brief Positions at the last build (empty before it, or after
+   *  set_history()). */
+  const std::vector<Vec>& reference_positions() const { return x_build_; }
 
   /** @brief The non-zero tangential springs of the list, keyed by ids. */
   std::vector<PairSpring<Dim>> springs(const Particles<Dim>& p) const;

@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "core/common/errors.hpp"
-#include "core/engine/velocity_verlet.hpp"
 
 namespace dem {
 
@@ -74,14 +73,18 @@ void Simulation<Dim>::blow_up(const std::string& what, int i) const {
 }
 
 template <int Dim>
-void Simulation<Dim>::compute_forces() {
+void Simulation<Dim>::compute_forces(const DriftStats* drift) {
   const std::size_t n = p_.size();
+  if (drift == nullptr) {
 #pragma omp parallel for num_threads(threads_for(n)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    p_.f[i] = p_.fixed[i] ? Vec::Zero() : Vec(gravity_ / p_.inv_mass[i]);
-    p_.torque[i] = DimTraits<Dim>::zero_omega();
+    for (std::size_t i = 0; i < n; ++i) {
+      p_.f[i] = p_.fixed[i] ? Vec::Zero() : Vec(gravity_ / p_.inv_mass[i]);
+      p_.torque[i] = DimTraits<Dim>::zero_omega();
+    }
   }
-  if (rebuild_requested_ || list_.needs_rebuild(p_)) {
+  const bool rebuild =
+      rebuild_requested_ || (drift ? list_.needs_rebuild(n, drift->d2_max) : list_.needs_rebuild(p_));
+  if (rebuild) {
     rebuild_requested_ = false;
     if (config_.reorder_interval > 0 && builds_since_reorder_++ % config_.reorder_interval == 0)
       reorder();
@@ -122,9 +125,10 @@ void Simulation<Dim>::reorder() {
 }
 
 template <int Dim>
-void Simulation<Dim>::step() {
-  if (!forces_valid_) compute_forces();
-  const double v2_max = VelocityVerlet<Dim>::kick_drift(p_, config_.dt);
+void Simulation<Dim>::advance(int kicks) {
+  const DriftStats drift =
+      VelocityVerlet<Dim>::kick_drift_reset(p_, config_.dt, kicks, gravity_, list_.reference_positions());
+  const double v2_max = drift.v2_max;
   ++steps_;
   time_ += config_.dt;
   if (!(v2_max <= std::numeric_limits<double>::max())) {  // NaN or infinite
@@ -139,7 +143,22 @@ void Simulation<Dim>::step() {
       if (p_.v[i].squaredNorm() == v2_max) fast = static_cast<int>(i);
     blow_up("a particle moved more than half the neighbour skin in one step", fast);
   }
-  compute_forces();
+  compute_forces(&drift);
+}
+
+template <int Dim>
+void Simulation<Dim>::step() {
+  if (!forces_valid_) compute_forces();
+  advance(1);
+  VelocityVerlet<Dim>::kick(p_, config_.dt);
+}
+
+template <int Dim>
+void Simulation<Dim>::run(long n_steps) {
+  if (n_steps <= 0) return;
+  if (!forces_valid_) compute_forces();
+  advance(1);
+  for (long s = 1; s < n_steps; ++s) advance(2);
   VelocityVerlet<Dim>::kick(p_, config_.dt);
 }
 

@@ -12,6 +12,7 @@
 #include "core/engine/neighbor_list.hpp"
 #include "core/engine/particles.hpp"
 #include "core/engine/plane_wall.hpp"
+#include "core/engine/velocity_verlet.hpp"
 
 namespace dem {
 
@@ -64,9 +65,9 @@ class Simulation {
 
   /** @brief One velocity-Verlet step. @throws SimulationError on a blow-up. */
   void step();
-  void run(long n_steps) {
-    for (long s = 0; s < n_steps; ++s) step();
-  }
+  /** @brief `n_steps` steps, bitwise as many calls of step(); the second
+   *  half kick of a step and the first of the next share a pass. */
+  void run(long n_steps);
 
   /** @brief The next force computation rebuilds the neighbour list (and
    *  wraps the positions) whether or not a particle moved far enough. A run
@@ -101,7 +102,12 @@ class Simulation {
   std::vector<std::string> time_step_warnings() const;
 
  private:
-  void compute_forces();
+  /// Forces of the current positions; `drift` given: the drift pass has
+  /// already reset the forces and measured the displacements.
+  void compute_forces(const DriftStats* drift = nullptr);
+  /// Kicks (1 or 2, see VelocityVerlet::kick_drift_reset), drift, clock,
+  /// blow-up checks and the new forces: all of a step but its last kick.
+  void advance(int kicks);
   void reorder();
   [[noreturn]] void blow_up(const std::string& what, int i) const;
 

@@ -2,15 +2,29 @@
 /** @file
  * @brief Velocity-Verlet time integration with rotation.
  */
+#include <vector>
+
 #include "core/engine/particles.hpp"
 
 namespace dem {
+
+/** @brief What a drift pass saw. */
+struct DriftStats {
+  /// Largest squared speed after the kick; NaN or infinity when a velocity
+  /// or position is not finite.
+  double v2_max = 0.0;
+  /// Largest squared displacement from the reference positions (infinity
+  /// when there are none for these particles).
+  double d2_max = 0.0;
+};
 
 /** @brief Velocity Verlet for translation and rotation (spheres and discs
  *  need no orientation). Fixed particles have zero inverse mass and inertia
  *  and are skipped. */
 template <int Dim>
 struct VelocityVerlet {
+  using Vec = typename DimTraits<Dim>::Vec;
+
   /** @brief Half kick and drift: \f$v \mathrel{+}= \frac{\Delta t}{2} F/m\f$,
    *  \f$x \mathrel{+}= \Delta t\, v\f$ (and \f$\omega\f$).
    *  @return the largest squared speed after the kick; NaN or infinity when
@@ -18,6 +32,15 @@ struct VelocityVerlet {
   static double kick_drift(Particles<Dim>& p, double dt);
   /** @brief Second half kick with the new forces. */
   static void kick(Particles<Dim>& p, double dt);
+
+  /** @brief One pass doing the work between two force computations:
+   *  `kicks` half kicks (2: the second half kick of the previous step and
+   *  the first of this one, same arithmetic as kick() then kick_drift()),
+   *  the drift, the displacement from `x_ref` (the neighbour list's
+   *  reference positions), and the forces and torques reset to gravity
+   *  \f$m g\f$ (zero for fixed particles) for the next force pass. */
+  static DriftStats kick_drift_reset(Particles<Dim>& p, double dt, int kicks, const Vec& gravity,
+                                     const std::vector<Vec>& x_ref);
 };
 
 extern template struct VelocityVerlet<2>;
