@@ -4,7 +4,12 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace dem {
 
@@ -15,58 +20,228 @@ ContactForces<Dim>::ContactForces(const InteractionTable& table) : n_species_(ta
     for (int b = 0; b < n_species_; ++b)
       coeff_[a * n_species_ + b] =
           HertzMindlinPair::make(table.material(a), table.material(b), table.pair(a, b));
+  for (const HertzMindlinPair& c : coeff_) tangential_damping_ = tangential_damping_ || c.tangential_damping > 0.0;
 }
+
+namespace {
+
+#if defined(__SSE2__)
+/// Two doubles, one per contact: the contact law on two contacts at once.
+using D2 = __m128d;
+
+inline D2 both(double a) { return _mm_set1_pd(a); }
+inline D2 lanes(double a0, double a1) { return _mm_set_pd(a1, a0); }
+inline double lane0(D2 a) { return _mm_cvtsd_f64(a); }
+inline double lane1(D2 a) { return _mm_cvtsd_f64(_mm_unpackhi_pd(a, a)); }
+/// a where `mask`, else b.
+inline D2 select(D2 mask, D2 a, D2 b) { return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b)); }
+
+/// N components, each a pair of lanes.
+template <int N>
+struct Pack {
+  D2 c[N];
+  D2& operator[](int k) { return c[k]; }
+  const D2& operator[](int k) const { return c[k]; }
+  static constexpr int size() { return N; }
+};
+template <int Dim>
+using V2 = Pack<Dim>;
+template <int Dim>
+using W2 = Pack<Dim == 3 ? 3 : 1>;
+
+template <int Dim>
+inline D2 dot(const V2<Dim>& a, const V2<Dim>& b) {
+  D2 s = a[0] * b[0];
+  for (int k = 1; k < Dim; ++k) s = s + a[k] * b[k];
+  return s;
+}
+/// omega x r (2D: omega along z).
+template <int Dim>
+inline V2<Dim> cross_wr(const W2<Dim>& w, const V2<Dim>& r) {
+  if constexpr (Dim == 3)
+    return {{w[1] * r[2] - w[2] * r[1], w[2] * r[0] - w[0] * r[2], w[0] * r[1] - w[1] * r[0]}};
+  else
+    return {{-(w[0] * r[1]), w[0] * r[0]}};
+}
+/// r x f (2D: its z component).
+template <int Dim>
+inline W2<Dim> cross_rf(const V2<Dim>& r, const V2<Dim>& f) {
+  if constexpr (Dim == 3)
+    return {{r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]}};
+  else
+    return {{r[0] * f[1] - r[1] * f[0]}};
+}
+template <int Dim, class T>
+inline V2<Dim> gather(const T& a0, const T& a1) {
+  V2<Dim> out;
+  for (int k = 0; k < Dim; ++k) out[k] = lanes(a0[k], a1[k]);
+  return out;
+}
+template <int Dim, class T>
+inline W2<Dim> gather_w(const T& a0, const T& a1) {
+  if constexpr (Dim == 3) return gather<3>(a0, a1);
+  else return {{lanes(a0, a1)}};
+}
+#endif
+
+}  // namespace
 
 template <int Dim>
 void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
-                                     std::size_t i_end, double dt, std::vector<Remote>& remote,
+                                     std::size_t i_end, double dt, Scratch& scratch,
                                      ContactStats& out) const {
   using Traits = DimTraits<Dim>;
   ContactStats st;  // local: the threads' results share a cache line
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    const Vec xi = p.x[i];
-    const Vec vi = p.v[i];
-    const Omega wi = p.w[i];
-    const double ri = p.radius[i];
-    const int si = p.species[i] * n_species_;
-    Vec fi = Vec::Zero();
-    Omega ti = Traits::zero_omega();
-    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
-      const int j = list.neighbor(e);
-      const Vec dx = xi - p.x[j] - list.shift(e);
-      const double rj = p.radius[j];
-      const double rsum = ri + rj;
-      const double r2 = dx.squaredNorm();
-      Vec& spring = list.spring(e);
-      if (r2 >= rsum * rsum) {
-        if (spring.squaredNorm() != 0.0) spring.setZero();  // not in contact: no history
-        continue;
-      }
-      const double r = sqrt_nonneg(r2);
-      const Vec nrm = dx * (1.0 / r);
-      const double overlap = rsum - r;
-      const Vec v_rel = vi - p.v[j] - Traits::cross(Omega(ri * wi + rj * p.w[j]), nrm);
-      const HertzMindlinPair& c = coeff_[si + p.species[j]];
-      const Vec force = c.force(overlap, nrm, v_rel, list.r_eff(e), list.m_eff(e), dt, spring);
-      fi += force;
-      const Omega tn = Traits::cross(nrm, force);
-      ti -= ri * tn;
-      if (static_cast<std::size_t>(j) < i_end) {  // j > i: in this range unless beyond its end
-        p.f[j] -= force;
-        p.torque[j] -= rj * tn;
-      } else {
-        remote.push_back({j, Vec(-force), Omega(-rj * tn)});
-      }
-      ++st.n_contacts;
-      const double d_min = 2.0 * std::min(ri, rj);
-      if (overlap > st.max_overlap * d_min) {
-        st.max_overlap = overlap / d_min;
-        st.i = static_cast<int>(i);
-        st.j = j;
+  // Two stages per chunk of particles: a branch-free distance test over the
+  // list entries collects the touching pairs (about half of the entries,
+  // with their separation) and the stale springs of pairs that came apart;
+  // then the contact law runs over the touching pairs only, two at a time
+  // in SIMD lanes (the same arithmetic as HertzMindlinPair::force).
+  constexpr std::size_t chunk = 64;
+  auto add = [&](std::size_t i, int j, const Vec& force, const Omega& tn, double overlap) {
+    const double ri = p.radius[i], rj = p.radius[j];
+    p.f[i] += force;
+    p.torque[i] -= ri * tn;
+    if (static_cast<std::size_t>(j) < i_end) [[likely]] {  // j > i: in this range unless beyond its end
+      p.f[j] -= force;
+      p.torque[j] -= rj * tn;
+    } else {
+      scratch.remote.push_back({j, Vec(-force), Omega(-rj * tn)});
+    }
+    const double d_min = 2.0 * std::min(ri, rj);
+    if (overlap > st.max_overlap * d_min) [[unlikely]] {
+      st.max_overlap = overlap / d_min;
+      st.i = static_cast<int>(i);
+      st.j = j;
+    }
+  };
+  for (std::size_t c0 = i_begin; c0 < i_end; c0 += chunk) {
+    const std::size_t c1 = std::min(i_end, c0 + chunk);
+    const std::size_t n_e = list.begin(c1) - list.begin(c0) + 1;  // + a padding lane
+    if (scratch.contact_e.size() < n_e) {
+      scratch.contact_i.resize(n_e);
+      scratch.contact_j.resize(n_e);
+      scratch.contact_e.resize(n_e);
+      scratch.stale.resize(n_e);
+      for (auto& d : scratch.dx) d.resize(n_e);
+    }
+    int* const ci = scratch.contact_i.data();
+    int* const cj = scratch.contact_j.data();
+    std::size_t* const ce = scratch.contact_e.data();
+    std::size_t* const stale = scratch.stale.data();
+    std::array<double*, Dim> cdx;
+    for (int a = 0; a < Dim; ++a) cdx[a] = scratch.dx[a].data();
+    std::size_t n_c = 0, n_s = 0;
+    for (std::size_t i = c0; i < c1; ++i) {
+      const Vec xi = p.x[i];
+      const double ri = p.radius[i];
+      for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+        const int j = list.neighbor(e);
+        const Vec dx = xi - p.x[j] - list.shift(e);
+        const double rsum = ri + p.radius[j];
+        const bool touch = dx.squaredNorm() < rsum * rsum;
+        ci[n_c] = static_cast<int>(i);
+        cj[n_c] = j;
+        ce[n_c] = e;
+        for (int a = 0; a < Dim; ++a) cdx[a][n_c] = dx[a];
+        n_c += touch ? 1 : 0;
+        stale[n_s] = e;
+        n_s += (!touch && list.spring(e).squaredNorm() != 0.0) ? 1 : 0;
       }
     }
-    p.f[i] += fi;
-    p.torque[i] += ti;
+    for (std::size_t k = 0; k < n_s; ++k) list.spring(stale[k]).setZero();  // apart: no history
+    st.n_contacts += n_c;
+#if defined(__SSE2__)
+    if (!tangential_damping_) {
+      if (n_c % 2 == 1) {  // the padding lane repeats the last contact, its forces unused
+        ci[n_c] = ci[n_c - 1], cj[n_c] = cj[n_c - 1], ce[n_c] = ce[n_c - 1];
+        for (int a = 0; a < Dim; ++a) cdx[a][n_c] = cdx[a][n_c - 1];
+      }
+      for (std::size_t k = 0; k < n_c; k += 2) {
+        const std::size_t i0 = static_cast<std::size_t>(ci[k]), i1 = static_cast<std::size_t>(ci[k + 1]);
+        const int j0 = cj[k], j1 = cj[k + 1];
+        const std::size_t e0 = ce[k], e1 = ce[k + 1];
+        V2<Dim> dx;
+        for (int a = 0; a < Dim; ++a) dx[a] = _mm_loadu_pd(cdx[a] + k);
+        const D2 ri = lanes(p.radius[i0], p.radius[i1]), rj = lanes(p.radius[j0], p.radius[j1]);
+        const D2 r = _mm_sqrt_pd(dot<Dim>(dx, dx));
+        const D2 inv_r = both(1.0) / r;
+        V2<Dim> n;
+        for (int a = 0; a < Dim; ++a) n[a] = dx[a] * inv_r;
+        const D2 overlap = ri + rj - r;
+        const W2<Dim> wi = gather_w<Dim>(p.w[i0], p.w[i1]), wj = gather_w<Dim>(p.w[j0], p.w[j1]);
+        W2<Dim> w_sum;
+        for (int a = 0; a < W2<Dim>::size(); ++a) w_sum[a] = ri * wi[a] + rj * wj[a];
+        const V2<Dim> vi = gather<Dim>(p.v[i0], p.v[i1]), vj = gather<Dim>(p.v[j0], p.v[j1]);
+        const V2<Dim> wxn = cross_wr<Dim>(w_sum, n);
+        V2<Dim> v_rel;
+        for (int a = 0; a < Dim; ++a) v_rel[a] = vi[a] - vj[a] - wxn[a];
+        const HertzMindlinPair& ca = coeff_[p.species[i0] * n_species_ + p.species[j0]];
+        const HertzMindlinPair& cb = coeff_[p.species[i1] * n_species_ + p.species[j1]];
+        // HertzMindlinPair::force, lane by lane.
+        const D2 sqrt_rd = _mm_sqrt_pd(lanes(list.r_eff(e0), list.r_eff(e1)) * overlap);
+        const D2 vn = dot<Dim>(v_rel, n);
+        const D2 gamma_n = lanes(ca.damping, cb.damping) *
+                           _mm_sqrt_pd(sqrt_rd * lanes(list.m_eff(e0), list.m_eff(e1)));
+        const D2 fn = lanes(ca.k_n, cb.k_n) * sqrt_rd * overlap - gamma_n * vn;
+        V2<Dim> xi = gather<Dim>(list.spring(e0), list.spring(e1));
+        const D2 xn = dot<Dim>(xi, n);
+        const D2 len2 = dot<Dim>(xi, xi);
+        for (int a = 0; a < Dim; ++a) xi[a] = xi[a] - xn * n[a];
+        const D2 q = xn * xn / _mm_max_pd(len2, both(std::numeric_limits<double>::min()));
+        const D2 series = both(1.0) + q * (both(0.5) + both(0.375) * q);
+        const D2 exact = both(1.0) / _mm_sqrt_pd(_mm_max_pd(both(1.0) - q, both(1e-300)));
+        const D2 keep = select(_mm_cmplt_pd(q, both(1e-5)), series,
+                               select(_mm_cmplt_pd(q, both(1.0 - 1e-12)), exact, both(0.0)));
+        const D2 k_t = lanes(ca.k_t, cb.k_t) * sqrt_rd;
+        V2<Dim> ft;
+        for (int a = 0; a < Dim; ++a) {
+          xi[a] = xi[a] * keep + (v_rel[a] - vn * n[a]) * both(dt);
+          ft[a] = -k_t * xi[a];
+        }
+        const D2 ft_max = lanes(ca.mu, cb.mu) * _mm_andnot_pd(both(-0.0), fn);
+        // Coulomb cap: min returns 1 for 0/0 (mu = 0, no tangential force).
+        const D2 scale = _mm_min_pd(ft_max / _mm_sqrt_pd(dot<Dim>(ft, ft)), both(1.0));
+        V2<Dim> force;
+        for (int a = 0; a < Dim; ++a) {
+          xi[a] = xi[a] * scale;
+          force[a] = fn * n[a] + ft[a] * scale;
+        }
+        const W2<Dim> tn = cross_rf<Dim>(n, force);
+        Vec& s0 = list.spring(e0);
+        Vec& s1 = list.spring(e1);
+        Vec f0, f1;
+        Omega t0, t1;
+        for (int a = 0; a < Dim; ++a) {
+          s0[a] = lane0(xi[a]), s1[a] = lane1(xi[a]);
+          f0[a] = lane0(force[a]), f1[a] = lane1(force[a]);
+        }
+        if constexpr (Dim == 3) {
+          for (int a = 0; a < 3; ++a) t0[a] = lane0(tn[a]), t1[a] = lane1(tn[a]);
+        } else {
+          t0 = lane0(tn[0]), t1 = lane1(tn[0]);
+        }
+        add(i0, j0, f0, t0, lane0(overlap));
+        if (k + 1 < n_c) add(i1, j1, f1, t1, lane1(overlap));
+      }
+      continue;
+    }
+#endif
+    for (std::size_t k = 0; k < n_c; ++k) {
+      const std::size_t i = static_cast<std::size_t>(ci[k]);
+      const std::size_t e = ce[k];
+      const int j = cj[k];
+      const double ri = p.radius[i], rj = p.radius[j];
+      Vec dx;
+      for (int a = 0; a < Dim; ++a) dx[a] = cdx[a][k];
+      const double r = sqrt_nonneg(dx.squaredNorm());
+      const Vec nrm = dx * (1.0 / r);
+      const double overlap = ri + rj - r;
+      const Vec v_rel = p.v[i] - p.v[j] - Traits::cross(Omega(ri * p.w[i] + rj * p.w[j]), nrm);
+      const HertzMindlinPair& c = coeff_[p.species[i] * n_species_ + p.species[j]];
+      const Vec force = c.force(overlap, nrm, v_rel, list.r_eff(e), list.m_eff(e), dt, list.spring(e));
+      add(i, j, force, Traits::cross(nrm, force), overlap);
+    }
   }
   out = st;
 }
@@ -85,7 +260,7 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
   // straight into the forces of its own range; contributions to particles of
   // a later range are queued and added after the pass, queue by queue in
   // thread order: deterministic.
-  remote_.resize(n_threads);
+  scratch_.resize(n_threads);
   auto& split = split_;
   split.assign(n_threads + 1, n);
   split[0] = 0;
@@ -103,12 +278,12 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
   {
     const int tid = omp_get_thread_num();
     const std::size_t b = split[tid], e = split[tid + 1];
-    remote_[tid].clear();
-    pair_forces(p, list, b, e, dt, remote_[tid], per_thread[tid]);
+    scratch_[tid].remote.clear();
+    pair_forces(p, list, b, e, dt, scratch_[tid], per_thread[tid]);
     if (n_threads > 1) {
 #pragma omp barrier
       for (int k = 0; k < n_threads; ++k)
-        for (const Remote& r : remote_[k])
+        for (const Remote& r : scratch_[k].remote)
           if (static_cast<std::size_t>(r.j) >= b && static_cast<std::size_t>(r.j) < e) {
             p.f[r.j] += r.f;
             p.torque[r.j] += r.t;

@@ -3,6 +3,7 @@
  * @brief The contact force loop: particle pairs of the neighbour list and
  *  particle-wall contacts, Hertz-Mindlin (hertz_mindlin.hpp), in parallel.
  */
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -69,14 +70,25 @@ class ContactForces {
     Vec f;
     Omega t;
   };
+  /// Per-thread buffers, kept between passes.
+  struct Scratch {
+    std::vector<Remote> remote;  ///< contributions beyond the thread's range
+    /// Touching pairs of a chunk of particles: owner, neighbour, list entry,
+    /// separation (one array per axis).
+    std::vector<int> contact_i, contact_j;
+    std::vector<std::size_t> contact_e;
+    std::array<std::vector<double>, Dim> dx;
+    std::vector<std::size_t> stale;  ///< entries apart with a spring left
+  };
   /// Pair forces of particles [i_begin, i_end): added into p.f / p.torque
-  /// for particles of that range, queued in `remote` for the others.
+  /// for particles of that range, queued in `scratch.remote` for the others.
   void pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
-                   std::size_t i_end, double dt, std::vector<Remote>& remote, ContactStats& st) const;
+                   std::size_t i_end, double dt, Scratch& scratch, ContactStats& st) const;
 
   int n_species_;
   std::vector<HertzMindlinPair> coeff_;
-  std::vector<std::vector<Remote>> remote_;  ///< per thread
+  bool tangential_damping_ = false;  ///< some pair has it: the scalar contact law
+  std::vector<Scratch> scratch_;     ///< per thread
   std::vector<ContactStats> per_thread_;
   std::vector<std::size_t> split_;  ///< particle ranges of the threads
   std::vector<std::vector<Vec>> wall_xi_;  ///< per wall, per particle
