@@ -98,7 +98,8 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
   // then the contact law runs over the touching pairs only, two at a time
   // in SIMD lanes (the same arithmetic as HertzMindlinPair::force).
   constexpr std::size_t chunk = 64;
-  auto add = [&](std::size_t i, int j, const Vec& force, const Omega& tn, double overlap) {
+  auto add = [&](std::size_t i, int j, const Vec& force, const Omega& tn,
+                 double overlap) [[gnu::always_inline]] {
     const double ri = p.radius[i], rj = p.radius[j];
     p.f[i] += force;
     p.torque[i] -= ri * tn;
@@ -135,18 +136,20 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
     for (std::size_t i = c0; i < c1; ++i) {
       const Vec xi = p.x[i];
       const double ri = p.radius[i];
-      for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      const std::size_t e_end = list.end(i);  // not reloaded after the stores below
+      for (std::size_t e = list.begin(i); e < e_end; ++e) {
         const int j = list.neighbor(e);
         const Vec dx = xi - p.x[j] - list.shift(e);
         const double rsum = ri + p.radius[j];
-        const bool touch = dx.squaredNorm() < rsum * rsum;
+        const std::size_t touch = dx.squaredNorm() < rsum * rsum ? 1 : 0;
+        const std::size_t loaded = list.spring(e).squaredNorm() != 0.0 ? 1 : 0;
         ci[n_c] = static_cast<int>(i);
         cj[n_c] = j;
         ce[n_c] = e;
         for (int a = 0; a < Dim; ++a) cdx[a][n_c] = dx[a];
-        n_c += touch ? 1 : 0;
+        n_c += touch;
         stale[n_s] = e;
-        n_s += (!touch && list.spring(e).squaredNorm() != 0.0) ? 1 : 0;
+        n_s += loaded & (touch ^ 1);  // no short-circuit: no branch
       }
     }
     for (std::size_t k = 0; k < n_s; ++k) list.spring(stale[k]).setZero();  // apart: no history
