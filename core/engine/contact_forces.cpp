@@ -99,7 +99,7 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
   // in SIMD lanes (the same arithmetic as HertzMindlinPair::force).
   constexpr std::size_t chunk = 64;
   auto add = [&](std::size_t i, int j, const Vec& force, const Omega& tn,
-                 double overlap) [[gnu::always_inline]] {
+                 double overlap) __attribute__((always_inline)) {
     const double ri = p.radius[i], rj = p.radius[j];
     p.f[i] += force;
     p.torque[i] -= ri * tn;
