@@ -182,10 +182,13 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
         const HertzMindlinPair& ca = coeff_[p.species[i0] * n_species_ + p.species[j0]];
         const HertzMindlinPair& cb = coeff_[p.species[i1] * n_species_ + p.species[j1]];
         // HertzMindlinPair::force, lane by lane.
-        const D2 sqrt_rd = _mm_sqrt_pd(lanes(list.r_eff(e0), list.r_eff(e1)) * overlap);
+        // R* and m* (a fixed particle has infinite mass: m* is the moving one's).
+        const D2 r_eff = ri * rj / (ri + rj);
+        const D2 m_eff = both(1.0) / (lanes(p.inv_mass[i0], p.inv_mass[i1]) +
+                                      lanes(p.inv_mass[j0], p.inv_mass[j1]));
+        const D2 sqrt_rd = _mm_sqrt_pd(r_eff * overlap);
         const D2 vn = dot<Dim>(v_rel, n);
-        const D2 gamma_n = lanes(ca.damping, cb.damping) *
-                           _mm_sqrt_pd(sqrt_rd * lanes(list.m_eff(e0), list.m_eff(e1)));
+        const D2 gamma_n = lanes(ca.damping, cb.damping) * _mm_sqrt_pd(sqrt_rd * m_eff);
         const D2 fn = lanes(ca.k_n, cb.k_n) * sqrt_rd * overlap - gamma_n * vn;
         V2<Dim> xi = gather<Dim>(list.spring(e0), list.spring(e1));
         const D2 xn = dot<Dim>(xi, n);
@@ -242,7 +245,9 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
       const double overlap = ri + rj - r;
       const Vec v_rel = p.v[i] - p.v[j] - Traits::cross(Omega(ri * p.w[i] + rj * p.w[j]), nrm);
       const HertzMindlinPair& c = coeff_[p.species[i] * n_species_ + p.species[j]];
-      const Vec force = c.force(overlap, nrm, v_rel, list.r_eff(e), list.m_eff(e), dt, list.spring(e));
+      const double r_eff = ri * rj / (ri + rj);
+      const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+      const Vec force = c.force(overlap, nrm, v_rel, r_eff, m_eff, dt, list.spring(e));
       add(i, j, force, Traits::cross(nrm, force), overlap);
     }
   }

@@ -238,14 +238,8 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   j_.resize(write);
   image_.resize(write);
   xi_.assign(write, Vec::Zero());
-  pair_.resize(write);
 #pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
-      const int j = j_[a];
-      pair_[a].r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-      pair_[a].m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
-    }
     if (have_old) {  // carry the history over (both lists sorted by j)
       std::size_t o = old_offsets_[i];
       for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
@@ -269,7 +263,6 @@ void NeighborList<Dim>::permute(const std::vector<std::size_t>& order) {
     std::size_t owner;
     int other;
     std::uint8_t image;
-    PairConstants c;
     Vec xi;
   };
   std::vector<Entry> all;
@@ -277,10 +270,10 @@ void NeighborList<Dim>::permute(const std::vector<std::size_t>& order) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
       const std::size_t a = new_of_old[i], b = new_of_old[j_[e]];
-      if (a < b) all.push_back({a, static_cast<int>(b), image_[e], pair_[e], xi_[e]});
+      if (a < b) all.push_back({a, static_cast<int>(b), image_[e], xi_[e]});
       else  // the pair changes hands: seen from the other particle
         all.push_back({b, static_cast<int>(a), static_cast<std::uint8_t>(mirror - image_[e]),
-                       pair_[e], Vec(-xi_[e])});
+                       Vec(-xi_[e])});
     }
   std::sort(all.begin(), all.end(), [](const Entry& p, const Entry& q) {
     return p.owner < q.owner || (p.owner == q.owner && p.other < q.other);
@@ -290,7 +283,6 @@ void NeighborList<Dim>::permute(const std::vector<std::size_t>& order) {
     ++offsets_[all[e].owner + 1];
     j_[e] = all[e].other;
     image_[e] = all[e].image;
-    pair_[e] = all[e].c;
     xi_[e] = all[e].xi;
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
@@ -336,7 +328,6 @@ void NeighborList<Dim>::set_history(const Particles<Dim>& p, const std::vector<P
   j_.resize(all.size());
   xi_.resize(all.size());
   image_.assign(all.size(), 0);
-  pair_.assign(all.size(), PairConstants{0.0, 0.0});
   for (std::size_t e = 0; e < all.size(); ++e) {
     ++offsets_[all[e].i + 1];
     j_[e] = all[e].j;
@@ -350,7 +341,6 @@ template <int Dim>
 std::size_t NeighborList<Dim>::memory_bytes() const {
   return offsets_.capacity() * sizeof(std::size_t) + j_.capacity() * sizeof(int) +
          image_.capacity() + xi_.capacity() * sizeof(Vec) + x_build_.capacity() * sizeof(Vec) +
-         pair_.capacity() * sizeof(PairConstants) +
          (cell_of_.capacity() + cell_start_.capacity() + cell_particles_.capacity() +
           old_j_.capacity()) * sizeof(int) +
          old_offsets_.capacity() * sizeof(std::size_t) + old_xi_.capacity() * sizeof(Vec);

@@ -74,10 +74,6 @@ class NeighborList {
   int neighbor(std::size_t e) const { return j_[e]; }
   /// Offset to add to the neighbour's position for entry e.
   const Vec& shift(std::size_t e) const { return shifts_[image_[e]]; }
-  /// Effective radius R* and mass m* of the pair (cached at the build; a
-  /// fixed particle has infinite mass, so m* is the moving one's).
-  double r_eff(std::size_t e) const { return pair_[e].r_eff; }
-  double m_eff(std::size_t e) const { return pair_[e].m_eff; }
   Vec& spring(std::size_t e) { return xi_[e]; }
   const Vec& spring(std::size_t e) const { return xi_[e]; }
   std::size_t n_entries() const { return j_.size(); }
@@ -91,10 +87,6 @@ class NeighborList {
   std::vector<std::size_t> offsets_;
   std::vector<int> j_;
   std::vector<std::uint8_t> image_;
-  struct PairConstants {
-    double r_eff, m_eff;
-  };
-  std::vector<PairConstants> pair_;
   std::vector<Vec> xi_;
   std::vector<Vec> x_build_;
   std::array<Vec, 27> shifts_{};
