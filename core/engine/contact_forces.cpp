@@ -142,7 +142,7 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
         const Vec dx = xi - p.x[j] - list.shift(e);
         const double rsum = ri + p.radius[j];
         const std::size_t touch = dx.squaredNorm() < rsum * rsum ? 1 : 0;
-        const std::size_t loaded = list.spring(e).squaredNorm() != 0.0 ? 1 : 0;
+        const std::size_t loaded = list.held(e);
         ci[n_c] = static_cast<int>(i);
         cj[n_c] = j;
         ce[n_c] = e;
@@ -152,7 +152,10 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
         n_s += loaded & (touch ^ 1);  // no short-circuit: no branch
       }
     }
-    for (std::size_t k = 0; k < n_s; ++k) list.spring(stale[k]).setZero();  // apart: no history
+    for (std::size_t k = 0; k < n_s; ++k) {  // apart: no history
+      list.spring(stale[k]).setZero();
+      list.held(stale[k]) = 0;
+    }
     st.n_contacts += n_c;
 #if defined(__SSE2__)
     if (!tangential_damping_) {
@@ -216,6 +219,7 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
         const W2<Dim> tn = cross_rf<Dim>(n, force);
         Vec& s0 = list.spring(e0);
         Vec& s1 = list.spring(e1);
+        list.held(e0) = 1, list.held(e1) = 1;
         Vec f0, f1;
         Omega t0, t1;
         for (int a = 0; a < Dim; ++a) {
@@ -248,6 +252,7 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
       const double r_eff = ri * rj / (ri + rj);
       const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
       const Vec force = c.force(overlap, nrm, v_rel, r_eff, m_eff, dt, list.spring(e));
+      list.held(e) = 1;
       add(i, j, force, Traits::cross(nrm, force), overlap);
     }
   }

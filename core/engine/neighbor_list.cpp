@@ -238,13 +238,17 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   j_.resize(write);
   image_.resize(write);
   xi_.assign(write, Vec::Zero());
+  held_.assign(write, 0);
 #pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (have_old) {  // carry the history over (both lists sorted by j)
       std::size_t o = old_offsets_[i];
       for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
         while (o < old_offsets_[i + 1] && old_j_[o] < j_[a]) ++o;
-        if (o < old_offsets_[i + 1] && old_j_[o] == j_[a]) xi_[a] = old_xi_[o];
+        if (o < old_offsets_[i + 1] && old_j_[o] == j_[a]) {
+          xi_[a] = old_xi_[o];
+          held_[a] = xi_[a] != Vec::Zero() ? 1 : 0;
+        }
       }
     }
   }
@@ -284,6 +288,7 @@ void NeighborList<Dim>::permute(const std::vector<std::size_t>& order) {
     j_[e] = all[e].other;
     image_[e] = all[e].image;
     xi_[e] = all[e].xi;
+    held_[e] = xi_[e] != Vec::Zero() ? 1 : 0;
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   if (x_build_.size() != n) return;  // after set_history: no reference positions yet
@@ -327,11 +332,13 @@ void NeighborList<Dim>::set_history(const Particles<Dim>& p, const std::vector<P
   offsets_.assign(n + 1, 0);
   j_.resize(all.size());
   xi_.resize(all.size());
+  held_.resize(all.size());
   image_.assign(all.size(), 0);
   for (std::size_t e = 0; e < all.size(); ++e) {
     ++offsets_[all[e].i + 1];
     j_[e] = all[e].j;
     xi_[e] = all[e].xi;
+    held_[e] = xi_[e] != Vec::Zero() ? 1 : 0;
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   x_build_.clear();  // needs_rebuild() is true until the next build
@@ -340,7 +347,7 @@ void NeighborList<Dim>::set_history(const Particles<Dim>& p, const std::vector<P
 template <int Dim>
 std::size_t NeighborList<Dim>::memory_bytes() const {
   return offsets_.capacity() * sizeof(std::size_t) + j_.capacity() * sizeof(int) +
-         image_.capacity() + xi_.capacity() * sizeof(Vec) + x_build_.capacity() * sizeof(Vec) +
+         image_.capacity() + held_.capacity() + xi_.capacity() * sizeof(Vec) + x_build_.capacity() * sizeof(Vec) +
          (cell_of_.capacity() + cell_start_.capacity() + cell_particles_.capacity() +
           old_j_.capacity()) * sizeof(int) +
          old_offsets_.capacity() * sizeof(std::size_t) + old_xi_.capacity() * sizeof(Vec);

@@ -76,6 +76,11 @@ class NeighborList {
   const Vec& shift(std::size_t e) const { return shifts_[image_[e]]; }
   Vec& spring(std::size_t e) { return xi_[e]; }
   const Vec& spring(std::size_t e) const { return xi_[e]; }
+  /// 1 when the spring of entry e may be non-zero, 0 when it is zero: whoever
+  /// writes a spring through spring() sets it (the contact pass, for every
+  /// contact it advances), and clears it with the spring. Lets a pass find
+  /// the springs of pairs that came apart without reading them all.
+  std::uint8_t& held(std::size_t e) { return held_[e]; }
   std::size_t n_entries() const { return j_.size(); }
   long n_builds() const { return n_builds_; }
   /// Bytes held by the list (entries, history, cells, reference positions).
@@ -88,6 +93,7 @@ class NeighborList {
   std::vector<int> j_;
   std::vector<std::uint8_t> image_;
   std::vector<Vec> xi_;
+  std::vector<std::uint8_t> held_;
   std::vector<Vec> x_build_;
   std::array<Vec, 27> shifts_{};
   // scratch kept between builds
