@@ -2,11 +2,14 @@
 # Times bench_engine against LAMMPS and LIGGGHTS on the same developed chute
 # states, one core each (and bench_engine on two threads), and prints the
 # ratios. Installs lammps and liggghts (Debian packages) when missing.
-#   bash bench/run_peers.sh [build-dir] [steps]
+#   bash bench/run_peers.sh [build-dir] [steps] [threads]
+# threads: bench_engine's thread counts, "1,2" (default) or "1" (on a
+# machine where another job holds a core, two threads measure nothing).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${1:-$here/../build}"
 steps="${2:-20000}"
+threads="${3:-1,2}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
@@ -27,7 +30,7 @@ printf "%-9s %-10s %8s %10s %22s\n" case code threads particles particle_steps_p
 for case in chute3d chute2d; do
   dim=3; theta=30
   [ "$case" = chute2d ] && { dim=2; theta=25; }
-  "$build/bench/bench_engine" --case "$case" --threads 1,2 --steps "$steps" \
+  "$build/bench/bench_engine" --case "$case" --threads "$threads" --steps "$steps" \
       --write-data "$work/$case.data" > "$work/ours.$case"
   ours1=$(awk '/threads=1 / {for (i=1;i<=NF;i++) if ($i ~ /^particle_steps_per_s=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
   ours2=$(awk '/threads=2 / {for (i=1;i<=NF;i++) if ($i ~ /^particle_steps_per_s=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
@@ -39,10 +42,12 @@ for case in chute3d chute2d; do
   lmp_rate=$(rate "$work/lammps.$case")
   lig_rate=$(rate "$work/liggghts.$case")
   printf "%-9s %-10s %8s %10s %22s\n" "$case" bench_engine 1 "$n" "$ours1"
-  printf "%-9s %-10s %8s %10s %22s\n" "$case" bench_engine 2 "$n" "$ours2"
+  [ -n "$ours2" ] && printf "%-9s %-10s %8s %10s %22s\n" "$case" bench_engine 2 "$n" "$ours2"
   printf "%-9s %-10s %8s %10s %22s\n" "$case" LAMMPS 1 "$n" "$lmp_rate"
   printf "%-9s %-10s %8s %10s %22s\n" "$case" LIGGGHTS 1 "$n" "$lig_rate"
   awk -v a="$ours1" -v b="$ours2" -v l="$lmp_rate" -v g="$lig_rate" -v c="$case" 'BEGIN {
     best = (l > g) ? l : g;
-    printf "%s: 1 thread / faster peer = %.2f, 2 threads / 1 thread = %.2f\n", c, a / best, b / a }'
+    printf "%s: 1 thread / faster peer = %.2f", c, a / best;
+    if (b != "") printf ", 2 threads / 1 thread = %.2f", b / a;
+    printf "\n" }'
 done
