@@ -51,6 +51,15 @@ class NeighborList {
   /** @brief True when some particle moved more than half the skin since the
    *  last build (or none was done, or the particle count changed). */
   bool needs_rebuild(const Particles<Dim>& p) const;
+  /** @brief needs_rebuild() for `n` particles whose largest squared
+   *  displacement from reference_positions() is `d2_max` (measured by the
+   *  caller, e.g. during the drift). */
+  bool needs_rebuild(std::size_t n, double d2_max) const {
+    return x_build_.size() != n || n_builds_ == 0 || d2_max > 0.25 * skin_ * skin_;
+  }
+  /** @brief Positions at the last build (empty before it, or after
+   *  set_history()). */
+  const std::vector<Vec>& reference_positions() const { return x_build_; }
 
   /** @brief The non-zero tangential springs of the list, keyed by ids. */
   std::vector<PairSpring<Dim>> springs(const Particles<Dim>& p) const;
@@ -65,12 +74,13 @@ class NeighborList {
   int neighbor(std::size_t e) const { return j_[e]; }
   /// Offset to add to the neighbour's position for entry e.
   const Vec& shift(std::size_t e) const { return shifts_[image_[e]]; }
-  /// Effective radius R* and mass m* of the pair (cached at the build; a
-  /// fixed particle has infinite mass, so m* is the moving one's).
-  double r_eff(std::size_t e) const { return pair_[e].r_eff; }
-  double m_eff(std::size_t e) const { return pair_[e].m_eff; }
   Vec& spring(std::size_t e) { return xi_[e]; }
   const Vec& spring(std::size_t e) const { return xi_[e]; }
+  /// 1 when the spring of entry e may be non-zero, 0 when it is zero: whoever
+  /// writes a spring through spring() sets it (the contact pass, for every
+  /// contact it advances), and clears it with the spring. Lets a pass find
+  /// the springs of pairs that came apart without reading them all.
+  std::uint8_t& held(std::size_t e) { return held_[e]; }
   std::size_t n_entries() const { return j_.size(); }
   long n_builds() const { return n_builds_; }
   /// Bytes held by the list (entries, history, cells, reference positions).
@@ -82,11 +92,8 @@ class NeighborList {
   std::vector<std::size_t> offsets_;
   std::vector<int> j_;
   std::vector<std::uint8_t> image_;
-  struct PairConstants {
-    double r_eff, m_eff;
-  };
-  std::vector<PairConstants> pair_;
   std::vector<Vec> xi_;
+  std::vector<std::uint8_t> held_;
   std::vector<Vec> x_build_;
   std::array<Vec, 27> shifts_{};
   // scratch kept between builds
