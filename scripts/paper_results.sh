@@ -23,7 +23,7 @@ mkdir -p "$work"
     --out "$work/set11_rerun/phi-2_eps-0.4_seed1_dt5e-6"
 "$build/dem3d" sweep --set 4 --vary phi=1,2,0.5 --vary hb=1.8,1.0 --time 6 --snapshot-interval 0.5 \
   --out "$work/subset_3d" || true
-"$build/dem3d" sweep --set 8 --only base-type-hex --time 6 --snapshot-interval 0.5 \
+"$build/dem3d" sweep --set 8 --only base-type-hex --time 3 --snapshot-interval 0.5 \
   --out "$work/hex_3d" || true
 
 copy() {  # copy SWEEP_DIR DEST: the tables, figures and per-case results
