@@ -30,7 +30,7 @@ printf "%-9s %-10s %8s %10s %22s\n" case code threads particles particle_steps_p
 for case in chute3d chute2d; do
   dim=3; theta=30
   [ "$case" = chute2d ] && { dim=2; theta=25; }
-  "$build/bench/bench_engine" --case "$case" --threads "$threads" --steps "$steps" \
+  OMP_PROC_BIND="${OMP_PROC_BIND:-true}" "$build/bench/bench_engine" --case "$case" --threads "$threads" --steps "$steps" \
       --write-data "$work/$case.data" > "$work/ours.$case"
   ours1=$(awk '/threads=1 / {for (i=1;i<=NF;i++) if ($i ~ /^particle_steps_per_s=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
   ours2=$(awk '/threads=2 / {for (i=1;i<=NF;i++) if ($i ~ /^particle_steps_per_s=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
