@@ -144,7 +144,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     std::string dir;
     std::vector<std::string> argv;
   };
-  std::vector<Job> todo;
+  std::vector<Job> pending;
   std::size_t done_before = 0;
   for (const auto& c : cases) {
     const std::string dir = (fs::path(out_dir) / "cases" / c.name).string();
@@ -170,12 +170,12 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     if (fs::exists(fs::path(dir) / "checkpoint.bin")) run_argv = {program, "chute", "--restart", dir};
     else run_argv.insert(run_argv.end(), {"--out", dir});
     run_argv.push_back("--quiet");
-    todo.push_back({&c, dir, run_argv});
+    pending.push_back({&c, dir, run_argv});
     fs::create_directories(dir);
     std::ofstream(args_file) << command << "\n";
   }
   std::cout << program << " sweep: set " << set << ", " << cases.size() << " cases (" << done_before
-            << " done before, " << todo.size() << " to run), " << jobs << " at once, in " << out_dir
+            << " done before, " << pending.size() << " to run), " << jobs << " at once, in " << out_dir
             << std::endl;
 
   // Run them, `jobs` at a time.
@@ -183,9 +183,9 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   const auto start = clock::now();
   std::map<pid_t, const Job*> running;
   std::size_t next = 0, finished = 0, failed = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
-      const Job& j = todo[next++];
+  while (next < pending.size() || !running.empty()) {
+    while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
+      const Job& j = pending[next++];
       running[spawn(j.argv, (fs::path(j.dir) / "log.txt").string())] = &j;
     }
     int status = 0;
@@ -199,9 +199,9 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     failed += ok ? 0 : 1;
     const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
-    const double eta = elapsed / finished * (todo.size() - finished);
+    const double eta = elapsed / finished * (pending.size() - finished);
     const SweepRow row = read_sweep_row(j.dir, *j.c);
-    std::cout << "[" << finished << "/" << todo.size() << "] " << j.c->name << ": ";
+    std::cout << "[" << finished << "/" << pending.size() << "] " << j.c->name << ": ";
     if (!ok) std::cout << "FAILED (exit " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1) << ", see "
                        << (fs::path(j.dir) / "log.txt").string() << ")";
     else std::cout << row.flow_state << (std::isfinite(row.ratio) ? ", v_xb/v_xs = " + std::to_string(row.ratio) : "");
@@ -216,7 +216,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   std::cout << "results: " << (fs::path(out_dir) / "results.csv").string() << "; figures: " << out_dir
             << "/*.svg\n";
   if (failed > 0) {
-    std::cerr << program << " sweep: error: " << failed << " of " << todo.size()
+    std::cerr << program << " sweep: error: " << failed << " of " << pending.size()
               << " cases failed (their log.txt says why); rerun the same command to retry them\n";
     return 1;
   }

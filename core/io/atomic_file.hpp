@@ -13,11 +13,27 @@
 
 namespace dem {
 
+/** @brief The temporary file beside `path` that write_atomically() and
+ *  writers taking a file name (VTK's) write first. */
+inline std::string temporary_path(const std::string& path) { return path + ".tmp"; }
+
+/** @brief Renames the finished temporary file into place (removes it on
+ *  failure). @throws IoError. */
+inline void commit_temporary(const std::string& path) {
+  const std::string tmp = temporary_path(path);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": cannot rename the temporary file into place: " + ec.message());
+  }
+}
+
 /** @brief Calls `write(stream)` on a temporary file and renames it to `path`.
  *  @throws IoError; the target is untouched on failure. */
 inline void write_atomically(const std::string& path,
                              const std::function<void(std::ostream&)>& write) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = temporary_path(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw IoError(path + ": cannot open for writing");
@@ -28,12 +44,7 @@ inline void write_atomically(const std::string& path,
       throw IoError(path + ": write failed");
     }
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw IoError(path + ": cannot rename the temporary file into place: " + ec.message());
-  }
+  commit_temporary(path);
 }
 
 }  // namespace dem

@@ -5,14 +5,14 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cstdio>
-#include <filesystem>
 
 #include "core/common/errors.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace dem {
 
 void write_polydata(vtkPolyData* data, const std::string& path) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = temporary_path(path);
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetFileName(tmp.c_str());
   writer->SetInputData(data);
@@ -22,12 +22,7 @@ void write_polydata(vtkPolyData* data, const std::string& path) {
     std::remove(tmp.c_str());
     throw IoError(path + ": VTK could not write the file");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw IoError(path + ": cannot rename the temporary file into place: " + ec.message());
-  }
+  commit_temporary(path);
 }
 
 }  // namespace dem
