@@ -175,8 +175,10 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     std::ofstream(args_file) << command << "\n";
   }
   std::cout << program << " sweep: set " << set << ", " << cases.size() << " cases (" << done_before
-            << " done before, " << pending.size() << " to run), " << jobs << " at once, in " << out_dir
-            << std::endl;
+            << " done before, " << pending.size() << " to run), ";
+  if (vm.count("collect")) std::cout << "collecting only";
+  else std::cout << jobs << " at once";
+  std::cout << ", in " << out_dir << std::endl;
 
   // Run them, `jobs` at a time.
   using clock = std::chrono::steady_clock;
