@@ -176,10 +176,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     Base<Dim> base = e.base();
     const double d = base.particles.empty() ? c.dp : check_base(base, true, warnings);
     if (!base.particles.empty()) {
-      RoughnessOptions ro;
-      ro.phi = c.dp / d;
+      const RoughnessOptions ro = roughness_options_for(base, c.dp / d);
       const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
-      options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip};
+      options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip, ro.critical};
     }
     if (out_dir != "" && out_dir != restart_dir) {
       std::error_code ec;
@@ -216,10 +215,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     return 0;
   }
   if (out_dir.empty()) throw InputError("--out DIR is required");
-  RoughnessOptions ro;
-  ro.phi = c.dp / d;
+  const RoughnessOptions ro = roughness_options_for(base, c.dp / d);
   const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
-  options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip};
+  options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip, ro.critical};
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
   options.dir = out_dir;
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "

@@ -98,7 +98,8 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   const double d = base.particles.empty() ? std::numeric_limits<double>::quiet_NaN()
                                           : check_base(base, vm.count("mean-diameter") > 0, warnings);
 
-  RoughnessOptions options;
+  // The base file's critical-void model ('# critical') unless --critical names one.
+  RoughnessOptions options = roughness_options_for(base, 1.0);
   if (vm.count("phi") && vm.count("dp")) throw InputError("give --phi or --dp, not both");
   if (vm.count("dp")) {
     if (!(dp > 0.0)) throw InputError("--dp must be positive");
@@ -109,8 +110,13 @@ int roughness_command(const std::string& program, const std::vector<std::string>
     throw InputError("give the flow particles' size: --phi (d_p/d) or --dp (m)");
   }  // the built-in example is evaluated at Phi = 1, the ratio it is optimal for
   options.convention = parse_convention(convention);
-  options.critical.kind = parse_critical_kind(critical);
-  options.critical.delta = delta;
+  if (!vm["critical"].defaulted() || !base.critical) {
+    options.critical.kind = parse_critical_kind(critical);
+    options.critical.delta = delta;
+  } else if (!vm["delta"].defaulted()) {
+    throw InputError("--delta without --critical: the base file gives its own critical model (" +
+                     to_string(base.critical->kind) + ", delta = " + std::to_string(base.critical->delta) + ")");
+  }
   options.substrate = parse_substrate(substrate);
   options.layer_tolerance = tolerance;
   options.keep_voids = vm.count("vtk") > 0;

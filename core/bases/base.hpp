@@ -10,6 +10,7 @@
 
 #include "core/geometry/dim_traits.hpp"
 #include "core/geometry/periodic_box.hpp"
+#include "core/roughness/convention.hpp"
 
 namespace dem {
 
@@ -37,6 +38,12 @@ struct Base {
   /// in a base file). The flat base (Set 9) is this plane and no particle;
   /// the arcs of Fig. 17a are discs cut by it.
   std::optional<double> wall;
+  /// The critical-void model the base is built for (`# critical` in a base
+  /// file): the staggered layers and arcs of section IV.D (Eqs. 14-15) have
+  /// their own L_cr; absent means the standard one (Eq. 6). Every R_a of
+  /// this base (base report, chute summary, restart) is computed with it
+  /// unless the user names another (`roughness --critical`).
+  std::optional<CriticalModel> critical;
 
   /** @brief The flat plane's height: the given one, else the bottom of the
    *  lowest particle (a poured base rests on it); 0 for an empty base. */

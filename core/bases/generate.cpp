@@ -223,7 +223,6 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
     if (box[k] < d)
       throw InputError("the box (" + number(box[k]) + " m) is smaller than a base particle (d = " +
                        number(d) + " m)");
-  g.roughness.phi = r.phi;
   Base<Dim>& base = g.base;
   switch (r.type) {
     case BaseType::flat:
@@ -297,13 +296,13 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
         if (r.type == BaseType::staggered) {
           base = staggered_rows(d, r.delta, n);
           base.wall = base.wall_height();
-          g.roughness.critical = {CriticalModel::Kind::staggered, r.delta};
+          base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
           g.method = "staggered layer of thickness " + number(r.delta) + " d (Fig. 18c), spacing " +
                      number(spacing / d) + " d (Eq. 16)";
         } else {  // arcs
           base = disc_line(d, spacing, n, 0.0, -d / 2.0);
           base.wall = -r.delta * d;
-          g.roughness.critical = {CriticalModel::Kind::arcs, r.delta};
+          base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
           g.method = "arcs of height " + number(r.delta) + " d (Fig. 17a): discs cut by the plane, spacing " +
                      number(1.0 + r.eps) + " d";
         }
@@ -321,7 +320,7 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
 template <int Dim>
 RoughnessReport<Dim> measure_base(const GeneratedBase<Dim>& g, const SlipThresholds& thresholds,
                                   bool keep_voids) {
-  RoughnessOptions options = g.roughness;
+  RoughnessOptions options = roughness_options_for(g.base, g.request.phi);
   options.keep_voids = keep_voids;
   return compute_roughness(g.base, g.d, options, thresholds);
 }

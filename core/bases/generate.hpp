@@ -64,8 +64,6 @@ struct GeneratedBase {
   std::vector<std::string> notes;  ///< box adjustments, departures from the request
   std::optional<double> psi6;      ///< random layer: global hexatic order
   std::optional<double> psi6_local;
-  /// The options that measure this base (critical model of arcs/staggered).
-  RoughnessOptions roughness;
 };
 
 /** @brief Generates the base of `request` (validated first).

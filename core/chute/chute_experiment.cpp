@@ -334,6 +334,12 @@ void put_base(ByteWriter& out, const Base<Dim>& b) {
   }
   out.put(b.box.length);
   out.put_string(b.origin);
+  out.put<std::uint8_t>(b.wall.has_value());
+  out.put(b.wall.value_or(0.0));
+  out.put<std::uint8_t>(b.critical.has_value());
+  const CriticalModel critical = b.critical.value_or(CriticalModel{});
+  out.put<std::uint32_t>(static_cast<std::uint32_t>(critical.kind));
+  out.put(critical.delta);
 }
 
 template <int Dim>
@@ -349,6 +355,15 @@ Base<Dim> get_base(ByteReader& in) {
   }
   in.get_into(b.box.length);
   b.origin = in.get_string();
+  const bool has_wall = in.get<std::uint8_t>() != 0;
+  const auto wall = in.get<double>();
+  if (has_wall) b.wall = wall;
+  const bool has_critical = in.get<std::uint8_t>() != 0;
+  const auto kind = in.get<std::uint32_t>();
+  const auto delta = in.get<double>();
+  if (kind > static_cast<std::uint32_t>(CriticalModel::Kind::staggered))
+    throw InputError("checkpoint: unknown critical-void model of the base");
+  if (has_critical) b.critical = CriticalModel{static_cast<CriticalModel::Kind>(kind), delta};
   return b;
 }
 

@@ -92,6 +92,21 @@ BaseFile<Dim> read_base_csv(const std::string& path) {
         file.base.wall = parse_number(tok, "wall", at);
         continue;
       }
+      if (word == "critical") {
+        std::string kind, tok, extra;
+        if (!(words >> kind >> tok) || (words >> extra))
+          at.fail("'# critical' needs a model and its thickness delta/d (e.g. '# critical staggered 0.5')");
+        CriticalModel m;
+        try {
+          m.kind = parse_critical_kind(kind, "'# critical'");
+        } catch (const InputError& e) {
+          at.fail(e.what());
+        }
+        m.delta = parse_number(tok, "critical delta", at);
+        if (!(m.delta > 0.0)) at.fail("'# critical': delta/d must be positive");
+        file.base.critical = m;
+        continue;
+      }
       if (word != "box") continue;  // an ordinary comment
       std::vector<double> lengths;
       std::string tok;
@@ -167,6 +182,7 @@ void write_base_csv(const Base<Dim>& base, const std::string& path) {
     out << "# " << base.origin << "\n# box";
     for (int k = 0; k < Dim - 1; ++k) out << ' ' << base.box.length[k];
     if (base.wall) out << "\n# wall " << *base.wall;
+    if (base.critical) out << "\n# critical " << to_string(base.critical->kind) << ' ' << base.critical->delta;
     out << '\n' << (Dim == 2 ? "x,y,d" : "x,y,z,d") << (base.has_labels() ? ",layer" : "") << '\n';
     for (const auto& p : base.particles) {
       for (int a = 0; a < Dim; ++a) out << p.centre[a] << ',';

@@ -6,7 +6,9 @@
  * Lines starting with `#` are comments; `# box L W` (3D) or `# box L` (2D)
  * gives the periodic box lengths, `# wall Y` the height of the flat plane
  * under the base (optional; a file with no particle must give it: the flat
- * base of Set 9). Blank lines are ignored.
+ * base of Set 9), `# critical staggered|arcs|standard DELTA` the critical-void
+ * model the base is built for (section IV.D; optional, default standard).
+ * Blank lines are ignored.
  */
 #include <string>
 

@@ -116,6 +116,10 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             {"phi", number_or_null(options.base.has_roughness, options.base.phi)},
             {"Ra", number_or_null(options.base.has_roughness, options.base.ra)},
             {"Rp", number_or_null(options.base.has_roughness, options.base.rp)},
+            {"critical", options.base.has_roughness
+                             ? json{{"model", to_string(options.base.critical.kind)},
+                                    {"delta", options.base.critical.delta}}
+                             : json()},
             {"predicted_class", options.base.has_roughness ? json(options.base.predicted_class) : json()},
             {"Rp_non_slip", options.base.has_roughness ? json(options.base.rp_non_slip) : json()},
             {"n_flow", r.n_flow},

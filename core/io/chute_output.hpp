@@ -19,6 +19,7 @@ struct BaseSummary {
   double phi = 0.0, ra = 0.0, rp = 0.0;
   std::string predicted_class;  ///< slip / transition / non-slip
   bool rp_non_slip = false;
+  CriticalModel critical;  ///< the critical-void model R_a was computed with
 };
 
 /** @brief Where and how to write. */

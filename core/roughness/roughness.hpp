@@ -26,6 +26,16 @@ struct RoughnessOptions {
   bool keep_voids = false;  ///< keep every void's values in the report (for VTK output)
 };
 
+/** @brief The options a base is evaluated with by default: Phi and the
+ *  critical-void model the base carries (standard when it carries none). */
+template <int Dim>
+RoughnessOptions roughness_options_for(const Base<Dim>& base, double phi) {
+  RoughnessOptions options;
+  options.phi = phi;
+  if (base.critical) options.critical = *base.critical;
+  return options;
+}
+
 /** @brief Statistics of one particle layer (or of the flat plane). */
 struct LayerRoughness {
   int index = 0;             ///< paper numbering: the flat plane is 1, the lowest particle layer 2

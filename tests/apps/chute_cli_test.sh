@@ -141,6 +141,25 @@ rm -rf "$WORK/gen"
 if [ -s "$WORK/gen/summary.json" ] && grep -q "line" "$WORK/out"; then pass "chute --base-type line"
 else fail "chute --base-type line" "no summary"; fi
 
+# A staggered base (section IV.D) is evaluated with its own critical model in
+# the summary, before and after a restart, as the base report gives it.
+rm -rf "$WORK/stag" "$WORK/stag2"
+"$DEM2D" base --type staggered --delta 1.2 --json >"$WORK/stag.json" 2>"$WORK/err"
+"$DEM2D" chute --base-type staggered --delta 1.2 --height 3 "${TINY[@]}" --no-plots --out "$WORK/stag" \
+  >"$WORK/out" 2>"$WORK/err"
+"$DEM2D" chute --restart "$WORK/stag" --out "$WORK/stag2" --quiet --no-plots >"$WORK/out" 2>>"$WORK/err"
+if python3 - "$WORK/stag.json" "$WORK/stag/summary.json" "$WORK/stag2/summary.json" <<'PY'
+import json, sys
+ra = json.load(open(sys.argv[1]))["Ra"]
+for f in sys.argv[2:]:
+    j = json.load(open(f))
+    got = j["Ra"]
+    assert j["critical"]["model"] == "staggered", j["critical"]
+    assert abs(got - ra) < 1e-12, (f, got, ra)
+PY
+then pass "chute and its restart: a staggered base's own R_a"
+else fail "chute and its restart: a staggered base's own R_a" "R_a differs from the base report"; fi
+
 rm -rf "$WORK/never"
 "$DEM2D" chute --base "$WORK/none.csv" --out "$WORK/never" --quiet >"$WORK/out" 2>"$WORK/err"
 rc=$?

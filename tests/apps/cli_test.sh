@@ -354,6 +354,22 @@ assert j[\"psi6\"] is not None and 0 <= j[\"psi6\"] <= 1"
 run "$DEM2D" base --type staggered --delta 1.2 --json
 json_check "dem2d base --type staggered: thickness delta*d" "assert abs(j[\"Hb_over_d\"] - 1.2) < 1e-9, j[\"Hb_over_d\"]
 assert j[\"roughness\"][\"critical\"][\"model\"] == \"staggered\", j[\"roughness\"][\"critical\"]"
+# A base built for a section IV.D critical model carries it in its file, so
+# that roughness (and chute, and its restart) evaluate it with that model.
+for spec in "staggered|--delta 1.2" "arcs|--delta 0.5 --eps 1"; do
+  IFS='|' read -r model args <<<"$spec"
+  # shellcheck disable=SC2086
+  run "$DEM2D" base --type "$model" $args --json --out "$WORK/$model.csv"
+  ra_base=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["Ra"])' "$OUT" 2>/dev/null)
+  if grep -q "^# critical $model " "$WORK/$model.csv"; then pass "base --type $model: '# critical' in the file"
+  else fail "base --type $model: '# critical' in the file" "no '# critical $model' line"; fi
+  run "$DEM2D" roughness --input "$WORK/$model.csv" --phi 1 --json
+  json_check "roughness of a $model base file: the file's model, the base's R_a" "assert j[\"critical\"][\"model\"] == \"$model\", j[\"critical\"]
+assert abs(j[\"Ra\"] - $ra_base) < 1e-12, (j[\"Ra\"], $ra_base)"
+  run "$DEM2D" roughness --input "$WORK/$model.csv" --phi 1 --critical standard --json
+  json_check "roughness --critical standard overrides the file's $model" "assert j[\"critical\"][\"model\"] == \"standard\", j[\"critical\"]
+assert abs(j[\"Ra\"] - $ra_base) > 1e-3, (j[\"Ra\"], $ra_base)"
+done
 run "$DEM3D" base --target-ra 0.7 --json
 json_check "dem3d base --target-ra 0.7 reaches it" "assert j[\"design\"][\"reached\"] is True, j[\"design\"]
 assert abs(j[\"Ra\"] - 0.7) <= 0.02, j[\"Ra\"]"

@@ -264,7 +264,8 @@ TEST(BaseGenerators2D, LineStaggeredAndArcsHaveTheirSpacings) {
   r.eps = 0.4;
   const auto a = make<2>(r);
   EXPECT_NEAR(a.base.thickness() / d, 0.5, 1e-12) << "arcs stand delta*d above the plane";
-  EXPECT_EQ(a.roughness.critical.kind, CriticalModel::Kind::arcs);
+  ASSERT_TRUE(a.base.critical.has_value());
+  EXPECT_EQ(a.base.critical->kind, CriticalModel::Kind::arcs);
 }
 
 }  // namespace
