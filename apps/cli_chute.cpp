@@ -40,6 +40,8 @@ void add_config_options(po::options_description& opts, ChuteConfig& c, double& p
   add("theta", po::value(&c.theta_deg)->default_value(Dim == 3 ? 30.0 : 25.0), "inclination, degrees, in (0, 90)");
   add("g", po::value(&c.g)->default_value(c.g), "gravity, m/s^2");
   add("dt", po::value(&c.dt)->default_value(c.dt), "time step, s");
+  add("retry-dt", po::value(&c.dt_retries)->default_value(c.dt_retries),
+      "on a blow-up, rerun from the start at dt/2, up to N times");
   add("mu-flow", po::value(&c.mu_flow)->default_value(c.mu_flow), "flow-flow friction");
   add("e-flow", po::value(&c.e_flow)->default_value(c.e_flow), "flow-flow restitution");
   add("mu-base", po::value(&c.mu_base)->default_value(c.mu_base), "flow-base friction");
@@ -80,6 +82,7 @@ void print_config(std::ostream& out, const po::variables_map& vm, const ChuteCon
   }
   out << "dp = " << c.dp << "\nheight = " << c.height_dp << "\npacking = " << c.packing
       << "\ntheta = " << c.theta_for(Dim) << "\ng = " << c.g << "\ndt = " << c.dt
+      << "\nretry-dt = " << c.dt_retries
       << "\nmu-flow = " << c.mu_flow << "\ne-flow = " << c.e_flow << "\nmu-base = " << c.mu_base
       << "\ne-base = " << c.e_base << "\nseed = " << c.seed
       << "\nsettle-tolerance = " << c.settle_tolerance << "\nsettle-time = " << c.settle_max_time

@@ -30,6 +30,7 @@ void ChuteConfig::validate() const {
           "(degrees) must lie in (0, 90)");
   require(g > 0.0, "g", g, "must be positive");
   require(dt > 0.0, "dt", dt, "must be positive");
+  require(dt_retries >= 0 && dt_retries <= 10, "retry-dt", dt_retries, "must lie in 0..10");
   require(mu_flow >= 0.0, "mu-flow", mu_flow, "must not be negative");
   require(mu_base >= 0.0, "mu-base", mu_base, "must not be negative");
   require(e_flow > 0.0 && e_flow <= 1.0, "e-flow", e_flow, "must lie in (0, 1]");

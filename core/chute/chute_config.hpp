@@ -21,6 +21,9 @@ struct ChuteConfig {
   double theta_deg = 0.0;       ///< inclination; 0: the default of the dimension (30 3D, 25 2D)
   double g = 9.81;              ///< gravity, m/s^2
   double dt = 1e-5;             ///< time step, s
+  /// On a blow-up, rerun from the start with dt halved, at most this many
+  /// times (0: a blow-up ends the run with an error).
+  int dt_retries = 0;
   double mu_flow = 0.5, e_flow = 0.5;  ///< flow-flow friction and restitution
   double mu_base = 0.5, e_base = 0.5;  ///< flow-base (and flow-plane) friction and restitution
   std::uint64_t seed = 1;       ///< random insertion

@@ -103,6 +103,8 @@ class ChuteExperiment {
   const SteadyVerdict& verdict() const { return verdict_; }
   /** @brief Adds wall-clock seconds to the run's total (the driver times). */
   void add_wall_seconds(double s) { result_.wall_seconds += s; }
+  /** @brief Adds a warning to the result (kept in checkpoints). */
+  void add_warning(std::string w) { result_.warnings.push_back(std::move(w)); }
   /** @brief Snapshots written so far (time, file), for the .pvd. */
   std::vector<std::pair<double, std::string>>& snapshots() { return snapshots_; }
   const std::vector<std::pair<double, std::string>>& snapshots() const { return snapshots_; }

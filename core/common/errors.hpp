@@ -32,6 +32,13 @@ class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/** @brief The integration blew up (non-finite state, overlap beyond the
+ *  limit, a jump past the skin): the failure a smaller time step may cure. */
+class BlowUpError : public SimulationError {
+ public:
+  using SimulationError::SimulationError;
+};
+
 }  // namespace dem
 
 /** Programming-error check, active in debug builds only. */

@@ -69,7 +69,7 @@ void Simulation<Dim>::blow_up(const std::string& what, int i) const {
     msg << "; particle " << i << " at (" << p_.x[i].transpose() << "), velocity ("
         << p_.v[i].transpose() << ")";
   msg << ". Reduce --dt (now " << config_.dt << " s).";
-  throw SimulationError(msg.str());
+  throw BlowUpError(msg.str());
 }
 
 template <int Dim>

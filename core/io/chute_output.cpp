@@ -165,8 +165,19 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
   return j.dump(2);
 }
 
+namespace {
+
+/** Removes what a run wrote in `dir` (the outputs run_chute writes). */
+void clear_chute_outputs(const std::string& dir) {
+  std::error_code ec;
+  for (const char* f : {"summary.json", "profile.csv", "timeseries.csv", "chute.pvd", "checkpoint.bin",
+                        "velocity_profile.svg", "energy.svg"})
+    fs::remove(fs::path(dir) / f, ec);
+  fs::remove_all(fs::path(dir) / "snapshots", ec);
+}
+
 template <int Dim>
-ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
+ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
   using clock = std::chrono::steady_clock;
   std::error_code ec;
   fs::create_directories(fs::path(o.dir) / "snapshots", ec);
@@ -228,6 +239,34 @@ ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
   write_atomically(join(o.dir, "summary.json"),
                    [&](std::ostream& out) { out << chute_summary_json(e, r, o) << "\n"; });
   return r;
+}
+
+}  // namespace
+
+template <int Dim>
+ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
+  std::vector<std::string> retries;  // why each earlier attempt was abandoned
+  for (;;) {
+    try {
+      return run_chute_once(e, o);
+    } catch (const BlowUpError& blow_up) {
+      if (e.config().dt_retries <= 0) throw;
+      // A fresh run over the same base at half the time step: the run so far
+      // is discarded (its outputs removed), the reason kept in the warnings.
+      ChuteConfig c = e.config();
+      c.dt /= 2.0;
+      c.dt_retries -= 1;
+      std::ostringstream note;
+      note << "the run at dt = " << e.config().dt << " s blew up (" << blow_up.what()
+           << "); rerun from the start at dt = " << c.dt << " s (--retry-dt)";
+      retries.push_back(note.str());
+      clear_chute_outputs(o.dir);
+      const double wall = e.result().wall_seconds;
+      e = ChuteExperiment<Dim>(c, e.base());
+      for (const auto& w : retries) e.add_warning(w);
+      e.add_wall_seconds(wall);
+    }
+  }
 }
 
 template ChuteResult run_chute<2>(ChuteExperiment<2>&, const ChuteOutputOptions&);

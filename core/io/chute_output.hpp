@@ -38,7 +38,10 @@ inline constexpr double non_slip_ratio = 0.1;
 
 /** @brief Runs `e` to the end, writing snapshots and checkpoints on the
  *  way and every output at the end. Works for a fresh and for a restored
- *  experiment alike. @return the final result. @throws IoError, SimulationError */
+ *  experiment alike. A blow-up (BlowUpError) with `config().dt_retries > 0`
+ *  discards the run and its outputs and runs again from the start over the
+ *  same base at dt/2 (`e` is replaced; the warnings say why).
+ *  @return the final result. @throws IoError, SimulationError */
 template <int Dim>
 ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& options);
 

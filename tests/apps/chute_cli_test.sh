@@ -160,6 +160,27 @@ PY
 then pass "chute and its restart: a staggered base's own R_a"
 else fail "chute and its restart: a staggered base's own R_a" "R_a differs from the base report"; fi
 
+# A blow-up (dt far too large) ends the run with an error and no summary;
+# with --retry-dt the run starts again at dt/2 until it runs, and says so.
+rm -rf "$WORK/blow" "$WORK/retry"
+"$DEM2D" chute --height 3 "${TINY[@]}" --no-plots --dt 4e-5 --out "$WORK/blow" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 1 ] && grep -q "blow-up at step" "$WORK/err" && [ ! -e "$WORK/blow/summary.json" ]; then
+  pass "a blow-up: exit 1, the step named, no summary"
+else fail "a blow-up: exit 1, the step named, no summary" "exit $rc"; fi
+"$DEM2D" chute --height 3 "${TINY[@]}" --no-plots --dt 4e-5 --retry-dt 3 --out "$WORK/retry" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && python3 - "$WORK/retry/summary.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+dt = j["inputs"]["dt"]
+assert dt < 4e-5 and any(abs(dt - 4e-5 / 2**k) < 1e-12 for k in (1, 2, 3)), dt
+notes = [w for w in j["warnings"] if "blew up" in w and "--retry-dt" in w]
+assert len(notes) == round(__import__("math").log2(4e-5 / dt)), (dt, notes)
+PY
+then pass "--retry-dt: reruns at dt/2 after a blow-up, the summary says why"
+else fail "--retry-dt: reruns at dt/2 after a blow-up" "exit $rc"; fi
+
 rm -rf "$WORK/never"
 "$DEM2D" chute --base "$WORK/none.csv" --out "$WORK/never" --quiet >"$WORK/out" 2>"$WORK/err"
 rc=$?
