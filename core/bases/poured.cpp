@@ -13,19 +13,15 @@ namespace dem {
 template <int Dim>
 PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Lateral box,
                             unsigned seed) {
-  using Vec = typename DimTraits<Dim>::Vec;
   constexpr int y = DimTraits<Dim>::vertical_axis;
   if (!(d > 0.0)) throw InputError("poured base: the diameter d must be positive");
   if (!(hb >= d * (1.0 - 1e-12)))
     throw InputError("poured base: H_b must be at least d (one layer)");
-  Vec lengths = Vec::Ones();
-  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
+  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
     if (!(box[k] >= d)) throw InputError("poured base: the box is smaller than a particle");
-    lengths[DimTraits<Dim>::lateral_axes[k]] = box[k];
-  }
   SimulationConfig config;
   config.dt = 1e-5 * d / 0.005;
-  Simulation<Dim> sim(SimulationBox<Dim>::chute(lengths), InteractionTable(1), config);
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(PeriodicBox<Dim>{box}), InteractionTable(1), config);
   sim.add_wall(PlaneWall{y, -hb, 1, 0});
   sim.set_gravity(9.81, 0.0);
 

@@ -42,15 +42,12 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
                                                       double& base_top, double& base_bottom) {
   using Vec = typename DimTraits<Dim>::Vec;
   c.validate();
-  Vec length = Vec::Zero();
   for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
     const double L = base.box.length[k];
     if (!(L > 0.0)) throw InputError("the base has no periodic box");
     if (L < 2.2 * c.dp)
       throw InputError("the box (" + std::to_string(L) + " m) is narrower than 2.2 d_p");
-    length[DimTraits<Dim>::lateral_axes[k]] = L;
   }
-  length[1] = 1.0;
   InteractionTable table(2);
   PairProperties flow, with_base;
   flow.friction = c.mu_flow, flow.restitution = c.e_flow;
@@ -60,7 +57,7 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
   table.set_pair(base_species, base_species, with_base);
   SimulationConfig sc;
   sc.dt = c.dt;
-  Simulation<Dim> sim(SimulationBox<Dim>::chute(length), table, sc);
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(base.box), table, sc);
   // The base's top and its flat plane (given, or under the lowest particle).
   base_top = base.top_height();
   const double bottom = base.wall_height();
@@ -68,10 +65,11 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
     Vec x = bp.centre;
     for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
       const int a = DimTraits<Dim>::lateral_axes[k];
-      if (x[a] < -1e-9 * length[a] || x[a] > length[a] * (1 + 1e-9)) {
+      const double L = base.box.length[k];
+      if (x[a] < -1e-9 * L || x[a] > L * (1 + 1e-9)) {
         std::ostringstream msg;
         msg << "the base is wider than the box: a base particle at " << x[a] << " m along "
-            << (a == 0 ? "x" : "z") << " lies outside [0, " << length[a] << ")";
+            << (a == 0 ? "x" : "z") << " lies outside [0, " << L << ")";
         throw InputError(msg.str());
       }
     }

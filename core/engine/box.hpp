@@ -33,6 +33,14 @@ struct SimulationBox {
     for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) b.periodic[DimTraits<Dim>::lateral_axes[k]] = true;
     return b;
   }
+  /** The chute box over a base's periodic box (`PeriodicBox`: the lateral
+   *  lengths); the open vertical axis gets length 1 (unused). */
+  static SimulationBox chute(const PeriodicBox<Dim>& lateral) {
+    Vec lengths = Vec::Ones();
+    for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
+      lengths[DimTraits<Dim>::lateral_axes[k]] = lateral.length[k];
+    return chute(lengths);
+  }
 };
 
 }  // namespace dem
