@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces data/results/: the 2D Set 11 sweep at 25 deg (Fig. 11b) in full
-# and the 3D subset at the paper's size (Phi = 0.5, 1, 2 with H_b = 1.0 d and
+# and at Phi = 1 for five inclinations (Fig. 12), and the 3D subset at the
+# paper's size (Phi = 0.5, 1, 2 with H_b = 1.0 d and
 # 1.8 d; the dense hexagonal base in both orientations, Fig. 16), then copies
 # the results, figures and each case's summary, profile and plots (not the
 # snapshots and checkpoints) into data/results/.
@@ -21,8 +22,14 @@ mkdir -p "$work"
 [ -s "$work/set11_rerun/phi-2_eps-0.4_seed1_dt5e-6/summary.json" ] ||
   "$build/dem2d" chute --set 11 --phi 2 --eps 0.4 --dt 5e-6 --time 15 --snapshot-interval 0 --quiet \
     --out "$work/set11_rerun/phi-2_eps-0.4_seed1_dt5e-6"
-"$build/dem3d" sweep --set 4 --vary phi=1,2,0.5 --vary hb=1.8,1.0 --time 6 --snapshot-interval 0.5 \
+"$build/dem3d" sweep --set 4 --vary phi=1,0.5 --vary hb=1.8,1.0 --time 6 --snapshot-interval 0.5 \
   --out "$work/subset_3d" || true
+# Phi = 2: 2.5 mm base spheres, run at dt = 5e-6 s (flow-notes), 4 s after the tilt.
+"$build/dem3d" sweep --set 4 --vary phi=2 --vary hb=1.8,1.0 --dt 5e-6 --time 4 --snapshot-interval 0.5 \
+  --out "$work/subset_3d_phi2" || true
+# Fig. 12 in 2D: Set 11 at Phi = 1 at the five inclinations of Set 10.
+"$build/dem2d" sweep --set 11 --vary phi=1 --vary theta=20,22,25,26,28 --time 15 --snapshot-interval 0 \
+  --retry-dt 1 --out "$work/theta_2d" || true
 "$build/dem3d" sweep --set 8 --only base-type-hex --time 3 --snapshot-interval 0.5 \
   --out "$work/hex_3d" || true
 
@@ -45,5 +52,7 @@ mkdir -p "$root/data/results/set11_2d_dt5e-6/cases"
 cp -r "$work/set11_rerun/phi-2_eps-0.4_seed1_dt5e-6" "$root/data/results/set11_2d_dt5e-6/cases/"
 rm -rf "$root/data/results/set11_2d_dt5e-6/cases/phi-2_eps-0.4_seed1_dt5e-6/"{snapshots,checkpoint.bin,timeseries.csv,chute.pvd}
 copy "$work/subset_3d" "$root/data/results/subset_3d"
+copy "$work/subset_3d_phi2" "$root/data/results/subset_3d_phi2"
+copy "$work/theta_2d" "$root/data/results/theta_2d"
 copy "$work/hex_3d" "$root/data/results/hex_3d"
 echo "data/results updated from $work"
