@@ -364,6 +364,15 @@ TEST(BaseCsvErrors, BadBoxLine) {
                        1, "not finite");
 }
 
+TEST(BaseCsvErrors, BadCriticalLine) {
+  const TempDir dir;
+  const std::string rows = "x,y,d\n0.001,0.0025,0.005\n";
+  expect_file_error<2>(dir, "crit_model.csv", "# box 0.15\n# critical wavy 0.5\n" + rows, 2, "wavy");
+  expect_file_error<2>(dir, "crit_none.csv", "# critical staggered\n" + rows, 1, "delta");
+  expect_file_error<2>(dir, "crit_neg.csv", "# critical arcs -0.5\n" + rows, 1, "positive");
+  expect_file_error<2>(dir, "crit_word.csv", "# critical arcs high\n" + rows, 1, "not a number");
+}
+
 TEST(BaseCsvErrors, HeaderOnlyHasNoParticles) {
   const TempDir dir;
   const std::string path = dir.write("header_only.csv", "# box 0.15 0.05\nx,y,z,d\n\n# nothing\n");
@@ -432,6 +441,25 @@ TEST(BaseCsvRoundTrip, LabelledStaggeredRows2D) {
   for (const auto& p : f.base.particles) (p.label == 0 ? n0 : n1) += 1;
   EXPECT_EQ(n0, 10);
   EXPECT_EQ(n1, 10);
+}
+
+TEST(BaseCsvRoundTrip, CriticalModelAndWall2D) {
+  const TempDir dir;
+  dem::Base<2> base = dem::staggered_rows(0.005, 1.2, 10);
+  base.wall = -0.006;
+  base.critical = dem::CriticalModel{dem::CriticalModel::Kind::staggered, 1.2};
+  const std::string path = (dir.path() / "staggered_critical.csv").string();
+  dem::write_base_csv(base, path);
+  const dem::BaseFile<2> f = dem::read_base_csv<2>(path);
+  ASSERT_TRUE(f.base.critical.has_value());
+  EXPECT_EQ(f.base.critical->kind, dem::CriticalModel::Kind::staggered);
+  EXPECT_EQ(f.base.critical->delta, 1.2);
+  ASSERT_TRUE(f.base.wall.has_value());
+  EXPECT_EQ(*f.base.wall, -0.006);
+  // A base without a model reads back without one (the standard L_cr).
+  const std::string plain = (dir.path() / "plain.csv").string();
+  dem::write_base_csv(dem::staggered_rows(0.005, 1.2, 10), plain);
+  EXPECT_FALSE(dem::read_base_csv<2>(plain).base.critical.has_value());
 }
 
 TEST(BaseCsvRoundTrip, OverwritesAnExistingFile) {
