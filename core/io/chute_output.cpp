@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string_view>
 
 #include "core/chute/order_parameter.hpp"
 #include "core/io/atomic_file.hpp"
@@ -159,22 +160,20 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             {"run_time", r.wall_seconds},
             {"particle_steps_per_second", r.particle_steps_per_second},
             {"warnings", r.warnings},
-            {"files",
-             {"summary.json", "profile.csv", "timeseries.csv", "chute.pvd", "snapshots/",
-              "checkpoint.bin", "velocity_profile.svg", "energy.svg"}}};
+            {"files", chute_output_files}};
   return j.dump(2);
 }
 
 namespace {
 
-/** Removes what a run wrote in `dir` (the outputs run_chute writes). */
+/** Removes what a run wrote in `dir` (chute_output_files). */
 void clear_chute_outputs(const std::string& dir) {
   std::error_code ec;
-  for (const char* f : {"summary.json", "profile.csv", "timeseries.csv", "chute.pvd", "checkpoint.bin",
-                        "velocity_profile.svg", "energy.svg"})
-    fs::remove(fs::path(dir) / f, ec);
-  fs::remove_all(fs::path(dir) / "snapshots", ec);
+  for (const std::string& f : chute_output_files) fs::remove_all(fs::path(dir) / f, ec);
 }
+
+/// The end of the warning that says why an attempt was given up (--retry-dt).
+constexpr std::string_view retry_tag = " (--retry-dt)";
 
 template <int Dim>
 ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
@@ -245,7 +244,6 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
 
 template <int Dim>
 ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
-  std::vector<std::string> retries;  // why each earlier attempt was abandoned
   for (;;) {
     try {
       return run_chute_once(e, o);
@@ -256,9 +254,12 @@ ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
       ChuteConfig c = e.config();
       c.dt /= 2.0;
       c.dt_retries -= 1;
+      std::vector<std::string> retries;  // why each attempt so far was given up
+      for (const auto& w : e.result().warnings)
+        if (w.ends_with(retry_tag)) retries.push_back(w);  // kept in checkpoints too
       std::ostringstream note;
       note << "the run at dt = " << e.config().dt << " s blew up (" << blow_up.what()
-           << "); rerun from the start at dt = " << c.dt << " s (--retry-dt)";
+           << "); rerun from the start at dt = " << c.dt << " s" << retry_tag;
       retries.push_back(note.str());
       clear_chute_outputs(o.dir);
       const double wall = e.result().wall_seconds;

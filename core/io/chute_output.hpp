@@ -45,6 +45,11 @@ inline constexpr double non_slip_ratio = 0.1;
 template <int Dim>
 ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& options);
 
+/** @brief What run_chute writes in its directory (a trailing '/': a folder). */
+inline const std::vector<std::string> chute_output_files = {
+    "summary.json", "profile.csv",        "timeseries.csv", "chute.pvd", "snapshots/",
+    "checkpoint.bin", "velocity_profile.svg", "energy.svg", "plots.gp"};
+
 /** @brief Path of the checkpoint in an output directory. */
 std::string checkpoint_path(const std::string& dir);
 
