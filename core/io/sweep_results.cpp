@@ -118,6 +118,8 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c) {
   r.order = j.contains("order_parameter") ? number(j["order_parameter"], "mean") : nan;
   r.steady_time = number(j, "steady_time");
   r.run_time = number(j, "run_time");
+  if (r.flow_state != "steady" && j.contains("last_state") && j["last_state"].is_object())
+    r.last_state_ratio = number(j["last_state"], "ratio");
   return r;
 }
 
@@ -130,7 +132,7 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
     out << "case";
     for (const auto& n : names) out << ',' << n;
     out << ",Phi,theta_deg,mu_base,e_base,Ra,Rp,predicted_class,flow_state,v_xb,v_xs,ratio,"
-           "flow_height_dp,flow_rate,order,steady_time,run_time,error\n";
+           "flow_height_dp,flow_rate,order,steady_time,run_time,last_state_ratio,error\n";
     for (const auto& r : rows) {
       out << csv_quoted(r.name);
       for (const auto& n : names) out << ',' << csv_quoted(parameter(r, n));
@@ -139,17 +141,20 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
           << ',' << r.flow_state << ',' << field(r.v_xb) << ',' << field(r.v_xs) << ','
           << field(r.ratio) << ',' << field(r.flow_height_dp) << ',' << field(r.flow_rate) << ','
           << field(r.order) << ',' << field(r.steady_time) << ',' << field(r.run_time) << ','
-          << csv_quoted(r.error) << '\n';
+          << field(r.last_state_ratio) << ',' << csv_quoted(r.error) << '\n';
     }
   });
 }
 
 std::string write_sweep_figures(const std::string& dir, const std::vector<SweepRow>& rows,
                                 const SlipThresholds& thresholds, int dim) {
-  std::vector<SweepRow> ok;
-  for (const auto& r : rows)
-    if (r.finished && std::isfinite(r.ratio) && std::isfinite(r.ra)) ok.push_back(r);
-  if (ok.empty()) return "no steady case: no figures";
+  std::vector<SweepRow> ok, unsteady;
+  for (const auto& r : rows) {
+    if (!r.finished || !std::isfinite(r.ra)) continue;
+    if (std::isfinite(r.ratio)) ok.push_back(r);
+    else if (std::isfinite(r.last_state_ratio)) unsteady.push_back(r);
+  }
+  if (ok.empty() && unsteady.empty()) return "no case with a measured ratio: no figures";
   std::set<double> thetas, phis;
   for (const auto& r : ok) thetas.insert(r.theta), phis.insert(r.phi);
   auto phi_label = [](double phi) {
@@ -172,6 +177,8 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
       else label << phi_label(r.phi);
       p.series[label.str()].emplace_back(r.ra, r.ratio);
     }
+    for (const auto& r : unsteady)
+      p.series["not steady (" + r.flow_state + "): last state"].emplace_back(r.ra, r.last_state_ratio);
     plots.push_back(p);
   }
   for (const char* name : {"hb", "eta", "eps"}) {
@@ -187,7 +194,7 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
     for (auto& [label, points] : p.series) std::sort(points.begin(), points.end());
     plots.push_back(p);
   }
-  {
+  if (!ok.empty()) {
     Plot p{"phase_diagram.svg", "measured basal condition (Fig. 13)", "R_a", "theta (deg)", {}, marks};
     for (const auto& r : ok)
       p.series[r.ratio < non_slip_ratio ? "non-slip (v_xb/v_xs < 0.1)" : "slip"].emplace_back(r.ra, r.theta);

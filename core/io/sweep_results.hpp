@@ -27,6 +27,9 @@ struct SweepRow {
   std::string predicted_class;
   double v_xb = none, v_xs = none, ratio = none, flow_height_dp = none, flow_rate = none, order = none;
   double steady_time = none, run_time = none;
+  /// v_xb/v_xs of the last instantaneous profile (summary `last_state`),
+  /// for flows that are not steady (accelerating, unsteady).
+  double last_state_ratio = none;
 };
 
 /** @brief Reads `case_dir/summary.json` into a row (finished = false with
@@ -36,12 +39,13 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c);
 /** @brief Writes `results.csv` atomically: `case`, the varied parameters,
  *  then `Phi, theta_deg, mu_base, e_base, Ra, Rp, predicted_class, flow_state,
  *  v_xb, v_xs, ratio, flow_height_dp, flow_rate, order, steady_time,
- *  run_time, error` (empty fields for NaN). @throws IoError. */
+ *  run_time, last_state_ratio, error` (empty fields for NaN). @throws IoError. */
 void write_sweep_results(const std::string& path, const std::vector<SweepRow>& rows);
 
 /** @brief Figures into `dir` with gnuplot, from the finished steady rows:
  *  `ratio_vs_Ra.svg` (Fig. 11/12, one series per theta or per Phi, the
- *  class thresholds marked), `ratio_vs_<p>.svg` for each of hb, eta, eps
+ *  class thresholds marked; flows that are not steady as a series of their
+ *  own, at their last state's ratio), `ratio_vs_<p>.svg` for each of hb, eta, eps
  *  that varies (Fig. 4a, 4b; series per Phi or base type),
  *  `phase_diagram.svg` (Fig. 13: theta against R_a, measured non-slip
  *  filled, slip open) and, when mu-base or e-base vary,

@@ -42,6 +42,14 @@ $S4 << EOD
 0.633333 0.0608853
 0.666667 0.019271
 EOD
+$S5 << EOD
+1 0.156407
+EOD
+$S6 << EOD
+0.718563 0.0572213
+0.927778 0.0857569
+0.9 0.149759
+EOD
 set output 'ratio_vs_Ra.svg.tmp'
 set title '2D: base velocity against R_a (Fig. 11, 12)'
 set xlabel 'R_a'
@@ -49,12 +57,12 @@ set ylabel 'v_xb / v_xs'
 set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
 set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
 set yrange [-0.05:1.05]
-plot $S0 using 1:2 with points pt 7 ps 0.8 title 'Phi = 0.5', $S1 using 1:2 with points pt 7 ps 0.8 title 'Phi = 0.67', $S2 using 1:2 with points pt 7 ps 0.8 title 'Phi = 1', $S3 using 1:2 with points pt 7 ps 0.8 title 'Phi = 1.25', $S4 using 1:2 with points pt 7 ps 0.8 title 'Phi = 2'
+plot $S0 using 1:2 with points pt 7 ps 0.8 title 'Phi = 0.5', $S1 using 1:2 with points pt 7 ps 0.8 title 'Phi = 0.67', $S2 using 1:2 with points pt 7 ps 0.8 title 'Phi = 1', $S3 using 1:2 with points pt 7 ps 0.8 title 'Phi = 1.25', $S4 using 1:2 with points pt 7 ps 0.8 title 'Phi = 2', $S5 using 1:2 with points pt 7 ps 0.8 title 'not steady (accelerating): last state', $S6 using 1:2 with points pt 7 ps 0.8 title 'not steady (arrested): last state'
 set output
 unset arrow
 unset label
 set autoscale
-$S5 << EOD
+$S7 << EOD
 0 0.0195625
 0.2 0.0241956
 0.4 0.0671094
@@ -63,21 +71,21 @@ $S5 << EOD
 0.9 0.0288577
 1 0.0649646
 EOD
-$S6 << EOD
+$S8 << EOD
 0 0.0682271
 0.4 0.0128276
 0.6 0.0720923
 0.9 0.0225015
 1 0.0145978
 EOD
-$S7 << EOD
+$S9 << EOD
 0 0.148286
 0.2 0.069848
 0.4 0.040269
 0.6 0.0124535
 0.9 0.00163053
 EOD
-$S8 << EOD
+$S10 << EOD
 0 0.16132
 0.2 0.105491
 0.4 0.0620681
@@ -86,7 +94,7 @@ $S8 << EOD
 0.9 0.0144684
 1 0.00516011
 EOD
-$S9 << EOD
+$S11 << EOD
 0 0.257112
 0.2 0.192736
 0.6 0.101659
@@ -99,12 +107,12 @@ set title 'base velocity against eps (Fig. 4)'
 set xlabel 'eps'
 set ylabel 'v_xb / v_xs'
 set yrange [-0.05:1.05]
-plot $S5 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 0.5', $S6 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 0.67', $S7 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1', $S8 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1.25', $S9 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 2'
+plot $S7 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 0.5', $S8 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 0.67', $S9 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1', $S10 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1.25', $S11 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 2'
 set output
 unset arrow
 unset label
 set autoscale
-$S10 << EOD
+$S12 << EOD
 0.666667 25
 0.598802 25
 0.8 25
@@ -130,7 +138,7 @@ $S10 << EOD
 0.888889 25
 0.666667 25
 EOD
-$S11 << EOD
+$S13 << EOD
 0.5 25
 0.444444 25
 0.333333 25
@@ -144,7 +152,7 @@ set xlabel 'R_a'
 set ylabel 'theta (deg)'
 set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
 set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
-plot $S10 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_xb/v_xs < 0.1)', $S11 using 1:2 with points pt 7 ps 0.8 title 'slip'
+plot $S12 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_xb/v_xs < 0.1)', $S13 using 1:2 with points pt 7 ps 0.8 title 'slip'
 set output
 unset arrow
 unset label

@@ -3,13 +3,20 @@ set terminal svg size 720,520 dynamic
 set key outside right
 set grid
 $S0 << EOD
+0.5 0.0293245
+0.9 0.0839989
+0.9 0.0392063
+0.9 0.0410622
+0.9 0.0362702
+EOD
+$S1 << EOD
 0.6 0.550417
 0.7 0.0524838
 0.8 0.0073469
 0.95 0.000323842
 1 5.50877e-05
 EOD
-$S1 << EOD
+$S2 << EOD
 0.5 -6.91113e-05
 0.6 0.0597381
 0.7 0.0428864
@@ -17,7 +24,7 @@ $S1 << EOD
 0.95 -2.21786e-05
 1 -1.28222e-05
 EOD
-$S2 << EOD
+$S3 << EOD
 0.5 0.144807
 0.6 0.070289
 0.7 0.0411196
@@ -25,7 +32,7 @@ $S2 << EOD
 0.95 0.000876122
 1 0.135317
 EOD
-$S3 << EOD
+$S4 << EOD
 0.5 0.14106
 0.6 0.0719725
 0.7 0.0435732
@@ -33,7 +40,7 @@ $S3 << EOD
 0.95 0.0018309
 1 0.14972
 EOD
-$S4 << EOD
+$S5 << EOD
 0.5 0.167224
 0.6 0.0937332
 0.7 0.0400776
@@ -49,12 +56,12 @@ set ylabel 'v_xb / v_xs'
 set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
 set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
 set yrange [-0.05:1.05]
-plot $S0 using 1:2 with points pt 7 ps 0.8 title 'theta = 20', $S1 using 1:2 with points pt 7 ps 0.8 title 'theta = 22', $S2 using 1:2 with points pt 7 ps 0.8 title 'theta = 25', $S3 using 1:2 with points pt 7 ps 0.8 title 'theta = 26', $S4 using 1:2 with points pt 7 ps 0.8 title 'theta = 28'
+plot $S0 using 1:2 with points pt 7 ps 0.8 title 'not steady (arrested): last state', $S1 using 1:2 with points pt 7 ps 0.8 title 'theta = 20', $S2 using 1:2 with points pt 7 ps 0.8 title 'theta = 22', $S3 using 1:2 with points pt 7 ps 0.8 title 'theta = 25', $S4 using 1:2 with points pt 7 ps 0.8 title 'theta = 26', $S5 using 1:2 with points pt 7 ps 0.8 title 'theta = 28'
 set output
 unset arrow
 unset label
 set autoscale
-$S5 << EOD
+$S6 << EOD
 0 -6.91113e-05
 0 0.14106
 0 0.144807
@@ -91,12 +98,12 @@ set title 'base velocity against eps (Fig. 4)'
 set xlabel 'eps'
 set ylabel 'v_xb / v_xs'
 set yrange [-0.05:1.05]
-plot $S5 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1'
+plot $S6 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1'
 set output
 unset arrow
 unset label
 set autoscale
-$S6 << EOD
+$S7 << EOD
 0.7 20
 0.8 20
 0.95 20
@@ -121,7 +128,7 @@ $S6 << EOD
 0.9 28
 0.95 28
 EOD
-$S7 << EOD
+$S8 << EOD
 0.6 20
 0.5 25
 1 25
@@ -136,7 +143,7 @@ set xlabel 'R_a'
 set ylabel 'theta (deg)'
 set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
 set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
-plot $S6 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_xb/v_xs < 0.1)', $S7 using 1:2 with points pt 7 ps 0.8 title 'slip'
+plot $S7 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_xb/v_xs < 0.1)', $S8 using 1:2 with points pt 7 ps 0.8 title 'slip'
 set output
 unset arrow
 unset label

@@ -4,6 +4,7 @@
  */
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -94,6 +95,28 @@ TEST(SweepResults, RowsFromSummariesIntoTheTable) {
   EXPECT_EQ(header.rfind("case,eps,seed,Phi,theta_deg,", 0), 0u) << header;
   EXPECT_NE(line1.find(",0.05,"), std::string::npos) << line1;
   EXPECT_NE(line2.find("no summary.json"), std::string::npos) << line2;
+  EXPECT_TRUE(std::isnan(ra.last_state_ratio)) << "a steady flow has its measured ratio";
+}
+
+TEST(SweepResults, UnsteadyFlowsKeepTheirLastStateRatio) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "sweep_unsteady";
+  fs::create_directories(dir / "c");
+  std::ofstream(dir / "c" / "summary.json")
+      << R"({"inputs": {"theta_deg": 30}, "phi": 2, "Ra": 0.46, "flow_state": "accelerating",
+            "v_xb": null, "v_xs": null, "ratio": null, "run_time": 9,
+            "last_state": {"ratio": 0.21, "v_xb": 1.8, "v_xs": 8.4}})";
+  const SweepRow rc = read_sweep_row((dir / "c").string(), SweepCase{"c", {}, {{"hb", "1.0"}}});
+  ASSERT_TRUE(rc.finished);
+  EXPECT_TRUE(std::isnan(rc.ratio));
+  EXPECT_DOUBLE_EQ(rc.last_state_ratio, 0.21);
+  const std::string csv = (dir / "results.csv").string();
+  write_sweep_results(csv, {rc});
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header), std::getline(in, line);
+  EXPECT_NE(header.find(",run_time,last_state_ratio,error"), std::string::npos) << header;
+  EXPECT_NE(line.find(",accelerating,"), std::string::npos) << line;
+  EXPECT_NE(line.find(",0.21,"), std::string::npos) << line;
 }
 
 }  // namespace
