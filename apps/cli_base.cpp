@@ -107,6 +107,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
     g = generate_base<Dim>(r);
   }
   report = measure_base(g, thresholds, vm.count("vtk") > 0);
+  for (const auto& w : report.warnings) std::cerr << program << " base: warning: " << w << "\n";
   if (vm.count("out")) write_base_csv(g.base, out_csv);
   if (vm.count("vtk")) {
     write_base_vtp(g.base, report, out_vtk);

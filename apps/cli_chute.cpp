@@ -221,6 +221,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   const RoughnessOptions ro = roughness_options_for(base, c.dp / d);
   const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
   options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip, ro.critical};
+  warnings.insert(warnings.end(), rr.warnings.begin(), rr.warnings.end());
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
   options.dir = out_dir;
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "

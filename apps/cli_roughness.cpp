@@ -128,8 +128,8 @@ int roughness_command(const std::string& program, const std::vector<std::string>
 
   const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
   RoughnessReport<Dim> report = compute_roughness(base, d, options, thresholds);
-  report.warnings = warnings;
-  for (const auto& w : warnings) std::cerr << program << " roughness: warning: " << w << "\n";
+  report.warnings.insert(report.warnings.begin(), warnings.begin(), warnings.end());
+  for (const auto& w : report.warnings) std::cerr << program << " roughness: warning: " << w << "\n";
   if (vm.count("vtk")) {
     std::string path = vm["vtk"].as<std::string>();
     if (path.size() < 4 || path.substr(path.size() - 4) != ".vtp")

@@ -25,6 +25,7 @@ nlohmann::json layer_json(const LayerRoughness& l) {
   j["Ra_max"] = l.ra_max;
   j["Rai_mean_uncapped"] = l.rai_mean;
   j["capped_fraction"] = l.capped_fraction;
+  j["open_fraction"] = l.open_fraction;
   j["w"] = l.w;
   j["eta"] = l.eta;
   j["c"] = l.c;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "core/common/errors.hpp"
@@ -54,6 +56,10 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
   for (std::size_t i = 0; i < base.n_particles(); ++i)
     members[report.particle_layer[i]].push_back(static_cast<int>(i));
 
+  // A void this large lets a flow particle through (its centre reaches the
+  // plane of the void's centres): the geometric A_m / L_m whatever the
+  // convention of R_a.
+  const double open_void = most_stable_void<Dim>(options.phi, d, Convention::geometric) * (1.0 - 1e-9);
   std::vector<LayerMean> ra_means, rp_means;
   std::vector<LayerRoughness> stats;
   for (int j = 0; j < n_layers; ++j) {
@@ -80,8 +86,8 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
     std::vector<double> r(nv), w(nv);
     double sum_r = 0.0, sum_r2 = 0.0, sum_w = 0.0, sum_rai = 0.0;
     double r_min = std::numeric_limits<double>::infinity(), r_max = 0.0;
-    std::size_t n_capped = 0;
-#pragma omp parallel for reduction(+ : sum_r, sum_r2, sum_w, sum_rai, n_capped) \
+    std::size_t n_capped = 0, n_open = 0;
+#pragma omp parallel for reduction(+ : sum_r, sum_r2, sum_w, sum_rai, n_capped, n_open) \
     reduction(min : r_min) reduction(max : r_max) schedule(static)
     for (std::size_t v = 0; v < nv; ++v) {
       const double size = voids.size[v];
@@ -93,6 +99,7 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
       sum_r2 += r[v] * r[v];
       sum_w += w[v];
       n_capped += size > scale.critical ? 1 : 0;
+      n_open += size >= open_void ? 1 : 0;
       r_min = std::min(r_min, r[v]);
       r_max = std::max(r_max, r[v]);
     }
@@ -109,6 +116,7 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
     s.ra_max = r_max;
     s.rai_mean = sum_rai / n;
     s.capped_fraction = static_cast<double>(n_capped) / n;
+    s.open_fraction = static_cast<double>(n_open) / n;
     s.w = sum_w / n;
     s.eta = packing_density<Dim>(s.n_particles, d, base.box);
     s.c = compactness<Dim>(s.n_particles, d, base.box);
@@ -135,6 +143,16 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
     stats[j].ra_folded = ra_after[j];
     stats[j].rp_folded = rp_after[j];
     report.layers.push_back(stats[j]);
+  }
+  if (!stats.empty() && stats.back().open_fraction > 0.0) {
+    const LayerRoughness& top = stats.back();
+    std::ostringstream msg;
+    msg << std::setprecision(3) << 100.0 * top.open_fraction << " % of the voids of the top layer ("
+        << std::llround(top.open_fraction * static_cast<double>(top.n_voids)) << " of " << top.n_voids
+        << ") are at least as large as the most stable void: a flow particle of Phi = " << options.phi
+        << " fits into them whole and is trapped there (paper Fig. 3b); the flow then runs over the "
+           "base and its trapped particles, which R_a does not count";
+    report.warnings.push_back(msg.str());
   }
   report.ra = ra_after.empty() ? 0.0 : ra_after.back();
   report.rp = rp_after.empty() ? 0.0 : rp_after.back();

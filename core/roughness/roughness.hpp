@@ -49,6 +49,10 @@ struct LayerRoughness {
   double ra_min = 0.0, ra_max = 0.0;
   double rai_mean = 0.0;     ///< mean of the uncapped R_ai
   double capped_fraction = 0.0;  ///< fraction of voids larger than the critical one
+  /// Fraction of voids at least as large as the most stable void of the
+  /// geometric convention (A_m, L_m = (1+Phi)d): a flow particle fits
+  /// through them whole and is trapped there (paper Fig. 3b).
+  double open_fraction = 0.0;
   double w = 1.0;            ///< w_j, Eq. (8b)
   double eta = 0.0;          ///< packing density eta_j
   double c = 0.0;            ///< compactness c_j

@@ -354,6 +354,19 @@ assert j[\"psi6\"] is not None and 0 <= j[\"psi6\"] <= 1"
 run "$DEM2D" base --type staggered --delta 1.2 --json
 json_check "dem2d base --type staggered: thickness delta*d" "assert abs(j[\"Hb_over_d\"] - 1.2) < 1e-9, j[\"Hb_over_d\"]
 assert j[\"roughness\"][\"critical\"][\"model\"] == \"staggered\", j[\"roughness\"][\"critical\"]"
+# A line whose gaps fit a flow disc whole (eps = Phi = 1: gap d) traps flow
+# particles: the report counts those voids and warns; eps = 0.4 does not.
+run "$DEM2D" base --type line --eps 1 --json
+json_check "a base whose voids admit a flow particle: open_fraction 1, warned" "top = j[\"roughness\"][\"layers\"][-1]
+assert top[\"open_fraction\"] == 1, top
+assert any(\"trapped\" in w for w in j[\"roughness\"][\"warnings\"]), j[\"roughness\"][\"warnings\"]"
+if grep -q "trapped" "$ERR"; then pass "base: the trapping warning on standard error"
+else fail "base: the trapping warning on standard error" "no warning"; fi
+run "$DEM2D" base --type line --eps 0.4 --json
+json_check "a base whose voids do not admit a flow particle: open_fraction 0, no warning" "top = j[\"roughness\"][\"layers\"][-1]
+assert top[\"open_fraction\"] == 0, top
+assert not j[\"roughness\"][\"warnings\"], j[\"roughness\"][\"warnings\"]"
+
 # A base built for a section IV.D critical model carries it in its file, so
 # that roughness (and chute, and its restart) evaluate it with that model.
 for spec in "staggered|--delta 1.2" "arcs|--delta 0.5 --eps 1"; do

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "core/roughness/bounds.hpp"
@@ -170,6 +171,23 @@ TYPED_TEST(RoughnessInvariance, SimplifiedRpEqualsRaOnARegularLayer) {
       const auto r = roughness(testing::regular_layer<Dim>(d, spacing * d, 6), phi);
       EXPECT_NEAR(r.rp, r.ra, 1e-9) << "spacing " << spacing << " phi " << phi;
     }
+}
+
+TYPED_TEST(RoughnessInvariance, VoidsThatAdmitAFlowParticleAreCountedAndWarned) {
+  constexpr int Dim = TypeParam::value;
+  // A flow particle passes through a void whose vertices are (1+Phi)d/2 from
+  // its centre: a gap L = (1+Phi)d (2D), an equilateral triangle of
+  // circumradius (1+Phi)d/2, side sqrt(3)/2 (1+Phi)d (3D).
+  for (double phi : {0.5, 1.0, 2.0}) {
+    const double open = (Dim == 2 ? 1.0 : std::sqrt(3.0) / 2.0) * (1.0 + phi) * d;
+    const auto closed = roughness(testing::regular_layer<Dim>(d, 0.99 * open, 6), phi);
+    EXPECT_EQ(closed.layers.back().open_fraction, 0.0) << "phi " << phi;
+    EXPECT_TRUE(closed.warnings.empty()) << "phi " << phi;
+    const auto wide = roughness(testing::regular_layer<Dim>(d, 1.01 * open, 6), phi);
+    EXPECT_EQ(wide.layers.back().open_fraction, 1.0) << "phi " << phi;
+    ASSERT_EQ(wide.warnings.size(), 1u) << "phi " << phi;
+    EXPECT_NE(wide.warnings[0].find("trapped"), std::string::npos) << wide.warnings[0];
+  }
 }
 
 TYPED_TEST(RoughnessInvariance, RepeatedSubstrateGivesTheLayerMean) {
