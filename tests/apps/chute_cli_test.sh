@@ -168,6 +168,8 @@ rc=$?
 if [ $rc -eq 1 ] && grep -q "blow-up at step" "$WORK/err" && [ ! -e "$WORK/blow/summary.json" ]; then
   pass "a blow-up: exit 1, the step named, no summary"
 else fail "a blow-up: exit 1, the step named, no summary" "exit $rc"; fi
+# A late snapshot, as a longer abandoned attempt would leave, must not survive.
+mkdir -p "$WORK/retry/snapshots" && touch "$WORK/retry/snapshots/chute_009999.vtp"
 "$DEM2D" chute --height 3 "${TINY[@]}" --no-plots --dt 4e-5 --retry-dt 3 --out "$WORK/retry" >"$WORK/out" 2>"$WORK/err"
 rc=$?
 if [ $rc -eq 0 ] && python3 - "$WORK/retry/summary.json" <<'PY'
@@ -180,6 +182,11 @@ assert len(notes) == round(__import__("math").log2(4e-5 / dt)), (dt, notes)
 PY
 then pass "--retry-dt: reruns at dt/2 after a blow-up, the summary says why"
 else fail "--retry-dt: reruns at dt/2 after a blow-up" "exit $rc"; fi
+# The abandoned attempts' snapshots are gone: the series on disk is the .pvd's.
+if [ ! -e "$WORK/retry/snapshots/chute_009999.vtp" ] \
+   && [ "$(ls "$WORK/retry/snapshots" | wc -l)" -eq "$(grep -c "<DataSet" "$WORK/retry/chute.pvd")" ]
+then pass "--retry-dt: only the final attempt's snapshots remain"
+else fail "--retry-dt: only the final attempt's snapshots remain" "$(ls "$WORK/retry/snapshots" | wc -l) files"; fi
 
 rm -rf "$WORK/never"
 "$DEM2D" chute --base "$WORK/none.csv" --out "$WORK/never" --quiet >"$WORK/out" 2>"$WORK/err"

@@ -379,6 +379,8 @@ for spec in "staggered|--delta 1.2" "arcs|--delta 0.5 --eps 1"; do
   run "$DEM2D" roughness --input "$WORK/$model.csv" --phi 1 --json
   json_check "roughness of a $model base file: the file's model, the base's R_a" "assert j[\"critical\"][\"model\"] == \"$model\", j[\"critical\"]
 assert abs(j[\"Ra\"] - $ra_base) < 1e-12, (j[\"Ra\"], $ra_base)"
+  expect_input_error "roughness --delta alone on a $model file" "--delta without --critical" \
+    "$DEM2D" roughness --input "$WORK/$model.csv" --phi 1 --delta 0.7
   run "$DEM2D" roughness --input "$WORK/$model.csv" --phi 1 --critical standard --json
   json_check "roughness --critical standard overrides the file's $model" "assert j[\"critical\"][\"model\"] == \"standard\", j[\"critical\"]
 assert abs(j[\"Ra\"] - $ra_base) > 1e-3, (j[\"Ra\"], $ra_base)"
