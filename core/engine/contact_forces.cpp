@@ -97,6 +97,11 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
   // with their separation) and the stale springs of pairs that came apart;
   // then the contact law runs over the touching pairs only, two at a time
   // in SIMD lanes (the same arithmetic as HertzMindlinPair::force).
+  // Neighbours are prefetched: the next chunk's positions while this chunk
+  // is tested, the touching neighbours' velocities, masses and forces
+  // during the test. In a box far larger than the cache the neighbours of a
+  // particle lie in several distant streams of each array, which the
+  // hardware prefetcher does not follow (chute3d-large: 23 % faster).
   constexpr std::size_t chunk = 64;
   auto add = [&](std::size_t i, int j, const Vec& force, const Omega& tn,
                  double overlap) __attribute__((always_inline)) {
@@ -133,6 +138,14 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
     std::array<double*, Dim> cdx;
     for (int a = 0; a < Dim; ++a) cdx[a] = scratch.dx[a].data();
     std::size_t n_c = 0, n_s = 0;
+    {  // the next chunk's neighbours: on their way while this chunk is worked on
+      const std::size_t c2 = std::min(i_end, c1 + chunk);
+      for (std::size_t e = list.begin(c1), e2 = list.begin(c2); e < e2; ++e) {
+        const int j = list.neighbor(e);
+        __builtin_prefetch(&p.x[j]);
+        __builtin_prefetch(&p.radius[j]);
+      }
+    }
     for (std::size_t i = c0; i < c1; ++i) {
       const Vec xi = p.x[i];
       const double ri = p.radius[i];
@@ -147,6 +160,15 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
         cj[n_c] = j;
         ce[n_c] = e;
         for (int a = 0; a < Dim; ++a) cdx[a][n_c] = dx[a];
+        {  // what the contact law reads and writes of a touching neighbour
+          const int jt = touch ? j : static_cast<int>(i);  // no branch
+          __builtin_prefetch(&p.v[jt]);
+          __builtin_prefetch(&p.w[jt]);
+          __builtin_prefetch(&p.inv_mass[jt]);
+          __builtin_prefetch(&p.species[jt]);
+          __builtin_prefetch(&p.f[jt], 1);
+          __builtin_prefetch(&p.torque[jt], 1);
+        }
         n_c += touch;
         stale[n_s] = e;
         n_s += loaded & (touch ^ 1);  // no short-circuit: no branch
