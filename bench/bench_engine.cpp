@@ -4,7 +4,7 @@
  *
  *   bench_engine --case chute3d|chute2d|chute3d-large [--threads N[,M...]]
  *                [--steps N] [--settle-steps N] [--develop-steps N]
- *                [--write-data FILE] [--state FILE]
+ *                [--repeat N] [--write-data FILE] [--state FILE]
  *
  * chute3d: box 30 d x 10 d, ~13,700 spheres (flow height ~40 d at packing
  * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: ~1,000 discs,
@@ -16,16 +16,26 @@
  * --state FILE reads the developed state from the checkpoint FILE when it
  * exists, and otherwise writes it there after developing it (quick
  * comparisons of builds on the same state).
+ *
+ * --repeat N runs the list of thread counts N times, interleaved (1, 2, 1,
+ * 2, ...), so that every ratio compares runs minutes apart at most on a
+ * shared machine; it then prints, per thread count, the median speed and
+ * the median of the speed-ups over the first thread count of the same
+ * round. chute3d-large also times the small sample it is tiled from, with
+ * the same thread count, just before each run, and prints the ratio of the
+ * two speeds per particle (`per_particle_vs_chute3d`).
  */
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,6 +52,7 @@ struct Options {
   std::string name = "chute3d";
   std::vector<int> threads{1};
   long steps = 20000, settle = 30000, develop = 5000;
+  int repeat = 1;
   std::string write_data;  ///< write the developed state for LAMMPS / LIGGGHTS
   std::string state;       ///< checkpoint of the developed state (read or written)
 };
@@ -50,7 +61,7 @@ struct Options {
   std::fprintf(stderr,
                "bench_engine: %s\nusage: bench_engine --case chute3d|chute2d|chute3d-large "
                "[--threads 1,2] [--steps N] [--settle-steps N] [--develop-steps N] "
-               "[--write-data FILE] [--state FILE]\n",
+               "[--repeat N] [--write-data FILE] [--state FILE]\n",
                why);
   std::exit(2);
 }
@@ -71,11 +82,16 @@ Options parse(int argc, char** argv) {
     } else if (a == "--steps") o.steps = std::stol(v), steps_given = true;
     else if (a == "--settle-steps") o.settle = std::stol(v);
     else if (a == "--develop-steps") o.develop = std::stol(v);
+    else if (a == "--repeat") o.repeat = std::stoi(v);
     else if (a == "--write-data") o.write_data = v;
     else if (a == "--state") o.state = v;
     else usage(("unknown option " + a).c_str());
   }
   if (o.name == "chute3d-large" && !steps_given) o.steps = 300;
+  if (o.repeat < 1) usage("--repeat must be at least 1");
+  if (o.steps < 1) usage("--steps must be at least 1");
+  if (o.threads.empty() || *std::min_element(o.threads.begin(), o.threads.end()) < 1)
+    usage("--threads must list thread counts of at least 1");
   if (o.name != "chute3d" && o.name != "chute2d" && o.name != "chute3d-large") usage("unknown case");
   return o;
 }
@@ -94,27 +110,77 @@ double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+/// One timed run: `steps` steps of a copy of `sim` on `threads` threads.
+struct Timing {
+  double seconds = 0.0, cpu = 0.0, rate = 0.0;  ///< rate: particle-steps per second
+  std::size_t contacts = 0;
+  long builds = 0;
+};
+
 template <int Dim>
-void time_steps(Simulation<Dim>& sim, const std::string& name, const Options& o, bool memory) {
-  for (int t : o.threads) {
-    omp_set_num_threads(t);
-    Simulation<Dim> copy = sim;  // every thread count runs the same steps
-    copy.step();  // build the list and buffers outside the timing
-    const double cpu_start = cpu_seconds();
-    const auto start = std::chrono::steady_clock::now();
-    copy.run(o.steps);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double cpu = cpu_seconds() - cpu_start;
-    const std::size_t n = copy.particles().size();
-    std::printf("case=%s threads=%d particles=%zu steps=%ld seconds=%.3f particle_steps_per_s=%.4g"
-                " cpu_seconds=%.3f",
-                name.c_str(), t, n, o.steps, s, static_cast<double>(n) * o.steps / s, cpu);
-    if (memory)
-      std::printf(" peak_rss_bytes_per_particle=%.0f",
-                  static_cast<double>(peak_rss_bytes()) / static_cast<double>(n));
-    std::printf(" contacts=%zu list_builds=%ld\n", copy.contact_stats().n_contacts,
-                copy.neighbor_list().n_builds());
-    std::fflush(stdout);
+Timing time_run(const Simulation<Dim>& sim, int threads, long steps) {
+  omp_set_num_threads(threads);
+  Simulation<Dim> copy = sim;  // every run starts from the same state
+  copy.step();                 // build the list and buffers outside the timing
+  const double cpu_start = cpu_seconds();
+  const auto start = std::chrono::steady_clock::now();
+  copy.run(steps);
+  Timing t;
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.cpu = cpu_seconds() - cpu_start;
+  t.rate = static_cast<double>(copy.particles().size()) * static_cast<double>(steps) / t.seconds;
+  t.contacts = copy.contact_stats().n_contacts;
+  t.builds = copy.neighbor_list().n_builds();
+  return t;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+/// Times `sim` for every thread count, `o.repeat` rounds; with a
+/// `reference` (chute3d-large), the reference is timed before each run.
+template <int Dim>
+void time_steps(const Simulation<Dim>& sim, const std::string& name, const Options& o,
+                const Simulation<Dim>* reference = nullptr) {
+  const std::size_t n = sim.particles().size();
+  std::map<int, std::vector<double>> rates, speedups, relative;
+  const long reference_steps = 2000;
+  for (int round = 0; round < o.repeat; ++round) {
+    double first = 0.0;
+    for (std::size_t k = 0; k < o.threads.size(); ++k) {
+      const int threads = o.threads[k];
+      const double ref = reference ? time_run(*reference, threads, reference_steps).rate : 0.0;
+      const Timing t = time_run(sim, threads, o.steps);
+      if (k == 0) first = t.rate;
+      rates[threads].push_back(t.rate);
+      speedups[threads].push_back(t.rate / first);
+      std::printf("case=%s threads=%d particles=%zu steps=%ld seconds=%.3f particle_steps_per_s=%.4g"
+                  " cpu_seconds=%.3f",
+                  name.c_str(), threads, n, o.steps, t.seconds, t.rate, t.cpu);
+      if (reference) {
+        relative[threads].push_back(t.rate / ref);
+        std::printf(" peak_rss_bytes_per_particle=%.0f chute3d_particle_steps_per_s=%.4g"
+                    " per_particle_vs_chute3d=%.3f",
+                    static_cast<double>(peak_rss_bytes()) / static_cast<double>(n), ref, t.rate / ref);
+      }
+      if (o.repeat > 1) std::printf(" round=%d", round + 1);
+      std::printf(" contacts=%zu list_builds=%ld\n", t.contacts, t.builds);
+      std::fflush(stdout);
+    }
+  }
+  if (o.repeat == 1) return;
+  for (std::size_t k = 0; k < o.threads.size(); ++k) {
+    const int threads = o.threads[k];
+    if (std::find(o.threads.begin(), o.threads.begin() + k, threads) != o.threads.begin() + k) continue;
+    std::printf("summary case=%s threads=%d rounds=%d median_particle_steps_per_s=%.4g"
+                " median_speedup_vs_threads_%d=%.3f",
+                name.c_str(), threads, o.repeat, median(rates[threads]), o.threads[0],
+                median(speedups[threads]));
+    if (reference) std::printf(" median_per_particle_vs_chute3d=%.3f", median(relative[threads]));
+    std::printf("\n");
   }
 }
 
@@ -171,15 +237,15 @@ int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
   try {
     if (o.name == "chute2d") {
-      Simulation<2> sim = developed<2>(1000, 25.0, o);
-      time_steps(sim, o.name, o, false);
+      const Simulation<2> sim = developed<2>(1000, 25.0, o);
+      time_steps(sim, o.name, o);
     } else if (o.name == "chute3d") {
-      Simulation<3> sim = developed<3>(13700, 30.0, o);
-      time_steps(sim, o.name, o, false);
+      const Simulation<3> sim = developed<3>(13700, 30.0, o);
+      time_steps(sim, o.name, o);
     } else {
-      Simulation<3> sim = developed<3>(13700, 30.0, o);
-      Simulation<3> big = tiled(sim, 9);
-      time_steps(big, o.name, o, true);
+      const Simulation<3> sim = developed<3>(13700, 30.0, o);
+      const Simulation<3> big = tiled(sim, 9);
+      time_steps(big, o.name, o, &sim);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_engine: %s\n", e.what());
