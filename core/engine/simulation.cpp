@@ -2,6 +2,7 @@
 #include "core/engine/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <cmath>
@@ -104,7 +105,20 @@ void Simulation<Dim>::compute_forces(const DriftStats* drift) {
 
 template <int Dim>
 void Simulation<Dim>::reorder() {
-  // Order of the cells of side 2 d_max, x fastest; ties by current index.
+  // Order of the cells of side 2 d_max: the open (non-periodic) axes
+  // slowest, then the periodic ones, the first fastest; ties by current
+  // index. In a chute (x, z periodic, y up) that is y, z, x: horizontal
+  // layers, so that the particle ranges of the threads meet across one
+  // layer, the smallest section of the box (not across the periodic z in
+  // two places, as a z-slowest order would have it).
+  std::array<int, Dim> slowest_first{};
+  {
+    int k = 0;
+    for (int a = 0; a < Dim; ++a)
+      if (!box_.periodic[a]) slowest_first[k++] = a;
+    for (int a = Dim - 1; a >= 0; --a)
+      if (box_.periodic[a]) slowest_first[k++] = a;
+  }
   const std::size_t n = p_.size();
   Vec lo = p_.x.empty() ? Vec::Zero() : p_.x[0];
   for (const auto& x : p_.x) lo = lo.cwiseMin(x);
@@ -112,7 +126,7 @@ void Simulation<Dim>::reorder() {
   std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t k = 0;
-    for (int a = Dim - 1; a >= 0; --a)
+    for (const int a : slowest_first)
       k = k * 1048576u + static_cast<std::uint64_t>(std::max(0.0, (p_.x[i][a] - lo[a]) / cell));
     key[i] = {k, i};
   }

@@ -7,8 +7,12 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "dims.hpp"
 #include "engine_setup.hpp"
@@ -178,6 +182,54 @@ TYPED_TEST(Conservation, SpatialReorderingKeepsTrajectoriesAndContactHistory) {
   }
   EXPECT_GT(speed, 1e-3);  // it does flow
   EXPECT_LT(worst, 1e-9 + 1e-8 * speed);
+}
+
+TYPED_TEST(Conservation, ReorderingSortsInLayersAlongTheOpenAxis) {
+  // The open axis (y) slowest, then the periodic ones from the last: in a
+  // chute, horizontal layers, so that threads' particle ranges meet across
+  // one layer only.
+  constexpr int Dim = TypeParam::value;
+  using Vec = typename DimTraits<Dim>::Vec;
+  const int per_side = 8;
+  const double spacing = 1.05 * dp;
+  SimulationBox<Dim> box;
+  box.length = Vec::Constant(per_side * spacing);
+  box.periodic.fill(true);
+  box.periodic[1] = false;
+  SimulationConfig config = testing::config_with_dt(1e-6);
+  config.reorder_interval = 1;
+  Simulation<Dim> sim(box, testing::one_species(0.5, 0.5), config);
+  const int n = Dim == 2 ? per_side * per_side : per_side * per_side * per_side;
+  std::vector<int> sites(n);
+  for (int k = 0; k < n; ++k) sites[k] = k;
+  std::mt19937_64 rng(5);
+  std::shuffle(sites.begin(), sites.end(), rng);
+  for (const int site : sites) {
+    Vec x;
+    int rest = site;
+    for (int a = 0; a < Dim; ++a, rest /= per_side) x[a] = (rest % per_side + 0.5) * spacing;
+    sim.add_particle(x, Vec::Zero(), dp, 0);
+  }
+  sim.step();  // the first build sorts
+  const auto& p = sim.particles();
+  Vec lo = p.x[0];
+  for (const Vec& x : p.x) lo = lo.cwiseMin(x);
+  auto key = [&](std::size_t i) {
+    std::array<long, Dim> k{};
+    const std::array<int, 3> axes = Dim == 3 ? std::array{1, 2, 0} : std::array{1, 0, 0};  // y, z, x
+    for (int a = 0; a < Dim; ++a)
+      k[a] = static_cast<long>(std::floor((p.x[i][axes[a]] - lo[axes[a]]) / (2.0 * dp)));
+    return k;
+  };
+  bool moved = false;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    moved = moved || p.id[i] != i;
+    if (i > 0) {
+      EXPECT_LE(key(i - 1), key(i)) << "particles " << i - 1 << " and " << i;
+    }
+  }
+  EXPECT_TRUE(moved);
+  EXPECT_LT(key(0), key(p.size() - 1));
 }
 
 }  // namespace
