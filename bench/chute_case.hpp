@@ -13,10 +13,10 @@ namespace dem::bench {
 
 constexpr double d = 0.005;  ///< the paper's d_p, and the base's d (Phi = 1)
 
-/** Paper time step; particles sorted spatially every 20 list builds. */
+/** Paper time step; particles sorted spatially as in chute runs. */
 inline SimulationConfig config() {
   SimulationConfig c;
-  c.reorder_interval = 20;
+  c.reorder_interval = flow_reorder_interval;
   return c;
 }
 

@@ -57,6 +57,7 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
   table.set_pair(base_species, base_species, with_base);
   SimulationConfig sc;
   sc.dt = c.dt;
+  sc.reorder_interval = flow_reorder_interval;
   Simulation<Dim> sim(SimulationBox<Dim>::chute(base.box), table, sc);
   // The base's top and its flat plane (given, or under the lowest particle).
   base_top = base.top_height();

@@ -85,10 +85,13 @@ void Simulation<Dim>::compute_forces(const DriftStats* drift) {
   }
   const bool rebuild =
       rebuild_requested_ || (drift ? list_.needs_rebuild(n, drift->d2_max) : list_.needs_rebuild(p_));
+  if (config_.reorder_interval > 0 && steps_ % config_.reorder_interval == 0 &&
+      steps_ != last_reorder_step_) {
+    last_reorder_step_ = steps_;
+    reorder();  // the list, its history and reference positions follow: no rebuild needed
+  }
   if (rebuild) {
     rebuild_requested_ = false;
-    if (config_.reorder_interval > 0 && builds_since_reorder_++ % config_.reorder_interval == 0)
-      reorder();
     list_.build(p_, box_);
   }
   stats_ = forces_.compute(p_, list_, walls_, config_.dt);

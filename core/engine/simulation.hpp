@@ -17,14 +17,21 @@
 namespace dem {
 
 /** @brief Run parameters (SI units; defaults of the paper, section II.A). */
+/// Steps between spatial sorts in flows (SimulationConfig::reorder_interval
+/// of chute runs and of the engine benchmark): a particle moving at 1 m/s
+/// travels 2 d between sorts at the paper's dt.
+inline constexpr int flow_reorder_interval = 1000;
+
 struct SimulationConfig {
   double dt = 1e-5;             ///< time step, s
   double skin = 0.0;            ///< neighbour skin, m; 0: a tenth of the largest diameter
   double overlap_limit = 0.2;   ///< blow-up: overlap above this fraction of d
   Inertia inertia = Inertia::sphere;
-  /// Sort the particles spatially every this many neighbour-list builds
-  /// (0: never). Keeps memory access local in large systems; particle
-  /// indices then change, `Particles::id` does not.
+  /// Sort the particles spatially at every step that is a multiple of this
+  /// (0: never). Keeps memory access local, and the threads' particle
+  /// ranges compact; particle indices then change, `Particles::id` does
+  /// not. A function of the step count, so a restart sorts at the same
+  /// steps as the unbroken run.
   int reorder_interval = 0;
   /** @throws InputError naming the bad value. */
   void validate() const;
@@ -123,7 +130,7 @@ class Simulation {
   bool forces_valid_ = false;
   bool rebuild_requested_ = false;
   double d_max_ = 0.0;  ///< largest diameter so far
-  long builds_since_reorder_ = 0;
+  long last_reorder_step_ = -1;
   double time_ = 0.0;
   long steps_ = 0;
 };

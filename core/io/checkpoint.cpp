@@ -119,12 +119,24 @@ void load_simulation(ByteReader& in, Simulation<Dim>& sim) {
     if (size != n) throw InputError("checkpoint: particle arrays of different lengths");
   Particles<Dim>& p = sim.particles();
   if (p.size() > n) throw InputError("checkpoint: fewer particles than the base");
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.radius[i] != s.radius[i] || p.fixed[i] != s.fixed[i] || p.species[i] != s.species[i])
+  // The saved run may have sorted its particles: they are matched by id (the
+  // insertion index), and the saved order is taken over.
+  std::vector<std::size_t> where(n, n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (s.id[k] >= n || where[s.id[k]] != n)
+      throw InputError("checkpoint: particle ids are not a permutation of 0.." + std::to_string(n - 1));
+    where[s.id[k]] = k;
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t k = where[i];
+    if (p.radius[i] != s.radius[k] || p.fixed[i] != s.fixed[k] || p.species[i] != s.species[k])
       throw InputError("checkpoint: particle " + std::to_string(i) +
                        " does not match the base it was saved with");
-  for (std::size_t i = p.size(); i < n; ++i)
-    sim.add_particle(s.x[i], s.v[i], 2.0 * s.radius[i], s.species[i], s.fixed[i] != 0);
+  }
+  for (std::size_t i = p.size(); i < n; ++i) {
+    const std::size_t k = where[i];
+    sim.add_particle(s.x[k], s.v[k], 2.0 * s.radius[k], s.species[k], s.fixed[k] != 0);
+  }
   p.x = s.x, p.v = s.v, p.f = s.f, p.w = s.w, p.torque = s.torque, p.radius = s.radius;
   p.inv_mass = s.inv_mass, p.inv_inertia = s.inv_inertia, p.species = s.species;
   p.fixed = s.fixed, p.id = s.id;

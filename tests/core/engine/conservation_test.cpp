@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "core/io/checkpoint.hpp"
 #include "dims.hpp"
 #include "engine_setup.hpp"
 
@@ -109,6 +110,37 @@ TYPED_TEST(Conservation, SameInputGivesBitwiseIdenticalTrajectories) {
     EXPECT_EQ(a.particles().x[i], b.particles().x[i]);
     EXPECT_EQ(a.particles().v[i], b.particles().v[i]);
   }
+}
+
+TYPED_TEST(Conservation, RestartOfASortedRunContinuesBitwiseOnTwoThreads) {
+  constexpr int Dim = TypeParam::value;
+  const int per_side = Dim == 2 ? 48 : 13;  // enough particles for two threads
+  const int saved_threads = omp_get_max_threads();
+  omp_set_num_threads(2);
+  Simulation<Dim> a = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 6, 50);
+  a.run(120);  // sorted at steps 0, 50 and 100
+  a.request_rebuild();  // as a chute run does at each checkpoint
+  ByteWriter out;
+  save_simulation(out, a);
+  Simulation<Dim> b = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 6, 50);
+  ByteReader in(out.bytes(), "restart");
+  load_simulation(in, b);
+  a.run(200);  // sorted again at 150, 200, 250, 300
+  b.run(200);
+  omp_set_num_threads(saved_threads);
+  const auto& pa = a.particles();
+  const auto& pb = b.particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  bool sorted = false;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    sorted = sorted || pa.id[i] != i;
+    ASSERT_EQ(pa.id[i], pb.id[i]) << "particle " << i;
+    ASSERT_EQ(pa.x[i], pb.x[i]) << "particle " << i;
+    ASSERT_EQ(pa.v[i], pb.v[i]) << "particle " << i;
+    ASSERT_EQ(DimTraits<Dim>::squared_norm(pa.w[i] - pb.w[i]), 0.0) << "particle " << i;
+  }
+  EXPECT_TRUE(sorted);
+  EXPECT_GT(a.contact_stats().n_contacts, 20u);
 }
 
 TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
