@@ -193,6 +193,7 @@ Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o
     ByteReader in(bytes, o.state);
     load_simulation(in, sim);
     sim.set_gravity(9.81, theta_deg * std::numbers::pi / 180.0);
+    sim.sort_particles();  // whatever the order the state was saved in
     return sim;
   }
   Simulation<Dim> sim = bench::chute<Dim>(30, 10, n_flow);
@@ -228,6 +229,7 @@ Simulation<3> tiled(const Simulation<3>& small, int k) {
         big.particles().w[j] = p.w[i];
       }
   big.set_gravity(9.81, 30.0 * std::numbers::pi / 180.0);
+  big.sort_particles();  // one box, not 81 tiles one after the other
   return big;
 }
 

@@ -88,7 +88,7 @@ void Simulation<Dim>::compute_forces(const DriftStats* drift) {
   if (config_.reorder_interval > 0 && steps_ % config_.reorder_interval == 0 &&
       steps_ != last_reorder_step_) {
     last_reorder_step_ = steps_;
-    reorder();  // the list, its history and reference positions follow: no rebuild needed
+    sort_particles();  // the list, its history and reference positions follow: no rebuild
   }
   if (rebuild) {
     rebuild_requested_ = false;
@@ -107,7 +107,7 @@ void Simulation<Dim>::compute_forces(const DriftStats* drift) {
 }
 
 template <int Dim>
-void Simulation<Dim>::reorder() {
+void Simulation<Dim>::sort_particles() {
   // Order of the cells of side 2 d_max: the open (non-periodic) axes
   // slowest, then the periodic ones, the first fastest; ties by current
   // index. In a chute (x, z periodic, y up) that is y, z, x: horizontal

@@ -81,6 +81,12 @@ class Simulation {
    *  that does this at every checkpoint continues bitwise like one restarted
    *  from that checkpoint (see restore()). */
   void request_rebuild() { rebuild_requested_ = true; }
+  /** @brief Sorts the particles spatially now (as reorder_interval does at
+   *  its steps: the open axes slowest, in cells of two diameters); the
+   *  list, its history and the wall springs follow. Changes the order of
+   *  the force sums, hence the round-off: a run that does it is not bitwise
+   *  one that does not. */
+  void sort_particles();
   /** @brief The springs of every contact now, keyed by particle ids. */
   ContactHistory<Dim> contact_history() const;
   /** @brief Restart: sets the clock and the contact history (applied at the
@@ -115,7 +121,6 @@ class Simulation {
   /// Kicks (1 or 2, see VelocityVerlet::kick_drift_reset), drift, clock,
   /// blow-up checks and the new forces: all of a step but its last kick.
   void advance(int kicks);
-  void reorder();
   [[noreturn]] void blow_up(const std::string& what, int i) const;
 
   SimulationBox<Dim> box_;
