@@ -86,7 +86,16 @@ inline W2<Dim> gather_w(const T& a0, const T& a1) {
 
 }  // namespace
 
+/// Particles from which the contact pass prefetches the neighbours' data:
+/// below, the working set (about 600 bytes per particle) stays in cache and
+/// the prefetch instructions only cost (chute3d, 14,060 particles: 11 %
+/// slower with them); far above it they pay (chute3d-large, 1.1 million:
+/// 23 % faster). The chute3d sample tiled 3 x 3 (126,540) runs at 92 % of
+/// chute3d without.
+constexpr std::size_t prefetch_from = 200000;
+
 template <int Dim>
+template <bool Prefetch>
 void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
                                      std::size_t i_end, double dt, Scratch& scratch,
                                      ContactStats& out) const {
@@ -97,11 +106,11 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
   // with their separation) and the stale springs of pairs that came apart;
   // then the contact law runs over the touching pairs only, two at a time
   // in SIMD lanes (the same arithmetic as HertzMindlinPair::force).
-  // Neighbours are prefetched: the next chunk's positions while this chunk
-  // is tested, the touching neighbours' velocities, masses and forces
-  // during the test. In a box far larger than the cache the neighbours of a
-  // particle lie in several distant streams of each array, which the
-  // hardware prefetcher does not follow (chute3d-large: 23 % faster).
+  // With `Prefetch`, neighbours are prefetched: the next chunk's positions
+  // while this chunk is tested, the touching neighbours' velocities, masses
+  // and forces during the test. In a box far larger than the cache the
+  // neighbours of a particle lie in several distant streams of each array,
+  // which the hardware prefetcher does not follow.
   constexpr std::size_t chunk = 64;
   auto add = [&](std::size_t i, int j, const Vec& force, const Omega& tn,
                  double overlap) __attribute__((always_inline)) {
@@ -138,7 +147,7 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
     std::array<double*, Dim> cdx;
     for (int a = 0; a < Dim; ++a) cdx[a] = scratch.dx[a].data();
     std::size_t n_c = 0, n_s = 0;
-    {  // the next chunk's neighbours: on their way while this chunk is worked on
+    if constexpr (Prefetch) {  // the next chunk's neighbours: on their way while this chunk is worked on
       const std::size_t c2 = std::min(i_end, c1 + chunk);
       for (std::size_t e = list.begin(c1), e2 = list.begin(c2); e < e2; ++e) {
         const int j = list.neighbor(e);
@@ -160,7 +169,7 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
         cj[n_c] = j;
         ce[n_c] = e;
         for (int a = 0; a < Dim; ++a) cdx[a][n_c] = dx[a];
-        {  // what the contact law reads and writes of a touching neighbour
+        if constexpr (Prefetch) {  // what the contact law reads and writes of a touching neighbour
           const int jt = touch ? j : static_cast<int>(i);  // no branch
           __builtin_prefetch(&p.v[jt]);
           __builtin_prefetch(&p.w[jt]);
@@ -314,7 +323,8 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
     const int tid = omp_get_thread_num();
     const std::size_t b = split[tid], e = split[tid + 1];
     scratch_[tid].remote.clear();
-    pair_forces(p, list, b, e, dt, scratch_[tid], per_thread[tid]);
+    if (n >= prefetch_from) pair_forces<true>(p, list, b, e, dt, scratch_[tid], per_thread[tid]);
+    else pair_forces<false>(p, list, b, e, dt, scratch_[tid], per_thread[tid]);
     if (n_threads > 1) {
 #pragma omp barrier
       for (int k = 0; k < n_threads; ++k)

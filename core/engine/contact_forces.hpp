@@ -82,6 +82,9 @@ class ContactForces {
   };
   /// Pair forces of particles [i_begin, i_end): added into p.f / p.torque
   /// for particles of that range, queued in `scratch.remote` for the others.
+  /// `Prefetch`: fetch the neighbours' data ahead (large systems, see
+  /// prefetch_from).
+  template <bool Prefetch>
   void pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
                    std::size_t i_end, double dt, Scratch& scratch, ContactStats& st) const;
 
