@@ -174,7 +174,8 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     const std::string payload = read_checkpoint(checkpoint_path(restart_dir), Dim);
     ChuteExperiment<Dim> e = ChuteExperiment<Dim>::load(payload);
     c = e.config();
-    // The roughness of the saved base, for the summary.
+    // The roughness of the saved base, for the summary, and the base's
+    // warnings again (trapping voids, ...), as the first run printed them.
     std::vector<std::string> warnings;
     Base<Dim> base = e.base();
     const double d = base.particles.empty() ? c.dp : check_base(base, true, warnings);
@@ -182,7 +183,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
       const RoughnessOptions ro = roughness_options_for(base, c.dp / d);
       const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
       options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip, ro.critical};
+      warnings.insert(warnings.end(), rr.warnings.begin(), rr.warnings.end());
     }
+    for (const auto& w : warnings) std::cerr << program << " chute: warning: " << w << "\n";
     if (out_dir != "" && out_dir != restart_dir) {
       std::error_code ec;
       std::filesystem::create_directories(out_dir, ec);

@@ -160,6 +160,17 @@ PY
 then pass "chute and its restart: a staggered base's own R_a"
 else fail "chute and its restart: a staggered base's own R_a" "R_a differs from the base report"; fi
 
+# A base whose voids trap flow particles is warned about by the run and
+# again by its restart.
+rm -rf "$WORK/trap" "$WORK/trap2"
+"$DEM2D" chute --base-type line --eps 1 --height 3 "${TINY[@]}" --no-plots --out "$WORK/trap" \
+  >"$WORK/out" 2>"$WORK/err"
+"$DEM2D" chute --restart "$WORK/trap" --out "$WORK/trap2" --quiet --no-plots >"$WORK/out" 2>"$WORK/err2"
+rc=$?
+if [ $rc -eq 0 ] && grep -q "trapped" "$WORK/err" && grep -q "trapped" "$WORK/err2"; then
+  pass "chute and its restart: the trapping warning"
+else fail "chute and its restart: the trapping warning" "exit $rc; $(grep -c trapped "$WORK/err2") warnings on restart"; fi
+
 # A blow-up (dt far too large) ends the run with an error and no summary;
 # with --retry-dt the run starts again at dt/2 until it runs, and says so.
 rm -rf "$WORK/blow" "$WORK/retry"
