@@ -37,6 +37,7 @@
 #include <numbers>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -236,7 +237,12 @@ Simulation<3> tiled(const Simulation<3>& small, int k) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse(argc, argv);
+  Options o;
+  try {
+    o = parse(argc, argv);
+  } catch (const std::logic_error& e) {  // std::stoi / stol on a value that is not a number
+    usage((std::string("a value is not a number (") + e.what() + ")").c_str());
+  }
   try {
     if (o.name == "chute2d") {
       const Simulation<2> sim = developed<2>(1000, 25.0, o);

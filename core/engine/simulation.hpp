@@ -16,12 +16,12 @@
 
 namespace dem {
 
-/** @brief Run parameters (SI units; defaults of the paper, section II.A). */
 /// Steps between spatial sorts in flows (SimulationConfig::reorder_interval
 /// of chute runs and of the engine benchmark): a particle moving at 1 m/s
 /// travels 2 d between sorts at the paper's dt.
 inline constexpr int flow_reorder_interval = 1000;
 
+/** @brief Run parameters (SI units; defaults of the paper, section II.A). */
 struct SimulationConfig {
   double dt = 1e-5;             ///< time step, s
   double skin = 0.0;            ///< neighbour skin, m; 0: a tenth of the largest diameter
