@@ -36,8 +36,10 @@ template <int Dim>
 void save_simulation(ByteWriter& out, const Simulation<Dim>& sim);
 
 /** @brief Restores the state saved by save_simulation into `sim`, built
- *  the same way (same box, table, config, walls) and holding the first
- *  particles of the saved run (the fixed base, say): the others are added.
+ *  the same way (same box, table, config, walls) and holding, unsorted, the
+ *  first particles inserted in the saved run (the fixed base, say): they
+ *  are matched by id (Particles::id, as the saved run may have sorted its
+ *  particles), the others are added, and the saved order is taken over.
  *  The next step continues bitwise like the saved run did when that run
  *  requested a neighbour-list rebuild at the save (Simulation::request_rebuild).
  *  @throws InputError when the saved particles do not match. */
