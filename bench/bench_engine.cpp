@@ -4,12 +4,13 @@
  *
  *   bench_engine --case chute3d|chute2d|chute3d-large [--threads N[,M...]]
  *                [--steps N] [--settle-steps N] [--develop-steps N]
- *                [--repeat N] [--write-data FILE] [--state FILE]
+ *                [--repeat N] [--tiles K] [--write-data FILE] [--state FILE]
  *
  * chute3d: box 30 d x 10 d, ~13,700 spheres (flow height ~40 d at packing
  * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: ~1,000 discs,
  * box 30 d, theta = 25 deg. chute3d-large: the settled chute3d sample tiled
- * 9 x 9 in x and z (~1.1 million particles), a few hundred steps. The sample
+ * 9 x 9 in x and z (~1.1 million particles; --tiles K: K x K), a few hundred
+ * steps. The sample
  * settles under normal gravity, is tilted and develops before the timed
  * steps. Prints one line per case and thread count. --write-data writes the
  * developed state for the LAMMPS and LIGGGHTS decks of bench/peers/.
@@ -54,6 +55,7 @@ struct Options {
   std::vector<int> threads{1};
   long steps = 20000, settle = 30000, develop = 5000;
   int repeat = 1;
+  int tiles = 9;           ///< chute3d-large: the sample tiled tiles x tiles
   std::string write_data;  ///< write the developed state for LAMMPS / LIGGGHTS
   std::string state;       ///< checkpoint of the developed state (read or written)
 };
@@ -62,7 +64,7 @@ struct Options {
   std::fprintf(stderr,
                "bench_engine: %s\nusage: bench_engine --case chute3d|chute2d|chute3d-large "
                "[--threads 1,2] [--steps N] [--settle-steps N] [--develop-steps N] "
-               "[--repeat N] [--write-data FILE] [--state FILE]\n",
+               "[--repeat N] [--tiles K] [--write-data FILE] [--state FILE]\n",
                why);
   std::exit(2);
 }
@@ -84,6 +86,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--settle-steps") o.settle = std::stol(v);
     else if (a == "--develop-steps") o.develop = std::stol(v);
     else if (a == "--repeat") o.repeat = std::stoi(v);
+    else if (a == "--tiles") o.tiles = std::stoi(v);
     else if (a == "--write-data") o.write_data = v;
     else if (a == "--state") o.state = v;
     else usage(("unknown option " + a).c_str());
@@ -91,6 +94,7 @@ Options parse(int argc, char** argv) {
   if (o.name == "chute3d-large" && !steps_given) o.steps = 300;
   if (o.repeat < 1) usage("--repeat must be at least 1");
   if (o.steps < 1) usage("--steps must be at least 1");
+  if (o.tiles < 1) usage("--tiles must be at least 1");
   if (o.threads.empty() || *std::min_element(o.threads.begin(), o.threads.end()) < 1)
     usage("--threads must list thread counts of at least 1");
   if (o.name != "chute3d" && o.name != "chute2d" && o.name != "chute3d-large") usage("unknown case");
@@ -252,7 +256,7 @@ int main(int argc, char** argv) {
       time_steps(sim, o.name, o);
     } else {
       const Simulation<3> sim = developed<3>(13700, 30.0, o);
-      const Simulation<3> big = tiled(sim, 9);
+      const Simulation<3> big = tiled(sim, o.tiles);
       time_steps(big, o.name, o, &sim);
     }
   } catch (const std::exception& e) {
