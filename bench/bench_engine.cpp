@@ -118,7 +118,7 @@ double cpu_seconds() {
 /// One timed run: `steps` steps of a copy of `sim` on `threads` threads.
 struct Timing {
   double seconds = 0.0, cpu = 0.0, rate = 0.0;  ///< rate: particle-steps per second
-  std::size_t contacts = 0;
+  std::size_t contacts = 0, entries = 0;
   long builds = 0;
 };
 
@@ -136,6 +136,7 @@ Timing time_run(const Simulation<Dim>& sim, int threads, long steps) {
   t.rate = static_cast<double>(copy.particles().size()) * static_cast<double>(steps) / t.seconds;
   t.contacts = copy.contact_stats().n_contacts;
   t.builds = copy.neighbor_list().n_builds();
+  t.entries = copy.neighbor_list().n_entries();
   return t;
 }
 
@@ -172,7 +173,7 @@ void time_steps(const Simulation<Dim>& sim, const std::string& name, const Optio
                     static_cast<double>(peak_rss_bytes()) / static_cast<double>(n), ref, t.rate / ref);
       }
       if (o.repeat > 1) std::printf(" round=%d", round + 1);
-      std::printf(" contacts=%zu list_builds=%ld\n", t.contacts, t.builds);
+      std::printf(" contacts=%zu list_entries=%zu list_builds=%ld\n", t.contacts, t.entries, t.builds);
       std::fflush(stdout);
     }
   }

@@ -25,17 +25,12 @@ template <int Dim>
 struct VelocityVerlet {
   using Vec = typename DimTraits<Dim>::Vec;
 
-  /** @brief Half kick and drift: \f$v \mathrel{+}= \frac{\Delta t}{2} F/m\f$,
-   *  \f$x \mathrel{+}= \Delta t\, v\f$ (and \f$\omega\f$).
-   *  @return the largest squared speed after the kick; NaN or infinity when
-   *  a velocity or position is not finite. */
-  static double kick_drift(Particles<Dim>& p, double dt);
   /** @brief Second half kick with the new forces. */
   static void kick(Particles<Dim>& p, double dt);
 
   /** @brief One pass doing the work between two force computations:
    *  `kicks` half kicks (2: the second half kick of the previous step and
-   *  the first of this one, same arithmetic as kick() then kick_drift()),
+   *  the first of this one, same arithmetic as two calls of kick()),
    *  the drift, the displacement from `x_ref` (the neighbour list's
    *  reference positions), and the forces and torques reset to gravity
    *  \f$m g\f$ (zero for fixed particles) for the next force pass. */

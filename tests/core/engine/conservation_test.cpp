@@ -143,6 +143,77 @@ TYPED_TEST(Conservation, RestartOfASortedRunContinuesBitwiseOnTwoThreads) {
   EXPECT_GT(a.contact_stats().n_contacts, 20u);
 }
 
+/// A dense chute layer, enough particles for two threads: a fixed row (or
+/// layer) of base particles above a plane wall, flowing particles on a
+/// compressed lattice above it (touching from the first step), random
+/// velocities, gravity tilted by 25 deg, sorted every 40 steps.
+template <int Dim>
+Simulation<Dim> dense_chute_layer() {
+  using Vec = typename DimTraits<Dim>::Vec;
+  const int nx = Dim == 2 ? 40 : 13, nz = Dim == 2 ? 1 : 13, ny = Dim == 2 ? 54 : 13;
+  const double s = 0.995 * dp;
+  Vec length = Vec::Ones();
+  length[0] = nx * s;
+  if constexpr (Dim == 3) length[2] = nz * s;
+  SimulationConfig c = testing::config_with_dt(2e-6);
+  c.reorder_interval = 40;
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(length), testing::one_species(0.5, 0.5), c);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < nx * nz * (ny + 1); ++k) {
+    const int layer = k / (nx * nz), in = k % (nx * nz);
+    Vec x, v;
+    x[0] = (in % nx + 0.5) * s;
+    x[1] = layer * s + (layer > 0 ? 0.002 * dp * u(rng) : 0.0);
+    if constexpr (Dim == 3) x[2] = (in / nx + 0.5) * s;
+    for (int a = 0; a < Dim; ++a) v[a] = layer > 0 ? 0.2 * u(rng) : 0.0;
+    sim.add_particle(x, v, dp, 0, layer == 0);
+  }
+  sim.add_wall(PlaneWall{1, -0.45 * dp, 1, 0});  // touches the base row
+  sim.add_wall(PlaneWall{1, 0.52 * dp, 1, 0});   // and the lowest flowing layer
+  sim.set_gravity(9.81, 25.0 * std::numbers::pi / 180.0);
+  return sim;
+}
+
+TYPED_TEST(Conservation, RunIsBitwiseStepByStepOnOneAndTwoThreads) {
+  // run() does the last half kick of a step and the first of the next in
+  // one pass (VelocityVerlet::kick_drift_reset): the same arithmetic as
+  // step(), with walls, a fixed base, sorting and pairs across the threads'
+  // ranges.
+  constexpr int Dim = TypeParam::value;
+  const int saved = omp_get_max_threads();
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation<Dim> a = dense_chute_layer<Dim>();
+    Simulation<Dim> b = dense_chute_layer<Dim>();
+    ASSERT_GE(a.particles().size(), 2048u);  // two threads (threads_for)
+    a.run(150);
+    for (int k = 0; k < 150; ++k) b.step();
+    a.run(1);
+    b.step();
+    const auto& pa = a.particles();
+    const auto& pb = b.particles();
+    bool moved = false;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      moved = moved || pa.id[i] != i;
+      ASSERT_EQ(pa.id[i], pb.id[i]) << "particle " << i << ", " << threads << " threads";
+      ASSERT_EQ(pa.x[i], pb.x[i]) << "particle " << i << ", " << threads << " threads";
+      ASSERT_EQ(pa.v[i], pb.v[i]) << "particle " << i << ", " << threads << " threads";
+      ASSERT_EQ(pa.f[i], pb.f[i]) << "particle " << i << ", " << threads << " threads";
+      ASSERT_EQ(DimTraits<Dim>::squared_norm(pa.w[i] - pb.w[i]), 0.0) << "particle " << i;
+    }
+    EXPECT_TRUE(moved);  // sorted on the way
+    EXPECT_EQ(a.n_steps(), 151);
+    EXPECT_GT(a.contact_stats().n_contacts, pa.size());  // dense: walls and pairs
+    const auto& wa = a.contact_forces().wall_springs();
+    const auto& wb = b.contact_forces().wall_springs();
+    ASSERT_EQ(wa.size(), 2u);
+    for (std::size_t w = 0; w < 2; ++w)
+      for (std::size_t i = 0; i < pa.size(); ++i) ASSERT_EQ(wa[w][i], wb[w][i]) << "wall " << w;
+  }
+  omp_set_num_threads(saved);
+}
+
 TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
   constexpr int Dim = TypeParam::value;
   // Enough particles for two threads (threads_for: one per 1024).
