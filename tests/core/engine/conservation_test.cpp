@@ -12,8 +12,10 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
 #include "dims.hpp"
 #include "engine_setup.hpp"
@@ -141,6 +143,26 @@ TYPED_TEST(Conservation, RestartOfASortedRunContinuesBitwiseOnTwoThreads) {
   }
   EXPECT_TRUE(sorted);
   EXPECT_GT(a.contact_stats().n_contacts, 20u);
+}
+
+TYPED_TEST(Conservation, RestartRefusesParticleIdsThatAreNotAPermutation) {
+  constexpr int Dim = TypeParam::value;
+  for (const bool duplicate : {true, false}) {
+    Simulation<Dim> a = periodic_gas<Dim>(0.5, 0.5, 2e-6, 4, 6);
+    a.run(5);
+    auto& id = a.particles().id;
+    id[1] = duplicate ? id[0] : id.size();  // a repeated id, or one beyond the count
+    ByteWriter out;
+    save_simulation(out, a);
+    Simulation<Dim> b = periodic_gas<Dim>(0.5, 0.5, 2e-6, 4, 6);
+    ByteReader in(out.bytes(), "restart");
+    try {
+      load_simulation(in, b);
+      ADD_FAILURE() << "a damaged id list was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a permutation"), std::string::npos) << e.what();
+    }
+  }
 }
 
 /// A dense chute layer, enough particles for two threads: a fixed row (or
