@@ -10,9 +10,8 @@
  * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: ~1,000 discs,
  * box 30 d, theta = 25 deg. chute3d-large: the settled chute3d sample tiled
  * 9 x 9 in x and z (~1.1 million particles; --tiles K: K x K), a few hundred
- * steps. The sample
- * settles under normal gravity, is tilted and develops before the timed
- * steps. Prints one line per case and thread count. --write-data writes the
+ * steps. The sample settles under normal gravity, is tilted and develops
+ * before the timed steps. Prints one line per case and thread count. --write-data writes the
  * developed state for the LAMMPS and LIGGGHTS decks of bench/peers/.
  * --state FILE reads the developed state from the checkpoint FILE when it
  * exists, and otherwise writes it there after developing it (quick
@@ -71,7 +70,7 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  bool steps_given = false;
+  bool steps_given = false, tiles_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) usage(("missing value after " + a).c_str());
@@ -86,7 +85,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--settle-steps") o.settle = std::stol(v);
     else if (a == "--develop-steps") o.develop = std::stol(v);
     else if (a == "--repeat") o.repeat = std::stoi(v);
-    else if (a == "--tiles") o.tiles = std::stoi(v);
+    else if (a == "--tiles") o.tiles = std::stoi(v), tiles_given = true;
     else if (a == "--write-data") o.write_data = v;
     else if (a == "--state") o.state = v;
     else usage(("unknown option " + a).c_str());
@@ -95,6 +94,7 @@ Options parse(int argc, char** argv) {
   if (o.repeat < 1) usage("--repeat must be at least 1");
   if (o.steps < 1) usage("--steps must be at least 1");
   if (o.tiles < 1) usage("--tiles must be at least 1");
+  if (tiles_given && o.name != "chute3d-large") usage("--tiles is an option of chute3d-large");
   if (o.threads.empty() || *std::min_element(o.threads.begin(), o.threads.end()) < 1)
     usage("--threads must list thread counts of at least 1");
   if (o.name != "chute3d" && o.name != "chute2d" && o.name != "chute3d-large") usage("unknown case");
