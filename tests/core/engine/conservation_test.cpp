@@ -203,7 +203,10 @@ TYPED_TEST(Conservation, RunIsBitwiseStepByStepOnOneAndTwoThreads) {
   // step(), with walls, a fixed base, sorting and pairs across the threads'
   // ranges.
   constexpr int Dim = TypeParam::value;
-  const int saved = omp_get_max_threads();
+  struct Restore {  // the thread setting, also when an assertion returns early
+    int threads = omp_get_max_threads();
+    ~Restore() { omp_set_num_threads(threads); }
+  } restore;
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);
     Simulation<Dim> a = dense_chute_layer<Dim>();
@@ -233,7 +236,6 @@ TYPED_TEST(Conservation, RunIsBitwiseStepByStepOnOneAndTwoThreads) {
     for (std::size_t w = 0; w < 2; ++w)
       for (std::size_t i = 0; i < pa.size(); ++i) ASSERT_EQ(wa[w][i], wb[w][i]) << "wall " << w;
   }
-  omp_set_num_threads(saved);
 }
 
 TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
