@@ -90,8 +90,9 @@ inline W2<Dim> gather_w(const T& a0, const T& a1) {
 /// below, the working set (about 600 bytes per particle) stays in cache and
 /// the prefetch instructions only cost (chute3d, 14,060 particles: 11 %
 /// slower with them); far above it they pay (chute3d-large, 1.1 million:
-/// 23 % faster). The chute3d sample tiled 3 x 3 (126,540) runs at 92 % of
-/// chute3d without.
+/// 23 % faster). Between, the threshold is not tuned: the chute3d sample
+/// tiled 3 x 3 (126,540) already runs from memory, without the prefetch,
+/// at 0.61-0.68 of chute3d per particle (README, "Box size").
 constexpr std::size_t prefetch_from = 200000;
 
 template <int Dim>
