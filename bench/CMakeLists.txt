@@ -14,7 +14,9 @@ target_compile_options(bench_engine PRIVATE ${DEM_WARNINGS})
 # Its options are checked before anything runs: a bad one gives the usage
 # and exit status 2 (no timing, so this is a test, not a benchmark).
 if(DEM_BUILD_TESTS)
-  foreach(bad "--tiles;2" "--case;chute3d-large;--tiles;0" "--steps;many" "--case;chute4d")
+  foreach(bad "--tiles;2" "--case;chute3d-large;--tiles;0" "--case;chute3d-large;--tiles;3x0"
+              "--case;chute3d-large;--tiles;3y2" "--case;chute3d-large;--tiles;3x2x1" "--steps;many"
+              "--case;chute4d")
     string(REPLACE ";" "_" name "${bad}")
     add_test(NAME bench.engine_refuses${name}
              COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 2 ] && echo \"$out\" | grep -q 'usage: bench_engine'"

@@ -4,12 +4,13 @@
  *
  *   bench_engine --case chute3d|chute2d|chute3d-large [--threads N[,M...]]
  *                [--steps N] [--settle-steps N] [--develop-steps N]
- *                [--repeat N] [--tiles K] [--write-data FILE] [--state FILE]
+ *                [--repeat N] [--tiles K[xM]] [--write-data FILE] [--state FILE]
  *
  * chute3d: box 30 d x 10 d, ~13,700 spheres (flow height ~40 d at packing
  * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: ~1,000 discs,
  * box 30 d, theta = 25 deg. chute3d-large: the settled chute3d sample tiled
- * 9 x 9 in x and z (~1.1 million particles; --tiles K: K x K), a few hundred
+ * 9 x 9 in x and z (~1.1 million particles; --tiles K: K x K, --tiles KxM:
+ * K in x, M in z), a few hundred
  * steps. The sample settles under normal gravity, is tilted and develops
  * before the timed steps. Prints one line per case and thread count. --write-data writes the
  * developed state for the LAMMPS and LIGGGHTS decks of bench/peers/.
@@ -54,7 +55,7 @@ struct Options {
   std::vector<int> threads{1};
   long steps = 20000, settle = 30000, develop = 5000;
   int repeat = 1;
-  int tiles = 9;           ///< chute3d-large: the sample tiled tiles x tiles
+  int tiles = 9, tiles_z = 9;  ///< chute3d-large: the sample tiled tiles (x) x tiles_z (z)
   std::string write_data;  ///< write the developed state for LAMMPS / LIGGGHTS
   std::string state;       ///< checkpoint of the developed state (read or written)
 };
@@ -63,7 +64,7 @@ struct Options {
   std::fprintf(stderr,
                "bench_engine: %s\nusage: bench_engine --case chute3d|chute2d|chute3d-large "
                "[--threads 1,2] [--steps N] [--settle-steps N] [--develop-steps N] "
-               "[--repeat N] [--tiles K] [--write-data FILE] [--state FILE]\n",
+               "[--repeat N] [--tiles K[xM]] [--write-data FILE] [--state FILE]\n",
                why);
   std::exit(2);
 }
@@ -85,7 +86,15 @@ Options parse(int argc, char** argv) {
     else if (a == "--settle-steps") o.settle = std::stol(v);
     else if (a == "--develop-steps") o.develop = std::stol(v);
     else if (a == "--repeat") o.repeat = std::stoi(v);
-    else if (a == "--tiles") o.tiles = std::stoi(v), tiles_given = true;
+    else if (a == "--tiles") {
+      const std::size_t x = v.find('x');
+      std::size_t used = 0, used_z = 0;
+      o.tiles = std::stoi(v.substr(0, x), &used);
+      o.tiles_z = x == std::string::npos ? o.tiles : std::stoi(v.substr(x + 1), &used_z);
+      if (used != std::min(x, v.size()) || (x != std::string::npos && used_z != v.size() - x - 1))
+        usage(("--tiles takes K or KxM, not " + v).c_str());
+      tiles_given = true;
+    }
     else if (a == "--write-data") o.write_data = v;
     else if (a == "--state") o.state = v;
     else usage(("unknown option " + a).c_str());
@@ -93,7 +102,7 @@ Options parse(int argc, char** argv) {
   if (o.name == "chute3d-large" && !steps_given) o.steps = 300;
   if (o.repeat < 1) usage("--repeat must be at least 1");
   if (o.steps < 1) usage("--steps must be at least 1");
-  if (o.tiles < 1) usage("--tiles must be at least 1");
+  if (o.tiles < 1 || o.tiles_z < 1) usage("--tiles must be at least 1");
   if (tiles_given && o.name != "chute3d-large") usage("--tiles is an option of chute3d-large");
   if (o.threads.empty() || *std::min_element(o.threads.begin(), o.threads.end()) < 1)
     usage("--threads must list thread counts of at least 1");
@@ -218,16 +227,16 @@ Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o
   return sim;
 }
 
-/// The settled sample tiled `k` x `k` in x and z.
-Simulation<3> tiled(const Simulation<3>& small, int k) {
+/// The settled sample tiled `kx` times in x and `kz` times in z.
+Simulation<3> tiled(const Simulation<3>& small, int kx, int kz) {
   using Vec = Eigen::Vector3d;
   Vec length = small.box().length;
-  length[0] *= k;
-  length[2] *= k;
+  length[0] *= kx;
+  length[2] *= kz;
   Simulation<3> big(SimulationBox<3>::chute(length), bench::paper_table(), bench::config());
   const auto& p = small.particles();
-  for (int a = 0; a < k; ++a)
-    for (int b = 0; b < k; ++b)
+  for (int a = 0; a < kx; ++a)
+    for (int b = 0; b < kz; ++b)
       for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec shift(a * small.box().length[0], 0.0, b * small.box().length[2]);
         const std::size_t j =
@@ -257,7 +266,7 @@ int main(int argc, char** argv) {
       time_steps(sim, o.name, o);
     } else {
       const Simulation<3> sim = developed<3>(13700, 30.0, o);
-      const Simulation<3> big = tiled(sim, o.tiles);
+      const Simulation<3> big = tiled(sim, o.tiles, o.tiles_z);
       time_steps(big, o.name, o, &sim);
     }
   } catch (const std::exception& e) {

@@ -14,7 +14,8 @@
 namespace dem {
 
 template <int Dim>
-ContactForces<Dim>::ContactForces(const InteractionTable& table) : n_species_(table.n_species()) {
+ContactForces<Dim>::ContactForces(const InteractionTable& table, std::size_t prefetch_from_bytes)
+    : n_species_(table.n_species()), prefetch_from_bytes_(prefetch_from_bytes) {
   coeff_.resize(n_species_ * n_species_);
   for (int a = 0; a < n_species_; ++a)
     for (int b = 0; b < n_species_; ++b)
@@ -86,14 +87,6 @@ inline W2<Dim> gather_w(const T& a0, const T& a1) {
 
 }  // namespace
 
-/// Particles from which the contact pass prefetches the neighbours' data:
-/// below, the working set (about 600 bytes per particle) stays in cache and
-/// the prefetch instructions only cost (chute3d, 14,060 particles: 11 %
-/// slower with them); far above it they pay (chute3d-large, 1.1 million:
-/// 23 % faster). Between, the threshold is not tuned: the chute3d sample
-/// tiled 3 x 3 (126,540) already runs from memory, without the prefetch,
-/// at 0.61-0.68 of chute3d per particle (README, "Box size").
-constexpr std::size_t prefetch_from = 200000;
 
 template <int Dim>
 template <bool Prefetch>
@@ -319,12 +312,13 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
     }
     split[t] = lo;
   }
+  const bool prefetch = p.memory_bytes() + list.memory_bytes() >= prefetch_from_bytes_;
 #pragma omp parallel num_threads(n_threads)
   {
     const int tid = omp_get_thread_num();
     const std::size_t b = split[tid], e = split[tid + 1];
     scratch_[tid].remote.clear();
-    if (n >= prefetch_from) pair_forces<true>(p, list, b, e, dt, scratch_[tid], per_thread[tid]);
+    if (prefetch) pair_forces<true>(p, list, b, e, dt, scratch_[tid], per_thread[tid]);
     else pair_forces<false>(p, list, b, e, dt, scratch_[tid], per_thread[tid]);
     if (n_threads > 1) {
 #pragma omp barrier

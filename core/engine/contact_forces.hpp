@@ -15,6 +15,18 @@
 
 namespace dem {
 
+/// Working set (bytes of the particle arrays and of the neighbour list, its
+/// history included) from which the contact pass prefetches the neighbours'
+/// data. Below, the working set stays in the last-level cache and the
+/// prefetch instructions only cost; above, it runs from memory and they pay.
+/// Measured on chute3d and its tilings (bench_engine --tiles, one thread,
+/// medians of three alternating pairs, session 6; README, "Box size"):
+/// without it 14,060 particles (5 MB) run 12 % faster, 28,120 (10 MB) 8 %,
+/// 56,240 (17 MB) 6 %; with it 84,360 (26 MB) 18 % faster, 112,480 14 %,
+/// 126,540 (39 MB) 15 %, 1.1 million 23 % (session 4). Where the step lies
+/// depends on the last-level cache (32 MiB here, shared with other tenants).
+inline constexpr std::size_t default_prefetch_from_bytes = 20u << 20;
+
 /** @brief What a force pass saw: the deepest overlap (relative to the
  *  smaller diameter) and its pair, for blow-up detection. */
 struct ContactStats {
@@ -35,7 +47,11 @@ class ContactForces {
   using Vec = typename DimTraits<Dim>::Vec;
   using Omega = typename DimTraits<Dim>::Omega;
 
-  explicit ContactForces(const InteractionTable& table);
+  /** @param prefetch_from_bytes working set (Particles::memory_bytes() +
+   *  NeighborList::memory_bytes()) from which the pass prefetches the
+   *  neighbours' data: speed only, the forces are bitwise the same. */
+  explicit ContactForces(const InteractionTable& table,
+                         std::size_t prefetch_from_bytes = default_prefetch_from_bytes);
 
   /** @brief Computes every contact force of this step and advances the
    *  tangential springs by `dt`. */
@@ -83,13 +99,14 @@ class ContactForces {
   /// Pair forces of particles [i_begin, i_end): added into p.f / p.torque
   /// for particles of that range, queued in `scratch.remote` for the others.
   /// `Prefetch`: fetch the neighbours' data ahead (large systems, see
-  /// prefetch_from).
+  /// default_prefetch_from_bytes).
   template <bool Prefetch>
   void pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
                    std::size_t i_end, double dt, Scratch& scratch, ContactStats& st) const;
 
   int n_species_;
   std::vector<HertzMindlinPair> coeff_;
+  std::size_t prefetch_from_bytes_;
   bool tangential_damping_ = false;  ///< some pair has it: the scalar contact law
   std::vector<Scratch> scratch_;     ///< per thread
   std::vector<ContactStats> per_thread_;

@@ -38,6 +38,14 @@ struct Particles {
 
   std::size_t size() const { return x.size(); }
 
+  /// Bytes held by the arrays.
+  std::size_t memory_bytes() const {
+    return (x.capacity() + v.capacity() + f.capacity()) * sizeof(Vec) +
+           (w.capacity() + torque.capacity()) * sizeof(Omega) +
+           (radius.capacity() + inv_mass.capacity() + inv_inertia.capacity()) * sizeof(double) +
+           species.capacity() * sizeof(int) + fixed.capacity() + id.capacity() * sizeof(std::size_t);
+  }
+
   /** @brief Reorders every array: particle `order[k]` becomes particle `k`. */
   void permute(const std::vector<std::size_t>& order) {
     auto apply = [&](auto& a) {

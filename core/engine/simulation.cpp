@@ -25,7 +25,7 @@ void SimulationConfig::validate() const {
 template <int Dim>
 Simulation<Dim>::Simulation(const SimulationBox<Dim>& box, const InteractionTable& table,
                             const SimulationConfig& config)
-    : box_(box), table_(table), config_(config), list_(config.skin), forces_(table) {
+    : box_(box), table_(table), config_(config), list_(config.skin), forces_(table, config.prefetch_from_bytes) {
   config_.validate();
   table_.validate();
   if constexpr (Dim == 3)

@@ -33,6 +33,9 @@ struct SimulationConfig {
   /// not. A function of the step count, so a restart sorts at the same
   /// steps as the unbroken run.
   int reorder_interval = 0;
+  /// Working set from which the contact pass prefetches the neighbours'
+  /// data (ContactForces): speed only, the trajectory is bitwise the same.
+  std::size_t prefetch_from_bytes = default_prefetch_from_bytes;
   /** @throws InputError naming the bad value. */
   void validate() const;
 };

@@ -170,7 +170,7 @@ TYPED_TEST(Conservation, RestartRefusesParticleIdsThatAreNotAPermutation) {
 /// compressed lattice above it (touching from the first step), random
 /// velocities, gravity tilted by 25 deg, sorted every 40 steps.
 template <int Dim>
-Simulation<Dim> dense_chute_layer() {
+Simulation<Dim> dense_chute_layer(std::size_t prefetch_from_bytes = default_prefetch_from_bytes) {
   using Vec = typename DimTraits<Dim>::Vec;
   const int nx = Dim == 2 ? 40 : 13, nz = Dim == 2 ? 1 : 13, ny = Dim == 2 ? 54 : 13;
   const double s = 0.995 * dp;
@@ -179,6 +179,7 @@ Simulation<Dim> dense_chute_layer() {
   if constexpr (Dim == 3) length[2] = nz * s;
   SimulationConfig c = testing::config_with_dt(2e-6);
   c.reorder_interval = 40;
+  c.prefetch_from_bytes = prefetch_from_bytes;
   Simulation<Dim> sim(SimulationBox<Dim>::chute(length), testing::one_species(0.5, 0.5), c);
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -235,6 +236,34 @@ TYPED_TEST(Conservation, RunIsBitwiseStepByStepOnOneAndTwoThreads) {
     ASSERT_EQ(wa.size(), 2u);
     for (std::size_t w = 0; w < 2; ++w)
       for (std::size_t i = 0; i < pa.size(); ++i) ASSERT_EQ(wa[w][i], wb[w][i]) << "wall " << w;
+  }
+}
+
+TYPED_TEST(Conservation, NeighbourPrefetchChangesNothing) {
+  // The contact pass prefetches the neighbours' data in systems whose
+  // working set exceeds SimulationConfig::prefetch_from_bytes (test boxes
+  // never do by default): forced on, the trajectory is bitwise the same.
+  constexpr int Dim = TypeParam::value;
+  struct Restore {
+    int threads = omp_get_max_threads();
+    ~Restore() { omp_set_num_threads(threads); }
+  } restore;
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation<Dim> off = dense_chute_layer<Dim>();
+    Simulation<Dim> on = dense_chute_layer<Dim>(0);
+    ASSERT_LT(off.particles().memory_bytes(), default_prefetch_from_bytes);
+    off.run(120);
+    on.run(120);
+    const auto& a = off.particles();
+    const auto& b = on.particles();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.id[i], b.id[i]) << "particle " << i << ", " << threads << " threads";
+      ASSERT_EQ(a.x[i], b.x[i]) << "particle " << i << ", " << threads << " threads";
+      ASSERT_EQ(a.v[i], b.v[i]) << "particle " << i << ", " << threads << " threads";
+      ASSERT_EQ(DimTraits<Dim>::squared_norm(a.w[i] - b.w[i]), 0.0) << "particle " << i;
+    }
+    EXPECT_GT(on.contact_stats().n_contacts, a.size());
   }
 }
 
