@@ -16,7 +16,7 @@ target_compile_options(bench_engine PRIVATE ${DEM_WARNINGS})
 if(DEM_BUILD_TESTS)
   foreach(bad "--tiles;2" "--case;chute3d-large;--tiles;0" "--case;chute3d-large;--tiles;3x0"
               "--case;chute3d-large;--tiles;3y2" "--case;chute3d-large;--tiles;3x2x1" "--steps;many"
-              "--case;chute4d")
+              "--steps;5x" "--develop-steps;1e9" "--settle-steps;-3" "--threads;1,x" "--case;chute4d")
     string(REPLACE ";" "_" name "${bad}")
     add_test(NAME bench.engine_refuses${name}
              COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 2 ] && echo \"$out\" | grep -q 'usage: bench_engine'"

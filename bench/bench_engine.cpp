@@ -6,13 +6,15 @@
  *                [--steps N] [--settle-steps N] [--develop-steps N]
  *                [--repeat N] [--tiles K[xM]] [--write-data FILE] [--state FILE]
  *
- * chute3d: box 30 d x 10 d, ~13,700 spheres (flow height ~40 d at packing
- * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: ~1,000 discs,
- * box 30 d, theta = 25 deg. chute3d-large: the settled chute3d sample tiled
- * 9 x 9 in x and z (~1.1 million particles; --tiles K: K x K, --tiles KxM:
- * K in x, M in z), a few hundred
- * steps. The sample settles under normal gravity, is tilted and develops
- * before the timed steps. Prints one line per case and thread count. --write-data writes the
+ * chute3d: box ~30 d x 10 d, 13,700 spheres (flow height ~40 d at packing
+ * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: 1,000 discs,
+ * box 30 d, theta = 25 deg. chute3d-large: the developed chute3d sample
+ * tiled 9 x 9 in x and z (~1.1 million particles; --tiles K: K x K,
+ * --tiles KxM: K in x, M in z), a few hundred steps. The sample settles
+ * under normal gravity (--settle-steps, 30,000), is tilted and develops
+ * (--develop-steps, 50,000: 0.5 s) before the timed steps. Prints one line
+ * per case and thread count, with the flow's mean stream-wise velocity at
+ * the start of the timing (flow_mean_vx). --write-data writes the
  * developed state for the LAMMPS and LIGGGHTS decks of bench/peers/.
  * --state FILE reads the developed state from the checkpoint FILE when it
  * exists, and otherwise writes it there after developing it (quick
@@ -43,6 +45,7 @@
 #include <vector>
 
 #include "chute_case.hpp"
+#include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
 #include "peer_data.hpp"
 
@@ -53,7 +56,7 @@ using namespace dem;
 struct Options {
   std::string name = "chute3d";
   std::vector<int> threads{1};
-  long steps = 20000, settle = 30000, develop = 5000;
+  long steps = 20000, settle = 30000, develop = 50000;
   int repeat = 1;
   int tiles = 9, tiles_z = 9;  ///< chute3d-large: the sample tiled tiles (x) x tiles_z (z)
   std::string write_data;  ///< write the developed state for LAMMPS / LIGGGHTS
@@ -69,6 +72,19 @@ struct Options {
   std::exit(2);
 }
 
+/// The whole of `v` as an integer, else the usage naming `option`.
+long integer(const std::string& option, const std::string& v) {
+  std::size_t used = 0;
+  long x = 0;
+  try {
+    x = std::stol(v, &used);
+  } catch (const std::logic_error&) {
+    used = 0;
+  }
+  if (v.empty() || used != v.size()) usage((option + " takes a whole number, not '" + v + "'").c_str());
+  return x;
+}
+
 Options parse(int argc, char** argv) {
   Options o;
   bool steps_given = false, tiles_given = false;
@@ -81,18 +97,15 @@ Options parse(int argc, char** argv) {
       o.threads.clear();
       std::stringstream ss(v);
       std::string t;
-      while (std::getline(ss, t, ',')) o.threads.push_back(std::stoi(t));
-    } else if (a == "--steps") o.steps = std::stol(v), steps_given = true;
-    else if (a == "--settle-steps") o.settle = std::stol(v);
-    else if (a == "--develop-steps") o.develop = std::stol(v);
-    else if (a == "--repeat") o.repeat = std::stoi(v);
+      while (std::getline(ss, t, ',')) o.threads.push_back(static_cast<int>(integer(a, t)));
+    } else if (a == "--steps") o.steps = integer(a, v), steps_given = true;
+    else if (a == "--settle-steps") o.settle = integer(a, v);
+    else if (a == "--develop-steps") o.develop = integer(a, v);
+    else if (a == "--repeat") o.repeat = static_cast<int>(integer(a, v));
     else if (a == "--tiles") {
       const std::size_t x = v.find('x');
-      std::size_t used = 0, used_z = 0;
-      o.tiles = std::stoi(v.substr(0, x), &used);
-      o.tiles_z = x == std::string::npos ? o.tiles : std::stoi(v.substr(x + 1), &used_z);
-      if (used != std::min(x, v.size()) || (x != std::string::npos && used_z != v.size() - x - 1))
-        usage(("--tiles takes K or KxM, not " + v).c_str());
+      o.tiles = static_cast<int>(integer(a, v.substr(0, x)));
+      o.tiles_z = x == std::string::npos ? o.tiles : static_cast<int>(integer(a, v.substr(x + 1)));
       tiles_given = true;
     }
     else if (a == "--write-data") o.write_data = v;
@@ -102,6 +115,7 @@ Options parse(int argc, char** argv) {
   if (o.name == "chute3d-large" && !steps_given) o.steps = 300;
   if (o.repeat < 1) usage("--repeat must be at least 1");
   if (o.steps < 1) usage("--steps must be at least 1");
+  if (o.settle < 0 || o.develop < 0) usage("--settle-steps and --develop-steps must not be negative");
   if (o.tiles < 1 || o.tiles_z < 1) usage("--tiles must be at least 1");
   if (tiles_given && o.name != "chute3d-large") usage("--tiles is an option of chute3d-large");
   if (o.threads.empty() || *std::min_element(o.threads.begin(), o.threads.end()) < 1)
@@ -161,6 +175,11 @@ template <int Dim>
 void time_steps(const Simulation<Dim>& sim, const std::string& name, const Options& o,
                 const Simulation<Dim>* reference = nullptr) {
   const std::size_t n = sim.particles().size();
+  double vx = 0.0;  // mean stream-wise velocity of the flowing particles, m/s
+  std::size_t n_flow = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!sim.particles().fixed[i]) vx += sim.particles().v[i][0], ++n_flow;
+  vx /= static_cast<double>(std::max<std::size_t>(n_flow, 1));
   std::map<int, std::vector<double>> rates, speedups, relative;
   const long reference_steps = 2000;
   for (int round = 0; round < o.repeat; ++round) {
@@ -182,7 +201,8 @@ void time_steps(const Simulation<Dim>& sim, const std::string& name, const Optio
                     static_cast<double>(peak_rss_bytes()) / static_cast<double>(n), ref, t.rate / ref);
       }
       if (o.repeat > 1) std::printf(" round=%d", round + 1);
-      std::printf(" contacts=%zu list_entries=%zu list_builds=%ld\n", t.contacts, t.entries, t.builds);
+      std::printf(" contacts=%zu list_entries=%zu list_builds=%ld flow_mean_vx=%.3f\n", t.contacts, t.entries,
+                  t.builds, vx);
       std::fflush(stdout);
     }
   }
@@ -207,6 +227,17 @@ Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o
     const std::string bytes = read_checkpoint(o.state, Dim);
     ByteReader in(bytes, o.state);
     load_simulation(in, sim);
+    // The box is not in the checkpoint: a state of another box (an older
+    // version of the case) would run, wrongly, in this one. (Positions are
+    // wrapped at list builds only: between them a particle may be up to
+    // half the skin outside.)
+    const auto& box = sim.box();
+    for (const auto& x : sim.particles().x)
+      for (int a = 0; a < Dim; ++a)
+        if (box.periodic[a] && !(x[a] >= -bench::d && x[a] <= box.length[a] + bench::d))
+          throw InputError(o.state + ": a particle lies outside this case's box (" +
+                           std::to_string(box.length[a]) + " m along axis " + std::to_string(a) +
+                           "): the state is of another box; remove the file to develop it again");
     sim.set_gravity(9.81, theta_deg * std::numbers::pi / 180.0);
     sim.sort_particles();  // whatever the order the state was saved in
     return sim;
@@ -251,12 +282,7 @@ Simulation<3> tiled(const Simulation<3>& small, int kx, int kz) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options o;
-  try {
-    o = parse(argc, argv);
-  } catch (const std::logic_error& e) {  // std::stoi / stol on a value that is not a number
-    usage((std::string("a value is not a number (") + e.what() + ")").c_str());
-  }
+  const Options o = parse(argc, argv);
   try {
     if (o.name == "chute2d") {
       const Simulation<2> sim = developed<2>(1000, 25.0, o);

@@ -23,22 +23,25 @@ inline SimulationConfig config() {
 /** Species 0: flow, 1: base; paper parameters for both and their pair. */
 inline InteractionTable paper_table() { return InteractionTable(2); }
 
-/** @brief A chute of `n_x` x `n_z` diameters (n_z ignored in 2D) over a
- *  fixed close-packed base (a hexagonal layer in 3D, touching discs in 2D),
- *  filled with `n_flow` particles on a lattice of spacing 1.1 d with a small
- *  random jitter and random velocities. Gravity normal to the base. */
 /** @brief The empty chute of `n_x` x `n_z` diameters (n_z ignored in 2D):
- *  box, paper table and bench config, no particles, no gravity. */
+ *  box, paper table and bench config, no particles, no gravity. In 3D the
+ *  length is the even number of hexagonal rows (sqrt(3)/2 d apart) nearest
+ *  to `n_x` d (30 d: 34 rows, 29.44 d), so that the staggered rows close
+ *  across the periodic boundary without a seam. */
 template <int Dim>
 Simulation<Dim> empty_chute(int n_x, int n_z) {
   using Vec = typename DimTraits<Dim>::Vec;
   Vec length = Vec::Constant(1.0);
   const double row = std::sqrt(3.0) / 2.0 * d;
-  length[0] = Dim == 3 ? 2 * ((n_x * d / row + 1) / 2) * row : n_x * d;  // whole rows
+  length[0] = Dim == 3 ? 2.0 * static_cast<double>(std::lround(n_x * d / row / 2.0)) * row : n_x * d;
   if constexpr (Dim == 3) length[2] = n_z * d;
   return Simulation<Dim>(SimulationBox<Dim>::chute(length), paper_table(), config());
 }
 
+/** @brief A chute of about `n_x` x `n_z` diameters (empty_chute) over a
+ *  fixed close-packed base (a hexagonal layer in 3D, touching discs in 2D),
+ *  filled with `n_flow` particles on a lattice of spacing 1.1 d with a small
+ *  random jitter and random velocities. Gravity normal to the base. */
 template <int Dim>
 Simulation<Dim> chute(int n_x, int n_z, std::size_t n_flow, unsigned seed = 1) {
   using Vec = typename DimTraits<Dim>::Vec;

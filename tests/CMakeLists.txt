@@ -13,12 +13,14 @@ add_executable(dem_tests
   core/engine/conservation_test.cpp
   core/engine/boundaries_test.cpp
   core/engine/sampling_test.cpp
+  core/engine/input_checks_test.cpp
   core/bases/generate_test.cpp
   core/bases/design_test.cpp
   core/chute/chute_experiment_test.cpp
   core/chute/steady_state_test.cpp
   core/chute/sweep_plan_test.cpp
   core/chute/bagnold_test.cpp
+  bench/chute_case_test.cpp
   dim2/critical_length_test.cpp
   dim3/delaunay_voids_test.cpp
 )

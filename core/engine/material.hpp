@@ -3,6 +3,7 @@
  * @brief Materials (species) and the contact properties of each species pair.
  */
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,31 +41,50 @@ class InteractionTable {
   const Material& material(int s) const { return materials_[s]; }
   const PairProperties& pair(int a, int b) const { return pairs_[a * n_species() + b]; }
 
-  void set_material(int s, const Material& m) { materials_.at(s) = m; }
-  /** @brief Sets the properties of the pair (a, b) and (b, a). */
+  /** @throws InputError for a species not in the table. */
+  void set_material(int s, const Material& m) { materials_[checked(s)] = m; }
+  /** @brief Sets the properties of the pair (a, b) and (b, a).
+   *  @throws InputError for a species not in the table. */
   void set_pair(int a, int b, const PairProperties& p) {
-    pairs_.at(a * n_species() + b) = p;
-    pairs_.at(b * n_species() + a) = p;
+    pairs_[checked(a) * n_species() + checked(b)] = p;
+    pairs_[b * n_species() + a] = p;
   }
 
-  /** @throws InputError naming the bad value. */
+  /** @throws InputError naming the species or pair and the bad value. */
   void validate() const {
-    for (const Material& m : materials_) {
-      if (!(m.youngs_modulus > 0.0)) throw InputError("Young's modulus E must be positive");
+    auto fail = [](const std::string& who, const std::string& rule, double got) {
+      std::ostringstream msg;
+      msg << who << ": " << rule << ", got " << got;
+      throw InputError(msg.str());
+    };
+    for (int s = 0; s < n_species(); ++s) {
+      const Material& m = materials_[s];
+      const std::string who = "species " + std::to_string(s);
+      if (!(m.youngs_modulus > 0.0)) fail(who, "Young's modulus E must be positive", m.youngs_modulus);
       if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5))
-        throw InputError("Poisson's ratio nu must lie in (-1, 0.5)");
-      if (!(m.density > 0.0)) throw InputError("density rho must be positive");
+        fail(who, "Poisson's ratio nu must lie in (-1, 0.5)", m.poisson_ratio);
+      if (!(m.density > 0.0)) fail(who, "density rho must be positive", m.density);
     }
-    for (const PairProperties& p : pairs_) {
-      if (!(p.restitution > 0.0 && p.restitution <= 1.0))
-        throw InputError("restitution e must lie in (0, 1], got " + std::to_string(p.restitution));
-      if (!(p.friction >= 0.0)) throw InputError("friction mu must not be negative");
-      if (!(p.tangential_damping >= 0.0))
-        throw InputError("tangential damping must not be negative");
-    }
+    for (int a = 0; a < n_species(); ++a)
+      for (int b = a; b < n_species(); ++b) {
+        const PairProperties& p = pair(a, b);
+        const std::string who = "pair of species " + std::to_string(a) + " and " + std::to_string(b);
+        if (!(p.restitution > 0.0 && p.restitution <= 1.0))
+          fail(who, "restitution e must lie in (0, 1]", p.restitution);
+        if (!(p.friction >= 0.0)) fail(who, "friction mu must not be negative", p.friction);
+        if (!(p.tangential_damping >= 0.0))
+          fail(who, "tangential damping must not be negative", p.tangential_damping);
+      }
   }
 
  private:
+  int checked(int s) const {
+    if (s < 0 || s >= n_species())
+      throw InputError("unknown species " + std::to_string(s) + " (the table has " +
+                       std::to_string(n_species()) + ")");
+    return s;
+  }
+
   std::vector<Material> materials_;
   std::vector<PairProperties> pairs_;
 };

@@ -14,12 +14,22 @@
 
 namespace dem {
 
+namespace {
+template <class T>
+std::string got(const T& value) {
+  std::ostringstream s;
+  s << ", got " << value;
+  return s.str();
+}
+}  // namespace
+
 void SimulationConfig::validate() const {
-  if (!(dt > 0.0) || !std::isfinite(dt)) throw InputError("--dt must be positive");
-  if (!(skin >= 0.0)) throw InputError("--skin must not be negative");
-  if (reorder_interval < 0) throw InputError("--reorder-interval must not be negative");
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw InputError("--dt must be positive and finite" + got(dt));
+  if (!(skin >= 0.0) || !std::isfinite(skin)) throw InputError("--skin must not be negative" + got(skin));
+  if (reorder_interval < 0)
+    throw InputError("--reorder-interval must not be negative" + got(reorder_interval));
   if (!(overlap_limit > 0.0 && overlap_limit < 1.0))
-    throw InputError("--overlap-limit must lie in (0, 1)");
+    throw InputError("--overlap-limit must lie in (0, 1)" + got(overlap_limit));
 }
 
 template <int Dim>
@@ -36,9 +46,10 @@ Simulation<Dim>::Simulation(const SimulationBox<Dim>& box, const InteractionTabl
 template <int Dim>
 std::size_t Simulation<Dim>::add_particle(const Vec& x, const Vec& v, double d, int species,
                                           bool fixed) {
-  if (!(d > 0.0)) throw InputError("particle diameter must be positive");
+  if (!(d > 0.0) || !std::isfinite(d)) throw InputError("particle diameter must be positive" + got(d));
   if (species < 0 || species >= table_.n_species())
-    throw InputError("unknown species " + std::to_string(species));
+    throw InputError("unknown species " + std::to_string(species) + " (the table has " +
+                     std::to_string(table_.n_species()) + ")");
   forces_valid_ = false;
   if (config_.skin == 0.0 && d > d_max_) list_ = NeighborList<Dim>(0.1 * d);  // a tenth of the largest d
   d_max_ = std::max(d_max_, d);
@@ -48,9 +59,13 @@ std::size_t Simulation<Dim>::add_particle(const Vec& x, const Vec& v, double d, 
 template <int Dim>
 void Simulation<Dim>::add_wall(const PlaneWall& wall) {
   if (wall.axis < 0 || wall.axis >= Dim || box_.periodic[wall.axis])
-    throw InputError("a wall must be normal to an open (non-periodic) axis");
+    throw InputError("a wall must be normal to an open (non-periodic) axis" + got(wall.axis));
+  if (wall.normal_sign != 1 && wall.normal_sign != -1)
+    throw InputError("a wall's normal_sign must be +1 or -1" + got(wall.normal_sign));
+  if (!std::isfinite(wall.position)) throw InputError("a wall's position must be finite" + got(wall.position));
   if (wall.species < 0 || wall.species >= table_.n_species())
-    throw InputError("unknown wall species " + std::to_string(wall.species));
+    throw InputError("unknown wall species " + std::to_string(wall.species) + " (the table has " +
+                     std::to_string(table_.n_species()) + ")");
   walls_.push_back(wall);
   forces_valid_ = false;
 }
@@ -66,9 +81,9 @@ template <int Dim>
 void Simulation<Dim>::blow_up(const std::string& what, int i) const {
   std::ostringstream msg;
   msg << "blow-up at step " << steps_ << " (t = " << time_ << " s): " << what;
-  if (i >= 0)
-    msg << "; particle " << i << " at (" << p_.x[i].transpose() << "), velocity ("
-        << p_.v[i].transpose() << ")";
+  if (i >= 0)  // named by its id (insertion order, the VTK output's "id"): the index changes when sorting
+    msg << "; particle " << p_.id[i] << " (index " << i << ") at (" << p_.x[i].transpose()
+        << "), velocity (" << p_.v[i].transpose() << ")";
   msg << ". Reduce --dt (now " << config_.dt << " s).";
   throw BlowUpError(msg.str());
 }
@@ -98,8 +113,8 @@ void Simulation<Dim>::compute_forces(const DriftStats* drift) {
   if (stats_.max_overlap > config_.overlap_limit) {
     std::ostringstream what;
     what << "overlap " << stats_.max_overlap << " d exceeds the limit " << config_.overlap_limit
-         << " d between particle " << stats_.i << " and "
-         << (stats_.j >= 0 ? "particle " + std::to_string(stats_.j)
+         << " d between particle " << p_.id[stats_.i] << " and "
+         << (stats_.j >= 0 ? "particle " + std::to_string(p_.id[stats_.j])
                            : "wall " + std::to_string(-1 - stats_.j));
     blow_up(what.str(), stats_.i);
   }

@@ -267,6 +267,27 @@ TYPED_TEST(Conservation, NeighbourPrefetchChangesNothing) {
   }
 }
 
+TYPED_TEST(Conservation, BlowUpNamesTheParticleByItsIdAfterSorting) {
+  // Sorting changes particle indices; the message must name the particle as
+  // the output files do (its id), and give the index beside it.
+  constexpr int Dim = TypeParam::value;
+  Simulation<Dim> sim = dense_chute_layer<Dim>();
+  sim.run(45);  // sorted at step 40
+  auto& p = sim.particles();
+  std::size_t k = 0;
+  while (k < p.size() && (p.fixed[k] || p.id[k] == k)) ++k;
+  ASSERT_LT(k, p.size()) << "the sort moved no flowing particle";
+  p.v[k][0] = std::nan("");
+  try {
+    sim.step();
+    FAIL() << "NaN not detected";
+  } catch (const SimulationError& e) {
+    const std::string expected =
+        "particle " + std::to_string(p.id[k]) + " (index " + std::to_string(k) + ")";
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
 TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
   constexpr int Dim = TypeParam::value;
   // Enough particles for two threads (threads_for: one per 1024).
