@@ -106,7 +106,11 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   old_offsets_.swap(offsets_);
   old_j_.swap(j_);
   old_xi_.swap(xi_);
-  const bool have_old = old_offsets_.size() == n + 1;
+  // Particles are only ever appended (Simulation::add_particle) or
+  // reordered (permute(), which reorders the old list too): the first
+  // n_old keep their indices, the new ones have no history.
+  const std::size_t n_old = old_offsets_.empty() ? 0 : old_offsets_.size() - 1;
+  const bool have_old = n_old > 0 && n_old <= n;
 
   // Pairs from a half stencil of cells: each cell with itself (pairs in
   // list order) and with the 13 cells "after" it (a neighbour offset whose
@@ -241,7 +245,7 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   held_.assign(write, 0);
 #pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (have_old) {  // carry the history over (both lists sorted by j)
+    if (have_old && i < n_old) {  // carry the history over (both lists sorted by j)
       std::size_t o = old_offsets_[i];
       for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
         while (o < old_offsets_[i + 1] && old_j_[o] < j_[a]) ++o;

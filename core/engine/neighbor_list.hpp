@@ -69,6 +69,9 @@ class NeighborList {
   void set_history(const Particles<Dim>& p, const std::vector<PairSpring<Dim>>& h);
 
   double skin() const { return skin_; }
+  /** @brief A new skin for the builds to come; the entries and their
+   *  history stay, and the next build carries them over as usual. */
+  void set_skin(double skin) { skin_ = skin; }
   std::size_t begin(std::size_t i) const { return offsets_[i]; }
   std::size_t end(std::size_t i) const { return offsets_[i + 1]; }
   int neighbor(std::size_t e) const { return j_[e]; }

@@ -51,7 +51,10 @@ std::size_t Simulation<Dim>::add_particle(const Vec& x, const Vec& v, double d, 
     throw InputError("unknown species " + std::to_string(species) + " (the table has " +
                      std::to_string(table_.n_species()) + ")");
   forces_valid_ = false;
-  if (config_.skin == 0.0 && d > d_max_) list_ = NeighborList<Dim>(0.1 * d);  // a tenth of the largest d
+  if (config_.skin == 0.0 && d > d_max_) {  // a tenth of the largest d; the contact history stays
+    list_.set_skin(0.1 * d);
+    rebuild_requested_ = true;
+  }
   d_max_ = std::max(d_max_, d);
   return p_.add(x, v, d, table_.material(species).density, species, fixed, config_.inertia);
 }
@@ -109,7 +112,10 @@ void Simulation<Dim>::compute_forces(const DriftStats* drift) {
     rebuild_requested_ = false;
     list_.build(p_, box_);
   }
-  stats_ = forces_.compute(p_, list_, walls_, config_.dt);
+  // A recomputation at the same positions (the first step, or after adding
+  // particles or walls) does not advance the tangential springs: they hold
+  // the displacement of the steps so far.
+  stats_ = forces_.compute(p_, list_, walls_, drift ? config_.dt : 0.0);
   if (stats_.max_overlap > config_.overlap_limit) {
     std::ostringstream what;
     what << "overlap " << stats_.max_overlap << " d exceeds the limit " << config_.overlap_limit

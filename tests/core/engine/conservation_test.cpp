@@ -288,6 +288,45 @@ TYPED_TEST(Conservation, BlowUpNamesTheParticleByItsIdAfterSorting) {
   }
 }
 
+TYPED_TEST(Conservation, AddingAParticleMidRunKeepsTheContactHistory) {
+  // A particle added mid-run, far from the others, changes nothing for them:
+  // the list is rebuilt with every spring carried over (also when the new
+  // particle is the largest, which widens the automatic skin, a tenth of
+  // the largest diameter). Adding it makes the forces be recomputed, with
+  // the velocities at the end of the last step (the damping depends on
+  // them), so the reference does the same: it adds a far wall instead.
+  constexpr int Dim = TypeParam::value;
+  const double far = 1.0;  // m above the layer: touches nothing in these steps
+  Simulation<Dim> none = dense_chute_layer<Dim>();
+  none.run(30);
+  none.add_wall(PlaneWall{1, far, -1, 0});
+  none.run(30);
+  for (const double d : {dp, 2.0 * dp}) {
+    Simulation<Dim> added = dense_chute_layer<Dim>();
+    added.run(30);
+    const double skin = added.neighbor_list().skin();
+    added.add_particle(vec<Dim>(0.0, far), vec<Dim>(0.0, 0.0), d, 0);
+    EXPECT_EQ(added.neighbor_list().skin() > skin, d > dp);
+    added.run(30);
+    const auto& a = added.particles();
+    const auto& b = none.particles();
+    std::vector<std::size_t> index_b(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) index_b[b.id[i]] = i;
+    double worst = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a.id[i] >= b.size()) continue;  // the added particle
+      const std::size_t j = index_b[a.id[i]];
+      worst = std::max(worst, (a.v[i] - b.v[j]).norm());
+      scale = std::max(scale, b.v[j].norm());
+    }
+    // An extra list build (and, with the wider skin, other build steps)
+    // wraps positions at other steps: round-off only (1e-14 measured).
+    // Springs lost change the velocities by several per cent.
+    EXPECT_LT(worst, 1e-9 * scale) << "added d = " << d << ": " << worst << " m/s of " << scale;
+    EXPECT_GT(scale, 0.01);
+  }
+}
+
 TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
   constexpr int Dim = TypeParam::value;
   // Enough particles for two threads (threads_for: one per 1024).

@@ -1,12 +1,15 @@
 /** @file
  * @brief The contact law against closed forms, in both dimensions: head-on
- *  restitution and Hertz contact time, oblique impact on a wall (sliding and
- *  sticking), a sphere rolling or sliding down a frictional incline.
+ *  restitution and Hertz contact time, oblique impact on a wall (sliding,
+ *  sticking, and the micro-slip between them), a sphere rolling or sliding
+ *  down a frictional incline.
  */
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "dims.hpp"
@@ -178,11 +181,20 @@ TYPED_TEST(ContactLaw, ObliqueImpactSlidingFollowsCoulomb) {
   EXPECT_NEAR(b.omega, -mu * 2.0 * vn * b.mass * r / b.inertia, 5e-3 * std::abs(b.omega));
 }
 
-/// Reference for the sticking regime: the same law (e = 1, no sliding) for a
-/// particle on a plane, integrated by RK4 with a step 50 times finer.
-/// State: y, vy, x, vx, omega_z, xi (tangential displacement of the contact).
-std::array<double, 3> sticking_reference(double vt, double vn, double mass, double inertia,
-                                         double dt) {
+/// Independent reference for the oblique impact: the same law (e = 1) for a
+/// particle on a plane, integrated by RK4 with a step 50 times finer than
+/// the engine's. State: y, vy, x, vx, omega_z, xi (tangential displacement
+/// of the contact, dxi/dt = slip velocity v_x + r omega_z). Hertz normal
+/// force; Mindlin spring F_t = -k_t xi, k_t = 8 G* sqrt(R* delta), capped at
+/// mu F_n, and while it is capped xi is truncated to mu F_n / k_t after each
+/// step (the engine's rule; mu = infinity: no cap).
+struct ReboundReference {
+  double vx, vy, omega;
+  double slip_fraction;  ///< share of the contact time spent at the cap
+};
+
+ReboundReference oblique_reference(double vt, double vn, double mu, double mass, double inertia,
+                                   double dt) {
   const Material m;
   // The wall has the particle's material: E* = E / (2 (1 - nu^2)),
   // G* = E / (4 (2 - nu)(1 + nu)).
@@ -191,16 +203,22 @@ std::array<double, 3> sticking_reference(double vt, double vn, double mass, doub
   const double g_star = m.youngs_modulus / (4.0 * (2.0 - nu) * (1.0 + nu));
   const double r = dp / 2.0;
   using State = std::array<double, 6>;
+  auto normal_force = [&](double overlap) {
+    return 4.0 / 3.0 * e_star * std::sqrt(r) * std::pow(overlap, 1.5);
+  };
+  auto stiffness = [&](double overlap) { return 8.0 * g_star * std::sqrt(r * overlap); };
   auto rhs = [&](const State& s) {
     const double overlap = std::max(0.0, r - s[0]);
-    const double fn = 4.0 / 3.0 * e_star * std::sqrt(r) * std::pow(overlap, 1.5);
-    const double ft = -8.0 * g_star * std::sqrt(r * overlap) * s[5];
+    const double cap = overlap > 0.0 ? mu * normal_force(overlap) : 0.0;
+    const double ft = -std::clamp(stiffness(overlap) * s[5], -cap, cap);
     const double v_cp = s[3] + r * s[4];
-    return State{s[1], fn / mass, s[3], ft / mass, r * ft / inertia, overlap > 0.0 ? v_cp : 0.0};
+    return State{s[1], normal_force(overlap) / mass, s[3], ft / mass, r * ft / inertia,
+                 overlap > 0.0 ? v_cp : 0.0};
   };
   State s{0.5 * dp, -vn, 0.0, vt, 0.0, 0.0};
   const double h = dt / 50.0;
   bool touched = false;
+  long n_contact = 0, n_slip = 0;
   for (long k = 0; k < 10000000; ++k) {
     auto add = [](const State& a, const State& b, double c) {
       State o;
@@ -210,27 +228,78 @@ std::array<double, 3> sticking_reference(double vt, double vn, double mass, doub
     const State k1 = rhs(s), k2 = rhs(add(s, k1, h / 2)), k3 = rhs(add(s, k2, h / 2)),
                 k4 = rhs(add(s, k3, h));
     for (int i = 0; i < 6; ++i) s[i] += h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    touched = touched || s[0] < r;
-    if (touched && s[0] >= r) break;
+    const double overlap = r - s[0];
+    if (overlap > 0.0) {  // Coulomb: the spring holds at most mu F_n
+      const double xi_max = mu * normal_force(overlap) / stiffness(overlap);
+      ++n_contact;
+      if (std::abs(s[5]) > xi_max) {
+        s[5] = std::copysign(xi_max, s[5]);
+        ++n_slip;
+      }
+    }
+    touched = touched || overlap > 0.0;
+    if (touched && overlap <= 0.0) break;
   }
-  return {s[3], s[1], s[4]};
+  const double slip_fraction =
+      n_contact > 0 ? static_cast<double>(n_slip) / static_cast<double>(n_contact) : 0.0;
+  return {s[3], s[1], s[4], slip_fraction};
 }
 
 TYPED_TEST(ContactLaw, ObliqueImpactStickingFollowsTheMindlinSpring) {
   constexpr int Dim = TypeParam::value;
-  const double vn = 0.1, r = dp / 2.0;
+  const double vn = 0.1, r = dp / 2.0, mu = 10.0;
+  const double no_cap = std::numeric_limits<double>::infinity();
   for (double vt : {0.02, 0.1}) {
     // mu large: no sliding. The rebound is the small remainder of a
     // tangential oscillation: a finer step than elsewhere.
-    const Rebound<Dim> b = oblique_impact<Dim>(vt, vn, 10.0, 1.0 / 1000.0);
-    const auto ref = sticking_reference(vt, vn, b.mass, b.inertia, testing::fine_dt(vn, 1.0 / 1000.0));
-    EXPECT_NEAR(b.vx, ref[0], 1e-3 * vt) << vt;
-    EXPECT_NEAR(b.vy, ref[1], 1e-3 * vn) << vt;
-    EXPECT_NEAR(b.omega * r, ref[2] * r, 2.5e-3 * vt) << vt;
+    const double dt = testing::fine_dt(vn, 1.0 / 1000.0);
+    const Rebound<Dim> b = oblique_impact<Dim>(vt, vn, mu, 1.0 / 1000.0);
+    const auto ref = oblique_reference(vt, vn, no_cap, b.mass, b.inertia, dt);
+    // With this mu the reference stays below the cap (but for the last
+    // instants, where mu F_n / k_t ~ delta vanishes): the spring alone acts.
+    EXPECT_LT(oblique_reference(vt, vn, mu, b.mass, b.inertia, dt).slip_fraction, 0.01) << vt;
+    EXPECT_NEAR(b.vx, ref.vx, 1e-3 * vt) << vt;
+    EXPECT_NEAR(b.vy, ref.vy, 1e-3 * vn) << vt;
+    EXPECT_NEAR(b.omega * r, ref.omega * r, 2.5e-3 * vt) << vt;
     // Angular momentum about the contact point: m v_x - (I / r) omega_z.
     EXPECT_NEAR(b.mass * b.vx - b.inertia / r * b.omega, b.mass * vt, 1e-6 * b.mass * vt);
-    // The tangential impulse stays below mu J_n and differs from sliding's.
-    EXPECT_GT(b.vx, vt - 10.0 * 2.0 * vn);
+  }
+}
+
+TYPED_TEST(ContactLaw, ObliqueImpactWithMicroSlipFollowsMindlinAndCoulomb) {
+  constexpr int Dim = TypeParam::value;
+  // mu = 0.3, where the spring and the Coulomb cap both act. From the
+  // reference: vt/vn = 0.2 sticks (the initial force ratio
+  // 6 (G*/E*) vt/vn = 0.24 is below mu) over the first 88 % of the contact,
+  // then micro-slips while F_n falls; vt/vn = 0.5 and 1.0 (transition)
+  // slip, stick, and slip again near the end. Gross sliding starts at
+  // vt/vn = 2 mu (1 + 1/kappa) = 2.1 (ObliqueImpactSlidingFollowsCoulomb).
+  const double vn = 0.1, mu = 0.3, r = dp / 2.0;
+  const double no_cap = std::numeric_limits<double>::infinity();
+  const double dt = testing::fine_dt(vn);
+  for (double vt : {0.02, 0.05, 0.1}) {
+    // Engine and reference agree to 0.3 % of vt (measured, dt = t_c/200):
+    // 1 % of vt. Dropping the truncation of the spring at the cap moves the
+    // transition cases by 17-51 % of vt (the sticking one by 0.7 %),
+    // ignoring the cap moves every case by 4-90 %.
+    const double tol = 0.01 * vt;
+    const Rebound<Dim> b = oblique_impact<Dim>(vt, vn, mu);
+    const auto ref = oblique_reference(vt, vn, mu, b.mass, b.inertia, dt);
+    // The case tells the law apart from either limit: the contact is at the
+    // cap for part of its time only (12 %, 55 %, 67 %), and the spring alone
+    // (no cap) or gross sliding (impulse mu J_n) end further from the
+    // reference than three tolerances.
+    EXPECT_GT(ref.slip_fraction, 0.05) << vt;
+    EXPECT_LT(ref.slip_fraction, 0.9) << vt;
+    const auto spring_only = oblique_reference(vt, vn, no_cap, b.mass, b.inertia, dt);
+    const double off_spring_only =
+        std::max(std::abs(spring_only.vx - ref.vx), r * std::abs(spring_only.omega - ref.omega));
+    EXPECT_GT(off_spring_only, 3.0 * tol) << vt;
+    const double sliding_vx = vt - mu * 2.0 * vn;
+    EXPECT_GT(std::abs(sliding_vx - ref.vx), 3.0 * tol) << vt;
+    EXPECT_NEAR(b.vx, ref.vx, tol) << vt;
+    EXPECT_NEAR(b.omega * r, ref.omega * r, tol) << vt;
+    EXPECT_NEAR(b.vy, ref.vy, 1e-3 * vn) << vt;  // e = 1
   }
 }
 
