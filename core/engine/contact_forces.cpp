@@ -347,33 +347,43 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
     springs.resize(n, Vec::Zero());
     Vec nrm = Vec::Zero();
     nrm[wall.axis] = wall.normal_sign;
-    double max_overlap = 0.0;
-    std::size_t contacts = 0;
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static) reduction(+ : contacts) reduction(max : max_overlap)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (p.fixed[i]) continue;
-      const double ri = p.radius[i];
-      const double gap = wall.normal_sign * (p.x[i][wall.axis] - wall.position);
-      if (gap >= ri) {
-        springs[i].setZero();
-        continue;
+    // The deepest overlap and its particle, per thread, merged in thread
+    // order (the lowest index wins a tie): deterministic, no second pass.
+    const int n_threads = threads_for(n);
+    auto& local = per_thread_;  // the pair pass's, merged above: no allocation per step
+    local.assign(n_threads, ContactStats{});
+#pragma omp parallel num_threads(n_threads)
+    {
+      ContactStats& mine = local[omp_get_thread_num()];
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (p.fixed[i]) continue;
+        const double ri = p.radius[i];
+        const double gap = wall.normal_sign * (p.x[i][wall.axis] - wall.position);
+        if (gap >= ri) {
+          springs[i].setZero();
+          continue;
+        }
+        const double overlap = ri - gap;
+        const Vec v_rel = p.v[i] - Traits::cross(Omega(ri * p.w[i]), nrm);
+        const HertzMindlinPair& c = coeff_[p.species[i] * n_species_ + wall.species];
+        const Vec force = c.force(overlap, nrm, v_rel, ri, 1.0 / p.inv_mass[i], dt, springs[i]);
+        p.f[i] += force;
+        p.torque[i] -= ri * Traits::cross(nrm, force);
+        ++mine.n_contacts;
+        if (overlap / (2.0 * ri) > mine.max_overlap) {
+          mine.max_overlap = overlap / (2.0 * ri);
+          mine.i = static_cast<int>(i);
+        }
       }
-      const double overlap = ri - gap;
-      const Vec v_rel = p.v[i] - Traits::cross(Omega(ri * p.w[i]), nrm);
-      const HertzMindlinPair& c = coeff_[p.species[i] * n_species_ + wall.species];
-      const Vec force = c.force(overlap, nrm, v_rel, ri, 1.0 / p.inv_mass[i], dt, springs[i]);
-      p.f[i] += force;
-      p.torque[i] -= ri * Traits::cross(nrm, force);
-      ++contacts;
-      max_overlap = std::max(max_overlap, overlap / (2.0 * ri));
     }
+    std::size_t contacts = 0;
+    double max_overlap = 0.0;
     int worst = -1;
-    if (max_overlap > stats.max_overlap)  // find who, only when it matters
-      for (std::size_t i = 0; i < n && worst < 0; ++i)
-        if (!p.fixed[i] &&
-            (p.radius[i] - wall.normal_sign * (p.x[i][wall.axis] - wall.position)) /
-                    (2.0 * p.radius[i]) == max_overlap)
-          worst = static_cast<int>(i);
+    for (const ContactStats& t : local) {
+      contacts += t.n_contacts;
+      if (t.max_overlap > max_overlap) max_overlap = t.max_overlap, worst = t.i;
+    }
     stats.n_contacts += contacts;
     if (max_overlap > stats.max_overlap) {
       stats.max_overlap = max_overlap;

@@ -327,6 +327,34 @@ TYPED_TEST(Conservation, AddingAParticleMidRunKeepsTheContactHistory) {
   }
 }
 
+TYPED_TEST(Conservation, WallOverlapBlowUpNamesTheDeepestParticle) {
+  // Among many particles touching a wall (two threads' ranges), the one
+  // pushed deepest is named, with the wall.
+  constexpr int Dim = TypeParam::value;
+  struct Restore {
+    int threads = omp_get_max_threads();
+    ~Restore() { omp_set_num_threads(threads); }
+  } restore;
+  omp_set_num_threads(2);
+  Simulation<Dim> sim = dense_chute_layer<Dim>();
+  auto& p = sim.particles();
+  std::size_t deep = 0;  // the last particle of the lowest flowing layer, which the wall touches
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i] && p.x[i][1] < 1.5 * dp) deep = i;
+  ASSERT_GT(deep, 0u);
+  // Wall 1 at 0.52 d: overlap 0.325 d, above the 0.2 d limit and above the
+  // particle's overlap with the base particle below it (0.305 d).
+  p.x[deep][1] -= 0.3 * dp;
+  const std::size_t id = p.id[deep];  // the step sorts first: indices change, ids do not
+  try {
+    sim.step();
+    FAIL() << "overlap not detected";
+  } catch (const SimulationError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("between particle " + std::to_string(id) + " and wall 1"), std::string::npos) << what;
+  }
+}
+
 TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
   constexpr int Dim = TypeParam::value;
   // Enough particles for two threads (threads_for: one per 1024).
