@@ -138,28 +138,35 @@ double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-/// One timed run: `steps` steps of a copy of `sim` on `threads` threads.
+/// One timed run: `steps` steps of `sim` (a fresh copy of the state) on
+/// `threads` threads.
 struct Timing {
   double seconds = 0.0, cpu = 0.0, rate = 0.0;  ///< rate: particle-steps per second
-  std::size_t contacts = 0, entries = 0;
+  std::size_t n = 0, contacts = 0, entries = 0;
   long builds = 0;
+  double vx = 0.0;  ///< mean stream-wise velocity of the flowing particles at the start, m/s
 };
 
 template <int Dim>
-Timing time_run(const Simulation<Dim>& sim, int threads, long steps) {
+Timing time_run(Simulation<Dim> sim, int threads, long steps) {
   omp_set_num_threads(threads);
-  Simulation<Dim> copy = sim;  // every run starts from the same state
-  copy.step();                 // build the list and buffers outside the timing
+  Timing t;
+  const auto& p = sim.particles();
+  t.n = p.size();
+  std::size_t n_flow = 0;
+  for (std::size_t i = 0; i < t.n; ++i)
+    if (!p.fixed[i]) t.vx += p.v[i][0], ++n_flow;
+  t.vx /= static_cast<double>(std::max<std::size_t>(n_flow, 1));
+  sim.step();  // build the list and buffers outside the timing
   const double cpu_start = cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
-  copy.run(steps);
-  Timing t;
+  sim.run(steps);
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   t.cpu = cpu_seconds() - cpu_start;
-  t.rate = static_cast<double>(copy.particles().size()) * static_cast<double>(steps) / t.seconds;
-  t.contacts = copy.contact_stats().n_contacts;
-  t.builds = copy.neighbor_list().n_builds();
-  t.entries = copy.neighbor_list().n_entries();
+  t.rate = static_cast<double>(t.n) * static_cast<double>(steps) / t.seconds;
+  t.contacts = sim.contact_stats().n_contacts;
+  t.builds = sim.neighbor_list().n_builds();
+  t.entries = sim.neighbor_list().n_entries();
   return t;
 }
 
@@ -169,17 +176,12 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-/// Times `sim` for every thread count, `o.repeat` rounds; with a
-/// `reference` (chute3d-large), the reference is timed before each run.
-template <int Dim>
-void time_steps(const Simulation<Dim>& sim, const std::string& name, const Options& o,
+/// Times the state `make()` returns (every run starts from the same state)
+/// for every thread count, `o.repeat` rounds; with a `reference`
+/// (chute3d-large), the reference is timed before each run.
+template <int Dim, class Make>
+void time_steps(const Make& make, const std::string& name, const Options& o,
                 const Simulation<Dim>* reference = nullptr) {
-  const std::size_t n = sim.particles().size();
-  double vx = 0.0;  // mean stream-wise velocity of the flowing particles, m/s
-  std::size_t n_flow = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!sim.particles().fixed[i]) vx += sim.particles().v[i][0], ++n_flow;
-  vx /= static_cast<double>(std::max<std::size_t>(n_flow, 1));
   std::map<int, std::vector<double>> rates, speedups, relative;
   const long reference_steps = 2000;
   for (int round = 0; round < o.repeat; ++round) {
@@ -187,7 +189,8 @@ void time_steps(const Simulation<Dim>& sim, const std::string& name, const Optio
     for (std::size_t k = 0; k < o.threads.size(); ++k) {
       const int threads = o.threads[k];
       const double ref = reference ? time_run(*reference, threads, reference_steps).rate : 0.0;
-      const Timing t = time_run(sim, threads, o.steps);
+      const Timing t = time_run<Dim>(make(), threads, o.steps);
+      const std::size_t n = t.n;
       if (k == 0) first = t.rate;
       rates[threads].push_back(t.rate);
       speedups[threads].push_back(t.rate / first);
@@ -202,7 +205,7 @@ void time_steps(const Simulation<Dim>& sim, const std::string& name, const Optio
       }
       if (o.repeat > 1) std::printf(" round=%d", round + 1);
       std::printf(" contacts=%zu list_entries=%zu list_builds=%ld flow_mean_vx=%.3f\n", t.contacts, t.entries,
-                  t.builds, vx);
+                  t.builds, t.vx);
       std::fflush(stdout);
     }
   }
@@ -286,14 +289,15 @@ int main(int argc, char** argv) {
   try {
     if (o.name == "chute2d") {
       const Simulation<2> sim = developed<2>(1000, 25.0, o);
-      time_steps(sim, o.name, o);
+      time_steps<2>([&] { return sim; }, o.name, o);
     } else if (o.name == "chute3d") {
       const Simulation<3> sim = developed<3>(13700, 30.0, o);
-      time_steps(sim, o.name, o);
+      time_steps<3>([&] { return sim; }, o.name, o);
     } else {
+      // The large box is tiled afresh for every run rather than copied, so
+      // that the peak resident memory holds one large simulation, not two.
       const Simulation<3> sim = developed<3>(13700, 30.0, o);
-      const Simulation<3> big = tiled(sim, o.tiles, o.tiles_z);
-      time_steps(big, o.name, o, &sim);
+      time_steps<3>([&] { return tiled(sim, o.tiles, o.tiles_z); }, o.name, o, &sim);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_engine: %s\n", e.what());
