@@ -25,8 +25,9 @@
  * shared machine; it then prints, per thread count, the median speed and
  * the median of the speed-ups over the first thread count of the same
  * round. chute3d-large also times the small sample it is tiled from, with
- * the same thread count, just before each run, and prints the ratio of the
- * two speeds per particle (`per_particle_vs_chute3d`).
+ * the same thread count, just before and just after each run, and prints
+ * the ratio of the large box's speed per particle to the geometric mean of
+ * the two (`per_particle_vs_chute3d`).
  */
 #include <omp.h>
 #include <sys/resource.h>
@@ -35,6 +36,7 @@
 #include <chrono>
 #include <ctime>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
@@ -188,8 +190,13 @@ void time_steps(const Make& make, const std::string& name, const Options& o,
     double first = 0.0;
     for (std::size_t k = 0; k < o.threads.size(); ++k) {
       const int threads = o.threads[k];
-      const double ref = reference ? time_run(*reference, threads, reference_steps).rate : 0.0;
+      // The reference is timed just before and just after the run, and the
+      // geometric mean of the two is taken: the host's speed drifts within
+      // a minute, and a long run is compared with what it gave around it.
+      const double ref_before = reference ? time_run(*reference, threads, reference_steps).rate : 0.0;
       const Timing t = time_run<Dim>(make(), threads, o.steps);
+      const double ref_after = reference ? time_run(*reference, threads, reference_steps).rate : 0.0;
+      const double ref = std::sqrt(ref_before * ref_after);
       const std::size_t n = t.n;
       if (k == 0) first = t.rate;
       rates[threads].push_back(t.rate);
@@ -200,8 +207,9 @@ void time_steps(const Make& make, const std::string& name, const Options& o,
       if (reference) {
         relative[threads].push_back(t.rate / ref);
         std::printf(" peak_rss_bytes_per_particle=%.0f chute3d_particle_steps_per_s=%.4g"
-                    " per_particle_vs_chute3d=%.3f",
-                    static_cast<double>(peak_rss_bytes()) / static_cast<double>(n), ref, t.rate / ref);
+                    " chute3d_before=%.4g chute3d_after=%.4g per_particle_vs_chute3d=%.3f",
+                    static_cast<double>(peak_rss_bytes()) / static_cast<double>(n), ref, ref_before,
+                    ref_after, t.rate / ref);
       }
       if (o.repeat > 1) std::printf(" round=%d", round + 1);
       std::printf(" contacts=%zu list_entries=%zu list_builds=%ld flow_mean_vx=%.3f\n", t.contacts, t.entries,

@@ -120,6 +120,7 @@ class ChuteExperiment {
 
   ChuteConfig config_;
   Base<Dim> base_;
+  ChuteResult result_;  ///< before sim_: its constructor writes base_top and base_bottom
   Simulation<Dim> sim_;
   ChutePhase phase_ = ChutePhase::settle;
   long steps_per_sample_ = 1, samples_per_checkpoint_ = 0, samples_per_snapshot_ = 0;
@@ -132,7 +133,6 @@ class ChuteExperiment {
   double measure_q_ = 0.0, measure_order_ = 0.0, measure_trapped_ = 0.0;
   long measure_n_ = 0;
   double measure_e_first_ = 0.0;
-  ChuteResult result_;
   std::vector<std::pair<double, std::string>> snapshots_;
 };
 

@@ -149,8 +149,12 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                            {"points", m.bagnold.n_points},
                            {"applicable", m.ratio < non_slip_ratio}}
                     : json()},
+            // An arrested flow's velocities are zero to round-off: their ratio means nothing.
             {"last_state",
-             {{"v_xb", m.v_xb}, {"v_xs", m.v_xs}, {"ratio", m.ratio}, {"flow_height", m.height},
+             {{"v_xb", m.v_xb},
+              {"v_xs", m.v_xs},
+              {"ratio", r.state == FlowState::arrested ? json() : json(m.ratio)},
+              {"flow_height", m.height},
               {"flow_rate", r.flow_rate}}},
             {"energy_drift_in_window", number_or_null(steady, r.energy_drift)},
             {"order_parameter", {{"name", order_parameter_name(Dim)}, {"mean", r.order_mean}}},
@@ -179,6 +183,14 @@ template <int Dim>
 ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
   using clock = std::chrono::steady_clock;
   std::error_code ec;
+  if (e.simulation().n_steps() == 0) {  // a new run: nothing of an earlier one may stay beside it
+    bool earlier = false;
+    for (const std::string& f : chute_output_files) earlier = earlier || fs::exists(fs::path(o.dir) / f, ec);
+    if (earlier) {
+      clear_chute_outputs(o.dir);
+      e.add_warning(o.dir + " held the outputs of an earlier run: removed");
+    }
+  }
   fs::create_directories(fs::path(o.dir) / "snapshots", ec);
   if (ec) throw IoError(o.dir + ": cannot create the output directory: " + ec.message());
   const double dp = e.config().dp;

@@ -179,6 +179,16 @@ rc=$?
 if [ $rc -eq 1 ] && grep -q "blow-up at step" "$WORK/err" && [ ! -e "$WORK/blow/summary.json" ]; then
   pass "a blow-up: exit 1, the step named, no summary"
 else fail "a blow-up: exit 1, the step named, no summary" "exit $rc"; fi
+# A new run in the directory of an earlier one removes the earlier outputs
+# first: a failed run must not leave the old summary beside its own files.
+rm -rf "$WORK/stale"
+"$DEM2D" chute --height 3 "${TINY[@]}" --no-plots --out "$WORK/stale" >"$WORK/out" 2>"$WORK/err"
+"$DEM2D" chute --height 3 "${TINY[@]}" --no-plots --dt 4e-5 --out "$WORK/stale" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 1 ] && [ ! -e "$WORK/stale/summary.json" ] && [ ! -e "$WORK/stale/profile.csv" ] \
+   && [ ! -e "$WORK/stale/checkpoint.bin" ]; then
+  pass "a new run in an old run's directory: the old outputs are gone"
+else fail "a new run in an old run's directory: the old outputs are gone" "exit $rc; $(ls "$WORK/stale")"; fi
 # A late snapshot, as a longer abandoned attempt would leave, must not survive.
 mkdir -p "$WORK/retry/snapshots" && touch "$WORK/retry/snapshots/chute_009999.vtp"
 "$DEM2D" chute --height 3 "${TINY[@]}" --no-plots --dt 4e-5 --retry-dt 3 --out "$WORK/retry" >"$WORK/out" 2>"$WORK/err"

@@ -5,8 +5,11 @@
  */
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/bases/lattice.hpp"
 #include "core/chute/chute_experiment.hpp"
+#include "core/io/chute_output.hpp"
 #include "tests/dims.hpp"
 
 namespace dem::testing {
@@ -88,6 +91,41 @@ TYPED_TEST(ChuteExperimentTest, FlatFrictionlessBaseGivesPlugFlow) {
   EXPECT_EQ(r.state, FlowState::accelerating);
   EXPECT_GT(r.measures.v_xs, 0.1);
   EXPECT_NEAR(r.measures.ratio, 1.0, 0.05);
+}
+
+TYPED_TEST(ChuteExperimentTest, ProfileStartsAtTheFlatPlaneBelowTheBase) {
+  // The chute frame puts the base top at y = 0; the substrate plane lies
+  // below it, and the profile grid starts there, so that phi_base holds the
+  // whole base.
+  constexpr int Dim = TypeParam::value;
+  ChuteConfig c = tiny_config();
+  c.max_time = 0.05;
+  const Base<Dim> base = example_base<Dim>();
+  ChuteExperiment<Dim> e(c, base);
+  EXPECT_DOUBLE_EQ(e.result().base_bottom, base.wall_height() - base.top_height());
+  ASSERT_LT(e.result().base_bottom, -0.5 * c.dp);
+  while (!e.done()) e.advance();
+  const Profile& prof = e.result().profile;
+  ASSERT_FALSE(prof.y.empty());
+  EXPECT_LE(prof.y.front(), e.result().base_bottom + c.profile_spacing * c.dp);
+  double base_sum = 0.0;
+  for (const double v : prof.phi_base) base_sum += v;
+  EXPECT_GT(base_sum, 0.0);
+}
+
+TYPED_TEST(ChuteExperimentTest, ArrestedFlowHasNoLastStateRatio) {
+  // Zero velocities to round-off: their ratio would read like a slip value.
+  constexpr int Dim = TypeParam::value;
+  ChuteExperiment<Dim> e(tiny_config(), flat_base<Dim>(0.005, 8, 5));
+  ChuteResult r = e.result();
+  r.measures.v_xb = -4.9e-14, r.measures.v_xs = -8.8e-14, r.measures.ratio = 0.556;
+  r.state = FlowState::arrested;
+  const nlohmann::json arrested = nlohmann::json::parse(chute_summary_json(e, r, ChuteOutputOptions{}));
+  EXPECT_TRUE(arrested["last_state"]["ratio"].is_null()) << arrested["last_state"];
+  EXPECT_DOUBLE_EQ(arrested["last_state"]["v_xs"].get<double>(), -8.8e-14);
+  r.state = FlowState::accelerating;
+  const nlohmann::json moving = nlohmann::json::parse(chute_summary_json(e, r, ChuteOutputOptions{}));
+  EXPECT_DOUBLE_EQ(moving["last_state"]["ratio"].get<double>(), 0.556);
 }
 
 TYPED_TEST(ChuteExperimentTest, BadInputIsRefused) {
