@@ -170,6 +170,14 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   };
 
   if (vm.count("restart")) {
+    // The run continues with the settings saved in its checkpoint: any other
+    // setting given would be ignored, so it is refused.
+    for (const auto& [name, value] : vm)
+      if (!value.defaulted() && name != "restart" && name != "out" && name != "threads" &&
+          name != "quiet" && name != "no-plots")
+        throw InputError("--" + name + " cannot be given with --restart: the run continues with the "
+                         "settings saved in " + checkpoint_path(restart_dir) +
+                         " (only --out, --threads, --quiet and --no-plots may be)");
     options.dir = out_dir.empty() ? restart_dir : out_dir;
     const std::string payload = read_checkpoint(checkpoint_path(restart_dir), Dim);
     ChuteExperiment<Dim> e = ChuteExperiment<Dim>::load(payload);

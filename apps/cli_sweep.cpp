@@ -167,8 +167,19 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     }
     if (vm.count("collect")) continue;
     std::vector<std::string> run_argv = argv;
-    if (fs::exists(fs::path(dir) / "checkpoint.bin")) run_argv = {program, "chute", "--restart", dir};
-    else run_argv.insert(run_argv.end(), {"--out", dir});
+    if (fs::exists(fs::path(dir) / "checkpoint.bin")) {
+      // A restart takes its settings from the checkpoint; of the options
+      // passed through, only those that a restart accepts go with it.
+      run_argv = {program, "chute", "--restart", dir};
+      for (std::size_t k = 0; k < passthrough.size(); ++k) {
+        const std::string& a = passthrough[k];
+        if (a == "--no-plots" || a.starts_with("--threads=")) run_argv.push_back(a);
+        else if (a == "--threads" && k + 1 < passthrough.size())
+          run_argv.insert(run_argv.end(), {a, passthrough[k + 1]});
+      }
+    } else {
+      run_argv.insert(run_argv.end(), {"--out", dir});
+    }
     run_argv.push_back("--quiet");
     pending.push_back({&c, dir, run_argv});
     fs::create_directories(dir);

@@ -80,6 +80,14 @@ sys.exit(0 if a['simulated_time']==b['simulated_time'] and a['last_state']==b['l
   pass "restart from a checkpoint"
 else fail "restart from a checkpoint" "exit $rc or different results"; fi
 
+# A restart continues with the saved settings: others given with it are
+# refused, not ignored, and nothing is written.
+"$DEM2D" chute --restart "$WORK/run2" --theta 40 --out "$WORK/re3" --quiet >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q -- "--theta cannot be given with --restart" "$WORK/err" && [ ! -e "$WORK/re3" ]; then
+  pass "restart refuses a setting it would ignore"
+else fail "restart refuses a setting it would ignore" "exit $rc; $(cat "$WORK/err")"; fi
+
 # Damaged checkpoints are refused (exit 2, a clear message).
 mkdir -p "$WORK/bad"
 head -c 200 "$WORK/run2/checkpoint.bin" >"$WORK/bad/checkpoint.bin"
@@ -257,7 +265,9 @@ if grep -q "2 done before, 0 to run" "$WORK/out"; then pass "sweep: a rerun find
 else fail "sweep: a rerun finds both cases done" "$(head -1 "$WORK/out")"; fi
 rm "$WORK/sweep/cases/phi-1_eps-0.6_seed1/summary.json"
 "$DEM2D" sweep "${SWEEP[@]}" >"$WORK/out" 2>"$WORK/err"
+# (the resumed case keeps the sweep's --no-plots: no plot of its own)
 if grep -q "1 done before, 1 to run" "$WORK/out" && [ -s "$WORK/sweep/cases/phi-1_eps-0.6_seed1/summary.json" ] \
+   && [ ! -e "$WORK/sweep/cases/phi-1_eps-0.6_seed1/velocity_profile.svg" ] \
    && [ "$(wc -l <"$WORK/sweep/results.csv")" -eq 3 ]; then pass "sweep: resumes the unfinished case from its checkpoint"
 else fail "sweep: resumes the unfinished case" "$(head -1 "$WORK/out")"; fi
 cp "$WORK/sweep/results.csv" "$WORK/results_before.csv"
