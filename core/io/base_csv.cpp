@@ -76,7 +76,7 @@ BaseFile<Dim> read_base_csv(const std::string& path) {
   std::size_t n_columns = 0;
   bool have_header = false;
   std::string raw;
-  std::size_t line_no = 0;
+  std::size_t line_no = 0, wall_line = 0;
   while (std::getline(in, raw)) {
     ++line_no;
     const Where at{path, line_no};
@@ -90,6 +90,7 @@ BaseFile<Dim> read_base_csv(const std::string& path) {
         std::string tok, extra;
         if (!(words >> tok) || (words >> extra)) at.fail("'# wall' needs one height (y of the flat plane)");
         file.base.wall = parse_number(tok, "wall", at);
+        wall_line = line_no;
         continue;
       }
       if (word == "critical") {
@@ -172,6 +173,12 @@ BaseFile<Dim> read_base_csv(const std::string& path) {
                                      std::string(Dim == 2 ? "x,y,d[,layer]" : "x,y,z,d[,layer]") + ")");
   if (file.base.particles.empty() && !file.base.wall)
     throw InputError(path + ": no particles after the header (a flat base needs a '# wall Y' line)");
+  if (file.base.wall && !file.base.particles.empty() && *file.base.wall > file.base.top_height()) {
+    std::ostringstream msg;
+    msg << "'# wall " << *file.base.wall << "' lies above the top of the base (y = " << file.base.top_height()
+        << "): the flat plane must be under the particles";
+    Where{path, wall_line}.fail(msg.str());
+  }
   return file;
 }
 

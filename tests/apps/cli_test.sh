@@ -254,6 +254,10 @@ GOOD=$(bad_file good.csv "# box 0.05 0.05\nx,y,z,d\n$GOOD_ROWS")
 expect_input_error "missing --phi with --input" "--phi" \
   "$DEM3D" roughness --input "$GOOD"
 
+f=$(bad_file wallabove.csv "# box 0.05 0.05\n# wall 0.01\nx,y,z,d\n$GOOD_ROWS")
+expect_input_error "a flat plane above the base" "wallabove.csv:2:|above the top" \
+  "$DEM3D" roughness --input "$f" --phi 1
+
 f=$(bad_file nobox.csv "x,y,z,d\n$GOOD_ROWS")
 expect_input_error "no box given" "nobox.csv|box" \
   "$DEM3D" roughness --input "$f" --phi 1
