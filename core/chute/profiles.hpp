@@ -16,8 +16,9 @@ namespace dem {
  *  (A: area (3D) or length (2D) of the base plane, V_i the particle's volume
  *  or area), velocity \f$u(y) = \langle\sum_i m_i v_i G\rangle / \langle\sum_i m_i G\rangle\f$,
  *  granular temperature \f$T(y) = (\langle\sum m_i|v_i|^2G\rangle/\langle\sum m_iG\rangle
- *  - |u|^2)/D\f$ (velocity fluctuations about the window's mean field, per
- *  degree of freedom, m^2/s^2), order \f$\langle\sum_i o_i G\rangle / \langle\sum_i G\rangle\f$.
+ *  - |u|^2)/D\f$ (per degree of freedom, m^2/s^2: fluctuations about the
+ *  mean velocity at the grid point, so it includes the mean shear across
+ *  the kernel, about (du/dy)^2 w^2/D; README, "Chute flows"), order \f$\langle\sum_i o_i G\rangle / \langle\sum_i G\rangle\f$.
  *  Flow particles are those of species 0 that are not fixed and whose centre
  *  lies above the base top (y > 0); those below are trapped in the base and
  *  counted apart. `phi_base` is the packing fraction of the fixed particles. */
