@@ -28,6 +28,13 @@ using testing::Dims;
 using testing::dp;
 using testing::vec;
 
+/// Restores the OpenMP thread setting at the end of a test that changes it,
+/// also when an assertion returns early.
+struct RestoreThreads {
+  int threads = omp_get_max_threads();
+  ~RestoreThreads() { omp_set_num_threads(threads); }
+};
+
 template <class D>
 class Conservation : public ::testing::Test {};
 TYPED_TEST_SUITE(Conservation, Dims, DimNames);
@@ -117,7 +124,7 @@ TYPED_TEST(Conservation, SameInputGivesBitwiseIdenticalTrajectories) {
 TYPED_TEST(Conservation, RestartOfASortedRunContinuesBitwiseOnTwoThreads) {
   constexpr int Dim = TypeParam::value;
   const int per_side = Dim == 2 ? 48 : 13;  // enough particles for two threads
-  const int saved_threads = omp_get_max_threads();
+  const RestoreThreads restore;
   omp_set_num_threads(2);
   Simulation<Dim> a = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 6, 50);
   a.run(120);  // sorted at steps 0, 50 and 100
@@ -129,7 +136,6 @@ TYPED_TEST(Conservation, RestartOfASortedRunContinuesBitwiseOnTwoThreads) {
   load_simulation(in, b);
   a.run(200);  // sorted again at 150, 200, 250, 300
   b.run(200);
-  omp_set_num_threads(saved_threads);
   const auto& pa = a.particles();
   const auto& pb = b.particles();
   ASSERT_EQ(pa.size(), pb.size());
@@ -204,10 +210,7 @@ TYPED_TEST(Conservation, RunIsBitwiseStepByStepOnOneAndTwoThreads) {
   // step(), with walls, a fixed base, sorting and pairs across the threads'
   // ranges.
   constexpr int Dim = TypeParam::value;
-  struct Restore {  // the thread setting, also when an assertion returns early
-    int threads = omp_get_max_threads();
-    ~Restore() { omp_set_num_threads(threads); }
-  } restore;
+  const RestoreThreads restore;
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);
     Simulation<Dim> a = dense_chute_layer<Dim>();
@@ -244,10 +247,7 @@ TYPED_TEST(Conservation, NeighbourPrefetchChangesNothing) {
   // working set exceeds SimulationConfig::prefetch_from_bytes (test boxes
   // never do by default): forced on, the trajectory is bitwise the same.
   constexpr int Dim = TypeParam::value;
-  struct Restore {
-    int threads = omp_get_max_threads();
-    ~Restore() { omp_set_num_threads(threads); }
-  } restore;
+  const RestoreThreads restore;
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);
     Simulation<Dim> off = dense_chute_layer<Dim>();
@@ -331,10 +331,7 @@ TYPED_TEST(Conservation, WallOverlapBlowUpNamesTheDeepestParticle) {
   // Among many particles touching a wall (two threads' ranges), the one
   // pushed deepest is named, with the wall.
   constexpr int Dim = TypeParam::value;
-  struct Restore {
-    int threads = omp_get_max_threads();
-    ~Restore() { omp_set_num_threads(threads); }
-  } restore;
+  const RestoreThreads restore;
   omp_set_num_threads(2);
   Simulation<Dim> sim = dense_chute_layer<Dim>();
   auto& p = sim.particles();
@@ -359,14 +356,13 @@ TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
   constexpr int Dim = TypeParam::value;
   // Enough particles for two threads (threads_for: one per 1024).
   const int per_side = Dim == 2 ? 48 : 13;
-  const int saved = omp_get_max_threads();
+  const RestoreThreads restore;
   omp_set_num_threads(1);
   Simulation<Dim> one = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 4);
   one.run(300);
   omp_set_num_threads(2);
   Simulation<Dim> two = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 4);
   two.run(300);
-  omp_set_num_threads(saved);
   double worst = 0.0;
   for (std::size_t i = 0; i < one.particles().size(); ++i)
     worst = std::max(worst, (one.particles().v[i] - two.particles().v[i]).norm());
