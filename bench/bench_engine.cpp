@@ -180,7 +180,7 @@ double median(std::vector<double> v) {
 
 /// Times the state `make()` returns (every run starts from the same state)
 /// for every thread count, `o.repeat` rounds; with a `reference`
-/// (chute3d-large), the reference is timed before each run.
+/// (chute3d-large), the reference is timed before and after each run.
 template <int Dim, class Make>
 void time_steps(const Make& make, const std::string& name, const Options& o,
                 const Simulation<Dim>* reference = nullptr) {
@@ -269,7 +269,7 @@ Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o
   return sim;
 }
 
-/// The settled sample tiled `kx` times in x and `kz` times in z.
+/// The developed sample tiled `kx` times in x and `kz` times in z.
 Simulation<3> tiled(const Simulation<3>& small, int kx, int kz) {
   using Vec = Eigen::Vector3d;
   Vec length = small.box().length;
