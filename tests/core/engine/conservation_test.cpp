@@ -35,6 +35,24 @@ struct RestoreThreads {
   ~RestoreThreads() { omp_set_num_threads(threads); }
 };
 
+/// Where two particle states first differ, bitwise (id, position,
+/// velocity, force, spin), or "" when they are the same.
+template <int Dim>
+std::string first_difference(const Particles<Dim>& a, const Particles<Dim>& b) {
+  if (a.size() != b.size())
+    return "particle counts " + std::to_string(a.size()) + " and " + std::to_string(b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const char* what = a.id[i] != b.id[i]  ? "id"
+                       : a.x[i] != b.x[i]  ? "position"
+                       : a.v[i] != b.v[i]  ? "velocity"
+                       : a.f[i] != b.f[i]  ? "force"
+                       : DimTraits<Dim>::squared_norm(a.w[i] - b.w[i]) != 0.0 ? "spin"
+                                                                               : nullptr;
+    if (what) return std::string(what) + " of particle " + std::to_string(i);
+  }
+  return "";
+}
+
 template <class D>
 class Conservation : public ::testing::Test {};
 TYPED_TEST_SUITE(Conservation, Dims, DimNames);
@@ -137,16 +155,9 @@ TYPED_TEST(Conservation, RestartOfASortedRunContinuesBitwiseOnTwoThreads) {
   a.run(200);  // sorted again at 150, 200, 250, 300
   b.run(200);
   const auto& pa = a.particles();
-  const auto& pb = b.particles();
-  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_EQ(first_difference(pa, b.particles()), "");
   bool sorted = false;
-  for (std::size_t i = 0; i < pa.size(); ++i) {
-    sorted = sorted || pa.id[i] != i;
-    ASSERT_EQ(pa.id[i], pb.id[i]) << "particle " << i;
-    ASSERT_EQ(pa.x[i], pb.x[i]) << "particle " << i;
-    ASSERT_EQ(pa.v[i], pb.v[i]) << "particle " << i;
-    ASSERT_EQ(DimTraits<Dim>::squared_norm(pa.w[i] - pb.w[i]), 0.0) << "particle " << i;
-  }
+  for (std::size_t i = 0; i < pa.size(); ++i) sorted = sorted || pa.id[i] != i;
   EXPECT_TRUE(sorted);
   EXPECT_GT(a.contact_stats().n_contacts, 20u);
 }
@@ -221,16 +232,9 @@ TYPED_TEST(Conservation, RunIsBitwiseStepByStepOnOneAndTwoThreads) {
     a.run(1);
     b.step();
     const auto& pa = a.particles();
-    const auto& pb = b.particles();
+    EXPECT_EQ(first_difference(pa, b.particles()), "") << threads << " threads";
     bool moved = false;
-    for (std::size_t i = 0; i < pa.size(); ++i) {
-      moved = moved || pa.id[i] != i;
-      ASSERT_EQ(pa.id[i], pb.id[i]) << "particle " << i << ", " << threads << " threads";
-      ASSERT_EQ(pa.x[i], pb.x[i]) << "particle " << i << ", " << threads << " threads";
-      ASSERT_EQ(pa.v[i], pb.v[i]) << "particle " << i << ", " << threads << " threads";
-      ASSERT_EQ(pa.f[i], pb.f[i]) << "particle " << i << ", " << threads << " threads";
-      ASSERT_EQ(DimTraits<Dim>::squared_norm(pa.w[i] - pb.w[i]), 0.0) << "particle " << i;
-    }
+    for (std::size_t i = 0; i < pa.size(); ++i) moved = moved || pa.id[i] != i;
     EXPECT_TRUE(moved);  // sorted on the way
     EXPECT_EQ(a.n_steps(), 151);
     EXPECT_GT(a.contact_stats().n_contacts, pa.size());  // dense: walls and pairs
@@ -255,15 +259,8 @@ TYPED_TEST(Conservation, NeighbourPrefetchChangesNothing) {
     ASSERT_LT(off.particles().memory_bytes(), default_prefetch_from_bytes);
     off.run(120);
     on.run(120);
-    const auto& a = off.particles();
-    const auto& b = on.particles();
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      ASSERT_EQ(a.id[i], b.id[i]) << "particle " << i << ", " << threads << " threads";
-      ASSERT_EQ(a.x[i], b.x[i]) << "particle " << i << ", " << threads << " threads";
-      ASSERT_EQ(a.v[i], b.v[i]) << "particle " << i << ", " << threads << " threads";
-      ASSERT_EQ(DimTraits<Dim>::squared_norm(a.w[i] - b.w[i]), 0.0) << "particle " << i;
-    }
-    EXPECT_GT(on.contact_stats().n_contacts, a.size());
+    EXPECT_EQ(first_difference(off.particles(), on.particles()), "") << threads << " threads";
+    EXPECT_GT(on.contact_stats().n_contacts, off.particles().size());
   }
 }
 
