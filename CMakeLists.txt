@@ -22,7 +22,9 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(OpenMP REQUIRED)
 # VTK's XML writers and readers: ParaView output of bases (core/io only).
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy)
+# zlib: gzip-compressed particle files (LAMMPS dumps .gz).
+find_package(ZLIB REQUIRED)
 
 set(DEM_WARNINGS -Wall -Wextra -Wpedantic)
 # Data files (slip thresholds, example bases) are looked up here unless the
@@ -64,6 +66,15 @@ add_library(dem_core STATIC
   core/bases/poured.cpp
   core/bases/generate.cpp
   core/bases/design.cpp
+  core/io/particle_files/text_file.cpp
+  core/io/particle_files/column_layout.cpp
+  core/io/particle_files/column_text.cpp
+  core/io/particle_files/lammps_dump.cpp
+  core/io/particle_files/lammps_data.cpp
+  core/io/particle_files/mercury_data.cpp
+  core/io/particle_files/vtk_particles.cpp
+  core/io/particle_files/particle_format.cpp
+  core/io/base_file.cpp
   core/io/base_csv.cpp
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp
@@ -85,13 +96,14 @@ add_library(dem_core STATIC
 )
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_core PUBLIC Eigen3::Eigen dem_dim2 dem_dim3 OpenMP::OpenMP_CXX
-                               PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+                               PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ZLIB::ZLIB)
 target_compile_definitions(dem_core PRIVATE DEM_DATA_DIR="${DEM_DATA_DIR}")
 target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
 
 # --- Applications: one core, instantiated twice --------------------------------
 add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp
-                     apps/cli_base.cpp apps/cli_chute.cpp apps/cli_sweep.cpp apps/resolve_base.cpp)
+                     apps/cli_base.cpp apps/cli_chute.cpp apps/cli_sweep.cpp apps/resolve_base.cpp
+                     apps/base_file_options.cpp)
 target_link_libraries(dem_apps PUBLIC dem_core PRIVATE Boost::program_options)
 target_compile_options(dem_apps PRIVATE ${DEM_WARNINGS})
 foreach(dim 2 3)

@@ -15,6 +15,8 @@
 #include "core/bases/generate.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/base_csv.hpp"
+#include "core/io/base_file.hpp"
+#include "core/io/particle_files/lammps_data.hpp"
 #include "core/io/base_report.hpp"
 #include "core/io/base_vtk.hpp"
 
@@ -53,7 +55,11 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   add("target-ra", po::value(&target),
       "design mode: a wanted R_a, or 'optimal' (the roughest base at this Phi); replaces --type");
   add("threads", po::value(&threads), "OpenMP threads (poured; default OMP_NUM_THREADS)");
-  add("out", po::value(&out_csv), "write the base to FILE.csv (x,y[,z],d,layer; '# box', '# wall')");
+  add("out", po::value(&out_csv),
+      "write the base to FILE: .csv (this project's CSV), .data (LAMMPS data file, atom_style sphere, "
+      "type 1, for read_data) or .vtp (VTK, as --vtk)");
+  add("format", po::value<std::string>()->default_value("auto"),
+      "format of --out: csv|lammps-data|vtk (auto: from the file name)");
   add("vtk", po::value(&out_vtk),
       Dim == 3 ? "write the particles to FILE.vtp and the voids to FILE_voids.vtp (ParaView)"
                : "write the particles to FILE.vtp (ParaView)");
@@ -69,7 +75,10 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
                                                             : "line|staggered|arcs|optimal|poured|flat") +
                      ") or --target-ra");
   read_generator_options(vm, r);
-  if (vm.count("out")) ends_with_or_fail(out_csv, ".csv", "out");
+  const ParticleFormat out_format =
+      vm.count("out") ? output_format(out_csv, parse_particle_format(vm["format"].as<std::string>()), "--out")
+                      : ParticleFormat::automatic;
+  if (!vm.count("out") && !vm["format"].defaulted()) throw InputError("--format needs --out (the file it is the format of)");
   if (vm.count("vtk")) ends_with_or_fail(out_vtk, ".vtp", "vtk");
   if (vm.count("threads")) {
     if (threads < 1) throw InputError("--threads must be at least 1");
@@ -106,15 +115,19 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
     r.type = parse_base_type<Dim>(type);
     g = generate_base<Dim>(r);
   }
-  report = measure_base(g, thresholds, vm.count("vtk") > 0);
+  const bool out_vtk_too = out_format == ParticleFormat::vtk;
+  report = measure_base(g, thresholds, vm.count("vtk") > 0 || out_vtk_too);
   for (const auto& w : report.warnings) std::cerr << program << " base: warning: " << w << "\n";
-  if (vm.count("out")) write_base_csv(g.base, out_csv);
-  if (vm.count("vtk")) {
-    write_base_vtp(g.base, report, out_vtk);
+  auto write_vtk = [&](const std::string& path) {
+    write_base_vtp(g.base, report, path);
     if constexpr (Dim == 3)
       if (!g.base.particles.empty())
-        write_voids_vtp(g.base, report, out_vtk.substr(0, out_vtk.size() - 4) + "_voids.vtp");
-  }
+        write_voids_vtp(g.base, report, path.substr(0, path.size() - 4) + "_voids.vtp");
+  };
+  if (out_format == ParticleFormat::csv) write_base_csv(g.base, out_csv);
+  if (out_format == ParticleFormat::lammps_data) write_lammps_data(g.base, out_csv);
+  if (out_format == ParticleFormat::vtk) write_vtk(out_csv);
+  if (vm.count("vtk")) write_vtk(out_vtk);
   if (vm.count("json")) std::cout << base_json(g, report, design_json) << "\n";
   else write_base_text(std::cout, g, report);
   return 0;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "apps/base_file_options.hpp"
 #include "apps/cli_parse.hpp"
 #include "apps/resolve_base.hpp"
 #include "apps/run.hpp"
@@ -66,6 +67,7 @@ template <int Dim>
 void print_config(std::ostream& out, const po::variables_map& vm, const ChuteConfig& c) {
   out << "# dem" << Dim << "d chute: effective configuration (usable as --config FILE)\n";
   if (vm.count("base")) out << "base = " << vm["base"].as<std::string>() << "\n";
+  print_base_file_options(out, vm);
   if (vm.count("length")) out << "length = " << vm["length"].as<double>() << "\n";
   if (vm.count("width")) out << "width = " << vm["width"].as<double>() << "\n";
   out.precision(12);
@@ -215,7 +217,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   // The base, its d, then d_p (from --phi) and the box in d_p.
   // A generated base (--base-type) is made for d_p and Phi, in the box of
   // --length/--width; a file or the example gives d, and d_p = Phi d.
-  Base<Dim> base = resolve_base<Dim>(vm, c.dp, vm.count("phi") ? phi : 0.0);
+  Base<Dim> base = resolve_base<Dim>(vm, warnings, c.dp, vm.count("phi") ? phi : 0.0);
   const bool generated = vm.count("base-type") > 0;
   std::vector<std::string> repeated;  // check_base below reports them once
   double d = base.particles.empty() ? c.dp / (vm.count("phi") ? phi : 1.0)

@@ -20,11 +20,12 @@ inline constexpr int exact_options_style =
  *  run<Dim> reports as bad input. */
 inline bool parse_options(const boost::program_options::options_description& opts,
                           const std::vector<std::string>& args,
-                          boost::program_options::variables_map& vm) {
+                          boost::program_options::variables_map& vm,
+                          const std::string& help_epilogue = "") {
   namespace po = boost::program_options;
   po::store(po::command_line_parser(args).options(opts).style(exact_options_style).run(), vm);
   if (vm.count("help")) {
-    std::cout << opts << "\n";
+    std::cout << opts << "\n" << help_epilogue;
     return false;
   }
   po::notify(vm);

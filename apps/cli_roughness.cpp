@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "apps/cli_parse.hpp"
@@ -12,7 +13,8 @@
 #include "core/bases/base_checks.hpp"
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
-#include "core/io/base_csv.hpp"
+#include "apps/base_file_options.hpp"
+#include "core/io/base_file.hpp"
 #include "core/io/base_vtk.hpp"
 #include "core/io/roughness_report.hpp"
 
@@ -30,13 +32,12 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   auto add = opts.add_options();
   add("help,h", "this help");
   add("input", po::value(&input),
-      Dim == 2 ? "base file, CSV with header x,y,d[,layer] (default: the built-in example)"
-               : "base file, CSV with header x,y,z,d[,layer] (default: the built-in example)");
+      "base file in any format below (default: the built-in example)");
   add("phi", po::value(&phi), "size ratio Phi = d_p/d of flow to base particles");
   add("dp", po::value(&dp), "flow-particle diameter d_p in m (instead of --phi)");
-  add("box-x", po::value(&box_x), "periodic length L along x, m (else from '# box' in the file)");
+  add("box-x", po::value(&box_x), "periodic length L along x (stream-wise), m (else the file's box)");
   if constexpr (Dim == 3)
-    add("box-z", po::value(&box_z), "periodic width W along z, m (else from '# box' in the file)");
+    add("box-z", po::value(&box_z), "periodic width W along z (span-wise), m (else the file's box)");
   add("convention", po::value(&convention)->default_value(convention),
       "geometric|printed: reading of the 3D most stable void (README)");
   if constexpr (Dim == 2) {
@@ -60,17 +61,28 @@ int roughness_command(const std::string& program, const std::vector<std::string>
       Dim == 3 ? "write the particles to FILE.vtp and the voids to FILE_voids.vtp (ParaView)"
                : "write the particles to FILE.vtp (ParaView)");
 
+  po::options_description reading("reading the base file");
+  add_base_file_options(reading);
+  opts.add(reading);
+
   po::variables_map vm;
-  if (!parse_options(opts, args, vm)) return 0;
+  if (!parse_options(opts, args, vm, base_file_help())) return 0;
 
   std::vector<std::string> warnings;
   Base<Dim> base;
   bool has_box = false;
+  std::optional<BaseSource> source;
+  const BaseReadOptions reading_options = base_read_options(vm);
   if (vm.count("input")) {
-    BaseFile<Dim> file = read_base_csv<Dim>(input);
+    BaseFile<Dim> file = read_base_file<Dim>(input, reading_options);
     base = std::move(file.base);
     has_box = file.has_box;
+    source = std::move(file.source);
+    warnings = source->warnings;
   } else {
+    for (const auto& [name, value] : vm)
+      if (!value.defaulted() && reading.find_nothrow(name, false))
+        throw InputError("--" + name + " needs --input (it says how a base file is read)");
     base = example_base<Dim>();
     has_box = true;
   }
@@ -137,8 +149,9 @@ int roughness_command(const std::string& program, const std::vector<std::string>
     write_base_vtp(base, report, path);
     if constexpr (Dim == 3) write_voids_vtp(base, report, path.substr(0, path.size() - 4) + "_voids.vtp");
   }
-  if (vm.count("json")) std::cout << roughness_json(report) << "\n";
-  else write_roughness_text(std::cout, report);
+  const BaseSource* src = source ? &*source : nullptr;
+  if (vm.count("json")) std::cout << roughness_json(report, src) << "\n";
+  else write_roughness_text(std::cout, report, src);
   return 0;
 }
 

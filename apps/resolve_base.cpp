@@ -6,7 +6,8 @@
 
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
-#include "core/io/base_csv.hpp"
+#include "apps/base_file_options.hpp"
+#include "core/io/base_file.hpp"
 #include "core/roughness/slip_class.hpp"
 
 namespace po = boost::program_options;
@@ -67,8 +68,7 @@ template <int Dim>
 void add_base_options(po::options_description& opts) {
   auto add = opts.add_options();
   add("base", po::value<std::string>(),
-      Dim == 2 ? "base file, CSV x,y,d[,layer] with '# box L' (default: the built-in example)"
-               : "base file, CSV x,y,z,d[,layer] with '# box L W' (default: the built-in example)");
+      "base file, in any format of 'roughness --help' (default: the built-in example)");
   add("base-type", po::value<std::string>(),
       Dim == 2 ? "generate the base: line|staggered|arcs|optimal|poured|flat (options as 'dem2d base')"
                : "generate the base: poured|layer|two-layer|hex|optimal|flat (options as 'dem3d base')");
@@ -77,10 +77,11 @@ void add_base_options(po::options_description& opts) {
   if constexpr (Dim == 3)
     add("width", po::value<double>(), "chute box width W along z, in d_p (default: the base's box)");
   add_generator_options<Dim>(opts);
+  add_base_file_options(opts);
 }
 
 template <int Dim>
-Base<Dim> resolve_base(const po::variables_map& vm, double dp, double phi) {
+Base<Dim> resolve_base(const po::variables_map& vm, std::vector<std::string>& warnings, double dp, double phi) {
   if (vm.count("base") && vm.count("base-type")) throw InputError("give --base or --base-type, not both");
   if (vm.count("base-type")) {
     BaseRequest r;
@@ -94,8 +95,14 @@ Base<Dim> resolve_base(const po::variables_map& vm, double dp, double phi) {
     return generate_base<Dim>(r).base;
   }
   if (!vm.count("base")) return example_base<Dim>();
-  BaseFile<Dim> file = read_base_csv<Dim>(vm["base"].as<std::string>());
+  BaseFile<Dim> file = read_base_file<Dim>(vm["base"].as<std::string>(), base_read_options(vm));
   if (!file.has_box) file.base.box.length.setZero();
+  const BaseSource& s = file.source;
+  if (!s.vertical_reason.empty() && s.format != "csv")
+    warnings.push_back(s.path + ": read as " + s.format + (s.frame.empty() ? "" : ", " + s.frame) + ", " +
+                       std::to_string(s.n_taken) + " of " + std::to_string(s.n_in_file) + " particles (" +
+                       s.selection + "), up = file " + s.vertical + " (" + s.vertical_reason + ")");
+  warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
   return file.base;
 }
 
@@ -150,8 +157,8 @@ template void add_base_options<2>(po::options_description&);
 template void add_base_options<3>(po::options_description&);
 template void add_generator_options<2>(po::options_description&);
 template void add_generator_options<3>(po::options_description&);
-template Base<2> resolve_base<2>(const po::variables_map&, double, double);
-template Base<3> resolve_base<3>(const po::variables_map&, double, double);
+template Base<2> resolve_base<2>(const po::variables_map&, std::vector<std::string>&, double, double);
+template Base<3> resolve_base<3>(const po::variables_map&, std::vector<std::string>&, double, double);
 template void fit_base_to_box<2>(Base<2>&, const po::variables_map&, double, std::vector<std::string>&);
 template void fit_base_to_box<3>(Base<3>&, const po::variables_map&, double, std::vector<std::string>&);
 

@@ -13,8 +13,9 @@
 
 namespace dem::apps {
 
-/** @brief Declares the base options (`--base`, `--base-type` with the
- *  generator options, `--base-seed`, `--length`, `--width`). */
+/** @brief Declares the base options (`--base` with the reading options of
+ *  apps/base_file_options.hpp, `--base-type` with the generator options,
+ *  `--base-seed`, `--length`, `--width`). */
 template <int Dim>
 void add_base_options(boost::program_options::options_description& opts);
 
@@ -33,8 +34,9 @@ void add_generator_options(boost::program_options::options_description& opts);
  *  seed are the caller's). @throws InputError for a bad orientation. */
 void read_generator_options(const boost::program_options::variables_map& vm, BaseRequest& r);
 
-/** @brief The base of a run, as its options name it: `--base FILE` (CSV,
- *  core/io/base_csv.hpp), `--base-type T` (generated, core/bases/generate.hpp,
+/** @brief The base of a run, as its options name it: `--base FILE` (any
+ *  format of core/io/base_file.hpp, read with the reading options; how it
+ *  was read and its warnings are appended to `warnings`), `--base-type T` (generated, core/bases/generate.hpp,
  *  with `d = d_p / Phi` and the box `--length x --width` d_p, default
  *  30 x 10), or, without either, the built-in example
  *  (example_base<Dim>()). A file without a `# box` line gives a box of
@@ -42,8 +44,8 @@ void read_generator_options(const boost::program_options::variables_map& vm, Bas
  *  @param[in] dp flow-particle diameter, m; @param[in] phi Phi (0: 1)
  *  @throws InputError, IoError naming the file. */
 template <int Dim>
-Base<Dim> resolve_base(const boost::program_options::variables_map& vm, double dp = 0.005,
-                       double phi = 0.0);
+Base<Dim> resolve_base(const boost::program_options::variables_map& vm, std::vector<std::string>& warnings,
+                       double dp = 0.005, double phi = 0.0);
 
 /** @brief Fits the base to the chute box. The chute box is the base's box,
  *  unless `--length L` (`--width W` in 3D), in flow-particle diameters
@@ -58,8 +60,10 @@ extern template void add_base_options<2>(boost::program_options::options_descrip
 extern template void add_base_options<3>(boost::program_options::options_description&);
 extern template void add_generator_options<2>(boost::program_options::options_description&);
 extern template void add_generator_options<3>(boost::program_options::options_description&);
-extern template Base<2> resolve_base<2>(const boost::program_options::variables_map&, double, double);
-extern template Base<3> resolve_base<3>(const boost::program_options::variables_map&, double, double);
+extern template Base<2> resolve_base<2>(const boost::program_options::variables_map&,
+                                        std::vector<std::string>&, double, double);
+extern template Base<3> resolve_base<3>(const boost::program_options::variables_map&,
+                                        std::vector<std::string>&, double, double);
 extern template void fit_base_to_box<2>(Base<2>&, const boost::program_options::variables_map&,
                                         double, std::vector<std::string>&);
 extern template void fit_base_to_box<3>(Base<3>&, const boost::program_options::variables_map&,

@@ -3,6 +3,7 @@
  * @brief Base<Dim>: the fixed particles of a bumpy base and its periodic box.
  */
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -44,6 +45,9 @@ struct Base {
   /// this base (base report, chute summary, restart) is computed with it
   /// unless the user names another (`roughness --critical`).
   std::optional<CriticalModel> critical;
+  /// Lateral axes (x, z) along which the file the base came from is not
+  /// periodic: R_a leaves out the voids that span the box's edge there.
+  std::array<bool, DimTraits<Dim>::n_lateral> bounded{};
 
   /** @brief The flat plane's height: the given one, else the bottom of the
    *  lowest particle (a poured base rests on it); 0 for an empty base. */

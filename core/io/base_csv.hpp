@@ -13,17 +13,12 @@
 #include <string>
 
 #include "core/bases/base.hpp"
+#include "core/io/base_file.hpp"
 
 namespace dem {
 
-/** @brief A base read from a file, with whether the file gave the box. */
-template <int Dim>
-struct BaseFile {
-  Base<Dim> base;
-  bool has_box = false;
-};
-
-/** @brief Reads a base file.
+/** @brief Reads a base file of this project's CSV (read_base_file with
+ *  the format `csv`).
  *  @throws IoError when the file cannot be read; InputError naming the file,
  *  line and problem for a missing or extra column, a non-number, NaN or
  *  infinity, a non-positive diameter, a non-integer layer label, a bad box

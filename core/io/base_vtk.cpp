@@ -3,6 +3,8 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkStringArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -73,6 +75,29 @@ void write_base_vtp(const Base<Dim>& base, const RoughnessReport<Dim>& report,
   data->GetPointData()->AddArray(layer);
   data->GetPointData()->AddArray(fixed);
   data->GetPointData()->AddArray(ra);
+  // What read_vtk_particles takes back (core/io/particle_files/): the box,
+  // the flat plane and the critical model, so that a base read from its
+  // .vtp is the base written.
+  vtkNew<vtkDoubleArray> box;
+  box->SetName("periodic_box");
+  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) box->InsertNextValue(base.box.length[k]);
+  data->GetFieldData()->AddArray(box);
+  if (base.wall) {
+    vtkNew<vtkDoubleArray> wall;
+    wall->SetName("wall");
+    wall->InsertNextValue(*base.wall);
+    data->GetFieldData()->AddArray(wall);
+  }
+  if (base.critical) {
+    vtkNew<vtkStringArray> model;
+    model->SetName("critical_model");
+    model->InsertNextValue(to_string(base.critical->kind));
+    vtkNew<vtkDoubleArray> delta;
+    delta->SetName("critical_delta");
+    delta->InsertNextValue(base.critical->delta);
+    data->GetFieldData()->AddArray(model);
+    data->GetFieldData()->AddArray(delta);
+  }
   write_polydata(data, path);
 }
 

@@ -36,10 +36,41 @@ nlohmann::json layer_json(const LayerRoughness& l) {
   return j;
 }
 
+nlohmann::json source_json(const BaseSource& s) {
+  nlohmann::json j;
+  j["path"] = s.path;
+  j["format"] = s.format;
+  j["frame"] = s.frame.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.frame);
+  j["particles_in_file"] = s.n_in_file;
+  j["particles_taken"] = s.n_taken;
+  j["particles_left_out"] = s.n_in_file - s.n_taken;
+  j["selection"] = s.selection;
+  j["vertical"] = s.vertical;
+  j["vertical_reason"] = s.vertical_reason;
+  j["streamwise"] = s.streamwise;
+  j["spanwise"] = s.spanwise.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.spanwise);
+  j["metres_per_unit"] = s.scale;
+  j["periodic"] = s.periodic;
+  j["notes"] = s.notes;
+  return j;
+}
+
+void write_source_text(std::ostream& out, const BaseSource& s) {
+  out << "  read        " << s.format << (s.frame.empty() ? "" : ", " + s.frame) << "; " << s.n_taken << " of "
+      << s.n_in_file << " particles (" << s.selection << ")";
+  if (s.scale != 1.0) out << ", " << s.scale << " m per unit";
+  out << "\n  axes        up = file " << s.vertical << " (" << s.vertical_reason << "), stream-wise = file "
+      << s.streamwise;
+  if (!s.spanwise.empty()) out << ", span-wise = file " << s.spanwise;
+  out << "\n";
+  for (const auto& p : s.periodic) out << "  box         " << p << "\n";
+  for (const auto& n : s.notes) out << "  note        " << n << "\n";
+}
+
 }  // namespace
 
 template <int Dim>
-std::string roughness_json(const RoughnessReport<Dim>& r) {
+std::string roughness_json(const RoughnessReport<Dim>& r, const BaseSource* source) {
   nlohmann::json j;
   j["dim"] = Dim;
   j["convention"] = to_string(r.options.convention);
@@ -50,6 +81,7 @@ std::string roughness_json(const RoughnessReport<Dim>& r) {
   std::vector<double> box(r.box.length.data(), r.box.length.data() + Dim - 1);
   j["box"] = box;
   j["particles"] = r.n_particles;
+  j["source"] = source ? source_json(*source) : nlohmann::json(nullptr);
   j["critical"] = {{"model", to_string(r.options.critical.kind)},
                    {"delta", r.options.critical.delta}};
   j["substrate"] = to_string(r.options.substrate);
@@ -71,11 +103,12 @@ std::string roughness_json(const RoughnessReport<Dim>& r) {
 }
 
 template <int Dim>
-void write_roughness_text(std::ostream& out, const RoughnessReport<Dim>& r) {
+void write_roughness_text(std::ostream& out, const RoughnessReport<Dim>& r, const BaseSource* source) {
   const auto& o = r.options;
   out << std::setprecision(4);
   out << "Base roughness (" << Dim << "D, convention " << to_string(o.convention) << ")\n";
   out << "  base        " << r.origin << "\n";
+  if (source) write_source_text(out, *source);
   out << "  particles   " << r.n_particles << ", d = " << r.d << " m, box";
   for (int k = 0; k < Dim - 1; ++k) out << (k ? " x " : " ") << r.box.length[k];
   out << " m\n";
@@ -147,10 +180,10 @@ void write_bounds(std::ostream& out, double phi_min, double phi_max, double phi_
   }
 }
 
-template std::string roughness_json<2>(const RoughnessReport<2>&);
-template std::string roughness_json<3>(const RoughnessReport<3>&);
-template void write_roughness_text<2>(std::ostream&, const RoughnessReport<2>&);
-template void write_roughness_text<3>(std::ostream&, const RoughnessReport<3>&);
+template std::string roughness_json<2>(const RoughnessReport<2>&, const BaseSource*);
+template std::string roughness_json<3>(const RoughnessReport<3>&, const BaseSource*);
+template void write_roughness_text<2>(std::ostream&, const RoughnessReport<2>&, const BaseSource*);
+template void write_roughness_text<3>(std::ostream&, const RoughnessReport<3>&, const BaseSource*);
 template void write_bounds<2>(std::ostream&, double, double, double, Convention, bool);
 template void write_bounds<3>(std::ostream&, double, double, double, Convention, bool);
 

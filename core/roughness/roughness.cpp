@@ -25,6 +25,37 @@ CriticalModel layer_model(const CriticalModel& model, int j, Substrate substrate
   return model;
 }
 
+/// Removes the voids that span the box's edge along a bounded (not
+/// periodic) lateral axis: two of their particles lie more than half the
+/// box apart there, so the void joins them through the periodic image.
+/// Returns how many were removed.
+template <int Dim>
+std::size_t drop_edge_voids(VoidSet<Dim>& voids, const std::vector<typename DimTraits<Dim>::Lateral>& centres,
+                            const Base<Dim>& base) {
+  bool any = false;
+  for (bool b : base.bounded) any |= b;
+  if (!any) return 0;
+  std::size_t kept = 0;
+  for (std::size_t v = 0; v < voids.n_voids(); ++v) {
+    bool edge = false;
+    for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
+      if (!base.bounded[k]) continue;
+      for (int a = 0; a < Dim; ++a)
+        for (int b = a + 1; b < Dim; ++b)
+          edge |= std::abs(centres[voids.vertices[v][a]][k] - centres[voids.vertices[v][b]][k]) >
+                  0.5 * base.box.length[k];
+    }
+    if (edge) continue;
+    voids.size[kept] = voids.size[v];
+    voids.vertices[kept] = voids.vertices[v];
+    ++kept;
+  }
+  const std::size_t dropped = voids.n_voids() - kept;
+  voids.size.resize(kept);
+  voids.vertices.resize(kept);
+  return dropped;
+}
+
 template <int Dim>
 void validate(const RoughnessOptions& o) {
   if (!(o.phi > 0.0) || !std::isfinite(o.phi))
@@ -62,6 +93,7 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
   const double open_void = most_stable_void<Dim>(options.phi, d, Convention::geometric) * (1.0 - 1e-9);
   std::vector<LayerMean> ra_means, rp_means;
   std::vector<LayerRoughness> stats;
+  std::size_t n_edge_voids = 0;
   for (int j = 0; j < n_layers; ++j) {
     const CriticalModel model = layer_model(options.critical, j, options.substrate);
     const VoidScale<Dim> scale(options.phi, d, options.convention, model);
@@ -82,7 +114,11 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
       throw InputError(base.origin + ": layer " + std::to_string(j + 2) + " (paper numbering) at y = " +
                        std::to_string(height / members[j].size()) + " m: " + e.what());
     }
+    n_edge_voids += drop_edge_voids<Dim>(voids, centres, base);
     const std::size_t nv = voids.n_voids();
+    if (nv == 0)
+      throw InputError(base.origin + ": layer " + std::to_string(j + 2) +
+                       " (paper numbering) has no void inside the bounded box");
     std::vector<double> r(nv), w(nv);
     double sum_r = 0.0, sum_r2 = 0.0, sum_w = 0.0, sum_rai = 0.0;
     double r_min = std::numeric_limits<double>::infinity(), r_max = 0.0;
@@ -144,6 +180,9 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
     stats[j].rp_folded = rp_after[j];
     report.layers.push_back(stats[j]);
   }
+  if (n_edge_voids > 0)
+    report.warnings.push_back(std::to_string(n_edge_voids) +
+                              " void(s) spanning the edge of the box along a non-periodic axis were left out");
   if (!stats.empty() && stats.back().open_fraction > 0.0) {
     const LayerRoughness& top = stats.back();
     std::ostringstream msg;

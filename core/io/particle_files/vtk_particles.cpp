@@ -1,0 +1,153 @@
+#include "core/io/particle_files/vtk_particles.hpp"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkDataSet.h>
+#include <vtkDataSetReader.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPointSet.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <cmath>
+
+#include "core/common/errors.hpp"
+#include "core/io/particle_files/text_file.hpp"
+
+namespace dem {
+
+namespace {
+
+/// Collects VTK's error messages instead of letting it print them.
+struct VtkErrors {
+  std::string message;
+  static void on_error(vtkObject*, unsigned long, void* self, void* call_data) {
+    auto* me = static_cast<VtkErrors*>(self);
+    if (me->message.empty() && call_data) me->message = static_cast<const char*>(call_data);
+  }
+};
+
+template <class Reader>
+vtkSmartPointer<vtkDataSet> read_with(const std::string& path, VtkErrors& errors) {
+  vtkNew<Reader> reader;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetCallback(&VtkErrors::on_error);
+  cb->SetClientData(&errors);
+  reader->AddObserver(vtkCommand::ErrorEvent, cb);
+  reader->AddObserver(vtkCommand::WarningEvent, cb);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkDataSet> out = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  return out;
+}
+
+vtkDataArray* find_array(vtkPointData* pd, std::initializer_list<const char*> names, int components) {
+  for (const char* n : names)
+    if (vtkDataArray* a = pd->GetArray(n); a && a->GetNumberOfComponents() == components) return a;
+  return nullptr;
+}
+
+}  // namespace
+
+bool looks_like_vtk(std::string_view head) {
+  const std::string_view h = trim(head.substr(0, std::min<std::size_t>(head.size(), 512)));
+  return h.rfind("# vtk DataFile", 0) == 0 || h.rfind("<?xml", 0) == 0 || h.rfind("<VTKFile", 0) == 0;
+}
+
+ParticleTable read_vtk_particles(const std::string& path) {
+  ParticleTable t;
+  t.path = path;
+  t.format = "vtk";
+  VtkErrors errors;
+  vtkSmartPointer<vtkDataSet> data;
+  {
+    // The kind of file from its first bytes (VTK's XML readers are picky
+    // about the type they read).
+    const TextFile head(path);
+    const std::string_view text = head.text();
+    if (text.rfind("# vtk DataFile", 0) == 0 || trim(text.substr(0, 64)).rfind("# vtk DataFile", 0) == 0)
+      data = read_with<vtkDataSetReader>(path, errors);
+    else if (text.find("type=\"PolyData\"") != std::string_view::npos)
+      data = read_with<vtkXMLPolyDataReader>(path, errors);
+    else if (text.find("type=\"UnstructuredGrid\"") != std::string_view::npos)
+      data = read_with<vtkXMLUnstructuredGridReader>(path, errors);
+    else
+      throw InputError(path + ": a VTK file of a kind that holds no particles (expected PolyData or UnstructuredGrid)");
+  }
+  auto* points = vtkPointSet::SafeDownCast(data);
+  if (!errors.message.empty() || !points || !points->GetPoints()) {
+    std::string why = errors.message;
+    if (const auto nl = why.find_last_not_of("\n "); nl != std::string::npos) why.resize(nl + 1);
+    if (const auto colon = why.rfind(": "); colon != std::string::npos && why.size() - colon < 400)
+      why = why.substr(colon + 2);
+    throw InputError(path + ": VTK could not read the file" + (why.empty() ? "" : ": " + why));
+  }
+  const vtkIdType n = points->GetNumberOfPoints();
+  vtkPointData* pd = points->GetPointData();
+  vtkDataArray* radius = find_array(pd, {"radius", "radii", "Radius"}, 1);
+  vtkDataArray* diameter = radius ? nullptr : find_array(pd, {"diameter", "Diameter"}, 1);
+  if (n > 0 && !radius && !diameter) {
+    std::string names;
+    for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+      names += std::string(i ? ", " : "") + (pd->GetArrayName(i) ? pd->GetArrayName(i) : "?");
+    throw InputError(path + ": no point array 'radius', 'radii' or 'diameter' (the file has: " +
+                     (names.empty() ? "no point arrays" : names) + ")");
+  }
+  vtkDataArray* id = find_array(pd, {"id", "ID"}, 1);
+  vtkDataArray* type = find_array(pd, {"type", "Type"}, 1);
+  vtkDataArray* fixed = find_array(pd, {"fixed", "frozen"}, 1);
+  vtkDataArray* velocity = find_array(pd, {"velocity", "v", "vel", "linVelVec"}, 3);
+  vtkFieldData* fd = points->GetFieldData();
+  vtkDataArray* box = fd ? fd->GetArray("periodic_box") : nullptr;
+  t.project_frame = box != nullptr;
+  vtkDataArray* layer = t.project_frame ? find_array(pd, {"layer"}, 1) : nullptr;
+  for (vtkIdType i = 0; i < n; ++i) {
+    double p[3];
+    points->GetPoint(i, p);
+    const double size = radius ? 2.0 * radius->GetTuple1(i) : diameter->GetTuple1(i);
+    for (double c : p)
+      if (!std::isfinite(c))
+        throw InputError(path + ": point " + std::to_string(i) + ": a coordinate is not finite");
+    if (!(size > 0.0) || !std::isfinite(size))
+      throw InputError(path + ": point " + std::to_string(i) + ": the " + (radius ? "radius" : "diameter") +
+                       " " + std::to_string(radius ? size / 2.0 : size) + " must be positive and finite");
+    t.position.push_back({p[0], p[1], p[2]});
+    t.diameter.push_back(size);
+    if (id) t.id.push_back(static_cast<long long>(std::llround(id->GetTuple1(i))));
+    if (type) t.type.push_back(static_cast<int>(std::lround(type->GetTuple1(i))));
+    if (fixed) t.fixed.push_back(fixed->GetTuple1(i) != 0.0 ? 1 : 0);
+    if (velocity) {
+      const double* v = velocity->GetTuple3(i);
+      t.velocity.push_back({v[0], v[1], v[2]});
+    }
+    if (layer) t.label.push_back(static_cast<int>(std::lround(layer->GetTuple1(i))) - 2);
+  }
+  if (!t.label.empty())
+    for (const int l : t.label)
+      if (l < 0) {
+        t.label.clear();  // a base written without its layers
+        break;
+      }
+  if (box) {
+    for (vtkIdType k = 0; k < box->GetNumberOfTuples(); ++k) t.lateral_lengths.push_back(box->GetTuple1(k));
+    if (vtkDataArray* wall = fd->GetArray("wall")) t.wall = wall->GetTuple1(0);
+    auto* model = vtkStringArray::SafeDownCast(fd->GetAbstractArray("critical_model"));
+    vtkDataArray* delta = fd->GetArray("critical_delta");
+    if (model && delta && model->GetNumberOfValues() > 0) {
+      CriticalModel m;
+      m.kind = parse_critical_kind(model->GetValue(0), path + ": field data 'critical_model'");
+      m.delta = delta->GetTuple1(0);
+      t.critical = m;
+    }
+    // 2D bases are written with z = 0.
+    t.n_coords = box->GetNumberOfTuples() == 1 ? 2 : 3;
+  }
+  return t;
+}
+
+}  // namespace dem
