@@ -9,6 +9,7 @@ add_executable(dem_tests
   core/roughness/layers_test.cpp
   core/io/base_csv_test.cpp
   core/io/base_vtk_test.cpp
+  core/io/base_formats_test.cpp
   core/engine/contact_law_test.cpp
   core/engine/conservation_test.cpp
   core/engine/boundaries_test.cpp
@@ -27,7 +28,8 @@ add_executable(dem_tests
 target_include_directories(dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_tests PRIVATE dem_core GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})
 target_compile_options(dem_tests PRIVATE ${DEM_WARNINGS})
-target_compile_definitions(dem_tests PRIVATE DEM_TEST_DATA_DIR="${DEM_DATA_DIR}")
+target_compile_definitions(dem_tests PRIVATE DEM_TEST_DATA_DIR="${DEM_DATA_DIR}"
+                                            DEM_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: the executables on good and bad input (exit codes,

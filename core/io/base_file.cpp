@@ -228,6 +228,7 @@ Frame choose_frame(const ParticleTable& t, const BaseReadOptions& o, int dim, Ba
     if (bounded.size() == 1) {
       f.vertical = {bounded.front(), 1};
       src.vertical_reason = std::string("the file's only non-periodic axis");
+      f.vertical.sign = flat_side_sign(t, s, bounded.front(), src.vertical_reason);
     } else {
       std::vector<int> thin, wide;
       for (int a : axes) {
@@ -411,8 +412,15 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
       src.warnings.push_back(t.path + ": the particles' mean diameter is " + fmt(d) +
                              " m, outside 1 um to 1 m: is the file in other units? (--length-unit mm|um|cm|m or --scale X)");
   }
-  if (t.assumed_columns && out.has_box && base.n_particles() > 1) {
-    const OverlapReport overlap = find_overlaps(base, s.d * scale);
+  if (t.assumed_columns && base.n_particles() > 1) {
+    Base<Dim> probe = base;
+    if (!out.has_box)  // no periodic images: a box wider than the particles
+      for (int k = 0; k < nl; ++k) {
+        const int a = file_axis[k];
+        probe.box.length[k] = (s.hi[a] - s.lo[a] + 2.0 * s.d) * scale;
+        for (auto& p : probe.particles) p.centre[DimTraits<Dim>::lateral_axes[k]] -= (s.lo[a] - origin[k] - s.d) * scale;
+      }
+    const OverlapReport overlap = find_overlaps(probe, s.d * scale);
     if (overlap.max_overlap > 0.3 && overlap.n_pairs * 10 >= base.n_particles())
       throw InputError(t.path + ": with the columns taken as x y z r (no header), " + std::to_string(overlap.n_pairs) +
                        " pairs of particles overlap by up to " + fmt(overlap.max_overlap, 3) +

@@ -410,6 +410,57 @@ done
 expect_input_error "dem2d base --type staggered --delta 2" "--delta|1.866" "$DEM2D" base --type staggered --delta 2
 expect_input_error "dem2d base --type hex (3D only)" "--type|line" "$DEM2D" base --type hex
 
+# --- Base files of other codes (tests/data/bases, made by LAMMPS) -------------
+
+FIX="$(cd "$(dirname "${BASH_SOURCE[0]}")/../data/bases" && pwd)"
+run "$DEM3D" roughness --input "$FIX/dense_z.dump" --phi 1 --json
+json_check "roughness of a LAMMPS dump, z up: 0.577, the axis named" '
+assert abs(j["Ra"] - 1 / math.sqrt(3)) < 1e-9, j["Ra"]
+s = j["source"]
+assert s["format"] == "lammps-dump" and s["vertical"] == "z", s
+assert s["particles_in_file"] == 80 and s["particles_taken"] == 80 and s["particles_left_out"] == 0, s
+assert "non-periodic" in s["vertical_reason"], s'
+run "$DEM3D" roughness --input "$FIX/poured_with_flow_z.dump" --phi 1 --types 1 --json
+json_check "roughness --types 1 of a dump holding base and flow" '
+s = j["source"]
+assert s["particles_in_file"] == 222 and s["particles_taken"] == 78, s
+assert s["selection"] == "types 1", s'
+expect_ok_stdout "roughness of a LIGGGHTS VTK file with --box-x/--box-z" "R_a = 0.83" \
+  "$DEM3D" roughness --input "$FIX/liggghts_poured_z.vtk" --phi 1 --box-x 0.04 --box-z 0.04
+expect_input_error "a VTK file without a box" "no periodic box|--box-x" \
+  "$DEM3D" roughness --input "$FIX/liggghts_poured_z.vtk" --phi 1
+expect_ok_stdout "dem2d roughness of a LAMMPS 2D data file" "R_a = 0.7 " \
+  "$DEM2D" roughness --input "$FIX/line2d.data" --phi 1
+f=$(bad_file zup.csv "# box 0.04 0.0433\nx,y,z,d\n0.0025,0.0,0.0025,0.005\n0.0075,0.0,0.0025,0.005\n0.0125,0.0,0.0025,0.005\n0.0175,0.0,0.0025,0.005\n0.0225,0.0,0.0025,0.005\n0.0275,0.0,0.0025,0.005\n0.0325,0.0,0.0025,0.005\n0.0025,0.02,0.0025,0.005\n0.0075,0.03,0.0025,0.005\n0.0125,0.04,0.0025,0.005\n")
+rm -f "$WORK/zup.vtp"
+expect_input_error "a CSV with z up asks for --vertical z" "zup.csv|--vertical z" \
+  "$DEM3D" roughness --input "$f" --phi 1 --vtk "$WORK/zup.vtp"
+if [ ! -e "$WORK/zup.vtp" ]; then pass "refused base: no .vtp written"; else fail "refused base: no .vtp written" "zup.vtp exists"; fi
+head -c 1500 "$FIX/poured_z.dump.gz" > "$WORK/cut.dump.gz"
+expect_input_error "a gzip dump cut short" "cut.dump.gz|cut short" "$DEM3D" roughness --input "$WORK/cut.dump.gz" --phi 1
+expect_input_error "--types that select nothing" "--types 5|select no particle" \
+  "$DEM3D" roughness --input "$FIX/poured_with_flow_z.dump" --phi 1 --types 5
+expect_input_error "a bad --vertical" "--vertical|-z" "$DEM3D" roughness --input "$FIX/dense_z.dump" --phi 1 --vertical w
+expect_input_error "an unknown --format" "--format|lammps-dump" "$DEM3D" roughness --input "$FIX/dense_z.dump" --phi 1 --format pdb
+expect_input_error "--format forced on the wrong file" "dense_z.dump|not a LAMMPS data file" \
+  "$DEM3D" roughness --input "$FIX/dense_z.dump" --phi 1 --format lammps-data
+expect_input_error "reading options without --input" "--vertical|--input" "$DEM3D" roughness --vertical z
+for ext in data vtp csv; do
+  rm -f "$WORK/rt.$ext"
+  run "$DEM3D" base --type poured --hb 1.4 --seed 3 --out "$WORK/rt.$ext" --json
+  ra_w=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["Ra"])' "$OUT" 2>/dev/null)
+  run "$DEM3D" roughness --input "$WORK/rt.$ext" --phi 1 --json
+  json_check "base --out rt.$ext read back: the same R_a" "assert abs(j['Ra'] - $ra_w) < 1e-12, (j['Ra'], $ra_w)"
+done
+if grep -q "^Atoms # sphere" "$WORK/rt.data" && grep -q " xlo xhi" "$WORK/rt.data"; then pass "base --out F.data is a LAMMPS data file"
+else fail "base --out F.data is a LAMMPS data file" "no 'Atoms # sphere' or box line"; fi
+if command -v lmp >/dev/null 2>&1; then
+  printf 'units si\natom_style sphere\nboundary p f p\nread_data %s\n' "$WORK/rt.data" > "$WORK/in.read"
+  if (cd "$WORK" && lmp -in in.read -log none >/dev/null 2>&1); then pass "LAMMPS read_data takes base --out F.data"
+  else fail "LAMMPS read_data takes base --out F.data" "lmp refused it"; fi
+fi
+expect_input_error "base --out with an unknown extension" "--out|.data" "$DEM3D" base --type hex --out "$WORK/b.txt"
+
 # --- Help ----------------------------------------------------------------------
 
 expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help

@@ -45,19 +45,27 @@ bool read_title(TextFile& file, std::string_view title, ParticleTable& t) {
   }
   if (title.rfind(own_title, 0) != 0) return false;
   t.project_frame = true;
+  // key=value words: wall=Y critical=MODEL:DELTA labels=types
   std::vector<std::string_view> w;
   split_fields(title.substr(own_title.size()), ' ', w);
-  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
-    if (w[i] == "wall") t.wall = number_or_fail(file, w[i + 1], "wall");
-    if (w[i] == "critical" && i + 2 < w.size()) {
+  bool labels = false;
+  for (const auto word : w) {
+    const auto eq = word.find('=');
+    if (eq == std::string_view::npos) continue;
+    const std::string_view key = word.substr(0, eq), value = word.substr(eq + 1);
+    if (key == "wall") t.wall = number_or_fail(file, value, "wall");
+    if (key == "labels") labels = value == "types";
+    if (key == "critical") {
+      const auto colon = value.find(':');
+      if (colon == std::string_view::npos) file.fail("critical=MODEL:DELTA expected, got '" + std::string(word) + "'");
       CriticalModel m;
-      m.kind = parse_critical_kind(w[i + 1], "the title's critical model");
-      m.delta = number_or_fail(file, w[i + 2], "critical delta");
+      m.kind = parse_critical_kind(value.substr(0, colon), "the title's critical model");
+      m.delta = number_or_fail(file, value.substr(colon + 1), "critical delta");
       t.critical = m;
     }
   }
   t.wall_line = 1;
-  return title.find("types are layer labels + 1") != std::string_view::npos;
+  return labels;
 }
 
 /// Column positions of the Atoms section.
@@ -177,10 +185,11 @@ void write_lammps_data(const Base<Dim>& base, const std::string& path) {
     for (const auto& p : base.particles) n_types = std::max(n_types, p.label + 1);
   write_atomically(path, [&](std::ostream& out) {
     out << std::setprecision(17);
-    out << own_title << " " << base.origin << " (x stream-wise, y up, z span-wise), units = si";
-    out << ", wall " << base.wall_height();
-    if (base.critical) out << ", critical " << to_string(base.critical->kind) << ' ' << base.critical->delta;
-    if (base.has_labels()) out << ", types are layer labels + 1";
+    // The title: what read_lammps_data takes back (key=value), LAMMPS's units, the origin.
+    out << own_title << " wall=" << base.wall_height();
+    if (base.critical) out << " critical=" << to_string(base.critical->kind) << ':' << base.critical->delta;
+    if (base.has_labels()) out << " labels=types";
+    out << " frame=x-streamwise,y-up,z-spanwise, units = si, from " << base.origin;
     out << "\n\n" << base.n_particles() << " atoms\n" << n_types << " atom types\n\n";
     out << 0.0 << ' ' << base.box.length[0] << " xlo xhi\n";
     out << bottom - d << ' ' << base.top_height() + 2.0 * d << " ylo yhi\n";

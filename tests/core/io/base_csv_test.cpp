@@ -17,51 +17,12 @@
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/base_csv.hpp"
+#include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-/** A fresh directory under the system temporary directory, removed with
- *  everything in it when the object goes out of scope. */
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::string test = info ? std::string(info->test_suite_name()) + "_" + info->name()
-                                  : std::string("test");
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    for (int attempt = 0;; ++attempt) {
-      path_ = fs::temp_directory_path() /
-              ("dem_base_csv_" + test + "_" + std::to_string(stamp) + "_" +
-               std::to_string(counter++) + "_" + std::to_string(attempt));
-      if (fs::create_directory(path_)) break;
-      if (attempt > 100) throw std::runtime_error("cannot create a temporary directory");
-    }
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const fs::path& path() const { return path_; }
-
-  /** Writes `text` to the file `name` in the directory; returns its path. */
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + p.string());
-    return p.string();
-  }
-
- private:
-  fs::path path_;
-};
 
 /** The message of the InputError thrown by `read_base_csv<Dim>(path)`; fails
  *  the test (and returns "") when it throws nothing or something else. */
