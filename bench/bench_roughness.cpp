@@ -10,6 +10,10 @@
  *  - `BM_FindVoids3DPeriodic`: the same with CGAL's periodic triangulation
  *    (10^4 and 10^5 only).
  * 2D: `BM_Roughness2D`, 10^6 discs on a line, eta = N pi d / (4 L) = 0.3.
+ * Files: `BM_ReadDump3D` reads the 3D monolayer from a LAMMPS text dump
+ * (`ITEM: ATOMS id type x y z radius`, z up, 17 digits; written once to
+ * the temporary directory), `BM_DumpToRoughness3D` reads it and computes
+ * R_a as `roughness --input` does (read, base checks, R_a).
  *
  * Bases are built once per size, outside the timed loops (fixed seed). Times
  * are wall-clock (UseRealTime), since the per-void loop of compute_roughness
@@ -20,6 +24,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <random>
@@ -27,6 +34,8 @@
 #include <vector>
 
 #include "core/bases/base.hpp"
+#include "core/bases/base_checks.hpp"
+#include "core/io/base_file.hpp"
 #include "core/roughness/roughness.hpp"
 #include "core/roughness/convention.hpp"
 #include "core/roughness/slip_class.hpp"
@@ -146,6 +155,52 @@ void BM_Roughness2D(benchmark::State& state) {
                           static_cast<std::int64_t>(n));
 }
 
+/// base3(n) written as a LAMMPS dump, z up (once per size; removed at exit).
+const std::string& dump3(std::size_t n) {
+  static std::map<std::size_t, std::string> cache;
+  struct Remove {
+    std::map<std::size_t, std::string>& files;
+    ~Remove() {
+      for (const auto& [k, f] : files) std::remove(f.c_str());
+    }
+  };
+  static Remove remove{cache};
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  const dem::Base<3>& b = base3(n);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("bench_roughness_" + std::to_string(n) + ".dump")).string();
+  std::ofstream out(path);
+  out.precision(17);
+  out << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" << n << "\nITEM: BOX BOUNDS pp pp ff\n0 "
+      << b.box.length[0] << "\n0 " << b.box.length[1] << "\n0 " << 4 * d << "\nITEM: ATOMS id type x y z radius\n";
+  std::size_t id = 0;
+  for (const auto& p : b.particles)
+    out << ++id << " 1 " << p.centre[0] << ' ' << p.centre[2] << ' ' << p.centre[1] << ' ' << p.diameter / 2 << '\n';
+  return cache.emplace(n, path).first->second;
+}
+
+void BM_ReadDump3D(benchmark::State& state) {
+  const std::string& path = dump3(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    auto file = dem::read_base_file<3>(path);
+    benchmark::DoNotOptimize(file.base.particles.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+
+void BM_DumpToRoughness3D(benchmark::State& state) {
+  const std::string& path = dump3(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    auto file = dem::read_base_file<3>(path);
+    std::vector<std::string> warnings;
+    const double dd = dem::check_base(file.base, false, warnings);
+    auto report = dem::compute_roughness<3>(file.base, dd, dem::roughness_options_for(file.base, 1.0), thresholds());
+    benchmark::DoNotOptimize(report.ra);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+
 // Common settings; 10^4 and 10^5 let the library choose the iteration count,
 // 10^6 runs three iterations.
 void common(benchmark::internal::Benchmark* b) {
@@ -165,5 +220,7 @@ BENCHMARK(BM_FindVoids3D<dem::Triangulation::periodic>)
 BENCHMARK(BM_FindVoids3D<dem::Triangulation::periodic>)
     ->Name("BM_FindVoids3DPeriodic")->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_Roughness2D)->Apply(common)->Arg(1'000'000)->Iterations(3);
+BENCHMARK(BM_ReadDump3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
+BENCHMARK(BM_DumpToRoughness3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 
 BENCHMARK_MAIN();

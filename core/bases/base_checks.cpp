@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <unordered_map>
 
 #include "core/common/errors.hpp"
 
@@ -55,81 +54,103 @@ std::size_t wrap_into_box(Base<Dim>& base) {
 
 template <int Dim>
 OverlapReport find_overlaps(const Base<Dim>& base, double d) {
+  // Columns of the lateral grid (cells at least d wide, at most about 4 per
+  // particle), each holding its particles sorted by height: a particle's
+  // candidates are those of the 3 (2D) or 3 x 3 (3D) columns around it
+  // within d in height, found by binary search, so a particle far above
+  // the others costs nothing. O(n log n); the pair count is capped for
+  // degenerate input (thousands of coincident particles).
   using Vec = typename DimTraits<Dim>::Vec;
+  constexpr int nl = DimTraits<Dim>::n_lateral;
+  constexpr int y = DimTraits<Dim>::vertical_axis;
   OverlapReport report;
   const auto& parts = base.particles;
   const std::size_t n = parts.size();
   if (n < 2) return report;
-  constexpr int y = DimTraits<Dim>::vertical_axis;
-  double ymin = std::numeric_limits<double>::infinity();
-  for (const auto& p : parts) ymin = std::min(ymin, p.centre[y]);
-  // Cells at least d wide; lateral counts wrap periodically.
-  std::array<long, Dim> n_cells{};
-  Vec cell_size;
-  for (int a = 0; a < Dim; ++a) {
-    cell_size[a] = d;
-    n_cells[a] = std::numeric_limits<long>::max() / 4;
+  std::array<long, 2> nc{1, 1};
+  double n_columns = 1.0;
+  for (int k = 0; k < nl; ++k) {
+    nc[k] = std::max(1L, static_cast<long>(std::floor(base.box.length[k] / d)));
+    n_columns *= static_cast<double>(nc[k]);
   }
-  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
-    const int a = DimTraits<Dim>::lateral_axes[k];
-    n_cells[a] = std::max(1L, static_cast<long>(std::floor(base.box.length[k] / d)));
-    cell_size[a] = base.box.length[k] / static_cast<double>(n_cells[a]);
+  const double limit_columns = 4.0 * static_cast<double>(n) + 1024.0;
+  if (n_columns > limit_columns) {  // a sparse base: wider columns
+    const double shrink = std::pow(n_columns / limit_columns, 1.0 / nl);
+    for (int k = 0; k < nl; ++k) nc[k] = std::max(1L, static_cast<long>(std::floor(static_cast<double>(nc[k]) / shrink)));
   }
-  auto cell_of = [&](const Vec& c) {
-    std::array<long, Dim> idx{};
-    for (int a = 0; a < Dim; ++a)
-      idx[a] = static_cast<long>(std::floor((a == y ? c[a] - ymin : c[a]) / cell_size[a]));
-    return idx;
-  };
-  auto key = [&](std::array<long, Dim> idx) {
-    long long h = 0;
-    for (int a = 0; a < Dim; ++a) h = h * 2000003LL + idx[a];
-    return h;
-  };
-  std::unordered_map<long long, std::vector<int>> cells;
-  cells.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) cells[key(cell_of(parts[i].centre))].push_back(int(i));
-  const double limit = d * (1.0 - 1e-6);
-  auto distance = [&](const Vec& a, const Vec& b) {
-    Vec diff = b - a;
-    for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
-      const int ax = DimTraits<Dim>::lateral_axes[k];
-      diff[ax] = base.box.minimum_image(diff[ax], k);
+  auto column_of = [&](const Vec& c) {
+    long col = 0;
+    for (int k = nl - 1; k >= 0; --k) {
+      const double L = base.box.length[k];
+      long i = static_cast<long>(std::floor(PeriodicBox<Dim>::wrap(c[DimTraits<Dim>::lateral_axes[k]], L) / L *
+                                            static_cast<double>(nc[k])));
+      i = std::clamp(i, 0L, nc[k] - 1);
+      col = col * nc[k] + i;
     }
-    return diff.norm();
+    return col;
   };
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto home = cell_of(parts[i].centre);
-    std::vector<long long> visited;
-    std::array<int, Dim> off{};
-    for (int a = 0; a < Dim; ++a) off[a] = -1;
-    while (true) {
-      std::array<long, Dim> idx = home;
-      for (int a = 0; a < Dim; ++a) {
-        idx[a] += off[a];
-        if (a != y) idx[a] = ((idx[a] % n_cells[a]) + n_cells[a]) % n_cells[a];
+  const std::size_t n_cols = static_cast<std::size_t>(nc[0] * nc[1]);
+  std::vector<std::size_t> start(n_cols + 1, 0);
+  std::vector<long> col(n);
+  for (std::size_t i = 0; i < n; ++i) ++start[(col[i] = column_of(parts[i].centre)) + 1];
+  for (std::size_t c = 0; c < n_cols; ++c) start[c + 1] += start[c];
+  // The particles in column order, by height within a column, as compact
+  // records: the scan below then walks memory nearly in order.
+  struct Entry {
+    Vec c;
+    int index;
+  };
+  std::vector<Entry> sorted(n);
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {parts[i].centre, static_cast<int>(i)};
+  }
+  for (std::size_t c = 0; c < n_cols; ++c)
+    std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
+              [](const Entry& a, const Entry& b) { return a.c[y] < b.c[y]; });
+  const double limit = d * (1.0 - 1e-6);
+  const std::size_t max_checks = 64 * n + 1000000;  // degenerate input: stop counting
+  std::size_t checks = 0;
+  std::vector<long> neighbours;
+  for (std::size_t home_col = 0; home_col < n_cols && report.complete; ++home_col) {
+    if (start[home_col] == start[home_col + 1]) continue;
+    const std::array<long, 2> home{static_cast<long>(home_col) % nc[0], static_cast<long>(home_col) / nc[0]};
+    neighbours.clear();
+    for (int dz = (nl == 2 ? -1 : 0); dz <= (nl == 2 ? 1 : 0); ++dz)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const long cx = ((home[0] + dx) % nc[0] + nc[0]) % nc[0];
+        const long cz = ((home[1] + dz) % nc[1] + nc[1]) % nc[1];
+        const long c = cx + nc[0] * cz;
+        if (std::find(neighbours.begin(), neighbours.end(), c) == neighbours.end()) neighbours.push_back(c);
       }
-      const long long k = key(idx);
-      if (std::find(visited.begin(), visited.end(), k) == visited.end()) {
-        visited.push_back(k);
-        if (auto it = cells.find(k); it != cells.end())
-          for (int j : it->second)
-            if (j > int(i)) {
-              const double r = distance(parts[i].centre, parts[j].centre);
-              if (r < limit) {
-                if (report.n_pairs == 0) {
-                  report.first_i = int(i);
-                  report.first_j = j;
-                }
-                ++report.n_pairs;
-                report.max_overlap = std::max(report.max_overlap, (d - r) / d);
-              }
-            }
+    for (std::size_t a = start[home_col]; a < start[home_col + 1] && report.complete; ++a) {
+      const Entry& ei = sorted[a];
+      for (const long c : neighbours) {
+        auto first = sorted.begin() + start[c], last = sorted.begin() + start[c + 1];
+        auto it = std::lower_bound(first, last, ei.c[y] - d, [](const Entry& e, double v) { return e.c[y] < v; });
+        for (; it != last && it->c[y] <= ei.c[y] + d; ++it) {
+          if (it->index <= ei.index) continue;
+          if (++checks > max_checks) {
+            report.complete = false;
+            break;
+          }
+          Vec diff = it->c - ei.c;
+          for (int k = 0; k < nl; ++k) {
+            const int ax = DimTraits<Dim>::lateral_axes[k];
+            diff[ax] = base.box.minimum_image(diff[ax], k);
+          }
+          const double r = diff.norm();
+          if (r >= limit) continue;
+          const int i = ei.index, j = it->index;
+          if (report.n_pairs == 0 || i < report.first_i || (i == report.first_i && j < report.first_j)) {
+            report.first_i = i;
+            report.first_j = j;
+          }
+          ++report.n_pairs;
+          report.max_overlap = std::max(report.max_overlap, (d - r) / d);
+        }
+        if (!report.complete) break;
       }
-      int a = 0;
-      while (a < Dim && off[a] == 1) off[a++] = -1;
-      if (a == Dim) break;
-      ++off[a];
     }
   }
   return report;
@@ -148,7 +169,9 @@ double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& wa
   // those are not worth a warning.
   if (const OverlapReport o = find_overlaps(base, d); o.max_overlap > contact_overlap) {
     std::ostringstream msg;
-    msg << base.origin << ": " << o.n_pairs << " overlapping pair(s) of particles, largest overlap "
+    msg << base.origin << ": " << (o.complete ? "" : "at least ") << o.n_pairs
+        << " overlapping pair(s) of particles" << (o.complete ? "" : " (counting stopped: many coincide)")
+        << ", largest overlap "
         << o.max_overlap << " d (first: particles " << o.first_i + 1 << " and " << o.first_j + 1
         << " in input order)";
     warnings.push_back(msg.str());

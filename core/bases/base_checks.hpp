@@ -23,11 +23,14 @@ template <int Dim>
 std::size_t wrap_into_box(Base<Dim>& base);
 
 /** @brief Overlapping pairs (centre distance below `d (1 - 1e-6)`, periodic
- *  minimum image), found with a cell list. */
+ *  minimum image), found in columns of a lateral grid sorted by height. */
 struct OverlapReport {
   std::size_t n_pairs = 0;
   double max_overlap = 0.0;  ///< largest overlap, in units of d
   int first_i = -1, first_j = -1;
+  /// false when counting stopped early (degenerate input, thousands of
+  /// coincident particles): n_pairs is then a lower bound.
+  bool complete = true;
 };
 
 template <int Dim>

@@ -431,7 +431,8 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
 
 template <int Dim>
 BaseFile<Dim> read_base_file(const std::string& path, const BaseReadOptions& options) {
-  return base_from_table<Dim>(read_table(path, options, Dim), options);
+  ParticleTable table = read_table(path, options, Dim);
+  return base_from_table<Dim>(std::move(table), options);
 }
 
 ParticleFormat output_format(const std::string& path, ParticleFormat format, const std::string& option) {

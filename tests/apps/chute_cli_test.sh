@@ -70,6 +70,19 @@ done
 if cmp -s "$WORK/cfg" "$WORK/cfg2" && grep -q "theta = 27" "$WORK/cfg"; then pass "print-config round trip"
 else fail "print-config round trip" "configurations differ"; fi
 
+# A base from a LAMMPS dump (tests/data/bases): read with its reading
+# options, which --print-config keeps; a 2D run over a LAMMPS 2D data file.
+FIX="$(cd "$(dirname "${BASH_SOURCE[0]}")/../data/bases" && pwd)"
+"$DEM3D" chute --base "$FIX/poured_with_flow_z.dump" --types 1 --vertical z --phi 1 --print-config >"$WORK/cfg3" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && grep -q "^types = 1$" "$WORK/cfg3" && grep -q "^vertical = z$" "$WORK/cfg3"; then pass "chute --base a LAMMPS dump with --types: print-config keeps them"
+else fail "chute --base a LAMMPS dump with --types" "rc $rc; $(head -c 400 "$WORK/err")"; fi
+"$DEM2D" chute --base "$FIX/line2d.data" --phi 1 --height 3 "${TINY[@]}" --out "$WORK/lmp2d" --no-plots >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && grep -q "R_a = 0.7," "$WORK/out" && grep -q "read as lammps-data" "$WORK/err" &&
+   [ -s "$WORK/lmp2d/summary.json" ]; then pass "dem2d chute over a LAMMPS 2D data file"
+else fail "dem2d chute over a LAMMPS 2D data file" "rc $rc; $(head -c 400 "$WORK/err") $(head -c 300 "$WORK/out")"; fi
+
 # Restart from the final checkpoint of the 2D run into another directory.
 "$DEM2D" chute --restart "$WORK/run2" --out "$WORK/re2" --quiet >"$WORK/out" 2>"$WORK/err"
 rc=$?

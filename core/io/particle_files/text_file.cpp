@@ -1,12 +1,17 @@
 #include "core/io/particle_files/text_file.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
+
+#include <cerrno>
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <memory>
 
 #include "core/common/errors.hpp"
 
@@ -14,20 +19,9 @@ namespace dem {
 
 namespace {
 
-std::string read_plain(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw IoError(path + ": cannot open the file");
-  std::string data;
-  char buffer[1 << 16];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) data.append(buffer, n);
-  if (std::ferror(f.get())) throw IoError(path + ": read error");
-  return data;
-}
-
 /// Inflates a gzip file (several members allowed); a stream cut short or
 /// corrupt is bad input, named as such.
-std::string inflate_gzip(const std::string& path, const std::string& compressed) {
+std::string inflate_gzip(const std::string& path, std::string_view compressed) {
   z_stream zs{};
   if (inflateInit2(&zs, 15 + 32) != Z_OK) throw IoError(path + ": zlib could not start");
   std::string out;
@@ -64,14 +58,35 @@ std::string inflate_gzip(const std::string& path, const std::string& compressed)
 }  // namespace
 
 TextFile::TextFile(std::string path) : path_(std::move(path)) {
-  std::string raw = read_plain(path_);
-  if (raw.size() >= 2 && static_cast<unsigned char>(raw[0]) == 0x1f &&
-      static_cast<unsigned char>(raw[1]) == 0x8b) {
-    compressed_ = true;
-    text_ = inflate_gzip(path_, raw);
-  } else {
-    text_ = std::move(raw);
+  const int fd = ::open(path_.c_str(), O_RDONLY);
+  if (fd < 0) throw IoError(path_ + ": cannot open the file: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw IoError(path_ + ": not a regular file");
   }
+  map_size_ = static_cast<std::size_t>(st.st_size);
+  if (map_size_ > 0) {
+    map_ = ::mmap(nullptr, map_size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (map_ == MAP_FAILED) {
+      map_ = nullptr;
+      ::close(fd);
+      throw IoError(path_ + ": cannot read the file: " + std::strerror(errno));
+    }
+  }
+  ::close(fd);
+  const std::string_view raw(static_cast<const char*>(map_), map_size_);
+  if (raw.size() >= 2 && static_cast<unsigned char>(raw[0]) == 0x1f && static_cast<unsigned char>(raw[1]) == 0x8b) {
+    compressed_ = true;
+    inflated_ = inflate_gzip(path_, raw);
+    text_ = inflated_;
+  } else {
+    text_ = raw;
+  }
+}
+
+TextFile::~TextFile() {
+  if (map_) ::munmap(map_, map_size_);
 }
 
 bool TextFile::next_line(std::string_view& line) {

@@ -12,16 +12,20 @@
 
 namespace dem {
 
-/** @brief The contents of a text file and a cursor over its lines. */
+/** @brief The contents of a text file and a cursor over its lines. A plain
+ *  file is mapped into memory (pages read ahead), a gzip file inflated. */
 class TextFile {
  public:
   /** @brief Reads `path` whole; a gzip file (magic bytes 1f 8b) is inflated.
    *  @throws IoError when it cannot be read; InputError for a gzip stream
    *  that is cut short or corrupt. */
   explicit TextFile(std::string path);
+  ~TextFile();
+  TextFile(const TextFile&) = delete;
+  TextFile& operator=(const TextFile&) = delete;
 
   const std::string& path() const { return path_; }
-  const std::string& text() const { return text_; }
+  std::string_view text() const { return text_; }
   bool compressed() const { return compressed_; }
 
   /** @brief The next line (without its end-of-line characters); false at
@@ -44,7 +48,10 @@ class TextFile {
 
  private:
   std::string path_;
-  std::string text_;
+  std::string inflated_;          ///< the text of a gzip file
+  void* map_ = nullptr;           ///< a plain file, mapped (read-only)
+  std::size_t map_size_ = 0;
+  std::string_view text_;
   bool compressed_ = false;
   std::size_t pos_ = 0;
   std::size_t line_no_ = 0;
