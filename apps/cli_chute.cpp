@@ -189,12 +189,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     std::vector<std::string> warnings;
     Base<Dim> base = e.base();
     const double d = base.particles.empty() ? c.dp : check_base(base, true, warnings);
-    if (!base.particles.empty()) {
-      const RoughnessOptions ro = roughness_options_for(base, c.dp / d);
-      const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
-      options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip, ro.critical};
-      warnings.insert(warnings.end(), rr.warnings.begin(), rr.warnings.end());
-    }
+    options.base = summarize_base(base, d, c.dp / d, warnings);
     for (const auto& w : warnings) std::cerr << program << " chute: warning: " << w << "\n";
     if (out_dir != "" && out_dir != restart_dir) {
       std::error_code ec;
@@ -231,15 +226,12 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     return 0;
   }
   if (out_dir.empty()) throw InputError("--out DIR is required");
-  const RoughnessOptions ro = roughness_options_for(base, c.dp / d);
-  const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
-  options.base = {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip, ro.critical};
-  warnings.insert(warnings.end(), rr.warnings.begin(), rr.warnings.end());
+  options.base = summarize_base(base, d, c.dp / d, warnings);
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
   options.dir = out_dir;
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "
-            << ro.phi << ", R_a = " << rr.ra << ", R_p = " << rr.rp << ", predicted "
-            << to_string(rr.slip_class) << "\nflow: " << e.result().n_flow << " particles of d_p = "
+            << options.base.phi << ", R_a = " << options.base.ra << ", R_p = " << options.base.rp << ", predicted "
+            << options.base.predicted_class << "\nflow: " << e.result().n_flow << " particles of d_p = "
             << c.dp << " m, theta = " << c.theta_for(Dim) << " deg\n";
   for (const auto& w : warnings) std::cerr << program << " chute: warning: " << w << "\n";
   report(run_chute(e, options));

@@ -8,6 +8,7 @@
 #include "core/common/errors.hpp"
 #include "apps/base_file_options.hpp"
 #include "core/io/base_file.hpp"
+#include "core/roughness/roughness.hpp"
 #include "core/roughness/slip_class.hpp"
 
 namespace po = boost::program_options;
@@ -153,6 +154,16 @@ void fit_base_to_box(Base<Dim>& base, const po::variables_map& vm, double dp,
   }
 }
 
+template <int Dim>
+BaseSummary summarize_base(const Base<Dim>& base, double d, double phi, std::vector<std::string>& warnings) {
+  const RoughnessOptions ro = roughness_options_for(base, phi);
+  const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
+  warnings.insert(warnings.end(), rr.warnings.begin(), rr.warnings.end());
+  return {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip, ro.critical};
+}
+
+template BaseSummary summarize_base<2>(const Base<2>&, double, double, std::vector<std::string>&);
+template BaseSummary summarize_base<3>(const Base<3>&, double, double, std::vector<std::string>&);
 template void add_base_options<2>(po::options_description&);
 template void add_base_options<3>(po::options_description&);
 template void add_generator_options<2>(po::options_description&);

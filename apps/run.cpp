@@ -20,7 +20,8 @@ void usage(std::ostream& out, const std::string& program) {
       << "  bounds      the bounds of R_a against Phi (Fig. 9), optimal packings\n"
       << "  base        generate a base of Table I (or for a target R_a), write it as CSV and VTK\n"
       << "  chute       a chute flow over a base to a steady state: v_xb/v_xs, profiles, VTK\n"
-      << "  sweep       a Table I set's parameter list as chute runs: results.csv and figures\n\n"
+      << "  sweep       a Table I set's parameter list as chute runs: results.csv and figures\n"
+      << "  analyze     the chute measurements of a run made elsewhere (LAMMPS dumps, VTK series)\n\n"
       << "'" << program << " <command> --help' lists the options of a command.\n";
 }
 
@@ -42,6 +43,7 @@ int run(int argc, char** argv) {
     if (command == "base") return base_command<Dim>(program, args);
     if (command == "chute") return chute_command<Dim>(program, args);
     if (command == "sweep") return sweep_command<Dim>(program, args);
+    if (command == "analyze") return analyze_command<Dim>(program, args);
     if (command == "--help" || command == "-h" || command == "help") {
       usage<Dim>(std::cout, program);
       return 0;

@@ -24,6 +24,8 @@ template <int Dim>
 int sweep_command(const std::string& program, const std::vector<std::string>& args);
 template <int Dim>
 int chute_command(const std::string& program, const std::vector<std::string>& args);
+template <int Dim>
+int analyze_command(const std::string& program, const std::vector<std::string>& args);
 
 extern template int run<2>(int, char**);
 extern template int run<3>(int, char**);
@@ -37,5 +39,7 @@ extern template int sweep_command<2>(const std::string&, const std::vector<std::
 extern template int sweep_command<3>(const std::string&, const std::vector<std::string>&);
 extern template int chute_command<2>(const std::string&, const std::vector<std::string>&);
 extern template int chute_command<3>(const std::string&, const std::vector<std::string>&);
+extern template int analyze_command<2>(const std::string&, const std::vector<std::string>&);
+extern template int analyze_command<3>(const std::string&, const std::vector<std::string>&);
 
 }  // namespace dem::apps

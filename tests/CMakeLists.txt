@@ -37,6 +37,9 @@ gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.roughness_and_bounds
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
+add_test(NAME cli.analyze
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/analyze_cli_test.sh
+                 $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
 add_test(NAME cli.chute
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/chute_cli_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})

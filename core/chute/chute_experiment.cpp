@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/chute/batch_means.hpp"
 #include "core/chute/order_parameter.hpp"
 #include "core/engine/sampling.hpp"
 #include "core/common/errors.hpp"
@@ -135,6 +136,99 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
 }
 
 template <int Dim>
+ChuteExperiment<Dim> ChuteExperiment<Dim>::replay(const ChuteConfig& config, const Base<Dim>& base,
+                                                  double tilt_time) {
+  ChuteExperiment e(config, base, false);
+  e.replay_ = true;
+  e.result_.warnings.clear();  // the time-step advice is for runs of this engine
+  e.phase_ = ChutePhase::flow;
+  e.result_.settled = true;
+  e.result_.tilt_time = tilt_time;
+  e.result_.n_flow = 0;
+  e.sim_.set_gravity(config.g, config.theta_for(Dim) * std::numbers::pi / 180.0);
+  return e;
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::observe(const Snapshot& s) {
+  using Vec = typename DimTraits<Dim>::Vec;
+  if (!replay_) throw std::logic_error("observe() is for replayed experiments");
+  if (done()) return;
+  Particles<Dim>& p = sim_.particles();
+  const std::size_t n_base = result_.n_base;
+  const std::size_t n = s.x.size();
+  if (result_.n_flow == 0) {
+    if (n == 0) throw InputError("analyze: the first snapshot holds no flow particle");
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec x = s.x[i];
+      x[1] -= result_.base_top;
+      sim_.add_particle(x, s.v[i], s.d[i], flow_species, false);
+    }
+    result_.n_flow = n;
+  } else {
+    if (n != result_.n_flow)
+      throw InputError("analyze: the snapshot at t = " + std::to_string(s.time) + " s holds " + std::to_string(n) +
+                       " flow particles, the first held " + std::to_string(result_.n_flow) +
+                       " (particles lost or added: the series is not one run)");
+    if (!(s.time > sim_.time()))
+      throw InputError("analyze: the snapshot times do not increase (t = " + std::to_string(s.time) + " s after " +
+                       std::to_string(sim_.time()) + " s)");
+    for (std::size_t i = 0; i < n; ++i) {
+      p.x[n_base + i] = s.x[i];
+      p.x[n_base + i][1] -= result_.base_top;
+      p.v[n_base + i] = s.v[i];
+    }
+  }
+  // Unwrapped coordinates (LAMMPS xu) back into the periodic box.
+  for (std::size_t i = n_base; i < p.size(); ++i)
+    for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
+      double& c = p.x[i][DimTraits<Dim>::lateral_axes[k]];
+      c = PeriodicBox<Dim>::wrap(c, base_.box.length[k]);
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    p.w[n_base + i] = s.w.empty() ? DimTraits<Dim>::zero_omega() : s.w[i];
+  sim_.restore(s.time, 0, ContactHistory<Dim>{});
+  ++n_samples_;
+  after_sample();
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::set_replay_window(double t0, double t1) {
+  if (!replay_) throw std::logic_error("set_replay_window() is for replayed experiments");
+  if (!(t1 > t0) || t0 < result_.tilt_time)
+    throw InputError("--window: expected T0,T1 with tilt time <= T0 < T1, got " + std::to_string(t0) + "," +
+                     std::to_string(t1));
+  window_t0_ = t0;
+  config_.measure_window = (t1 - t0) / config_.time_unit();
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::finish_replay() {
+  if (done()) return;
+  if (window_t0_ >= 0.0 && phase_ == ChutePhase::measure && measure_n_ > 0) {
+    // A given window that the snapshots end in (or at): averaged to its last one.
+    result_.measure_end = sim_.time();
+    finish_profile();
+    phase_ = ChutePhase::done;
+    return;
+  }
+  if (phase_ == ChutePhase::measure) {
+    std::ostringstream msg;
+    msg << "the snapshots end " << sim_.time() - result_.measure_start << " s into the measurement window of "
+        << config_.measure_window * config_.time_unit() << " s: not averaged";
+    result_.warnings.push_back(msg.str());
+    acc_ = ProfileAccumulator<Dim>();
+    measure_n_ = 0;
+    window_vxb_.clear();
+    window_vxs_.clear();
+  }
+  result_.state = verdict_.energy_change > config_.steady_tolerance ? FlowState::accelerating : FlowState::unsteady;
+  if (rows_.empty()) throw InputError("analyze: no snapshot after the tilt");
+  finish_profile();
+  phase_ = ChutePhase::done;
+}
+
+template <int Dim>
 void ChuteExperiment<Dim>::record() {
   const Particles<Dim>& p = sim_.particles();
   TimeseriesRow r;
@@ -161,10 +255,21 @@ void ChuteExperiment<Dim>::record() {
   rows_.push_back(r);
   if (phase_ == ChutePhase::measure) {
     acc_.add(sim_, order);
+    record_instantaneous_measures(order);
     measure_q_ += r.flow_rate, measure_order_ += r.order, measure_trapped_ += r.n_trapped;
     if (measure_n_ == 0) measure_e_first_ = r.energy_ratio;
     ++measure_n_;
   }
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::record_instantaneous_measures(const std::vector<double>& order) {
+  ProfileAccumulator<Dim> one(acc_.y_lo_, acc_.y_lo_ + (acc_.n_ - 1) * acc_.spacing_, acc_.spacing_, acc_.width_,
+                              acc_.measure_);
+  one.add(sim_, order);
+  const FlowMeasures m = measure_profile(one.profile(), config_.dp);
+  window_vxb_.push_back(m.v_xb);
+  window_vxs_.push_back(m.v_xs);
 }
 
 template <int Dim>
@@ -177,10 +282,15 @@ void ChuteExperiment<Dim>::push_sample() {
 template <int Dim>
 void ChuteExperiment<Dim>::advance() {
   if (done()) return;
-  const ChuteConfig& c = config_;
-  const double tu = c.time_unit();
   sim_.run(steps_per_sample_);
   ++n_samples_;
+  after_sample();
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::after_sample() {
+  const ChuteConfig& c = config_;
+  const double tu = c.time_unit();
   record();
   const double t = sim_.time();
   switch (phase_) {
@@ -208,6 +318,7 @@ void ChuteExperiment<Dim>::advance() {
       const bool last = t - result_.tilt_time >= c.max_time;
       verdict_ = steady_state(t_, e_, q_, result_.tilt_time, c.steady_window * tu,
                               c.steady_tolerance, arrest_level, last);
+      if (window_t0_ >= 0.0) verdict_.state = t >= window_t0_ ? FlowState::steady : FlowState::running;
       if (verdict_.state == FlowState::steady) {
         result_.state = FlowState::steady;
         result_.steady_time = t - result_.tilt_time;
@@ -235,7 +346,14 @@ void ChuteExperiment<Dim>::advance() {
       // that still drifts is not averaged, the search goes on.
       const SteadyVerdict check = steady_state(t_, e_, q_, result_.measure_start, window,
                                                c.steady_tolerance, arrest_level, false);
-      if (check.state == FlowState::steady) {
+      if (window_t0_ >= 0.0 && check.state != FlowState::steady) {
+        std::ostringstream msg;
+        msg << "the given window is not steady by the criterion (kinetic energy changed by "
+            << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
+            << " % between its halves): averaged as asked";
+        result_.warnings.push_back(msg.str());
+      }
+      if (check.state == FlowState::steady || window_t0_ >= 0.0) {
         result_.measure_end = t;
         finish_profile();
         phase_ = ChutePhase::done;
@@ -249,6 +367,8 @@ void ChuteExperiment<Dim>::advance() {
       acc_ = ProfileAccumulator<Dim>();
       measure_q_ = measure_order_ = measure_trapped_ = 0.0;
       measure_n_ = 0;
+      window_vxb_.clear();
+      window_vxs_.clear();
       if (t - result_.tilt_time >= c.max_time) {
         result_.state = check.energy_change > c.steady_tolerance ? FlowState::accelerating
                                                                   : FlowState::unsteady;
@@ -294,6 +414,16 @@ void ChuteExperiment<Dim>::finish_profile() {
   }
   result_.profile = acc_.profile();
   result_.measures = measure_profile(result_.profile, c.dp);
+  if (result_.profile_averaged) {
+    const MeanAndError b = batch_mean_error(window_vxb_), s = batch_mean_error(window_vxs_);
+    result_.v_xb_error = b.error;
+    result_.v_xs_error = s.error;
+    const FlowMeasures& m = result_.measures;
+    if (m.v_xs != 0.0 && m.v_xb != 0.0)
+      result_.ratio_error = std::abs(m.ratio) * std::hypot(b.error / m.v_xb, s.error / m.v_xs);
+    else if (m.v_xs != 0.0)
+      result_.ratio_error = b.error / std::abs(m.v_xs);
+  }
 }
 
 template <int Dim>
@@ -304,6 +434,13 @@ ChuteResult ChuteExperiment<Dim>::result() const {
       r.wall_seconds > 0.0 ? static_cast<double>(sim_.particles().size()) * r.steps / r.wall_seconds
                            : 0.0;
   return r;
+}
+
+template <int Dim>
+double ChuteExperiment<Dim>::sampled_every() const {
+  if (!replay_) return static_cast<double>(steps_per_sample_) * config_.dt;
+  if (rows_.size() < 2) return 0.0;
+  return (rows_.back().time - rows_.front().time) / static_cast<double>(rows_.size() - 1);
 }
 
 template <int Dim>
@@ -398,6 +535,8 @@ std::string ChuteExperiment<Dim>::save() const {
   out.put(measure_q_), out.put(measure_order_), out.put(measure_trapped_);
   out.put<std::int64_t>(measure_n_);
   out.put(measure_e_first_);
+  out.put_vector(window_vxb_);
+  out.put_vector(window_vxs_);
   const ChuteResult& r = result_;
   out.put(r.settled), out.put(r.settle_time), out.put(r.tilt_time), out.put(static_cast<int>(r.state));
   out.put(r.steady_time), out.put(r.measure_start), out.put(r.measure_end), out.put(r.wall_seconds);
@@ -433,6 +572,8 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes) {
   in.get_into(e.measure_q_), in.get_into(e.measure_order_), in.get_into(e.measure_trapped_);
   e.measure_n_ = static_cast<long>(in.get<std::int64_t>());
   in.get_into(e.measure_e_first_);
+  in.get_vector(e.window_vxb_);
+  in.get_vector(e.window_vxs_);
   ChuteResult& r = e.result_;
   in.get_into(r.settled), in.get_into(r.settle_time), in.get_into(r.tilt_time);
   r.state = static_cast<FlowState>(in.get<int>());

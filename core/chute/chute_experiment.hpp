@@ -9,6 +9,7 @@
  * continues bitwise like an unbroken one at the same thread count.
  */
 #include <chrono>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,12 @@ struct ChuteResult {
   Profile profile;               ///< averaged over the window (steady) or the last state
   bool profile_averaged = false; ///< false: instantaneous profile of the last state
   FlowMeasures measures;
+  /// Standard errors of v_xb, v_xs and their ratio over the window, from
+  /// batch means of the samples' instantaneous profiles (NaN: not averaged
+  /// or too few samples; core/chute/batch_means.hpp).
+  double v_xb_error = std::numeric_limits<double>::quiet_NaN();
+  double v_xs_error = std::numeric_limits<double>::quiet_NaN();
+  double ratio_error = std::numeric_limits<double>::quiet_NaN();
   double flow_rate = 0.0;        ///< mean over the window (or last value)
   double energy_drift = 0.0;     ///< relative change of the kinetic energy over the window
   double order_mean = 0.0;       ///< mean order parameter over the window
@@ -75,6 +82,34 @@ class ChuteExperiment {
    *  @throws InputError on a bad config or base. */
   ChuteExperiment(const ChuteConfig& config, const Base<Dim>& base);
 
+  /** @brief An experiment that analyses a run made elsewhere (`analyze`):
+   *  no flow particles inserted, no stepping; the flow phase starts at
+   *  `tilt_time` and observe() feeds it the snapshots, which the same
+   *  record, steady-state search, window and profiles then measure.
+   *  @throws InputError on a bad config or base. */
+  static ChuteExperiment replay(const ChuteConfig& config, const Base<Dim>& base, double tilt_time);
+
+  /** @brief A snapshot of the flow particles for replay(): positions (in the
+   *  base's frame, as the base was given: the base top is not yet at y = 0),
+   *  velocities, angular velocities (may be empty), diameters. */
+  struct Snapshot {
+    double time = 0.0;
+    std::vector<typename DimTraits<Dim>::Vec> x, v;
+    std::vector<typename DimTraits<Dim>::Omega> w;
+    std::vector<double> d;
+  };
+  /** @brief Takes the next snapshot of a replayed run as the next sample.
+   *  @throws InputError when its particle count differs from the first
+   *  snapshot's, or its time does not increase. */
+  void observe(const Snapshot& s);
+  /** @brief A replay averaged over the given window [t0, t1] (simulated s)
+   *  instead of searching for a steady state: the samples from t0 on are
+   *  measured until t1, and kept even where the window fails the
+   *  steady-state test (a warning says so). */
+  void set_replay_window(double t0, double t1);
+  /** @brief Ends a replay whose snapshots ran out before it was decided. */
+  void finish_replay();
+
   /** @brief Rebuilds an experiment from save()'s bytes. */
   static ChuteExperiment load(const std::string& bytes);
   /** @brief The whole state (config, base, simulation, accumulators). */
@@ -97,6 +132,10 @@ class ChuteExperiment {
   const std::vector<TimeseriesRow>& timeseries() const { return rows_; }
   /** @brief The result so far (final once done()). */
   ChuteResult result() const;
+  /** @brief The time between samples, s: the sample interval of a run, the
+   *  mean spacing of the snapshots of a replay. */
+  double sampled_every() const;
+  bool replayed() const { return replay_; }
   /** @brief Rough fraction of the work done, for an ETA (0..1). */
   double progress() const;
   /** @brief Latest steady-state verdict. */
@@ -114,6 +153,10 @@ class ChuteExperiment {
   static Simulation<Dim> make_simulation(const ChuteConfig& config, const Base<Dim>& base,
                                          double& base_top, double& base_bottom);
   void record();
+  /** The phase logic after a sample (shared by advance() and observe()). */
+  void after_sample();
+  /** The instantaneous v_xb, v_xs of the current state, for the error bars. */
+  void record_instantaneous_measures(const std::vector<double>& order);
   /** Appends the last sample to the steady-state series (t_, e_, q_). */
   void push_sample();
   void finish_profile();
@@ -133,6 +176,9 @@ class ChuteExperiment {
   double measure_q_ = 0.0, measure_order_ = 0.0, measure_trapped_ = 0.0;
   long measure_n_ = 0;
   double measure_e_first_ = 0.0;
+  std::vector<double> window_vxb_, window_vxs_;  ///< per sample of the window
+  bool replay_ = false;
+  double window_t0_ = -1.0;  ///< set_replay_window (replays only; negative: search)
   std::vector<std::pair<double, std::string>> snapshots_;
 };
 

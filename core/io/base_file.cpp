@@ -83,6 +83,7 @@ void keep_rows(ParticleTable& t, Keep keep) {
     t.position[k] = t.position[i];
     t.diameter[k] = t.diameter[i];
     if (!t.velocity.empty()) t.velocity[k] = t.velocity[i];
+    if (!t.omega.empty()) t.omega[k] = t.omega[i];
     if (!t.id.empty()) t.id[k] = t.id[i];
     if (!t.type.empty()) t.type[k] = t.type[i];
     if (!t.fixed.empty()) t.fixed[k] = t.fixed[i];
@@ -93,7 +94,7 @@ void keep_rows(ParticleTable& t, Keep keep) {
   auto cut = [k](auto& v) {
     if (!v.empty()) v.resize(k);
   };
-  cut(t.position), cut(t.diameter), cut(t.velocity), cut(t.id), cut(t.type), cut(t.fixed), cut(t.label),
+  cut(t.position), cut(t.diameter), cut(t.velocity), cut(t.omega), cut(t.id), cut(t.type), cut(t.fixed), cut(t.label),
       cut(t.line);
 }
 
@@ -384,14 +385,19 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
   }
 
   // The particles in the internal frame.
+  FileFrame& map = out.frame;
+  map.streamwise = f.streamwise;
+  map.vertical = v;
+  map.spanwise = Dim == 3 ? f.spanwise : f.normal;
+  map.sign = sv;
+  map.origin = origin;
+  map.scale = scale;
   Base<Dim>& base = out.base;
   base.origin = t.path;
   base.particles.reserve(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     BaseParticle<Dim> p;
-    p.centre[0] = (t.position[i][f.streamwise] - origin[0]) * scale;
-    p.centre[1] = sv * t.position[i][v] * scale;
-    if constexpr (Dim == 3) p.centre[2] = (t.position[i][f.spanwise] - origin[1]) * scale;
+    p.centre = map.position<Dim>(t.position[i]);
     p.diameter = t.diameter[i] * scale;
     if (!t.label.empty()) p.label = t.label[i];
     base.particles.push_back(p);

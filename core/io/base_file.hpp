@@ -65,12 +65,43 @@ struct BaseSource {
   std::vector<std::string> warnings;
 };
 
+/** @brief How a file's coordinates become this project's frame: the
+ *  choice base_from_table made, to read further files of the same run
+ *  (the snapshots of `analyze`) the same way. */
+struct FileFrame {
+  int streamwise = 0, vertical = 1, spanwise = 2;  ///< file axes of x, y, z
+  int sign = 1;                                    ///< of the vertical
+  std::array<double, 2> origin{0.0, 0.0};          ///< file coordinates of x = 0, z = 0
+  double scale = 1.0;                              ///< metres per file unit
+
+  /** @brief A position of the file in this project's frame (m). */
+  template <int Dim>
+  typename DimTraits<Dim>::Vec position(const std::array<double, 3>& p) const {
+    typename DimTraits<Dim>::Vec x;
+    x[0] = (p[streamwise] - origin[0]) * scale;
+    x[1] = sign * p[vertical] * scale;
+    if constexpr (Dim == 3) x[2] = (p[spanwise] - origin[1]) * scale;
+    return x;
+  }
+  /** @brief A velocity (any vector) of the file in this project's frame:
+   *  permuted, signed and scaled, not shifted. */
+  template <int Dim>
+  typename DimTraits<Dim>::Vec vector(const std::array<double, 3>& v) const {
+    typename DimTraits<Dim>::Vec x;
+    x[0] = v[streamwise] * scale;
+    x[1] = sign * v[vertical] * scale;
+    if constexpr (Dim == 3) x[2] = v[spanwise] * scale;
+    return x;
+  }
+};
+
 /** @brief A base read from a file, with whether the file gave the box. */
 template <int Dim>
 struct BaseFile {
   Base<Dim> base;
   bool has_box = false;
   BaseSource source;
+  FileFrame frame;
 };
 
 /** @brief Reads the base in `path` (format from `options`, else detected

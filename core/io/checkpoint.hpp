@@ -15,7 +15,7 @@
 
 namespace dem {
 
-inline constexpr std::uint32_t checkpoint_version = 2;  // 2: the base's wall and critical model
+inline constexpr std::uint32_t checkpoint_version = 3;  // 2: the base's wall and critical model; 3: the window's instantaneous v_xb, v_xs
 
 /** @brief FNV-1a, 64 bits. */
 std::uint64_t fnv1a64(const std::string& bytes);

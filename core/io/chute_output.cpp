@@ -82,7 +82,7 @@ nlohmann::json number_or_null(bool ok, double v) { return ok ? nlohmann::json(v)
 
 template <int Dim>
 std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult& r,
-                               const ChuteOutputOptions& options) {
+                               const ChuteOutputOptions& options, const std::vector<std::string>& files) {
   using nlohmann::json;
   const ChuteConfig& c = e.config();
   json inputs = {{"dp", c.dp},
@@ -136,6 +136,10 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             {"v_xb", number_or_null(steady, m.v_xb)},
             {"v_xs", number_or_null(steady, m.v_xs)},
             {"ratio", number_or_null(steady && m.v_xs != 0.0, m.ratio)},
+            {"v_xb_error", number_or_null(steady && std::isfinite(r.v_xb_error), r.v_xb_error)},
+            {"v_xs_error", number_or_null(steady && std::isfinite(r.v_xs_error), r.v_xs_error)},
+            {"ratio_error", number_or_null(steady && std::isfinite(r.ratio_error), r.ratio_error)},
+            {"sampled_every", e.sampled_every()},
             {"flow_height", number_or_null(steady, m.height)},
             {"flow_height_dp", number_or_null(steady, m.height / c.dp)},
             {"phi_bulk", number_or_null(steady, m.phi_bulk)},
@@ -164,7 +168,14 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             {"run_time", r.wall_seconds},
             {"particle_steps_per_second", r.particle_steps_per_second},
             {"warnings", r.warnings},
-            {"files", chute_output_files}};
+            {"files", files}};
+  if (options.replay) {
+    const ReplaySource& s = *options.replay;
+    j["analyzed"] = {{"dumps", s.dumps},         {"frames", s.frames},         {"format", s.format},
+                     {"first_time", s.first_time}, {"last_time", s.last_time}, {"vertical", s.vertical}};
+  } else {
+    j["analyzed"] = nullptr;
+  }
   return j.dump(2);
 }
 
@@ -193,7 +204,6 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
   }
   fs::create_directories(fs::path(o.dir) / "snapshots", ec);
   if (ec) throw IoError(o.dir + ": cannot create the output directory: " + ec.message());
-  const double dp = e.config().dp;
   auto snapshot = [&]() {
     std::ostringstream name;
     name << "snapshots/chute_" << std::setw(6) << std::setfill('0') << e.snapshots().size() << ".vtp";
@@ -240,6 +250,15 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
       (e.snapshots().empty() || e.snapshots().back().first != e.simulation().time()))
     snapshot();
   write_checkpoint(checkpoint_path(o.dir), Dim, e.save());
+  return write_chute_results(e, o, chute_output_files);
+}
+
+}  // namespace
+
+template <int Dim>
+ChuteResult write_chute_results(const ChuteExperiment<Dim>& e, const ChuteOutputOptions& o,
+                                const std::vector<std::string>& files) {
+  const double dp = e.config().dp;
   ChuteResult r = e.result();
   write_timeseries(join(o.dir, "timeseries.csv"), e.timeseries(), Dim);
   write_profile(join(o.dir, "profile.csv"), r.profile, dp, Dim);
@@ -248,11 +267,9 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
     if (!w.empty()) r.warnings.push_back(w);
   }
   write_atomically(join(o.dir, "summary.json"),
-                   [&](std::ostream& out) { out << chute_summary_json(e, r, o) << "\n"; });
+                   [&](std::ostream& out) { out << chute_summary_json(e, r, o, files) << "\n"; });
   return r;
 }
-
-}  // namespace
 
 template <int Dim>
 ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
@@ -285,8 +302,12 @@ ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o) {
 template ChuteResult run_chute<2>(ChuteExperiment<2>&, const ChuteOutputOptions&);
 template ChuteResult run_chute<3>(ChuteExperiment<3>&, const ChuteOutputOptions&);
 template std::string chute_summary_json<2>(const ChuteExperiment<2>&, const ChuteResult&,
-                                           const ChuteOutputOptions&);
+                                           const ChuteOutputOptions&, const std::vector<std::string>&);
 template std::string chute_summary_json<3>(const ChuteExperiment<3>&, const ChuteResult&,
-                                           const ChuteOutputOptions&);
+                                           const ChuteOutputOptions&, const std::vector<std::string>&);
+template ChuteResult write_chute_results<2>(const ChuteExperiment<2>&, const ChuteOutputOptions&,
+                                            const std::vector<std::string>&);
+template ChuteResult write_chute_results<3>(const ChuteExperiment<3>&, const ChuteOutputOptions&,
+                                            const std::vector<std::string>&);
 
 }  // namespace dem

@@ -6,6 +6,7 @@
  *  atomically into one directory.
  */
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,12 +23,23 @@ struct BaseSummary {
   CriticalModel critical;  ///< the critical-void model R_a was computed with
 };
 
+/** @brief Where the snapshots of an analysed run came from (`analyze`). */
+struct ReplaySource {
+  std::string dumps;          ///< the pattern or file given
+  std::size_t frames = 0;     ///< snapshots read
+  std::string format;         ///< of the snapshot files
+  double first_time = 0.0, last_time = 0.0;
+  std::string vertical;       ///< the files' axis taken as up, and why
+};
+
 /** @brief Where and how to write. */
 struct ChuteOutputOptions {
   std::string dir;           ///< output directory (created)
   bool plots = true;         ///< run gnuplot at the end (skipped with a warning when missing)
   int threads = 1;           ///< reported
   BaseSummary base;
+  /// Set for `analyze`: the summary says what was analysed.
+  std::optional<ReplaySource> replay;
   /// Called about once per wall second and at the end with a progress line.
   std::function<void(const std::string&)> progress;
 };
@@ -45,6 +57,19 @@ inline constexpr double non_slip_ratio = 0.1;
 template <int Dim>
 ChuteResult run_chute(ChuteExperiment<Dim>& e, const ChuteOutputOptions& options);
 
+/** @brief Writes the results of a finished experiment (`timeseries.csv`,
+ *  `profile.csv`, the plots, `summary.json`, in that order, each
+ *  atomically): the end of run_chute, and all that `analyze` writes.
+ *  @param[in] files the files the summary lists as written
+ *  @return the result as written (with a plot warning, if any). */
+template <int Dim>
+ChuteResult write_chute_results(const ChuteExperiment<Dim>& e, const ChuteOutputOptions& options,
+                                const std::vector<std::string>& files);
+
+/** @brief What analyze writes (chute_output_files less the snapshots and the checkpoint). */
+inline const std::vector<std::string> analyze_output_files = {"summary.json", "profile.csv", "timeseries.csv",
+                                                              "velocity_profile.svg", "energy.svg", "plots.gp"};
+
 /** @brief What run_chute writes in its directory (a trailing '/': a folder). */
 inline const std::vector<std::string> chute_output_files = {
     "summary.json", "profile.csv",        "timeseries.csv", "chute.pvd", "snapshots/",
@@ -56,13 +81,18 @@ std::string checkpoint_path(const std::string& dir);
 /** @brief The summary as a JSON string (also written by run_chute). */
 template <int Dim>
 std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult& r,
-                               const ChuteOutputOptions& options);
+                               const ChuteOutputOptions& options,
+                               const std::vector<std::string>& files = chute_output_files);
 
 extern template ChuteResult run_chute<2>(ChuteExperiment<2>&, const ChuteOutputOptions&);
 extern template ChuteResult run_chute<3>(ChuteExperiment<3>&, const ChuteOutputOptions&);
 extern template std::string chute_summary_json<2>(const ChuteExperiment<2>&, const ChuteResult&,
-                                                  const ChuteOutputOptions&);
+                                                  const ChuteOutputOptions&, const std::vector<std::string>&);
 extern template std::string chute_summary_json<3>(const ChuteExperiment<3>&, const ChuteResult&,
-                                                  const ChuteOutputOptions&);
+                                                  const ChuteOutputOptions&, const std::vector<std::string>&);
+extern template ChuteResult write_chute_results<2>(const ChuteExperiment<2>&, const ChuteOutputOptions&,
+                                                   const std::vector<std::string>&);
+extern template ChuteResult write_chute_results<3>(const ChuteExperiment<3>&, const ChuteOutputOptions&,
+                                                   const std::vector<std::string>&);
 
 }  // namespace dem

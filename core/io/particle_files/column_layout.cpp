@@ -21,6 +21,9 @@ std::optional<Column> column_named(std::string_view n, ColumnNames names) {
   if (n == "vx") return Column::vx;
   if (n == "vy") return Column::vy;
   if (n == "vz") return Column::vz;
+  if (n == "omegax" || (!dump && n == "wx")) return Column::wx;
+  if (n == "omegay" || (!dump && n == "wy")) return Column::wy;
+  if (n == "omegaz" || (!dump && n == "wz")) return Column::wz;
   if (!dump && (n == "fixed" || n == "frozen")) return Column::fixed;
   if (!dump && n == "layer") return Column::layer;
   if (names == ColumnNames::csv) return std::nullopt;
@@ -44,7 +47,7 @@ ColumnLayout make_layout(const std::vector<std::string_view>& names, ColumnNames
     if (!c)
       file.fail_at(line, "header: unexpected column '" + std::string(name) + "' (a " +
                              (n_coords_wanted == 2 ? "2D" : "3D") + " base has columns " + expected +
-                             "; also accepted: radius or r instead of d, diameter, id, type, fixed, vx, vy, vz)");
+                             "; also accepted: radius or r instead of d, diameter, id, type, fixed, vx, vy, vz, wx, wy, wz)");
     if (kind == ColumnNames::csv && n_coords_wanted == 2 && *c == Column::z)
       file.fail_at(line, "header: unexpected column 'z' (a 2D base has columns " + std::string(expected) + ")");
     if (*c != Column::ignored && layout.has(*c))
@@ -77,6 +80,7 @@ void start_table(const ColumnLayout& layout, std::size_t n, ParticleTable& table
   table.diameter.reserve(n);
   table.line.reserve(n);
   if (layout.has(Column::vx) || layout.has(Column::vy) || layout.has(Column::vz)) table.velocity.reserve(n);
+  if (layout.has(Column::wx) || layout.has(Column::wy) || layout.has(Column::wz)) table.omega.reserve(n);
   if (layout.has(Column::id)) table.id.reserve(n);
   if (layout.has(Column::type)) table.type.reserve(n);
   if (layout.has(Column::fixed)) table.fixed.reserve(n);
@@ -88,9 +92,9 @@ void append_row(const TextFile& file, const std::vector<std::string_view>& field
   if (fields.size() != layout.field.size())
     file.fail("expected " + std::to_string(layout.field.size()) + " fields, got " +
               std::to_string(fields.size()));
-  std::array<double, 3> pos{0.0, 0.0, 0.0}, vel{0.0, 0.0, 0.0};
+  std::array<double, 3> pos{0.0, 0.0, 0.0}, vel{0.0, 0.0, 0.0}, omega{0.0, 0.0, 0.0};
   double size = 0.0;
-  bool has_v = false;
+  bool has_v = false, has_w = false;
   long long id = 0, type = 0, fixed = 0, label = 0;
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const std::string_view f = fields[i];
@@ -104,6 +108,9 @@ void append_row(const TextFile& file, const std::vector<std::string_view>& field
       case Column::vx: vel[0] = number_or_fail(file, f, name); has_v = true; break;
       case Column::vy: vel[1] = number_or_fail(file, f, name); has_v = true; break;
       case Column::vz: vel[2] = number_or_fail(file, f, name); has_v = true; break;
+      case Column::wx: omega[0] = number_or_fail(file, f, name); has_w = true; break;
+      case Column::wy: omega[1] = number_or_fail(file, f, name); has_w = true; break;
+      case Column::wz: omega[2] = number_or_fail(file, f, name); has_w = true; break;
       case Column::id: id = integer_or_fail(file, f, name); break;
       case Column::type: type = integer_or_fail(file, f, name); break;
       case Column::fixed: {
@@ -127,6 +134,7 @@ void append_row(const TextFile& file, const std::vector<std::string_view>& field
   table.diameter.push_back(size);
   table.line.push_back(file.line_number());
   if (has_v) table.velocity.push_back(vel);
+  if (has_w) table.omega.push_back(omega);
   if (layout.has(Column::id)) table.id.push_back(id);
   if (layout.has(Column::type)) table.type.push_back(static_cast<int>(type));
   if (layout.has(Column::fixed)) table.fixed.push_back(static_cast<int>(fixed));

@@ -16,7 +16,7 @@ namespace dem {
 
 /** @brief What a column holds. `xs, ys, zs` are LAMMPS's scaled coordinates
  *  (fractions of the box). */
-enum class Column { x, y, z, xs, ys, zs, diameter, radius, id, type, fixed, layer, vx, vy, vz, ignored };
+enum class Column { x, y, z, xs, ys, zs, diameter, radius, id, type, fixed, layer, vx, vy, vz, wx, wy, wz, ignored };
 
 /** @brief Which names a file kind uses for its columns.
  *  - `csv`: this project's CSV; unknown names are refused (a typo must not
@@ -24,7 +24,7 @@ enum class Column { x, y, z, xs, ys, zs, diameter, radius, id, type, fixed, laye
  *  - `text`: a header of plain text (`# x y z r`, Yade's `#format x_y_z_r`,
  *    `--columns`): the same names, others ignored;
  *  - `dump`: LAMMPS/LIGGGHTS `ITEM: ATOMS` names: x/xu, xs/xsu (scaled),
- *    radius, diameter, id, type, vx..., others ignored. */
+ *    radius, diameter, id, type, vx..., omegax..., others ignored. */
 enum class ColumnNames { csv, text, dump };
 
 /** @brief The meaning of a column name, or nullopt when `names` refuses it. */

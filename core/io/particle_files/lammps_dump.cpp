@@ -83,9 +83,16 @@ std::vector<DumpFrame> scan_dump_frames(TextFile& file) {
   std::string_view line;
   while (file.next_line(line)) {
     if (trim(line).empty()) continue;
+    DumpFrame fr;
+    // dump_modify units/time yes: 'ITEM: UNITS' and 'ITEM: TIME' before the timestep.
+    while (trim(line) == "ITEM: UNITS" || trim(line) == "ITEM: TIME") {
+      const bool time = trim(line) == "ITEM: TIME";
+      const std::string_view value = value_line(file, time ? "TIME" : "UNITS");
+      if (time) fr.time = number_or_fail(file, value, "time");
+      if (!file.next_line(line)) file.fail("the file ends before 'ITEM: TIMESTEP'");
+    }
     if (!starts_with(trim(line), "ITEM: TIMESTEP"))
       file.fail("expected 'ITEM: TIMESTEP' (a LAMMPS dump frame), got '" + std::string(trim(line)) + "'");
-    DumpFrame fr;
     fr.timestep = integer_or_fail(file, value_line(file, "TIMESTEP"), "timestep");
     std::string_view item;
     expect_item(file, "NUMBER OF ATOMS", item);
@@ -115,6 +122,7 @@ ParticleTable read_dump_frame(TextFile& file, const DumpFrame& fr, std::size_t n
   t.path = file.path();
   t.format = "lammps-dump";
   t.timestep = fr.timestep;
+  t.time = fr.time;
   t.n_frames = n_frames;
   // Back to the frame's box line: its box and columns are read now.
   file.seek(fr.box_offset, fr.box_line - 1);

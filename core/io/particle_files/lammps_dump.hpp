@@ -28,6 +28,7 @@ struct FrameChoice {
 /** @brief One frame's header in a dump, where its atoms start. */
 struct DumpFrame {
   long long timestep = 0;
+  std::optional<double> time;    ///< `ITEM: TIME` (dump_modify time yes), s
   std::size_t n_atoms = 0;
   std::size_t box_offset = 0;    ///< byte offset of the `ITEM: BOX BOUNDS` line
   std::size_t box_line = 0;      ///< its line number

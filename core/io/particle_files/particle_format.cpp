@@ -68,7 +68,8 @@ ParticleFormat detect_particle_format(std::string_view head) {
   if (looks_like_vtk(head)) return ParticleFormat::vtk;
   const auto lines = first_lines(head, 12, false);
   if (lines.empty()) return ParticleFormat::automatic;
-  if (lines.front().rfind("ITEM: TIMESTEP", 0) == 0) return ParticleFormat::lammps_dump;
+  if (lines.front().rfind("ITEM: TIMESTEP", 0) == 0 || lines.front() == "ITEM: UNITS" || lines.front() == "ITEM: TIME")
+    return ParticleFormat::lammps_dump;
   // A data file: a title, then header lines such as "N atoms" and "lo hi xlo xhi".
   bool atoms = false, xlo = false;
   for (std::size_t i = 1; i < lines.size(); ++i) {

@@ -36,6 +36,7 @@ struct ParticleTable {
   std::vector<std::array<double, 3>> position;  ///< file units
   std::vector<double> diameter;                 ///< file units
   std::vector<std::array<double, 3>> velocity;  ///< empty unless the file has it
+  std::vector<std::array<double, 3>> omega;     ///< angular velocity; empty unless the file has it
   std::vector<long long> id;                    ///< empty unless the file has it
   std::vector<int> type;                        ///< empty unless the file has it
   std::vector<int> fixed;                       ///< 0/1; empty unless the file has it

@@ -102,6 +102,8 @@ ParticleTable read_vtk_particles(const std::string& path) {
   vtkDataArray* type = find_array(pd, {"type", "Type"}, 1);
   vtkDataArray* fixed = find_array(pd, {"fixed", "frozen"}, 1);
   vtkDataArray* velocity = find_array(pd, {"velocity", "v", "vel", "linVelVec"}, 3);
+  vtkDataArray* omega = find_array(pd, {"angular_velocity", "omega", "angVelVec"}, 3);
+  vtkDataArray* omega_z = omega ? nullptr : find_array(pd, {"angular_velocity", "omega"}, 1);  // 2D
   vtkFieldData* fd = points->GetFieldData();
   vtkDataArray* box = fd ? fd->GetArray("periodic_box") : nullptr;
   t.project_frame = box != nullptr;
@@ -124,6 +126,12 @@ ParticleTable read_vtk_particles(const std::string& path) {
     if (velocity) {
       const double* v = velocity->GetTuple3(i);
       t.velocity.push_back({v[0], v[1], v[2]});
+    }
+    if (omega) {
+      const double* w = omega->GetTuple3(i);
+      t.omega.push_back({w[0], w[1], w[2]});
+    } else if (omega_z) {
+      t.omega.push_back({0.0, 0.0, omega_z->GetTuple1(i)});
     }
     if (layer) t.label.push_back(static_cast<int>(std::lround(layer->GetTuple1(i))) - 2);
   }

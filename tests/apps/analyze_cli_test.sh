@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Command-line tests of `analyze`: the snapshots of a chute run analysed
+# again give the run's own measurements within the statistical errors they
+# report (same window, coarser sampling); outputs and keys; bad input.
+#
+#   bash analyze_cli_test.sh <dem2d> <dem3d> <data_dir>
+set -u
+DEM2D=$1
+DEM3D=$2
+export DEM_DATA_DIR=$3
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/dem_analyze_test.XXXXXX") || exit 1
+trap 'rm -rf "$WORK"' EXIT
+n_pass=0
+n_fail=0
+pass() { echo "PASS: $1"; n_pass=$((n_pass + 1)); }
+fail() { echo "FAIL: $1: $2"; n_fail=$((n_fail + 1)); }
+
+# A small 2D flow to a steady state (about 8 s here), snapshots every 0.02 s.
+"$DEM2D" base --type line --eps 0.4 --out "$WORK/base.csv" >/dev/null
+"$DEM2D" chute --base "$WORK/base.csv" --phi 1 --height 10 --time 6 --snapshot-interval 0.02 \
+  --checkpoint-interval 0 --out "$WORK/run" --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -ne 0 ] || ! python3 -c "import json,sys; sys.exit(0 if json.load(open('$WORK/run/summary.json'))['steady'] else 1)"; then
+  fail "the chute run to analyse is steady" "rc $rc; $(tail -n 3 "$WORK/err")"
+else
+  pass "the chute run to analyse is steady"
+  read -r tilt window < <(python3 -c "
+import json; s = json.load(open('$WORK/run/summary.json')); w = s['measure_window']
+print(repr(s['tilt_time']), f'{w[0]!r},{w[1]!r}')")
+  "$DEM2D" analyze --dump "$WORK/run/chute.pvd" --base "$WORK/base.csv" --tilt-time "$tilt" --window "$window" \
+    --out "$WORK/an" --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+  rc=$?
+  if [ $rc -eq 0 ] && python3 - "$WORK/run/summary.json" "$WORK/an/summary.json" <<'PY'
+import json, math, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert b["steady"] and b["analyzed"]["format"] == "vtk", b["analyzed"]
+assert b["sampled_every"] > 2 * a["sampled_every"], (a["sampled_every"], b["sampled_every"])
+assert b["n_flow"] == a["n_flow"] and b["files"] == ["summary.json", "profile.csv", "timeseries.csv",
+                                                     "velocity_profile.svg", "energy.svg", "plots.gp"]
+for k in ("ratio", "v_xb", "v_xs"):
+    ea, eb = a[k + "_error"], b[k + "_error"]
+    assert ea > 0 and eb > 0, (k, ea, eb)
+    assert abs(a[k] - b[k]) <= 3 * math.hypot(ea, eb), (k, a[k], b[k], ea, eb)
+assert abs(a["flow_height"] - b["flow_height"]) <= 0.5 * a["inputs"]["dp"], (a["flow_height"], b["flow_height"])
+PY
+  then pass "analyze of the run's snapshots: the same v_xb, v_xs, ratio within 3 standard errors"
+  else fail "analyze of the run's snapshots agrees" "rc $rc; $(tail -n 3 "$WORK/err")"; fi
+  for f in summary.json profile.csv timeseries.csv; do
+    [ -s "$WORK/an/$f" ] || fail "analyze writes $f" "missing"
+  done
+  # The steady-state search on the snapshots alone runs too (it may decide later or not at all).
+  "$DEM2D" analyze --dump "$WORK/run/chute.pvd" --base "$WORK/base.csv" --tilt-time "$tilt" --out "$WORK/an2" \
+    --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+  if [ $? -eq 0 ] && grep -q "^flow: " "$WORK/out"; then pass "analyze searches for a steady state"
+  else fail "analyze searches for a steady state" "$(tail -n 3 "$WORK/err")"; fi
+fi
+
+# Bad input: exit 2, the option or file named, nothing written.
+expect_error() {
+  local name=$1 word=$2
+  shift 2
+  rm -rf "$WORK/bad"
+  "$@" >"$WORK/out" 2>"$WORK/err"
+  local rc=$?
+  if [ $rc -eq 2 ] && grep -qF -- "$word" "$WORK/err" && [ ! -e "$WORK/bad/summary.json" ]; then pass "$name"
+  else fail "$name" "rc $rc; $(head -c 300 "$WORK/err")"; fi
+}
+expect_error "analyze without --dump" "--dump" "$DEM2D" analyze --base "$WORK/base.csv" --out "$WORK/bad"
+expect_error "analyze: a pattern matching nothing" "no file matches" \
+  "$DEM2D" analyze --dump "$WORK/nothing.*" --base "$WORK/base.csv" --out "$WORK/bad"
+expect_error "analyze: VTK files without their .pvd" ".pvd" \
+  "$DEM2D" analyze --dump "$WORK/run/snapshots/chute_00000*.vtp" --base "$WORK/base.csv" --out "$WORK/bad"
+FIX="$(cd "$(dirname "${BASH_SOURCE[0]}")/../data/bases" && pwd)"
+expect_error "analyze: dumps without velocities" "vx vy vz" \
+  "$DEM3D" analyze --dump "$FIX/poured_pour_frames.dump" --base "$FIX/poured_z.data" --out "$WORK/bad"
+expect_error "analyze: a bad --window" "--window" \
+  "$DEM2D" analyze --dump "$WORK/run/chute.pvd" --base "$WORK/base.csv" --window 5 --out "$WORK/bad"
+
+echo
+echo "analyze CLI: $n_pass passed, $n_fail failed"
+[ "$n_fail" -eq 0 ]
