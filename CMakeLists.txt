@@ -76,6 +76,7 @@ add_library(dem_core STATIC
   core/io/particle_files/particle_format.cpp
   core/io/base_file.cpp
   core/io/snapshot_series.cpp
+  core/io/lammps_case.cpp
   core/io/base_csv.cpp
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp
@@ -104,7 +105,8 @@ target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
 # --- Applications: one core, instantiated twice --------------------------------
 add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp
                      apps/cli_base.cpp apps/cli_chute.cpp apps/cli_sweep.cpp apps/resolve_base.cpp
-                     apps/base_file_options.cpp apps/cli_analyze.cpp)
+                     apps/base_file_options.cpp apps/cli_analyze.cpp apps/analyze_run.cpp
+                     apps/lammps_engine.cpp)
 target_link_libraries(dem_apps PUBLIC dem_core PRIVATE Boost::program_options)
 target_compile_options(dem_apps PRIVATE ${DEM_WARNINGS})
 foreach(dim 2 3)

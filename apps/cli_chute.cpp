@@ -14,6 +14,7 @@
 
 #include "apps/base_file_options.hpp"
 #include "apps/cli_parse.hpp"
+#include "apps/lammps_engine.hpp"
 #include "apps/resolve_base.hpp"
 #include "apps/run.hpp"
 #include "core/bases/base_checks.hpp"
@@ -118,6 +119,13 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   add("set", po::value<int>(), "preset of the paper's Table I set N (data/presets/); options given win");
   add("quiet", "no progress line");
   add("no-plots", "do not run gnuplot");
+  add("engine", po::value<std::string>()->default_value("dem"),
+      "dem: this engine | lammps: settle here, run the flow after the tilt on LAMMPS, analyse its dumps");
+  add("ranks", po::value<int>()->default_value(1), "--engine lammps: MPI ranks");
+  add("lammps-command", po::value<std::string>(),
+      "--engine lammps: the command, {N} the ranks (default: lmp, or mpirun -np {N} lmp; e.g. \"srun lmp\")");
+  add("dump-interval", po::value<double>(), "--engine lammps: s between LAMMPS dumps (default 0.05 in 3D, 0.02 in 2D)");
+  add("dry-run", "--engine lammps: only write the LAMMPS data file and deck (DIR/lammps/)");
   run_opts.add(config_opts);
 
   po::variables_map vm;
@@ -227,6 +235,21 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   }
   if (out_dir.empty()) throw InputError("--out DIR is required");
   options.base = summarize_base(base, d, c.dp / d, warnings);
+  const std::string engine = vm["engine"].as<std::string>();
+  if (engine != "dem" && engine != "lammps")
+    throw InputError("--engine: expected dem or lammps, got '" + engine + "'");
+  for (const char* o : {"lammps-command", "dump-interval", "dry-run"})
+    if (vm.count(o) && engine != "lammps") throw InputError(std::string("--") + o + " is for --engine lammps");
+  if (!vm["ranks"].defaulted() && engine != "lammps") throw InputError("--ranks is for --engine lammps");
+  LammpsRun lammps;
+  lammps.ranks = vm["ranks"].as<int>();
+  if (lammps.ranks < 1) throw InputError("--ranks must be at least 1");
+  if (vm.count("lammps-command")) lammps.command = vm["lammps-command"].as<std::string>();
+  if (vm.count("dump-interval")) {
+    lammps.dump_interval = vm["dump-interval"].as<double>();
+    if (!(lammps.dump_interval > 0.0)) throw InputError("--dump-interval must be positive");
+  }
+  lammps.dry_run = vm.count("dry-run") > 0;
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
   options.dir = out_dir;
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "
@@ -234,6 +257,11 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
             << options.base.predicted_class << "\nflow: " << e.result().n_flow << " particles of d_p = "
             << c.dp << " m, theta = " << c.theta_for(Dim) << " deg\n";
   for (const auto& w : warnings) std::cerr << program << " chute: warning: " << w << "\n";
+  if (engine == "lammps") {
+    for (const auto& w : warnings) e.add_warning(w);
+    run_on_lammps(e, lammps, options, program + " chute", progress);
+    return 0;
+  }
   report(run_chute(e, options));
   return 0;
 }

@@ -49,7 +49,7 @@
 #include "chute_case.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
-#include "peer_data.hpp"
+#include "core/io/lammps_case.hpp"
 
 namespace {
 
@@ -262,9 +262,16 @@ Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o
     save_simulation(out, sim);
     write_checkpoint(o.state, Dim, out.bytes());
   }
-  if (!o.write_data.empty()) {  // FILE for LAMMPS, FILE.liggghts for LIGGGHTS
-    bench::write_peer_data(sim, o.write_data, Material{}.density, false);
-    bench::write_peer_data(sim, o.write_data + ".liggghts", Material{}.density, true);
+  if (!o.write_data.empty()) {  // FILE and its deck FILE.in for LAMMPS, FILE.liggghts for LIGGGHTS
+    write_lammps_state(sim, o.write_data, Material{}.density, false, 0.01, 0.05);
+    write_lammps_state(sim, o.write_data + ".liggghts", Material{}.density, true, 0.01, 0.05);
+    LammpsDeck deck;
+    deck.dim = Dim;
+    deck.data_file = std::filesystem::path(o.write_data).filename().string();
+    deck.theta_deg = theta_deg;
+    deck.steps = -1;  // -var steps N
+    deck.thermo_every = 5000;
+    write_lammps_deck(deck, o.write_data + ".in");
   }
   return sim;
 }

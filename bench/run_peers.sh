@@ -35,8 +35,7 @@ for case in chute3d chute2d; do
   ours1=$(awk '/threads=1 / {for (i=1;i<=NF;i++) if ($i ~ /^particle_steps_per_s=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
   ours2=$(awk '/threads=2 / {for (i=1;i<=NF;i++) if ($i ~ /^particle_steps_per_s=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
   n=$(awk '/threads=1 / {for (i=1;i<=NF;i++) if ($i ~ /^particles=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
-  (cd "$work" && OMP_NUM_THREADS=1 lmp -var data "$case.data" -var dim $dim -var theta $theta \
-      -var steps "$steps" -in "$here/peers/in.lammps.chute" -log none > "lammps.$case")
+  (cd "$work" && OMP_NUM_THREADS=1 lmp -var steps "$steps" -in "$case.data.in" -log none > "lammps.$case")
   (cd "$work" && OMP_NUM_THREADS=1 liggghts -var data "$case.data.liggghts" -var dim $dim -var theta $theta \
       -var steps "$steps" -in "$here/peers/in.liggghts.chute" -log none > "liggghts.$case")
   lmp_rate=$(rate "$work/lammps.$case")

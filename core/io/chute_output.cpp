@@ -169,6 +169,7 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             {"particle_steps_per_second", r.particle_steps_per_second},
             {"warnings", r.warnings},
             {"files", files}};
+  j["engine"] = options.engine;
   if (options.replay) {
     const ReplaySource& s = *options.replay;
     j["analyzed"] = {{"dumps", s.dumps},         {"frames", s.frames},         {"format", s.format},

@@ -40,6 +40,8 @@ struct ChuteOutputOptions {
   BaseSummary base;
   /// Set for `analyze`: the summary says what was analysed.
   std::optional<ReplaySource> replay;
+  /// The engine that ran the flow after the tilt (`chute --engine`).
+  std::string engine = "dem";
   /// Called about once per wall second and at the end with a progress line.
   std::function<void(const std::string&)> progress;
 };

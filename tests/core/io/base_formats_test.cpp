@@ -258,10 +258,10 @@ TEST(BaseFormats, NonPeriodicLateralAxisLeavesTheEdgeVoidsOut) {
 
 template <int Dim>
 void expect_round_trips(const dem::Base<Dim>& base, const TempDir& dir) {
-  const double ra = ra_of(dem::BaseFile<Dim>{base, true, {}});
+  const double ra = ra_of(dem::BaseFile<Dim>{base, true, {}, {}});
   dem::write_base_csv(base, (dir.path() / "b.csv").string());
   dem::write_lammps_data(base, (dir.path() / "b.data").string());
-  dem::BaseFile<Dim> tmp{base, true, {}};
+  dem::BaseFile<Dim> tmp{base, true, {}, {}};
   std::vector<std::string> warnings;
   const double d = dem::check_base(tmp.base, true, warnings);
   auto options = dem::roughness_options_for(base, 1.0);

@@ -1,0 +1,54 @@
+#pragma once
+/** @file
+ * @brief The part of `analyze` that `chute --engine lammps` shares: a
+ *  series of snapshots fed to a replayed chute experiment and its outputs
+ *  written as `chute` writes them.
+ */
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/chute/chute_experiment.hpp"
+#include "core/io/base_file.hpp"
+#include "core/io/chute_output.hpp"
+#include "core/io/snapshot_series.hpp"
+
+namespace dem::apps {
+
+/** @brief What to analyse and how. */
+template <int Dim>
+struct AnalyzeJob {
+  ChuteConfig config;                ///< g, theta, windows; dp and max_time are set from the snapshots
+  Base<Dim> base;                    ///< in the snapshots' frame after `frame`
+  FileFrame frame;                   ///< file coordinates -> this project's frame
+  std::vector<SnapshotRef> snapshots;
+  std::set<int> flow_types;          ///< empty: the particles not fixed (all, for one type)
+  std::optional<double> tilt_time;   ///< default: the first snapshot's time
+  std::optional<std::pair<double, double>> window;  ///< --window
+  ChuteOutputOptions output;         ///< dir, plots, engine (base and replay are filled in)
+  std::vector<std::string> warnings;
+  std::vector<std::string> files = analyze_output_files;  ///< the summary's list of written files
+  std::string dumps;                 ///< the pattern, for the summary
+  std::string vertical;              ///< the files' vertical and why, for the summary
+  bool progress = false;
+  std::string program;               ///< for messages
+};
+
+/** @brief Runs the job; prints the result as `chute` does.
+ *  @throws InputError for snapshots that are not one run. */
+template <int Dim>
+ChuteResult analyze_snapshots(AnalyzeJob<Dim> job);
+
+/** @brief The flow particles of a snapshot in the base's frame.
+ *  @throws InputError without velocities, or for several types and no
+ *  way to tell the flow (`flow_types`). */
+template <int Dim>
+typename ChuteExperiment<Dim>::Snapshot flow_snapshot(const ParticleTable& t, double time, const FileFrame& frame,
+                                                     const std::set<int>& flow_types);
+
+extern template ChuteResult analyze_snapshots<2>(AnalyzeJob<2>);
+extern template ChuteResult analyze_snapshots<3>(AnalyzeJob<3>);
+
+}  // namespace dem::apps

@@ -1,0 +1,162 @@
+#include "apps/lammps_engine.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "apps/analyze_run.hpp"
+#include "core/common/errors.hpp"
+#include "core/io/lammps_case.hpp"
+#include "core/io/particle_files/text_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dem::apps {
+
+namespace {
+
+std::string last_lines(const std::string& path, std::size_t n) {
+  std::ifstream in(path);
+  std::deque<std::string> lines;
+  std::string l;
+  while (std::getline(in, l)) {
+    lines.push_back(l);
+    if (lines.size() > n) lines.pop_front();
+  }
+  std::string out;
+  for (const auto& x : lines) out += "\n    " + x;
+  return out;
+}
+
+}  // namespace
+
+std::string lammps_command(const LammpsRun& run) {
+  std::string cmd = run.command;
+  if (cmd.empty())
+    cmd = run.ranks > 1 ? std::string("mpirun ") + (::geteuid() == 0 ? "--allow-run-as-root " : "") +
+                              "--oversubscribe -np {N} lmp"
+                        : "lmp";
+  for (std::size_t at; (at = cmd.find("{N}")) != std::string::npos;) cmd.replace(at, 3, std::to_string(run.ranks));
+  return cmd;
+}
+
+template <int Dim>
+void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOptions output,
+                   const std::string& program, bool progress) {
+  const ChuteConfig& c = e.config();
+  // Settling here: the state at the tilt is what LAMMPS starts from.
+  while (e.phase() == ChutePhase::settle) e.advance();
+  const Simulation<Dim>& sim = e.simulation();
+  const fs::path dir = fs::path(output.dir) / "lammps";
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  fs::create_directories(dir / "dumps", ec);
+  if (ec) throw IoError(dir.string() + ": cannot create the folder: " + ec.message());
+  write_lammps_state(sim, (dir / "case.data").string(), Material{}.density, false, c.dp, 20.0 * c.dp);
+  LammpsDeck deck;
+  deck.dim = Dim;
+  deck.data_file = "case.data";
+  deck.flow_flow = {c.e_flow, c.mu_flow};
+  deck.flow_base = {c.e_base, c.mu_base};
+  deck.g = c.g;
+  deck.theta_deg = c.theta_for(Dim);
+  deck.dt = c.dt;
+  deck.d_flow = c.dp;
+  deck.wall_y = e.result().base_bottom;
+  deck.first_step = sim.n_steps();
+  deck.steps = std::max(1L, std::lround(c.max_time / c.dt));
+  const double dump_s = run.dump_interval > 0.0 ? run.dump_interval : (Dim == 3 ? 0.05 : 0.02);
+  deck.dump_every = std::max(1L, std::lround(dump_s / c.dt));
+  deck.thermo_every = std::max(1L, std::lround(0.01 / c.dt));
+  write_lammps_deck(deck, (dir / "in.chute").string());
+  const std::string cmd = lammps_command(run);
+  std::cout << "LAMMPS case: " << (dir / "in.chute").string() << " (" << sim.particles().size()
+            << " particles, from t = " << sim.time() << " s, the tilt, for " << c.max_time << " s)\ncommand: cd "
+            << dir.string() << " && " << cmd << " -in in.chute -log log.lammps\n";
+  if (run.dry_run) return;
+
+  // Run it, following its thermo output: step time atoms ke.
+  const std::string shell = "cd '" + dir.string() + "' && " + cmd + " -in in.chute -log log.lammps 2>&1";
+  std::FILE* pipe = ::popen(shell.c_str(), "r");
+  if (!pipe) throw IoError("cannot start '" + cmd + "'");
+  const auto t0 = std::chrono::steady_clock::now();
+  auto t_report = t0;
+  char buf[4096];
+  std::vector<std::string_view> f;
+  std::deque<std::string> tail;  // what LAMMPS printed last
+  bool error = false, finished = false;
+  const double t_tilt = sim.time(), t_end = t_tilt + c.max_time;
+  while (std::fgets(buf, sizeof buf, pipe)) {
+    const std::string_view line = trim(buf);
+    error |= line.rfind("ERROR", 0) == 0;
+    finished |= line.rfind("Total wall time", 0) == 0;
+    tail.emplace_back(line);
+    if (tail.size() > 12) tail.pop_front();
+    split_fields(line, ' ', f);
+    double step = 0.0, time = 0.0;
+    if (f.size() == 4 && parse_double(f[0], step) && parse_double(f[1], time) && progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - t_report).count() >= 1.0) {
+        const double done = (time - t_tilt) / (t_end - t_tilt), spent = std::chrono::duration<double>(now - t0).count();
+        std::ostringstream line;
+        line << std::fixed << std::setprecision(3) << "LAMMPS: t = " << time << " s of " << t_end << " s";
+        if (done > 0.0) line << ", ETA " << std::setprecision(0) << spent * (1.0 - done) / done << " s";
+        std::cerr << "\r\033[K" << line.str() << std::flush;
+        t_report = now;
+      }
+    }
+  }
+  const int status = ::pclose(pipe);
+  if (progress) std::cerr << "\n";
+  const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const std::string log = (dir / "log.lammps").string();
+  if (rc == 127)
+    throw SimulationError("LAMMPS was not found ('" + cmd + "'): install Debian's lammps (and openmpi-bin), or give "
+                          "--lammps-command");
+  const bool dumped = !fs::is_empty(dir / "dumps", ec);
+  if (rc != 0 || error || !finished || !dumped) {
+    std::string printed;
+    for (const auto& l : tail) printed += "\n    " + l;
+    const std::string logged = fs::exists(log) ? last_lines(log, 12) : "";
+    throw SimulationError("LAMMPS failed (exit " + std::to_string(rc) + (error ? ", an ERROR" : "") +
+                          (finished ? "" : ", the run did not finish") + (dumped ? "" : ", no dumps") + ", '" + cmd +
+                          "'); " +
+                          (logged.empty() ? "what it printed last:" + printed : "the last lines of " + log + ":" + logged));
+  }
+
+  // Its dumps, analysed as this engine's samples would be.
+  AnalyzeJob<Dim> job;
+  job.config = c;
+  Base<Dim> base = e.base();
+  const double top = e.result().base_top;
+  for (auto& p : base.particles) p.centre[1] -= top;  // the chute frame, as in the data file
+  if (base.wall) *base.wall -= top;
+  if (!base.wall) base.wall = e.result().base_bottom;
+  job.base = std::move(base);
+  job.snapshots = list_snapshots((dir / "dumps" / "dump.*.gz").string(), c.dt);
+  job.flow_types = {1};
+  job.tilt_time = t_tilt;
+  output.engine = "lammps: " + cmd;
+  job.output = output;
+  job.files = analyze_output_files;
+  job.files.push_back("lammps/");
+  job.dumps = (dir / "dumps" / "dump.*.gz").string();
+  job.vertical = "y (this project's frame)";
+  job.warnings = e.result().warnings;
+  job.progress = progress;
+  job.program = program;
+  analyze_snapshots(std::move(job));
+}
+
+template void run_on_lammps<2>(ChuteExperiment<2>&, const LammpsRun&, ChuteOutputOptions, const std::string&, bool);
+template void run_on_lammps<3>(ChuteExperiment<3>&, const LammpsRun&, ChuteOutputOptions, const std::string&, bool);
+
+}  // namespace dem::apps

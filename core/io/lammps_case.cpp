@@ -1,0 +1,107 @@
+#include "core/io/lammps_case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+#include "core/io/atomic_file.hpp"
+
+namespace dem {
+
+namespace {
+
+/// The contact model of a pair: Hertz with Tsuji damping (true e), Mindlin
+/// with k_t from E and nu, no tangential damping, Coulomb mu.
+std::string granular_model(const Material& m, const PairProperties& p) {
+  std::ostringstream s;
+  s << std::setprecision(17) << "hertz/material " << m.youngs_modulus << ' ' << p.restitution << ' '
+    << m.poisson_ratio << " tangential mindlin NULL 0.0 " << p.friction << " damping tsuji";
+  return s.str();
+}
+
+}  // namespace
+
+void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << std::setprecision(17);
+    const double theta = k.theta_deg * std::numbers::pi / 180.0;
+    out << "# A chute case written by this project's chute --engine lammps / bench_engine --write-data\n"
+           "# (core/io/lammps_case.cpp): type 1 flow, type 2 the fixed base.\n"
+        << "units           si\ndimension       " << k.dim << "\nboundary        p m p\n"
+        << "atom_style      sphere\natom_modify     map array\ncomm_modify     vel yes\nnewton          off\n"
+        << "read_data       " << k.data_file << "\n"
+        << "variable        rep index " << k.replicate << "\n"
+        << "if \"${rep} > 1\" then \"replicate ${rep} 1 ${rep}\"\n";
+    if (k.first_step > 0) out << "reset_timestep  " << k.first_step << "\n";
+    out << "pair_style      granular\n"
+        << "pair_coeff      1 1 " << granular_model(k.material, k.flow_flow) << "\n"
+        << "pair_coeff      1 2 " << granular_model(k.material, k.flow_base) << "\n"
+        << "pair_coeff      2 2 " << granular_model(k.material, k.flow_base) << "\n"
+        << "neighbor        " << (k.skin > 0.0 ? k.skin : 0.1 * k.d_flow) << " bin\n"
+        << "neigh_modify    delay 0 every 1 check yes exclude type 2 2\n"
+        << "group           flow type 1\n"
+        << "fix             integrate flow nve/sphere\n"
+        << "fix             grav flow gravity " << k.g << " vector " << std::sin(theta) << ' ' << -std::cos(theta)
+        << " 0\n";
+    if (k.wall_y)
+      out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base) << " yplane "
+          << *k.wall_y << " NULL\n";
+    if (k.dim == 2) out << "fix             twod all enforce2d\n";
+    out << "timestep        " << k.dt << "\n"
+        << "compute         flowke flow ke\n"
+        << "thermo_style    custom step time atoms c_flowke\n"
+        << "thermo          " << k.thermo_every << "\n"
+        << "thermo_modify   lost error norm no flush yes\n";
+    if (k.dump_every > 0)
+      out << "dump            snap flow custom " << k.dump_every << ' ' << k.dump_pattern
+          << " id type x y z vx vy vz omegax omegay omegaz radius\n"
+          << "dump_modify     snap first yes format float %.10g\n";
+    if (k.steps < 0) out << "run             ${steps}\n";  // -var steps N
+    else out << "run             " << k.steps << "\n";
+  });
+}
+
+template <int Dim>
+void write_lammps_state(const Simulation<Dim>& sim, const std::string& path, double rho, bool areal,
+                        double margin_below, double margin_above) {
+  write_atomically(path, [&](std::ostream& out) {
+    const auto& p = sim.particles();
+    double y_lo = 0.0, y_hi = 0.0, d_max = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      y_lo = std::min(y_lo, p.x[i][1]);
+      y_hi = std::max(y_hi, p.x[i][1]);
+      d_max = std::max(d_max, 2.0 * p.radius[i]);
+    }
+    const auto& L = sim.box().length;
+    out << std::setprecision(17);
+    out << "DEM chute state, " << Dim << "D, t = " << sim.time() << " s, units = si\n\n"
+        << p.size() << " atoms\n2 atom types\n\n"
+        << "0 " << L[0] << " xlo xhi\n" << y_lo - margin_below << ' ' << y_hi + margin_above << " ylo yhi\n";
+    if constexpr (Dim == 3) out << "0 " << L[2] << " zlo zhi\n";
+    else out << -d_max << ' ' << d_max << " zlo zhi\n";
+    out << "\nAtoms # sphere\n\n";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double d = 2.0 * p.radius[i];
+      // An areal density: our sphere's mass over the disc's area.
+      const double density = Dim == 2 && areal ? rho * 2.0 * d / 3.0 : rho;
+      out << p.id[i] + 1 << ' ' << (p.fixed[i] ? 2 : 1) << ' ' << d << ' ' << density << ' ' << p.x[i][0] << ' '
+          << p.x[i][1] << ' ' << (Dim == 3 ? p.x[i][Dim - 1] : 0.0) << '\n';
+    }
+    out << "\nVelocities\n\n";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      out << p.id[i] + 1 << ' ' << p.v[i][0] << ' ' << p.v[i][1] << ' ';
+      if constexpr (Dim == 3)
+        out << p.v[i][2] << ' ' << p.w[i][0] << ' ' << p.w[i][1] << ' ' << p.w[i][2] << '\n';
+      else
+        out << "0 0 0 " << p.w[i] << '\n';
+    }
+  });
+}
+
+template void write_lammps_state<2>(const Simulation<2>&, const std::string&, double, bool, double, double);
+template void write_lammps_state<3>(const Simulation<3>&, const std::string&, double, bool, double, double);
+
+}  // namespace dem

@@ -1,0 +1,58 @@
+#pragma once
+/** @file
+ * @brief A chute case for LAMMPS: the state as a data file and the input
+ *  deck with this engine's contact law. The one place that maps the law to
+ *  LAMMPS (`pair_style granular`: `hertz/material E e nu`, `damping tsuji`
+ *  giving the true restitution e, `tangential mindlin NULL 0.0 mu`: k_t from
+ *  E and nu, no tangential damping, Coulomb friction mu; the same model for
+ *  the flat wall, `fix wall/gran granular ... yplane`), used by `chute
+ *  --engine lammps` and by the benchmark against LAMMPS (bench/run_peers.sh).
+ *  Type 1: flow particles, type 2: the fixed base (not integrated, and its
+ *  own pairs excluded from the neighbour list).
+ */
+#include <optional>
+#include <string>
+
+#include "core/engine/material.hpp"
+#include "core/engine/simulation.hpp"
+
+namespace dem {
+
+/** @brief What the deck runs. */
+struct LammpsDeck {
+  int dim = 3;
+  std::string data_file;           ///< read_data (relative to the deck's folder)
+  Material material;               ///< every species (E, nu, rho)
+  PairProperties flow_flow, flow_base;  ///< e, mu of type 1-1 and 1-2 pairs (and the wall)
+  double g = 9.81, theta_deg = 30.0;    ///< gravity along (sin theta, -cos theta, 0)
+  double dt = 1e-5;
+  double skin = 0.0;               ///< neighbor skin, m (0: a tenth of d_p)
+  double d_flow = 0.005;           ///< for the default skin
+  std::optional<double> wall_y;    ///< the flat plane, y (none: the base particles only)
+  long first_step = 0;             ///< reset_timestep: the deck's clock starts here (the tilt)
+  long steps = 0;                  ///< run (negative: `-var steps N` on the command line)
+  long thermo_every = 1000;        ///< thermo lines (step, time, atoms, kinetic energy)
+  long dump_every = 0;             ///< dumps of the flow particles (0: none)
+  std::string dump_pattern = "dumps/dump.*.gz";  ///< with '*' the timestep; .gz compressed
+  int replicate = 1;               ///< tile the 3D state K x K in x and z (-var rep, benchmark)
+};
+
+/** @brief Writes the deck. @throws IoError; written atomically. */
+void write_lammps_deck(const LammpsDeck& deck, const std::string& path);
+
+/** @brief Writes the particles of `sim` as a LAMMPS data file: `Atoms #
+ *  sphere` (`id type diameter density x y z`, type 1 moving, 2 fixed) and
+ *  `Velocities` (`id vx vy vz wx wy wz`), the box of the simulation (y from
+ *  the lowest centre less `margin_below` to the highest plus `margin_above`;
+ *  2D: z of +-d). Ids are the particles' own plus one.
+ *  @param[in] areal in 2D, write the density per area (LIGGGHTS reads it so;
+ *  LAMMPS reads a volume density in 2D as in 3D)
+ *  @throws IoError; written atomically. */
+template <int Dim>
+void write_lammps_state(const Simulation<Dim>& sim, const std::string& path, double rho, bool areal,
+                        double margin_below, double margin_above);
+
+extern template void write_lammps_state<2>(const Simulation<2>&, const std::string&, double, bool, double, double);
+extern template void write_lammps_state<3>(const Simulation<3>&, const std::string&, double, bool, double, double);
+
+}  // namespace dem
