@@ -27,6 +27,7 @@
 #include "apps/run.hpp"
 #include "core/chute/sweep_plan.hpp"
 #include "core/common/errors.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/sweep_results.hpp"
 
 namespace po = boost::program_options;
@@ -78,6 +79,108 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   return pid;
 }
 
+/// A shell word, quoted when it needs it.
+std::string quoted(const std::string& w) {
+  if (!w.empty() && w.find_first_of(" \t'\"$`\\*?[]{}()<>|&;#~!") == std::string::npos) return w;
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/** `sweep --emit`: the cases as commands for elsewhere (a cluster, a pool of
+ *  machines), each resumable: done when it has a summary, restarted from its
+ *  checkpoint when it has one, else run. */
+int emit_sweep(const std::string& program, int set, const std::vector<SweepCase>& cases,
+               const std::vector<std::string>& passthrough, const std::string& out_dir,
+               const po::variables_map& vm) {
+  const std::string mode = vm["emit"].as<std::string>();
+  if (mode != "commands" && mode != "slurm") throw InputError("--emit: expected commands or slurm, got '" + mode + "'");
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw IoError(out_dir + ": cannot create the sweep directory: " + ec.message());
+  const fs::path root = fs::canonical(out_dir);
+  const std::string exe = fs::canonical("/proc/self/exe").string();
+  std::ostringstream lines;
+  for (const auto& c : cases) {
+    const fs::path dir = root / "cases" / c.name;
+    std::vector<std::string> argv{program, "chute", "--set", std::to_string(set)};
+    argv.insert(argv.end(), c.args.begin(), c.args.end());
+    argv.insert(argv.end(), passthrough.begin(), passthrough.end());
+    const std::string command = joined(argv);
+    const fs::path args_file = dir / "command.txt";
+    if (fs::exists(args_file)) {
+      std::ifstream in(args_file);
+      std::string before;
+      std::getline(in, before);
+      if (before != command)
+        throw InputError(out_dir + " holds another sweep: case " + c.name + " was run as '" + before + "', now '" +
+                         command + "'; use another --out");
+    }
+    fs::create_directories(dir);
+    std::ofstream(args_file) << command << "\n";
+    auto word = [](std::string& line, const std::string& w) {
+      line += ' ';
+      line += quoted(w);
+    };
+    std::string run = quoted(exe);
+    word(run, "chute");
+    word(run, "--set");
+    word(run, std::to_string(set));
+    for (const auto& a : c.args) word(run, a);
+    for (const auto& a : passthrough) word(run, a);
+    std::string restart = quoted(exe);
+    word(restart, "chute");
+    word(restart, "--restart");
+    word(restart, dir.string());
+    for (std::size_t k = 0; k < passthrough.size(); ++k) {
+      const std::string& a = passthrough[k];
+      if (a == "--no-plots" || a.starts_with("--threads=")) {
+        word(restart, a);
+      } else if (a == "--threads" && k + 1 < passthrough.size()) {
+        word(restart, a);
+        word(restart, passthrough[k + 1]);
+      }
+    }
+    const std::string d = quoted(dir.string());
+    lines << "if [ -s " << d << "/summary.json ]; then :; elif [ -s " << d << "/checkpoint.bin ]; then " << restart
+          << " --quiet > " << d << "/log.txt 2>&1; else " << run << " --out " << d << " --quiet > " << d
+          << "/log.txt 2>&1; fi\n";
+  }
+  const std::string cases_file = (root / "cases.txt").string();
+  write_atomically(cases_file, [&](std::ostream& out) { out << lines.str(); });
+  std::cout << program << " sweep: " << cases.size() << " cases written to " << cases_file
+            << " (one resumable command a line: e.g. xargs -P 4 -I{} sh -c {} < " << cases_file << ")\n";
+  if (mode == "slurm") {
+    int cpus = 1;
+    for (std::size_t k = 0; k + 1 < passthrough.size(); ++k)
+      if (passthrough[k] == "--threads") cpus = std::max(1, std::atoi(passthrough[k + 1].c_str()));
+    if (vm.count("slurm-cpus")) cpus = vm["slurm-cpus"].as<int>();
+    if (cpus < 1) throw InputError("--slurm-cpus must be at least 1");
+    const int at_once = vm["slurm-array-max"].as<int>();
+    if (at_once < 1) throw InputError("--slurm-array-max must be at least 1");
+    const std::string sbatch = (root / "sweep.sbatch").string();
+    write_atomically(sbatch, [&](std::ostream& out) {
+      out << "#!/bin/bash\n# The cases of " << cases_file << " as a Slurm job array (written by " << program
+          << " sweep --emit slurm).\n#   sbatch " << sbatch << "\n# Then: the same sweep command with --collect.\n"
+          << "#SBATCH --job-name=dem-sweep-set" << set << "\n#SBATCH --array=1-" << cases.size() << "%" << at_once
+          << "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=" << cpus << "\n#SBATCH --time="
+          << vm["slurm-time"].as<std::string>() << "\n#SBATCH --mem=" << vm["slurm-mem"].as<std::string>()
+          << "\n#SBATCH --output=" << (root / "slurm-%A_%a.out").string() << "\n";
+      if (vm.count("slurm-partition")) out << "#SBATCH --partition=" << vm["slurm-partition"].as<std::string>() << "\n";
+      if (vm.count("slurm-account")) out << "#SBATCH --account=" << vm["slurm-account"].as<std::string>() << "\n";
+      out << "set -eu\nexport OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-" << cpus << "}\n"
+          << "line=$(sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << quoted(cases_file) << ")\n"
+          << "[ -n \"$line\" ] || { echo \"no case ${SLURM_ARRAY_TASK_ID} in " << cases_file << "\" >&2; exit 2; }\n"
+          << "sh -c \"$line\"\n";
+    });
+    std::cout << "Slurm job array: " << sbatch << " (sbatch it; " << cases.size() << " tasks, " << at_once
+              << " at once)\n";
+  }
+  std::cout << "then: " << program << " sweep --set " << set << " ... --out " << out_dir
+            << " --collect (results.csv and the figures)\n";
+  return 0;
+}
+
 }  // namespace
 
 template <int Dim>
@@ -100,6 +203,16 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
       "run only the cases whose name contains this (repeatable: any of them)");
   add("list", "print the cases and exit");
   add("collect", "run nothing: write results.csv and the figures from the cases already in --out");
+  add("emit", po::value<std::string>(),
+      "commands|slurm: run nothing, write --out/cases.txt (one resumable command a case; run them anywhere, "
+      "e.g. xargs -P 4 -I{} sh -c {} < cases.txt) and, for slurm, --out/sweep.sbatch (a job array over them); "
+      "then the same sweep with --collect");
+  add("slurm-array-max", po::value<int>()->default_value(16), "slurm: array tasks at once (--array=1-N%M)");
+  add("slurm-time", po::value<std::string>()->default_value("24:00:00"), "slurm: time limit of a case");
+  add("slurm-cpus", po::value<int>(), "slurm: cpus per case (default: the cases' --threads, else 1)");
+  add("slurm-mem", po::value<std::string>()->default_value("4G"), "slurm: memory of a case");
+  add("slurm-partition", po::value<std::string>(), "slurm: the partition");
+  add("slurm-account", po::value<std::string>(), "slurm: the account");
   po::variables_map vm;
   const po::parsed_options parsed = po::command_line_parser(args).options(opts).style(exact_options_style).allow_unregistered().run();
   po::store(parsed, vm);
@@ -138,6 +251,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   if (vm.count("collect")) {
     if (!fs::exists(out_dir)) throw InputError("--collect: " + out_dir + " does not exist");
   }
+  if (vm.count("emit")) return emit_sweep(program, set, cases, passthrough, out_dir, vm);
   // The command of each case, and what is already there (resume).
   struct Job {
     const SweepCase* c;

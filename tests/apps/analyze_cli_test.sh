@@ -7,7 +7,7 @@
 set -u
 DEM2D=$1
 DEM3D=$2
-export DEM_DATA_DIR=$3
+export DEM_DATA_DIR="$(cd "$3" && pwd)"
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/dem_analyze_test.XXXXXX") || exit 1
 trap 'rm -rf "$WORK"' EXIT
 n_pass=0

@@ -6,7 +6,7 @@
 #   bash lammps_cli_test.sh <dem2d> <dem3d> <data_dir>
 set -u
 DEM2D=$1
-export DEM_DATA_DIR=$3
+export DEM_DATA_DIR="$(cd "$3" && pwd)"
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/dem_lammps_test.XXXXXX") || exit 1
 trap 'rm -rf "$WORK"' EXIT
 n_pass=0

@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Compares the runs of scripts/lammps_validation.sh: this engine against
+LAMMPS on the same flows from the same settled state. Prints Markdown.
+
+  python3 scripts/lammps_validation.py data/results/lammps_validation
+"""
+import csv
+import json
+import math
+import os
+import statistics
+import sys
+
+root = sys.argv[1]
+
+
+def load(name):
+    d = os.path.join(root, name)
+    if not os.path.exists(os.path.join(d, "summary.json")):
+        return None
+    s = json.load(open(os.path.join(d, "summary.json")))
+    rows = list(csv.DictReader(open(os.path.join(d, "timeseries.csv"))))
+    prof = list(csv.DictReader(open(os.path.join(d, "profile.csv"))))
+    wall = None
+    if os.path.exists(os.path.join(d, "wall_seconds")):
+        wall = float(open(os.path.join(d, "wall_seconds")).read())
+    return {"s": s, "rows": rows, "prof": prof, "wall": wall, "dir": d}
+
+
+def series(run, key):
+    t0 = run["s"]["tilt_time"]
+    return [(float(r["time_s"]) - t0, float(r[key])) for r in run["rows"] if float(r["time_s"]) >= t0 - 1e-12]
+
+
+def at(ser, t):
+    for (ta, a), (tb, b) in zip(ser, ser[1:]):
+        if ta <= t <= tb:
+            return a + (b - a) * (t - ta) / (tb - ta) if tb > ta else a
+    return float("nan")
+
+
+def profile_at(run, y_dp, key="vx_m_s"):
+    p = run["prof"]
+    ys = [float(r["y_over_dp"]) for r in p]
+    vs = [float(r[key]) for r in p]
+    return at(list(zip(ys, vs)), y_dp)
+
+
+def compare_transient(a_name, b_name, title):
+    a, b = load(a_name), load(b_name)
+    if not a or not b:
+        print(f"### {title}\n\nnot run yet ({a_name}, {b_name})\n")
+        return
+    print(f"### {title}\n")
+    print(f"`{a_name}` ({a['s']['engine']}) against `{b_name}` ({b['s']['engine']}), "
+          f"{a['s']['n_flow']} flow particles; times after the tilt.\n")
+    print("| t (s) | mean v_x A (m/s) | B | B/A - 1 | kinetic energy A (J) | B | B/A - 1 |")
+    print("|---|---|---|---|---|---|---|")
+    va, vb = series(a, "mean_vx_m_s"), series(b, "mean_vx_m_s")
+    ea, eb = series(a, "kinetic_energy_J"), series(b, "kinetic_energy_J")
+    worst = 0.0
+    t_end = min(va[-1][0], vb[-1][0])
+    for k in range(1, int(t_end * 10 + 1e-6) + 1):
+        t = k / 10
+        x, y, p, q = at(va, t), at(vb, t), at(ea, t), at(eb, t)
+        dv, de = y / x - 1, q / p - 1
+        worst = max(worst, abs(dv), abs(de))
+        print(f"| {t:.1f} | {x:.4f} | {y:.4f} | {100*dv:+.2f} % | {p:.4g} | {q:.4g} | {100*de:+.2f} % |")
+    print(f"\nLargest difference {100*worst:.2f} % (target: 3 %).\n")
+    print("Velocity profile of the last state (instantaneous, kernel 0.5 d_p):\n")
+    print("| y/d_p | u_x A (m/s) | B | B/A - 1 |")
+    print("|---|---|---|---|")
+    for y in (0.5, 2, 5, 10, 20, 30):
+        x, z = profile_at(a, y), profile_at(b, y)
+        if math.isfinite(x) and math.isfinite(z) and x != 0:
+            print(f"| {y} | {x:.4f} | {z:.4f} | {100*(z/x-1):+.2f} % |")
+    for r in (a, b):
+        if r["wall"]:
+            print(f"\n`{os.path.basename(r['dir'])}`: {r['wall']:.0f} s wall (settling by this engine included)", end="")
+        t = os.path.join(r["dir"], "lammps_timing.txt")
+        if os.path.exists(t):
+            print("; LAMMPS: " + "; ".join(l.strip() for l in open(t) if l.startswith("Loop time")), end="")
+    print("\n")
+
+
+def compare_seeds(prefix, title):
+    rows = {}
+    for engine in ("dem", "lammps"):
+        runs = [load(f"{prefix}_s{s}_{engine}") for s in (1, 2, 3)]
+        rows[engine] = [r for r in runs if r]
+    if not rows["dem"] or not rows["lammps"]:
+        print(f"### {title}\n\nnot run yet ({prefix}_s*)\n")
+        return
+    print(f"### {title}\n")
+    print("| engine | seeds run | steady | v_xb/v_xs (mean +- sd) | v_xs m/s | flow height d_p | last-state ratio |")
+    print("|---|---|---|---|---|---|---|")
+    for engine, runs in rows.items():
+        steady = [r for r in runs if r["s"]["steady"]]
+
+        def ms(key):
+            v = [r["s"][key] for r in steady if r["s"][key] is not None]
+            if not v:
+                return "-"
+            return f"{statistics.mean(v):.4f} +- {statistics.stdev(v):.4f}" if len(v) > 1 else f"{v[0]:.4f}"
+        last = [r["s"]["last_state"]["ratio"] for r in runs if r["s"]["last_state"]["ratio"] is not None]
+        print(f"| {engine} | {len(runs)} | {len(steady)} | {ms('ratio')} | {ms('v_xs')} | {ms('flow_height_dp')} | "
+              + ", ".join(f"{x:.3f}" for x in last) + " |")
+    print()
+
+
+print("## This engine against LAMMPS on the same flows\n")
+print("Each case is settled by this engine; at the tilt the state goes to LAMMPS as a data file "
+      "(`chute --engine lammps`) and to this engine, same law (Hertz, Tsuji, Mindlin, Coulomb), same dt. "
+      "A is this engine, B LAMMPS. LAMMPS's statistics come from its dumps (every 0.05 s in 3D, 0.02 s in 2D), "
+      "this engine's from every sample (0.25 sqrt(d_p/g)).\n")
+compare_transient("3d_1s_dem", "3d_1s_lammps", "3D, dense stream-wise base, 30 deg, first second after the tilt")
+compare_transient("3d_1s_lammps", "3d_1s_lammps2", "LAMMPS on 1 (A) and 2 (B) MPI ranks, the same case")
+compare_seeds("2d_quick", "2D quick-start case (line eps = 0.4, Phi = 1, 20 d_p, 25 deg), three seeds")
+compare_seeds("2d_set11_phi0.5_eps0.4", "2D Set 11, Phi = 0.5, eps = 0.4, three seeds")
+compare_seeds("2d_set11_phi2_eps0", "2D Set 11, Phi = 2, eps = 0 (dt = 5e-6 s), three seeds")
+compare_transient("3d_6s_dem", "3d_6s_lammps", "3D, Phi = 1, H_b = 1.8 d poured base (Set 4), 30 deg, 6 s")
