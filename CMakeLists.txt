@@ -22,7 +22,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(OpenMP REQUIRED)
 # VTK's XML writers and readers: ParaView output of bases (core/io only).
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML IOLegacy)
 # zlib: gzip-compressed particle files (LAMMPS dumps .gz).
 find_package(ZLIB REQUIRED)
 
@@ -77,6 +77,7 @@ add_library(dem_core STATIC
   core/io/base_file.cpp
   core/io/snapshot_series.cpp
   core/io/lammps_case.cpp
+  core/io/output_lock.cpp
   core/io/base_csv.cpp
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp

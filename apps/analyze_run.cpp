@@ -7,6 +7,7 @@
 #include "apps/resolve_base.hpp"
 #include "core/bases/base_checks.hpp"
 #include "core/common/errors.hpp"
+#include "core/io/output_lock.hpp"
 
 namespace dem::apps {
 
@@ -83,6 +84,11 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
   source.first_time = refs.front().time;
   source.last_time = refs.back().time;
   source.vertical = job.vertical;
+  std::optional<OutputLock> lock;
+  if (job.lock_output) {
+    lock.emplace(out_dir);
+    if (!lock->warning().empty()) warnings.push_back(lock->warning());
+  }
   ChuteExperiment<Dim> e = ChuteExperiment<Dim>::replay(c, base, tilt_time);
   if (job.window) e.set_replay_window(job.window->first, job.window->second);
   for (const auto& w : warnings) e.add_warning(w);

@@ -33,6 +33,7 @@ struct AnalyzeJob {
   std::string dumps;                 ///< the pattern, for the summary
   std::string vertical;              ///< the files' vertical and why, for the summary
   bool progress = false;
+  bool lock_output = true;           ///< false: the caller holds the folder's OutputLock
   std::string program;               ///< for messages
 };
 

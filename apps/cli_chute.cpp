@@ -22,6 +22,7 @@
 #include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/io/chute_output.hpp"
+#include "core/io/output_lock.hpp"
 #include "core/roughness/roughness.hpp"
 #include "core/roughness/slip_class.hpp"
 
@@ -189,6 +190,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
                          "settings saved in " + checkpoint_path(restart_dir) +
                          " (only --out, --threads, --quiet and --no-plots may be)");
     options.dir = out_dir.empty() ? restart_dir : out_dir;
+    const OutputLock lock(options.dir);
     const std::string payload = read_checkpoint(checkpoint_path(restart_dir), Dim);
     ChuteExperiment<Dim> e = ChuteExperiment<Dim>::load(payload);
     c = e.config();
@@ -206,7 +208,11 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
                             std::filesystem::path(out_dir) / "snapshots",
                             std::filesystem::copy_options::recursive |
                                 std::filesystem::copy_options::skip_existing, ec);
+      // The collection of those snapshots too (a finished run writes no new one).
+      std::filesystem::copy(std::filesystem::path(restart_dir) / "chute.pvd", std::filesystem::path(out_dir) / "chute.pvd",
+                            std::filesystem::copy_options::skip_existing, ec);
     }
+    if (!lock.warning().empty()) e.add_warning(lock.warning());
     report(run_chute(e, options));
     return 0;
   }
@@ -252,6 +258,8 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   lammps.dry_run = vm.count("dry-run") > 0;
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
   options.dir = out_dir;
+  const OutputLock lock(out_dir);
+  if (!lock.warning().empty()) e.add_warning(lock.warning());
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "
             << options.base.phi << ", R_a = " << options.base.ra << ", R_p = " << options.base.rp << ", predicted "
             << options.base.predicted_class << "\nflow: " << e.result().n_flow << " particles of d_p = "

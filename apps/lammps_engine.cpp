@@ -152,6 +152,7 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
   job.vertical = "y (this project's frame)";
   job.warnings = e.result().warnings;
   job.progress = progress;
+  job.lock_output = false;  // chute holds it
   job.program = program;
   analyze_snapshots(std::move(job));
 }

@@ -37,16 +37,26 @@ int run(int argc, char** argv) {
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   const std::string where = program + " " + command;
+  // A report that could not be written is a failure (a full disk, a closed
+  // pipe): standard output is checked once the command is done.
+  auto checked = [&](int rc) {
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << where << ": error: writing the standard output failed (disk full or pipe closed?)\n";
+      return 1;
+    }
+    return rc;
+  };
   try {
-    if (command == "roughness") return roughness_command<Dim>(program, args);
-    if (command == "bounds") return bounds_command<Dim>(program, args);
-    if (command == "base") return base_command<Dim>(program, args);
-    if (command == "chute") return chute_command<Dim>(program, args);
-    if (command == "sweep") return sweep_command<Dim>(program, args);
-    if (command == "analyze") return analyze_command<Dim>(program, args);
+    if (command == "roughness") return checked(roughness_command<Dim>(program, args));
+    if (command == "bounds") return checked(bounds_command<Dim>(program, args));
+    if (command == "base") return checked(base_command<Dim>(program, args));
+    if (command == "chute") return checked(chute_command<Dim>(program, args));
+    if (command == "sweep") return checked(sweep_command<Dim>(program, args));
+    if (command == "analyze") return checked(analyze_command<Dim>(program, args));
     if (command == "--help" || command == "-h" || command == "help") {
       usage<Dim>(std::cout, program);
-      return 0;
+      return checked(0);
     }
     std::cerr << program << ": unknown command '" << command << "'\n";
     usage<Dim>(std::cerr, program);

@@ -3,6 +3,8 @@
  * @brief Atomic file output: write to a temporary file beside the target,
  *  then rename it into place, so that no reader sees a partial file.
  */
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,8 +16,11 @@
 namespace dem {
 
 /** @brief The temporary file beside `path` that write_atomically() and
- *  writers taking a file name (VTK's) write first. */
-inline std::string temporary_path(const std::string& path) { return path + ".tmp"; }
+ *  writers taking a file name (VTK's) write first; named by the process, so
+ *  that two processes writing the same file do not share it. */
+inline std::string temporary_path(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
 
 /** @brief Renames the finished temporary file into place (removes it on
  *  failure). @throws IoError. */
@@ -41,7 +46,12 @@ inline void write_atomically(const std::string& path,
     out.flush();
     if (!out) {
       std::remove(tmp.c_str());
-      throw IoError(path + ": write failed");
+      throw IoError(path + ": write failed (disk full?)");
+    }
+    out.close();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw IoError(path + ": closing the file failed (disk full?)");
     }
   }
   commit_temporary(path);

@@ -59,7 +59,7 @@ assert len(prof) > 10 and ("psi6" if dim == 2 else "q6") in prof[0]
 assert max(float(r["phi"]) for r in prof) > 0.1
 files = re.findall(r'file="([^"]+)"', open(os.path.join(out, "chute.pvd")).read())
 assert len(files) >= 2 and all(os.path.exists(os.path.join(out, f)) for f in files)
-assert not [f for f in os.listdir(out) if f.endswith(".tmp")], "temporary files left"
+assert not [f for f in os.listdir(out) if ".tmp" in f], "temporary files left"
 PY
   then pass "${dim}D outputs consistent"; else fail "${dim}D outputs consistent" "see above"; fi
 done
@@ -83,13 +83,26 @@ if [ $rc -eq 0 ] && grep -q "R_a = 0.7," "$WORK/out" && grep -q "read as lammps-
    [ -s "$WORK/lmp2d/summary.json" ]; then pass "dem2d chute over a LAMMPS 2D data file"
 else fail "dem2d chute over a LAMMPS 2D data file" "rc $rc; $(head -c 400 "$WORK/err") $(head -c 300 "$WORK/out")"; fi
 
+# One run per output folder: a second run into it while the first runs is refused.
+"$DEM2D" chute --height 3 --settle-time 0.1 --settle-tolerance 1e-3 --time 1.5 --snapshot-interval 0 --quiet \
+  --out "$WORK/locked" >/dev/null 2>&1 &
+first=$!
+for _ in $(seq 1 50); do [ -e "$WORK/locked/.lock" ] && break; sleep 0.1; done
+"$DEM2D" chute --height 3 "${TINY[@]}" --out "$WORK/locked" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+wait $first
+if [ $rc -eq 2 ] && grep -q "in use by another run" "$WORK/err" && [ ! -e "$WORK/locked/.lock" ]; then
+  pass "a second run into a busy folder is refused; the lock goes with the first"
+else fail "a second run into a busy folder" "rc $rc; $(head -c 300 "$WORK/err")"; fi
+
 # Restart from the final checkpoint of the 2D run into another directory.
 "$DEM2D" chute --restart "$WORK/run2" --out "$WORK/re2" --quiet >"$WORK/out" 2>"$WORK/err"
 rc=$?
 if [ $rc -eq 0 ] && python3 -c "
 import json,sys
 a=json.load(open('$WORK/run2/summary.json')); b=json.load(open('$WORK/re2/summary.json'))
-sys.exit(0 if a['simulated_time']==b['simulated_time'] and a['last_state']==b['last_state'] else 1)"; then
+sys.exit(0 if a['simulated_time']==b['simulated_time'] and a['last_state']==b['last_state'] else 1)" &&
+   [ -s "$WORK/re2/chute.pvd" ]; then
   pass "restart from a checkpoint"
 else fail "restart from a checkpoint" "exit $rc or different results"; fi
 

@@ -461,6 +461,41 @@ if command -v lmp >/dev/null 2>&1; then
 fi
 expect_input_error "base --out with an unknown extension" "--out|.data" "$DEM3D" base --type hex --out "$WORK/b.txt"
 
+# --- Nothing lost, nothing misleading -------------------------------------------
+
+for d in "$DEM3D roughness --json" "$DEM3D bounds" "$DEM2D roughness"; do
+  # shellcheck disable=SC2086
+  $d > /dev/full 2>"$ERR"
+  rc=$?
+  if [ $rc -eq 1 ] && grep -q "standard output failed" "$ERR"; then pass "$d > /dev/full: exit 1, said so"
+  else fail "$d > /dev/full" "exit $rc: $(head -c 200 "$ERR")"; fi
+done
+for dup in "box 0.05 0.05|box 0.06 0.05" "wall -0.01|wall -0.02" "critical arcs 0.5|critical arcs 0.6"; do
+  IFS='|' read -r one two <<<"$dup"
+  f=$(bad_file dup.csv "# $one\n# $two\n# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}")
+  [ "${one%% *}" = box ] && f=$(bad_file dup.csv "# $one\n# $two\nx,y,z,d\n${GOOD_ROWS}")
+  expect_input_error "a repeated '# ${one%% *}' line" "dup.csv:2:|second '# ${one%% *}'|line 1" "$DEM3D" roughness --input "$f" --phi 1
+done
+# A full disk: the VTK file is refused, not left truncated under its name.
+mnt=$WORK/full
+mkdir -p "$mnt"
+if mount -t tmpfs -o size=64k tmpfs "$mnt" 2>/dev/null; then
+  dd if=/dev/zero of="$mnt/fill" bs=1k count=60 2>/dev/null
+  run "$DEM3D" base --type hex --vtk "$mnt/hex.vtp"
+  if [ "$RC" -eq 1 ] && grep -q "writing the file failed" "$ERR" && [ ! -e "$mnt/hex.vtp" ] &&
+     [ -z "$(ls "$mnt" | grep -v '^fill$')" ]; then pass "a full disk: the .vtp refused, nothing left"
+  else fail "a full disk" "exit $RC; $(ls "$mnt")"; fi
+  umount "$mnt"
+else
+  echo "SKIP: a full disk (cannot mount a small tmpfs here)"
+fi
+if id nobody >/dev/null 2>&1 && command -v runuser >/dev/null 2>&1; then
+  mkdir -p "$WORK/ro" && chmod 555 "$WORK/ro" && chmod 755 "$WORK"
+  runuser -u nobody -- "$DEM3D" roughness --vtk "$WORK/ro/x.vtp" >"$OUT" 2>"$ERR"
+  if [ $? -eq 1 ] && grep -q "Permission denied" "$ERR"; then pass "a read-only folder: the cause named"
+  else fail "a read-only folder" "$(head -c 300 "$ERR")"; fi
+fi
+
 # --- Help ----------------------------------------------------------------------
 
 expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help

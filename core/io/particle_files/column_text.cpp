@@ -11,11 +11,23 @@ namespace {
 
 /// `# box`, `# wall`, `# critical` of this project's CSV; false for a
 /// plain comment.
-bool read_directive(TextFile& file, std::string_view line, int dim, ParticleTable& t) {
+/// The line of the first `# box`, `# wall`, `# critical`: a second one is refused.
+struct DirectiveLines {
+  std::size_t box = 0, wall = 0, critical = 0;
+};
+
+bool read_directive(TextFile& file, std::string_view line, int dim, ParticleTable& t, DirectiveLines& seen) {
   std::vector<std::string_view> words;
   split_fields(line.substr(1), ' ', words);
   if (words.empty()) return false;
   const std::string_view word = words.front();
+  std::size_t* first = word == "box" ? &seen.box : word == "wall" ? &seen.wall : word == "critical" ? &seen.critical : nullptr;
+  if (first) {
+    if (*first != 0)
+      file.fail("a second '# " + std::string(word) + "' line (the first is line " + std::to_string(*first) +
+                "): which one is meant?");
+    *first = file.line_number();
+  }
   if (word == "wall") {
     if (words.size() != 2) file.fail("'# wall' needs one height (y of the flat plane)");
     t.wall = number_or_fail(file, words[1], "wall");
@@ -85,11 +97,12 @@ ParticleTable read_csv_table(TextFile& file, int dim) {
   bool have_header = false;
   std::vector<std::string_view> fields;
   std::string_view raw;
+  DirectiveLines seen;
   while (file.next_line(raw)) {
     const std::string_view line = trim(raw);
     if (line.empty()) continue;
     if (line.front() == '#') {
-      read_directive(file, line, dim, t);
+      read_directive(file, line, dim, t, seen);
       continue;
     }
     split_fields(line, ',', fields);

@@ -16,6 +16,7 @@
 #include "core/bases/base_checks.hpp"
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/base_csv.hpp"
 #include "temp_dir.hpp"
 
@@ -92,7 +93,7 @@ void expect_same_base(const dem::Base<Dim>& written, const dem::Base<Dim>& read)
 
 bool any_tmp_file(const fs::path& dir) {
   for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().extension() == ".tmp") return true;
+    if (entry.path().filename().string().find(".tmp") != std::string::npos) return true;
   return false;
 }
 
@@ -370,7 +371,7 @@ TEST(BaseCsvRoundTrip, Example3D) {
   const std::string path = (dir.path() / "example3d.csv").string();
   dem::write_base_csv(base, path);
   EXPECT_FALSE(any_tmp_file(dir.path()));
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(fs::exists(dem::temporary_path(path)));
   const dem::BaseFile<3> f = dem::read_base_csv<3>(path);
   EXPECT_TRUE(f.has_box);
   expect_same_base(base, f.base);

@@ -2,6 +2,8 @@
  * @brief ParaView output read back with VTK's own XML reader.
  */
 #include <gtest/gtest.h>
+
+#include "core/io/atomic_file.hpp"
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -47,7 +49,7 @@ TYPED_TEST(BaseVtk, ParticlesReadBackWithTheirArrays) {
   const auto report = report_of(base);
   const std::string path = ::testing::TempDir() + "/base_" + std::to_string(Dim) + ".vtp";
   write_base_vtp(base, report, path);
-  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  EXPECT_FALSE(std::filesystem::exists(dem::temporary_path(path)));
   auto data = read(path);
   ASSERT_EQ(data->GetNumberOfPoints(), static_cast<vtkIdType>(base.n_particles()));
   EXPECT_EQ(data->GetNumberOfVerts(), static_cast<vtkIdType>(base.n_particles()));
