@@ -130,7 +130,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   run_opts.add(config_opts);
 
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(run_opts).style(exact_options_style).run(), vm);
+  const po::parsed_options parsed = po::command_line_parser(args).options(run_opts).style(exact_options_style).run();
+  po::store(parsed, vm);
+  refuse_negative_unsigned(parsed, vm);
   if (vm.count("help")) {
     std::cout << run_opts << "\n";
     return 0;
@@ -140,7 +142,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     std::ifstream in(file);
     if (!in) throw IoError(file + ": cannot open the configuration file");
     try {
-      po::store(po::parse_config_file(in, config_opts), vm);
+      const po::parsed_options from_file = po::parse_config_file(in, config_opts);
+      po::store(from_file, vm);
+      refuse_negative_unsigned(from_file, vm);
     } catch (const po::error& e) {
       throw InputError(file + ": " + e.what());
     }

@@ -36,6 +36,8 @@ def at(ser, t):
     for (ta, a), (tb, b) in zip(ser, ser[1:]):
         if ta <= t <= tb:
             return a + (b - a) * (t - ta) / (tb - ta) if tb > ta else a
+    if ser and abs(t - ser[-1][0]) < 1e-3:  # the last sample, to round-off
+        return ser[-1][1]
     return float("nan")
 
 
@@ -60,14 +62,16 @@ def compare_transient(a_name, b_name, title):
     ea, eb = series(a, "kinetic_energy_J"), series(b, "kinetic_energy_J")
     worst = 0.0
     t_end = min(va[-1][0], vb[-1][0])
-    for k in range(1, int(t_end * 10 + 1e-6) + 1):
+    for k in range(1, int(t_end * 10 + 1e-3) + 1):
         t = k / 10
         x, y, p, q = at(va, t), at(vb, t), at(ea, t), at(eb, t)
         dv, de = y / x - 1, q / p - 1
         worst = max(worst, abs(dv), abs(de))
         print(f"| {t:.1f} | {x:.4f} | {y:.4f} | {100*dv:+.2f} % | {p:.4g} | {q:.4g} | {100*de:+.2f} % |")
     print(f"\nLargest difference {100*worst:.2f} % (target: 3 %).\n")
-    print("Velocity profile of the last state (instantaneous, kernel 0.5 d_p):\n")
+    ta = float(a["rows"][-1]["time_s"]) - a["s"]["tilt_time"]
+    tb = float(b["rows"][-1]["time_s"]) - b["s"]["tilt_time"]
+    print(f"Velocity profile of the last state (instantaneous, kernel 0.5 d_p), A at {ta:.3f} s, B at {tb:.3f} s:\n")
     print("| y/d_p | u_x A (m/s) | B | B/A - 1 |")
     print("|---|---|---|---|")
     for y in (0.5, 2, 5, 10, 20, 30):

@@ -15,7 +15,8 @@
 #   2d_set11_phi0.5_eps0.4_s*, 2d_set11_phi2_eps0_s* (dt = 5e-6 s): Set 11;
 #   3d_6s_{dem,lammps}: the Phi = 1, H_b = 1.8 d poured base of
 #     data/results/subset_3d, 6 s after the tilt.
-# Wall time on the 2-core development machine with 2 jobs: about 1.5 h.
+# Wall time on the 2-core development machine with 2 jobs: about 1.5 h
+# (LAMMPS's 6 s run alone about an hour).
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
@@ -30,8 +31,12 @@ add() {  # add NAME DIM OPTIONS...
   echo "$name $dim $*" >> "$cases"
 }
 hex3d=(--base-type hex --orientation streamwise --phi 1 --theta 30 --snapshot-interval 0 --checkpoint-interval 0)
+poured=(--set 4 --phi 1 --hb 1.8 --time 6 --snapshot-interval 0 --checkpoint-interval 0)
+# The longest first, so that two jobs finish together.
+add 3d_6s_lammps 3 "${poured[@]}" --engine lammps --dump-interval 0.05
 add 3d_1s_dem 3 "${hex3d[@]}" --time 1
 add 3d_1s_lammps 3 "${hex3d[@]}" --time 1 --engine lammps --dump-interval 0.05
+add 3d_6s_dem 3 "${poured[@]}"
 for s in 1 2 3; do
   quick=(--base-type line --eps 0.4 --phi 1 --height 20 --time 10 --seed "$s" --snapshot-interval 0 --checkpoint-interval 0)
   add "2d_quick_s${s}_dem" 2 "${quick[@]}"
@@ -48,9 +53,6 @@ for s in 1 2 3; do
   add "2d_set11_phi2_eps0_s${s}_dem" 2 "${b[@]}"
   add "2d_set11_phi2_eps0_s${s}_lammps" 2 "${b[@]}" --engine lammps
 done
-poured=(--set 4 --phi 1 --hb 1.8 --time 6 --snapshot-interval 0 --checkpoint-interval 0)
-add 3d_6s_dem 3 "${poured[@]}"
-add 3d_6s_lammps 3 "${poured[@]}" --engine lammps --dump-interval 0.05
 
 run_case() {  # run_case NAME DIM OPTIONS...
   local name=$1 dim=$2

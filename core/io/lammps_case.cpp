@@ -61,6 +61,10 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
           << "dump_modify     snap first yes format float %.10g\n";
     if (k.steps < 0) out << "run             ${steps}\n";  // -var steps N
     else out << "run             " << k.steps << "\n";
+    // The last step too, when it is not a multiple of the dump interval.
+    if (k.dump_every > 0)
+      out << "write_dump      flow custom " << k.dump_pattern
+          << " id type x y z vx vy vz omegax omegay omegaz radius modify format float %.10g\n";
   });
 }
 

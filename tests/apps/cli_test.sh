@@ -476,6 +476,10 @@ for dup in "box 0.05 0.05|box 0.06 0.05" "wall -0.01|wall -0.02" "critical arcs 
   [ "${one%% *}" = box ] && f=$(bad_file dup.csv "# $one\n# $two\nx,y,z,d\n${GOOD_ROWS}")
   expect_input_error "a repeated '# ${one%% *}' line" "dup.csv:2:|second '# ${one%% *}'|line 1" "$DEM3D" roughness --input "$f" --phi 1
 done
+expect_input_error "a negative seed is refused, not wrapped" "--seed|-1|negative" "$DEM3D" base --type layer --seed -1
+expect_input_error "a negative seed in chute" "--seed|negative" "$DEM2D" chute --seed -1 --out "$WORK/negseed"
+printf 'base-seed = -4\n' > "$WORK/neg.cfg"
+expect_input_error "a negative seed in a --config file" "--base-seed|negative" "$DEM2D" chute --config "$WORK/neg.cfg" --print-config
 # A full disk: the VTK file is refused, not left truncated under its name.
 mnt=$WORK/full
 mkdir -p "$mnt"
