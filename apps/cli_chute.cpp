@@ -3,14 +3,18 @@
  *  measured slip ratio v_xb/v_xs (issue 5).
  */
 #include <omp.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "apps/base_file_options.hpp"
 #include "apps/cli_parse.hpp"
@@ -31,6 +35,20 @@ namespace po = boost::program_options;
 namespace dem::apps {
 
 namespace {
+
+/// The signal that asked the run to stop (SIGINT, SIGTERM), 0 while none.
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) { stop_signal = sig; }
+
+/// SIGINT and SIGTERM end the run after the current sample, with a checkpoint.
+void catch_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 /// Every option that is part of the configuration (command line or --config file).
 template <int Dim>
@@ -120,6 +138,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   add("set", po::value<int>(), "preset of the paper's Table I set N (data/presets/); options given win");
   add("quiet", "no progress line");
   add("no-plots", "do not run gnuplot");
+  add("max-particles", po::value<double>()->default_value(2e7),
+      "refuse a run of more particles than this (about 600 B each; raise it for a large machine)");
+  add("max-steps", po::value<double>()->default_value(1e10), "refuse a run of more time steps than this");
   add("engine", po::value<std::string>()->default_value("dem"),
       "dem: this engine | lammps: settle here, run the flow after the tilt on LAMMPS, analyse its dumps");
   add("ranks", po::value<int>()->default_value(1), "--engine lammps: MPI ranks");
@@ -170,6 +191,8 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   options.plots = !vm.count("no-plots");
   if (progress)
     options.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
+  catch_stop_signals();
+  options.stop_signal = [] { return static_cast<int>(stop_signal); };
 
   auto report = [&](const ChuteResult& r) {
     if (progress) std::cerr << "\n";
@@ -260,6 +283,32 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     if (!(lammps.dump_interval > 0.0)) throw InputError("--dump-interval must be positive");
   }
   lammps.dry_run = vm.count("dry-run") > 0;
+  // Sizes before allocation: a mistyped --height, --length or --dt is refused
+  // at once instead of filling the memory or running for years.
+  {
+    const double n_flow = ChuteExperiment<Dim>::flow_particle_count(c, base);
+    const double n_all = n_flow + static_cast<double>(base.n_particles());
+    const double steps = (c.settle_max_time + c.max_time) / c.dt;
+    const double max_n = vm["max-particles"].as<double>(), max_steps = vm["max-steps"].as<double>();
+    std::ostringstream size, limit;
+    size << std::setprecision(3) << n_all << " particles (" << n_flow << " flow, " << base.n_particles()
+         << " base; about " << n_all * 600.0 / 1e9 << " GB) for up to " << steps << " steps";
+    limit << std::setprecision(3);
+    if (!(n_all <= max_n)) {
+      limit << "the run: " << size.str() << ": more particles than --max-particles " << max_n
+            << " (check --height, --length, --width, --phi; raise --max-particles to run it)";
+      throw InputError(limit.str());
+    }
+    if (!(steps <= max_steps)) {
+      limit << "the run: " << size.str() << ": more steps than --max-steps " << max_steps
+            << " (check --time, --settle-time, --dt; raise --max-steps to run it)";
+      throw InputError(limit.str());
+    }
+    // A rough run time at 10^7 particle-steps per second and thread, measured here (README, Engine speed).
+    if (!vm.count("quiet"))
+      std::cerr << program << " chute: " << size.str() << ": at most about "
+                << n_all * steps / (1e7 * threads) / 3600.0 << " h here\n";
+  }
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
   options.dir = out_dir;
   const OutputLock lock(out_dir);

@@ -8,12 +8,15 @@
  * does not stop the others, and a sweep killed at any moment resumes: a
  * case with a summary is done, one with only a checkpoint is restarted.
  */
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <boost/program_options.hpp>
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -78,6 +81,10 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   }
   return pid;
 }
+
+/// The signal that asked the sweep to stop, 0 while none.
+volatile std::sig_atomic_t sweep_stop = 0;
+extern "C" void on_sweep_signal(int sig) { sweep_stop = sig; }
 
 /// A shell word, quoted when it needs it.
 std::string quoted(const std::string& w) {
@@ -305,7 +312,16 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   else std::cout << jobs << " at once";
   std::cout << ", in " << out_dir << std::endl;
 
-  // Run them, `jobs` at a time.
+  // Run them, `jobs` at a time. SIGINT/SIGTERM stop the sweep with its
+  // cases: each is sent SIGTERM, writes its checkpoint and ends; a rerun of
+  // the same command resumes them.
+  {
+    struct sigaction sa {};
+    sa.sa_handler = on_sweep_signal;
+    sigemptyset(&sa.sa_mask);  // no SA_RESTART: wait() returns on the signal
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+  }
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   std::map<pid_t, const Job*> running;
@@ -317,6 +333,14 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     }
     int status = 0;
     const pid_t pid = wait(&status);
+    if (sweep_stop != 0) {
+      for (const auto& [child, job] : running) kill(child, SIGTERM);
+      while (wait(&status) > 0 || errno == EINTR) {
+      }
+      std::cerr << program << " sweep: stopped by signal " << sweep_stop << " with " << running.size()
+                << " case(s) running (stopped with their checkpoints); rerun the same command to resume\n";
+      return 128 + sweep_stop;
+    }
     if (pid < 0) break;
     auto it = running.find(pid);
     if (it == running.end()) continue;

@@ -93,6 +93,14 @@ Base<Dim> resolve_base(const po::variables_map& vm, std::vector<std::string>& wa
     if (Dim == 3) r.box_z = (vm.count("width") ? vm["width"].as<double>() : 10.0) * dp;
     r.seed = vm["base-seed"].as<unsigned>();
     read_generator_options(vm, r);
+    // Sizes before generating: a base of more than 5e7 particles is a typo.
+    const double cells = r.box_x / r.d * (Dim == 3 ? r.box_z / r.d : 1.0);
+    if (!(cells <= 5e7)) {
+      std::ostringstream msg;
+      msg << "the generated base would hold up to about " << cells << " particles (the box of --length"
+          << (Dim == 3 ? " x --width" : "") << " d_p at d = d_p/Phi): check the values";
+      throw InputError(msg.str());
+    }
     return generate_base<Dim>(r).base;
   }
   if (!vm.count("base")) return example_base<Dim>();
@@ -137,6 +145,12 @@ void fit_base_to_box(Base<Dim>& base, const po::variables_map& vm, double dp,
     if (std::abs(copies * have - want) > 1e-9 * want) {
       msg << "--" << option << " " << want << " m is not a whole number of base periods (" << have
           << " m)";
+      throw InputError(msg.str());
+    }
+    if (copies * static_cast<double>(std::max<std::size_t>(1, base.particles.size())) > 5e7) {
+      msg << "--" << option << " " << want << " m would repeat the base " << copies << " times along "
+          << (k == 0 ? "x" : "z") << " (" << copies * static_cast<double>(base.particles.size())
+          << " base particles): check the value (in d_p)";
       throw InputError(msg.str());
     }
     if (copies > 1.0) {

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "core/common/errors.hpp"
+#include "core/io/chute_output.hpp"
 
 namespace dem::apps {
 
@@ -61,6 +62,9 @@ int run(int argc, char** argv) {
     std::cerr << program << ": unknown command '" << command << "'\n";
     usage<Dim>(std::cerr, program);
     return 2;
+  } catch (const RunInterrupted& e) {
+    std::cerr << "\n" << where << ": " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const InputError& e) {
     std::cerr << where << ": error: " << e.what() << "\n";
     return 2;

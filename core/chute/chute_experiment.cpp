@@ -105,7 +105,7 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
   result_.n_base = base.particles.size();
   const double area = base.box.lateral_measure();
   const double volume = DimTraits<Dim>::particle_volume(c.dp);
-  const double n_real = c.packing * c.height_dp * c.dp * area / volume;
+  const double n_real = flow_particle_count(c, base);
   if (n_real < 1.0 || c.height_dp < 1.0) {
     std::ostringstream msg;
     msg << "--height " << c.height_dp << " d_p cannot hold one flow particle (" << n_real
@@ -133,6 +133,11 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
     spec.y_max += slab / 2.0;
   }
   if (placed < n) throw SimulationError("could not insert the flow particles");
+}
+
+template <int Dim>
+double ChuteExperiment<Dim>::flow_particle_count(const ChuteConfig& c, const Base<Dim>& base) {
+  return c.packing * c.height_dp * c.dp * base.box.lateral_measure() / DimTraits<Dim>::particle_volume(c.dp);
 }
 
 template <int Dim>

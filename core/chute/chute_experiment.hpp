@@ -110,6 +110,10 @@ class ChuteExperiment {
   /** @brief Ends a replay whose snapshots ran out before it was decided. */
   void finish_replay();
 
+  /** @brief The number of flow particles the constructor inserts: the
+   *  packing times the height H d_p over the base area, in particles. */
+  static double flow_particle_count(const ChuteConfig& config, const Base<Dim>& base);
+
   /** @brief Rebuilds an experiment from save()'s bytes. */
   static ChuteExperiment load(const std::string& bytes);
   /** @brief The whole state (config, base, simulation, accumulators). */

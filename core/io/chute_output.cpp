@@ -245,6 +245,14 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
       line(false);
       t_report = now;
     }
+    if (const int sig = o.stop_signal ? o.stop_signal() : 0; sig != 0 && !e.done()) {
+      write_timeseries(join(o.dir, "timeseries.csv"), e.timeseries(), Dim);
+      write_checkpoint(checkpoint_path(o.dir), Dim, e.save());
+      std::ostringstream msg;
+      msg << "stopped by signal " << sig << " at t = " << e.simulation().time() << " s (" << to_string(e.phase())
+          << "); the checkpoint is written: continue with --restart " << o.dir;
+      throw RunInterrupted(sig, msg.str());
+    }
   }
   line(true);
   if (e.config().snapshot_interval > 0.0 &&

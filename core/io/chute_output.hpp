@@ -7,6 +7,7 @@
  */
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,21 @@ struct ChuteOutputOptions {
   std::optional<ReplaySource> replay;
   /// The engine that ran the flow after the tilt (`chute --engine`).
   std::string engine = "dem";
+  /// Polled after every sample: when it says stop (a signal), the run
+  /// writes its checkpoint and time series and ends with RunInterrupted.
+  std::function<int()> stop_signal;
   /// Called about once per wall second and at the end with a progress line.
   std::function<void(const std::string&)> progress;
+};
+
+/** @brief A run stopped by a signal after its checkpoint was written. */
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted(int signal, const std::string& what) : std::runtime_error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
 };
 
 /** @brief A measured v_xb/v_xs below this counts as non-slip (the Bagnold

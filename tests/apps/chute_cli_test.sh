@@ -83,6 +83,33 @@ if [ $rc -eq 0 ] && grep -q "R_a = 0.7," "$WORK/out" && grep -q "read as lammps-
    [ -s "$WORK/lmp2d/summary.json" ]; then pass "dem2d chute over a LAMMPS 2D data file"
 else fail "dem2d chute over a LAMMPS 2D data file" "rc $rc; $(head -c 400 "$WORK/err") $(head -c 300 "$WORK/out")"; fi
 
+# Sizes checked before anything is allocated or run.
+for bad in "--height 1e9|--max-particles" "--dt 1e-12|--max-steps" "--base-type hex --length 1e9|check the values"; do
+  IFS='|' read -r args word <<<"$bad"
+  # shellcheck disable=SC2086
+  "$DEM3D" chute $args --out "$WORK/huge" >"$WORK/out" 2>"$WORK/err"
+  rc=$?
+  if [ $rc -eq 2 ] && grep -q -- "$word" "$WORK/err" && [ ! -e "$WORK/huge/summary.json" ]; then pass "chute $args: refused at once"
+  else fail "chute $args" "rc $rc; $(head -c 300 "$WORK/err")"; fi
+done
+
+# SIGTERM and SIGINT: the run writes its checkpoint, says how to go on, exits 128 + signal.
+for sig in TERM INT; do
+  "$DEM2D" chute --height 3 --settle-time 0.1 --settle-tolerance 1e-3 --time 3 --snapshot-interval 0 \
+    --checkpoint-interval 100 --quiet --no-plots --out "$WORK/sig$sig" >/dev/null 2>"$WORK/err_sig" &
+  pid=$!
+  for _ in $(seq 1 50); do [ -e "$WORK/sig$sig/.lock" ] && break; sleep 0.1; done
+  sleep 0.5
+  kill -s "$sig" $pid
+  wait $pid
+  rc=$?
+  want=143; [ "$sig" = INT ] && want=130
+  if [ $rc -eq $want ] && grep -q -- "--restart" "$WORK/err_sig" && [ -s "$WORK/sig$sig/checkpoint.bin" ] &&
+     "$DEM2D" chute --restart "$WORK/sig$sig" --quiet --no-plots >/dev/null 2>&1 && [ -s "$WORK/sig$sig/summary.json" ]; then
+    pass "SIG$sig: checkpoint written, exit $want, the restart finishes the run"
+  else fail "SIG$sig" "rc $rc (want $want); $(head -c 300 "$WORK/err_sig")"; fi
+done
+
 # One run per output folder: a second run into it while the first runs is refused.
 "$DEM2D" chute --height 3 --settle-time 0.1 --settle-tolerance 1e-3 --time 1.5 --snapshot-interval 0 --quiet \
   --out "$WORK/locked" >/dev/null 2>&1 &

@@ -62,6 +62,22 @@ SLURM_ARRAY_TASK_ID=9 bash "$WORK/slurm/sweep.sbatch" 2>"$WORK/err"
 "$DEM2D" "${SWEEP[@]}" --out "$WORK/bad" --emit pbs >"$WORK/out" 2>&1
 [ $? -eq 2 ] && grep -q -- "--emit" "$WORK/out" && pass "--emit pbs is refused" || fail "--emit pbs" "$(cat "$WORK/out")"
 
+# A sweep stopped by SIGTERM stops its cases with their checkpoints; the same command resumes them.
+LONG=(sweep --set 11 --vary phi=1 --vary eps=0.4,0.8 --height 3 --time 2 --settle-time 0.1 --settle-tolerance 1e-3
+      --snapshot-interval 0 --checkpoint-interval 100 --no-plots --jobs 2 --out "$WORK/stopped")
+"$DEM2D" "${LONG[@]}" >"$WORK/out" 2>&1 &
+pid=$!
+for _ in $(seq 1 50); do [ -e "$WORK/stopped/cases/phi-1_eps-0.8_seed1/.lock" ] && break; sleep 0.1; done
+sleep 0.5
+kill -TERM $pid
+wait $pid
+rc=$?
+if [ $rc -eq 143 ] && grep -q "rerun the same command" "$WORK/out" &&
+   [ -s "$WORK/stopped/cases/phi-1_eps-0.4_seed1/checkpoint.bin" ] && ! pgrep -f "$WORK/stopped" >/dev/null &&
+   "$DEM2D" "${LONG[@]}" >"$WORK/out2" 2>&1 && [ "$(ls "$WORK"/stopped/cases/*/summary.json | wc -l)" -eq 2 ]; then
+  pass "SIGTERM stops a sweep and its cases (checkpoints kept); the same command resumes them"
+else fail "SIGTERM to a sweep" "rc $rc; $(tail -n 3 "$WORK/out")"; fi
+
 echo
 echo "sweep --emit: $n_pass passed, $n_fail failed"
 [ "$n_fail" -eq 0 ]
