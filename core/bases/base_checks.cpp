@@ -142,6 +142,10 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d) {
           const double r = diff.norm();
           if (r >= limit) continue;
           const int i = ei.index, j = it->index;
+          if (r < 1e-9 * d && report.coincident_i < 0) {
+            report.coincident_i = std::min(i, j);
+            report.coincident_j = std::max(i, j);
+          }
           if (report.n_pairs == 0 || i < report.first_i || (i == report.first_i && j < report.first_j)) {
             report.first_i = i;
             report.first_j = j;
@@ -165,9 +169,66 @@ double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& wa
   for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
     if (base.box.length[k] < d)
       throw InputError(base.origin + ": the periodic box is smaller than one particle");
+  // Particles cut off from the base by a vertical gap of more than 2 d.
+  {
+    constexpr int y = DimTraits<Dim>::vertical_axis;
+    std::vector<std::pair<double, int>> h;
+    h.reserve(base.n_particles());
+    for (std::size_t i = 0; i < base.n_particles(); ++i) h.emplace_back(base.particles[i].centre[y], static_cast<int>(i));
+    std::sort(h.begin(), h.end());
+    for (std::size_t k = 1; k < h.size(); ++k) {
+      const double gap = h[k].first - h[k - 1].first;
+      if (gap <= 2.0 * d) continue;
+      const bool above = k >= h.size() - k;  // the smaller side is the outlier
+      const std::size_t n_out = above ? h.size() - k : k;
+      const auto& first = above ? h[k] : h[k - 1];
+      std::ostringstream msg;
+      msg << base.origin << ": " << n_out << " particle(s) lie " << gap / d << " d " << (above ? "above" : "below")
+          << " the rest of the base (the " << (above ? "lowest" : "highest") << " of them: particle " << first.second + 1
+          << " in input order, at y = " << first.first << " m): not part of a base; remove "
+          << (n_out == 1 ? "it" : "them") << ", or keep the base with --below or --types";
+      throw InputError(msg.str());
+    }
+  }
+  // Copies of a particle (the same centre): the first pair by input order.
+  {
+    std::vector<int> order(base.n_particles());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    auto key = [&](int i) {
+      const auto& c = base.particles[i].centre;
+      return std::array<double, 3>{c[0], c[1], Dim == 3 ? c[Dim - 1] : 0.0};
+    };
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) != key(b) ? key(a) < key(b) : a < b; });
+    int best_i = -1, best_j = -1;
+    std::size_t copies = 0, group = 0;  // group: where the run of equal centres starts
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      if (key(order[k]) != key(order[k - 1])) {
+        group = k;
+        continue;
+      }
+      ++copies;
+      if (k != group + 1) continue;  // the group's two lowest indices come first in it
+      const int i = order[group], j = order[k];
+      if (best_i < 0 || i < best_i || (i == best_i && j < best_j)) best_i = i, best_j = j;
+    }
+    if (best_i >= 0) {
+      std::ostringstream msg;
+      msg << base.origin << ": particles " << best_i + 1 << " and " << best_j + 1 << " (in input order) are at the same place"
+          << (copies > 1 ? " (" + std::to_string(copies) + " copies in all)" : "") << ": a base has one particle at a point";
+      throw InputError(msg.str());
+    }
+  }
   // A poured base keeps the elastic overlaps of its contacts (~1e-5 d):
   // those are not worth a warning.
-  if (const OverlapReport o = find_overlaps(base, d); o.max_overlap > contact_overlap) {
+  const OverlapReport o = find_overlaps(base, d);
+  if (o.coincident_i >= 0) {
+    std::ostringstream msg;
+    msg << base.origin << ": particles " << o.coincident_i + 1 << " and " << o.coincident_j + 1
+        << " (in input order) are at the same place" << (o.complete ? "" : " (and many more)")
+        << ": a base has one particle at a point";
+    throw InputError(msg.str());
+  }
+  if (o.max_overlap > contact_overlap) {
     std::ostringstream msg;
     msg << base.origin << ": " << (o.complete ? "" : "at least ") << o.n_pairs
         << " overlapping pair(s) of particles" << (o.complete ? "" : " (counting stopped: many coincide)")

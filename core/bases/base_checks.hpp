@@ -28,6 +28,8 @@ struct OverlapReport {
   std::size_t n_pairs = 0;
   double max_overlap = 0.0;  ///< largest overlap, in units of d
   int first_i = -1, first_j = -1;
+  /// The first pair at the same place (centres closer than 1e-9 d), -1 if none.
+  int coincident_i = -1, coincident_j = -1;
   /// false when counting stopped early (degenerate input, thousands of
   /// coincident particles): n_pairs is then a lower bound.
   bool complete = true;
@@ -39,8 +41,12 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d);
 /// Overlaps up to this fraction of d are contacts (a poured base keeps them), not warned about.
 inline constexpr double contact_overlap = 1e-3;
 
-/** @brief Runs the three checks and appends warnings for wrapped particles
- *  and overlaps beyond `contact_overlap`; returns d. */
+/** @brief Runs the checks and appends warnings for wrapped particles and
+ *  overlaps beyond `contact_overlap`; returns d.
+ *  @throws InputError for particles at the same place (they have no void
+ *  between them), and for particles separated from the rest of the base by
+ *  a vertical gap of more than 2 d (a particle 1000 m above a base is not
+ *  a layer of it). */
 template <int Dim>
 double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& warnings);
 

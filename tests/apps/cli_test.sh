@@ -480,6 +480,16 @@ expect_input_error "a negative seed is refused, not wrapped" "--seed|-1|negative
 expect_input_error "a negative seed in chute" "--seed|negative" "$DEM2D" chute --seed -1 --out "$WORK/negseed"
 printf 'base-seed = -4\n' > "$WORK/neg.cfg"
 expect_input_error "a negative seed in a --config file" "--base-seed|negative" "$DEM2D" chute --config "$WORK/neg.cfg" --print-config
+f=$(bad_file outlier.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.02,1000,0.02,0.005\n")
+expect_input_error "a particle 1000 m above the base" "outlier.csv|above the rest of the base|particle 4" "$DEM3D" roughness --input "$f" --phi 1
+f=$(bad_file below.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.02,-1000,0.02,0.005\n")
+expect_input_error "a particle 1000 m below the base" "below the rest" "$DEM3D" roughness --input "$f" --phi 1
+f=$(bad_file twice.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.006,0.0025,0.0025,0.005\n")
+expect_input_error "a particle given twice" "twice.csv|particles 2 and 4|same place" "$DEM3D" roughness --input "$f" --phi 1
+python3 -c "
+print('# box 0.05 0.05'); print('x,y,z,d')
+for i in range(200000): print('0.01,0.0025,0.01,0.005')" > "$WORK/copies.csv"
+expect_input_error "200,000 copies of one sphere: refused at once" "particles 1 and 2|same place" "$DEM3D" roughness --input "$WORK/copies.csv" --phi 1
 # A full disk: the VTK file is refused, not left truncated under its name.
 mnt=$WORK/full
 mkdir -p "$mnt"

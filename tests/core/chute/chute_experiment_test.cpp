@@ -120,11 +120,12 @@ TYPED_TEST(ChuteExperimentTest, ArrestedFlowHasNoLastStateRatio) {
   ChuteResult r = e.result();
   r.measures.v_xb = -4.9e-14, r.measures.v_xs = -8.8e-14, r.measures.ratio = 0.556;
   r.state = FlowState::arrested;
-  const nlohmann::json arrested = nlohmann::json::parse(chute_summary_json(e, r, ChuteOutputOptions{}));
+  const ChuteOutputOptions options;
+  const nlohmann::json arrested = nlohmann::json::parse(chute_summary_json(e, r, options));
   EXPECT_TRUE(arrested["last_state"]["ratio"].is_null()) << arrested["last_state"];
   EXPECT_DOUBLE_EQ(arrested["last_state"]["v_xs"].get<double>(), -8.8e-14);
   r.state = FlowState::accelerating;
-  const nlohmann::json moving = nlohmann::json::parse(chute_summary_json(e, r, ChuteOutputOptions{}));
+  const nlohmann::json moving = nlohmann::json::parse(chute_summary_json(e, r, options));
   EXPECT_DOUBLE_EQ(moving["last_state"]["ratio"].get<double>(), 0.556);
 }
 
