@@ -14,6 +14,19 @@ endif()
 
 option(DEM_BUILD_TESTS "Build the unit tests" ON)
 option(DEM_BUILD_BENCH "Build the benchmarks" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (.ci/run
+# runs the unit tests once more in such a build, build-sanitize/).
+option(DEM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(DEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets of the readers (fuzz/; clang, with the sanitizers; scripts/fuzz.sh).
+option(DEM_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(DEM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # --- Dependencies: Debian 12 packages only ------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -122,4 +135,7 @@ if(DEM_BUILD_TESTS)
 endif()
 if(DEM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(DEM_FUZZ)
+  add_subdirectory(fuzz)
 endif()

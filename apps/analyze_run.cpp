@@ -87,7 +87,7 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
   std::optional<OutputLock> lock;
   if (job.lock_output) {
     lock.emplace(out_dir);
-    if (!lock->warning().empty()) warnings.push_back(lock->warning());
+    if (!lock->warning().empty()) std::cerr << program << ": warning: " << lock->warning() << "\n";
   }
   ChuteExperiment<Dim> e = ChuteExperiment<Dim>::replay(c, base, tilt_time);
   if (job.window) e.set_replay_window(job.window->first, job.window->second);

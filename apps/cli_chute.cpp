@@ -239,7 +239,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
       std::filesystem::copy(std::filesystem::path(restart_dir) / "chute.pvd", std::filesystem::path(out_dir) / "chute.pvd",
                             std::filesystem::copy_options::skip_existing, ec);
     }
-    if (!lock.warning().empty()) e.add_warning(lock.warning());
+    if (!lock.warning().empty()) std::cerr << program << " chute: warning: " << lock.warning() << "\n";
     report(run_chute(e, options));
     return 0;
   }
@@ -312,7 +312,8 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
   options.dir = out_dir;
   const OutputLock lock(out_dir);
-  if (!lock.warning().empty()) e.add_warning(lock.warning());
+  // Said here, not kept in the summary: a run resumed after a kill ends as the unbroken run.
+  if (!lock.warning().empty()) std::cerr << program << " chute: warning: " << lock.warning() << "\n";
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "
             << options.base.phi << ", R_a = " << options.base.ra << ", R_p = " << options.base.rp << ", predicted "
             << options.base.predicted_class << "\nflow: " << e.result().n_flow << " particles of d_p = "

@@ -46,6 +46,9 @@ add_test(NAME cli.lammps
 add_test(NAME cli.sweep_emit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_emit_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
+add_test(NAME cli.kill_anywhere
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/kill_anywhere_test.sh
+                 $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
 add_test(NAME cli.chute
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/chute_cli_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})

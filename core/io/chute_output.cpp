@@ -205,6 +205,10 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
   }
   fs::create_directories(fs::path(o.dir) / "snapshots", ec);
   if (ec) throw IoError(o.dir + ": cannot create the output directory: " + ec.message());
+  // Temporary files of a run killed while writing (one run holds the folder).
+  for (const fs::path& sub : {fs::path(o.dir), fs::path(o.dir) / "snapshots"})
+    for (const auto& entry : fs::directory_iterator(sub, ec))
+      if (entry.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(entry.path(), ec);
   auto snapshot = [&]() {
     std::ostringstream name;
     name << "snapshots/chute_" << std::setw(6) << std::setfill('0') << e.snapshots().size() << ".vtp";
