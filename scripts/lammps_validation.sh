@@ -5,7 +5,8 @@
 # law, same dt; the results collected into data/results/lammps_validation/
 # and compared by scripts/lammps_validation.py.
 #
-#   bash scripts/lammps_validation.sh [work_dir] [jobs]   # resumable: rerun to continue
+#   bash scripts/lammps_validation.sh [work_dir] [jobs] [regex]   # resumable: rerun to continue
+# (regex: run only the cases whose name matches it)
 #
 # Cases (name: options):
 #   3d_1s_{dem,lammps,lammps2}: the dense stream-wise hexagonal base, Phi = 1,
@@ -22,6 +23,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 work="${1:-$build/lammps_validation}"
 jobs="${2:-2}"
+only="${3:-.}"
 mkdir -p "$work"
 cases="$work/cases.txt"
 : > "$cases"
@@ -68,7 +70,7 @@ run_case() {  # run_case NAME DIM OPTIONS...
 }
 export -f run_case
 export work build
-xargs -P "$jobs" -L 1 bash -c 'run_case "$@"' _ < "$cases"
+grep -E "^[^ ]*($only)" "$cases" | xargs -P "$jobs" -L 1 bash -c 'run_case "$@"' _
 
 # Collect: summary, time series, profile and the wall time of each case.
 dest="$root/data/results/lammps_validation"

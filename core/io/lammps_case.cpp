@@ -43,6 +43,11 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
         << "neighbor        " << (k.skin > 0.0 ? k.skin : 0.1 * k.d_flow) << " bin\n"
         << "neigh_modify    delay 0 every 1 check yes exclude type 2 2\n"
         << "group           flow type 1\n"
+        << "group           base type 2\n"
+        // Frozen: pair granular then takes the moving particle's mass as the
+        // effective mass of a contact with the base, as this engine does
+        // (without it, m* = m/2 and the base is more elastic than e).
+        << "fix             frozen base freeze\n"
         << "fix             integrate flow nve/sphere\n"
         << "fix             grav flow gravity " << k.g << " vector " << std::sin(theta) << ' ' << -std::cos(theta)
         << " 0\n";

@@ -7,8 +7,10 @@
  *  E and nu, no tangential damping, Coulomb friction mu; the same model for
  *  the flat wall, `fix wall/gran granular ... yplane`), used by `chute
  *  --engine lammps` and by the benchmark against LAMMPS (bench/run_peers.sh).
- *  Type 1: flow particles, type 2: the fixed base (not integrated, and its
- *  own pairs excluded from the neighbour list).
+ *  Type 1: flow particles, type 2: the fixed base (`fix freeze`: not moved,
+ *  and a contact with it takes the moving particle's mass as its effective
+ *  mass, as this engine's fixed particles of infinite mass; its own pairs
+ *  excluded from the neighbour list).
  */
 #include <optional>
 #include <string>
