@@ -486,8 +486,7 @@ void put_base(ByteWriter& out, const Base<Dim>& b) {
 template <int Dim>
 Base<Dim> get_base(ByteReader& in) {
   Base<Dim> b;
-  const auto n = in.get<std::uint64_t>();
-  if (n > (1u << 28)) throw InputError("checkpoint: implausible base size");
+  const auto n = in.get_count(Dim * sizeof(double) + sizeof(double) + sizeof(int));
   b.particles.resize(n);
   for (auto& p : b.particles) {
     in.get_into(p.centre);
@@ -513,8 +512,7 @@ void put_rows(ByteWriter& out, const std::vector<TimeseriesRow>& rows) {
   for (const auto& r : rows) out.put_pod(r);
 }
 void get_rows(ByteReader& in, std::vector<TimeseriesRow>& rows) {
-  const auto n = in.get<std::uint64_t>();
-  if (n > (1u << 30)) throw InputError("checkpoint: implausible time series");
+  const auto n = in.get_count(sizeof(TimeseriesRow));
   rows.resize(n);
   for (auto& r : rows) in.get_pod(r);
 }
@@ -574,6 +572,8 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes) {
   in.get_into(e.acc_.measure_);
   e.acc_.n_ = in.get<std::uint64_t>(), e.acc_.n_samples_ = in.get<std::uint64_t>();
   in.get_vector(e.acc_.sums_);
+  if (e.acc_.sums_.size() != e.acc_.n_ * ProfileAccumulator<Dim>::n_fields)
+    throw InputError("checkpoint: the profile sums do not match their grid (corrupt)");
   in.get_into(e.measure_q_), in.get_into(e.measure_order_), in.get_into(e.measure_trapped_);
   e.measure_n_ = static_cast<long>(in.get<std::int64_t>());
   in.get_into(e.measure_e_first_);
@@ -584,12 +584,11 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes) {
   r.state = static_cast<FlowState>(in.get<int>());
   in.get_into(r.steady_time), in.get_into(r.measure_start), in.get_into(r.measure_end);
   in.get_into(r.wall_seconds);
-  const auto n_warn = in.get<std::uint64_t>();
+  const auto n_warn = in.get_count(sizeof(std::uint64_t));
   if (n_warn > 4096) throw InputError("checkpoint: implausible warning list");
   r.warnings.clear();
   for (std::uint64_t k = 0; k < n_warn; ++k) r.warnings.push_back(in.get_string());
-  const auto n_snap = in.get<std::uint64_t>();
-  if (n_snap > (1u << 24)) throw InputError("checkpoint: implausible snapshot list");
+  const auto n_snap = in.get_count(sizeof(double) + sizeof(std::uint64_t));
   for (std::uint64_t k = 0; k < n_snap; ++k) {
     const double t = in.get<double>();
     e.snapshots_.emplace_back(t, in.get_string());

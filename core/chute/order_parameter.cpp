@@ -2,6 +2,7 @@
 
 #include "core/geometry/bond_order.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -36,7 +37,10 @@ void for_each_neighbour(const Simulation<Dim>& sim, int species, double cutoff, 
   auto coords = [&](const Vec& x) {
     std::array<long long, Dim> c{};
     for (int a = 0; a < Dim; ++a) {
-      long long k = static_cast<long long>(std::floor((x[a] - lo[a]) / cell[a]));
+      // Clamped: a particle far away (a state read from a damaged file) must
+      // not overflow the cell arithmetic; it has no neighbours either way.
+      const double f = std::clamp(std::floor((x[a] - lo[a]) / cell[a]), -999999.0, 999999.0);
+      long long k = static_cast<long long>(f);
       if (box.periodic[a]) k = ((k % n_cells[a]) + n_cells[a]) % n_cells[a];
       c[a] = k;
     }
@@ -44,7 +48,7 @@ void for_each_neighbour(const Simulation<Dim>& sim, int species, double cutoff, 
   };
   auto key = [](const std::array<long long, Dim>& c) {
     long long k = 0;
-    for (int a = 0; a < Dim; ++a) k = k * 2000003LL + c[a];
+    for (int a = 0; a < Dim; ++a) k = k * 2000003LL + (c[a] + 1000001LL);  // c (and c +- 1) in [-1e6, 1e6]
     return k;
   };
   std::unordered_map<long long, std::vector<int>> cells;

@@ -1,5 +1,7 @@
 #include "core/chute/profiles.hpp"
 
+#include "core/common/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -20,6 +22,9 @@ template <int Dim>
 ProfileAccumulator<Dim>::ProfileAccumulator(double y_lo, double y_hi, double spacing, double width,
                                             double lateral_measure)
     : y_lo_(y_lo), spacing_(spacing), width_(width), measure_(lateral_measure) {
+  if (!(std::isfinite(y_lo) && std::isfinite(y_hi) && y_hi >= y_lo && spacing > 0.0 && width > 0.0 &&
+        (y_hi - y_lo) / spacing < 1e7))
+    throw InputError("profile grid: impossible range or spacing (a corrupt state?)");
   n_ = static_cast<std::size_t>(std::floor((y_hi - y_lo) / spacing)) + 1;
   sums_.assign(n_ * n_fields, 0.0);
 }
@@ -34,9 +39,11 @@ void ProfileAccumulator<Dim>::add(const Simulation<Dim>& sim, const std::vector<
     const double yi = p.x[i][1];
     if (!fixed && (p.species[i] != 0 || yi <= 0.0)) continue;
     const double volume = DimTraits<Dim>::particle_volume(2.0 * p.radius[i]);
-    const long k0 = std::max(0L, static_cast<long>(std::ceil((yi - reach - y_lo_) / spacing_)));
-    const long k1 = std::min(static_cast<long>(n_) - 1,
-                             static_cast<long>(std::floor((yi + reach - y_lo_) / spacing_)));
+    // The grid points within reach, clamped before the conversion (a particle
+    // far off the grid has none).
+    const double top = static_cast<double>(n_) - 1.0;
+    const long k0 = static_cast<long>(std::clamp(std::ceil((yi - reach - y_lo_) / spacing_), 0.0, top + 1.0));
+    const long k1 = static_cast<long>(std::clamp(std::floor((yi + reach - y_lo_) / spacing_), -1.0, top));
     for (long k = k0; k <= k1; ++k) {
       const double dy = y_lo_ + k * spacing_ - yi;
       const double g = norm * std::exp(-0.5 * dy * dy / (width_ * width_));

@@ -4,6 +4,7 @@
  *  native-endian bytes (a checkpoint is read back by the same build).
  */
 #include <cstdint>
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -72,10 +73,16 @@ class ByteReader {
   }
   template <class T>
   void get_vector(std::vector<T>& v) {
-    const auto n = get<std::uint64_t>();
-    if (n > buf_.size()) fail();
-    v.resize(n);
+    v.resize(get_count(sizeof(T)));
     for (T& x : v) get_into(x);
+  }
+  /** @brief A count of elements of at least `bytes_each` bytes that follow:
+   *  more than the bytes left can hold is corrupt (checked before anything
+   *  is allocated for them). */
+  std::size_t get_count(std::size_t bytes_each) {
+    const auto n = get<std::uint64_t>();
+    if (n > (buf_.size() - pos_) / std::max<std::size_t>(1, bytes_each)) fail();
+    return static_cast<std::size_t>(n);
   }
   std::string get_string() {
     const auto n = get<std::uint64_t>();
@@ -95,7 +102,7 @@ class ByteReader {
 
  private:
   void need(std::size_t n) const {
-    if (pos_ + n > buf_.size()) fail();
+    if (n > buf_.size() - pos_) fail();
   }
   [[noreturn]] void fail() const { throw InputError(what_ + ": the checkpoint data end early (corrupt)"); }
   const std::string& buf_;

@@ -1,5 +1,6 @@
 #include "core/io/checkpoint.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -117,6 +118,14 @@ void load_simulation(ByteReader& in, Simulation<Dim>& sim) {
                     s.inv_mass.size(), s.inv_inertia.size(), s.species.size(), s.fixed.size(),
                     s.id.size()})
     if (size != n) throw InputError("checkpoint: particle arrays of different lengths");
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool finite = s.x[k].allFinite() && s.v[k].allFinite() && std::isfinite(DimTraits<Dim>::squared_norm(s.w[k])) &&
+                        std::isfinite(s.radius[k]) && s.radius[k] > 0.0 && std::isfinite(s.inv_mass[k]) &&
+                        s.inv_mass[k] >= 0.0 && std::isfinite(s.inv_inertia[k]) && s.inv_inertia[k] >= 0.0;
+    if (!finite) throw InputError("checkpoint: particle " + std::to_string(k) + " has a non-finite or impossible state (corrupt)");
+  }
+  if (!std::isfinite(time) || time < 0.0 || steps < 0 || !g.allFinite())
+    throw InputError("checkpoint: impossible clock or gravity (corrupt)");
   Particles<Dim>& p = sim.particles();
   if (p.size() > n) throw InputError("checkpoint: fewer particles than the base");
   // The saved run may have sorted its particles: they are matched by id (the
@@ -141,7 +150,7 @@ void load_simulation(ByteReader& in, Simulation<Dim>& sim) {
   p.inv_mass = s.inv_mass, p.inv_inertia = s.inv_inertia, p.species = s.species;
   p.fixed = s.fixed, p.id = s.id;
   ContactHistory<Dim> h;
-  const auto n_pairs = in.get<std::uint64_t>();
+  const auto n_pairs = in.get_count(16);
   if (n_pairs > n * 64) throw InputError("checkpoint: implausible number of contacts");
   h.pairs.resize(n_pairs);
   for (auto& ps : h.pairs) {
@@ -149,7 +158,7 @@ void load_simulation(ByteReader& in, Simulation<Dim>& sim) {
     ps.id_j = in.get<std::uint64_t>();
     in.get_into(ps.xi);
   }
-  const auto n_walls = in.get<std::uint64_t>();
+  const auto n_walls = in.get_count(8);
   if (n_walls > 64) throw InputError("checkpoint: implausible number of walls");
   h.walls.resize(n_walls);
   for (auto& w : h.walls) in.get_vector(w);

@@ -17,6 +17,7 @@
 #include "core/common/errors.hpp"
 #include "core/io/base_csv.hpp"
 #include "core/io/base_file.hpp"
+#include "core/chute/chute_experiment.hpp"
 #include "core/io/base_vtk.hpp"
 #include "core/io/particle_files/lammps_data.hpp"
 #include "core/roughness/roughness.hpp"
@@ -391,4 +392,24 @@ TEST(BaseFormatsErrors, HeaderlessTextWithDiametersIsCaught) {
   auto g = dem::read_base_file<3>(path, o);
   g.base.box = ref.base.box;
   EXPECT_NEAR(ra_of(g), 1.0 / std::sqrt(3.0), 1e-12);
+}
+
+// --- Inputs the fuzzers found (tests/data/fuzz; scripts/fuzz.sh) --------------
+
+TEST(FuzzRegressions, DamagedCheckpointsAreRefused) {
+  // Each file: a selector byte (bit 0: 2D) and a checkpoint payload. They
+  // made load() allocate 7 GB for a count past the data, and read past the
+  // profile sums of a grid from a state with impossible positions.
+  for (const std::string name : {"checkpoint_huge_count.bin", "checkpoint_profile_overflow.bin"}) {
+    SCOPED_TRACE(name);
+    std::ifstream in(std::string(DEM_TEST_FIXTURES_DIR) + "/fuzz/" + name, std::ios::binary);
+    ASSERT_TRUE(in) << name;
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    const std::string all = bytes.str();
+    ASSERT_FALSE(all.empty());
+    const std::string payload = all.substr(1);
+    if (all[0] & 1) EXPECT_THROW((void)dem::ChuteExperiment<2>::load(payload), dem::InputError);
+    else EXPECT_THROW((void)dem::ChuteExperiment<3>::load(payload), dem::InputError);
+  }
 }
