@@ -37,18 +37,11 @@ gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.roughness_and_bounds
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
-add_test(NAME cli.analyze
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/analyze_cli_test.sh
-                 $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
-add_test(NAME cli.lammps
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/lammps_cli_test.sh
-                 $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
-add_test(NAME cli.sweep_emit
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_emit_test.sh
-                 $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
-add_test(NAME cli.kill_anywhere
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/kill_anywhere_test.sh
-                 $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
+foreach(script analyze lammps sweep_emit kill_anywhere)
+  add_test(NAME cli.${script}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/${script}_cli_test.sh
+                   $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
+endforeach()
 add_test(NAME cli.chute
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/chute_cli_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})

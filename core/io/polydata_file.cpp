@@ -1,7 +1,5 @@
 #include "core/io/polydata_file.hpp"
 
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkErrorCode.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -15,19 +13,11 @@
 
 #include "core/common/errors.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/vtk_errors.hpp"
 
 namespace dem {
 
 namespace {
-
-/// VTK's first error message, kept instead of printed.
-struct Errors {
-  std::string first;
-  static void on_error(vtkObject*, unsigned long, void* self, void* call_data) {
-    auto* me = static_cast<Errors*>(self);
-    if (me->first.empty() && call_data) me->first = static_cast<const char*>(call_data);
-  }
-};
 
 /// Whether the file ends as a complete VTK XML file does.
 bool complete(const std::string& path) {
@@ -53,11 +43,8 @@ void write_polydata(vtkPolyData* data, const std::string& path) {
     std::fclose(probe);
   }
   vtkNew<vtkXMLPolyDataWriter> writer;
-  Errors errors;
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetCallback(&Errors::on_error);
-  cb->SetClientData(&errors);
-  writer->AddObserver(vtkCommand::ErrorEvent, cb);
+  VtkErrors errors;
+  errors.watch(writer);
   writer->SetFileName(tmp.c_str());
   writer->SetInputData(data);
   writer->SetDataModeToAppended();

@@ -1,7 +1,5 @@
 #include "core/io/particle_files/vtk_particles.hpp"
 
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkDataSetReader.h>
@@ -18,28 +16,16 @@
 
 #include "core/common/errors.hpp"
 #include "core/io/particle_files/text_file.hpp"
+#include "core/io/vtk_errors.hpp"
 
 namespace dem {
 
 namespace {
 
-/// Collects VTK's error messages instead of letting it print them.
-struct VtkErrors {
-  std::string message;
-  static void on_error(vtkObject*, unsigned long, void* self, void* call_data) {
-    auto* me = static_cast<VtkErrors*>(self);
-    if (me->message.empty() && call_data) me->message = static_cast<const char*>(call_data);
-  }
-};
-
 template <class Reader>
 vtkSmartPointer<vtkDataSet> read_with(const std::string& path, VtkErrors& errors) {
   vtkNew<Reader> reader;
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetCallback(&VtkErrors::on_error);
-  cb->SetClientData(&errors);
-  reader->AddObserver(vtkCommand::ErrorEvent, cb);
-  reader->AddObserver(vtkCommand::WarningEvent, cb);
+  errors.watch(reader, true);
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkSmartPointer<vtkDataSet> out = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
@@ -80,8 +66,8 @@ ParticleTable read_vtk_particles(const std::string& path) {
       throw InputError(path + ": a VTK file of a kind that holds no particles (expected PolyData or UnstructuredGrid)");
   }
   auto* points = vtkPointSet::SafeDownCast(data);
-  if (!errors.message.empty() || !points || !points->GetPoints()) {
-    std::string why = errors.message;
+  if (!errors.first.empty() || !points || !points->GetPoints()) {
+    std::string why = errors.first;
     if (const auto nl = why.find_last_not_of("\n "); nl != std::string::npos) why.resize(nl + 1);
     if (const auto colon = why.rfind(": "); colon != std::string::npos && why.size() - colon < 400)
       why = why.substr(colon + 2);

@@ -5,7 +5,7 @@
 # time series and every snapshot byte for byte, the summary equal but for
 # the wall times.
 #
-#   bash kill_anywhere_test.sh <dem2d> <dem3d> <data_dir>
+#   bash kill_anywhere_cli_test.sh <dem2d> <dem3d> <data_dir>
 set -u
 DEM2D=$1
 export DEM_DATA_DIR="$(cd "$3" && pwd)"

@@ -4,7 +4,7 @@
 # one by one with SLURM_ARRAY_TASK_ID set; each then --collect'ed gives the
 # results of the in-process sweep (every column but the run time).
 #
-#   bash sweep_emit_test.sh <dem2d> <dem3d> <data_dir>
+#   bash sweep_emit_cli_test.sh <dem2d> <dem3d> <data_dir>
 set -u
 DEM2D=$1
 export DEM_DATA_DIR="$(cd "$3" && pwd)"
