@@ -26,6 +26,18 @@ double metres_per(const std::string& unit) {
 
 }  // namespace
 
+std::vector<int> parse_int_list(const std::string& text, const std::string& option) {
+  std::vector<std::string_view> fields;
+  split_fields(text, ',', fields);
+  std::vector<int> out;
+  for (const auto f : fields) {
+    long long t = 0;
+    if (!parse_integer(f, t)) throw InputError(option + ": '" + std::string(f) + "' is not an integer (expected e.g. 1,3)");
+    out.push_back(static_cast<int>(t));
+  }
+  return out;
+}
+
 void add_base_file_options(po::options_description& opts) {
   auto add = opts.add_options();
   add("format", po::value<std::string>()->default_value("auto"),
@@ -49,16 +61,7 @@ BaseReadOptions base_read_options(const po::variables_map& vm) {
   if (vm.count("vertical")) o.vertical = AxisChoice::parse(vm["vertical"].as<std::string>(), "--vertical", true);
   if (vm.count("streamwise"))
     o.streamwise = AxisChoice::parse(vm["streamwise"].as<std::string>(), "--streamwise", false).axis;
-  if (vm.count("types")) {
-    std::vector<std::string_view> fields;
-    const std::string text = vm["types"].as<std::string>();
-    split_fields(text, ',', fields);
-    for (const auto f : fields) {
-      long long t = 0;
-      if (!parse_integer(f, t)) throw InputError("--types: '" + std::string(f) + "' is not an integer (expected e.g. 1,3)");
-      o.types.push_back(static_cast<int>(t));
-    }
-  }
+  if (vm.count("types")) o.types = parse_int_list(vm["types"].as<std::string>(), "--types");
   o.fixed_only = vm.count("fixed-only") && vm["fixed-only"].as<bool>();
   if (vm.count("below")) {
     o.below = vm["below"].as<double>();

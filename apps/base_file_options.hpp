@@ -8,6 +8,7 @@
 #include <boost/program_options.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/io/base_file.hpp"
 
@@ -15,6 +16,10 @@ namespace dem::apps {
 
 /** @brief Declares the reading options (README, "Base files"). */
 void add_base_file_options(boost::program_options::options_description& opts);
+
+/** @brief A comma-separated list of integers (`--types 1,3`).
+ *  @throws InputError naming `option` for a field that is not one. */
+std::vector<int> parse_int_list(const std::string& text, const std::string& option);
 
 /** @brief The reading options given in `vm`. @throws InputError naming the
  *  option for a bad value. */

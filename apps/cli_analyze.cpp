@@ -8,44 +8,22 @@
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
-#include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <set>
-#include <sstream>
+#include <string>
+#include <vector>
 
+#include "apps/analyze_run.hpp"
 #include "apps/base_file_options.hpp"
 #include "apps/cli_parse.hpp"
-#include "apps/resolve_base.hpp"
 #include "apps/run.hpp"
-#include "core/bases/base_checks.hpp"
-#include "core/chute/chute_experiment.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/base_file.hpp"
-#include "core/io/chute_output.hpp"
 #include "core/io/particle_files/text_file.hpp"
 #include "core/io/snapshot_series.hpp"
-#include "apps/analyze_run.hpp"
 
 namespace po = boost::program_options;
 
 namespace dem::apps {
-
-namespace {
-
-std::vector<int> parse_types(const std::string& text, const char* option) {
-  std::vector<std::string_view> fields;
-  split_fields(text, ',', fields);
-  std::vector<int> out;
-  for (const auto f : fields) {
-    long long t = 0;
-    if (!parse_integer(f, t)) throw InputError(std::string(option) + ": '" + std::string(f) + "' is not an integer");
-    out.push_back(static_cast<int>(t));
-  }
-  return out;
-}
-
-}  // namespace
 
 template <int Dim>
 int analyze_command(const std::string& program, const std::vector<std::string>& args) {
@@ -96,7 +74,7 @@ int analyze_command(const std::string& program, const std::vector<std::string>& 
   if (!(c.dt > 0.0)) throw InputError("--dt must be positive");
   std::set<int> flow_types;
   if (vm.count("flow-types"))
-    for (int t : parse_types(flow_types_text, "--flow-types")) flow_types.insert(t);
+    for (int t : parse_int_list(flow_types_text, "--flow-types")) flow_types.insert(t);
 
   // The base, and how its file maps to this project's frame.
   const BaseReadOptions reading_options = base_read_options(vm);
