@@ -2,7 +2,7 @@
 # Generates every base type of the paper's Table I with `dem3d base` and
 # `dem2d base` (paper sizes: d_p = 5 mm, box 30 d_p x 10 d_p) and prints a
 # Markdown table of the measured H_b, eta per layer, R_a and class: the
-# table in the README ("Bases of Table I"). A few minutes on 2 cores.
+# table in docs/table1-bases.md. A few minutes on 2 cores.
 #
 #   bash scripts/table1_bases.sh [build_dir]
 set -euo pipefail
