@@ -146,6 +146,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   add("ranks", po::value<int>()->default_value(1), "--engine lammps: MPI ranks");
   add("lammps-command", po::value<std::string>(),
       "--engine lammps: the command, {N} the ranks (default: lmp, or mpirun -np {N} lmp; e.g. \"srun lmp\")");
+  add("lammps-damping", po::value<std::string>()->default_value("tsuji"),
+      "--engine lammps: tsuji (any LAMMPS; e mapped so that the damping is this engine's) | coeff_restitution "
+      "(LAMMPS from 2024 on)");
   add("dump-interval", po::value<double>(), "--engine lammps: s between LAMMPS dumps (default 0.05 in 3D, 0.02 in 2D)");
   add("dry-run", "--engine lammps: only write the LAMMPS data file and deck (DIR/lammps/)");
   run_opts.add(config_opts);
@@ -273,7 +276,8 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     throw InputError("--engine: expected dem or lammps, got '" + engine + "'");
   for (const char* o : {"lammps-command", "dump-interval", "dry-run"})
     if (vm.count(o) && engine != "lammps") throw InputError(std::string("--") + o + " is for --engine lammps");
-  if (!vm["ranks"].defaulted() && engine != "lammps") throw InputError("--ranks is for --engine lammps");
+  for (const char* o : {"ranks", "lammps-damping"})
+    if (!vm[o].defaulted() && engine != "lammps") throw InputError(std::string("--") + o + " is for --engine lammps");
   LammpsRun lammps;
   lammps.ranks = vm["ranks"].as<int>();
   if (lammps.ranks < 1) throw InputError("--ranks must be at least 1");
@@ -283,6 +287,12 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     if (!(lammps.dump_interval > 0.0)) throw InputError("--dump-interval must be positive");
   }
   lammps.dry_run = vm.count("dry-run") > 0;
+  if (const std::string d = vm["lammps-damping"].as<std::string>(); d == "tsuji") lammps.damping = LammpsDamping::tsuji;
+  else if (d == "coeff_restitution") lammps.damping = LammpsDamping::coeff_restitution;
+  else throw InputError("--lammps-damping: expected tsuji or coeff_restitution, got '" + d + "'");
+  if (engine == "lammps" && lammps.damping == LammpsDamping::tsuji)  // before settling: e reachable?
+    for (const double e_pair : {c.e_flow, c.e_base})
+      if (e_pair < 1.0) lammps_tsuji_restitution(e_pair);
   // Sizes before allocation: a mistyped --height, --length or --dt is refused
   // at once instead of filling the memory or running for years.
   {

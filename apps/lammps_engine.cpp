@@ -66,6 +66,7 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
   deck.data_file = "case.data";
   deck.flow_flow = {c.e_flow, c.mu_flow};
   deck.flow_base = {c.e_base, c.mu_base};
+  deck.damping = run.damping;
   deck.g = c.g;
   deck.theta_deg = c.theta_for(Dim);
   deck.dt = c.dt;

@@ -8,6 +8,7 @@
 
 #include "core/chute/chute_experiment.hpp"
 #include "core/io/chute_output.hpp"
+#include "core/io/lammps_case.hpp"
 
 namespace dem::apps {
 
@@ -18,6 +19,7 @@ struct LammpsRun {
   /// -np {N} lmp` for several ranks.
   std::string command;
   bool dry_run = false;        ///< only write the data file and deck
+  LammpsDamping damping = LammpsDamping::tsuji;  ///< how the deck writes the normal damping
   double dump_interval = 0.0;  ///< s between dumps (0: the default of the dimension)
 };
 

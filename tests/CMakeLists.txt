@@ -10,6 +10,7 @@ add_executable(dem_tests
   core/io/base_csv_test.cpp
   core/io/base_vtk_test.cpp
   core/io/base_formats_test.cpp
+  core/io/lammps_case_test.cpp
   core/engine/contact_law_test.cpp
   core/engine/conservation_test.cpp
   core/engine/boundaries_test.cpp

@@ -7,22 +7,55 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/common/errors.hpp"
+#include "core/engine/hertz_mindlin.hpp"
 #include "core/io/atomic_file.hpp"
 
 namespace dem {
 
 namespace {
 
-/// The contact model of a pair: Hertz with Tsuji damping (true e), Mindlin
+/// LAMMPS's fit of Tsuji's damping coefficient (src/GRANULAR, damping tsuji).
+double tsuji_alpha(double e) {
+  return 1.2728 + e * (-4.2783 + e * (11.087 + e * (-22.348 + e * (27.467 + e * (-18.022 + e * 4.8218)))));
+}
+
+/// The contact model of a pair: Hertz with this engine's damping, Mindlin
 /// with k_t from E and nu, no tangential damping, Coulomb mu.
-std::string granular_model(const Material& m, const PairProperties& p) {
+std::string granular_model(const Material& m, const PairProperties& p, LammpsDamping damping) {
   std::ostringstream s;
-  s << std::setprecision(17) << "hertz/material " << m.youngs_modulus << ' ' << p.restitution << ' '
-    << m.poisson_ratio << " tangential mindlin NULL 0.0 " << p.friction << " damping tsuji";
+  s << std::setprecision(17) << "hertz/material " << m.youngs_modulus << ' ';
+  std::string law;
+  if (p.restitution >= 1.0) {
+    s << 0.0;
+    law = "velocity";
+  } else if (damping == LammpsDamping::tsuji) {
+    s << lammps_tsuji_restitution(p.restitution);
+    law = "tsuji";
+  } else {
+    s << p.restitution;
+    law = "coeff_restitution";
+  }
+  s << ' ' << m.poisson_ratio << " tangential mindlin NULL 0.0 " << p.friction << " damping " << law;
   return s.str();
 }
 
 }  // namespace
+
+double lammps_tsuji_restitution(double e) {
+  const double target = -std::sqrt(5.0) * HertzMindlinPair::beta_of(e);
+  if (!(target <= tsuji_alpha(0.0)))
+    throw InputError("e = " + std::to_string(e) +
+                     " is not reachable with LAMMPS's damping tsuji (e >= 0.114); a LAMMPS from 2024 on "
+                     "gives it with --lammps-damping coeff_restitution");
+  // alpha decreases from 1.2728 at 0 to 0.0003 at 1: bisection.
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (tsuji_alpha(mid) > target ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 
 void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
   write_atomically(path, [&](std::ostream& out) {
@@ -37,9 +70,11 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
         << "if \"${rep} > 1\" then \"replicate ${rep} 1 ${rep}\"\n";
     if (k.first_step > 0) out << "reset_timestep  " << k.first_step << "\n";
     out << "pair_style      granular\n"
-        << "pair_coeff      1 1 " << granular_model(k.material, k.flow_flow) << "\n"
-        << "pair_coeff      1 2 " << granular_model(k.material, k.flow_base) << "\n"
-        << "pair_coeff      2 2 " << granular_model(k.material, k.flow_base) << "\n"
+        << "# The restitution of this engine's damping (core/io/lammps_case.hpp): e = " << k.flow_flow.restitution
+        << " flow-flow, " << k.flow_base.restitution << " flow-base\n"
+        << "pair_coeff      1 1 " << granular_model(k.material, k.flow_flow, k.damping) << "\n"
+        << "pair_coeff      1 2 " << granular_model(k.material, k.flow_base, k.damping) << "\n"
+        << "pair_coeff      2 2 " << granular_model(k.material, k.flow_base, k.damping) << "\n"
         << "neighbor        " << (k.skin > 0.0 ? k.skin : 0.1 * k.d_flow) << " bin\n"
         << "neigh_modify    delay 0 every 1 check yes exclude type 2 2\n"
         << "group           flow type 1\n"
@@ -52,7 +87,7 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
         << "fix             grav flow gravity " << k.g << " vector " << std::sin(theta) << ' ' << -std::cos(theta)
         << " 0\n";
     if (k.wall_y)
-      out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base) << " yplane "
+      out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base, k.damping) << " yplane "
           << *k.wall_y << " NULL\n";
     if (k.dim == 2) out << "fix             twod all enforce2d\n";
     out << "timestep        " << k.dt << "\n"

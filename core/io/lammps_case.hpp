@@ -2,11 +2,12 @@
 /** @file
  * @brief A chute case for LAMMPS: the state as a data file and the input
  *  deck with this engine's contact law. The one place that maps the law to
- *  LAMMPS (`pair_style granular`: `hertz/material E e nu`, `damping tsuji`
- *  giving the true restitution e, `tangential mindlin NULL 0.0 mu`: k_t from
- *  E and nu, no tangential damping, Coulomb friction mu; the same model for
- *  the flat wall, `fix wall/gran granular ... yplane`), used by `chute
- *  --engine lammps` and by the benchmark against LAMMPS (bench/run_peers.sh).
+ *  LAMMPS (`pair_style granular`: `hertz/material E e' nu` with a damping
+ *  that makes LAMMPS's normal force this engine's (see LammpsDamping),
+ *  `tangential mindlin NULL 0.0 mu`: k_t from E and nu, no tangential
+ *  damping, Coulomb friction mu; the same model for the flat wall, `fix
+ *  wall/gran granular ... yplane`), used by `chute --engine lammps` and by
+ *  the benchmark against LAMMPS (bench/run_peers.sh).
  *  Type 1: flow particles, type 2: the fixed base (`fix freeze`: not moved,
  *  and a contact with it takes the moving particle's mass as its effective
  *  mass, as this engine's fixed particles of infinite mass; its own pairs
@@ -20,12 +21,34 @@
 
 namespace dem {
 
+/** @brief How the deck writes the normal damping.
+ *
+ * This engine's damping is \f$\gamma_n = 2\sqrt{5/6}\,|\beta(e)|\sqrt{2E^*a\,m^*}\f$
+ * (a = sqrt(R* delta); LIGGGHTS's hertz model), which gives the restitution e
+ * at every impact speed.
+ * - `tsuji` (every LAMMPS since 2019, Debian 12's 2022 one among them):
+ *   LAMMPS's \f$\eta_n = \alpha(e')\sqrt{\tfrac43E^*a\,m^*}\f$, alpha the
+ *   polynomial fit of Tsuji et al. (1992). Given e' = e it gives a more elastic
+ *   contact (e = 0.616 for e' = 0.5: measured, tests/apps/lammps_cli_test.sh);
+ *   the deck passes the e' of lammps_tsuji_restitution(), for which the two
+ *   damping forces are equal: \f$\alpha(e') = \sqrt5\,|\beta(e)|\f$.
+ *   Reachable for e >= 0.114 (alpha(0) = 1.2728).
+ * - `coeff_restitution` (LAMMPS from 2024 on): LAMMPS's own form of this
+ *   engine's damping, given e itself.
+ * e = 1 is written as `damping velocity` with a zero coefficient (no damping). */
+enum class LammpsDamping { tsuji, coeff_restitution };
+
+/** @brief The argument e' of LAMMPS's `damping tsuji` that gives restitution e
+ *  (see LammpsDamping). @throws InputError for e < 0.114 (not reachable). */
+double lammps_tsuji_restitution(double e);
+
 /** @brief What the deck runs. */
 struct LammpsDeck {
   int dim = 3;
   std::string data_file;           ///< read_data (relative to the deck's folder)
   Material material;               ///< every species (E, nu, rho)
   PairProperties flow_flow, flow_base;  ///< e, mu of type 1-1 and 1-2 pairs (and the wall)
+  LammpsDamping damping = LammpsDamping::tsuji;
   double g = 9.81, theta_deg = 30.0;    ///< gravity along (sin theta, -cos theta, 0)
   double dt = 1e-5;
   double skin = 0.0;               ///< neighbor skin, m (0: a tenth of d_p)

@@ -55,6 +55,50 @@ if [ $rc -eq 0 ] && [ -s "$WORK/dry/lammps/in.chute" ] && [ -s "$WORK/dry/lammps
    [ ! -e "$WORK/dry/summary.json" ] && grep -q "lmp -in in.chute" "$WORK/out"; then pass "--dry-run writes the deck only"
 else fail "--dry-run" "rc $rc; $(tail -n 3 "$WORK/err")"; fi
 
+# The law as the deck writes it, on LAMMPS itself: one head-on impact with
+# the deck's own pair_coeff and wall lines, a time step of a thousandth of
+# the contact, gives this engine's restitution (e = 0.5 flow-flow against a
+# free sphere, 0.7 flow-base against a frozen one and against the wall).
+# LAMMPS's damping tsuji given e itself gives 0.616 for 0.5.
+"$DEM2D" chute "${CASE[@]}" --e-flow 0.5 --e-base 0.7 --engine lammps --dry-run --out "$WORK/law" >/dev/null 2>"$WORK/err"
+impact() {  # impact TARGET(free|frozen|wall) SPEED: the rebound speed over the impact speed
+  {
+    echo "units si"; echo "dimension 3"; echo "boundary f f f"; echo "atom_style sphere"
+    echo "atom_modify map array"; echo "comm_modify vel yes"; echo "newton off"
+    echo "region box block -0.02 0.02 -0.02 0.02 -0.02 0.02"; echo "create_box 2 box"
+    echo "create_atoms 1 single 0 0.0050025 0"
+    [ "$1" != wall ] && echo "create_atoms $([ "$1" = free ] && echo 1 || echo 2) single 0 0 0"
+    echo "set group all diameter 0.005"; echo "set group all density 2500"
+    echo "set atom 1 vy -$2"; echo "pair_style granular"
+    grep "^pair_coeff" "$WORK/law/lammps/in.chute"
+    echo "neighbor 0.001 bin"; echo "group flow type 1"; echo "group base type 2"
+    echo "fix integrate flow nve/sphere"
+    [ "$1" = frozen ] && echo "fix frozen base freeze"
+    [ "$1" = wall ] && grep "wall/gran" "$WORK/law/lammps/in.chute" | sed 's/yplane .* NULL/yplane 0.0025 NULL/'
+    echo "timestep 1e-8"; echo "run 20000"
+    echo "variable e equal vy[1]/$2"; echo 'print "RESTITUTION ${e}"'
+  } > "$WORK/in.impact_$1"
+  (cd "$WORK" && lmp -in "in.impact_$1" -log none -screen none -echo none >/dev/null 2>&1;
+   lmp -in "in.impact_$1" -log none 2>&1 | sed -n 's/^RESTITUTION //p')
+}
+law_ok=1
+law_msg=""
+for target in free frozen wall; do
+  for v in 0.05 0.5; do
+    measured=$(impact "$target" "$v")
+    echo "  LAMMPS impact on $target at $v m/s: $measured"
+    if [ "$target" = free ]; then want=0.5; else want=0.7; fi
+    # against a free sphere the mover keeps (1 - e)/2 of its speed downwards: e = 1 + 2 vy/v
+    python3 -c "import sys; m=float(sys.argv[1]); e = 1+2*m if sys.argv[3]=='free' else m; sys.exit(abs(e-float(sys.argv[2]))>0.002)" \
+      "${measured:-nan}" "$want" "$target" || { law_ok=0; law_msg+=" $target v=$v: ${measured:-no result}"; }
+  done
+done
+if [ $law_ok -eq 1 ]; then pass "LAMMPS with the deck's law: restitution 0.5 flow-flow, 0.7 frozen base and wall"
+else fail "LAMMPS restitution with the deck's law" "$law_msg"; fi
+"$DEM2D" chute "${CASE[@]}" --e-flow 0.1 --engine lammps --dry-run --out "$WORK/low" >/dev/null 2>"$WORK/err"
+if [ $? -eq 2 ] && grep -q "coeff_restitution" "$WORK/err"; then pass "e below tsuji's reach refused before settling"
+else fail "e = 0.1 with damping tsuji" "$(tail -n 2 "$WORK/err")"; fi
+
 "$DEM2D" chute "${CASE[@]}" --engine lammps --lammps-command "lmp -var bad" --out "$WORK/bad" >"$WORK/out" 2>"$WORK/err"
 rc=$?
 if [ $rc -eq 1 ] && grep -q "LAMMPS failed" "$WORK/err" && [ ! -e "$WORK/bad/summary.json" ]; then
