@@ -162,28 +162,12 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     return 0;
   }
   if (vm.count("config")) {
-    const std::string file = vm["config"].as<std::string>();
-    std::ifstream in(file);
-    if (!in) throw IoError(file + ": cannot open the configuration file");
-    try {
-      const po::parsed_options from_file = po::parse_config_file(in, config_opts);
-      po::store(from_file, vm);
-      refuse_negative_unsigned(from_file, vm);
-    } catch (const po::error& e) {
-      throw InputError(file + ": " + e.what());
-    }
+    store_config_file(vm["config"].as<std::string>(), config_opts, vm);
   }
   if (vm.count("set")) {
     // A preset is a config file stored last: what the command line or
     // --config gave wins (Boost keeps the first value stored).
-    const std::string mine = preset_path(Dim, vm["set"].as<int>());
-    std::ifstream in(mine);
-    if (!in) throw IoError(mine + ": cannot open the preset");
-    try {
-      po::store(po::parse_config_file(in, config_opts), vm);
-    } catch (const po::error& e) {
-      throw InputError(mine + ": " + e.what());
-    }
+    store_config_file(preset_path(Dim, vm["set"].as<int>()), config_opts, vm);
   }
   po::notify(vm);
   if (threads < 1) throw InputError("--threads must be at least 1");

@@ -5,10 +5,13 @@
 #include <boost/program_options.hpp>
 #include <typeinfo>
 
-#include "core/common/errors.hpp"
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "core/common/errors.hpp"
 
 namespace dem::apps {
 
@@ -52,6 +55,57 @@ inline bool parse_options(const boost::program_options::options_description& opt
   }
   po::notify(vm);
   return true;
+}
+
+/** @brief Reads a `key = value` configuration file (`--config`, a preset)
+ *  into `vm`: what the command line gave first wins. A bad line is
+ *  reported as `FILE:LINE: what was wrong` (Boost names the option only).
+ *  @throws IoError when the file cannot be read; InputError for its content. */
+inline void store_config_file(const std::string& file, const boost::program_options::options_description& opts,
+                              boost::program_options::variables_map& vm) {
+  namespace po = boost::program_options;
+  std::ifstream in(file);
+  if (!in) throw IoError(file + ": cannot open the configuration file");
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  auto trimmed = [](std::string t) {
+    const auto b = t.find_first_not_of(" \t\r"), e = t.find_last_not_of(" \t\r");
+    return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
+  };
+  // The line of `key` (its last occurrence when `last`), or of the text `raw`.
+  auto line_of = [&](std::string key, const std::string& raw, bool last) {
+    key.erase(0, key.find_first_not_of('-'));
+    std::size_t found = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const std::string t = trimmed(lines[i]);
+      if (t.empty() || t[0] == '#') continue;
+      const bool hit = raw.empty() ? trimmed(t.substr(0, t.find('='))) == key : t == trimmed(raw);
+      if (hit) {
+        found = i + 1;
+        if (!last) break;
+      }
+    }
+    return found ? file + ":" + std::to_string(found) + ": " : file + ": ";
+  };
+  std::ostringstream joined;
+  for (const auto& l : lines) joined << l << '\n';
+  std::istringstream text(joined.str());
+  try {
+    const po::parsed_options parsed = po::parse_config_file(text, opts);
+    po::store(parsed, vm);
+    refuse_negative_unsigned(parsed, vm);
+  } catch (const po::invalid_config_file_syntax& e) {
+    throw InputError(line_of("", e.tokens(), false) + "not a 'key = value' line: '" + trimmed(e.tokens()) + "'");
+  } catch (const po::multiple_occurrences& e) {
+    throw InputError(line_of(e.get_option_name(), "", true) + e.what());
+  } catch (const po::error_with_option_name& e) {
+    throw InputError(line_of(e.get_option_name(), "", false) + e.what());
+  } catch (const po::error& e) {
+    throw InputError(file + ": " + e.what());
+  } catch (const InputError& e) {  // refuse_negative_unsigned: "--key: ..."
+    const std::string m = e.what();
+    throw InputError(line_of(m.substr(0, m.find(':')), "", false) + m);
+  }
 }
 
 }  // namespace dem::apps

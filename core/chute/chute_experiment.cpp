@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -46,8 +47,12 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
   for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
     const double L = base.box.length[k];
     if (!(L > 0.0)) throw InputError("the base has no periodic box");
-    if (L < 2.2 * c.dp)
-      throw InputError("the box (" + std::to_string(L) + " m) is narrower than 2.2 d_p");
+    if (L < 2.2 * c.dp) {
+      std::ostringstream m;
+      m << std::setprecision(4) << "the box along " << "xz"[k] << " (" << L << " m) is narrower than 2.2 d_p: the flow "
+        << "particles' diameter d_p is " << c.dp << " m (--dp, or --phi times the base's d)";
+      throw InputError(m.str());
+    }
   }
   InteractionTable table(2);
   PairProperties flow, with_base;

@@ -479,7 +479,17 @@ done
 expect_input_error "a negative seed is refused, not wrapped" "--seed|-1|negative" "$DEM3D" base --type layer --seed -1
 expect_input_error "a negative seed in chute" "--seed|negative" "$DEM2D" chute --seed -1 --out "$WORK/negseed"
 printf 'base-seed = -4\n' > "$WORK/neg.cfg"
-expect_input_error "a negative seed in a --config file" "--base-seed|negative" "$DEM2D" chute --config "$WORK/neg.cfg" --print-config
+expect_input_error "a negative seed in a --config file" "neg.cfg:1:|--base-seed|negative" "$DEM2D" chute --config "$WORK/neg.cfg" --print-config
+# A bad --config line is named by file and line.
+printf '# a comment\nphi = 1\ntheta = abc\n' > "$WORK/bad1.cfg"
+expect_input_error "a bad value in a --config file: its line" "bad1.cfg:3:|theta|abc" "$DEM2D" chute --config "$WORK/bad1.cfg" --print-config
+printf 'theta = 20\n\nfoo = 1\n' > "$WORK/bad2.cfg"
+expect_input_error "an unknown key in a --config file: its line" "bad2.cfg:3:|foo" "$DEM2D" chute --config "$WORK/bad2.cfg" --print-config
+printf 'theta = 20\nphi\n' > "$WORK/bad3.cfg"
+expect_input_error "a line without '=' in a --config file" "bad3.cfg:2:|'phi'" "$DEM2D" chute --config "$WORK/bad3.cfg" --print-config
+printf 'theta = 20\ntheta = 21\n' > "$WORK/bad4.cfg"
+expect_input_error "a key twice in a --config file: the second line" "bad4.cfg:2:|more than once" "$DEM2D" chute --config "$WORK/bad4.cfg" --print-config
+expect_input_error "--phi 1e9: the box blamed on d_p, with its value" "narrower than 2.2 d_p|5e+06 m|--phi" "$DEM2D" chute --phi 1e9 --out "$WORK/bigphi"
 f=$(bad_file outlier.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.02,1000,0.02,0.005\n")
 expect_input_error "a particle 1000 m above the base" "outlier.csv|above the rest of the base|particle 4" "$DEM3D" roughness --input "$f" --phi 1
 f=$(bad_file below.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.02,-1000,0.02,0.005\n")
