@@ -10,6 +10,7 @@
  */
 #include <signal.h>
 #include <sys/wait.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -66,11 +67,17 @@ std::string joined(const std::vector<std::string>& args) {
   return s;
 }
 
-/** Starts `exe args...` with stdout and stderr into `log`; returns its pid. */
+/** Starts `exe args...` with stdout and stderr into `log`; returns its pid.
+ *  The case stays in the sweep's process group (a terminal's Ctrl-C, or
+ *  `kill -- -PGID`, stops them all), and is sent SIGTERM when the sweep dies
+ *  in any way, SIGKILL included: it writes its checkpoint and ends, never
+ *  left running beside the resumed sweep. */
 pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw IoError("sweep: cannot start a process");
   if (pid == 0) {
+    if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(143);  // the sweep already gone
     if (std::freopen(log.c_str(), "w", stdout) == nullptr) _exit(1);
     dup2(fileno(stdout), fileno(stderr));
     std::vector<char*> argv;

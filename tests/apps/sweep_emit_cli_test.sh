@@ -78,6 +78,23 @@ if [ $rc -eq 143 ] && grep -q "rerun the same command" "$WORK/out" &&
   pass "SIGTERM stops a sweep and its cases (checkpoints kept); the same command resumes them"
 else fail "SIGTERM to a sweep" "rc $rc; $(tail -n 3 "$WORK/out")"; fi
 
+# A sweep killed by SIGKILL: its cases are stopped too (SIGTERM from the
+# kernel when their parent dies: checkpoints written), none left running.
+KILLED=("${LONG[@]}")
+KILLED[${#KILLED[@]}-1]="$WORK/killed"
+"$DEM2D" "${KILLED[@]}" >"$WORK/out" 2>&1 &
+pid=$!
+for _ in $(seq 1 50); do [ -e "$WORK/killed/cases/phi-1_eps-0.8_seed1/.lock" ] && break; sleep 0.1; done
+sleep 0.5
+kill -KILL $pid
+wait $pid 2>/dev/null
+left=1
+for _ in $(seq 1 100); do pgrep -f "$WORK/killed" >/dev/null || { left=0; break; }; sleep 0.1; done
+if [ $left -eq 0 ] && [ -s "$WORK/killed/cases/phi-1_eps-0.4_seed1/checkpoint.bin" ] &&
+   [ -z "$(ls "$WORK"/killed/cases/*/summary.json 2>/dev/null)" ] && "$DEM2D" "${KILLED[@]}" >"$WORK/out2" 2>&1 && [ "$(ls "$WORK"/killed/cases/*/summary.json | wc -l)" -eq 2 ]; then
+  pass "SIGKILL to a sweep stops its cases as well (checkpoints kept); the same command resumes them"
+else fail "SIGKILL to a sweep" "left running: $left; $(pgrep -af "$WORK/killed" | head -n 2)"; pkill -f "$WORK/killed"; fi
+
 echo
 echo "sweep --emit: $n_pass passed, $n_fail failed"
 [ "$n_fail" -eq 0 ]
