@@ -77,6 +77,8 @@ void add_config_options(po::options_description& opts, ChuteConfig& c, double& p
       "relative change of kinetic energy and flow rate allowed over the window");
   add("measure-window", po::value(&c.measure_window)->default_value(c.measure_window), "averaging window once steady, in sqrt(d_p/g)");
   add("sample-interval", po::value(&c.sample_interval)->default_value(c.sample_interval), "between samples, in sqrt(d_p/g)");
+  add("stress-interval", po::value(&c.stress_interval)->default_value(c.stress_interval),
+      "time steps between samples of the contacts (contact stress, basal traction) in the measurement window");
   add("snapshot-interval", po::value(&c.snapshot_interval)->default_value(c.snapshot_interval), "VTK snapshots, s (0: none)");
   add("checkpoint-interval", po::value(&c.checkpoint_interval)->default_value(c.checkpoint_interval), "checkpoints, s (0: only at the end)");
   add("kernel-width", po::value(&c.kernel_width)->default_value(c.kernel_width), "Gaussian coarse-graining width, in d_p");
@@ -110,7 +112,7 @@ void print_config(std::ostream& out, const po::variables_map& vm, const ChuteCon
       << "\nsettle-tolerance = " << c.settle_tolerance << "\nsettle-time = " << c.settle_max_time
       << "\ntime = " << c.max_time << "\nsteady-window = " << c.steady_window
       << "\nsteady-tolerance = " << c.steady_tolerance << "\nmeasure-window = " << c.measure_window
-      << "\nsample-interval = " << c.sample_interval << "\nsnapshot-interval = " << c.snapshot_interval
+      << "\nsample-interval = " << c.sample_interval << "\nstress-interval = " << c.stress_interval << "\nsnapshot-interval = " << c.snapshot_interval
       << "\ncheckpoint-interval = " << c.checkpoint_interval << "\nkernel-width = " << c.kernel_width
       << "\nprofile-spacing = " << c.profile_spacing << "\n";
 }

@@ -1,6 +1,7 @@
 /** @file
  * @brief libFuzzer target: every base-file reader (this project's CSV, plain
- *  text, LAMMPS data and dump files, MercuryDPM, format detection), then
+ *  text, LAMMPS data and dump files, MercuryDPM, VTK XML and legacy through
+ *  VTK's readers, format detection), then
  *  the base checks and R_a, on arbitrary bytes. The first byte picks the
  *  format and the dimension; the rest is the file. Bad input must end in
  *  InputError or IoError: a crash, a sanitizer report or a hang is a bug.
@@ -33,14 +34,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   static const dem::ParticleFormat formats[] = {dem::ParticleFormat::automatic, dem::ParticleFormat::csv,
                                                 dem::ParticleFormat::xyzr,      dem::ParticleFormat::lammps_data,
-                                                dem::ParticleFormat::lammps_dump, dem::ParticleFormat::mercury};
+                                                dem::ParticleFormat::lammps_dump, dem::ParticleFormat::mercury,
+                                                dem::ParticleFormat::vtk};
   static const std::string path = "/tmp/fuzz_base_file_" + std::to_string(::getpid());
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return 0;
   std::fwrite(data + 1, 1, size - 1, f);
   std::fclose(f);
   dem::BaseReadOptions o;
-  o.format = formats[data[0] % 6];
+  o.format = formats[(data[0] & 0x7f) % 7];
   try {
     if (data[0] & 0x80) read_and_evaluate<2>(path, o);
     else read_and_evaluate<3>(path, o);

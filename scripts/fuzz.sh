@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
 # Fuzzes the readers with libFuzzer (clang from Debian, AddressSanitizer and
-# UndefinedBehaviorSanitizer): every base-file format (fuzz/fuzz_base_file.cpp)
-# and the chute checkpoint (fuzz/fuzz_checkpoint.cpp), each for SECONDS
-# (default 60), starting from the committed seeds (fuzz/corpus/*). A crash
-# or hang is written to fuzz/crashes/ and the script fails; keep each as a
-# regression test.
-#   bash scripts/fuzz.sh [SECONDS]
+# UndefinedBehaviorSanitizer): every base-file format, VTK included
+# (fuzz/fuzz_base_file.cpp), the chute checkpoint (fuzz_checkpoint.cpp), the
+# --config file (fuzz_config.cpp) and analyze's snapshot series: dumps of
+# many frames, MercuryDPM frames, .pvd collections (fuzz_snapshots.cpp), each
+# for SECONDS (default 60), starting from the committed seeds
+# (fuzz/corpus/*). A crash or hang is written to fuzz/crashes/ and the
+# script fails; keep each as a regression test (tests/data/fuzz).
+#   bash scripts/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_base_file fuzz_checkpoint fuzz_config fuzz_snapshots)
 source "$root/scripts/setup.sh"   # packages (and the ordinary build)
 for p in clang libclang-rt-14-dev; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
@@ -17,10 +22,10 @@ done
 fbuild="$root/build-fuzz"
 CC=clang CXX=clang++ cmake -S "$root" -B "$fbuild" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEM_FUZZ=ON \
   -DDEM_BUILD_TESTS=OFF -DDEM_BUILD_BENCH=OFF >/dev/null
-cmake --build "$fbuild" -j "$(nproc)" --target fuzz_base_file fuzz_checkpoint >/dev/null
+cmake --build "$fbuild" -j "$(nproc)" --target "${targets[@]}" >/dev/null
 mkdir -p "$root/fuzz/crashes"
 status=0
-for target in fuzz_base_file fuzz_checkpoint; do
+for target in "${targets[@]}"; do
   max_len=8192
   [ "$target" = fuzz_checkpoint ] && max_len=32768
   corpus="$root/fuzz/corpus/$target"

@@ -41,6 +41,8 @@ void ChuteConfig::validate() const {
   require(steady_window > 0.0, "steady-window", steady_window, "must be positive");
   require(steady_tolerance > 0.0, "steady-tolerance", steady_tolerance, "must be positive");
   require(measure_window > 0.0, "measure-window", measure_window, "must be positive");
+  require(stress_interval >= 1 && stress_interval <= 1000000, "stress-interval", stress_interval,
+          "must be a number of time steps from 1 to 10^6");
   require(sample_interval > 0.0 && sample_interval <= steady_window / 4.0, "sample-interval",
           sample_interval, "must be positive and at most a quarter of --steady-window");
   require(snapshot_interval >= 0.0, "snapshot-interval", snapshot_interval, "must not be negative");

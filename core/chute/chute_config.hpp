@@ -39,6 +39,9 @@ struct ChuteConfig {
   double steady_tolerance = 0.02;   ///< relative change allowed over the window
   double measure_window = 40.0;     ///< averaging window once steady, in sqrt(d_p/g)
   double sample_interval = 0.25;    ///< between samples (time series, profiles), in sqrt(d_p/g)
+  /// Time steps between two samples of the contacts (contact stress, basal
+  /// traction) in the measurement window.
+  int stress_interval = 10;
   double snapshot_interval = 0.25;  ///< VTK snapshots, s of simulated time (0: none)
   double checkpoint_interval = 0.5; ///< s of simulated time (0: only at the end)
   double profile_spacing = 0.1;     ///< profile grid spacing, in d_p

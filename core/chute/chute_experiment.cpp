@@ -277,10 +277,11 @@ void ChuteExperiment<Dim>::record_instantaneous_measures(const std::vector<doubl
   ProfileAccumulator<Dim> one(acc_.y_lo_, acc_.y_lo_ + (acc_.n_ - 1) * acc_.spacing_, acc_.spacing_, acc_.width_,
                               acc_.measure_);
   one.add(sim_, order);
-  const FlowMeasures m = measure_profile(one.profile(), config_.dp);
+  const FlowMeasures m = measure_profile(one.profile(config_.dp), config_.dp);
   window_vxb_.push_back(m.v_xb);
   window_vxs_.push_back(m.v_xs);
 }
+
 
 template <int Dim>
 void ChuteExperiment<Dim>::push_sample() {
@@ -292,7 +293,19 @@ void ChuteExperiment<Dim>::push_sample() {
 template <int Dim>
 void ChuteExperiment<Dim>::advance() {
   if (done()) return;
-  sim_.run(steps_per_sample_);
+  if (phase_ == ChutePhase::measure) {
+    // The contact stress every stress_interval steps of the window: a
+    // collisional flow's stress lives in brief impacts (run() in pieces is
+    // bitwise run() whole).
+    for (long left = steps_per_sample_; left > 0;) {
+      const long k = std::min<long>(left, config_.stress_interval);
+      sim_.run(k);
+      left -= k;
+      acc_.add_contacts(sim_, sim_.contacts());
+    }
+  } else {
+    sim_.run(steps_per_sample_);
+  }
   ++n_samples_;
   after_sample();
 }
@@ -410,6 +423,7 @@ void ChuteExperiment<Dim>::finish_profile() {
     acc_ = ProfileAccumulator<Dim>(result_.base_bottom, y_hi + 2.0 * c.dp, c.profile_spacing * c.dp,
                                    c.kernel_width * c.dp, base_.box.lateral_measure());
     acc_.add(sim_, local_order(sim_, flow_species, order_cutoff * c.dp));
+    if (!replay_) acc_.add_contacts(sim_, sim_.contacts());  // snapshots carry no contact forces
     result_.profile_averaged = false;
     result_.flow_rate = rows_.back().flow_rate;
     result_.order_mean = rows_.back().order;
@@ -422,8 +436,30 @@ void ChuteExperiment<Dim>::finish_profile() {
     result_.energy_drift =
         measure_e_first_ > 0.0 ? rows_.back().energy_ratio / measure_e_first_ - 1.0 : 0.0;
   }
-  result_.profile = acc_.profile();
-  result_.measures = measure_profile(result_.profile, c.dp);
+  result_.profile = acc_.profile(c.dp);
+  const double theta = c.theta_for(Dim) * std::numbers::pi / 180.0;
+  result_.measures = measure_profile(result_.profile, c.dp, c.g * std::cos(theta));
+  result_.basal = acc_.basal_traction();
+  // The weight of the flow per base area (trapped particles included: the
+  // base carries them too), and its stream-wise acceleration over the window.
+  {
+    const Particles<Dim>& p = sim_.particles();
+    double mass = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed[i] && p.species[i] == flow_species) mass += 1.0 / p.inv_mass[i];
+    const double area = base_.box.lateral_measure();
+    result_.weight_normal = mass * c.g * std::cos(theta) / area;
+    result_.weight_tangential = mass * c.g * std::sin(theta) / area;
+    result_.mass_per_area = mass / area;
+    result_.acceleration = std::numeric_limits<double>::quiet_NaN();
+    if (result_.profile_averaged) {
+      double st = 0.0, sv = 0.0, stt = 0.0, stv = 0.0, n = 0.0;
+      for (const auto& r : rows_)
+        if (r.time >= result_.measure_start - 1e-12 && r.time <= result_.measure_end + 1e-12)
+          st += r.time, sv += r.mean_vx, stt += r.time * r.time, stv += r.time * r.mean_vx, n += 1.0;
+      if (n >= 3.0 && n * stt - st * st > 0.0) result_.acceleration = (n * stv - st * sv) / (n * stt - st * st);
+    }
+  }
   if (result_.profile_averaged) {
     const MeanAndError b = batch_mean_error(window_vxb_), s = batch_mean_error(window_vxs_);
     result_.v_xb_error = b.error;
@@ -539,7 +575,9 @@ std::string ChuteExperiment<Dim>::save() const {
   out.put_pod(verdict_);
   out.put(acc_.y_lo_), out.put(acc_.spacing_), out.put(acc_.width_), out.put(acc_.measure_);
   out.put<std::uint64_t>(acc_.n_), out.put<std::uint64_t>(acc_.n_samples_);
+  out.put<std::uint64_t>(acc_.n_contact_samples_);
   out.put_vector(acc_.sums_);
+  out.put_vector(acc_.base_force_);
   out.put(measure_q_), out.put(measure_order_), out.put(measure_trapped_);
   out.put<std::int64_t>(measure_n_);
   out.put(measure_e_first_);
@@ -576,7 +614,12 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes) {
   in.get_into(e.acc_.y_lo_), in.get_into(e.acc_.spacing_), in.get_into(e.acc_.width_);
   in.get_into(e.acc_.measure_);
   e.acc_.n_ = in.get<std::uint64_t>(), e.acc_.n_samples_ = in.get<std::uint64_t>();
+  e.acc_.n_contact_samples_ = in.get<std::uint64_t>();
   in.get_vector(e.acc_.sums_);
+  in.get_vector(e.acc_.base_force_);
+  if (e.acc_.base_force_.size() != static_cast<std::size_t>(Dim) && !(e.acc_.base_force_.empty() && e.acc_.n_ == 0))
+    throw InputError("checkpoint: the basal force sums have the wrong size (corrupt)");
+  if (e.acc_.base_force_.empty()) e.acc_.base_force_.assign(Dim, 0.0);
   if (e.acc_.sums_.size() != e.acc_.n_ * ProfileAccumulator<Dim>::n_fields)
     throw InputError("checkpoint: the profile sums do not match their grid (corrupt)");
   in.get_into(e.measure_q_), in.get_into(e.measure_order_), in.get_into(e.measure_trapped_);

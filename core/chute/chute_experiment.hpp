@@ -50,6 +50,13 @@ struct ChuteResult {
   Profile profile;               ///< averaged over the window (steady) or the last state
   bool profile_averaged = false; ///< false: instantaneous profile of the last state
   FlowMeasures measures;
+  BasalTraction basal;           ///< the flow's force per area on the base (averaged like the profile)
+  /// The flow's weight per base area (trapped particles included), normal
+  /// and stream-wise, Pa (2D: N/m); its mass per area.
+  double weight_normal = 0.0, weight_tangential = 0.0, mass_per_area = 0.0;
+  /// Stream-wise acceleration of the flow's mean velocity over the window
+  /// (linear fit), m/s^2; NaN when not averaged.
+  double acceleration = std::numeric_limits<double>::quiet_NaN();
   /// Standard errors of v_xb, v_xs and their ratio over the window, from
   /// batch means of the samples' instantaneous profiles (NaN: not averaged
   /// or too few samples; core/chute/batch_means.hpp).

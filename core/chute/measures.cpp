@@ -33,7 +33,7 @@ BagnoldFit fit_bagnold(const Profile& profile, double h, double dp) {
   return fit;
 }
 
-FlowMeasures measure_profile(const Profile& profile, double dp) {
+FlowMeasures measure_profile(const Profile& profile, double dp, double g_normal) {
   FlowMeasures m;
   if (profile.size() == 0) return m;
   const double phi_max = *std::max_element(profile.phi.begin(), profile.phi.end());
@@ -50,6 +50,25 @@ FlowMeasures measure_profile(const Profile& profile, double dp) {
   m.v_xs = Profile::at(profile.y, profile.vx, m.y_surface);
   m.ratio = m.v_xs != 0.0 ? m.v_xb / m.v_xs : 0.0;
   m.bagnold = fit_bagnold(profile, m.height, dp);
+  // Bulk mu and I over the middle half; the depth-averaged velocity.
+  double mu = 0.0, in = 0.0, n_mu = 0.0, n_in = 0.0, integral = 0.0;
+  for (std::size_t k = 0; k < profile.size(); ++k) {
+    const double y = profile.y[k];
+    if (y >= 0.25 * m.height && y <= 0.75 * m.height) {
+      if (k < profile.mu.size() && std::isfinite(profile.mu[k])) mu += profile.mu[k], n_mu += 1.0;
+      if (k < profile.inertial_number.size() && std::isfinite(profile.inertial_number[k]))
+        in += profile.inertial_number[k], n_in += 1.0;
+    }
+    if (k + 1 < profile.size()) {  // trapezoids clipped to [0, h]
+      const double a = std::max(0.0, y), b = std::min(m.height, profile.y[k + 1]);
+      if (b > a)
+        integral += 0.5 * (Profile::at(profile.y, profile.vx, a) + Profile::at(profile.y, profile.vx, b)) * (b - a);
+    }
+  }
+  if (n_mu > 0.0) m.mu_bulk = mu / n_mu;
+  if (n_in > 0.0) m.inertial_bulk = in / n_in;
+  if (m.height > 0.0) m.u_mean = integral / m.height;
+  if (g_normal > 0.0 && m.height > 0.0) m.froude = m.u_mean / std::sqrt(g_normal * m.height);
   return m;
 }
 

@@ -4,6 +4,8 @@
  *  surface velocities v_xb and v_xs (defined here, once), the mass flow
  *  rate, and the fit of Bagnold's profile.
  */
+#include <limits>
+
 #include "core/chute/profiles.hpp"
 #include "core/engine/simulation.hpp"
 
@@ -28,6 +30,13 @@ struct FlowMeasures {
   double v_xs = 0.0;      ///< u_x at y = y_surface
   double ratio = 0.0;     ///< v_xb / v_xs (0 when v_xs = 0)
   BagnoldFit bagnold;
+  /// Bulk rheology: means of mu and I over the middle half of the flow
+  /// (h/4 <= y <= 3h/4; NaN without stress there).
+  double mu_bulk = std::numeric_limits<double>::quiet_NaN();
+  double inertial_bulk = std::numeric_limits<double>::quiet_NaN();
+  double u_mean = 0.0;    ///< depth-averaged u_x over 0 <= y <= h
+  /// u_mean / sqrt(g cos(theta) h) (NaN when g cos(theta) is not given)
+  double froude = std::numeric_limits<double>::quiet_NaN();
 };
 
 /** @brief The one definition of v_xb and v_xs, and the flow height.
@@ -38,8 +47,8 @@ struct FlowMeasures {
  *  particle resting on the base top; \f$v_{xs} = u_x(y_s)\f$, where \f$y_s\f$
  *  is the highest height at which the packing fraction is still half its
  *  bulk value (the centres of the surface layer). The flow height is
- *  \f$h = y_s + d_p/2\f$. */
-FlowMeasures measure_profile(const Profile& profile, double dp);
+ *  \f$h = y_s + d_p/2\f$. `g_normal` (g cos theta) gives the Froude number. */
+FlowMeasures measure_profile(const Profile& profile, double dp, double g_normal = 0.0);
 
 /** @brief Bagnold fit of `profile.vx` for a flow of height `h`. */
 BagnoldFit fit_bagnold(const Profile& profile, double h, double dp);

@@ -421,6 +421,49 @@ double ContactForces<Dim>::elastic_energy(const Particles<Dim>& p, const Neighbo
   return energy;
 }
 
+template <int Dim>
+std::vector<ContactSample<Dim>> ContactForces<Dim>::contacts(const Particles<Dim>& p, const NeighborList<Dim>& list,
+                                                             const std::vector<PlaneWall>& walls, double dt) const {
+  using Traits = DimTraits<Dim>;
+  std::vector<ContactSample<Dim>> out;
+  const std::size_t n = p.size();
+  // The velocities the pass saw (before the last half kick).
+  std::vector<Vec> v(n);
+  std::vector<Omega> w(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] = p.v[i] - (0.5 * dt * p.inv_mass[i]) * p.f[i];
+    w[i] = p.w[i] - (0.5 * dt * p.inv_inertia[i]) * p.torque[i];
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      const int j = list.neighbor(e);
+      const double ri = p.radius[i], rj = p.radius[j];
+      const Vec dx = p.x[i] - p.x[j] - list.shift(e);
+      const double r = sqrt_nonneg(dx.squaredNorm());
+      if (r >= ri + rj) continue;
+      const Vec nrm = dx * (1.0 / r);
+      const Vec v_rel = v[i] - v[j] - Traits::cross(Omega(ri * w[i] + rj * w[j]), nrm);
+      const HertzMindlinPair& c = coeff_[p.species[i] * n_species_ + p.species[j]];
+      const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+      out.push_back({i, j, c.force_of_spring(ri + rj - r, nrm, v_rel, ri * rj / (ri + rj), m_eff, list.spring(e)), dx});
+    }
+  for (std::size_t wi = 0; wi < walls.size() && wi < wall_xi_.size(); ++wi) {
+    const PlaneWall& wall = walls[wi];
+    Vec nrm = Vec::Zero();
+    nrm[wall.axis] = wall.normal_sign;
+    for (std::size_t i = 0; i < n && i < wall_xi_[wi].size(); ++i) {
+      const double ri = p.radius[i];
+      const double gap = wall.normal_sign * (p.x[i][wall.axis] - wall.position);
+      if (p.fixed[i] || gap >= ri) continue;
+      const Vec v_rel = v[i] - Traits::cross(Omega(ri * w[i]), nrm);
+      const HertzMindlinPair& c = coeff_[p.species[i] * n_species_ + wall.species];
+      out.push_back({i, -1 - static_cast<int>(wi),
+                     c.force_of_spring(ri - gap, nrm, v_rel, ri, 1.0 / p.inv_mass[i], wall_xi_[wi][i]), gap * nrm});
+    }
+  }
+  return out;
+}
+
 template class ContactForces<2>;
 template class ContactForces<3>;
 

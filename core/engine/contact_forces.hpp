@@ -35,6 +35,15 @@ struct ContactStats {
   std::size_t n_contacts = 0;
 };
 
+/** @brief One contact as the last force pass saw it (ContactForces::contacts). */
+template <int Dim>
+struct ContactSample {
+  std::size_t i = 0;  ///< the particle the force acts on
+  int j = 0;          ///< the other particle, or -1 - wall index
+  typename DimTraits<Dim>::Vec force;   ///< on i, N (2D: N of the spheres' law as well)
+  typename DimTraits<Dim>::Vec branch;  ///< from j's centre (its periodic image), or the wall's contact point, to i's
+};
+
 /** @brief Adds the contact forces and torques to `p.f` and `p.torque`.
  *
  * OpenMP over fixed particle ranges: each thread adds into the forces of
@@ -62,6 +71,15 @@ class ContactForces {
    *  contact at the current positions (changes nothing). */
   double elastic_energy(const Particles<Dim>& p, const NeighborList<Dim>& list,
                         const std::vector<PlaneWall>& walls) const;
+
+  /** @brief Every contact at the current positions, each once, with the
+   *  force the last pass gave it (HertzMindlinPair::force_of_spring), after
+   *  a full step of `dt`: the pass saw the half-step velocities, recovered
+   *  as \f$v - \tfrac{dt}{2} f/m\f$ and \f$\omega - \tfrac{dt}{2}\tau/I\f$ from
+   *  the forces and torques of that pass. So the contacts' forces add up to
+   *  each particle's force less its weight, to round-off. Changes nothing. */
+  std::vector<ContactSample<Dim>> contacts(const Particles<Dim>& p, const NeighborList<Dim>& list,
+                                           const std::vector<PlaneWall>& walls, double dt) const;
 
   /** @brief Follows a reordering of the particles (wall springs). */
   void permute(const std::vector<std::size_t>& order) {

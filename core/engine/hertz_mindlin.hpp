@@ -111,6 +111,23 @@ struct HertzMindlinPair {
     return fn * n + ft;
   }
 
+  /** @brief The force that force() gave at the last pass, from the spring
+   *  it left (changes nothing): the normal part from `overlap` and `v_rel`,
+   *  the tangential \f$-k_t\sqrt{R^*\delta}\,\xi\f$ (the Coulomb cap is in
+   *  \f$\xi\f$ already; tangential damping, when set, with `v_rel`). For
+   *  sampling: the stress of the contacts. */
+  template <class Vec>
+  Vec force_of_spring(double overlap, const Vec& n, const Vec& v_rel, double r_eff, double m_eff,
+                      const Vec& xi) const {
+    const double sqrt_rd = sqrt_nonneg(r_eff * overlap);
+    const double vn = v_rel.dot(n);
+    const double gamma_n = damping * sqrt_nonneg(sqrt_rd * m_eff);
+    const double fn = k_n * sqrt_rd * overlap - gamma_n * vn;
+    Vec ft = -k_t * sqrt_rd * xi;
+    if (tangential_damping > 0.0) ft -= tangential_damping * gamma_n * (v_rel - vn * n);
+    return fn * n + ft;
+  }
+
   /// -2 sqrt(5/6) beta sqrt(2 E*): gamma_n = this * sqrt(sqrt(R* d) m*).
   double damping_factor() const { return -2.0 * 0.9128709291752769 * beta * std::sqrt(2.0 * e_star); }
 

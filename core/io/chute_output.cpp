@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
+#include <numbers>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string_view>
@@ -42,18 +44,35 @@ void write_timeseries(const std::string& path, const std::vector<TimeseriesRow>&
 void write_profile(const std::string& path, const Profile& p, double dp, int dim) {
   write_atomically(path, [&](std::ostream& out) {
     out << "y_m,y_over_dp,phi,phi_base,vx_m_s,vy_m_s,vz_m_s,temperature_m2_s2,"
-        << order_parameter_name(dim) << ",kernel_number\n";
+        << order_parameter_name(dim) << ",kernel_number";
+    // The rheology (Profile): stresses compressive positive, Pa (2D: N/m).
+    std::vector<int> comps;
+    for (int c = 0; c < n_stress_components; ++c)
+      if (stress_component_in(c, dim)) comps.push_back(c);
+    for (int c : comps) out << ",s" << stress_component_name(c);
+    out << ",pressure,mu,shear_rate,inertial_number,density";
+    for (int c : comps) out << ",s" << stress_component_name(c) << "_kinetic,s" << stress_component_name(c) << "_contact";
+    out << ",pressure_kinetic,pressure_contact\n";
     out << std::setprecision(10);
-    for (std::size_t k = 0; k < p.size(); ++k)
+    for (std::size_t k = 0; k < p.size(); ++k) {
       out << p.y[k] << ',' << p.y[k] / dp << ',' << p.phi[k] << ',' << p.phi_base[k] << ','
           << p.vx[k] << ',' << p.vy[k] << ',' << p.vz[k] << ',' << p.temperature[k] << ','
-          << p.order[k] << ',' << p.number[k] << '\n';
+          << p.order[k] << ',' << p.number[k];
+      for (int c : comps) out << ',' << p.stress(c, k);
+      out << ',' << p.pressure[k] << ',' << p.mu[k] << ',' << p.shear_rate[k] << ',' << p.inertial_number[k] << ','
+          << p.density[k];
+      for (int c : comps) out << ',' << p.stress_kinetic[c][k] << ',' << p.stress_contact[c][k];
+      out << ',' << p.pressure_kinetic[k] << ',' << p.pressure_contact[k] << '\n';
+    }
   });
 }
 
 /// Runs gnuplot on the profile and time series; returns a warning or "".
-std::string make_plots(const std::string& dir, const ChuteResult& r, double dp) {
+std::string make_plots(const std::string& dir, const ChuteResult& r, double dp, int dim) {
   const double h = r.measures.height / dp;
+  // profile.csv's columns (write_profile): 10 before the stresses.
+  const int n_comps = dim == 3 ? 6 : 3;
+  const int col_mu = 10 + n_comps + 2, col_i = col_mu + 2;
   return run_gnuplot(dir, "plots.gp", [&](std::ostream& out) {
     out << "# gnuplot script written by dem chute; rerun with: gnuplot plots.gp\n"
         << "set datafile separator ','\nset terminal svg size 640,480 dynamic\n"
@@ -72,8 +91,18 @@ std::string make_plots(const std::string& dir, const ChuteResult& r, double dp) 
         << "unset arrow\nunset label\nset output 'energy.svg.tmp'\nset title 'Kinetic energy'\n"
         << "set xlabel 'time (s)'\nset ylabel 'kinetic energy per particle / (m g d_p)'\n"
         << "set logscale y\nplot 'timeseries.csv' every ::1 using 1:4 with lines lw 2 title 'E_k'\n"
-        << "set output\n";
-  }, {"velocity_profile.svg", "energy.svg"});
+        << "set output\nunset logscale\n"
+        // Rheology: mu and I across the depth; mu against I in the bulk (h/4 to 3h/4).
+        << "set output 'rheology.svg.tmp'\nset terminal svg size 960,480 dynamic\nset multiplot layout 1,2 title 'Rheology ("
+        << (r.profile_averaged ? "averaged over the steady window" : "last state, not steady") << ")'\n"
+        << "set title 'mu = -s_{xy}/s_{yy} and I across the depth'\nset xlabel 'mu, I'\nset ylabel 'y / d_p'\n"
+        << "set yrange [0:" << (h > 0 ? h : 1.0) << "]\n"
+        << "plot 'profile.csv' every ::1 using " << col_mu << ":2 with lines lw 2 title 'mu', '' every ::1 using " << col_i
+        << ":2 with lines lw 2 title 'I'\nset autoscale y\n"
+        << "set title 'mu(I), bulk (h/4 < y < 3h/4)'\nset xlabel 'I'\nset ylabel 'mu'\n"
+        << "plot 'profile.csv' every ::1 using (($2 >= " << 0.25 * h << " && $2 <= " << 0.75 * h << ") ? $" << col_i
+        << " : 1/0):" << col_mu << " with points pt 7 title ''\nunset multiplot\nset output\n";
+  }, {"velocity_profile.svg", "energy.svg", "rheology.svg"});
 }
 
 nlohmann::json number_or_null(bool ok, double v) { return ok ? nlohmann::json(v) : nlohmann::json(); }
@@ -103,6 +132,7 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                  {"steady_tolerance", c.steady_tolerance},
                  {"measure_window_tu", c.measure_window},
                  {"sample_interval_tu", c.sample_interval},
+                 {"stress_interval_steps", c.stress_interval},
                  {"kernel_width_dp", c.kernel_width},
                  {"profile_spacing_dp", c.profile_spacing},
                  {"time_unit_s", c.time_unit()},
@@ -112,6 +142,30 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                  {"threads", options.threads}};
   const bool steady = r.state == FlowState::steady;
   const FlowMeasures& m = r.measures;
+  auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };
+  // The momentum balance of the whole flow: the base carries the weight
+  // (normal) and, less what accelerates the flow, its stream-wise part.
+  json balance;
+  if (r.basal.measured && r.weight_normal > 0.0 && r.weight_tangential > 0.0)
+    balance = {{"normal", r.basal.normal / r.weight_normal - 1.0},
+               {"shear", r.basal.tangential / r.weight_tangential - 1.0},
+               {"acceleration", finite_or_null(r.acceleration)},
+               {"shear_expected_from_acceleration", finite_or_null(-r.mass_per_area * r.acceleration / r.weight_tangential)}};
+  const json rheology = {
+      {"stress", r.profile.has_contact_stress ? "kinetic and contact" : "kinetic only: the snapshots carry no contact forces"},
+      {"averaged", r.profile_averaged},
+      {"unit", Dim == 3 ? "Pa" : "N/m (2D: force per length)"},
+      {"mu_bulk", finite_or_null(m.mu_bulk)},
+      {"inertial_number_bulk", finite_or_null(m.inertial_bulk)},
+      {"tan_theta", std::tan(c.theta_for(Dim) * std::numbers::pi / 180.0)},
+      {"depth_averaged_velocity", m.u_mean},
+      {"froude", finite_or_null(m.froude)},
+      {"basal_traction", r.basal.measured ? json{{"normal", r.basal.normal},
+                                                 {"tangential", r.basal.tangential},
+                                                 {"ratio", r.basal.ratio}}
+                                          : json()},
+      {"weight_per_area", {{"normal", r.weight_normal}, {"tangential", r.weight_tangential}}},
+      {"balance", balance}};
   json j = {{"dim", Dim},
             {"inputs", inputs},
             {"phi", number_or_null(options.base.has_roughness, options.base.phi)},
@@ -160,6 +214,7 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
               {"ratio", r.state == FlowState::arrested ? json() : json(m.ratio)},
               {"flow_height", m.height},
               {"flow_rate", r.flow_rate}}},
+            {"rheology", rheology},
             {"energy_drift_in_window", number_or_null(steady, r.energy_drift)},
             {"order_parameter", {{"name", order_parameter_name(Dim)}, {"mean", r.order_mean}}},
             {"n_trapped", r.n_trapped},
@@ -276,7 +331,7 @@ ChuteResult write_chute_results(const ChuteExperiment<Dim>& e, const ChuteOutput
   write_timeseries(join(o.dir, "timeseries.csv"), e.timeseries(), Dim);
   write_profile(join(o.dir, "profile.csv"), r.profile, dp, Dim);
   if (o.plots) {
-    const std::string w = make_plots(o.dir, r, dp);
+    const std::string w = make_plots(o.dir, r, dp, Dim);
     if (!w.empty()) r.warnings.push_back(w);
   }
   write_atomically(join(o.dir, "summary.json"),

@@ -84,12 +84,12 @@ ChuteResult write_chute_results(const ChuteExperiment<Dim>& e, const ChuteOutput
 
 /** @brief What analyze writes (chute_output_files less the snapshots and the checkpoint). */
 inline const std::vector<std::string> analyze_output_files = {"summary.json", "profile.csv", "timeseries.csv",
-                                                              "velocity_profile.svg", "energy.svg", "plots.gp"};
+                                                              "velocity_profile.svg", "energy.svg", "rheology.svg", "plots.gp"};
 
 /** @brief What run_chute writes in its directory (a trailing '/': a folder). */
 inline const std::vector<std::string> chute_output_files = {
     "summary.json", "profile.csv",        "timeseries.csv", "chute.pvd", "snapshots/",
-    "checkpoint.bin", "velocity_profile.svg", "energy.svg", "plots.gp"};
+    "checkpoint.bin", "velocity_profile.svg", "energy.svg", "rheology.svg", "plots.gp"};
 
 /** @brief Path of the checkpoint in an output directory. */
 std::string checkpoint_path(const std::string& dir);
