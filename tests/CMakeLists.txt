@@ -22,6 +22,7 @@ add_executable(dem_tests
   core/chute/steady_state_test.cpp
   core/chute/sweep_plan_test.cpp
   core/chute/bagnold_test.cpp
+  core/chute/rheology_test.cpp
   bench/chute_case_test.cpp
   dim2/critical_length_test.cpp
   dim3/delaunay_voids_test.cpp

@@ -50,7 +50,9 @@ ProfileAccumulator<Dim>::ProfileAccumulator(double y_lo, double y_hi, double spa
 template <int Dim>
 void ProfileAccumulator<Dim>::add(const Simulation<Dim>& sim, const std::vector<double>& order) {
   const Particles<Dim>& p = sim.particles();
-  const double norm = 1.0 / (std::sqrt(2.0 * std::numbers::pi) * width_);
+  // The kernel cut at 3 w, normalised to 1 (erf(3/sqrt 2) = 0.9973): the
+  // fields keep every particle's whole mass.
+  const double norm = 1.0 / (std::sqrt(2.0 * std::numbers::pi) * width_ * std::erf(3.0 / std::sqrt(2.0)));
   const double top = static_cast<double>(n_) - 1.0;
   // The grid points within [lo, hi], clamped before the conversion (a
   // particle far off the grid has none).
@@ -149,7 +151,7 @@ Profile ProfileAccumulator<Dim>::profile(double dp) const {
     out.number.push_back(s[f_count] / ns);
     out.density.push_back(s[f_volume] > 0.0 ? s[f_mass] / s[f_volume] : 0.0);
     double u[3] = {0.0, 0.0, 0.0};
-    double temperature = 0.0, order = 0.0;
+    double temperature = 0.0, order = 0.0, local_slope = nan;
     const double s0 = s[f_mass], s1 = s[f_mass_d], s2 = s[f_mass_d2];
     if (s0 > 0.0) {
       // The local linear fit v = a + b d weighted by m G; b = 0 where the
@@ -180,6 +182,7 @@ Profile ProfileAccumulator<Dim>::profile(double dp) const {
         out.stress_kinetic[c][k] = r / (measure_ * ns);
       }
       temperature = trace / (Dim * s0);
+      if (slope) local_slope = fb[0];
       order = s[f_order] / s[f_count];
     }
     // The contact bins convolved with the kernel (cut at 4 w): a bin's
@@ -201,6 +204,7 @@ Profile ProfileAccumulator<Dim>::profile(double dp) const {
     out.vy.push_back(u[1]);
     out.vz.push_back(u[2]);
     out.temperature.push_back(temperature);
+    out.shear_rate.push_back(local_slope);
     out.order.push_back(order);
     double pk = 0.0, pc = 0.0;
     for (int a = 0; a < Dim; ++a) pk += out.stress_kinetic[a][k], pc += out.stress_contact[a][k];
@@ -210,14 +214,17 @@ Profile ProfileAccumulator<Dim>::profile(double dp) const {
     const double syy = out.stress(1, k);
     out.mu.push_back(syy > 0.0 ? -out.stress(3, k) / syy : nan);
   }
-  // Shear rate du_x/dy (central differences), inertial number.
+  // Shear rate du_x/dy: the slope of the local fit, else (too few
+  // particles to resolve it) central differences of u_x; inertial number.
   for (std::size_t k = 0; k < n_; ++k) {
-    double rate = 0.0;
-    if (n_ >= 2) {
-      const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 < n_ ? k + 1 : k;
-      rate = (out.vx[b] - out.vx[a]) / (out.y[b] - out.y[a]);
+    double& rate = out.shear_rate[k];
+    if (!std::isfinite(rate)) {
+      rate = 0.0;
+      if (n_ >= 2) {
+        const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 < n_ ? k + 1 : k;
+        rate = (out.vx[b] - out.vx[a]) / (out.y[b] - out.y[a]);
+      }
     }
-    out.shear_rate.push_back(rate);
     const double pr = out.pressure[k], rho = out.density[k];
     out.inertial_number.push_back(pr > 0.0 && rho > 0.0 ? std::abs(rate) * dp / std::sqrt(pr / rho) : nan);
   }

@@ -26,7 +26,7 @@ inline bool stress_component_in(int c, int dim) {
 
 /** @brief The time-averaged profile on a grid of heights `y` (m, measured
  *  from the base top). Each field is a coarse-graining with the Gaussian
- *  \f$G(y) = e^{-y^2/2w^2}/(\sqrt{2\pi}w)\f$ (cut at 3 w for particles):
+ *  \f$G(y) = e^{-y^2/2w^2}/(\sqrt{2\pi}w)\f$ (cut at 3 w and renormalised for particles):
  *  - packing fraction \f$\phi(y) = \langle\sum_i V_i G(y-y_i)\rangle / A\f$ (A:
  *    area (3D) or length (2D) of the base plane, V_i the particle's volume or
  *    area); `density` the particles' own density \f$\sum m_i G/\sum V_i G\f$
@@ -50,7 +50,8 @@ inline bool stress_component_in(int c, int dim) {
  *    force per area across a horizontal plane);
  *  - stresses compressive positive, Pa (2D: N/m); pressure the mean normal
  *    stress (trace / D); \f$\mu = -\sigma_{xy}/\sigma_{yy}\f$; shear rate
- *    \f$du_x/dy\f$ (central differences); inertial number
+ *    \f$du_x/dy\f$, the slope b_x of the local fit (central differences of
+ *    u_x where the fit has none); inertial number
  *    \f$I = \dot\gamma d_p/\sqrt{p/\rho_p}\f$;
  *  - order \f$\langle\sum_i o_i G\rangle / \langle\sum_i G\rangle\f$.
  *  Flow particles are those of species 0 that are not fixed and whose centre

@@ -1,12 +1,17 @@
 /** @file
  * @brief Bagnold's profile: the fit recovers a synthetic profile exactly, and
  *  a steady non-slip 2D chute flow (a line of discs at eps = 0.4, Phi = 1,
- *  25 deg, 20 d_p of flow: the quick start's case) follows it. The flow run
- *  takes about ten seconds: the one long test of the suite.
+ *  25 deg, 20 d_p of flow: the quick start's case) follows it and balances
+ *  its weight (the rheology of core/chute/profiles.hpp: syy against the
+ *  weight above within 2 %, -sxy against its stream-wise part within 3 %,
+ *  over the middle half of the flow; the basal traction's ratio tan theta
+ *  within 2 %). The flow run takes about ten seconds: the one long test of
+ *  the suite.
  */
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/bases/generate.hpp"
 #include "core/chute/chute_experiment.hpp"
@@ -50,6 +55,27 @@ TEST(Bagnold, SteadyNonSlipFlowFollowsBagnold) {
   EXPECT_GT(res.measures.v_xs, 0.5) << "m/s: the flow moves";
   EXPECT_GT(res.measures.bagnold.r2, 0.95);
   EXPECT_GT(res.measures.bagnold.a, 0.0);
+
+  // Momentum balance of the steady flow.
+  const Profile& p = res.profile;
+  ASSERT_TRUE(p.has_contact_stress);
+  const double theta = c.theta_for(2) * std::numbers::pi / 180.0, g = c.g, h = res.measures.height;
+  std::vector<double> above(p.size(), 0.0);  // mass per length above y
+  for (std::size_t k = p.size() - 1; k-- > 0;)
+    above[k] = above[k + 1] + 0.5 * (p.density[k] * p.phi[k] + p.density[k + 1] * p.phi[k + 1]) * (p.y[k + 1] - p.y[k]);
+  std::size_t checked = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.y[k] < 0.25 * h || p.y[k] > 0.75 * h) continue;
+    const double normal = above[k] * g * std::cos(theta), shear = above[k] * g * std::sin(theta);
+    EXPECT_NEAR(p.stress(1, k), normal, 0.02 * normal) << "syy at y/d_p = " << p.y[k] / c.dp;
+    EXPECT_NEAR(-p.stress(3, k), shear, 0.03 * shear) << "-sxy at y/d_p = " << p.y[k] / c.dp;
+    ++checked;
+  }
+  EXPECT_GT(checked, 50u);
+  ASSERT_TRUE(res.basal.measured);
+  EXPECT_NEAR(res.basal.ratio, std::tan(theta), 0.02 * std::tan(theta));
+  EXPECT_NEAR(res.basal.normal, res.weight_normal, 0.02 * res.weight_normal);
+  EXPECT_NEAR(res.measures.mu_bulk, std::tan(theta), 0.05 * std::tan(theta)) << "steady: mu = tan theta";
 }
 
 }  // namespace
