@@ -27,7 +27,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!f) return 0;
   std::fwrite(data + 1, 1, size - 1, f);
   std::fclose(f);
-  const std::vector<std::string> args = {"--config", path, "--print-config"};
+  // --print-config makes the base first (d_p may come from its d): the
+  // command line caps a poured base's Monte Carlo sweeps, which the file
+  // cannot override (the command line wins), so that one input takes
+  // milliseconds, not seconds.
+  const std::vector<std::string> args = {"--mc-sweeps", "1", "--config", path, "--print-config"};
   try {
     if (data[0] & 1) (void)dem::apps::chute_command<2>("dem2d", args);
     else (void)dem::apps::chute_command<3>("dem3d", args);

@@ -119,6 +119,7 @@ print("Each case is settled by this engine; at the tilt the state goes to LAMMPS
       "this engine's from every sample (0.25 sqrt(d_p/g)).\n")
 compare_transient("3d_1s_dem", "3d_1s_lammps", "3D, dense stream-wise base, 30 deg, first second after the tilt")
 compare_transient("3d_1s_lammps", "3d_1s_lammps2", "LAMMPS on 1 (A) and 2 (B) MPI ranks, the same case")
+compare_transient("3d_1s_dem", "3d_1s_dem_t2", "This engine on 1 (A) and 2 (B) threads: another round-off, another trajectory (the scatter to read the engines' difference against)")
 compare_seeds("2d_quick", "2D quick-start case (line eps = 0.4, Phi = 1, 20 d_p, 25 deg), three seeds")
 compare_seeds("2d_set11_phi0.5_eps0.4", "2D Set 11, Phi = 0.5, eps = 0.4, three seeds")
 compare_seeds("2d_set11_phi2_eps0", "2D Set 11, Phi = 2, eps = 0 (dt = 5e-6 s), three seeds")

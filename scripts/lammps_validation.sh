@@ -11,6 +11,8 @@
 # Cases (name: options):
 #   3d_1s_{dem,lammps,lammps2}: the dense stream-wise hexagonal base, Phi = 1,
 #     30 deg, 1 s after the tilt (LAMMPS on 1 and on 2 MPI ranks);
+#   3d_1s_dem_t2: the same on this engine with 2 threads (other round-off,
+#     another trajectory): the scatter that the engines' difference is read against;
 #   2d_quick_s{1,2,3}_{dem,lammps}: the quick-start case (line eps = 0.4,
 #     Phi = 1, 20 d_p, 25 deg), three seeds;
 #   2d_set11_phi0.5_eps0.4_s*, 2d_set11_phi2_eps0_s* (dt = 5e-6 s): Set 11;
@@ -50,6 +52,7 @@ for s in 1 2 3; do
   add "2d_set11_phi0.5_eps0.4_s${s}_lammps" 2 "${a[@]}" --engine lammps
 done
 add 3d_1s_lammps2 3 "${hex3d[@]}" --time 1 --engine lammps --dump-interval 0.05 --ranks 2
+add 3d_1s_dem_t2 3 "${hex3d[@]}" --time 1 --threads 2
 for s in 1 2 3; do
   b=(--set 11 --phi 2 --eps 0 --dt 5e-6 --time 15 --seed "$s" --snapshot-interval 0 --checkpoint-interval 0)
   add "2d_set11_phi2_eps0_s${s}_dem" 2 "${b[@]}"
