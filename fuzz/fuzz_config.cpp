@@ -27,11 +27,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!f) return 0;
   std::fwrite(data + 1, 1, size - 1, f);
   std::fclose(f);
-  // --print-config makes the base first (d_p may come from its d): the
-  // command line caps a poured base's Monte Carlo sweeps, which the file
-  // cannot override (the command line wins), so that one input takes
-  // milliseconds, not seconds.
-  const std::vector<std::string> args = {"--mc-sweeps", "1", "--config", path, "--print-config"};
+  // --print-config makes the base first (d_p may come from its d); a poured
+  // base is a DEM pour of seconds. The command line wins over the file, so
+  // it fixes a flat base here: every other key is the file's.
+  const std::vector<std::string> args = {"--base-type", "flat", "--config", path, "--print-config"};
   try {
     if (data[0] & 1) (void)dem::apps::chute_command<2>("dem2d", args);
     else (void)dem::apps::chute_command<3>("dem3d", args);

@@ -120,6 +120,13 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c) {
   r.run_time = number(j, "run_time");
   if (r.flow_state != "steady" && j.contains("last_state") && j["last_state"].is_object())
     r.last_state_ratio = number(j["last_state"], "ratio");
+  if (j.contains("rheology") && j["rheology"].is_object()) {
+    const nlohmann::json& rh = j["rheology"];
+    r.mu_bulk = number(rh, "mu_bulk");
+    r.inertial_number_bulk = number(rh, "inertial_number_bulk");
+    if (rh.contains("basal_traction") && rh["basal_traction"].is_object())
+      r.basal_ratio = number(rh["basal_traction"], "ratio");
+  }
   return r;
 }
 
@@ -132,7 +139,8 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
     out << "case";
     for (const auto& n : names) out << ',' << n;
     out << ",Phi,theta_deg,mu_base,e_base,Ra,Rp,predicted_class,flow_state,v_xb,v_xs,ratio,"
-           "flow_height_dp,flow_rate,order,steady_time,run_time,last_state_ratio,error\n";
+           "flow_height_dp,flow_rate,order,steady_time,run_time,last_state_ratio,mu_bulk,inertial_number_bulk,"
+           "basal_ratio,error\n";
     for (const auto& r : rows) {
       out << csv_quoted(r.name);
       for (const auto& n : names) out << ',' << csv_quoted(parameter(r, n));
@@ -141,7 +149,8 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
           << ',' << r.flow_state << ',' << field(r.v_xb) << ',' << field(r.v_xs) << ','
           << field(r.ratio) << ',' << field(r.flow_height_dp) << ',' << field(r.flow_rate) << ','
           << field(r.order) << ',' << field(r.steady_time) << ',' << field(r.run_time) << ','
-          << field(r.last_state_ratio) << ',' << csv_quoted(r.error) << '\n';
+          << field(r.last_state_ratio) << ',' << field(r.mu_bulk) << ',' << field(r.inertial_number_bulk) << ','
+          << field(r.basal_ratio) << ',' << csv_quoted(r.error) << '\n';
     }
   });
 }
@@ -209,6 +218,30 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
       p.series[label.str()].emplace_back(r.ra, r.ratio);
     }
     plots.push_back(p);
+  }
+  {
+    // Bulk friction of the steady flows against R_a; and mu(I) when the
+    // inclination varies (each base its own series).
+    Plot p{"mu_vs_Ra.svg", "bulk effective friction of the steady flows", "R_a", "mu = -s_xy / s_yy (bulk)", {}, marks,
+           "points pt 7 ps 0.8"};
+    Plot q{"mu_vs_I.svg", "mu(I) of the steady flows (bulk)", "I (bulk)", "mu (bulk)", {}, "", "points pt 7 ps 0.8"};
+    for (const auto& r : ok) {
+      if (!std::isfinite(r.mu_bulk)) continue;
+      std::ostringstream label;
+      if (thetas.size() > 1) label << "theta = " << r.theta;
+      else label << phi_label(r.phi);
+      p.series[label.str()].emplace_back(r.ra, r.mu_bulk);
+      if (std::isfinite(r.inertial_number_bulk)) {
+        std::ostringstream base;
+        base << "R_a = " << std::setprecision(3) << r.ra;
+        q.series[base.str()].emplace_back(r.inertial_number_bulk, r.mu_bulk);
+      }
+    }
+    if (!p.series.empty()) plots.push_back(p);
+    if (thetas.size() > 1 && !q.series.empty()) {
+      for (auto& [label, points] : q.series) std::sort(points.begin(), points.end());
+      plots.push_back(q);
+    }
   }
   std::vector<std::string> files;
   for (const auto& p : plots) files.push_back(p.file);

@@ -30,6 +30,9 @@ struct SweepRow {
   /// v_xb/v_xs of the last instantaneous profile (summary `last_state`),
   /// for flows that are not steady (accelerating, unsteady).
   double last_state_ratio = none;
+  /// Bulk rheology of the summary (`rheology`): mu and I over the middle
+  /// half of the flow, the basal traction's ratio.
+  double mu_bulk = none, inertial_number_bulk = none, basal_ratio = none;
 };
 
 /** @brief Reads `case_dir/summary.json` into a row (finished = false with
@@ -39,7 +42,8 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c);
 /** @brief Writes `results.csv` atomically: `case`, the varied parameters,
  *  then `Phi, theta_deg, mu_base, e_base, Ra, Rp, predicted_class, flow_state,
  *  v_xb, v_xs, ratio, flow_height_dp, flow_rate, order, steady_time,
- *  run_time, last_state_ratio, error` (empty fields for NaN). @throws IoError. */
+ *  run_time, last_state_ratio, mu_bulk, inertial_number_bulk, basal_ratio,
+ *  error` (empty fields for NaN). @throws IoError. */
 void write_sweep_results(const std::string& path, const std::vector<SweepRow>& rows);
 
 /** @brief Figures into `dir` with gnuplot, from the finished steady rows:

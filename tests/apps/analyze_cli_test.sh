@@ -36,7 +36,11 @@ a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert b["steady"] and b["analyzed"]["format"] == "vtk", b["analyzed"]
 assert b["sampled_every"] > 2 * a["sampled_every"], (a["sampled_every"], b["sampled_every"])
 assert b["n_flow"] == a["n_flow"] and b["files"] == ["summary.json", "profile.csv", "timeseries.csv",
-                                                     "velocity_profile.svg", "energy.svg", "plots.gp"]
+                                                     "velocity_profile.svg", "energy.svg", "rheology.svg",
+                                                     "plots.gp"], b["files"]
+# Snapshots carry no contact forces: the stress is the kinetic part, and the summary says so.
+assert a["rheology"]["stress"] == "kinetic and contact" and b["rheology"]["stress"].startswith("kinetic only"), \
+    (a["rheology"]["stress"], b["rheology"]["stress"])
 for k in ("ratio", "v_xb", "v_xs"):
     ea, eb = a[k + "_error"], b[k + "_error"]
     assert ea > 0 and eb > 0, (k, ea, eb)

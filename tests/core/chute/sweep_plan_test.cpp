@@ -114,7 +114,7 @@ TEST(SweepResults, UnsteadyFlowsKeepTheirLastStateRatio) {
   std::ifstream in(csv);
   std::string header, line;
   std::getline(in, header), std::getline(in, line);
-  EXPECT_NE(header.find(",run_time,last_state_ratio,error"), std::string::npos) << header;
+  EXPECT_NE(header.find(",run_time,last_state_ratio,mu_bulk,inertial_number_bulk,basal_ratio,error"), std::string::npos) << header;
   EXPECT_NE(line.find(",accelerating,"), std::string::npos) << line;
   EXPECT_NE(line.find(",0.21,"), std::string::npos) << line;
 }
