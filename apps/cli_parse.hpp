@@ -57,6 +57,25 @@ inline bool parse_options(const boost::program_options::options_description& opt
   return true;
 }
 
+/** @brief The text of a Boost option error. Boost 1.74's
+ *  error_with_option_name::what() loops for ever when an option's name or
+ *  value holds one of its placeholders (`%value%`, `%original_token%`, ...;
+ *  found by fuzzing the --config file): with `risky` (the input holds a
+ *  '%'), the message is made from the option's name alone. */
+inline std::string option_error_text(const boost::program_options::error& e, bool risky) {
+  namespace po = boost::program_options;
+  const auto* named = dynamic_cast<const po::error_with_option_name*>(&e);
+  if (!risky || !named) return e.what();
+  std::string name = named->get_option_name();
+  name.insert(name.begin(), '\'');
+  name.push_back('\'');
+  if (dynamic_cast<const po::invalid_option_value*>(&e)) return "the value given to " + name + " is invalid";
+  if (dynamic_cast<const po::unknown_option*>(&e)) return "unrecognised option " + name;
+  if (dynamic_cast<const po::multiple_occurrences*>(&e)) return name + " cannot be given more than once";
+  if (dynamic_cast<const po::invalid_syntax*>(&e)) return "bad syntax at " + name;
+  return "bad option or value: " + name;
+}
+
 /** @brief Reads a `key = value` configuration file (`--config`, a preset)
  *  into `vm`: what the command line gave first wins. A bad line is
  *  reported as `FILE:LINE: what was wrong` (Boost names the option only).
@@ -89,6 +108,7 @@ inline void store_config_file(const std::string& file, const boost::program_opti
   };
   std::ostringstream joined;
   for (const auto& l : lines) joined << l << '\n';
+  const bool risky = joined.str().find('%') != std::string::npos;
   std::istringstream text(joined.str());
   try {
     const po::parsed_options parsed = po::parse_config_file(text, opts);
@@ -97,11 +117,11 @@ inline void store_config_file(const std::string& file, const boost::program_opti
   } catch (const po::invalid_config_file_syntax& e) {
     throw InputError(line_of("", e.tokens(), false) + "not a 'key = value' line: '" + trimmed(e.tokens()) + "'");
   } catch (const po::multiple_occurrences& e) {
-    throw InputError(line_of(e.get_option_name(), "", true) + e.what());
+    throw InputError(line_of(e.get_option_name(), "", true) + option_error_text(e, risky));
   } catch (const po::error_with_option_name& e) {
-    throw InputError(line_of(e.get_option_name(), "", false) + e.what());
+    throw InputError(line_of(e.get_option_name(), "", false) + option_error_text(e, risky));
   } catch (const po::error& e) {
-    throw InputError(file + ": " + e.what());
+    throw InputError(file + ": " + option_error_text(e, risky));
   } catch (const InputError& e) {  // refuse_negative_unsigned: "--key: ..."
     const std::string m = e.what();
     throw InputError(line_of(m.substr(0, m.find(':')), "", false) + m);

@@ -1,5 +1,7 @@
 #include "apps/run.hpp"
 
+#include "apps/cli_parse.hpp"
+
 #include <boost/program_options/errors.hpp>
 #include <exception>
 #include <iostream>
@@ -69,7 +71,9 @@ int run(int argc, char** argv) {
     std::cerr << where << ": error: " << e.what() << "\n";
     return 2;
   } catch (const boost::program_options::error& e) {
-    std::cerr << where << ": error: " << e.what() << " (see '" << where << " --help')\n";
+    bool risky = false;
+    for (const auto& a : args) risky = risky || a.find('%') != std::string::npos;
+    std::cerr << where << ": error: " << option_error_text(e, risky) << " (see '" << where << " --help')\n";
     return 2;
   } catch (const SimulationError& e) {
     std::cerr << where << ": error: " << e.what() << "\n";

@@ -489,6 +489,11 @@ printf 'theta = 20\nphi\n' > "$WORK/bad3.cfg"
 expect_input_error "a line without '=' in a --config file" "bad3.cfg:2:|'phi'" "$DEM2D" chute --config "$WORK/bad3.cfg" --print-config
 printf 'theta = 20\ntheta = 21\n' > "$WORK/bad4.cfg"
 expect_input_error "a key twice in a --config file: the second line" "bad4.cfg:2:|more than once" "$DEM2D" chute --config "$WORK/bad4.cfg" --print-config
+# Boost's option errors loop for ever on their own placeholders in a name or
+# value ('%value%', '%original_token%'): found by fuzzing --config.
+expect_input_error "a '%placeholder%' value on the command line ends (no hang)" "--theta|invalid" timeout 10 "$DEM3D" chute --theta '%value%' --out "$WORK/pct"
+expect_input_error "a '%placeholder%' option name ends (no hang)" "unrecognised|original_token" timeout 10 "$DEM3D" chute '--%original_token%' --out "$WORK/pct"
+expect_input_error "the fuzzer's hanging --config file ends, naming its line" "config_placeholder_hang.cfg:10:|mc-%original_token%" timeout 10 "$DEM3D" chute --base-type flat --config "$FIX/../fuzz/config_placeholder_hang.cfg" --print-config
 expect_input_error "--phi 1e9: the box blamed on d_p, with its value" "narrower than 2.2 d_p|5e+06 m|--phi" "$DEM2D" chute --phi 1e9 --out "$WORK/bigphi"
 f=$(bad_file outlier.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.02,1000,0.02,0.005\n")
 expect_input_error "a particle 1000 m above the base" "outlier.csv|above the rest of the base|particle 4" "$DEM3D" roughness --input "$f" --phi 1
