@@ -40,8 +40,11 @@ struct ChuteConfig {
   double measure_window = 40.0;     ///< averaging window once steady, in sqrt(d_p/g)
   double sample_interval = 0.25;    ///< between samples (time series, profiles), in sqrt(d_p/g)
   /// Time steps between two samples of the contacts (contact stress, basal
-  /// traction) in the measurement window.
-  int stress_interval = 10;
+  /// traction) in the measurement window and the final window. A collision
+  /// lasts about 4.5 steps at the paper's dt: every 3 steps sees each one.
+  /// Measured on a 2D flow accelerating at 34 deg (2026-12-17): the basal
+  /// normal traction 1.2 % under the weight with 1 or 3, 3.1 % with 10.
+  int stress_interval = 3;
   double snapshot_interval = 0.25;  ///< VTK snapshots, s of simulated time (0: none)
   double checkpoint_interval = 0.5; ///< s of simulated time (0: only at the end)
   double profile_spacing = 0.1;     ///< profile grid spacing, in d_p

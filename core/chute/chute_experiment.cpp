@@ -263,6 +263,8 @@ void ChuteExperiment<Dim>::record() {
   r.order = count ? sum / count : 0.0;
   r.max_overlap = sim_.contact_stats().max_overlap;
   rows_.push_back(r);
+  if (phase_ != ChutePhase::settle && phase_ != ChutePhase::done && in_final_window(sim_.time()))
+    tail_accumulator().add(sim_, order);
   if (phase_ == ChutePhase::measure) {
     acc_.add(sim_, order);
     record_instantaneous_measures(order);
@@ -284,6 +286,26 @@ void ChuteExperiment<Dim>::record_instantaneous_measures(const std::vector<doubl
 
 
 template <int Dim>
+bool ChuteExperiment<Dim>::in_final_window(double t) const {
+  if (phase_ == ChutePhase::settle || phase_ == ChutePhase::done) return false;
+  if (t < 0.0) t = sim_.time();
+  return t - result_.tilt_time >= config_.max_time - config_.measure_window * config_.time_unit() - 1e-12;
+}
+
+template <int Dim>
+ProfileAccumulator<Dim>& ChuteExperiment<Dim>::tail_accumulator() {
+  if (tail_acc_.n_ == 0) {
+    const Particles<Dim>& p = sim_.particles();
+    double y_hi = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed[i]) y_hi = std::max(y_hi, p.x[i][1]);
+    tail_acc_ = ProfileAccumulator<Dim>(result_.base_bottom, y_hi + 2.0 * config_.dp, config_.profile_spacing * config_.dp,
+                                        config_.kernel_width * config_.dp, base_.box.lateral_measure());
+  }
+  return tail_acc_;
+}
+
+template <int Dim>
 void ChuteExperiment<Dim>::push_sample() {
   t_.push_back(rows_.back().time);
   e_.push_back(rows_.back().energy_ratio);
@@ -293,7 +315,8 @@ void ChuteExperiment<Dim>::push_sample() {
 template <int Dim>
 void ChuteExperiment<Dim>::advance() {
   if (done()) return;
-  if (phase_ == ChutePhase::measure) {
+  const bool tail = in_final_window();
+  if (phase_ == ChutePhase::measure || tail) {
     // The contact stress every stress_interval steps of the window: a
     // collisional flow's stress lives in brief impacts (run() in pieces is
     // bitwise run() whole).
@@ -301,7 +324,9 @@ void ChuteExperiment<Dim>::advance() {
       const long k = std::min<long>(left, config_.stress_interval);
       sim_.run(k);
       left -= k;
-      acc_.add_contacts(sim_, sim_.contacts());
+      const std::vector<ContactSample<Dim>> contacts = sim_.contacts();
+      if (phase_ == ChutePhase::measure) acc_.add_contacts(sim_, contacts);
+      if (tail) tail_accumulator().add_contacts(sim_, contacts);
     }
   } else {
     sim_.run(steps_per_sample_);
@@ -439,7 +464,14 @@ void ChuteExperiment<Dim>::finish_profile() {
   result_.profile = acc_.profile(c.dp);
   const double theta = c.theta_for(Dim) * std::numbers::pi / 180.0;
   result_.measures = measure_profile(result_.profile, c.dp, c.g * std::cos(theta));
-  result_.basal = acc_.basal_traction();
+  // The rheology: of the measurement window; for a flow that did not become
+  // steady, of the run's final window (measure_window long), if it has one.
+  const bool final_window = !result_.profile_averaged && !tail_acc_.empty();
+  const ProfileAccumulator<Dim>& rheology = final_window ? tail_acc_ : acc_;
+  result_.rheology_window = result_.profile_averaged ? "measurement window" : final_window ? "final window" : "last state";
+  result_.rheology_measures =
+      final_window ? measure_profile(tail_acc_.profile(c.dp), c.dp, c.g * std::cos(theta)) : result_.measures;
+  result_.basal = rheology.basal_traction();
   // The weight of the flow per base area (trapped particles included: the
   // base carries them too), and its stream-wise acceleration over the window.
   {
@@ -452,10 +484,13 @@ void ChuteExperiment<Dim>::finish_profile() {
     result_.weight_tangential = mass * c.g * std::sin(theta) / area;
     result_.mass_per_area = mass / area;
     result_.acceleration = std::numeric_limits<double>::quiet_NaN();
-    if (result_.profile_averaged) {
+    const double t0 = result_.profile_averaged ? result_.measure_start
+                                               : result_.tilt_time + c.max_time - c.measure_window * c.time_unit();
+    const double t1 = result_.profile_averaged ? result_.measure_end : sim_.time();
+    if (result_.profile_averaged || final_window) {
       double st = 0.0, sv = 0.0, stt = 0.0, stv = 0.0, n = 0.0;
       for (const auto& r : rows_)
-        if (r.time >= result_.measure_start - 1e-12 && r.time <= result_.measure_end + 1e-12)
+        if (r.time >= t0 - 1e-12 && r.time <= t1 + 1e-12)
           st += r.time, sv += r.mean_vx, stt += r.time * r.time, stv += r.time * r.mean_vx, n += 1.0;
       if (n >= 3.0 && n * stt - st * st > 0.0) result_.acceleration = (n * stv - st * sv) / (n * stt - st * st);
     }
@@ -560,6 +595,31 @@ void get_rows(ByteReader& in, std::vector<TimeseriesRow>& rows) {
 
 }  // namespace
 
+/// A profile accumulator in a checkpoint.
+template <int Dim>
+void put_accumulator(ByteWriter& out, const ProfileAccumulator<Dim>& a) {
+  out.put(a.y_lo_), out.put(a.spacing_), out.put(a.width_), out.put(a.measure_);
+  out.put<std::uint64_t>(a.n_), out.put<std::uint64_t>(a.n_samples_);
+  out.put<std::uint64_t>(a.n_contact_samples_);
+  out.put_vector(a.sums_);
+  out.put_vector(a.base_force_);
+}
+
+template <int Dim>
+void get_accumulator(ByteReader& in, ProfileAccumulator<Dim>& a) {
+  in.get_into(a.y_lo_), in.get_into(a.spacing_), in.get_into(a.width_);
+  in.get_into(a.measure_);
+  a.n_ = in.get<std::uint64_t>(), a.n_samples_ = in.get<std::uint64_t>();
+  a.n_contact_samples_ = in.get<std::uint64_t>();
+  in.get_vector(a.sums_);
+  in.get_vector(a.base_force_);
+  if (a.base_force_.size() != static_cast<std::size_t>(Dim) && !(a.base_force_.empty() && a.n_ == 0))
+    throw InputError("checkpoint: the basal force sums have the wrong size (corrupt)");
+  if (a.base_force_.empty()) a.base_force_.assign(Dim, 0.0);
+  if (a.sums_.size() != a.n_ * ProfileAccumulator<Dim>::n_fields)
+    throw InputError("checkpoint: the profile sums do not match their grid (corrupt)");
+}
+
 template <int Dim>
 std::string ChuteExperiment<Dim>::save() const {
   ByteWriter out;
@@ -573,11 +633,8 @@ std::string ChuteExperiment<Dim>::save() const {
   out.put_vector(e_);
   out.put_vector(q_);
   out.put_pod(verdict_);
-  out.put(acc_.y_lo_), out.put(acc_.spacing_), out.put(acc_.width_), out.put(acc_.measure_);
-  out.put<std::uint64_t>(acc_.n_), out.put<std::uint64_t>(acc_.n_samples_);
-  out.put<std::uint64_t>(acc_.n_contact_samples_);
-  out.put_vector(acc_.sums_);
-  out.put_vector(acc_.base_force_);
+  put_accumulator(out, acc_);
+  put_accumulator(out, tail_acc_);
   out.put(measure_q_), out.put(measure_order_), out.put(measure_trapped_);
   out.put<std::int64_t>(measure_n_);
   out.put(measure_e_first_);
@@ -611,17 +668,8 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes) {
   in.get_vector(e.e_);
   in.get_vector(e.q_);
   in.get_pod(e.verdict_);
-  in.get_into(e.acc_.y_lo_), in.get_into(e.acc_.spacing_), in.get_into(e.acc_.width_);
-  in.get_into(e.acc_.measure_);
-  e.acc_.n_ = in.get<std::uint64_t>(), e.acc_.n_samples_ = in.get<std::uint64_t>();
-  e.acc_.n_contact_samples_ = in.get<std::uint64_t>();
-  in.get_vector(e.acc_.sums_);
-  in.get_vector(e.acc_.base_force_);
-  if (e.acc_.base_force_.size() != static_cast<std::size_t>(Dim) && !(e.acc_.base_force_.empty() && e.acc_.n_ == 0))
-    throw InputError("checkpoint: the basal force sums have the wrong size (corrupt)");
-  if (e.acc_.base_force_.empty()) e.acc_.base_force_.assign(Dim, 0.0);
-  if (e.acc_.sums_.size() != e.acc_.n_ * ProfileAccumulator<Dim>::n_fields)
-    throw InputError("checkpoint: the profile sums do not match their grid (corrupt)");
+  get_accumulator(in, e.acc_);
+  get_accumulator(in, e.tail_acc_);
   in.get_into(e.measure_q_), in.get_into(e.measure_order_), in.get_into(e.measure_trapped_);
   e.measure_n_ = static_cast<long>(in.get<std::int64_t>());
   in.get_into(e.measure_e_first_);

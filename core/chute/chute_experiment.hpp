@@ -50,7 +50,12 @@ struct ChuteResult {
   Profile profile;               ///< averaged over the window (steady) or the last state
   bool profile_averaged = false; ///< false: instantaneous profile of the last state
   FlowMeasures measures;
-  BasalTraction basal;           ///< the flow's force per area on the base (averaged like the profile)
+  /// Where the rheology (summary `rheology`) was averaged: "measurement
+  /// window" (steady), "final window" (a run that did not become steady:
+  /// its last measure_window), "last state".
+  std::string rheology_window = "last state";
+  FlowMeasures rheology_measures;  ///< measures of the rheology's profile (bulk mu, I, ...)
+  BasalTraction basal;           ///< the flow's force per area on the base, averaged like the rheology
   /// The flow's weight per base area (trapped particles included), normal
   /// and stream-wise, Pa (2D: N/m); its mass per area.
   double weight_normal = 0.0, weight_tangential = 0.0, mass_per_area = 0.0;
@@ -168,6 +173,10 @@ class ChuteExperiment {
   void after_sample();
   /** The instantaneous v_xb, v_xs of the current state, for the error bars. */
   void record_instantaneous_measures(const std::vector<double>& order);
+  /** Whether time `t` (default: now) lies in the run's final window. */
+  bool in_final_window(double t = -1.0) const;
+  /** tail_acc_, made on first use on the grid of the current state. */
+  ProfileAccumulator<Dim>& tail_accumulator();
   /** Appends the last sample to the steady-state series (t_, e_, q_). */
   void push_sample();
   void finish_profile();
@@ -184,6 +193,9 @@ class ChuteExperiment {
   std::vector<double> t_, e_, q_;  ///< samples after the tilt
   SteadyVerdict verdict_;
   ProfileAccumulator<Dim> acc_;
+  /// The run's final window (the last measure_window before max_time),
+  /// accumulated in case the flow never becomes steady: its rheology.
+  ProfileAccumulator<Dim> tail_acc_;
   double measure_q_ = 0.0, measure_order_ = 0.0, measure_trapped_ = 0.0;
   long measure_n_ = 0;
   double measure_e_first_ = 0.0;

@@ -151,15 +151,16 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                {"shear", r.basal.tangential / r.weight_tangential - 1.0},
                {"acceleration", finite_or_null(r.acceleration)},
                {"shear_expected_from_acceleration", finite_or_null(-r.mass_per_area * r.acceleration / r.weight_tangential)}};
+  const FlowMeasures& rm = r.rheology_measures;
   const json rheology = {
       {"stress", r.profile.has_contact_stress ? "kinetic and contact" : "kinetic only: the snapshots carry no contact forces"},
-      {"averaged", r.profile_averaged},
+      {"averaged_over", r.rheology_window},
       {"unit", Dim == 3 ? "Pa" : "N/m (2D: force per length)"},
-      {"mu_bulk", finite_or_null(m.mu_bulk)},
-      {"inertial_number_bulk", finite_or_null(m.inertial_bulk)},
+      {"mu_bulk", finite_or_null(rm.mu_bulk)},
+      {"inertial_number_bulk", finite_or_null(rm.inertial_bulk)},
       {"tan_theta", std::tan(c.theta_for(Dim) * std::numbers::pi / 180.0)},
-      {"depth_averaged_velocity", m.u_mean},
-      {"froude", finite_or_null(m.froude)},
+      {"depth_averaged_velocity", rm.u_mean},
+      {"froude", finite_or_null(rm.froude)},
       {"basal_traction", r.basal.measured ? json{{"normal", r.basal.normal},
                                                  {"tangential", r.basal.tangential},
                                                  {"ratio", r.basal.ratio}}

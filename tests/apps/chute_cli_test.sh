@@ -345,5 +345,26 @@ else fail "sweep: --seed is the sweep's" "exit $rc"; fi
 if grep -q "^8 cases" "$WORK/out" && grep -q "two-layer" "$WORK/out"; then pass "sweep --list: Set 7 has its 8 cases"
 else fail "sweep --list: Set 7" "$(tail -1 "$WORK/out")"; fi
 
+# An accelerating flow (2D, 34 deg, 10 d_p): the rheology of the run's final
+# window; the base still carries the weight (normal balance within 2 %), and
+# the stream-wise balance misses by the flow's measured acceleration.
+"$DEM2D" chute --base-type line --eps 0.4 --phi 1 --height 10 --theta 34 --time 4 --quiet --no-plots \
+  --snapshot-interval 0 --checkpoint-interval 0 --out "$WORK/accel" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && python3 - "$WORK/accel/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+r = s["rheology"]
+assert s["flow_state"] == "accelerating", s["flow_state"]
+assert r["averaged_over"] == "final window" and r["stress"] == "kinetic and contact", r
+b = r["balance"]
+assert b["acceleration"] > 0.1, b
+assert abs(b["normal"]) < 0.02, b
+assert b["shear"] < -0.03 and abs(b["shear"] - b["shear_expected_from_acceleration"]) < 0.02, b
+assert r["mu_bulk"] < r["tan_theta"], (r["mu_bulk"], r["tan_theta"])
+PY
+then pass "accelerating flow: rheology of the final window, weight carried, shear short by the acceleration"
+else fail "accelerating flow's rheology" "rc $rc"; fi
+
 echo "chute CLI: $n_pass passed, $n_fail failed"
 [ $n_fail -eq 0 ]
