@@ -7,6 +7,8 @@
 #include <vtkCommand.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
+#include <vtkLogger.h>
+#include <vtkOutputWindow.h>
 
 #include <string>
 
@@ -14,8 +16,13 @@ namespace dem {
 
 struct VtkErrors {
   std::string first;
-  /** @brief Observes `algorithm`'s error (and, optionally, warning) events. */
+  /** @brief Observes `algorithm`'s error (and, optionally, warning) events.
+   *  VTK prints nothing itself from then on: the errors of the objects an
+   *  algorithm uses inside (a zlib decompressor) would reach standard error
+   *  unobserved; the program reports the algorithm's own first error. */
   void watch(vtkObject* algorithm, bool warnings = false) {
+    vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     callback_->SetCallback(&VtkErrors::on_error);
     callback_->SetClientData(this);
     algorithm->AddObserver(vtkCommand::ErrorEvent, callback_);
