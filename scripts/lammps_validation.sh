@@ -73,7 +73,7 @@ run_case() {  # run_case NAME DIM OPTIONS...
 }
 export -f run_case
 export work build
-grep -E "^[^ ]*($only)" "$cases" | xargs -P "$jobs" -L 1 bash -c 'run_case "$@"' _
+{ grep -E "^[^ ]*($only)" "$cases" || true; } | xargs -r -P "$jobs" -L 1 bash -c 'run_case "$@"' _
 
 # Collect: summary, time series, profile and the wall time of each case.
 dest="$root/data/results/lammps_validation"
