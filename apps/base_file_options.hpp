@@ -14,7 +14,7 @@
 
 namespace dem::apps {
 
-/** @brief Declares the reading options (README, "Base files"). */
+/** @brief Declares the reading options (docs/base-files.md). */
 void add_base_file_options(boost::program_options::options_description& opts);
 
 /** @brief A comma-separated list of integers (`--types 1,3`).

@@ -30,7 +30,7 @@ int analyze_command(const std::string& program, const std::vector<std::string>& 
   ChuteConfig c;
   std::string dumps, base_path, out_dir, flow_types_text;
   po::options_description opts(program + " analyze: the chute measurements (steady state, v_xb/v_xs, profiles) "
-                                         "of a run made elsewhere, from its snapshots (README, 'analyze')");
+                                         "of a run made elsewhere, from its snapshots (docs/chute.md, 'analyze')");
   auto add = opts.add_options();
   add("help,h", "this help");
   add("dump", po::value(&dumps), "the snapshots: a glob ('DIR/dump.*', quoted), one dump of several frames, "

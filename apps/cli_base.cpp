@@ -44,8 +44,8 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   auto add = opts.add_options();
   add("help,h", "this help");
   add("type", po::value(&type),
-      Dim == 3 ? "poured|layer|two-layer|hex|optimal|flat (README: Table I)"
-               : "line|staggered|arcs|optimal|poured|flat (README: Table I)");
+      Dim == 3 ? "poured|layer|two-layer|hex|optimal|flat (docs/table1-bases.md)"
+               : "line|staggered|arcs|optimal|poured|flat (docs/table1-bases.md)");
   add("phi", po::value(&r.phi)->default_value(r.phi), "size ratio Phi = d_p/d");
   add("d", po::value(&r.d), "base particle diameter d, m (default d_p/Phi with the paper's d_p = 5 mm)");
   add("box-x", po::value(&r.box_x), "box length L along x, m (default 30 d_p)");

@@ -23,7 +23,7 @@ int bounds_command(const std::string& program, const std::vector<std::string>& a
       "phi-max", po::value(&phi_max)->default_value(phi_max), "largest Phi")(
       "phi-step", po::value(&phi_step)->default_value(phi_step), "step of Phi")(
       "convention", po::value(&convention)->default_value(convention),
-      "geometric|printed (3D most stable void, see README)")(
+      "geometric|printed (3D most stable void, see docs/definitions.md)")(
       "json", "one JSON object instead of a table");
   po::variables_map vm;
   if (!parse_options(opts, args, vm)) return 0;

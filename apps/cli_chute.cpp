@@ -129,7 +129,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   add_base_options<Dim>(config_opts);
   add_config_options<Dim>(config_opts, c, phi);
   po::options_description run_opts(program + " chute: a chute flow over a base to a steady state, "
-                                   "and its slip ratio v_xb/v_xs (README, 'Chute flows')");
+                                   "and its slip ratio v_xb/v_xs (docs/chute.md)");
   auto add = run_opts.add_options();
   add("help,h", "this help");
   add("out", po::value(&out_dir), "output directory (required unless --print-config)");
@@ -300,7 +300,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
             << " (check --time, --settle-time, --dt; raise --max-steps to run it)";
       throw InputError(limit.str());
     }
-    // A rough run time at 10^7 particle-steps per second and thread, measured here (README, Engine speed).
+    // A rough run time at 10^7 particle-steps per second and thread, measured here (README, Engine speed; docs/engine-speed.md).
     if (!vm.count("quiet"))
       std::cerr << program << " chute: " << size.str() << ": at most about "
                 << n_all * steps / (1e7 * threads) / 3600.0 << " h here\n";

@@ -39,7 +39,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   if constexpr (Dim == 3)
     add("box-z", po::value(&box_z), "periodic width W along z (span-wise), m (else the file's box)");
   add("convention", po::value(&convention)->default_value(convention),
-      "geometric|printed: reading of the 3D most stable void (README)");
+      "geometric|printed: reading of the 3D most stable void (docs/definitions.md)");
   if constexpr (Dim == 2) {
     add("critical", po::value(&critical)->default_value(critical),
         "critical void length: standard (Eq. 6) | arcs (Eq. 14) | staggered (Eq. 15)");

@@ -14,7 +14,7 @@ namespace dem {
  *  `diameter`, `layer` (paper numbering: lowest particle layer 2), `fixed`
  *  (1: base particles are fixed) and `Ra_mean` (mean capped local roughness
  *  R_aij of the voids the particle spans). Show them in ParaView with the
- *  Glyph filter, sphere glyphs scaled by `diameter` (README).
+ *  Glyph filter, sphere glyphs scaled by `diameter` (docs/base-files.md).
  *  @param[in] report computed with `keep_voids = true`
  *  @throws IoError; the file is written atomically. */
 template <int Dim>

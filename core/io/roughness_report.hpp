@@ -11,7 +11,7 @@
 
 namespace dem {
 
-/** @brief The report as one JSON object (keys documented in the README);
+/** @brief The report as one JSON object (keys documented in docs/commands.md);
  *  `source`, when the base came from a file, is its `source` object. */
 template <int Dim>
 std::string roughness_json(const RoughnessReport<Dim>& report, const BaseSource* source = nullptr);

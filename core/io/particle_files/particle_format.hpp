@@ -8,7 +8,7 @@
 
 namespace dem {
 
-/** @brief A format of particle files (README, "Base files"). */
+/** @brief A format of particle files (docs/base-files.md). */
 enum class ParticleFormat { automatic, csv, xyzr, lammps_data, lammps_dump, vtk, mercury };
 
 /** @brief `auto`, `csv`, `xyzr`, `lammps-data`, `lammps-dump`, `vtk`, `mercury`. */
