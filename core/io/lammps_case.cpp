@@ -61,6 +61,7 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
   write_atomically(path, [&](std::ostream& out) {
     out << std::setprecision(17);
     const double theta = k.theta_deg * std::numbers::pi / 180.0;
+    const double skin = k.skin > 0.0 ? k.skin : 0.1 * k.d_flow;
     out << "# A chute case written by this project's chute --engine lammps / bench_engine --write-data\n"
            "# (core/io/lammps_case.cpp): type 1 flow, type 2 the fixed base.\n"
         << "units           si\ndimension       " << k.dim << "\nboundary        p m p\n"
@@ -75,7 +76,7 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
         << "pair_coeff      1 1 " << granular_model(k.material, k.flow_flow, k.damping) << "\n"
         << "pair_coeff      1 2 " << granular_model(k.material, k.flow_base, k.damping) << "\n"
         << "pair_coeff      2 2 " << granular_model(k.material, k.flow_base, k.damping) << "\n"
-        << "neighbor        " << (k.skin > 0.0 ? k.skin : 0.1 * k.d_flow) << " bin\n"
+        << "neighbor        " << skin << " bin\n"
         << "neigh_modify    delay 0 every 1 check yes exclude type 2 2\n"
         << "group           flow type 1\n"
         << "group           base type 2\n"
@@ -90,6 +91,14 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
       out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base, k.damping) << " yplane "
           << *k.wall_y << " NULL\n";
     if (k.dim == 2) out << "fix             twod all enforce2d\n";
+    // A blow-up stops the run as it stops this engine's: a particle moving
+    // more than half the skin in a step (LAMMPS would go on: with the open
+    // y boundary shrink-wrapped, no atom is lost).
+    out << "variable        speed2 atom vx*vx+vy*vy+vz*vz\n"
+        << "compute         vmax2 flow reduce max v_speed2\n"
+        << "variable        vmax equal sqrt(c_vmax2)\n"
+        << "fix             blowup flow halt 100 v_vmax > " << 0.5 * skin / k.dt
+        << " error hard message yes\n";
     out << "timestep        " << k.dt << "\n"
         << "compute         flowke flow ke\n"
         << "thermo_style    custom step time atoms c_flowke\n"
