@@ -294,15 +294,19 @@ bool ChuteExperiment<Dim>::in_final_window(double t) const {
 
 template <int Dim>
 ProfileAccumulator<Dim>& ChuteExperiment<Dim>::tail_accumulator() {
-  if (tail_acc_.n_ == 0) {
-    const Particles<Dim>& p = sim_.particles();
-    double y_hi = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (!p.fixed[i]) y_hi = std::max(y_hi, p.x[i][1]);
-    tail_acc_ = ProfileAccumulator<Dim>(result_.base_bottom, y_hi + 2.0 * config_.dp, config_.profile_spacing * config_.dp,
-                                        config_.kernel_width * config_.dp, base_.box.lateral_measure());
-  }
+  if (tail_acc_.n_ == 0) tail_acc_ = profile_grid();
   return tail_acc_;
+}
+
+template <int Dim>
+ProfileAccumulator<Dim> ChuteExperiment<Dim>::profile_grid() const {
+  const Particles<Dim>& p = sim_.particles();
+  double y_hi = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i]) y_hi = std::max(y_hi, p.x[i][1]);
+  const ChuteConfig& c = config_;
+  return ProfileAccumulator<Dim>(result_.base_bottom, y_hi + 2.0 * c.dp, c.profile_spacing * c.dp,
+                                 c.kernel_width * c.dp, base_.box.lateral_measure());
 }
 
 template <int Dim>
@@ -324,9 +328,9 @@ void ChuteExperiment<Dim>::advance() {
       const long k = std::min<long>(left, config_.stress_interval);
       sim_.run(k);
       left -= k;
-      const std::vector<ContactSample<Dim>> contacts = sim_.contacts();
-      if (phase_ == ChutePhase::measure) acc_.add_contacts(sim_, contacts);
-      if (tail) tail_accumulator().add_contacts(sim_, contacts);
+      sim_.contacts(contacts_);  // a buffer kept between samples
+      if (phase_ == ChutePhase::measure) acc_.add_contacts(sim_, contacts_);
+      if (tail) tail_accumulator().add_contacts(sim_, contacts_);
     }
   } else {
     sim_.run(steps_per_sample_);
@@ -371,13 +375,7 @@ void ChuteExperiment<Dim>::after_sample() {
         result_.state = FlowState::steady;
         result_.steady_time = t - result_.tilt_time;
         result_.measure_start = t;
-        const Particles<Dim>& p = sim_.particles();
-        double y_hi = 0.0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-          if (!p.fixed[i]) y_hi = std::max(y_hi, p.x[i][1]);
-        acc_ = ProfileAccumulator<Dim>(result_.base_bottom, y_hi + 2.0 * c.dp,
-                                       c.profile_spacing * c.dp, c.kernel_width * c.dp,
-                                       base_.box.lateral_measure());
+        acc_ = profile_grid();
         phase_ = ChutePhase::measure;
       } else if (verdict_.state != FlowState::running) {
         result_.state = verdict_.state;
@@ -441,12 +439,7 @@ template <int Dim>
 void ChuteExperiment<Dim>::finish_profile() {
   const ChuteConfig& c = config_;
   if (acc_.empty()) {  // not steady: the instantaneous profile of the last state
-    const Particles<Dim>& p = sim_.particles();
-    double y_hi = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (!p.fixed[i]) y_hi = std::max(y_hi, p.x[i][1]);
-    acc_ = ProfileAccumulator<Dim>(result_.base_bottom, y_hi + 2.0 * c.dp, c.profile_spacing * c.dp,
-                                   c.kernel_width * c.dp, base_.box.lateral_measure());
+    acc_ = profile_grid();
     acc_.add(sim_, local_order(sim_, flow_species, order_cutoff * c.dp));
     if (!replay_) acc_.add_contacts(sim_, sim_.contacts());  // snapshots carry no contact forces
     result_.profile_averaged = false;

@@ -175,6 +175,9 @@ class ChuteExperiment {
   void record_instantaneous_measures(const std::vector<double>& order);
   /** Whether time `t` (default: now) lies in the run's final window. */
   bool in_final_window(double t = -1.0) const;
+  /** An empty profile accumulator on the grid of the current state: from
+   *  the flat plane to 2 d_p above the highest moving particle. */
+  ProfileAccumulator<Dim> profile_grid() const;
   /** tail_acc_, made on first use on the grid of the current state. */
   ProfileAccumulator<Dim>& tail_accumulator();
   /** Appends the last sample to the steady-state series (t_, e_, q_). */
@@ -196,6 +199,7 @@ class ChuteExperiment {
   /// The run's final window (the last measure_window before max_time),
   /// accumulated in case the flow never becomes steady: its rheology.
   ProfileAccumulator<Dim> tail_acc_;
+  std::vector<ContactSample<Dim>> contacts_;  ///< scratch of the contact samples (not state)
   double measure_q_ = 0.0, measure_order_ = 0.0, measure_trapped_ = 0.0;
   long measure_n_ = 0;
   double measure_e_first_ = 0.0;

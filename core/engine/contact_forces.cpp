@@ -422,18 +422,15 @@ double ContactForces<Dim>::elastic_energy(const Particles<Dim>& p, const Neighbo
 }
 
 template <int Dim>
-std::vector<ContactSample<Dim>> ContactForces<Dim>::contacts(const Particles<Dim>& p, const NeighborList<Dim>& list,
-                                                             const std::vector<PlaneWall>& walls, double dt) const {
+void ContactForces<Dim>::contacts(const Particles<Dim>& p, const NeighborList<Dim>& list,
+                                  const std::vector<PlaneWall>& walls, double dt,
+                                  std::vector<ContactSample<Dim>>& out) const {
   using Traits = DimTraits<Dim>;
-  std::vector<ContactSample<Dim>> out;
+  out.clear();
   const std::size_t n = p.size();
   // The velocities the pass saw (before the last half kick).
-  std::vector<Vec> v(n);
-  std::vector<Omega> w(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] = p.v[i] - (0.5 * dt * p.inv_mass[i]) * p.f[i];
-    w[i] = p.w[i] - (0.5 * dt * p.inv_inertia[i]) * p.torque[i];
-  }
+  auto v_half = [&](std::size_t i) { return Vec(p.v[i] - (0.5 * dt * p.inv_mass[i]) * p.f[i]); };
+  auto w_half = [&](std::size_t i) { return Omega(p.w[i] - (0.5 * dt * p.inv_inertia[i]) * p.torque[i]); };
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
       const int j = list.neighbor(e);
@@ -442,7 +439,7 @@ std::vector<ContactSample<Dim>> ContactForces<Dim>::contacts(const Particles<Dim
       const double r = sqrt_nonneg(dx.squaredNorm());
       if (r >= ri + rj) continue;
       const Vec nrm = dx * (1.0 / r);
-      const Vec v_rel = v[i] - v[j] - Traits::cross(Omega(ri * w[i] + rj * w[j]), nrm);
+      const Vec v_rel = v_half(i) - v_half(j) - Traits::cross(Omega(ri * w_half(i) + rj * w_half(j)), nrm);
       const HertzMindlinPair& c = coeff_[p.species[i] * n_species_ + p.species[j]];
       const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
       out.push_back({i, j, c.force_of_spring(ri + rj - r, nrm, v_rel, ri * rj / (ri + rj), m_eff, list.spring(e)), dx});
@@ -455,13 +452,12 @@ std::vector<ContactSample<Dim>> ContactForces<Dim>::contacts(const Particles<Dim
       const double ri = p.radius[i];
       const double gap = wall.normal_sign * (p.x[i][wall.axis] - wall.position);
       if (p.fixed[i] || gap >= ri) continue;
-      const Vec v_rel = v[i] - Traits::cross(Omega(ri * w[i]), nrm);
+      const Vec v_rel = v_half(i) - Traits::cross(Omega(ri * w_half(i)), nrm);
       const HertzMindlinPair& c = coeff_[p.species[i] * n_species_ + wall.species];
       out.push_back({i, -1 - static_cast<int>(wi),
                      c.force_of_spring(ri - gap, nrm, v_rel, ri, 1.0 / p.inv_mass[i], wall_xi_[wi][i]), gap * nrm});
     }
   }
-  return out;
 }
 
 template class ContactForces<2>;

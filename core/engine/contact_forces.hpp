@@ -77,9 +77,10 @@ class ContactForces {
    *  a full step of `dt`: the pass saw the half-step velocities, recovered
    *  as \f$v - \tfrac{dt}{2} f/m\f$ and \f$\omega - \tfrac{dt}{2}\tau/I\f$ from
    *  the forces and torques of that pass. So the contacts' forces add up to
-   *  each particle's force less its weight, to round-off. Changes nothing. */
-  std::vector<ContactSample<Dim>> contacts(const Particles<Dim>& p, const NeighborList<Dim>& list,
-                                           const std::vector<PlaneWall>& walls, double dt) const;
+   *  each particle's force less its weight, to round-off. Changes nothing
+   *  but `out` (cleared, its capacity kept: no allocation once grown). */
+  void contacts(const Particles<Dim>& p, const NeighborList<Dim>& list, const std::vector<PlaneWall>& walls,
+                double dt, std::vector<ContactSample<Dim>>& out) const;
 
   /** @brief Follows a reordering of the particles (wall springs). */
   void permute(const std::vector<std::size_t>& order) {

@@ -111,8 +111,14 @@ class Simulation {
   const ContactStats& contact_stats() const { return stats_; }
   const NeighborList<Dim>& neighbor_list() const { return list_; }
   const ContactForces<Dim>& contact_forces() const { return forces_; }
-  /** @brief Every contact with the force of the last step (ContactForces::contacts). */
-  std::vector<ContactSample<Dim>> contacts() const { return forces_.contacts(p_, list_, walls_, config_.dt); }
+  /** @brief Every contact with the force of the last step, into `out`
+   *  (ContactForces::contacts). */
+  void contacts(std::vector<ContactSample<Dim>>& out) const { forces_.contacts(p_, list_, walls_, config_.dt, out); }
+  std::vector<ContactSample<Dim>> contacts() const {
+    std::vector<ContactSample<Dim>> out;
+    contacts(out);
+    return out;
+  }
 
   /** @brief Warnings when dt exceeds a safe fraction of the Rayleigh time
    *  (0.2) or of the Hertz collision time at 1 m/s (0.1) of the smallest
