@@ -126,9 +126,9 @@ TYPED_TEST(Rheology, ContactStressIntegratesToTheVirial) {
   acc.add_contacts(sim, sim.contacts());
   const Profile prof = acc.profile(dp);
   ASSERT_TRUE(prof.has_contact_stress);
-  const int comps[3] = {3, 1, 5};  // xy, yy, zy (stored as yz: force y, branch z; see below)
-  for (int a = 0; a < Dim; ++a) {
-    if (a == 2) break;  // the z force's y-branch component is not among the six
+  // The components with a y branch: xy (force x) and yy (force y).
+  const int comps[2] = {3, 1};
+  for (int a = 0; a < 2; ++a) {
     double integral = 0.0;
     for (std::size_t k = 0; k + 1 < prof.size(); ++k)
       integral += 0.5 * (prof.stress_contact[comps[a]][k] + prof.stress_contact[comps[a]][k + 1]) * spacing;
