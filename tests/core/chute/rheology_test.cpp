@@ -100,7 +100,9 @@ TYPED_TEST(Rheology, LinearShearHasNoTemperature) {
     if (prof.y[k] < 1.5 * dp || prof.y[k] > 9.5 * dp) continue;
     EXPECT_LT(prof.temperature[k], 1e-9 * scale) << "y " << prof.y[k];
     for (int c = 0; c < n_stress_components; ++c)
-      if (stress_component_in(c, Dim)) EXPECT_LT(std::abs(prof.stress_kinetic[c][k]), 1e-9 * scale) << c;
+      if (stress_component_in(c, Dim)) {
+        EXPECT_LT(std::abs(prof.stress_kinetic[c][k]), 1e-9 * scale) << c;
+      }
     EXPECT_NEAR(prof.shear_rate[k], rate, 1e-6 * rate);
     ++checked;
   }
