@@ -71,6 +71,10 @@ add_library(dem_core STATIC
   core/roughness/roughness.cpp
   core/engine/neighbor_list.cpp
   core/engine/contact_forces.cpp
+  core/engine/law_pass.cpp
+  core/engine/law_pass_scalar.cpp
+  core/engine/law_pass_sse2.cpp
+  core/engine/law_pass_avx2.cpp
   core/engine/velocity_verlet.cpp
   core/engine/simulation.cpp
   core/bases/lattice.cpp
@@ -111,6 +115,14 @@ add_library(dem_core STATIC
   core/io/chute_output.cpp
 )
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The contact law's vector pass, four lanes: this one file is compiled for
+# AVX2 + FMA (called only where the CPU has both, core/engine/law_pass.cpp);
+# the rest of the program stays portable x86-64. xsimd is header-only.
+find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
+target_include_directories(dem_core PRIVATE ${XSIMD_INCLUDE_DIR})
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set_source_files_properties(core/engine/law_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+endif()
 target_link_libraries(dem_core PUBLIC Eigen3::Eigen dem_dim2 dem_dim3 OpenMP::OpenMP_CXX
                                PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ZLIB::ZLIB)
 target_compile_definitions(dem_core PRIVATE DEM_DATA_DIR="${DEM_DATA_DIR}")

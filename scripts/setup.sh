@@ -9,7 +9,7 @@ build="${DEM_BUILD_DIR:-$root/build}"
 packages=(
   cmake make g++ pkg-config python3
   libeigen3-dev libcgal-dev libboost-program-options-dev nlohmann-json3-dev
-  libgtest-dev libbenchmark-dev libvtk9-dev gnuplot-nox zlib1g-dev
+  libgtest-dev libbenchmark-dev libvtk9-dev libxsimd-dev gnuplot-nox zlib1g-dev
   lammps openmpi-bin
 )
 

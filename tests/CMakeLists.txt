@@ -12,6 +12,9 @@ add_executable(dem_tests
   core/io/base_formats_test.cpp
   core/io/lammps_case_test.cpp
   core/engine/contact_law_test.cpp
+  core/engine/law_pass_test.cpp
+  core/engine/linear_law_test.cpp
+  core/engine/rolling_resistance_test.cpp
   core/engine/conservation_test.cpp
   core/engine/boundaries_test.cpp
   core/engine/sampling_test.cpp

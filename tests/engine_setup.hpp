@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/engine/laws/hertz_mindlin.hpp"
 #include "core/engine/simulation.hpp"
 
 namespace dem::testing {

@@ -1,13 +1,14 @@
 #pragma once
 /** @file
  * @brief The contact force loop: particle pairs of the neighbour list and
- *  particle-wall contacts, Hertz-Mindlin (hertz_mindlin.hpp), in parallel.
+ *  particle-wall contacts, under any contact law (laws/), in parallel.
  */
 #include <array>
 #include <utility>
 #include <vector>
 
-#include "core/engine/hertz_mindlin.hpp"
+#include "core/engine/contact_law.hpp"
+#include "core/engine/law_pass.hpp"
 #include "core/engine/material.hpp"
 #include "core/engine/neighbor_list.hpp"
 #include "core/engine/particles.hpp"
@@ -46,6 +47,12 @@ struct ContactSample {
 
 /** @brief Adds the contact forces and torques to `p.f` and `p.torque`.
  *
+ * The law is the table's (InteractionTable::law, with the rolling
+ * resistance and tangential damping its pairs ask for); the pairs run
+ * through the vector law pass of the machine's instruction set
+ * (law_pass.hpp), the walls and the diagnostics through the same law
+ * source one contact at a time.
+ *
  * OpenMP over fixed particle ranges: each thread adds into the forces of
  * its own range and queues its contributions to later ranges, which are
  * added after the pass in thread order; so the same input and thread count
@@ -58,9 +65,12 @@ class ContactForces {
 
   /** @param prefetch_from_bytes working set (Particles::memory_bytes() +
    *  NeighborList::memory_bytes()) from which the pass prefetches the
-   *  neighbours' data: speed only, the forces are bitwise the same. */
+   *  neighbours' data: speed only, the forces are bitwise the same.
+   *  @param isa the instruction set of the law pass (simd_isa(): the best of
+   *  this machine, or DEM_SIMD's) */
   explicit ContactForces(const InteractionTable& table,
-                         std::size_t prefetch_from_bytes = default_prefetch_from_bytes);
+                         std::size_t prefetch_from_bytes = default_prefetch_from_bytes,
+                         SimdIsa isa = simd_isa());
 
   /** @brief Computes every contact force of this step and advances the
    *  tangential springs by `dt`. */
@@ -73,7 +83,7 @@ class ContactForces {
                         const std::vector<PlaneWall>& walls) const;
 
   /** @brief Every contact at the current positions, each once, with the
-   *  force the last pass gave it (HertzMindlinPair::force_of_spring), after
+   *  force the last pass gave it (spring_force(), contact_law.hpp), after
    *  a full step of `dt`: the pass saw the half-step velocities, recovered
    *  as \f$v - \tfrac{dt}{2} f/m\f$ and \f$\omega - \tfrac{dt}{2}\tau/I\f$ from
    *  the forces and torques of that pass. So the contacts' forces add up to
@@ -96,7 +106,11 @@ class ContactForces {
   const std::vector<std::vector<Vec>>& wall_springs() const { return wall_xi_; }
   void set_wall_springs(std::vector<std::vector<Vec>> springs) { wall_xi_ = std::move(springs); }
 
-  const HertzMindlinPair& coefficients(int a, int b) const { return coeff_[a * n_species_ + b]; }
+  const LawCoefficients<double>& coefficients(int a, int b) const { return coeff_[a * n_species_ + b]; }
+  ContactLaw law() const { return law_; }
+  /// ContactFeature bits: rolling resistance, tangential damping.
+  int features() const { return features_; }
+  SimdIsa isa() const { return isa_; }
 
  private:
   /// A contribution to a particle beyond the range of the thread computing it.
@@ -109,24 +123,40 @@ class ContactForces {
   struct Scratch {
     std::vector<Remote> remote;  ///< contributions beyond the thread's range
     /// Touching pairs of a chunk of particles: owner, neighbour, list entry,
-    /// separation (one array per axis).
+    /// separation (one array per axis); then what the law gave them.
     std::vector<int> contact_i, contact_j;
     std::vector<std::size_t> contact_e;
-    std::array<std::vector<double>, Dim> dx;
+    std::array<std::vector<double>, Dim> dx, force;
+    std::array<std::vector<double>, Dim == 3 ? 3 : 1> normal_torque, rolling;
+    std::vector<double> overlap;
     std::vector<std::size_t> stale;  ///< entries apart with a spring left
+    void reserve(std::size_t n);
   };
   /// Pair forces of particles [i_begin, i_end): added into p.f / p.torque
   /// for particles of that range, queued in `scratch.remote` for the others.
-  /// `Prefetch`: fetch the neighbours' data ahead (large systems, see
-  /// default_prefetch_from_bytes).
+  void pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin, std::size_t i_end,
+                   double dt, bool prefetch, Scratch& scratch, ContactStats& st) const;
+  /// Narrow phase of the particles [c0, c1): the touching pairs into
+  /// `scratch` (their number returned), the springs of pairs that came apart
+  /// cleared. `Prefetch`: fetch the neighbours' data ahead (large systems,
+  /// see default_prefetch_from_bytes).
   template <bool Prefetch>
-  void pair_forces(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t i_begin,
-                   std::size_t i_end, double dt, Scratch& scratch, ContactStats& st) const;
+  std::size_t touching_pairs(const Particles<Dim>& p, NeighborList<Dim>& list, std::size_t c0, std::size_t c1,
+                             std::size_t i_end, Scratch& scratch) const;
+  /// The law's forces of the first `n_c` touching pairs added to the
+  /// particles (or queued for those beyond `i_end`), in pair order.
+  void scatter(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t n_c, std::size_t i_end, Scratch& scratch,
+               ContactStats& st) const;
+  /// Contacts with the walls (each particle against each plane).
+  void wall_forces(Particles<Dim>& p, const std::vector<PlaneWall>& walls, double dt, ContactStats& stats);
 
   int n_species_;
-  std::vector<HertzMindlinPair> coeff_;
+  ContactLaw law_;
+  int features_ = 0;  ///< ContactFeature bits some pair needs
+  std::vector<LawCoefficients<double>> coeff_;
   std::size_t prefetch_from_bytes_;
-  bool tangential_damping_ = false;  ///< some pair has it: the scalar contact law
+  SimdIsa isa_;
+  LawPass<Dim> law_pass_;
   std::vector<Scratch> scratch_;     ///< per thread
   std::vector<ContactStats> per_thread_;
   std::vector<std::size_t> split_;  ///< particle ranges of the threads

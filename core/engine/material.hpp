@@ -11,6 +11,10 @@
 
 namespace dem {
 
+/** @brief The contact laws (`--law`; laws/ and contact_law.hpp): Hertz–Mindlin
+ *  (the paper's, the default) or the linear spring–dashpot. */
+enum class ContactLaw { hertz_mindlin, linear };
+
 /** @brief Elastic properties and density of a species (paper II.A defaults). */
 struct Material {
   double youngs_modulus = 5e9;  ///< E, Pa
@@ -28,6 +32,13 @@ struct PairProperties {
   /// Tangential damping, as a fraction of the normal damping coefficient
   /// (0: none, the paper's choice).
   double tangential_damping = 0.0;
+  /// Rolling resistance mu_r (0: none, the paper's choice): a torque
+  /// mu_r R* |F_n| against the relative rolling (contact_law.hpp).
+  double rolling_friction = 0.0;
+  /// The linear law's normal stiffness k_n, N/m (laws/linear_spring_dashpot.hpp).
+  double stiffness = 0.0;
+  /// The linear law's tangential stiffness, a fraction of k_n (2/7: Silbert et al. 2001).
+  double tangential_stiffness_ratio = 2.0 / 7.0;
 };
 
 /** @brief Species materials and the symmetric table of pair properties. */
@@ -38,6 +49,9 @@ class InteractionTable {
       : materials_(n_species, m), pairs_(n_species * n_species, p) {}
 
   int n_species() const { return static_cast<int>(materials_.size()); }
+  /// The contact law of every pair.
+  ContactLaw law() const { return law_; }
+  void set_law(ContactLaw law) { law_ = law; }
   const Material& material(int s) const { return materials_[s]; }
   const PairProperties& pair(int a, int b) const { return pairs_[a * n_species() + b]; }
 
@@ -74,6 +88,15 @@ class InteractionTable {
         if (!(p.friction >= 0.0)) fail(who, "friction mu must not be negative", p.friction);
         if (!(p.tangential_damping >= 0.0))
           fail(who, "tangential damping must not be negative", p.tangential_damping);
+        if (!(p.rolling_friction >= 0.0))
+          fail(who, "rolling friction mu_r must not be negative", p.rolling_friction);
+        if (law_ == ContactLaw::linear) {
+          if (!(p.stiffness > 0.0 && std::isfinite(p.stiffness)))
+            fail(who, "the linear law's stiffness k_n must be positive", p.stiffness);
+          if (!(p.tangential_stiffness_ratio > 0.0 && p.tangential_stiffness_ratio <= 10.0))
+            fail(who, "the linear law's tangential stiffness ratio k_t/k_n must lie in (0, 10]",
+                 p.tangential_stiffness_ratio);
+        }
       }
   }
 
@@ -87,6 +110,7 @@ class InteractionTable {
 
   std::vector<Material> materials_;
   std::vector<PairProperties> pairs_;
+  ContactLaw law_ = ContactLaw::hertz_mindlin;
 };
 
 }  // namespace dem

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/common/errors.hpp"
+#include "core/engine/laws/laws.hpp"
 
 namespace dem {
 
@@ -35,7 +36,7 @@ void SimulationConfig::validate() const {
 template <int Dim>
 Simulation<Dim>::Simulation(const SimulationBox<Dim>& box, const InteractionTable& table,
                             const SimulationConfig& config)
-    : box_(box), table_(table), config_(config), list_(config.skin), forces_(table, config.prefetch_from_bytes) {
+    : box_(box), table_(table), config_(config), list_(config.skin), forces_(table, config.prefetch_from_bytes, config.isa) {
   config_.validate();
   table_.validate();
   if constexpr (Dim == 3)
@@ -259,20 +260,23 @@ std::vector<std::string> Simulation<Dim>::time_step_warnings() const {
   const double nu = m.poisson_ratio;
   const double rayleigh = std::numbers::pi * r * std::sqrt(m.density / m.shear_modulus()) /
                           (0.1631 * nu + 0.8766);
-  const HertzMindlinPair c = HertzMindlinPair::make(m, m, table_.pair(p_.species[k], p_.species[k]));
+  const std::string law = contact_law_name(table_.law());
+  const LawCoefficients<double> c = make_coefficients(table_.law(), m, m, table_.pair(p_.species[k], p_.species[k]));
   const double mass = particle_mass(2.0 * r, m.density);
-  const double hertz = hertz_collision_time(mass / 2.0, r / 2.0, c.e_star, 1.0);
+  const double step = stable_step(table_.law(), c, mass / 2.0, r / 2.0);
   std::ostringstream msg;
-  if (config_.dt > 0.2 * rayleigh) {
+  // The Rayleigh time is the elastic solid's: it bounds the Hertz law only.
+  if (table_.law() == ContactLaw::hertz_mindlin && config_.dt > 0.2 * rayleigh) {
     msg << "time step " << config_.dt << " s is " << 100.0 * config_.dt / rayleigh
         << " % of the Rayleigh time of the smallest particle (d = " << 2.0 * r
         << " m); 20 % or less is safe";
     out.push_back(msg.str());
     msg.str("");
   }
-  if (config_.dt > 0.1 * hertz) {
-    msg << "time step " << config_.dt << " s is " << 100.0 * config_.dt / hertz
-        << " % of the Hertz collision time at 1 m/s of the smallest particle; 10 % or less is safe";
+  if (config_.dt > step) {
+    msg << "time step " << config_.dt << " s is " << 10.0 * config_.dt / step << " % of the " << law
+        << " law's collision time" << (table_.law() == ContactLaw::hertz_mindlin ? " at 1 m/s" : "")
+        << " of the smallest particle; 10 % or less is safe";
     out.push_back(msg.str());
   }
   return out;

@@ -36,6 +36,10 @@ struct SimulationConfig {
   /// Working set from which the contact pass prefetches the neighbours'
   /// data (ContactForces): speed only, the trajectory is bitwise the same.
   std::size_t prefetch_from_bytes = default_prefetch_from_bytes;
+  /// Instruction set of the contact law's vector pass (law_pass.hpp): the
+  /// trajectory is bitwise reproducible for one, differs by round-off
+  /// between them.
+  SimdIsa isa = simd_isa();
   /** @throws InputError naming the bad value. */
   void validate() const;
 };
@@ -120,9 +124,9 @@ class Simulation {
     return out;
   }
 
-  /** @brief Warnings when dt exceeds a safe fraction of the Rayleigh time
-   *  (0.2) or of the Hertz collision time at 1 m/s (0.1) of the smallest
-   *  particle. */
+  /** @brief Warnings when dt exceeds the law's stable step (a tenth of its
+   *  collision time; Hertz's at 1 m/s) or, for Hertz, a fifth of the
+   *  Rayleigh time of the smallest particle. */
   std::vector<std::string> time_step_warnings() const;
 
  private:

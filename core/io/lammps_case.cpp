@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/common/errors.hpp"
-#include "core/engine/hertz_mindlin.hpp"
+#include "core/engine/laws/hertz_mindlin.hpp"
 #include "core/io/atomic_file.hpp"
 
 namespace dem {
@@ -43,7 +43,7 @@ std::string granular_model(const Material& m, const PairProperties& p, LammpsDam
 }  // namespace
 
 double lammps_tsuji_restitution(double e) {
-  const double target = -std::sqrt(5.0) * HertzMindlinPair::beta_of(e);
+  const double target = -std::sqrt(5.0) * damping_ratio_of(e);
   if (!(target <= tsuji_alpha(0.0)))
     throw InputError("e = " + std::to_string(e) +
                      " is not reachable with LAMMPS's damping tsuji (e >= 0.114); a LAMMPS from 2024 on "

@@ -2,7 +2,7 @@
  * @brief The contact law as the LAMMPS deck writes it: LAMMPS's `damping
  *  tsuji` given the mapped e' exerts this engine's damping force (LAMMPS's
  *  formula, from its pair_granular documentation, against
- *  HertzMindlinPair); unreachable e refused; e = 1 undamped. The impact on
+ *  HertzMindlin); unreachable e refused; e = 1 undamped. The impact on
  *  LAMMPS itself: tests/apps/lammps_cli_test.sh.
  */
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "core/common/errors.hpp"
-#include "core/engine/hertz_mindlin.hpp"
+#include "core/engine/laws/hertz_mindlin.hpp"
 #include "core/io/lammps_case.hpp"
 
 namespace {
@@ -34,13 +34,13 @@ TEST(LammpsCase, TsujiArgumentGivesThisEnginesDamping) {
   for (double e : {0.12, 0.2, 0.5, 0.7, 0.9, 0.99}) {
     PairProperties p;
     p.restitution = e;
-    const HertzMindlinPair c = HertzMindlinPair::make(m, m, p);
+    const LawCoefficients<double> c = HertzMindlin::make(m, m, p);
     const double r_eff = 0.00125, delta = 1e-5, m_eff = 1.6e-4;
     const double a = std::sqrt(r_eff * delta);
-    const double ours = c.damping * std::sqrt(a * m_eff);  // gamma_n of HertzMindlinPair::force
+    const double ours = HertzMindlin::normal(c, delta, 0.0, r_eff, m_eff).damping;
     const double e_arg = lammps_tsuji_restitution(e);
     EXPECT_LT(e_arg, e) << e;  // LAMMPS's fit damps less than this engine at the same argument
-    EXPECT_NEAR(lammps_eta(e_arg, c.e_star, a, m_eff), ours, 1e-9 * ours) << "e " << e;
+    EXPECT_NEAR(lammps_eta(e_arg, HertzMindlin::effective_youngs(m, m), a, m_eff), ours, 1e-9 * ours) << "e " << e;
   }
 }
 

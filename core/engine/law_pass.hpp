@@ -1,0 +1,77 @@
+#pragma once
+/** @file
+ * @brief The contact law over the touching pairs of a chunk: the vector
+ *  stage of the contact pass (ContactForces), one function per law, feature
+ *  set and instruction set, chosen at run time.
+ *
+ * Arrays in, arrays out (raw pointers, no Eigen): the per-ISA kernels are
+ * compiled in their own translation units (law_pass_sse2.cpp,
+ * law_pass_avx2.cpp with -mavx2 -mfma) and share no inline function with
+ * the rest of the program, so no AVX2 code can leak into the portable one.
+ */
+#include <array>
+#include <cstddef>
+#include <string>
+
+#include "core/engine/material.hpp"
+
+namespace dem {
+
+/// The widest batch of any kernel: the caller pads its contact arrays to a
+/// multiple of this, the padding lanes repeating the last contact (so each
+/// kernel's last batch reads lanes that exist; they write the last
+/// contact's spring again, to the same value, in the same batch).
+inline constexpr std::size_t max_lanes = 4;
+
+/** @brief The instruction sets the contact law is compiled for. */
+enum class SimdIsa { scalar, sse2, avx2_fma };
+
+/** @brief The best instruction set of this machine among those built
+ *  (AVX2 with FMA where the CPU and the OS support it, else SSE2 on
+ *  x86-64, else scalar), unless the environment variable `DEM_SIMD`
+ *  (`scalar`, `sse2`, `avx2`) names another; read once.
+ *  @throws InputError for a `DEM_SIMD` this build or machine cannot run. */
+SimdIsa simd_isa();
+/** @brief `scalar`, `sse2`, `avx2+fma`. */
+const char* simd_isa_name(SimdIsa isa);
+
+/** @brief The touching pairs of a chunk and where the law reads and writes. */
+template <int Dim>
+struct LawPassArgs {
+  static constexpr int n_omega = Dim == 3 ? 3 : 1;
+  std::size_t n = 0;                    ///< contacts (the arrays hold them padded to a multiple of max_lanes)
+  const int* i = nullptr;               ///< the particle the force acts on
+  const int* j = nullptr;               ///< the other one
+  const std::size_t* entry = nullptr;   ///< the pair's neighbour-list entry (its spring)
+  std::array<const double*, Dim> dx{};  ///< x_i - x_j (image of j), per axis
+  const double* v = nullptr;            ///< velocities, Dim per particle
+  const double* w = nullptr;            ///< angular velocities, n_omega per particle
+  const double* radius = nullptr;
+  const double* inv_mass = nullptr;
+  const int* species = nullptr;
+  const double* coefficients = nullptr;  ///< LawCoefficients<double> of species pair (a, b) at a n_species + b
+  int n_species = 1;
+  double dt = 0.0;
+  double* springs = nullptr;  ///< tangential springs, Dim per list entry (read and advanced)
+  std::array<double*, Dim> force{};        ///< out: force on i
+  std::array<double*, n_omega> normal_torque{};  ///< out: n x force (torque on i: -r_i n x F)
+  std::array<double*, n_omega> rolling{};  ///< out: rolling torque on i (with ContactFeature::rolling_resistance)
+  double* overlap = nullptr;               ///< out
+};
+
+template <int Dim>
+using LawPass = void (*)(const LawPassArgs<Dim>&);
+
+/** @brief The law pass of `law` with `features` (ContactFeature bits) for `isa`. */
+template <int Dim>
+LawPass<Dim> law_pass(SimdIsa isa, ContactLaw law, int features);
+
+/// The kernels of each instruction set (law_pass_*.cpp).
+template <int Dim>
+LawPass<Dim> law_pass_scalar(ContactLaw law, int features);
+template <int Dim>
+LawPass<Dim> law_pass_sse2(ContactLaw law, int features);
+template <int Dim>
+LawPass<Dim> law_pass_avx2(ContactLaw law, int features);
+
+}  // namespace dem

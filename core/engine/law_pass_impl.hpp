@@ -1,0 +1,131 @@
+#pragma once
+/** @file
+ * @brief The body of the law pass (law_pass.hpp), a template on the lane
+ *  type `T`; included only by the per-ISA translation units.
+ */
+#include <cstddef>
+#include <type_traits>
+#include <utility>
+
+#include "core/engine/contact_law.hpp"
+#include "core/engine/law_pass.hpp"
+#include "core/engine/laws/hertz_mindlin.hpp"
+#include "core/engine/laws/linear_spring_dashpot.hpp"
+
+namespace dem::law_pass_detail {
+
+template <class T>
+constexpr std::size_t width() {
+  if constexpr (std::is_same_v<T, double>) return 1;
+  else return T::size;
+}
+
+/// A batch whose lane l is f(l).
+template <class T, class F, std::size_t... L>
+[[gnu::always_inline]] inline T lanes_of(F&& f, std::index_sequence<L...>) {
+  if constexpr (std::is_same_v<T, double>) return f(0);
+  else return T{f(L)...};
+}
+template <class T, class F>
+[[gnu::always_inline]] inline T lanes_of(F&& f) {
+  return lanes_of<T>(f, std::make_index_sequence<width<T>()>());
+}
+template <class T>
+[[gnu::always_inline]] inline T load_lanes(const double* p) {
+  if constexpr (std::is_same_v<T, double>) return *p;
+  else return T::load_unaligned(p);
+}
+template <class T>
+[[gnu::always_inline]] inline void store_lanes(double* p, const T& x) {
+  if constexpr (std::is_same_v<T, double>) *p = x;
+  else x.store_unaligned(p);
+}
+template <class T, class Law, int Features, int Dim>
+void run(const LawPassArgs<Dim>& a) {
+  constexpr std::size_t W = width<T>();
+  constexpr int NW = LawPassArgs<Dim>::n_omega;
+  constexpr int K = LawCoefficients<double>::size;
+  const T dt(a.dt);
+  for (std::size_t k = 0; k < a.n; k += W) {
+    const int* const ci = a.i + k;
+    const int* const cj = a.j + k;
+    const std::size_t* const ce = a.entry + k;
+    LaneVec<T, Dim> dx;
+    for (int d = 0; d < Dim; ++d) dx[d] = load_lanes<T>(a.dx[d] + k);
+    const T ri = lanes_of<T>([&](std::size_t l) { return a.radius[ci[l]]; });
+    const T rj = lanes_of<T>([&](std::size_t l) { return a.radius[cj[l]]; });
+    const T r = lane_sqrt(dot(dx, dx));
+    const T inv_r = T(1.0) / r;
+    LaneVec<T, Dim> n;
+    for (int d = 0; d < Dim; ++d) n[d] = dx[d] * inv_r;
+    const T overlap = ri + rj - r;
+    LaneOmega<T, Dim> wi, wj, w_sum;
+    for (int d = 0; d < NW; ++d) {
+      wi[d] = lanes_of<T>([&](std::size_t l) { return a.w[ci[l] * NW + d]; });
+      wj[d] = lanes_of<T>([&](std::size_t l) { return a.w[cj[l] * NW + d]; });
+      w_sum[d] = ri * wi[d] + rj * wj[d];
+    }
+    LaneVec<T, Dim> vi, vj;
+    for (int d = 0; d < Dim; ++d) {
+      vi[d] = lanes_of<T>([&](std::size_t l) { return a.v[ci[l] * Dim + d]; });
+      vj[d] = lanes_of<T>([&](std::size_t l) { return a.v[cj[l] * Dim + d]; });
+    }
+    const LaneVec<T, Dim> wxn = cross_wr<T, Dim>(w_sum, n);
+    LaneVec<T, Dim> v_rel;
+    for (int d = 0; d < Dim; ++d) v_rel[d] = vi[d] - vj[d] - wxn[d];
+    // The pair's coefficients, lane by lane.
+    const double* pair[W];
+    for (std::size_t l = 0; l < W; ++l)
+      pair[l] = a.coefficients + K * (a.species[ci[l]] * a.n_species + a.species[cj[l]]);
+    LawCoefficients<T> c;
+    c.k_n = lanes_of<T>([&](std::size_t l) { return pair[l][0]; });
+    c.k_t = lanes_of<T>([&](std::size_t l) { return pair[l][1]; });
+    c.damping = lanes_of<T>([&](std::size_t l) { return pair[l][2]; });
+    c.mu = lanes_of<T>([&](std::size_t l) { return pair[l][3]; });
+    if constexpr ((Features & tangential_damping) != 0)
+      c.tangential_damping = lanes_of<T>([&](std::size_t l) { return pair[l][4]; });
+    if constexpr ((Features & rolling_resistance) != 0)
+      c.rolling_friction = lanes_of<T>([&](std::size_t l) { return pair[l][5]; });
+    // R* and m* (a fixed particle has infinite mass: m* is the moving one's).
+    const T r_eff = ri * rj / (ri + rj);
+    const T m_eff = T(1.0) / (lanes_of<T>([&](std::size_t l) { return a.inv_mass[ci[l]]; }) +
+                              lanes_of<T>([&](std::size_t l) { return a.inv_mass[cj[l]]; }));
+    LaneVec<T, Dim> xi;
+    for (int d = 0; d < Dim; ++d) xi[d] = lanes_of<T>([&](std::size_t l) { return a.springs[ce[l] * Dim + d]; });
+    LaneOmega<T, Dim> w_rel;
+    if constexpr ((Features & rolling_resistance) != 0)
+      for (int d = 0; d < NW; ++d) w_rel[d] = wi[d] - wj[d];
+    const ContactForce<T, Dim> f = contact_force<Law, Features>(c, overlap, n, v_rel, w_rel, r_eff, m_eff, dt, xi);
+    const LaneOmega<T, Dim> tn = cross_rf<T, Dim>(n, f.force);
+    for (int d = 0; d < Dim; ++d) {
+      store_lanes(a.force[d] + k, f.force[d]);
+      // Lanes in order: a padding lane (a copy of the last contact) writes
+      // the same spring after it.
+      if constexpr (std::is_same_v<T, double>) {
+        a.springs[ce[0] * Dim + d] = xi[d];
+      } else {
+        alignas(64) double buf[W];
+        xi[d].store_aligned(buf);
+        for (std::size_t l = 0; l < W; ++l) a.springs[ce[l] * Dim + d] = buf[l];
+      }
+    }
+    for (int d = 0; d < NW; ++d) {
+      store_lanes(a.normal_torque[d] + k, tn[d]);
+      if constexpr ((Features & rolling_resistance) != 0) store_lanes(a.rolling[d] + k, f.rolling[d]);
+    }
+    store_lanes(a.overlap + k, overlap);
+  }
+}
+
+/// The kernels of lane type T: [law][features].
+template <class T, int Dim>
+LawPass<Dim> select(ContactLaw law, int features) {
+  static constexpr LawPass<Dim> table[2][4] = {
+      {&run<T, HertzMindlin, 0, Dim>, &run<T, HertzMindlin, 1, Dim>, &run<T, HertzMindlin, 2, Dim>,
+       &run<T, HertzMindlin, 3, Dim>},
+      {&run<T, LinearSpringDashpot, 0, Dim>, &run<T, LinearSpringDashpot, 1, Dim>,
+       &run<T, LinearSpringDashpot, 2, Dim>, &run<T, LinearSpringDashpot, 3, Dim>}};
+  return table[law == ContactLaw::linear ? 1 : 0][features & 3];
+}
+
+}  // namespace dem::law_pass_detail

@@ -1,0 +1,68 @@
+#pragma once
+/** @file
+ * @brief The linear spring–dashpot with a linear tangential spring and
+ *  Coulomb friction (Cundall & Strack 1979; the model of Silbert et al.
+ *  2001; MercuryDPM's `LinearViscoelasticFrictionSpecies`): `--law linear`.
+ */
+#include <cmath>
+#include <numbers>
+
+#include "core/engine/contact_law.hpp"
+#include "core/engine/material.hpp"
+
+namespace dem {
+
+/** @brief Normal force \f$F_n = k_n\delta - \gamma_n v_n\f$ with
+ *  \f$\gamma_n = -2\beta\sqrt{k_n m^*}\f$ (\f$\beta\f$ of the restitution,
+ *  damping_ratio_of): a damped linear oscillator, whose restitution is `e`
+ *  at every impact speed and whose collision time is
+ *  \f$t_c = \pi/\sqrt{k_n/m^* - (\gamma_n/2m^*)^2}\f$. Tangential stiffness
+ *  \f$k_t\f$ constant (Silbert et al.: \f$k_t = \frac27 k_n\f$).
+ *
+ * Coefficients: `k_n` and `k_t` in N/m, `damping` = \f$-2\beta\sqrt{k_n}\f$
+ * (so \f$\gamma_n\f$ = damping \f$\sqrt{m^*}\f$). The materials' elastic
+ * constants are not used. */
+struct LinearSpringDashpot {
+  static constexpr const char* name = "linear";
+
+  static LawCoefficients<double> make(const Material&, const Material&, const PairProperties& p) {
+    LawCoefficients<double> c{};
+    c.k_n = p.stiffness;
+    c.k_t = p.tangential_stiffness_ratio * p.stiffness;
+    c.damping = -2.0 * damping_ratio_of(p.restitution) * std::sqrt(p.stiffness);
+    c.mu = p.friction;
+    c.tangential_damping = p.tangential_damping;
+    c.rolling_friction = p.rolling_friction;
+    return c;
+  }
+
+  template <class T>
+  [[gnu::always_inline]] static NormalForce<T> normal(const LawCoefficients<T>& c, const T& overlap, const T& vn,
+                                                      const T&, const T& m_eff) {
+    const T gamma_n = c.damping * lane_sqrt(m_eff);
+    return {c.k_n * overlap - gamma_n * vn, gamma_n, c.k_t};
+  }
+
+  static double normal_energy(const LawCoefficients<double>& c, double overlap, double) {
+    return 0.5 * c.k_n * overlap * overlap;
+  }
+
+  /// \f$\pi/\sqrt{k_n/m^* - (\gamma_n/2m^*)^2}\f$, whatever the speed.
+  static double collision_time(const LawCoefficients<double>& c, double m_eff, double, double) {
+    const double gamma = c.damping * std::sqrt(m_eff) / m_eff;
+    return std::numbers::pi / std::sqrt(c.k_n / m_eff - 0.25 * gamma * gamma);
+  }
+  /// A tenth of the collision time.
+  static double stable_step(const LawCoefficients<double>& c, double m_eff, double r_eff) {
+    return 0.1 * collision_time(c, m_eff, r_eff, 1.0);
+  }
+
+  /** @brief The stiffness giving collision time `t_c` at restitution `e`
+   *  for the effective mass `m_eff`: \f$k_n = m^*(\pi^2 + \ln^2 e)/t_c^2\f$. */
+  static double stiffness_for(double t_c, double e, double m_eff) {
+    const double l = e < 1.0 ? std::log(e) : 0.0;
+    return m_eff * (std::numbers::pi * std::numbers::pi + l * l) / (t_c * t_c);
+  }
+};
+
+}  // namespace dem
