@@ -68,6 +68,19 @@ void add_config_options(po::options_description& opts, ChuteConfig& c, double& p
   add("mu-base", po::value(&c.mu_base)->default_value(c.mu_base), "flow-base friction");
   add("e-base", po::value(&c.e_base)->default_value(c.e_base), "flow-base restitution");
   add("seed", po::value(&c.seed)->default_value(c.seed), "random seed of the insertion");
+  add("law", po::value(&c.law)->default_value(c.law),
+      "contact law: hertz (Hertz-Mindlin with Tsuji damping, the paper's) or linear (spring-dashpot, "
+      "Silbert et al. 2001)");
+  add("stiffness", po::value(&c.stiffness)->default_value(c.stiffness),
+      "the linear law's normal stiffness k_n, N/m (0: from --collision-time, else 2e5 m g / d_p)");
+  add("collision-time", po::value(&c.collision_time)->default_value(c.collision_time),
+      "the linear law's collision time of two flow particles, s (sets k_n; 0: unset)");
+  add("tangential-stiffness-ratio", po::value(&c.tangential_stiffness_ratio)->default_value(c.tangential_stiffness_ratio, "2/7"),
+      "the linear law's k_t / k_n");
+  add("rolling-friction", po::value(&c.rolling_flow)->default_value(c.rolling_flow),
+      "rolling resistance mu_r of flow-flow pairs, and of flow-base pairs unless --rolling-friction-base "
+      "(constant directional torque mu_r R* |F_n|; 0: none)");
+  add("rolling-friction-base", po::value(&c.rolling_base), "rolling resistance mu_r of flow-base pairs");
   add("settle-tolerance", po::value(&c.settle_tolerance)->default_value(c.settle_tolerance),
       "at rest below this kinetic energy per particle, in m g d_p");
   add("settle-time", po::value(&c.settle_max_time)->default_value(c.settle_max_time), "longest settling, s");
@@ -108,7 +121,11 @@ void print_config(std::ostream& out, const po::variables_map& vm, const ChuteCon
       << "\ntheta = " << c.theta_for(Dim) << "\ng = " << c.g << "\ndt = " << c.dt
       << "\nretry-dt = " << c.dt_retries
       << "\nmu-flow = " << c.mu_flow << "\ne-flow = " << c.e_flow << "\nmu-base = " << c.mu_base
-      << "\ne-base = " << c.e_base << "\nseed = " << c.seed
+      << "\ne-base = " << c.e_base << "\nseed = " << c.seed << "\nlaw = " << c.law;
+  if (c.law == ContactLaw::linear)
+    out << "\nstiffness = " << c.stiffness << "\ncollision-time = " << c.collision_time
+        << "\ntangential-stiffness-ratio = " << c.tangential_stiffness_ratio;
+  out << "\nrolling-friction = " << c.rolling_flow << "\nrolling-friction-base = " << c.rolling_base
       << "\nsettle-tolerance = " << c.settle_tolerance << "\nsettle-time = " << c.settle_max_time
       << "\ntime = " << c.max_time << "\nsteady-window = " << c.steady_window
       << "\nsteady-tolerance = " << c.steady_tolerance << "\nmeasure-window = " << c.measure_window
@@ -233,6 +250,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     return 0;
   }
 
+  if (!vm.count("rolling-friction-base")) c.rolling_base = c.rolling_flow;
   if (vm["theta"].defaulted()) c.theta_deg = 0.0;  // the dimension's default
   else if (!(c.theta_deg > 0.0 && c.theta_deg < 90.0))
     throw InputError("--theta must lie in (0, 90) degrees, got " + std::to_string(c.theta_deg));

@@ -52,6 +52,9 @@ template <int Dim>
 void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOptions output,
                    const std::string& program, bool progress) {
   const ChuteConfig& c = e.config();
+  if (c.rolling_flow > 0.0 || c.rolling_base > 0.0)
+    throw InputError("--rolling-friction: LAMMPS's pair granular has no constant directional torque model "
+                     "(its rolling sds is a spring-dashpot-slider); run it on this engine (--engine dem)");
   // Settling here: the state at the tilt is what LAMMPS starts from.
   while (e.phase() == ChutePhase::settle) e.advance();
   const Simulation<Dim>& sim = e.simulation();
@@ -64,8 +67,14 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
   LammpsDeck deck;
   deck.dim = Dim;
   deck.data_file = "case.data";
+  deck.law = c.law;
   deck.flow_flow = {c.e_flow, c.mu_flow};
   deck.flow_base = {c.e_base, c.mu_base};
+  if (c.law == ContactLaw::linear)
+    for (PairProperties* p : {&deck.flow_flow, &deck.flow_base}) {
+      p->stiffness = c.linear_stiffness();
+      p->tangential_stiffness_ratio = c.tangential_stiffness_ratio;
+    }
   deck.damping = run.damping;
   deck.g = c.g;
   deck.theta_deg = c.theta_for(Dim);

@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "core/common/errors.hpp"
+#include "core/engine/laws/linear_spring_dashpot.hpp"
+#include "core/engine/particles.hpp"
 
 namespace dem {
 
@@ -20,6 +22,13 @@ void require(bool ok, const char* option, double value, const char* what) {
 
 double ChuteConfig::time_unit() const { return std::sqrt(dp / g); }
 
+double ChuteConfig::linear_stiffness() const {
+  const double m = particle_mass(dp, Material{}.density);
+  if (stiffness > 0.0) return stiffness;
+  if (collision_time > 0.0) return LinearSpringDashpot::stiffness_for(collision_time, e_flow, m / 2.0);
+  return 2e5 * m * g / dp;
+}
+
 void ChuteConfig::validate() const {
   require(dp > 0.0, "dp", dp, "must be positive");
   require(length_dp > 0.0, "length", length_dp, "(in d_p) must be positive");
@@ -35,6 +44,16 @@ void ChuteConfig::validate() const {
   require(mu_base >= 0.0, "mu-base", mu_base, "must not be negative");
   require(e_flow > 0.0 && e_flow <= 1.0, "e-flow", e_flow, "must lie in (0, 1]");
   require(e_base > 0.0 && e_base <= 1.0, "e-base", e_base, "must lie in (0, 1]");
+  require(stiffness >= 0.0, "stiffness", stiffness, "(N/m) must not be negative");
+  require(collision_time >= 0.0, "collision-time", collision_time, "(s) must not be negative");
+  if (stiffness > 0.0 && collision_time > 0.0)
+    throw InputError("--stiffness and --collision-time both set the linear law's stiffness: give one");
+  if (law != ContactLaw::linear && (stiffness > 0.0 || collision_time > 0.0))
+    throw InputError("--stiffness and --collision-time are the linear law's: add --law linear");
+  require(tangential_stiffness_ratio > 0.0 && tangential_stiffness_ratio <= 10.0, "tangential-stiffness-ratio",
+          tangential_stiffness_ratio, "must lie in (0, 10]");
+  require(rolling_flow >= 0.0, "rolling-friction", rolling_flow, "must not be negative");
+  require(rolling_base >= 0.0, "rolling-friction-base", rolling_base, "must not be negative");
   require(settle_tolerance > 0.0, "settle-tolerance", settle_tolerance, "must be positive");
   require(settle_max_time > 0.0, "settle-time", settle_max_time, "must be positive");
   require(max_time > 0.0, "time", max_time, "must be positive");

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/engine/material.hpp"
+
 namespace dem {
 
 /** @brief A chute-flow experiment (SI units; lengths of the box and the fill
@@ -50,8 +52,28 @@ struct ChuteConfig {
   double profile_spacing = 0.1;     ///< profile grid spacing, in d_p
   double kernel_width = 0.5;        ///< Gaussian coarse-graining width, in d_p
 
+  // Contact law. Last: checkpoints store this struct's bytes (version 5 on),
+  // and the payloads of version 4 kept as fuzz seeds and regression inputs
+  // were converted by inserting these fields at the end.
+  /// Contact law of every pair (`--law`): Hertz–Mindlin, the paper's, or the
+  /// linear spring–dashpot (laws/).
+  ContactLaw law = ContactLaw::hertz_mindlin;
+  /// The linear law's normal stiffness k_n, N/m (0: from collision_time, else
+  /// Silbert et al.'s 2e5 m g / d_p; linear_stiffness()).
+  double stiffness = 0.0;
+  /// The linear law's collision time of two flow particles at e-flow, s (0: unset).
+  double collision_time = 0.0;
+  double tangential_stiffness_ratio = 2.0 / 7.0;  ///< the linear law's k_t / k_n
+  /// Rolling resistance mu_r of flow-flow and flow-base pairs (0: none, the paper's).
+  double rolling_flow = 0.0, rolling_base = 0.0;
+
   /** @brief The inclination in degrees for dimension `dim` (default resolved). */
   double theta_for(int dim) const { return theta_deg > 0.0 ? theta_deg : (dim == 3 ? 30.0 : 25.0); }
+  /** @brief The linear law's k_n, N/m: `stiffness`, else the one giving
+   *  `collision_time` to two flow particles at `e_flow`
+   *  (LinearSpringDashpot::stiffness_for), else Silbert et al. (2001)'s
+   *  \f$2\cdot10^5\,m g/d_p\f$ (m the flow particle's mass). */
+  double linear_stiffness() const;
   /** @brief sqrt(d_p/g), the time unit of the windows. */
   double time_unit() const;
   /** @throws InputError naming the option and the bad value. */

@@ -56,8 +56,13 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
   }
   InteractionTable table(2);
   PairProperties flow, with_base;
-  flow.friction = c.mu_flow, flow.restitution = c.e_flow;
-  with_base.friction = c.mu_base, with_base.restitution = c.e_base;
+  flow.friction = c.mu_flow, flow.restitution = c.e_flow, flow.rolling_friction = c.rolling_flow;
+  with_base.friction = c.mu_base, with_base.restitution = c.e_base, with_base.rolling_friction = c.rolling_base;
+  for (PairProperties* p : {&flow, &with_base}) {
+    p->stiffness = c.law == ContactLaw::linear ? c.linear_stiffness() : 0.0;
+    p->tangential_stiffness_ratio = c.tangential_stiffness_ratio;
+  }
+  table.set_law(c.law);
   table.set_pair(flow_species, flow_species, flow);
   table.set_pair(flow_species, base_species, with_base);
   table.set_pair(base_species, base_species, with_base);

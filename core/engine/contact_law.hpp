@@ -33,6 +33,8 @@
  * on both laws.
  */
 #include <algorithm>
+#include <istream>
+#include <ostream>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -51,6 +53,17 @@ inline ContactLaw parse_contact_law(const std::string& s) {
   if (s == "hertz") return ContactLaw::hertz_mindlin;
   if (s == "linear") return ContactLaw::linear;
   throw InputError("--law: unknown contact law '" + s + "' (hertz or linear)");
+}
+
+/// `--law` on streams (the options parser, config files).
+inline std::ostream& operator<<(std::ostream& out, ContactLaw law) { return out << contact_law_name(law); }
+inline std::istream& operator>>(std::istream& in, ContactLaw& law) {
+  std::string s;
+  in >> s;
+  if (s == "hertz") law = ContactLaw::hertz_mindlin;
+  else if (s == "linear") law = ContactLaw::linear;
+  else in.setstate(std::ios::failbit);
+  return in;
 }
 
 /** @brief What the contact pass adds to Hertz–Mindlin or linear: bits of

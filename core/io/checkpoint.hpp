@@ -15,7 +15,7 @@
 
 namespace dem {
 
-inline constexpr std::uint32_t checkpoint_version = 4;  // 2: the base's wall and critical model; 3: the window's instantaneous v_xb, v_xs; 4: the stress sums
+inline constexpr std::uint32_t checkpoint_version = 5;  // 2: the base's wall and critical model; 3: the window's instantaneous v_xb, v_xs; 4: the stress sums; 5: the contact law and rolling resistance
 
 /** @brief FNV-1a, 64 bits. */
 std::uint64_t fnv1a64(const std::string& bytes);

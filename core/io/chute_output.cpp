@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "core/chute/order_parameter.hpp"
+#include "core/engine/laws/linear_spring_dashpot.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/io/gnuplot.hpp"
@@ -125,6 +126,9 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                  {"mu_base", c.mu_base},
                  {"e_base", c.e_base},
                  {"seed", c.seed},
+                 {"law", contact_law_name(c.law)},
+                 {"rolling_friction_flow", c.rolling_flow},
+                 {"rolling_friction_base", c.rolling_base},
                  {"max_time", c.max_time},
                  {"settle_tolerance", c.settle_tolerance},
                  {"settle_max_time", c.settle_max_time},
@@ -139,7 +143,16 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                  {"base", e.base().origin},
                  {"box", std::vector<double>(e.base().box.length.data(),
                                              e.base().box.length.data() + Dim - 1)},
-                 {"threads", options.threads}};
+                 {"threads", options.threads},
+                 {"simd", simd_isa_name(e.simulation().contact_forces().isa())}};
+  if (c.law == ContactLaw::linear) {
+    // The stiffness the run used, and its collision time for two flow particles.
+    const auto& cf = e.simulation().contact_forces();
+    const double m = particle_mass(c.dp, Material{}.density);
+    inputs["stiffness_N_m"] = cf.coefficients(0, 0).k_n;
+    inputs["tangential_stiffness_ratio"] = c.tangential_stiffness_ratio;
+    inputs["collision_time_s"] = LinearSpringDashpot::collision_time(cf.coefficients(0, 0), m / 2.0, 0.0, 1.0);
+  }
   const bool steady = r.state == FlowState::steady;
   const FlowMeasures& m = r.measures;
   auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };

@@ -21,33 +21,40 @@ double tsuji_alpha(double e) {
 }
 
 /// The contact model of a pair: Hertz with this engine's damping, Mindlin
-/// with k_t from E and nu, no tangential damping, Coulomb mu.
-std::string granular_model(const Material& m, const PairProperties& p, LammpsDamping damping) {
+/// with k_t from E and nu (or the linear spring-dashpot: hooke with k_n and
+/// its damping, linear_history with k_t), no tangential damping, Coulomb mu.
+std::string granular_model(const Material& m, const PairProperties& p, LammpsDamping damping, ContactLaw law) {
   std::ostringstream s;
-  s << std::setprecision(17) << "hertz/material " << m.youngs_modulus << ' ';
-  std::string law;
+  s << std::setprecision(17);
+  if (law == ContactLaw::linear) s << "hooke " << p.stiffness << ' ';
+  else s << "hertz/material " << m.youngs_modulus << ' ';
+  std::string kind;
   if (p.restitution >= 1.0) {
     s << 0.0;
-    law = "velocity";
+    kind = "velocity";
   } else if (damping == LammpsDamping::tsuji) {
-    s << lammps_tsuji_restitution(p.restitution);
-    law = "tsuji";
+    s << lammps_tsuji_restitution(p.restitution, law);
+    kind = "tsuji";
   } else {
     s << p.restitution;
-    law = "coeff_restitution";
+    kind = "coeff_restitution";
   }
-  s << ' ' << m.poisson_ratio << " tangential mindlin NULL 0.0 " << p.friction << " damping " << law;
+  if (law == ContactLaw::linear)
+    s << " tangential linear_history " << p.tangential_stiffness_ratio * p.stiffness << " 0.0 " << p.friction;
+  else
+    s << ' ' << m.poisson_ratio << " tangential mindlin NULL 0.0 " << p.friction;
+  s << " damping " << kind;
   return s.str();
 }
 
 }  // namespace
 
-double lammps_tsuji_restitution(double e) {
-  const double target = -std::sqrt(5.0) * damping_ratio_of(e);
+double lammps_tsuji_restitution(double e, ContactLaw law) {
+  const double target = -(law == ContactLaw::linear ? 2.0 : std::sqrt(5.0)) * damping_ratio_of(e);
   if (!(target <= tsuji_alpha(0.0)))
-    throw InputError("e = " + std::to_string(e) +
-                     " is not reachable with LAMMPS's damping tsuji (e >= 0.114); a LAMMPS from 2024 on "
-                     "gives it with --lammps-damping coeff_restitution");
+    throw InputError("e = " + std::to_string(e) + " is not reachable with LAMMPS's damping tsuji (e >= " +
+                     (law == ContactLaw::linear ? "0.075" : "0.114") +
+                     "); a LAMMPS from 2024 on gives it with --lammps-damping coeff_restitution");
   // alpha decreases from 1.2728 at 0 to 0.0003 at 1: bisection.
   double lo = 0.0, hi = 1.0;
   for (int i = 0; i < 60; ++i) {
@@ -73,9 +80,9 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
     out << "pair_style      granular\n"
         << "# The restitution of this engine's damping (core/io/lammps_case.hpp): e = " << k.flow_flow.restitution
         << " flow-flow, " << k.flow_base.restitution << " flow-base\n"
-        << "pair_coeff      1 1 " << granular_model(k.material, k.flow_flow, k.damping) << "\n"
-        << "pair_coeff      1 2 " << granular_model(k.material, k.flow_base, k.damping) << "\n"
-        << "pair_coeff      2 2 " << granular_model(k.material, k.flow_base, k.damping) << "\n"
+        << "pair_coeff      1 1 " << granular_model(k.material, k.flow_flow, k.damping, k.law) << "\n"
+        << "pair_coeff      1 2 " << granular_model(k.material, k.flow_base, k.damping, k.law) << "\n"
+        << "pair_coeff      2 2 " << granular_model(k.material, k.flow_base, k.damping, k.law) << "\n"
         << "neighbor        " << skin << " bin\n"
         << "neigh_modify    delay 0 every 1 check yes exclude type 2 2\n"
         << "group           flow type 1\n"
@@ -88,7 +95,7 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
         << "fix             grav flow gravity " << k.g << " vector " << std::sin(theta) << ' ' << -std::cos(theta)
         << " 0\n";
     if (k.wall_y)
-      out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base, k.damping) << " yplane "
+      out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base, k.damping, k.law) << " yplane "
           << *k.wall_y << " NULL\n";
     if (k.dim == 2) out << "fix             twod all enforce2d\n";
     // A blow-up stops the run as it stops this engine's: a particle moving

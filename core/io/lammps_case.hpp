@@ -2,7 +2,8 @@
 /** @file
  * @brief A chute case for LAMMPS: the state as a data file and the input
  *  deck with this engine's contact law. The one place that maps the law to
- *  LAMMPS (`pair_style granular`: `hertz/material E e' nu` with a damping
+ *  LAMMPS (`pair_style granular`; for the linear law `hooke k_n e'` and
+ *  `tangential linear_history k_t 0 mu`; for Hertz `hertz/material E e' nu` with a damping
  *  that makes LAMMPS's normal force this engine's (see LammpsDamping),
  *  `tangential mindlin NULL 0.0 mu`: k_t from E and nu, no tangential
  *  damping, Coulomb friction mu; the same model for the flat wall, `fix
@@ -32,7 +33,9 @@ namespace dem {
  *   contact (e = 0.616 for e' = 0.5: measured, tests/apps/lammps_cli_test.sh);
  *   the deck passes the e' of lammps_tsuji_restitution(), for which the two
  *   damping forces are equal: \f$\alpha(e') = \sqrt5\,|\beta(e)|\f$.
- *   Reachable for e >= 0.114 (alpha(0) = 1.2728).
+ *   Reachable for e >= 0.114 (alpha(0) = 1.2728). The linear law
+ *   (`hooke`, \f$\eta_n = \alpha\sqrt{k_n m^*}\f$ against this engine's
+ *   \f$2|\beta|\sqrt{k_n m^*}\f$): \f$\alpha(e') = 2|\beta(e)|\f$, e >= 0.075.
  * - `coeff_restitution` (LAMMPS from 2024 on): LAMMPS's own form of this
  *   engine's damping, given e itself.
  * e = 1 is written as `damping velocity` with a zero coefficient (no damping). */
@@ -40,14 +43,15 @@ enum class LammpsDamping { tsuji, coeff_restitution };
 
 /** @brief The argument e' of LAMMPS's `damping tsuji` that gives restitution e
  *  (see LammpsDamping). @throws InputError for e < 0.114 (not reachable). */
-double lammps_tsuji_restitution(double e);
+double lammps_tsuji_restitution(double e, ContactLaw law = ContactLaw::hertz_mindlin);
 
 /** @brief What the deck runs. */
 struct LammpsDeck {
   int dim = 3;
   std::string data_file;           ///< read_data (relative to the deck's folder)
   Material material;               ///< every species (E, nu, rho)
-  PairProperties flow_flow, flow_base;  ///< e, mu of type 1-1 and 1-2 pairs (and the wall)
+  PairProperties flow_flow, flow_base;  ///< e, mu (k_n, k_t/k_n) of type 1-1 and 1-2 pairs (and the wall)
+  ContactLaw law = ContactLaw::hertz_mindlin;  ///< hertz/material + mindlin, or hooke + linear_history
   LammpsDamping damping = LammpsDamping::tsuji;
   double g = 9.81, theta_deg = 30.0;    ///< gravity along (sin theta, -cos theta, 0)
   double dt = 1e-5;

@@ -366,5 +366,42 @@ PY
 then pass "accelerating flow: rheology of the final window, weight carried, shear short by the acceleration"
 else fail "accelerating flow's rheology" "rc $rc"; fi
 
+# Contact laws and rolling resistance (--law, --rolling-friction): in the
+# summary's inputs, kept by a restart (the checkpoint), refused where they
+# do not apply.
+"$DEM2D" chute "${TINY[@]}" --law linear --collision-time 1e-4 --rolling-friction 0.05 --out "$WORK/linear" >/dev/null 2>"$WORK/err"
+rc=$?
+"$DEM2D" chute --restart "$WORK/linear" --out "$WORK/linear_restart" --quiet >/dev/null 2>>"$WORK/err"
+rc2=$?
+if [ $rc -eq 0 ] && [ $rc2 -eq 0 ] && python3 - "$WORK/linear/summary.json" "$WORK/linear_restart/summary.json" <<'PY'
+import json, sys
+for f in sys.argv[1:]:
+    i = json.load(open(f))["inputs"]
+    assert i["law"] == "linear", i["law"]
+    assert abs(i["collision_time_s"] - 1e-4) < 1e-9, i["collision_time_s"]
+    assert i["stiffness_N_m"] > 0 and abs(i["tangential_stiffness_ratio"] - 2 / 7) < 1e-12, i
+    assert i["rolling_friction_flow"] == 0.05 and i["rolling_friction_base"] == 0.05, i
+    assert i["simd"] in ("scalar", "sse2", "avx2+fma"), i["simd"]
+PY
+then pass "--law linear --collision-time --rolling-friction: in the summary, kept by --restart"
+else fail "--law linear" "rc $rc / $rc2"; fi
+"$DEM2D" chute "${TINY[@]}" --stiffness 1e5 --out "$WORK/no_law" >/dev/null 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q -- "--law linear" "$WORK/err" && [ ! -e "$WORK/no_law/summary.json" ]; then
+  pass "--stiffness without --law linear refused"
+else fail "--stiffness without --law linear" "rc $rc"; fi
+"$DEM2D" chute "${TINY[@]}" --law linear --stiffness 1e5 --collision-time 1e-4 --out "$WORK/both" >/dev/null 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "give one" "$WORK/err"; then pass "--stiffness with --collision-time refused"
+else fail "--stiffness with --collision-time" "rc $rc"; fi
+"$DEM2D" chute "${TINY[@]}" --law hooke --out "$WORK/bad_law" >/dev/null 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q -- "--law" "$WORK/err"; then pass "an unknown --law refused"
+else fail "--law hooke" "rc $rc"; fi
+cfg=$("$DEM2D" chute --rolling-friction 0.2 --rolling-friction-base 0.4 --print-config 2>"$WORK/err")
+if echo "$cfg" | grep -qx "rolling-friction = 0.2" && echo "$cfg" | grep -qx "rolling-friction-base = 0.4" &&
+   echo "$cfg" | grep -qx "law = hertz"; then pass "--print-config carries the law and both rolling frictions"
+else fail "--print-config with rolling friction" "$cfg"; fi
+
 echo "chute CLI: $n_pass passed, $n_fail failed"
 [ $n_fail -eq 0 ]

@@ -62,7 +62,9 @@ else fail "--dry-run" "rc $rc; $(tail -n 3 "$WORK/err")"; fi
 # free sphere, 0.7 flow-base against a frozen one and against the wall).
 # LAMMPS's damping tsuji given e itself gives 0.616 for 0.5.
 "$DEM2D" chute "${CASE[@]}" --e-flow 0.5 --e-base 0.7 --engine lammps --dry-run --out "$WORK/law" >/dev/null 2>"$WORK/err"
-impact() {  # impact TARGET(free|frozen|wall) SPEED: the rebound speed over the impact speed
+DECK="$WORK/law/lammps/in.chute"
+TIMESTEP=1e-8
+impact() {  # impact TARGET(free|frozen|wall) SPEED: the rebound speed over the impact speed (deck $DECK)
   {
     echo "units si"; echo "dimension 3"; echo "boundary f f f"; echo "atom_style sphere"
     echo "atom_modify map array"; echo "comm_modify vel yes"; echo "newton off"
@@ -71,31 +73,41 @@ impact() {  # impact TARGET(free|frozen|wall) SPEED: the rebound speed over the 
     [ "$1" != wall ] && echo "create_atoms $([ "$1" = free ] && echo 1 || echo 2) single 0 0 0"
     echo "set group all diameter 0.005"; echo "set group all density 2500"
     echo "set atom 1 vy -$2"; echo "pair_style granular"
-    grep "^pair_coeff" "$WORK/law/lammps/in.chute"
+    grep "^pair_coeff" "$DECK"
     echo "neighbor 0.001 bin"; echo "group flow type 1"; echo "group base type 2"
     echo "fix integrate flow nve/sphere"
     [ "$1" = frozen ] && echo "fix frozen base freeze"
-    [ "$1" = wall ] && grep "wall/gran" "$WORK/law/lammps/in.chute" | sed 's/yplane .* NULL/yplane 0.0025 NULL/'
-    echo "timestep 1e-8"; echo "run 20000"
+    [ "$1" = wall ] && grep "wall/gran" "$DECK" | sed 's/yplane .* NULL/yplane 0.0025 NULL/'
+    echo "timestep $TIMESTEP"; echo "run 20000"
     echo "variable e equal vy[1]/$2"; echo 'print "RESTITUTION ${e}"'
   } > "$WORK/in.impact_$1"
   (cd "$WORK" && lmp -in "in.impact_$1" -log none -screen none -echo none >/dev/null 2>&1;
    lmp -in "in.impact_$1" -log none 2>&1 | sed -n 's/^RESTITUTION //p')
 }
-law_ok=1
-law_msg=""
-for target in free frozen wall; do
-  for v in 0.05 0.5; do
-    measured=$(impact "$target" "$v")
-    echo "  LAMMPS impact on $target at $v m/s: $measured"
-    if [ "$target" = free ]; then want=0.5; else want=0.7; fi
-    # against a free sphere the mover keeps (1 - e)/2 of its speed downwards: e = 1 + 2 vy/v
-    python3 -c "import sys; m=float(sys.argv[1]); e = 1+2*m if sys.argv[3]=='free' else m; sys.exit(abs(e-float(sys.argv[2]))>0.002)" \
-      "${measured:-nan}" "$want" "$target" || { law_ok=0; law_msg+=" $target v=$v: ${measured:-no result}"; }
+check_impacts() {  # check_impacts LABEL: e = 0.5 against a free sphere, 0.7 against a frozen one and the wall
+  local law_ok=1 law_msg="" target v measured want
+  for target in free frozen wall; do
+    for v in 0.05 0.5; do
+      measured=$(impact "$target" "$v")
+      echo "  LAMMPS impact ($1) on $target at $v m/s: $measured"
+      if [ "$target" = free ]; then want=0.5; else want=0.7; fi
+      # against a free sphere the mover keeps (1 - e)/2 of its speed downwards: e = 1 + 2 vy/v
+      python3 -c "import sys; m=float(sys.argv[1]); e = 1+2*m if sys.argv[3]=='free' else m; sys.exit(abs(e-float(sys.argv[2]))>0.002)" \
+        "${measured:-nan}" "$want" "$target" || { law_ok=0; law_msg+=" $target v=$v: ${measured:-no result}"; }
+    done
   done
-done
-if [ $law_ok -eq 1 ]; then pass "LAMMPS with the deck's law: restitution 0.5 flow-flow, 0.7 frozen base and wall"
-else fail "LAMMPS restitution with the deck's law" "$law_msg"; fi
+  if [ $law_ok -eq 1 ]; then pass "LAMMPS with the deck's law ($1): restitution 0.5 flow-flow, 0.7 frozen base and wall"
+  else fail "LAMMPS restitution with the deck's law ($1)" "$law_msg"; fi
+}
+check_impacts hertz
+# The linear law as the deck writes it (hooke, its damping mapped): the
+# same restitution, its collision time about 1e-4 s (a step of 1e-7).
+"$DEM2D" chute "${CASE[@]}" --law linear --e-flow 0.5 --e-base 0.7 --engine lammps --dry-run --out "$WORK/linear" >/dev/null 2>"$WORK/err"
+DECK="$WORK/linear/lammps/in.chute" TIMESTEP=1e-7 check_impacts linear
+"$DEM2D" chute "${CASE[@]}" --rolling-friction 0.1 --engine lammps --dry-run --out "$WORK/rolling" >/dev/null 2>"$WORK/err"
+if [ $? -eq 2 ] && grep -q "rolling" "$WORK/err" && [ ! -e "$WORK/rolling/lammps/in.chute" ]; then
+  pass "--rolling-friction on LAMMPS refused (no constant-torque model there)"
+else fail "--rolling-friction --engine lammps" "$(tail -n 2 "$WORK/err")"; fi
 "$DEM2D" chute "${CASE[@]}" --e-flow 0.1 --engine lammps --dry-run --out "$WORK/low" >/dev/null 2>"$WORK/err"
 if [ $? -eq 2 ] && grep -q "coeff_restitution" "$WORK/err"; then pass "e below tsuji's reach refused before settling"
 else fail "e = 0.1 with damping tsuji" "$(tail -n 2 "$WORK/err")"; fi
