@@ -72,6 +72,7 @@ add_library(dem_core STATIC
   core/engine/neighbor_list.cpp
   core/engine/contact_forces.cpp
   core/engine/law_pass.cpp
+  core/engine/threads.cpp
   core/engine/law_pass_scalar.cpp
   core/engine/law_pass_sse2.cpp
   core/engine/law_pass_avx2.cpp

@@ -19,6 +19,7 @@
 #include "apps/base_file_options.hpp"
 #include "apps/cli_parse.hpp"
 #include "apps/lammps_engine.hpp"
+#include "core/engine/threads.hpp"
 #include "apps/resolve_base.hpp"
 #include "apps/run.hpp"
 #include "core/bases/base_checks.hpp"
@@ -190,10 +191,11 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   }
   po::notify(vm);
   if (threads < 1) throw InputError("--threads must be at least 1");
-  omp_set_num_threads(threads);
+  const std::string placement = set_threads(threads);
   const bool progress = !vm.count("quiet") && isatty(fileno(stderr));
   ChuteOutputOptions options;
   options.threads = threads;
+  options.thread_placement = placement;
   options.plots = !vm.count("no-plots");
   if (progress)
     options.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };

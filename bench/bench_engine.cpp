@@ -48,6 +48,8 @@
 
 #include "chute_case.hpp"
 #include "core/common/errors.hpp"
+#include "core/engine/law_pass.hpp"
+#include "core/engine/threads.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/io/lammps_case.hpp"
 
@@ -147,12 +149,13 @@ struct Timing {
   std::size_t n = 0, contacts = 0, entries = 0;
   long builds = 0;
   double vx = 0.0;  ///< mean stream-wise velocity of the flowing particles at the start, m/s
+  std::string placement;  ///< set_threads
 };
 
 template <int Dim>
 Timing time_run(Simulation<Dim> sim, int threads, long steps) {
-  omp_set_num_threads(threads);
   Timing t;
+  t.placement = set_threads(threads);
   const auto& p = sim.particles();
   t.n = p.size();
   std::size_t n_flow = 0;
@@ -202,8 +205,9 @@ void time_steps(const Make& make, const std::string& name, const Options& o,
       rates[threads].push_back(t.rate);
       speedups[threads].push_back(t.rate / first);
       std::printf("case=%s threads=%d particles=%zu steps=%ld seconds=%.3f particle_steps_per_s=%.4g"
-                  " cpu_seconds=%.3f",
-                  name.c_str(), threads, n, o.steps, t.seconds, t.rate, t.cpu);
+                  " cpu_seconds=%.3f simd=%s placement=%s",
+                  name.c_str(), threads, n, o.steps, t.seconds, t.rate, t.cpu, simd_isa_name(simd_isa()),
+                  t.placement.c_str());
       if (reference) {
         relative[threads].push_back(t.rate / ref);
         std::printf(" peak_rss_bytes_per_particle=%.0f chute3d_particle_steps_per_s=%.4g"
@@ -232,7 +236,7 @@ void time_steps(const Make& make, const std::string& name, const Options& o,
 
 template <int Dim>
 Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o) {
-  omp_set_num_threads(o.threads.back());
+  set_threads(o.threads.back());
   if (!o.state.empty() && std::filesystem::exists(o.state)) {
     Simulation<Dim> sim = bench::empty_chute<Dim>(30, 10);
     const std::string bytes = read_checkpoint(o.state, Dim);

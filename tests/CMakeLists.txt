@@ -15,6 +15,7 @@ add_executable(dem_tests
   core/engine/law_pass_test.cpp
   core/engine/linear_law_test.cpp
   core/engine/rolling_resistance_test.cpp
+  core/engine/threads_test.cpp
   core/engine/conservation_test.cpp
   core/engine/boundaries_test.cpp
   core/engine/sampling_test.cpp

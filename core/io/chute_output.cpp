@@ -144,6 +144,7 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                  {"box", std::vector<double>(e.base().box.length.data(),
                                              e.base().box.length.data() + Dim - 1)},
                  {"threads", options.threads},
+                 {"thread_placement", options.thread_placement},
                  {"simd", simd_isa_name(e.simulation().contact_forces().isa())}};
   if (c.law == ContactLaw::linear) {
     // The stiffness the run used, and its collision time for two flow particles.

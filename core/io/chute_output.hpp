@@ -38,6 +38,7 @@ struct ChuteOutputOptions {
   std::string dir;           ///< output directory (created)
   bool plots = true;         ///< run gnuplot at the end (skipped with a warning when missing)
   int threads = 1;           ///< reported
+  std::string thread_placement;  ///< reported (set_threads)
   BaseSummary base;
   /// Set for `analyze`: the summary says what was analysed.
   std::optional<ReplaySource> replay;
