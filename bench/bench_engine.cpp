@@ -5,6 +5,7 @@
  *   bench_engine --case chute3d|chute2d|chute3d-large [--threads N[,M...]]
  *                [--steps N] [--settle-steps N] [--develop-steps N]
  *                [--repeat N] [--tiles K[xM]] [--write-data FILE] [--state FILE]
+ *                [--law hertz|linear]
  *
  * chute3d: box ~30 d x 10 d, 13,700 spheres (flow height ~40 d at packing
  * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: 1,000 discs,
@@ -71,7 +72,7 @@ struct Options {
   std::fprintf(stderr,
                "bench_engine: %s\nusage: bench_engine --case chute3d|chute2d|chute3d-large "
                "[--threads 1,2] [--steps N] [--settle-steps N] [--develop-steps N] "
-               "[--repeat N] [--tiles K[xM]] [--write-data FILE] [--state FILE]\n",
+               "[--repeat N] [--tiles K[xM]] [--write-data FILE] [--state FILE] [--law hertz|linear]\n",
                why);
   std::exit(2);
 }
@@ -114,6 +115,10 @@ Options parse(int argc, char** argv) {
     }
     else if (a == "--write-data") o.write_data = v;
     else if (a == "--state") o.state = v;
+    else if (a == "--law") {
+      if (v != "hertz" && v != "linear") usage("--law is hertz or linear");
+      bench::case_law() = v == "linear" ? ContactLaw::linear : ContactLaw::hertz_mindlin;
+    }
     else usage(("unknown option " + a).c_str());
   }
   if (o.name == "chute3d-large" && !steps_given) o.steps = 300;
@@ -205,8 +210,9 @@ void time_steps(const Make& make, const std::string& name, const Options& o,
       rates[threads].push_back(t.rate);
       speedups[threads].push_back(t.rate / first);
       std::printf("case=%s threads=%d particles=%zu steps=%ld seconds=%.3f particle_steps_per_s=%.4g"
-                  " cpu_seconds=%.3f simd=%s placement=%s",
-                  name.c_str(), threads, n, o.steps, t.seconds, t.rate, t.cpu, simd_isa_name(simd_isa()),
+                  " cpu_seconds=%.3f law=%s simd=%s placement=%s",
+                  name.c_str(), threads, n, o.steps, t.seconds, t.rate, t.cpu,
+                  contact_law_name(bench::case_law()), simd_isa_name(simd_isa()),
                   t.placement.c_str());
       if (reference) {
         relative[threads].push_back(t.rate / ref);

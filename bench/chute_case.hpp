@@ -20,8 +20,26 @@ inline SimulationConfig config() {
   return c;
 }
 
+/** The contact law of the cases (bench_engine --law): Hertz-Mindlin, the
+ *  paper's, or the linear spring-dashpot with Silbert et al.'s stiffness
+ *  2e5 m g / d and k_t = 2/7 k_n. */
+inline ContactLaw& case_law() {
+  static ContactLaw law = ContactLaw::hertz_mindlin;
+  return law;
+}
+
 /** Species 0: flow, 1: base; paper parameters for both and their pair. */
-inline InteractionTable paper_table() { return InteractionTable(2); }
+inline InteractionTable paper_table() {
+  InteractionTable t(2);
+  if (case_law() == ContactLaw::linear) {
+    PairProperties p;
+    p.stiffness = 2e5 * particle_mass(d, Material{}.density) * 9.81 / d;
+    for (int a = 0; a < 2; ++a)
+      for (int b = a; b < 2; ++b) t.set_pair(a, b, p);
+    t.set_law(ContactLaw::linear);
+  }
+  return t;
+}
 
 /** @brief The empty chute of `n_x` x `n_z` diameters (n_z ignored in 2D):
  *  box, paper table and bench config, no particles, no gravity. In 3D the
