@@ -26,16 +26,52 @@ bool NeighborList<Dim>::needs_rebuild(const Particles<Dim>& p) const {
 
 template <int Dim>
 void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) {
-  const std::size_t n = p.size();
+  // Named steps: the grid, the particles binned in its cells, the pairs of
+  // a half stencil of cells, the entries sorted by owner and neighbour,
+  // the history of the old list carried over.
   for (auto& x : p.x) box.wrap(x);
+  const Grid grid = set_up_grid(p, box);
+  bin(p, grid);
+  // Periodic images: code = sum_a (s_a + 1) 3^a, shift = sum_a s_a L_a e_a.
+  for (int code = 0; code < 27; ++code) {
+    Vec s = Vec::Zero();
+    int c = code;
+    for (int a = 0; a < Dim; ++a, c /= 3) s[a] = box.periodic[a] ? (c % 3 - 1) * box.length[a] : 0.0;
+    shifts_[code] = s;
+  }
+
+  // Keep the old list for the history.
+  old_offsets_.swap(offsets_);
+  old_j_.swap(j_);
+  old_xi_.swap(xi_);
+  // Particles are only ever appended (Simulation::add_particle) or
+  // reordered (permute(), which reorders the old list too): the first
+  // n_old keep their indices, the new ones have no history.
+  const std::size_t n_old = old_offsets_.empty() ? 0 : old_offsets_.size() - 1;
+  const bool have_old = n_old > 0 && n_old <= p.size();
+  search_pairs(p, box, grid);
+  sort_entries(p.size());
+  carry_history(p.size(), n_old, have_old);
+  x_build_ = p.x;
+  ++n_builds_;
+}
+
+template <int Dim>
+typename NeighborList<Dim>::Grid NeighborList<Dim>::set_up_grid(const Particles<Dim>& p,
+                                                               const SimulationBox<Dim>& box) const {
+  const std::size_t n = p.size();
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   const double range = 2.0 * r_max + skin_;
-
   // Cells at least `range` wide; periodic axes wrap.
-  std::array<int, Dim> n_cells{};
-  Vec lo = box.lower, cell = Vec::Constant(range);
-  std::size_t total = 1;
+  Grid g;
+  std::array<int, Dim>& n_cells = g.n_cells;
+  Vec& lo = g.lo;
+  Vec& cell = g.cell;
+  std::size_t& total = g.total;
+  lo = box.lower;
+  cell = Vec::Constant(range);
+  total = 1;
   for (int a = 0; a < Dim; ++a) {
     if (box.periodic[a]) {
       if (box.length[a] < 2.0 * range)
@@ -70,21 +106,17 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
       }
     }
 
-  auto cell_coords = [&](const Vec& x) {
-    std::array<int, Dim> c{};
-    for (int a = 0; a < Dim; ++a)
-      c[a] = std::clamp(static_cast<int>(std::floor((x[a] - lo[a]) / cell[a])), 0, n_cells[a] - 1);
-    return c;
-  };
-  auto cell_index = [&](const std::array<int, Dim>& c) {
-    int k = 0;
-    for (int a = Dim - 1; a >= 0; --a) k = k * n_cells[a] + c[a];
-    return k;
-  };
+  return g;
+}
+
+template <int Dim>
+void NeighborList<Dim>::bin(const Particles<Dim>& p, const Grid& g) {
+  const std::size_t n = p.size();
+  const std::size_t total = g.total;
   cell_of_.assign(n, 0);
   cell_start_.assign(total + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    cell_of_[i] = cell_index(cell_coords(p.x[i]));
+    cell_of_[i] = g.index(g.coords(p.x[i]));
     ++cell_start_[cell_of_[i] + 1];
   }
   for (std::size_t c = 0; c < total; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -94,24 +126,13 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
     for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[cell_of_[i]]++] = static_cast<int>(i);
   }
 
-  // Periodic images: code = sum_a (s_a + 1) 3^a, shift = sum_a s_a L_a e_a.
-  for (int code = 0; code < 27; ++code) {
-    Vec s = Vec::Zero();
-    int c = code;
-    for (int a = 0; a < Dim; ++a, c /= 3) s[a] = box.periodic[a] ? (c % 3 - 1) * box.length[a] : 0.0;
-    shifts_[code] = s;
-  }
+}
 
-  // Keep the old list for the history.
-  old_offsets_.swap(offsets_);
-  old_j_.swap(j_);
-  old_xi_.swap(xi_);
-  // Particles are only ever appended (Simulation::add_particle) or
-  // reordered (permute(), which reorders the old list too): the first
-  // n_old keep their indices, the new ones have no history.
-  const std::size_t n_old = old_offsets_.empty() ? 0 : old_offsets_.size() - 1;
-  const bool have_old = n_old > 0 && n_old <= n;
-
+template <int Dim>
+void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBox<Dim>& box, const Grid& g) {
+  const std::size_t n = p.size();
+  const std::size_t total = g.total;
+  const std::array<int, Dim>& n_cells = g.n_cells;
   // Pairs from a half stencil of cells: each cell with itself (pairs in
   // list order) and with the 13 cells "after" it (a neighbour offset whose
   // first non-zero component is positive); each pair is stored under its
@@ -177,7 +198,7 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
           else if (nb[a] < 0 || nb[a] >= n_cells[a]) inside = false;
         }
         if (!inside) continue;
-        const int k = cell_index(nb);
+        const int k = g.index(nb);
         for (int qa = b0; qa < b1; ++qa)
           for (int qb = cell_start_[k]; qb < cell_start_[k + 1]; ++qb)
             if (cell_particles_[qa] != cell_particles_[qb])
@@ -185,6 +206,11 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
       }
     }
   }
+}
+
+template <int Dim>
+void NeighborList<Dim>::sort_entries(std::size_t n) {
+  auto& found = found_;
   // Counting sort by lower index, in thread order (deterministic).
   offsets_.assign(n + 1, 0);
   for (const auto& out : found)
@@ -241,6 +267,11 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   offsets_[n] = write;
   j_.resize(write);
   image_.resize(write);
+}
+
+template <int Dim>
+void NeighborList<Dim>::carry_history(std::size_t n, std::size_t n_old, bool have_old) {
+  const std::size_t write = j_.size();
   xi_.assign(write, Vec::Zero());
   held_.assign(write, 0);
 #pragma omp parallel for num_threads(threads_for(n)) schedule(static)
@@ -256,8 +287,6 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
       }
     }
   }
-  x_build_ = p.x;
-  ++n_builds_;
 }
 
 template <int Dim>

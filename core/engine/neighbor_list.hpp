@@ -3,7 +3,9 @@
  * @brief Verlet neighbour list with a skin, built from linked cells, with
  *  periodic images and the tangential contact history of every pair.
  */
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -99,6 +101,36 @@ class NeighborList {
   std::vector<std::uint8_t> held_;
   std::vector<Vec> x_build_;
   std::array<Vec, 27> shifts_{};
+  /// The linked cells of a build: at least one interaction range wide,
+  /// periodic axes wrapped, open ones spanning the particles.
+  struct Grid {
+    Vec lo, cell;
+    std::array<int, Dim> n_cells{};
+    std::size_t total = 1;
+    std::array<int, Dim> coords(const Vec& x) const {
+      std::array<int, Dim> c{};
+      for (int a = 0; a < Dim; ++a)
+        c[a] = std::clamp(static_cast<int>(std::floor((x[a] - lo[a]) / cell[a])), 0, n_cells[a] - 1);
+      return c;
+    }
+    int index(const std::array<int, Dim>& c) const {
+      int k = 0;
+      for (int a = Dim - 1; a >= 0; --a) k = k * n_cells[a] + c[a];
+      return k;
+    }
+  };
+  /// The steps of build(): @throws InputError (set_up_grid) for a periodic
+  /// length below twice the interaction range.
+  Grid set_up_grid(const Particles<Dim>& p, const SimulationBox<Dim>& box) const;
+  /// cell_of_, cell_start_, cell_particles_ (counting sort by cell).
+  void bin(const Particles<Dim>& p, const Grid& g);
+  /// found_: the pairs within reach, per thread, from a half stencil.
+  void search_pairs(const Particles<Dim>& p, const SimulationBox<Dim>& box, const Grid& g);
+  /// offsets_, j_, image_ from found_: by owner, then neighbour, duplicates removed.
+  void sort_entries(std::size_t n);
+  /// xi_, held_: the springs of the old list for the pairs still in it.
+  void carry_history(std::size_t n, std::size_t n_old, bool have_old);
+
   // scratch kept between builds
   struct Found {
     int i, j;
