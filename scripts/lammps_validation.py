@@ -87,10 +87,10 @@ def compare_transient(a_name, b_name, title):
     print("\n")
 
 
-def compare_seeds(prefix, title):
+def compare_seeds(prefix, title, seeds=(1, 2, 3)):
     rows = {}
     for engine in ("dem", "lammps"):
-        runs = [load(f"{prefix}_s{s}_{engine}") for s in (1, 2, 3)]
+        runs = [load(f"{prefix}_s{s}_{engine}") for s in seeds]
         rows[engine] = [r for r in runs if r]
     if not rows["dem"] or not rows["lammps"]:
         print(f"### {title}\n\nnot run yet ({prefix}_s*)\n")
@@ -109,6 +109,22 @@ def compare_seeds(prefix, title):
         last = [r["s"]["last_state"]["ratio"] for r in runs if r["s"]["last_state"]["ratio"] is not None]
         print(f"| {engine} | {len(runs)} | {len(steady)} | {ms('ratio')} | {ms('v_xs')} | {ms('flow_height_dp')} | "
               + ", ".join(f"{x:.3f}" for x in last) + " |")
+    # Per seed: a crystallised flow (a plug of high bond order sliding on the
+    # base) and a disordered one are two states of one case.
+    print("\n| seed | " + " | ".join(f"{e} ratio | {e} v_xs m/s | {e} order | {e} phi_bulk" for e in rows) + " |")
+    print("|---|" + "---|---|---|---|" * len(rows))
+    for s in seeds:
+        cells = []
+        for engine in rows:
+            r = load(f"{prefix}_s{s}_{engine}")
+            if not r:
+                cells += ["-"] * 4
+                continue
+            q = r["s"].get("order_parameter") or {}
+            num = lambda v, f: format(v, f) if isinstance(v, (int, float)) else "-"
+            cells += [num(r["s"]["ratio"], ".4f"), num(r["s"]["v_xs"], ".3f"),
+                      f"{q.get('name', '')} {num(q.get('mean'), '.2f')}", num(r["s"].get("phi_bulk"), ".3f")]
+        print(f"| {s} | " + " | ".join(cells) + " |")
     print()
 
 
@@ -122,5 +138,5 @@ compare_transient("3d_1s_lammps", "3d_1s_lammps2", "LAMMPS on 1 (A) and 2 (B) MP
 compare_transient("3d_1s_dem", "3d_1s_dem_t2", "This engine on 1 (A) and 2 (B) threads: another round-off, another trajectory (the scatter to read the engines' difference against)")
 compare_seeds("2d_quick", "2D quick-start case (line eps = 0.4, Phi = 1, 20 d_p, 25 deg), three seeds")
 compare_seeds("2d_set11_phi0.5_eps0.4", "2D Set 11, Phi = 0.5, eps = 0.4, three seeds")
-compare_seeds("2d_set11_phi2_eps0", "2D Set 11, Phi = 2, eps = 0 (dt = 5e-6 s), three seeds")
+compare_seeds("2d_set11_phi2_eps0", "2D Set 11, Phi = 2, eps = 0 (dt = 5e-6 s), six seeds", seeds=(1, 2, 3, 4, 5, 6))
 compare_transient("3d_6s_dem", "3d_6s_lammps", "3D, Phi = 1, H_b = 1.8 d poured base (Set 4), 30 deg, 6 s")

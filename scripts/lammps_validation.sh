@@ -53,7 +53,8 @@ for s in 1 2 3; do
 done
 add 3d_1s_lammps2 3 "${hex3d[@]}" --time 1 --engine lammps --dump-interval 0.05 --ranks 2
 add 3d_1s_dem_t2 3 "${hex3d[@]}" --time 1 --threads 2
-for s in 1 2 3; do
+# Six seeds: the flow crystallises on some (a plug of psi6 ~ 0.9 sliding on the line), not on others.
+for s in 1 2 3 4 5 6; do
   b=(--set 11 --phi 2 --eps 0 --dt 5e-6 --time 15 --seed "$s" --snapshot-interval 0 --checkpoint-interval 0)
   add "2d_set11_phi2_eps0_s${s}_dem" 2 "${b[@]}"
   add "2d_set11_phi2_eps0_s${s}_lammps" 2 "${b[@]}" --engine lammps
