@@ -43,21 +43,21 @@ int analyze_command(const std::string& program, const std::vector<std::string>& 
                                           "snapshots are skipped");
   add("window", po::value<std::string>(), "T0,T1: average the snapshots from T0 to T1 (simulated s) instead of "
                                           "searching for a steady state");
-  add("dt", po::value(&c.dt)->default_value(c.dt), "the run's time step, s: a dump frame's time is its timestep "
+  add("dt", with_default(&c.dt), "the run's time step, s: a dump frame's time is its timestep "
                                                    "times dt unless it has ITEM: TIME");
   add("theta", po::value(&c.theta_deg)->default_value(Dim == 3 ? 30.0 : 25.0), "the run's inclination, degrees");
-  add("g", po::value(&c.g)->default_value(c.g), "gravity, m/s^2");
-  add("mu-flow", po::value(&c.mu_flow)->default_value(c.mu_flow), "the run's flow-flow friction (reported only)");
-  add("e-flow", po::value(&c.e_flow)->default_value(c.e_flow), "the run's flow-flow restitution (reported only)");
-  add("mu-base", po::value(&c.mu_base)->default_value(c.mu_base), "the run's flow-base friction (reported only)");
-  add("e-base", po::value(&c.e_base)->default_value(c.e_base), "the run's flow-base restitution (reported only)");
-  add("steady-window", po::value(&c.steady_window)->default_value(c.steady_window), "steady-state window, in sqrt(d_p/g)");
-  add("steady-tolerance", po::value(&c.steady_tolerance)->default_value(c.steady_tolerance),
+  add("g", with_default(&c.g), "gravity, m/s^2");
+  add("mu-flow", with_default(&c.mu_flow), "the run's flow-flow friction (reported only)");
+  add("e-flow", with_default(&c.e_flow), "the run's flow-flow restitution (reported only)");
+  add("mu-base", with_default(&c.mu_base), "the run's flow-base friction (reported only)");
+  add("e-base", with_default(&c.e_base), "the run's flow-base restitution (reported only)");
+  add("steady-window", with_default(&c.steady_window), "steady-state window, in sqrt(d_p/g)");
+  add("steady-tolerance", with_default(&c.steady_tolerance),
       "relative change of kinetic energy and flow rate allowed over the window");
-  add("measure-window", po::value(&c.measure_window)->default_value(c.measure_window),
+  add("measure-window", with_default(&c.measure_window),
       "averaging window once steady, in sqrt(d_p/g)");
-  add("kernel-width", po::value(&c.kernel_width)->default_value(c.kernel_width), "coarse-graining width, in d_p");
-  add("profile-spacing", po::value(&c.profile_spacing)->default_value(c.profile_spacing), "profile grid spacing, in d_p");
+  add("kernel-width", with_default(&c.kernel_width), "coarse-graining width, in d_p");
+  add("profile-spacing", with_default(&c.profile_spacing), "profile grid spacing, in d_p");
   add("out", po::value(&out_dir), "output directory (required)");
   add("quiet", "no progress line");
   add("no-plots", "do not run gnuplot");

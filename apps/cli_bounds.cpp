@@ -19,10 +19,10 @@ int bounds_command(const std::string& program, const std::vector<std::string>& a
   std::string convention = "geometric";
   po::options_description opts(program + " bounds: bounds of R_a against Phi (paper Fig. 9)");
   opts.add_options()("help,h", "this help")(
-      "phi-min", po::value(&phi_min)->default_value(phi_min), "smallest size ratio Phi = d_p/d")(
-      "phi-max", po::value(&phi_max)->default_value(phi_max), "largest Phi")(
-      "phi-step", po::value(&phi_step)->default_value(phi_step), "step of Phi")(
-      "convention", po::value(&convention)->default_value(convention),
+      "phi-min", with_default(&phi_min), "smallest size ratio Phi = d_p/d")(
+      "phi-max", with_default(&phi_max), "largest Phi")(
+      "phi-step", with_default(&phi_step), "step of Phi")(
+      "convention", with_default(&convention),
       "geometric|printed (3D most stable void, see docs/definitions.md)")(
       "json", "one JSON object instead of a table");
   po::variables_map vm;

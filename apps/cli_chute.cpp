@@ -56,47 +56,47 @@ template <int Dim>
 void add_config_options(po::options_description& opts, ChuteConfig& c, double& phi) {
   auto add = opts.add_options();
   add("phi", po::value(&phi), "size ratio Phi = d_p/d (sets d_p from the base's d; else --dp)");
-  add("dp", po::value(&c.dp)->default_value(c.dp), "flow-particle diameter d_p, m");
-  add("height", po::value(&c.height_dp)->default_value(c.height_dp), "flow height H to fill, in d_p");
-  add("packing", po::value(&c.packing)->default_value(c.packing), "packing fraction counting the particles of H");
+  add("dp", with_default(&c.dp), "flow-particle diameter d_p, m");
+  add("height", with_default(&c.height_dp), "flow height H to fill, in d_p");
+  add("packing", with_default(&c.packing), "packing fraction counting the particles of H");
   add("theta", po::value(&c.theta_deg)->default_value(Dim == 3 ? 30.0 : 25.0), "inclination, degrees, in (0, 90)");
-  add("g", po::value(&c.g)->default_value(c.g), "gravity, m/s^2");
-  add("dt", po::value(&c.dt)->default_value(c.dt), "time step, s");
-  add("retry-dt", po::value(&c.dt_retries)->default_value(c.dt_retries),
+  add("g", with_default(&c.g), "gravity, m/s^2");
+  add("dt", with_default(&c.dt), "time step, s");
+  add("retry-dt", with_default(&c.dt_retries),
       "on a blow-up, rerun from the start at dt/2, up to N times");
-  add("mu-flow", po::value(&c.mu_flow)->default_value(c.mu_flow), "flow-flow friction");
-  add("e-flow", po::value(&c.e_flow)->default_value(c.e_flow), "flow-flow restitution");
-  add("mu-base", po::value(&c.mu_base)->default_value(c.mu_base), "flow-base friction");
-  add("e-base", po::value(&c.e_base)->default_value(c.e_base), "flow-base restitution");
-  add("seed", po::value(&c.seed)->default_value(c.seed), "random seed of the insertion");
-  add("law", po::value(&c.law)->default_value(c.law),
+  add("mu-flow", with_default(&c.mu_flow), "flow-flow friction");
+  add("e-flow", with_default(&c.e_flow), "flow-flow restitution");
+  add("mu-base", with_default(&c.mu_base), "flow-base friction");
+  add("e-base", with_default(&c.e_base), "flow-base restitution");
+  add("seed", with_default(&c.seed), "random seed of the insertion");
+  add("law", with_default(&c.law),
       "contact law: hertz (Hertz-Mindlin with Tsuji damping, the paper's) or linear (spring-dashpot, "
       "Silbert et al. 2001)");
-  add("stiffness", po::value(&c.stiffness)->default_value(c.stiffness),
+  add("stiffness", with_default(&c.stiffness),
       "the linear law's normal stiffness k_n, N/m (0: from --collision-time, else 2e5 m g / d_p)");
-  add("collision-time", po::value(&c.collision_time)->default_value(c.collision_time),
+  add("collision-time", with_default(&c.collision_time),
       "the linear law's collision time of two flow particles, s (sets k_n; 0: unset)");
   add("tangential-stiffness-ratio", po::value(&c.tangential_stiffness_ratio)->default_value(c.tangential_stiffness_ratio, "2/7"),
       "the linear law's k_t / k_n");
-  add("rolling-friction", po::value(&c.rolling_flow)->default_value(c.rolling_flow),
+  add("rolling-friction", with_default(&c.rolling_flow),
       "rolling resistance mu_r of flow-flow pairs, and of flow-base pairs unless --rolling-friction-base "
       "(constant directional torque mu_r R* |F_n|; 0: none)");
   add("rolling-friction-base", po::value(&c.rolling_base), "rolling resistance mu_r of flow-base pairs");
-  add("settle-tolerance", po::value(&c.settle_tolerance)->default_value(c.settle_tolerance),
+  add("settle-tolerance", with_default(&c.settle_tolerance),
       "at rest below this kinetic energy per particle, in m g d_p");
-  add("settle-time", po::value(&c.settle_max_time)->default_value(c.settle_max_time), "longest settling, s");
-  add("time", po::value(&c.max_time)->default_value(c.max_time), "longest run after the tilt to reach a steady state, s");
-  add("steady-window", po::value(&c.steady_window)->default_value(c.steady_window), "steady-state window, in sqrt(d_p/g)");
-  add("steady-tolerance", po::value(&c.steady_tolerance)->default_value(c.steady_tolerance),
+  add("settle-time", with_default(&c.settle_max_time), "longest settling, s");
+  add("time", with_default(&c.max_time), "longest run after the tilt to reach a steady state, s");
+  add("steady-window", with_default(&c.steady_window), "steady-state window, in sqrt(d_p/g)");
+  add("steady-tolerance", with_default(&c.steady_tolerance),
       "relative change of kinetic energy and flow rate allowed over the window");
-  add("measure-window", po::value(&c.measure_window)->default_value(c.measure_window), "averaging window once steady, in sqrt(d_p/g)");
-  add("sample-interval", po::value(&c.sample_interval)->default_value(c.sample_interval), "between samples, in sqrt(d_p/g)");
-  add("stress-interval", po::value(&c.stress_interval)->default_value(c.stress_interval),
+  add("measure-window", with_default(&c.measure_window), "averaging window once steady, in sqrt(d_p/g)");
+  add("sample-interval", with_default(&c.sample_interval), "between samples, in sqrt(d_p/g)");
+  add("stress-interval", with_default(&c.stress_interval),
       "time steps between samples of the contacts (contact stress, basal traction) in the measurement window");
-  add("snapshot-interval", po::value(&c.snapshot_interval)->default_value(c.snapshot_interval), "VTK snapshots, s (0: none)");
-  add("checkpoint-interval", po::value(&c.checkpoint_interval)->default_value(c.checkpoint_interval), "checkpoints, s (0: only at the end)");
-  add("kernel-width", po::value(&c.kernel_width)->default_value(c.kernel_width), "Gaussian coarse-graining width, in d_p");
-  add("profile-spacing", po::value(&c.profile_spacing)->default_value(c.profile_spacing), "profile grid spacing, in d_p");
+  add("snapshot-interval", with_default(&c.snapshot_interval), "VTK snapshots, s (0: none)");
+  add("checkpoint-interval", with_default(&c.checkpoint_interval), "checkpoints, s (0: only at the end)");
+  add("kernel-width", with_default(&c.kernel_width), "Gaussian coarse-graining width, in d_p");
+  add("profile-spacing", with_default(&c.profile_spacing), "profile grid spacing, in d_p");
 }
 
 template <int Dim>
@@ -154,13 +154,13 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   add("config", po::value(&config_file), "read options from this file (key = value lines)");
   add("print-config", "print the full effective configuration and exit");
   add("restart", po::value(&restart_dir), "continue the run whose checkpoint is in DIR (writes there unless --out)");
-  add("threads", po::value(&threads)->default_value(threads), "OpenMP threads (restart bitwise at the same count)");
+  add("threads", with_default(&threads), "OpenMP threads (restart bitwise at the same count)");
   add("set", po::value<int>(), "preset of the paper's Table I set N (data/presets/); options given win");
   add("quiet", "no progress line");
   add("no-plots", "do not run gnuplot");
-  add("max-particles", po::value<double>()->default_value(2e7),
+  add("max-particles", with_default<double>(2e7),
       "refuse a run of more particles than this (about 600 B each; raise it for a large machine)");
-  add("max-steps", po::value<double>()->default_value(1e10), "refuse a run of more time steps than this");
+  add("max-steps", with_default<double>(1e10), "refuse a run of more time steps than this");
   add("engine", po::value<std::string>()->default_value("dem"),
       "dem: this engine | lammps: settle here, run the flow after the tilt on LAMMPS, analyse its dumps");
   add("ranks", po::value<int>()->default_value(1), "--engine lammps: MPI ranks");
@@ -211,8 +211,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
                 << " m/s, v_xs = " << r.measures.v_xs << " m/s, v_xb/v_xs = " << r.measures.ratio
                 << ", flow height " << r.measures.height / c.dp << " d_p";
     std::cout << "\nrun time " << r.wall_seconds << " s, " << r.particle_steps_per_second
-              << " particle-steps/s\noutputs in " << options.dir
-              << " (summary.json, profile.csv, timeseries.csv, chute.pvd for ParaView, plots *.svg)\n";
+              << " particle-steps/s\noutputs in " << options.dir << " (summary.json, profile.csv, timeseries.csv"
+              << (c.snapshot_interval > 0.0 ? ", chute.pvd for ParaView" : "") << (options.plots ? ", plots *.svg" : "")
+              << ")\n";
   };
 
   if (vm.count("restart")) {

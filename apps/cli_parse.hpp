@@ -3,6 +3,8 @@
  * @brief Shared parsing step of the subcommands (Boost.Program_options).
  */
 #include <boost/program_options.hpp>
+#include <charconv>
+#include <type_traits>
 #include <typeinfo>
 
 #include <fstream>
@@ -14,6 +16,28 @@
 #include "core/common/errors.hpp"
 
 namespace dem::apps {
+
+/** @brief The shortest decimal form that reads back as `x` exactly. */
+inline std::string shortest(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+/** @brief `po::value(v)` with `*v` as its default, a floating-point default
+ *  shown in its shortest exact form (`0.3`, not `0.29999999999999999`, as
+ *  Boost's own rendering gives). */
+template <class T>
+boost::program_options::typed_value<T>* with_default(T* v) {
+  if constexpr (std::is_floating_point_v<T>) return boost::program_options::value(v)->default_value(*v, shortest(*v));
+  else return boost::program_options::value(v)->default_value(*v);
+}
+/** @brief A typed option defaulting to `x` (a floating `x` shown shortest). */
+template <class T>
+boost::program_options::typed_value<T>* with_default(const T& x) {
+  if constexpr (std::is_floating_point_v<T>) return boost::program_options::value<T>()->default_value(x, shortest(x));
+  else return boost::program_options::value<T>()->default_value(x);
+}
 
 /** @brief Boost's command-line style without prefix guessing: `--seed`
  *  must not silently mean `--seeds`, nor `--e` `--e-base`. */

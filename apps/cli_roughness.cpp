@@ -38,20 +38,20 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   add("box-x", po::value(&box_x), "periodic length L along x (stream-wise), m (else the file's box)");
   if constexpr (Dim == 3)
     add("box-z", po::value(&box_z), "periodic width W along z (span-wise), m (else the file's box)");
-  add("convention", po::value(&convention)->default_value(convention),
+  add("convention", with_default(&convention),
       "geometric|printed: reading of the 3D most stable void (docs/definitions.md)");
   if constexpr (Dim == 2) {
-    add("critical", po::value(&critical)->default_value(critical),
+    add("critical", with_default(&critical),
         "critical void length: standard (Eq. 6) | arcs (Eq. 14) | staggered (Eq. 15)");
-    add("delta", po::value(&delta)->default_value(delta),
+    add("delta", with_default(&delta),
         "height (arcs) or thickness (staggered) of the base over d");
   }
-  add("substrate", po::value(&substrate)->default_value(substrate),
+  add("substrate", with_default(&substrate),
       "flat: the flat plane under the base (layer 1) | repeat: the lowest layer continues below");
-  add("layer-tolerance", po::value(&tolerance)->default_value(tolerance),
+  add("layer-tolerance", with_default(&tolerance),
       "layer rule: centroids within this many d above a layer's lowest join it");
   if constexpr (Dim == 3)
-    add("triangulation", po::value(&triangulation)->default_value(triangulation),
+    add("triangulation", with_default(&triangulation),
         "images (plain Delaunay + periodic images) | periodic (CGAL periodic, square domains)");
   add("mean-diameter", "accept a polydisperse base, using the mean diameter as d");
   add("thresholds", po::value(&thresholds_file),

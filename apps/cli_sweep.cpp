@@ -210,7 +210,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   add("set", po::value(&set), "the Table I set (data/presets: its parameter list, '#@' lines)");
   add("vary", po::value(&vary)->composing(),
       "NAME=V1,V2,...: vary a chute option (replaces the set's axis of that name; repeatable)");
-  add("seeds", po::value(&seeds_text)->default_value(seeds_text), "seeds of every case (insertion and base)");
+  add("seeds", with_default(&seeds_text), "seeds of every case (insertion and base)");
   add("jobs", po::value(&jobs), "cases at once (default: the number of cores)");
   add("out", po::value(&out_dir), "sweep directory: cases/NAME/, results.csv, figures");
   add("only", po::value<std::vector<std::string>>()->composing(),

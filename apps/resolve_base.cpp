@@ -7,6 +7,7 @@
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
 #include "apps/base_file_options.hpp"
+#include "apps/cli_parse.hpp"
 #include "core/io/base_file.hpp"
 #include "core/roughness/roughness.hpp"
 #include "core/roughness/slip_class.hpp"
@@ -19,19 +20,19 @@ template <int Dim>
 void add_generator_options(po::options_description& opts) {
   const BaseRequest r;
   auto add = opts.add_options();
-  add("hb", po::value<double>()->default_value(r.hb), "poured: base thickness H_b/d, wall at y = -H_b");
+  add("hb", with_default<double>(r.hb), "poured: base thickness H_b/d, wall at y = -H_b");
   if constexpr (Dim == 3) {
-    add("eta", po::value<double>()->default_value(r.eta),
+    add("eta", with_default<double>(r.eta),
         "layer: packing density eta; two-layer: eta_s of the upper layer");
     add("orientation", po::value<std::string>()->default_value("streamwise"),
         "hex, optimal: streamwise (Fig. 2g) | spanwise (Fig. 2h)");
     add("mc-sweeps", po::value<long>()->default_value(r.mc_sweeps),
         "layer: hard-disc Monte Carlo sweeps that randomise the layer");
   }
-  add("eps", po::value<double>()->default_value(r.eps),
+  add("eps", with_default<double>(r.eps),
       Dim == 3 ? "hex: spacing eps (L_ij = (1 + eps) d)" : "line, arcs: spacing eps (L_ij = (1 + eps) d)");
   if constexpr (Dim == 2)
-    add("delta", po::value<double>()->default_value(r.delta),
+    add("delta", with_default<double>(r.delta),
         "staggered: thickness delta*d (1..1.866); arcs: height delta*d (0..1]");
   add("layers", po::value<int>()->default_value(r.layers),
       Dim == 3 ? "hex, optimal: 1 on the flat plane, 2 resting on a dense layer"

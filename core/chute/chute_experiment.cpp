@@ -124,7 +124,12 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
   }
   const std::size_t n = static_cast<std::size_t>(std::llround(n_real));
   result_.n_flow = n;
-  for (const auto& w : sim_.time_step_warnings()) result_.warnings.push_back(w);
+  // The engine's words, and the options that act on them.
+  for (const auto& w : sim_.time_step_warnings())
+    result_.warnings.push_back(w + "; --dt sets the step, --retry-dt N reruns at dt/2 after a blow-up" +
+                               (config_.law == ContactLaw::hertz_mindlin && config_.dt == 1e-5
+                                    ? " (1e-5 s is the paper's step, which its results used)"
+                                    : ""));
   if (!insert) return;
   std::mt19937_64 rng(c.seed);
   InsertionSpec spec;

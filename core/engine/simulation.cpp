@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <iomanip>
 #include <sstream>
 
 #include "core/common/errors.hpp"
@@ -264,21 +265,21 @@ std::vector<std::string> Simulation<Dim>::time_step_warnings() const {
   const LawCoefficients<double> c = make_coefficients(table_.law(), m, m, table_.pair(p_.species[k], p_.species[k]));
   const double mass = particle_mass(2.0 * r, m.density);
   const double step = stable_step(table_.law(), c, mass / 2.0, r / 2.0);
-  std::ostringstream msg;
   // The Rayleigh time is the elastic solid's: it bounds the Hertz law only.
-  if (table_.law() == ContactLaw::hertz_mindlin && config_.dt > 0.2 * rayleigh) {
-    msg << "time step " << config_.dt << " s is " << 100.0 * config_.dt / rayleigh
-        << " % of the Rayleigh time of the smallest particle (d = " << 2.0 * r
-        << " m); 20 % or less is safe";
-    out.push_back(msg.str());
-    msg.str("");
-  }
-  if (config_.dt > step) {
-    msg << "time step " << config_.dt << " s is " << 10.0 * config_.dt / step << " % of the " << law
-        << " law's collision time" << (table_.law() == ContactLaw::hertz_mindlin ? " at 1 m/s" : "")
-        << " of the smallest particle; 10 % or less is safe";
-    out.push_back(msg.str());
-  }
+  const bool hertz = table_.law() == ContactLaw::hertz_mindlin;
+  const bool over_rayleigh = hertz && config_.dt > 0.2 * rayleigh;
+  const bool over_collision = config_.dt > step;
+  if (!over_rayleigh && !over_collision) return out;
+  // One message: both measures, and the step that satisfies them.
+  const double safe = hertz ? std::min(0.2 * rayleigh, step) : step;
+  std::ostringstream msg;
+  msg << std::setprecision(3) << "time step " << config_.dt << " s is ";
+  if (hertz) msg << 100.0 * config_.dt / rayleigh << " % of the Rayleigh time and ";
+  msg << 10.0 * config_.dt / step << " % of the " << (hertz ? "Hertz" : law) << " collision time"
+      << (hertz ? " at 1 m/s" : "") << " of the smallest particle (d = " << 2.0 * r << " m), where "
+      << (hertz ? "20 % and 10 % are" : "10 % is") << " safe: a step of " << safe
+      << " s or less is (a larger one trades the accuracy of each collision for speed; a blow-up stops the run)";
+  out.push_back(msg.str());
   return out;
 }
 

@@ -124,9 +124,10 @@ class Simulation {
     return out;
   }
 
-  /** @brief Warnings when dt exceeds the law's stable step (a tenth of its
-   *  collision time; Hertz's at 1 m/s) or, for Hertz, a fifth of the
-   *  Rayleigh time of the smallest particle. */
+  /** @brief A warning (at most one) when dt exceeds the law's stable step
+   *  (a tenth of its collision time; Hertz's at 1 m/s) or, for Hertz, a
+   *  fifth of the Rayleigh time of the smallest particle: both measures,
+   *  and the largest step that satisfies them. */
   std::vector<std::string> time_step_warnings() const;
 
  private:

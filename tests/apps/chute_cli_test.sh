@@ -403,5 +403,19 @@ if echo "$cfg" | grep -qx "rolling-friction = 0.2" && echo "$cfg" | grep -qx "ro
    echo "$cfg" | grep -qx "law = hertz"; then pass "--print-config carries the law and both rolling frictions"
 else fail "--print-config with rolling friction" "$cfg"; fi
 
+# The last message names the outputs written, not those turned off.
+BARE=(--settle-time 0.1 --settle-tolerance 1e-3 --time 0.15 --steady-window 2 --measure-window 1
+      --sample-interval 0.5 --checkpoint-interval 0.05 --quiet)
+"$DEM2D" chute "${BARE[@]}" --snapshot-interval 0 --no-plots --out "$WORK/bare" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && grep -q "outputs in .*summary.json" "$WORK/out" && ! grep -q "chute.pvd\|svg" "$WORK/out"; then
+  pass "--snapshot-interval 0 --no-plots: the last message names neither chute.pvd nor plots"
+else fail "last message without snapshots and plots" "rc $rc; $(tail -n 1 "$WORK/out")"; fi
+# The time step: one warning, saying what to do.
+n_dt=$(grep -c "time step" "$WORK/err")
+if [ "$n_dt" -eq 1 ] && grep -q -- "--dt" "$WORK/err" && grep -q -- "--retry-dt" "$WORK/err"; then
+  pass "the paper's dt: one warning naming --dt and --retry-dt"
+else fail "time-step warning" "$n_dt warnings: $(grep "time step" "$WORK/err")"; fi
+
 echo "chute CLI: $n_pass passed, $n_fail failed"
 [ $n_fail -eq 0 ]

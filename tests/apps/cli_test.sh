@@ -537,6 +537,17 @@ expect_ok_stdout "dem2d base --help" "--delta" "$DEM2D" base --help
 # --- Summary -------------------------------------------------------------------
 
 echo
+# Defaults in --help as written, not as Boost renders doubles (0.3, not 0.29999999999999999).
+long_defaults=""
+for exe in "$DEM2D" "$DEM3D"; do
+  for cmd in roughness bounds base chute sweep analyze; do
+    l=$("$exe" "$cmd" --help 2>/dev/null | grep -E "\(=[-0-9.e+]*[0-9]\.[0-9]{8,}" | head -n 1)
+    [ -n "$l" ] && long_defaults+=" $(basename "$exe") $cmd:$l"
+  done
+done
+if [ -z "$long_defaults" ]; then pass "--help shows defaults in their shortest form"
+else fail "--help defaults" "$long_defaults"; fi
+
 echo "cli_test: $n_pass passed, $n_fail failed"
 if [ "$n_fail" -ne 0 ]; then
   for name in "${failed[@]}"; do echo "  failed: $name"; done

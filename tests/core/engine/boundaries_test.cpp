@@ -370,8 +370,18 @@ TYPED_TEST(Boundaries, DefaultTimeStepIsMarginalForPaperParticles) {
   Simulation<Dim> sim(SimulationBox<Dim>{}, testing::one_species(0.5, 0.5), SimulationConfig{});
   sim.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), 0.0025, 0);
   const auto warnings = sim.time_step_warnings();
-  ASSERT_FALSE(warnings.empty());
+  ASSERT_EQ(warnings.size(), 1u);  // one message for both measures
   EXPECT_NE(warnings.front().find("Rayleigh"), std::string::npos);
+  EXPECT_NE(warnings.front().find("collision time"), std::string::npos);
+  // It names the step that is safe, and that step is.
+  const std::string& w = warnings.front();
+  const std::size_t at = w.find("a step of ");
+  ASSERT_NE(at, std::string::npos) << w;
+  const double safe = std::stod(w.substr(at + 10));
+  EXPECT_GT(safe, 0.0);
+  Simulation<Dim> at_safe(SimulationBox<Dim>{}, testing::one_species(0.5, 0.5), testing::config_with_dt(0.999 * safe));
+  at_safe.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), 0.0025, 0);
+  EXPECT_TRUE(at_safe.time_step_warnings().empty()) << w;
   Simulation<Dim> fine(SimulationBox<Dim>{}, testing::one_species(0.5, 0.5),
                        testing::config_with_dt(1e-7));
   fine.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), 0.005, 0);

@@ -119,8 +119,9 @@ TYPED_TEST(LinearLaw, TimeStepWarningNamesTheLinearLawsCollisionTime) {
   coarse.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), dp, 0);
   const auto w = coarse.time_step_warnings();
   ASSERT_EQ(w.size(), 1u);
-  EXPECT_NE(w[0].find("linear law's collision time"), std::string::npos) << w[0];
-  EXPECT_NE(w[0].find("20 %"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("linear collision time"), std::string::npos) << w[0];
+  EXPECT_EQ(w[0].find("Rayleigh"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("is 20 % of"), std::string::npos) << w[0];
 }
 
 TEST(LinearLaw2D3D, TableRefusesAMissingStiffness) {
