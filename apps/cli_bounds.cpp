@@ -22,9 +22,10 @@ int bounds_command(const std::string& program, const std::vector<std::string>& a
       "phi-min", with_default(&phi_min), "smallest size ratio Phi = d_p/d")(
       "phi-max", with_default(&phi_max), "largest Phi")(
       "phi-step", with_default(&phi_step), "step of Phi")(
-      "convention", with_default(&convention),
-      "geometric|printed (3D most stable void, see docs/definitions.md)")(
       "json", "one JSON object instead of a table");
+  if constexpr (Dim == 3)
+    opts.add_options()("convention", with_default(&convention),
+                       "geometric|printed (3D most stable void, see docs/definitions.md)");
   po::variables_map vm;
   if (!parse_options(opts, args, vm)) return 0;
   if (!(phi_min > 0.0)) throw InputError("--phi-min must be positive");

@@ -38,11 +38,13 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   add("box-x", po::value(&box_x), "periodic length L along x (stream-wise), m (else the file's box)");
   if constexpr (Dim == 3)
     add("box-z", po::value(&box_z), "periodic width W along z (span-wise), m (else the file's box)");
-  add("convention", with_default(&convention),
-      "geometric|printed: reading of the 3D most stable void (docs/definitions.md)");
+  if constexpr (Dim == 3)
+    add("convention", with_default(&convention),
+        "geometric|printed: reading of the 3D most stable void (docs/definitions.md)");
   if constexpr (Dim == 2) {
-    add("critical", with_default(&critical),
-        "critical void length: standard (Eq. 6) | arcs (Eq. 14) | staggered (Eq. 15)");
+    add("critical", po::value(&critical),
+        "critical void length: standard (Eq. 6) | arcs (Eq. 14) | staggered (Eq. 15); default: the base "
+        "file's '# critical' line, else standard");
     add("delta", with_default(&delta),
         "height (arcs) or thickness (staggered) of the base over d");
   }
@@ -122,10 +124,10 @@ int roughness_command(const std::string& program, const std::vector<std::string>
     throw InputError("give the flow particles' size: --phi (d_p/d) or --dp (m)");
   }  // the built-in example is evaluated at Phi = 1, the ratio it is optimal for
   options.convention = parse_convention(convention);
-  if (!vm["critical"].defaulted() || !base.critical) {
+  if (vm.count("critical") || !base.critical) {
     options.critical.kind = parse_critical_kind(critical);
     options.critical.delta = delta;
-  } else if (!vm["delta"].defaulted()) {
+  } else if (vm.count("delta") && !vm["delta"].defaulted()) {
     throw InputError("--delta without --critical: the base file gives its own critical model (" +
                      to_string(base.critical->kind) + ", delta = " + std::to_string(base.critical->delta) + ")");
   }

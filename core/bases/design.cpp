@@ -13,8 +13,9 @@ namespace dem {
 template <int Dim>
 Design<Dim> design_base(const BaseRequest& request, std::optional<double> target,
                         const SlipThresholds& thresholds) {
-  if (target && !(*target > 0.0 && std::isfinite(*target)))
-    throw InputError("--target-ra must be positive, got " + std::to_string(*target));
+  if (target && !(*target > 0.0 && *target <= 1.0))
+    throw InputError("--target-ra must lie in (0, 1] (R_a is at most 1 by its definition, Eq. 1), got " +
+                     std::to_string(*target));
   BaseRequest r = request;
   r.type = Dim == 3 ? BaseType::hex : BaseType::line;
   r.validate<Dim>();

@@ -395,7 +395,9 @@ assert abs(j[\"Ra\"] - 0.7) <= 0.02, j[\"Ra\"]"
 run "$DEM3D" base --type flat --out "$WORK/flat.csv"
 run "$DEM3D" roughness --input "$WORK/flat.csv" --phi 1 --json
 json_check "a flat base file has R_a = 0" "assert j[\"Ra\"] == 0 and j[\"class\"] == \"slip\", j[\"Ra\"]"
-expect_warning "--target-ra beyond the bounds warns" "not reachable" "$DEM2D" base --target-ra 1.5
+expect_input_error "--target-ra above 1 refused (R_a <= 1 by definition)" "(0, 1]" "$DEM2D" base --target-ra 1.5
+expect_input_error "dem2d roughness: --convention is 3D only" "--convention" "$DEM2D" roughness --convention printed
+expect_input_error "dem2d bounds: --convention is 3D only" "--convention" "$DEM2D" bounds --convention printed
 
 for bad in "layer|--eta|--type layer --eta -0.1" "layer|close packing|--type layer --eta 0.7" \
            "poured|--hb|--type poured --hb 0.5" "box|smaller|--type hex --box-x 0.001" \

@@ -47,10 +47,18 @@ TYPED_TEST(BaseDesign, OptimalIsTheLargestAndOutOfReachIsSaid) {
   EXPECT_TRUE(optimal.reached);
   EXPECT_EQ(optimal.base.request.layers, 2);
   EXPECT_DOUBLE_EQ(optimal.report.ra, optimal.largest);
-  const Design<Dim> beyond = design_base<Dim>(r, optimal.largest + 0.2, thresholds);
+  // At Phi = 1 the optimal base reaches R_a = 1, the most there is; at
+  // Phi = 3 it does not, and a target between is out of reach.
+  EXPECT_DOUBLE_EQ(optimal.largest, 1.0);
+  BaseRequest coarse;
+  coarse.phi = 3.0;
+  const double largest = design_base<Dim>(coarse, std::nullopt, thresholds).largest;
+  ASSERT_LT(largest, 0.95);
+  const Design<Dim> beyond = design_base<Dim>(coarse, 0.5 * (largest + 1.0), thresholds);
   EXPECT_FALSE(beyond.reached);
   EXPECT_NE(beyond.message.find("not reachable"), std::string::npos);
   EXPECT_THROW(design_base<Dim>(r, -0.1, thresholds), InputError);
+  EXPECT_THROW(design_base<Dim>(r, 1.2, thresholds), InputError);  // R_a <= 1 by definition
 }
 
 }  // namespace
