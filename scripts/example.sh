@@ -4,7 +4,7 @@
 # discs at spacing eps = 0.4, Set 11) and prints its R_a and predicted class,
 # runs a small chute flow over it (20 d_p of flow, 30 d_p long, 25 deg) to a
 # steady state, and prints the measured slip ratio v_xb/v_xs and where the
-# plots and ParaView files are. About half a minute here. Extra arguments go
+# plots and ParaView files are. 10-30 s here (README). Extra arguments go
 # to `dem2d chute` (e.g. `--theta 22`, `--seed 2`).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
