@@ -528,16 +528,16 @@ double ChuteExperiment<Dim>::sampled_every() const {
 }
 
 template <int Dim>
-double ChuteExperiment<Dim>::progress() const {
+double ChuteExperiment<Dim>::time_left() const {
   const ChuteConfig& c = config_;
-  const double tu = c.time_unit();
+  const double window = c.measure_window * c.time_unit();
   const double t = sim_.time();
   switch (phase_) {
-    case ChutePhase::settle: return 0.1 * std::min(1.0, t / c.settle_max_time);
-    case ChutePhase::flow: return 0.1 + 0.8 * std::min(1.0, (t - result_.tilt_time) / c.max_time);
-    case ChutePhase::measure:
-      return 0.9 + 0.1 * std::min(1.0, (t - result_.measure_start) / (c.measure_window * tu));
-    case ChutePhase::done: return 1.0;
+    case ChutePhase::settle:
+      return std::max(0.0, c.settle_max_time - t) + c.max_time + window;
+    case ChutePhase::flow: return std::max(0.0, result_.tilt_time + c.max_time - t) + window;
+    case ChutePhase::measure: return std::max(0.0, result_.measure_start + window - t);
+    case ChutePhase::done: return 0.0;
   }
   return 0.0;
 }

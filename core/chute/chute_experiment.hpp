@@ -152,8 +152,11 @@ class ChuteExperiment {
    *  mean spacing of the snapshots of a replay. */
   double sampled_every() const;
   bool replayed() const { return replay_; }
-  /** @brief Rough fraction of the work done, for an ETA (0..1). */
-  double progress() const;
+  /** @brief Simulated time left at most, s, for an ETA: the rest of the
+   *  phase's longest duration (settling --settle-time, the search for a
+   *  steady state --time after the tilt) and the measurement window after
+   *  it; the measuring phase's own end once steady. */
+  double time_left() const;
   /** @brief Latest steady-state verdict. */
   const SteadyVerdict& verdict() const { return verdict_; }
   /** @brief Adds wall-clock seconds to the run's total (the driver times). */

@@ -289,10 +289,10 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
   if (e.snapshots().empty() && e.config().snapshot_interval > 0.0) snapshot();
   auto t_last = clock::now(), t_report = t_last;
   const double wall_at_start = e.result().wall_seconds;
-  const double progress_at_start = e.progress();
+  const double time_at_start = e.simulation().time();
   auto line = [&](bool final) {
     if (!o.progress) return;
-    const double done = e.progress();
+    const double simulated = e.simulation().time() - time_at_start;
     const double spent = e.result().wall_seconds - wall_at_start;
     std::ostringstream s;
     s << std::fixed << std::setprecision(3) << "t = " << e.simulation().time() << " s, "
@@ -300,9 +300,9 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
     if (e.phase() == ChutePhase::flow)
       s << " (dE/E = " << std::setprecision(3) << e.verdict().energy_change
         << ", dQ/Q = " << e.verdict().flow_change << ")";
-    if (!final && done > progress_at_start && spent > 0.0)
-      s << ", ETA <= " << std::setprecision(0)
-        << spent * (1.0 - done) / (done - progress_at_start) << " s";
+    // At the speed so far (wall seconds per simulated second).
+    if (!final && simulated > 0.0 && spent > 0.0)
+      s << ", ETA <= " << std::setprecision(0) << spent / simulated * e.time_left() << " s";
     o.progress(s.str());
   };
   while (!e.done()) {

@@ -79,6 +79,29 @@ TYPED_TEST(ChuteExperimentTest, RestartContinuesBitwise) {
   EXPECT_EQ(a.timeseries().back().kinetic, b.timeseries().back().kinetic);
 }
 
+TYPED_TEST(ChuteExperimentTest, TimeLeftBoundsTheRestOfTheRun) {
+  constexpr int Dim = TypeParam::value;
+  const ChuteConfig c = tiny_config();
+  ChuteExperiment<Dim> e(c, flat_base<Dim>(c.dp, 8, 5));
+  const double window = c.measure_window * c.time_unit();
+  EXPECT_NEAR(e.time_left(), c.settle_max_time + c.max_time + window, 1e-12);
+  // At every step the bound holds the time the run still takes, and it
+  // falls as the run goes (within a step: a phase may end early).
+  std::vector<std::pair<double, double>> seen;  // (time, bound)
+  while (!e.done()) {
+    e.advance();
+    seen.emplace_back(e.simulation().time(), e.time_left());
+  }
+  const double end = e.simulation().time();
+  EXPECT_EQ(e.time_left(), 0.0);
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    EXPECT_GE(seen[k].second, end - seen[k].first - 1e-9) << "at t = " << seen[k].first;
+    if (k > 0) {
+      EXPECT_LE(seen[k].second, seen[k - 1].second + 1e-12) << "at t = " << seen[k].first;
+    }
+  }
+}
+
 TYPED_TEST(ChuteExperimentTest, FlatFrictionlessBaseGivesPlugFlow) {
   constexpr int Dim = TypeParam::value;
   ChuteConfig c = tiny_config();
