@@ -135,43 +135,66 @@ void print_config(std::ostream& out, const po::variables_map& vm, const ChuteCon
       << "\nprofile-spacing = " << c.profile_spacing << "\n";
 }
 
-}  // namespace
-
+/// Every option of `chute`, bound to the values it sets: described once,
+/// for chute_command and for the check of the options a sweep passes on.
 template <int Dim>
-int chute_command(const std::string& program, const std::vector<std::string>& args) {
+struct ChuteCli {
   ChuteConfig c;
   double phi = 0.0;
   int threads = 1;
   std::string out_dir, restart_dir, config_file;
-  po::options_description config_opts("configuration (command line or --config file)");
-  add_base_options<Dim>(config_opts);
-  add_config_options<Dim>(config_opts, c, phi);
-  po::options_description run_opts(program + " chute: a chute flow over a base to a steady state, "
-                                   "and its slip ratio v_xb/v_xs (docs/chute.md)");
-  auto add = run_opts.add_options();
-  add("help,h", "this help");
-  add("out", po::value(&out_dir), "output directory (required unless --print-config)");
-  add("config", po::value(&config_file), "read options from this file (key = value lines)");
-  add("print-config", "print the full effective configuration and exit");
-  add("restart", po::value(&restart_dir), "continue the run whose checkpoint is in DIR (writes there unless --out)");
-  add("threads", with_default(&threads), "OpenMP threads (restart bitwise at the same count)");
-  add("set", po::value<int>(), "preset of the paper's Table I set N (data/presets/); options given win");
-  add("quiet", "no progress line");
-  add("no-plots", "do not run gnuplot");
-  add("max-particles", with_default<double>(2e7),
-      "refuse a run of more particles than this (about 600 B each; raise it for a large machine)");
-  add("max-steps", with_default<double>(1e10), "refuse a run of more time steps than this");
-  add("engine", po::value<std::string>()->default_value("dem"),
-      "dem: this engine | lammps: settle here, run the flow after the tilt on LAMMPS, analyse its dumps");
-  add("ranks", po::value<int>()->default_value(1), "--engine lammps: MPI ranks");
-  add("lammps-command", po::value<std::string>(),
-      "--engine lammps: the command, {N} the ranks (default: lmp, or mpirun -np {N} lmp; e.g. \"srun lmp\")");
-  add("lammps-damping", po::value<std::string>()->default_value("tsuji"),
-      "--engine lammps: tsuji (any LAMMPS; e mapped so that the damping is this engine's) | coeff_restitution "
-      "(LAMMPS from 2024 on)");
-  add("dump-interval", po::value<double>(), "--engine lammps: s between LAMMPS dumps (default 0.05 in 3D, 0.02 in 2D)");
-  add("dry-run", "--engine lammps: only write the LAMMPS data file and deck (DIR/lammps/)");
-  run_opts.add(config_opts);
+  po::options_description config_opts{"configuration (command line or --config file)"};
+  po::options_description run_opts;
+
+  explicit ChuteCli(const std::string& program)
+      : run_opts(program + " chute: a chute flow over a base to a steady state, "
+                           "and its slip ratio v_xb/v_xs (docs/chute.md)") {
+    add_base_options<Dim>(config_opts);
+    add_config_options<Dim>(config_opts, c, phi);
+    auto add = run_opts.add_options();
+    add("help,h", "this help");
+    add("out", po::value(&out_dir), "output directory (required unless --print-config)");
+    add("config", po::value(&config_file), "read options from this file (key = value lines)");
+    add("print-config", "print the full effective configuration and exit");
+    add("restart", po::value(&restart_dir), "continue the run whose checkpoint is in DIR (writes there unless --out)");
+    add("threads", with_default(&threads), "OpenMP threads (restart bitwise at the same count)");
+    add("set", po::value<int>(), "preset of the paper's Table I set N (data/presets/); options given win");
+    add("quiet", "no progress line");
+    add("no-plots", "do not run gnuplot");
+    add("max-particles", with_default<double>(2e7),
+        "refuse a run of more particles than this (about 600 B each; raise it for a large machine)");
+    add("max-steps", with_default<double>(1e10), "refuse a run of more time steps than this");
+    add("engine", po::value<std::string>()->default_value("dem"),
+        "dem: this engine | lammps: settle here, run the flow after the tilt on LAMMPS, analyse its dumps");
+    add("ranks", po::value<int>()->default_value(1), "--engine lammps: MPI ranks");
+    add("lammps-command", po::value<std::string>(),
+        "--engine lammps: the command, {N} the ranks (default: lmp, or mpirun -np {N} lmp; e.g. \"srun lmp\")");
+    add("lammps-damping", po::value<std::string>()->default_value("tsuji"),
+        "--engine lammps: tsuji (any LAMMPS; e mapped so that the damping is this engine's) | coeff_restitution "
+        "(LAMMPS from 2024 on)");
+    add("dump-interval", po::value<double>(), "--engine lammps: s between LAMMPS dumps (default 0.05 in 3D, 0.02 in 2D)");
+    add("dry-run", "--engine lammps: only write the LAMMPS data file and deck (DIR/lammps/)");
+    run_opts.add(config_opts);
+  }
+};
+
+}  // namespace
+
+template <int Dim>
+void check_chute_options(const std::string& program, const std::vector<std::string>& args) {
+  ChuteCli<Dim> o(program);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(o.run_opts).style(exact_options_style).run(), vm);
+}
+
+template <int Dim>
+int chute_command(const std::string& program, const std::vector<std::string>& args) {
+  ChuteCli<Dim> cli(program);
+  ChuteConfig& c = cli.c;
+  double& phi = cli.phi;
+  int& threads = cli.threads;
+  std::string &out_dir = cli.out_dir, &restart_dir = cli.restart_dir;
+  po::options_description &config_opts = cli.config_opts, &run_opts = cli.run_opts;
 
   po::variables_map vm;
   const po::parsed_options parsed = po::command_line_parser(args).options(run_opts).style(exact_options_style).run();
@@ -345,6 +368,8 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   return 0;
 }
 
+template void check_chute_options<2>(const std::string&, const std::vector<std::string>&);
+template void check_chute_options<3>(const std::string&, const std::vector<std::string>&);
 template int chute_command<2>(const std::string&, const std::vector<std::string>&);
 template int chute_command<3>(const std::string&, const std::vector<std::string>&);
 

@@ -241,6 +241,17 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
       if (a == own || a.rfind(std::string(own) + "=", 0) == 0)
         throw InputError(std::string(own) + " is set by the sweep for each case; remove it");
   if (!vm.count("set")) throw InputError("--set N is required (the Table I set to sweep)");
+  // What goes on to every case must be chute's: checked before anything
+  // is written (a typo would fail every case, and the folder would then
+  // hold a sweep of other options).
+  try {
+    check_chute_options<Dim>(program, passthrough);
+  } catch (const po::error& e) {
+    bool risky = false;
+    for (const auto& a : passthrough) risky = risky || a.find('%') != std::string::npos;
+    throw InputError("an option passed on to chute: " + option_error_text(e, risky) + " (see '" + program +
+                     " chute --help' and '" + program + " sweep --help')");
+  }
   const std::string preset = preset_path(Dim, set);
   std::vector<SweepAxis> axes;
   for (const auto& v : vary) axes.push_back(parse_sweep_axis(v));

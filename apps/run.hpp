@@ -37,6 +37,14 @@ extern template int base_command<2>(const std::string&, const std::vector<std::s
 extern template int base_command<3>(const std::string&, const std::vector<std::string>&);
 extern template int sweep_command<2>(const std::string&, const std::vector<std::string>&);
 extern template int sweep_command<3>(const std::string&, const std::vector<std::string>&);
+/** @brief Parses `args` as `chute` would (options and their values only,
+ *  nothing read or run). @throws boost::program_options::error naming the
+ *  first option chute does not know or a bad value. For `sweep`, before it
+ *  starts its cases. */
+template <int Dim>
+void check_chute_options(const std::string& program, const std::vector<std::string>& args);
+extern template void check_chute_options<2>(const std::string&, const std::vector<std::string>&);
+extern template void check_chute_options<3>(const std::string&, const std::vector<std::string>&);
 extern template int chute_command<2>(const std::string&, const std::vector<std::string>&);
 extern template int chute_command<3>(const std::string&, const std::vector<std::string>&);
 extern template int analyze_command<2>(const std::string&, const std::vector<std::string>&);

@@ -403,6 +403,18 @@ if echo "$cfg" | grep -qx "rolling-friction = 0.2" && echo "$cfg" | grep -qx "ro
    echo "$cfg" | grep -qx "law = hertz"; then pass "--print-config carries the law and both rolling frictions"
 else fail "--print-config with rolling friction" "$cfg"; fi
 
+# sweep checks what it passes on to chute before writing anything.
+"$DEM2D" sweep --set 11 --thetta 22 --out "$WORK/sweep_typo" >/dev/null 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q -- "--thetta" "$WORK/err" && [ ! -e "$WORK/sweep_typo" ]; then
+  pass "sweep: an unknown option for chute refused, the folder not created"
+else fail "sweep --thetta" "rc $rc"; fi
+"$DEM2D" sweep --set 11 --theta abc --emit commands --out "$WORK/sweep_bad_value" >/dev/null 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q -- "theta" "$WORK/err" && [ ! -e "$WORK/sweep_bad_value" ]; then
+  pass "sweep --emit: a bad value for chute refused before writing"
+else fail "sweep --theta abc" "rc $rc"; fi
+
 # The last message names the outputs written, not those turned off.
 BARE=(--settle-time 0.1 --settle-tolerance 1e-3 --time 0.15 --steady-window 2 --measure-window 1
       --sample-interval 0.5 --checkpoint-interval 0.05 --quiet)
