@@ -113,7 +113,9 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
     if (!design.reached) std::cerr << program << " base: warning: " << design.message << "\n";
   } else {
     r.type = parse_base_type<Dim>(type);
+    r.progress = terminal_progress(program + " base", false);
     g = generate_base<Dim>(r);
+    done_line(r.progress);
   }
   const bool out_vtk_too = out_format == ParticleFormat::vtk;
   report = measure_base(g, thresholds, vm.count("vtk") > 0 || out_vtk_too);

@@ -3,7 +3,12 @@
  * @brief Shared parsing step of the subcommands (Boost.Program_options).
  */
 #include <boost/program_options.hpp>
+#include <chrono>
 #include <charconv>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <unistd.h>
 #include <type_traits>
 #include <typeinfo>
 
@@ -16,6 +21,24 @@
 #include "core/common/errors.hpp"
 
 namespace dem::apps {
+
+/** @brief Progress lines of a long step on standard error when it is a
+ *  terminal (and `quiet` is false), each replacing the last, at most five a
+ *  second; empty otherwise. `done_line()` ends the line. */
+inline std::function<void(const std::string&)> terminal_progress(const std::string& who, bool quiet) {
+  if (quiet || !isatty(fileno(stderr))) return {};
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+  return [who, last](const std::string& line) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::milliseconds(200)) return;
+    *last = now;
+    std::cerr << "\r\033[K" << who << ": " << line << std::flush;
+  };
+}
+/// Ends a line that terminal_progress() may have left open.
+inline void done_line(const std::function<void(const std::string&)>& progress) {
+  if (progress) std::cerr << "\r\033[K" << std::flush;
+}
 
 /** @brief The shortest decimal form that reads back as `x` exactly. */
 inline std::string shortest(double x) {

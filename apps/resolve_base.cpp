@@ -102,7 +102,10 @@ Base<Dim> resolve_base(const po::variables_map& vm, std::vector<std::string>& wa
           << (Dim == 3 ? " x --width" : "") << " d_p at d = d_p/Phi): check the values";
       throw InputError(msg.str());
     }
-    return generate_base<Dim>(r).base;
+    r.progress = terminal_progress("base", vm.count("quiet") > 0);
+    Base<Dim> out = generate_base<Dim>(r).base;
+    done_line(r.progress);
+    return out;
   }
   if (!vm.count("base")) return example_base<Dim>();
   BaseFile<Dim> file = read_base_file<Dim>(vm["base"].as<std::string>(), base_read_options(vm));

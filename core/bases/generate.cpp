@@ -231,7 +231,7 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
       g.method = "flat plane (Set 9): the wall at y = 0, no particle";
       break;
     case BaseType::poured: {
-      PouredBase<Dim> p = poured_base<Dim>(d, r.hb * d, box, r.seed);
+      PouredBase<Dim> p = poured_base<Dim>(d, r.hb * d, box, r.seed, r.progress);
       base = std::move(p.base);
       g.method = p.method;
       g.notes.insert(g.notes.end(), p.notes.begin(), p.notes.end());

@@ -4,6 +4,7 @@
  *  of each type, the box made commensurate where a lattice needs it, the top
  *  of the base at y = 0 and the flat plane under it.
  */
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,8 @@ struct BaseRequest {
   int layers = 1;
   unsigned seed = 1;   ///< random types
   long mc_sweeps = 2000;  ///< layer: hard-disc Monte Carlo sweeps
+  /// Lines of progress of a long generation (the pour); empty: none.
+  std::function<void(const std::string&)> progress;
 
   double base_diameter() const { return d > 0.0 ? d : 0.005 / phi; }
   double flow_diameter() const { return phi * base_diameter(); }

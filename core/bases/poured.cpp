@@ -1,5 +1,6 @@
 #include "core/bases/poured.hpp"
 
+#include <iomanip>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -12,7 +13,7 @@ namespace dem {
 
 template <int Dim>
 PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Lateral box,
-                            unsigned seed) {
+                            unsigned seed, const BaseProgress& progress) {
   constexpr int y = DimTraits<Dim>::vertical_axis;
   if (!(d > 0.0)) throw InputError("poured base: the diameter d must be positive");
   if (!(hb >= d * (1.0 - 1e-12)))
@@ -48,6 +49,14 @@ PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Latera
   settle_options.tolerance = 1e-5;
   settle_options.min_time = 0.05;
   settle_options.max_time = 2.0;
+  if (progress)
+    settle_options.on_check = [&](double t, double ratio) {
+      std::ostringstream line;
+      line << std::setprecision(3) << "pouring the base: " << placed << " particles, t = " << t << " s of at most "
+           << settle_options.max_time << " s, kinetic energy " << ratio << " m g d per particle (at rest below "
+           << settle_options.tolerance << ")";
+      progress(line.str());
+    };
   const SettleResult rest = settle(sim, settle_options);
 
   PouredBase<Dim> out;
@@ -90,7 +99,7 @@ PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Latera
   return out;
 }
 
-template PouredBase<2> poured_base<2>(double, double, DimTraits<2>::Lateral, unsigned);
-template PouredBase<3> poured_base<3>(double, double, DimTraits<3>::Lateral, unsigned);
+template PouredBase<2> poured_base<2>(double, double, DimTraits<2>::Lateral, unsigned, const BaseProgress&);
+template PouredBase<3> poured_base<3>(double, double, DimTraits<3>::Lateral, unsigned, const BaseProgress&);
 
 }  // namespace dem

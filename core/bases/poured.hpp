@@ -4,12 +4,17 @@
  *  with the DEM engine onto a wall at y = -H_b, the ones reaching above
  *  y = 0 removed, the rest fixed.
  */
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "core/bases/base.hpp"
 
 namespace dem {
+
+/** @brief Progress of a long generation (the pour: up to a minute), a line
+ *  of text each time; empty: none. */
+using BaseProgress = std::function<void(const std::string&)>;
 
 /** @brief A poured base and how the pour went. */
 template <int Dim>
@@ -38,9 +43,9 @@ struct PouredBase {
  *  SimulationError if the pour blows up. */
 template <int Dim>
 PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Lateral box,
-                            unsigned seed);
+                            unsigned seed, const BaseProgress& progress = {});
 
-extern template PouredBase<2> poured_base<2>(double, double, DimTraits<2>::Lateral, unsigned);
-extern template PouredBase<3> poured_base<3>(double, double, DimTraits<3>::Lateral, unsigned);
+extern template PouredBase<2> poured_base<2>(double, double, DimTraits<2>::Lateral, unsigned, const BaseProgress&);
+extern template PouredBase<3> poured_base<3>(double, double, DimTraits<3>::Lateral, unsigned, const BaseProgress&);
 
 }  // namespace dem

@@ -172,6 +172,7 @@ SettleResult settle(Simulation<Dim>& sim, const SettleOptions& options) {
     sim.run(options.check_interval);
     result.time = sim.time() - t0;
     result.energy_ratio = kinetic_energy_ratio(sim, options.g);
+    if (options.on_check) options.on_check(result.time, result.energy_ratio);
     if (result.time >= options.min_time && result.energy_ratio < options.tolerance) {
       result.at_rest = true;
       return result;

@@ -7,6 +7,7 @@
  * base, and meant for poured bases as well.
  */
 #include <cstddef>
+#include <functional>
 #include <random>
 
 #include "core/engine/simulation.hpp"
@@ -57,6 +58,8 @@ struct SettleOptions {
   double min_time = 0.0;   ///< never stop before this simulated time, s
   double max_time = 10.0;  ///< give up after this simulated time, s
   long check_interval = 100;  ///< steps between two checks
+  /// Called after every check with the state so far (a progress report); may be empty.
+  std::function<void(double time, double energy_ratio)> on_check;
   void validate() const;
 };
 

@@ -539,6 +539,17 @@ expect_ok_stdout "dem2d base --help" "--delta" "$DEM2D" base --help
 # --- Summary -------------------------------------------------------------------
 
 echo
+# A pour on a terminal says what it is doing (script gives the command a terminal).
+if command -v script >/dev/null 2>&1; then
+  script -qec "\"$DEM2D\" base --type poured --hb 1.0 --box-x 0.04 --out \"$WORK/poured_tty.csv\"" /dev/null > "$WORK/tty.out" 2>&1
+  if grep -q "pouring the base" "$WORK/tty.out" && [ -s "$WORK/poured_tty.csv" ]; then
+    pass "base --type poured on a terminal shows its progress"
+  else fail "base --type poured progress" "$(tail -c 300 "$WORK/tty.out")"; fi
+  "$DEM2D" base --type poured --hb 1.0 --box-x 0.04 --out "$WORK/poured_pipe.csv" 2>"$WORK/pipe.err" >/dev/null
+  if ! grep -q "pouring" "$WORK/pipe.err"; then pass "base --type poured off a terminal: no progress lines"
+  else fail "base --type poured progress in a pipe" "$(head -c 300 "$WORK/pipe.err")"; fi
+fi
+
 # Defaults in --help as written, not as Boost renders doubles (0.3, not 0.29999999999999999).
 long_defaults=""
 for exe in "$DEM2D" "$DEM3D"; do

@@ -104,6 +104,26 @@ TYPED_TEST(BaseGenerators, OptimalLayerHasTheCriticalDensityAndTwoLayersTheirThi
   EXPECT_NEAR(report.layers[2].eta, optimal_density<Dim>(1.0, Convention::geometric), 1e-9);
 }
 
+TYPED_TEST(BaseGenerators, PouredBaseReportsItsProgressAndIsTheSameWithout) {
+  constexpr int Dim = TypeParam::value;
+  BaseRequest r;
+  r.type = BaseType::poured;
+  r.box_x = 6 * d;
+  r.box_z = 4 * d;
+  r.hb = 1.0;
+  std::vector<std::string> lines;
+  r.progress = [&](const std::string& line) { lines.push_back(line); };
+  const auto with = make<Dim>(r);
+  ASSERT_GE(lines.size(), 2u);  // one line per settling check (every 100 steps)
+  EXPECT_NE(lines.front().find("pouring the base"), std::string::npos) << lines.front();
+  EXPECT_NE(lines.back().find("kinetic energy"), std::string::npos) << lines.back();
+  r.progress = {};
+  const auto without = make<Dim>(r);
+  ASSERT_EQ(with.base.n_particles(), without.base.n_particles());
+  for (std::size_t k = 0; k < with.base.n_particles(); ++k)
+    EXPECT_EQ(with.base.particles[k].centre, without.base.particles[k].centre);
+}
+
 TYPED_TEST(BaseGenerators, PouredBaseIsTrimmedBelowTheTopWithoutOverlaps) {
   constexpr int Dim = TypeParam::value;
   BaseRequest r;
