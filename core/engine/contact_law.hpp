@@ -86,6 +86,15 @@ struct LawCoefficients {
   static constexpr int size = 6;
 };
 
+/** @brief `c` with the coefficients every law shares, from the pair's
+ *  properties (for the laws' make()). */
+inline LawCoefficients<double> with_shared_coefficients(LawCoefficients<double> c, const PairProperties& p) {
+  c.mu = p.friction;
+  c.tangential_damping = p.tangential_damping;
+  c.rolling_friction = p.rolling_friction;
+  return c;
+}
+
 /** @brief The normal part of a law at one overlap. */
 template <class T>
 struct NormalForce {

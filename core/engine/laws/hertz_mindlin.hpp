@@ -40,10 +40,7 @@ struct HertzMindlin {
     c.k_n = 4.0 / 3.0 * e_star;
     c.k_t = 8.0 * effective_shear(a, b);
     c.damping = -2.0 * 0.9128709291752769 * damping_ratio_of(p.restitution) * std::sqrt(2.0 * e_star);
-    c.mu = p.friction;
-    c.tangential_damping = p.tangential_damping;
-    c.rolling_friction = p.rolling_friction;
-    return c;
+    return with_shared_coefficients(c, p);
   }
 
   template <class T>

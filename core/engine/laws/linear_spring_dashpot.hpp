@@ -30,10 +30,7 @@ struct LinearSpringDashpot {
     c.k_n = p.stiffness;
     c.k_t = p.tangential_stiffness_ratio * p.stiffness;
     c.damping = -2.0 * damping_ratio_of(p.restitution) * std::sqrt(p.stiffness);
-    c.mu = p.friction;
-    c.tangential_damping = p.tangential_damping;
-    c.rolling_friction = p.rolling_friction;
-    return c;
+    return with_shared_coefficients(c, p);
   }
 
   template <class T>

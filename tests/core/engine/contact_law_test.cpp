@@ -33,22 +33,7 @@ template <int Dim>
 std::pair<double, double> head_on(double e, double v) {
   const double dt = testing::fine_dt(v);
   Simulation<Dim> sim(SimulationBox<Dim>{}, testing::one_species(e, 0.5), testing::config_with_dt(dt));
-  const double gap = 0.02 * dp;
-  sim.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.5 * v, 0.0), dp, 0);
-  sim.add_particle(vec<Dim>(dp + gap, 0.0), vec<Dim>(-0.5 * v, 0.0), dp, 0);
-  long in_contact = 0;
-  bool touched = false;
-  for (long s = 0; s < 100000; ++s) {
-    sim.step();
-    const auto& p = sim.particles();
-    const bool contact = (p.x[1] - p.x[0]).norm() < dp;
-    in_contact += contact ? 1 : 0;
-    touched = touched || contact;
-    if (touched && !contact) break;
-  }
-  const auto& p = sim.particles();
-  const double restitution = (p.v[1][0] - p.v[0][0]) / v;
-  return {restitution, in_contact * dt};
+  return testing::head_on(sim, v, 0.02 * dp, 100000);
 }
 
 TYPED_TEST(ContactLaw, HeadOnRestitutionIsTheOneAskedFor) {

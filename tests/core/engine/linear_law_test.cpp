@@ -47,20 +47,7 @@ template <int Dim>
 std::pair<double, double> head_on(double e, double v) {
   const double dt = closed_form_time(e, test_mass() / 2.0) / 1000.0;
   Simulation<Dim> sim(SimulationBox<Dim>{}, linear_table(e, 0.5), testing::config_with_dt(dt));
-  sim.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.5 * v, 0.0), dp, 0);
-  sim.add_particle(vec<Dim>(dp * 1.0001, 0.0), vec<Dim>(-0.5 * v, 0.0), dp, 0);
-  long in_contact = 0;
-  bool touched = false;
-  for (long s = 0; s < 1000000; ++s) {
-    sim.step();
-    const auto& p = sim.particles();
-    const bool contact = (p.x[1] - p.x[0]).norm() < dp;
-    in_contact += contact ? 1 : 0;
-    touched = touched || contact;
-    if (touched && !contact) break;
-  }
-  const auto& p = sim.particles();
-  return {(p.v[1][0] - p.v[0][0]) / v, in_contact * dt};
+  return testing::head_on(sim, v, 1e-4 * dp, 1000000);
 }
 
 template <class D>
