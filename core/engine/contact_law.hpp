@@ -48,14 +48,9 @@ namespace dem {
 
 /** @brief `hertz` or `linear` (the `--law` names). */
 inline const char* contact_law_name(ContactLaw law) { return law == ContactLaw::linear ? "linear" : "hertz"; }
-/** @throws InputError naming the choices. */
-inline ContactLaw parse_contact_law(const std::string& s) {
-  if (s == "hertz") return ContactLaw::hertz_mindlin;
-  if (s == "linear") return ContactLaw::linear;
-  throw InputError("--law: unknown contact law '" + s + "' (hertz or linear)");
-}
 
-/// `--law` on streams (the options parser, config files).
+/// `--law` on streams (the options parser, config files): the names of
+/// contact_law_name(); another name fails the stream.
 inline std::ostream& operator<<(std::ostream& out, ContactLaw law) { return out << contact_law_name(law); }
 inline std::istream& operator>>(std::istream& in, ContactLaw& law) {
   std::string s;

@@ -75,19 +75,6 @@ template <class T, int N>
   for (int k = 1; k < N; ++k) s = s + a[k] * b[k];
   return s;
 }
-template <class T, int N>
-[[gnu::always_inline]] inline LaneVec<T, N> operator-(const LaneVec<T, N>& a, const LaneVec<T, N>& b) {
-  LaneVec<T, N> r;
-  for (int k = 0; k < N; ++k) r[k] = a[k] - b[k];
-  return r;
-}
-template <class T, int N>
-[[gnu::always_inline]] inline LaneVec<T, N> operator*(const T& s, const LaneVec<T, N>& a) {
-  LaneVec<T, N> r;
-  for (int k = 0; k < N; ++k) r[k] = s * a[k];
-  return r;
-}
-
 /// Angular quantities of dimension `Dim`: one component (about z) in 2D.
 template <class T, int Dim>
 using LaneOmega = LaneVec<T, Dim == 3 ? 3 : 1>;
