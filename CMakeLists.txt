@@ -40,9 +40,17 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOX
 find_package(ZLIB REQUIRED)
 
 set(DEM_WARNINGS -Wall -Wextra -Wpedantic)
-# Data files (slip thresholds, example bases) are looked up here unless the
-# environment variable DEM_DATA_DIR or a command-line option says otherwise.
+include(GNUInstallDirs)
+# Data files (slip thresholds, presets, example bases): installed under
+# <prefix>/share/base_roughness_dem, found there from the installed programs
+# (relative to their own location) and from the installed Python module; the
+# source tree's data/ serves the build tree (core/common/data_directory.hpp).
 set(DEM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(DEM_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/${PROJECT_NAME}")
+file(RELATIVE_PATH DEM_DATA_RELATIVE "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${DEM_INSTALL_DATADIR}")
+# Every library is position-independent: the shared library that is
+# installed and the Python module are made of the same objects.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # --- Libraries ----------------------------------------------------------------
 # dem_dim2 / dem_dim3 hold only what differs between the dimensions (explicit
@@ -64,6 +72,7 @@ endforeach()
 target_link_libraries(dem_dim3 PRIVATE CGAL::CGAL)
 
 add_library(dem_core STATIC
+  core/common/data_directory.cpp
   core/roughness/layers.cpp
   core/roughness/fold.cpp
   core/roughness/bounds.cpp
@@ -126,7 +135,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
 endif()
 target_link_libraries(dem_core PUBLIC Eigen3::Eigen dem_dim2 dem_dim3 OpenMP::OpenMP_CXX
                                PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ZLIB::ZLIB)
-target_compile_definitions(dem_core PRIVATE DEM_DATA_DIR="${DEM_DATA_DIR}")
+target_compile_definitions(dem_core PRIVATE DEM_SOURCE_DATA_DIR="${DEM_DATA_DIR}"
+                                            DEM_DATA_RELATIVE="${DEM_DATA_RELATIVE}")
 target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
 
 # --- Applications: one core, instantiated twice --------------------------------
@@ -141,6 +151,22 @@ foreach(dim 2 3)
   target_link_libraries(dem${dim}d PRIVATE dem_apps)
   target_compile_options(dem${dim}d PRIVATE ${DEM_WARNINGS})
 endforeach()
+
+# --- The Python module (python/; when pybind11 and numpy are there) -----------
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(pybind11_FOUND AND Python3_NumPy_FOUND)
+  set(DEM_PYTHON_DEFAULT ON)
+else()
+  set(DEM_PYTHON_DEFAULT OFF)
+endif()
+option(DEM_BUILD_PYTHON "Build the Python module base_roughness (pybind11, numpy)" ${DEM_PYTHON_DEFAULT})
+if(DEM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# --- Install: programs, library, headers, data, CMake package, pkg-config ----
+include(cmake/install.cmake)
 
 if(DEM_BUILD_TESTS)
   enable_testing()

@@ -46,12 +46,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   add("type", po::value(&type),
       Dim == 3 ? "poured|layer|two-layer|hex|optimal|flat (docs/table1-bases.md)"
                : "line|staggered|arcs|optimal|poured|flat (docs/table1-bases.md)");
-  add("phi", with_default(&r.phi), "size ratio Phi = d_p/d");
-  add("d", po::value(&r.d), "base particle diameter d, m (default d_p/Phi with the paper's d_p = 5 mm)");
-  add("box-x", po::value(&r.box_x), "box length L along x, m (default 30 d_p)");
-  if constexpr (Dim == 3) add("box-z", po::value(&r.box_z), "box width W along z, m (default 10 d_p)");
-  add_generator_options<Dim>(opts);
-  add("seed", with_default(&r.seed), "random types: seed");
+  add_request_options<Dim>(opts, r);
   add("target-ra", po::value(&target),
       "design mode: a wanted R_a, or 'optimal' (the roughest base at this Phi); replaces --type");
   add("threads", po::value(&threads), "OpenMP threads (poured; default OMP_NUM_THREADS)");

@@ -134,11 +134,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   options.substrate = parse_substrate(substrate);
   options.layer_tolerance = tolerance;
   options.keep_voids = vm.count("vtk") > 0;
-  if (triangulation == "images") options.triangulation = Triangulation::images;
-  else if (triangulation == "periodic") options.triangulation = Triangulation::periodic;
-  else
-    throw InputError("--triangulation: unknown method '" + triangulation +
-                     "' (expected 'images' or 'periodic')");
+  options.triangulation = parse_triangulation(triangulation);
 
   const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
   RoughnessReport<Dim> report = compute_roughness(base, d, options, thresholds);

@@ -10,6 +10,7 @@
 #include "apps/cli_parse.hpp"
 #include "core/io/base_file.hpp"
 #include "core/roughness/roughness.hpp"
+#include "core/common/data_directory.hpp"
 #include "core/roughness/slip_class.hpp"
 
 namespace po = boost::program_options;
@@ -37,6 +38,17 @@ void add_generator_options(po::options_description& opts) {
   add("layers", po::value<int>()->default_value(r.layers),
       Dim == 3 ? "hex, optimal: 1 on the flat plane, 2 resting on a dense layer"
                : "line, optimal: 1 on the flat plane, 2 resting on a dense line");
+}
+
+template <int Dim>
+void add_request_options(po::options_description& opts, BaseRequest& r) {
+  auto add = opts.add_options();
+  add("phi", with_default(&r.phi), "size ratio Phi = d_p/d");
+  add("d", po::value(&r.d), "base particle diameter d, m (default d_p/Phi with the paper's d_p = 5 mm)");
+  add("box-x", po::value(&r.box_x), "box length L along x, m (default 30 d_p)");
+  if constexpr (Dim == 3) add("box-z", po::value(&r.box_z), "box width W along z, m (default 10 d_p)");
+  add_generator_options<Dim>(opts);
+  add("seed", with_default(&r.seed), "random types: seed");
 }
 
 std::string preset_path(int dim, int set) {
@@ -185,6 +197,8 @@ template BaseSummary summarize_base<3>(const Base<3>&, double, double, std::vect
 template void add_base_options<2>(po::options_description&);
 template void add_base_options<3>(po::options_description&);
 template void add_generator_options<2>(po::options_description&);
+template void add_request_options<2>(po::options_description&, BaseRequest&);
+template void add_request_options<3>(po::options_description&, BaseRequest&);
 template void add_generator_options<3>(po::options_description&);
 template Base<2> resolve_base<2>(const po::variables_map&, std::vector<std::string>&, double, double);
 template Base<3> resolve_base<3>(const po::variables_map&, std::vector<std::string>&, double, double);

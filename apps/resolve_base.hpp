@@ -31,6 +31,12 @@ std::string preset_path(int dim, int set);
 template <int Dim>
 void add_generator_options(boost::program_options::options_description& opts);
 
+/** @brief Declares what a generated base is made of, bound to `r`: `--phi`,
+ *  `--d`, `--box-x` (and `--box-z`), the generator options and `--seed`
+ *  (`base`, and the Python module's generate_base). The type is the caller's. */
+template <int Dim>
+void add_request_options(boost::program_options::options_description& opts, BaseRequest& r);
+
 /** @brief The generator parameters of `vm` in `r` (type, Phi, d, box and
  *  seed are the caller's). @throws InputError for a bad orientation. */
 void read_generator_options(const boost::program_options::variables_map& vm, BaseRequest& r);

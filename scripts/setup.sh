@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libcgal-dev libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev libvtk9-dev libxsimd-dev gnuplot-nox zlib1g-dev
   lammps openmpi-bin
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()
@@ -28,5 +29,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs="$(nproc 2>/dev/null || echo 2)"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Debian's python3 (the one the packages above are for), not another first in PATH.
+python=()
+[ -x /usr/bin/python3 ] && python=(-DPython3_EXECUTABLE=/usr/bin/python3)
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${python[@]}" >/dev/null
 cmake --build "$build" -j "$jobs" >/dev/null

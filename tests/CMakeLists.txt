@@ -51,3 +51,18 @@ endforeach()
 add_test(NAME cli.chute
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/chute_cli_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
+
+# The Python module (pytest), against the programs.
+if(DEM_BUILD_PYTHON)
+  foreach(suite roughness files chute)
+    add_test(NAME python.${suite}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DEM2D=$<TARGET_FILE:dem2d>;DEM3D=$<TARGET_FILE:dem3d>;DEM_DATA_DIR=${DEM_DATA_DIR}")
+  endforeach()
+  # Install into a temporary prefix and use it from outside the trees.
+  add_test(NAME install.prefix
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE} ${DEM_PYTHON_INSTALL_DIR})
+endif()

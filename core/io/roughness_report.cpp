@@ -69,6 +69,8 @@ void write_source_text(std::ostream& out, const BaseSource& s) {
 
 }  // namespace
 
+std::string base_source_json(const BaseSource& source) { return source_json(source).dump(); }
+
 template <int Dim>
 std::string roughness_json(const RoughnessReport<Dim>& r, const BaseSource* source) {
   nlohmann::json j;

@@ -16,6 +16,9 @@ namespace dem {
 template <int Dim>
 std::string roughness_json(const RoughnessReport<Dim>& report, const BaseSource* source = nullptr);
 
+/** @brief How a base file was read (the report's `source` object) as JSON. */
+std::string base_source_json(const BaseSource& source);
+
 /** @brief The report as readable text (with how the file was read). */
 template <int Dim>
 void write_roughness_text(std::ostream& out, const RoughnessReport<Dim>& report,

@@ -1,10 +1,10 @@
 #include "core/roughness/slip_class.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/common/data_directory.hpp"
 #include "core/common/errors.hpp"
 
 namespace dem {
@@ -16,11 +16,6 @@ std::string to_string(SlipClass c) {
     case SlipClass::non_slip: return "non-slip";
   }
   return "?";
-}
-
-std::string data_directory() {
-  if (const char* env = std::getenv("DEM_DATA_DIR"); env != nullptr && *env != '\0') return env;
-  return DEM_DATA_DIR;
 }
 
 SlipThresholds load_slip_thresholds(const std::string& path_in) {

@@ -19,9 +19,6 @@ enum class SlipClass { slip, transition, non_slip };
 
 std::string to_string(SlipClass c);
 
-/** @brief The data directory: `$DEM_DATA_DIR` if set, else the source tree's data/. */
-std::string data_directory();
-
 /** @brief Reads thresholds from a JSON file (default:
  *  `data_directory() + "/slip_thresholds.json"`).
  *  @throws IoError, InputError naming the file and the missing or bad key. */

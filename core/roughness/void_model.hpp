@@ -36,6 +36,14 @@ struct VoidSet {
  *    integers, else refused). */
 enum class Triangulation { images, periodic };
 
+/** @brief Parses `images|periodic`. @throws InputError naming `option`. */
+inline Triangulation parse_triangulation(std::string_view text, std::string_view option = "--triangulation") {
+  if (text == "images") return Triangulation::images;
+  if (text == "periodic") return Triangulation::periodic;
+  throw InputError(std::string(option) + ": unknown method '" + std::string(text) +
+                   "' (expected 'images' or 'periodic')");
+}
+
 /** @brief Voids of a layer from its centres projected on the base plane.
  *  @param[in] centres lateral coordinates, inside the box
  *  @param[in] box periodic lengths

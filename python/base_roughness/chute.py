@@ -1,0 +1,116 @@
+"""Results of a chute run (``dem2d|dem3d chute`` or ``analyze``) as numpy arrays.
+
+The column names are those of the files (docs/chute.md): nothing is renamed,
+so ``run.profile["vx_m_s"]`` is the column ``vx_m_s`` of ``profile.csv``.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional
+
+import numpy as np
+
+__all__ = ["ChuteRun", "load_chute", "read_csv_table"]
+
+
+def _number(text: str) -> Optional[float]:
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def read_csv_table(path: str) -> np.ndarray:
+    """A CSV file with a header row as a numpy structured array.
+
+    Every column whose values are all numbers (``nan``, ``inf`` included) is
+    float64, any other column a string; the field names are the header's,
+    unchanged. Raises OSError when the file cannot be read and ValueError,
+    naming the file and line, for a row with another number of fields than
+    the header or a file without a header.
+    """
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(f))
+    if not rows or not rows[0]:
+        raise ValueError(f"{path}:1: no header row")
+    header = [h.strip() for h in rows[0]]
+    if len(set(header)) != len(header):
+        raise ValueError(f"{path}:1: a column name appears twice in the header")
+    body = rows[1:]
+    for i, row in enumerate(body):
+        if len(row) != len(header):
+            raise ValueError(f"{path}:{i + 2}: {len(row)} fields, the header has {len(header)}")
+    columns: List[Any] = []
+    dtypes = []
+    for k, name in enumerate(header):
+        values = [row[k] for row in body]
+        numbers = [_number(v) for v in values]
+        if all(x is not None for x in numbers):
+            columns.append(numbers)
+            dtypes.append((name, np.float64))
+        else:
+            width = max((len(v) for v in values), default=1)
+            columns.append(values)
+            dtypes.append((name, f"U{max(width, 1)}"))
+    table = np.empty(len(body), dtype=dtypes)
+    for (name, _), values in zip(dtypes, columns):
+        table[name] = values
+    return table
+
+
+@dataclass
+class ChuteRun:
+    """One chute run's output folder, read.
+
+    Attributes:
+        path: the folder.
+        summary: ``summary.json`` as a dict (steady state, ``v_xb``, ``v_xs``,
+            their ratio, flow state, flow height, rheology; docs/chute.md).
+        profile: ``profile.csv``, one row per height bin.
+        timeseries: ``timeseries.csv``, one row per sample in time.
+        files: every file of the folder, by name.
+    """
+
+    path: str
+    summary: Dict[str, Any]
+    profile: np.ndarray
+    timeseries: np.ndarray
+    files: List[str] = field(default_factory=list)
+
+    @property
+    def ratio(self) -> float:
+        """``v_xb / v_xs``: the summary's ``ratio`` (nan when the run has none)."""
+        value = self.summary.get("ratio")
+        return math.nan if value is None else float(value)
+
+
+def load_chute(path: str) -> ChuteRun:
+    """Reads the output folder of ``chute`` or ``analyze``.
+
+    Raises OSError when the folder or one of ``summary.json``,
+    ``profile.csv``, ``timeseries.csv`` is missing (a run still going, or
+    stopped before it wrote them), ValueError for a malformed file.
+    """
+    if not os.path.isdir(path):
+        raise OSError(f"{path}: not a folder (give the --out folder of a chute or analyze run)")
+    missing = [f for f in ("summary.json", "profile.csv", "timeseries.csv")
+               if not os.path.isfile(os.path.join(path, f))]
+    if missing:
+        raise OSError(f"{path}: no {', '.join(missing)} (not a finished chute or analyze run)")
+    summary_path = os.path.join(path, "summary.json")
+    with open(summary_path, encoding="utf-8") as f:
+        try:
+            summary = json.load(f)
+        except json.JSONDecodeError as e:
+            raise ValueError(f"{summary_path}:{e.lineno}: not valid JSON: {e.msg}") from None
+    return ChuteRun(
+        path=path,
+        summary=summary,
+        profile=read_csv_table(os.path.join(path, "profile.csv")),
+        timeseries=read_csv_table(os.path.join(path, "timeseries.csv")),
+        files=sorted(os.listdir(path)),
+    )
