@@ -15,6 +15,11 @@
  * the temporary directory), `BM_DumpToRoughness3D` reads it and computes
  * R_a as `roughness --input` does (read, base checks, R_a).
  *
+ * `BM_BaseFileRoughness3D`, only when `$DEM_BENCH_BASE` names a base file:
+ * that base (read once, not timed) through the base checks and R_a with
+ * every void kept, the C++ work of the Python module's roughness() on the
+ * same particles; bench/bench_python.py runs both side by side.
+ *
  * Bases are built once per size, outside the timed loops (fixed seed). Times
  * are wall-clock (UseRealTime), since the per-void loop of compute_roughness
  * runs under OpenMP; set OMP_NUM_THREADS to compare thread counts.
@@ -25,6 +30,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -201,6 +207,22 @@ void BM_DumpToRoughness3D(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
 }
 
+void BM_BaseFileRoughness3D(benchmark::State& state, const std::string& path) {
+  const dem::BaseFile<3> file = dem::read_base_file<3>(path);
+  state.SetLabel(path);
+  for (auto _ : state) {
+    dem::Base<3> base = file.base;
+    std::vector<std::string> warnings;
+    const double dd = dem::check_base(base, false, warnings);
+    dem::RoughnessOptions options = dem::roughness_options_for(base, 1.0);
+    options.keep_voids = true;
+    auto report = dem::compute_roughness<3>(base, dd, options, thresholds());
+    benchmark::DoNotOptimize(report.ra);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(file.base.particles.size()));
+}
+
 // Common settings; 10^4 and 10^5 let the library choose the iteration count,
 // 10^6 runs three iterations.
 void common(benchmark::internal::Benchmark* b) {
@@ -223,4 +245,16 @@ BENCHMARK(BM_Roughness2D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_ReadDump3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_DumpToRoughness3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 
-BENCHMARK_MAIN();
+
+int main(int argc, char** argv) {
+  if (const char* path = std::getenv("DEM_BENCH_BASE"); path != nullptr && *path != '\0')
+    benchmark::RegisterBenchmark("BM_BaseFileRoughness3D", BM_BaseFileRoughness3D, std::string(path))
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

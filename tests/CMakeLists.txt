@@ -61,6 +61,11 @@ if(DEM_BUILD_PYTHON)
     set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DEM2D=$<TARGET_FILE:dem2d>;DEM3D=$<TARGET_FILE:dem3d>;DEM_DATA_DIR=${DEM_DATA_DIR}")
   endforeach()
+  # The example script: a poured base drawn to a PNG (matplotlib).
+  add_test(NAME python.example
+           COMMAND sh -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$0\" \"$1\" \"$d/b.png\" --box-dp 10 6 | grep 'R_a = ' >/dev/null && [ \"$(head -c 4 \"$d/b.png\" | tail -c 3)\" = PNG ]"
+                   ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/poured_base_roughness.py)
+  set_tests_properties(python.example PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DEM_DATA_DIR=${DEM_DATA_DIR}")
   # Install into a temporary prefix and use it from outside the trees.
   add_test(NAME install.prefix
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
