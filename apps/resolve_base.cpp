@@ -53,6 +53,8 @@ void add_request_options(po::options_description& opts, BaseRequest& r) {
 
 std::string preset_path(int dim, int set) {
   const std::string dir = data_directory() + "/presets/";
+  if (!std::filesystem::is_directory(dir))
+    throw IoError(dir + ": no presets of Table I there (the data directory, from " + data_directory_reason() + ")");
   const std::string name = "/set" + std::to_string(set) + ".cfg";
   const std::string mine = dir + (dim == 2 ? "2d" : "3d") + name;
   if (std::filesystem::exists(mine)) return mine;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <mutex>
 #include <system_error>
+#include <utility>
 
 namespace dem {
 
@@ -29,18 +30,23 @@ std::string installed_beside_program() {
   return fs::is_regular_file(dir / "slip_thresholds.json", ec) ? dir.string() : std::string();
 }
 
-}  // namespace
-
-std::string data_directory() {
-  if (const char* env = std::getenv("DEM_DATA_DIR"); env != nullptr && *env != '\0') return env;
+/// The directory by the rule, with the rule's step that chose it.
+std::pair<std::string, const char*> choose() {
+  if (const char* env = std::getenv("DEM_DATA_DIR"); env != nullptr && *env != '\0') return {env, "$DEM_DATA_DIR"};
   {
     std::lock_guard<std::mutex> guard(lock());
-    if (!chosen().empty()) return chosen();
+    if (!chosen().empty()) return {chosen(), "set by the caller"};
   }
   static const std::string installed = installed_beside_program();
-  if (!installed.empty()) return installed;
-  return DEM_SOURCE_DATA_DIR;
+  if (!installed.empty()) return {installed, "installed beside the program"};
+  return {DEM_SOURCE_DATA_DIR, "the source tree"};
 }
+
+}  // namespace
+
+std::string data_directory() { return choose().first; }
+
+std::string data_directory_reason() { return choose().second; }
 
 void set_data_directory(const std::string& path) {
   std::lock_guard<std::mutex> guard(lock());

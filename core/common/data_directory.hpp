@@ -17,6 +17,10 @@ namespace dem {
 /** @brief The data directory by the rule above. */
 std::string data_directory();
 
+/** @brief How data_directory() was chosen, for messages: "$DEM_DATA_DIR",
+ *  "set by the caller", "installed beside the program", "the source tree". */
+std::string data_directory_reason();
+
 /** @brief Makes `path` the data directory unless `$DEM_DATA_DIR` is set
  *  (empty: back to the rule). For a library loaded from elsewhere than the
  *  programs, the Python module: it knows its own installed location. */

@@ -22,7 +22,9 @@ SlipThresholds load_slip_thresholds(const std::string& path_in) {
   const std::string path =
       path_in.empty() ? data_directory() + "/slip_thresholds.json" : path_in;
   std::ifstream in(path);
-  if (!in) throw IoError(path + ": cannot open the slip-threshold file");
+  if (!in)
+    throw IoError(path + ": cannot open the slip-threshold file" +
+                  (path_in.empty() ? " (the data directory, from " + data_directory_reason() + ")" : std::string()));
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);

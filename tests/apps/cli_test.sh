@@ -561,6 +561,15 @@ done
 if [ -z "$long_defaults" ]; then pass "--help shows defaults in their shortest form"
 else fail "--help defaults" "$long_defaults"; fi
 
+# A data directory that is not there: the error says where it came from.
+out=$(DEM_DATA_DIR=/nonexistent "$DEM3D" roughness 2>&1); rc=$?
+if [ $rc -ne 0 ] && echo "$out" | grep -q "/nonexistent/slip_thresholds.json: cannot open the slip-threshold file (the data directory, from \$DEM_DATA_DIR)"; then
+  pass "a missing data directory named with its origin"
+else fail "missing data directory" "rc=$rc $out"; fi
+out=$(DEM_DATA_DIR=/nonexistent "$DEM3D" chute --set 4 --print-config 2>&1); rc=$?
+if [ $rc -ne 0 ] && echo "$out" | grep -q "no presets of Table I there"; then pass "presets of a missing data directory"
+else fail "presets of a missing data directory" "rc=$rc $out"; fi
+
 echo "cli_test: $n_pass passed, $n_fail failed"
 if [ "$n_fail" -ne 0 ]; then
   for name in "${failed[@]}"; do echo "  failed: $name"; done
