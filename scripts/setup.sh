@@ -32,5 +32,33 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 # Debian's python3 (the one the packages above are for), not another first in PATH.
 python=()
 [ -x /usr/bin/python3 ] && python=(-DPython3_EXECUTABLE=/usr/bin/python3)
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${python[@]}" >/dev/null
-cmake --build "$build" -j "$jobs" >/dev/null
+mkdir -p "$build"
+log="$build/setup.log"
+started=$SECONDS
+if ! cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${python[@]}" >"$log" 2>&1; then
+  tail -n 30 "$log" >&2
+  echo "setup: configuring failed (the whole output: $log)" >&2
+  exit 1
+fi
+# The build's progress, a line each tenth of the way (nothing when up to date),
+# and the time it took; the compiler's output in $log.
+set +o pipefail
+cmake --build "$build" -j "$jobs" 2>&1 | tee -a "$log" | awk '
+  /^\[ *[0-9]+%\] (Building|Linking)/ {
+    p = $0; sub(/^\[ */, "", p); p = substr(p, 1, index(p, "%") - 1) + 0
+    if (p >= shown + 10 || (p == 100 && shown < 100)) {
+      shown = p - p % 10; if (p == 100) shown = 100
+      printf "setup: building, %d %%\n", p > "/dev/stderr"; fflush("/dev/stderr")
+    }
+  }'
+status=${PIPESTATUS[0]}
+set -o pipefail
+if [ "$status" -ne 0 ]; then
+  grep -E "error|Error" "$log" | head -n 20 >&2
+  echo "setup: the build failed (the whole output: $log)" >&2
+  exit 1
+fi
+took=$((SECONDS - started))
+if grep -q "Building CXX" "$log"; then
+  echo "setup: built in $((took / 60)) min $((took % 60)) s ($build)" >&2
+fi
