@@ -69,40 +69,52 @@ void write_profile(const std::string& path, const Profile& p, double dp, int dim
 }
 
 /// Runs gnuplot on the profile and time series; returns a warning or "".
-std::string make_plots(const std::string& dir, const ChuteResult& r, double dp, int dim) {
+/// The columns are named as the files name them (gnuplot reads the header).
+/// Velocity in the paper's unit u / sqrt(g d_p), temperature in g d_p,
+/// against y / d_p (Fig. 3); the packing fraction on its own panel.
+std::string make_plots(const std::string& dir, const ChuteResult& r, double dp, double g) {
   const double h = r.measures.height / dp;
-  // profile.csv's columns (write_profile): 10 before the stresses.
-  const int n_comps = dim == 3 ? 6 : 3;
-  const int col_mu = 10 + n_comps + 2, col_i = col_mu + 2;
+  const double u = std::sqrt(g * dp);
+  const std::string when = r.profile_averaged ? "averaged over the steady window" : "last state, not steady";
   return run_gnuplot(dir, "plots.gp", [&](std::ostream& out) {
     out << "# gnuplot script written by dem chute; rerun with: gnuplot plots.gp\n"
-        << "set datafile separator ','\nset terminal svg size 640,480 dynamic\n"
-        << "set output 'velocity_profile.svg.tmp'\n"
-        << "set title 'Velocity profile (" << (r.profile_averaged ? "averaged over the steady window"
-                                                                  : "last state, not steady")
-        << ")'\nset xlabel 'v_x (m/s)'\nset ylabel 'y / d_p (base top at 0)'\n"
-        << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'red' lw 2\n"
-        << "set label 1 'base top' at graph 0.02, first 0.4 tc rgb 'red'\n";
-    if (h > 0) out << "set arrow 2 from graph 0, first " << h << " to graph 1, first " << h
-                   << " nohead dt 2 lc rgb 'blue'\nset label 2 'free surface' at graph 0.02, first "
-                   << h + 0.4 << " tc rgb 'blue'\n";
-    out << "plot 'profile.csv' every ::1 using 5:2 with lines lw 2 title 'v_x', "
-        << "'' every ::1 using ($3):2 with lines lc rgb 'gray' axes x2y1 title 'phi (top axis)'\n"
-        << "set output\n"
-        << "unset arrow\nunset label\nset output 'energy.svg.tmp'\nset title 'Kinetic energy'\n"
-        << "set xlabel 'time (s)'\nset ylabel 'kinetic energy per particle / (m g d_p)'\n"
-        << "set logscale y\nplot 'timeseries.csv' every ::1 using 1:4 with lines lw 2 title 'E_k'\n"
-        << "set output\nunset logscale\n"
+        << "# (for a PNG: set terminal pngcairo size 1200,520 and an output ending in .png)\n"
+        << "set encoding utf8\nset datafile separator ','\nset datafile missing 'nan'\nset grid\n"
+        << "u = " << u << "  # sqrt(g d_p), m/s\ngdp = " << g * dp << "  # g d_p, m^2/s^2\n"
+        << "set terminal svg size 1200,520 dynamic\nset output 'velocity_profile.svg.tmp'\n"
+        << "set multiplot layout 1,3 title 'Profiles across the depth (" << when << ")'\n"
+        << "set ylabel 'y / d_p (base top at 0)'\nset key top left\n"
+        << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'red' lw 2\n";
+    if (h > 0)
+      out << "set arrow 2 from graph 0, first " << h << " to graph 1, first " << h << " nohead dt 2 lc rgb 'blue'\n"
+          << "set label 2 'free surface' at graph 0.03, first " << h << " offset 0,0.6 tc rgb 'blue'\n";
+    out << "set label 1 'base top' at graph 0.03, first 0 offset 0,0.6 tc rgb 'red'\n"
+        << "set title 'velocity'\nset xlabel 'u / (g d_p)^{1/2}'\n"
+        << "plot 'profile.csv' using (column('vx_m_s') / u):'y_over_dp' with lines lw 2 title 'u_x'\n"
+        << "unset label 1\nunset label 2\n"
+        << "set title 'packing fraction'\nset xlabel 'φ'\nset xrange [0:1]\nset key top right\n"
+        << "plot 'profile.csv' using 'phi':'y_over_dp' with lines lw 2 title 'flow', "
+        << "'' using 'phi_base':'y_over_dp' with lines lw 2 lc rgb 'gray' title 'base'\nset autoscale x\n"
+        << "set title 'granular temperature'\nset xlabel 'T / (g d_p)'\nset key top left\n"
+        << "plot 'profile.csv' using (column('temperature_m2_s2') / gdp):'y_over_dp' with lines lw 2 title 'T'\n"
+        << "unset multiplot\nset output\nunset arrow\nunset label\n"
+        << "set terminal svg size 640,480 dynamic\nset output 'energy.svg.tmp'\nset title 'Kinetic energy'\n"
+        << "set xlabel 'time (s)'\nset ylabel 'kinetic energy per particle / (m g d_p)'\nset key top right\n"
+        << "set logscale y\nset format y '%g'\n"
+        << "plot 'timeseries.csv' using 'time_s':(column('kinetic_per_particle_mgd') > 0 ? "
+           "column('kinetic_per_particle_mgd') : 1/0) with lines lw 2 title 'E_k'\n"
+        << "set output\nunset logscale\nset format y '% h'\n"
         // Rheology: mu and I across the depth; mu against I in the bulk (h/4 to 3h/4).
-        << "set output 'rheology.svg.tmp'\nset terminal svg size 960,480 dynamic\nset multiplot layout 1,2 title 'Rheology ("
-        << (r.profile_averaged ? "averaged over the steady window" : "last state, not steady") << ")'\n"
-        << "set title 'mu = -s_{xy}/s_{yy} and I across the depth'\nset xlabel 'mu, I'\nset ylabel 'y / d_p'\n"
-        << "set yrange [0:" << (h > 0 ? h : 1.0) << "]\n"
-        << "plot 'profile.csv' every ::1 using " << col_mu << ":2 with lines lw 2 title 'mu', '' every ::1 using " << col_i
-        << ":2 with lines lw 2 title 'I'\nset autoscale y\n"
-        << "set title 'mu(I), bulk (h/4 < y < 3h/4)'\nset xlabel 'I'\nset ylabel 'mu'\n"
-        << "plot 'profile.csv' every ::1 using (($2 >= " << 0.25 * h << " && $2 <= " << 0.75 * h << ") ? $" << col_i
-        << " : 1/0):" << col_mu << " with points pt 7 title ''\nunset multiplot\nset output\n";
+        << "set terminal svg size 960,480 dynamic\nset output 'rheology.svg.tmp'\n"
+        << "set multiplot layout 1,2 title 'Rheology (" << when << ")'\n"
+        << "set title 'μ = -s_{xy}/s_{yy} and I across the depth'\nset xlabel 'μ, I'\n"
+        << "set ylabel 'y / d_p'\nset yrange [0:" << (h > 0 ? h : 1.0) << "]\nset xrange [0:*<1.5]\n"
+        << "plot 'profile.csv' using 'mu':'y_over_dp' with lines lw 2 title 'μ', "
+           "'' using 'inertial_number':'y_over_dp' with lines lw 2 title 'I'\nset autoscale\n"
+        << "set title 'μ(I), bulk (h/4 < y < 3h/4)'\nset xlabel 'I'\nset ylabel 'μ'\n"
+        << "plot 'profile.csv' using ((column('y_over_dp') >= " << 0.25 * h << " && column('y_over_dp') <= "
+        << 0.75 * h << ") ? column('inertial_number') : 1/0):'mu' with points pt 7 notitle\n"
+        << "unset multiplot\nset output\n";
   }, {"velocity_profile.svg", "energy.svg", "rheology.svg"});
 }
 
@@ -346,7 +358,7 @@ ChuteResult write_chute_results(const ChuteExperiment<Dim>& e, const ChuteOutput
   write_timeseries(join(o.dir, "timeseries.csv"), e.timeseries(), Dim);
   write_profile(join(o.dir, "profile.csv"), r.profile, dp, Dim);
   if (o.plots) {
-    const std::string w = make_plots(o.dir, r, dp, Dim);
+    const std::string w = make_plots(o.dir, r, dp, e.config().g);
     if (!w.empty()) r.warnings.push_back(w);
   }
   write_atomically(join(o.dir, "summary.json"),

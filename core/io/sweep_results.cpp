@@ -75,10 +75,15 @@ void write_plot(std::ostream& out, const Plot& p, int& block) {
   int k = first;
   bool comma = false;
   for (const auto& [label, points] : p.series) {
-    out << (comma ? ", " : "") << "$S" << k++ << " using 1:2 with " << p.style << " title '" << label << "'";
+    // Cases that are not steady flows are drawn apart: open grey circles
+    // (last state of an unsteady flow), black crosses (arrested).
+    const std::string style = label.rfind("arrested", 0) == 0     ? "points pt 2 ps 1.2 lc rgb 'black'"
+                              : label.rfind("not steady", 0) == 0 ? "points pt 6 ps 1 lc rgb 'gray40'"
+                                                                  : p.style;
+    out << (comma ? ", " : "") << "$S" << k++ << " using 1:2 with " << style << " title '" << label << "'";
     comma = true;
   }
-  out << "\nset output\nunset arrow\nunset label\nset autoscale\n";
+  out << "\nset output\nunset arrow\nunset label\nunset object\nset autoscale\n";
 }
 
 }  // namespace
@@ -157,44 +162,58 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
 
 std::string write_sweep_figures(const std::string& dir, const std::vector<SweepRow>& rows,
                                 const SlipThresholds& thresholds, int dim) {
-  std::vector<SweepRow> ok, unsteady;
+  std::vector<SweepRow> ok, unsteady, arrested;
   for (const auto& r : rows) {
     if (!r.finished || !std::isfinite(r.ra)) continue;
     if (std::isfinite(r.ratio)) ok.push_back(r);
+    else if (r.flow_state == "arrested") arrested.push_back(r);
     else if (std::isfinite(r.last_state_ratio)) unsteady.push_back(r);
   }
-  if (ok.empty() && unsteady.empty()) return "no case with a measured ratio: no figures";
+  if (ok.empty() && unsteady.empty() && arrested.empty()) return "no case with a measured ratio: no figures";
   std::set<double> thetas, phis;
   for (const auto& r : ok) thetas.insert(r.theta), phis.insert(r.phi);
   auto phi_label = [](double phi) {
     std::ostringstream s;
-    s << "Phi = " << phi;
+    s << "Φ = " << phi;
     return s.str();
   };
-  const std::string marks = "set arrow from " + field(thresholds.slip_below) +
-                            ", graph 0 to " + field(thresholds.slip_below) +
-                            ", graph 1 nohead dt 2 lc rgb 'gray'\nset arrow from " +
-                            field(thresholds.non_slip_from) + ", graph 0 to " +
-                            field(thresholds.non_slip_from) + ", graph 1 nohead dt 2 lc rgb 'gray'\n";
+  // R_a lies in [0, 1]: the axis always shows the whole range, so both
+  // thresholds are in it; the ratio plots shade the paper's three zones (Fig. 11).
+  const std::string lo = field(thresholds.slip_below), hi = field(thresholds.non_slip_from);
+  const std::string marks = "set xrange [0:1]\nset arrow from " + lo + ", graph 0 to " + lo +
+                            ", graph 1 nohead dt 2 lc rgb 'gray'\nset arrow from " + hi + ", graph 0 to " + hi +
+                            ", graph 1 nohead dt 2 lc rgb 'gray'\n";
+  const std::string zones =
+      "set xrange [0:1]\nset yrange [-0.08:1.05]\n"
+      "set object 1 rect from graph 0, graph 0 to first " + lo + ", graph 1 fc rgb '#fbe3e1' fs solid noborder behind\n"
+      "set object 2 rect from first " + lo + ", graph 0 to first " + hi + ", graph 1 fc rgb '#fdf3d6' fs solid noborder behind\n"
+      "set object 3 rect from first " + hi + ", graph 0 to graph 1, graph 1 fc rgb '#e2f0e0' fs solid noborder behind\n"
+      "set label 11 'I: slip' at first " + field(0.5 * thresholds.slip_below) + ", graph 0.96 center\n"
+      "set label 12 'II' at first " + field(0.5 * (thresholds.slip_below + thresholds.non_slip_from)) +
+      ", graph 0.96 center\nset label 13 'III: non-slip' at first " + field(0.5 * (thresholds.non_slip_from + 1.0)) +
+      ", graph 0.96 center\n";
   std::vector<Plot> plots;
   {
     Plot p{"ratio_vs_Ra.svg", std::string(dim == 3 ? "3D" : "2D") + ": base velocity against R_a (Fig. 11, 12)",
-           "R_a", "v_xb / v_xs", {}, marks + "set yrange [-0.05:1.05]\n"};
+           "R_a", "v_{xb} / v_{xs}", {}, zones};
     for (const auto& r : ok) {
       std::ostringstream label;
-      if (thetas.size() > 1) label << "theta = " << r.theta;
+      if (thetas.size() > 1) label << "θ = " << r.theta;
       else label << phi_label(r.phi);
       p.series[label.str()].emplace_back(r.ra, r.ratio);
     }
     for (const auto& r : unsteady)
       p.series["not steady (" + r.flow_state + "): last state"].emplace_back(r.ra, r.last_state_ratio);
+    for (const auto& r : arrested) p.series["arrested (no flow), drawn at -0.04"].emplace_back(r.ra, -0.04);
     plots.push_back(p);
   }
   for (const char* name : {"hb", "eta", "eps"}) {
     if (distinct(ok, name).size() < 2) continue;
-    const std::string xl = std::string(name) == "hb" ? "H_b / d" : std::string(name) == "eta" ? "eta (eta_s)" : "eps";
+    const std::string xl = std::string(name) == "hb"    ? "H_b / d"
+                           : std::string(name) == "eta" ? "η (η_s)"
+                                                        : "ε";
     Plot p{std::string("ratio_vs_") + name + ".svg", "base velocity against " + xl + " (Fig. 4)", xl,
-           "v_xb / v_xs", {}, "set yrange [-0.05:1.05]\n", "linespoints pt 7 ps 0.8"};
+           "v_{xb} / v_{xs}", {}, "set yrange [-0.05:1.05]\n", "linespoints pt 7 ps 0.8"};
     for (const auto& r : ok) {
       const std::string type = parameter(r, "base-type");
       p.series[type.empty() ? phi_label(r.phi) : type + ", " + phi_label(r.phi)].emplace_back(
@@ -203,18 +222,17 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
     for (auto& [label, points] : p.series) std::sort(points.begin(), points.end());
     plots.push_back(p);
   }
-  if (!ok.empty()) {
-    Plot p{"phase_diagram.svg", "measured basal condition (Fig. 13)", "R_a", "theta (deg)", {}, marks};
+  if (thetas.size() > 1) {  // Fig. 13 needs inclinations
+    Plot p{"phase_diagram.svg", "measured basal condition (Fig. 13)", "R_a", "θ (deg)", {}, marks};
     for (const auto& r : ok)
-      p.series[r.ratio < non_slip_ratio ? "non-slip (v_xb/v_xs < 0.1)" : "slip"].emplace_back(r.ra, r.theta);
+      p.series[r.ratio < non_slip_ratio ? "non-slip (v_{xb}/v_{xs} < 0.1)" : "slip"].emplace_back(r.ra, r.theta);
     plots.push_back(p);
   }
   if (distinct(ok, "mu-base").size() > 1 || distinct(ok, "e-base").size() > 1) {
-    Plot p{"sensitivity_mu_e.svg", "flow-base mu and e (Fig. 15)", "R_a", "v_xb / v_xs", {},
-           marks + "set yrange [-0.05:1.05]\n"};
+    Plot p{"sensitivity_mu_e.svg", "flow-base μ and e (Fig. 15)", "R_a", "v_{xb} / v_{xs}", {}, zones};
     for (const auto& r : ok) {
       std::ostringstream label;
-      label << "mu = " << r.mu_base << ", e = " << r.e_base;
+      label << "μ = " << r.mu_base << ", e = " << r.e_base;
       p.series[label.str()].emplace_back(r.ra, r.ratio);
     }
     plots.push_back(p);
@@ -222,13 +240,13 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
   {
     // Bulk friction of the steady flows against R_a; and mu(I) when the
     // inclination varies (each base its own series).
-    Plot p{"mu_vs_Ra.svg", "bulk effective friction of the steady flows", "R_a", "mu = -s_xy / s_yy (bulk)", {}, marks,
+    Plot p{"mu_vs_Ra.svg", "bulk effective friction of the steady flows", "R_a", "μ = -s_{xy} / s_{yy} (bulk)", {}, marks,
            "points pt 7 ps 0.8"};
-    Plot q{"mu_vs_I.svg", "mu(I) of the steady flows (bulk)", "I (bulk)", "mu (bulk)", {}, "", "points pt 7 ps 0.8"};
+    Plot q{"mu_vs_I.svg", "μ(I) of the steady flows (bulk)", "I (bulk)", "μ (bulk)", {}, "", "points pt 7 ps 0.8"};
     for (const auto& r : ok) {
       if (!std::isfinite(r.mu_bulk)) continue;
       std::ostringstream label;
-      if (thetas.size() > 1) label << "theta = " << r.theta;
+      if (thetas.size() > 1) label << "θ = " << r.theta;
       else label << phi_label(r.phi);
       p.series[label.str()].emplace_back(r.ra, r.mu_bulk);
       if (std::isfinite(r.inertial_number_bulk)) {
@@ -247,7 +265,8 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
   for (const auto& p : plots) files.push_back(p.file);
   return run_gnuplot(dir, "figures.gp", [&](std::ostream& out) {
     out << "# gnuplot script written by dem sweep; rerun with: gnuplot figures.gp\n"
-        << "set terminal svg size 720,520 dynamic\nset key outside right\nset grid\n";
+        << "# (for a PNG: set terminal pngcairo size 720,560 and outputs ending in .png)\n"
+        << "set encoding utf8\nset terminal svg size 720,560 dynamic\nset key outside bottom center horizontal maxcols 3\nset grid\n";
     int block = 0;
     for (const auto& p : plots) write_plot(out, p, block);
   }, files);

@@ -40,6 +40,18 @@ for dim in 2 3; do
     for f in velocity_profile.svg energy.svg; do [ -s "$out/$f" ] || missing="$missing $f"; done
   fi
   if [ -n "$missing" ]; then fail "${dim}D outputs" "missing$missing"; else pass "${dim}D every output written"; fi
+  # The plot script names columns the files have, and gnuplot runs it without a warning.
+  if command -v gnuplot >/dev/null 2>&1; then
+    names=$(grep -oE "column\('[A-Za-z_0-9]+'\)|using '[A-Za-z_0-9]+'|:'[A-Za-z_0-9]+'" "$out/plots.gp" |
+            sed -E "s/.*'([A-Za-z_0-9]+)'.*/\1/" | sort -u)
+    header=",$(head -n 1 "$out/profile.csv"),$(head -n 1 "$out/timeseries.csv"),"
+    unknown=""
+    for n in $names; do case "$header" in *",$n,"*) ;; *) unknown="$unknown $n";; esac; done
+    mkdir -p "$WORK/plots$dim" && cp "$out/plots.gp" "$out/profile.csv" "$out/timeseries.csv" "$WORK/plots$dim/"
+    warn=$(cd "$WORK/plots$dim" && gnuplot plots.gp 2>&1 >/dev/null | grep -v "^$")
+    if [ -z "$unknown" ] && [ -n "$names" ] && [ -z "$warn" ]; then pass "${dim}D plots.gp: columns by name ($(echo $names | wc -w)), no gnuplot warning"
+    else fail "${dim}D plots.gp" "unknown columns:$unknown; gnuplot: $warn"; fi
+  fi
   if python3 - "$out" "$dim" <<'PY'
 import csv, json, os, sys, re
 out, dim = sys.argv[1], int(sys.argv[2])

@@ -1,8 +1,18 @@
 # gnuplot script written by dem sweep; rerun with: gnuplot figures.gp
-set terminal svg size 720,520 dynamic
-set key outside right
+# (for a PNG: set terminal pngcairo size 720,560 and outputs ending in .png)
+set encoding utf8
+set terminal svg size 720,560 dynamic
+set key outside bottom center horizontal maxcols 3
 set grid
 $S0 << EOD
+0.718563 -0.04
+0.927778 -0.04
+0.9 -0.04
+EOD
+$S1 << EOD
+1 0.156407
+EOD
+$S2 << EOD
 0.666667 0.0195625
 0.8 0.0241956
 0.933333 0.0671094
@@ -11,21 +21,21 @@ $S0 << EOD
 0.789474 0.0288577
 0.75 0.0649646
 EOD
-$S1 << EOD
+$S3 << EOD
 0.598802 0.0682271
 0.838323 0.0128276
 0.958084 0.0720923
 0.878947 0.0225015
 0.835 0.0145978
 EOD
-$S2 << EOD
+$S4 << EOD
 0.5 0.148286
 0.6 0.069848
 0.7 0.040269
 0.8 0.0124535
 0.95 0.00163053
 EOD
-$S3 << EOD
+$S5 << EOD
 0.444444 0.16132
 0.533333 0.105491
 0.622222 0.0620681
@@ -34,7 +44,7 @@ $S3 << EOD
 0.844444 0.0144684
 0.888889 0.00516011
 EOD
-$S4 << EOD
+$S6 << EOD
 0.333333 0.257112
 0.4 0.192736
 0.533333 0.101659
@@ -42,25 +52,23 @@ $S4 << EOD
 0.633333 0.0608853
 0.666667 0.019271
 EOD
-$S5 << EOD
-1 0.156407
-EOD
-$S6 << EOD
-0.718563 0.0572213
-0.927778 0.0857569
-0.9 0.149759
-EOD
 set output 'ratio_vs_Ra.svg.tmp'
 set title '2D: base velocity against R_a (Fig. 11, 12)'
 set xlabel 'R_a'
-set ylabel 'v_xb / v_xs'
-set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
-set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
-set yrange [-0.05:1.05]
-plot $S0 using 1:2 with points pt 7 ps 0.8 title 'Phi = 0.5', $S1 using 1:2 with points pt 7 ps 0.8 title 'Phi = 0.67', $S2 using 1:2 with points pt 7 ps 0.8 title 'Phi = 1', $S3 using 1:2 with points pt 7 ps 0.8 title 'Phi = 1.25', $S4 using 1:2 with points pt 7 ps 0.8 title 'Phi = 2', $S5 using 1:2 with points pt 7 ps 0.8 title 'not steady (accelerating): last state', $S6 using 1:2 with points pt 7 ps 0.8 title 'not steady (arrested): last state'
+set ylabel 'v_{xb} / v_{xs}'
+set xrange [0:1]
+set yrange [-0.08:1.05]
+set object 1 rect from graph 0, graph 0 to first 0.51, graph 1 fc rgb '#fbe3e1' fs solid noborder behind
+set object 2 rect from first 0.51, graph 0 to first 0.62, graph 1 fc rgb '#fdf3d6' fs solid noborder behind
+set object 3 rect from first 0.62, graph 0 to graph 1, graph 1 fc rgb '#e2f0e0' fs solid noborder behind
+set label 11 'I: slip' at first 0.255, graph 0.96 center
+set label 12 'II' at first 0.565, graph 0.96 center
+set label 13 'III: non-slip' at first 0.81, graph 0.96 center
+plot $S0 using 1:2 with points pt 2 ps 1.2 lc rgb 'black' title 'arrested (no flow), drawn at -0.04', $S1 using 1:2 with points pt 6 ps 1 lc rgb 'gray40' title 'not steady (accelerating): last state', $S2 using 1:2 with points pt 7 ps 0.8 title 'Φ = 0.5', $S3 using 1:2 with points pt 7 ps 0.8 title 'Φ = 0.67', $S4 using 1:2 with points pt 7 ps 0.8 title 'Φ = 1', $S5 using 1:2 with points pt 7 ps 0.8 title 'Φ = 1.25', $S6 using 1:2 with points pt 7 ps 0.8 title 'Φ = 2'
 set output
 unset arrow
 unset label
+unset object
 set autoscale
 $S7 << EOD
 0 0.0195625
@@ -103,14 +111,15 @@ $S11 << EOD
 1 0.019271
 EOD
 set output 'ratio_vs_eps.svg.tmp'
-set title 'base velocity against eps (Fig. 4)'
-set xlabel 'eps'
-set ylabel 'v_xb / v_xs'
+set title 'base velocity against ε (Fig. 4)'
+set xlabel 'ε'
+set ylabel 'v_{xb} / v_{xs}'
 set yrange [-0.05:1.05]
-plot $S7 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 0.5', $S8 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 0.67', $S9 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1', $S10 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1.25', $S11 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 2'
+plot $S7 using 1:2 with linespoints pt 7 ps 0.8 title 'Φ = 0.5', $S8 using 1:2 with linespoints pt 7 ps 0.8 title 'Φ = 0.67', $S9 using 1:2 with linespoints pt 7 ps 0.8 title 'Φ = 1', $S10 using 1:2 with linespoints pt 7 ps 0.8 title 'Φ = 1.25', $S11 using 1:2 with linespoints pt 7 ps 0.8 title 'Φ = 2'
 set output
 unset arrow
 unset label
+unset object
 set autoscale
 $S12 << EOD
 0.666667 25
@@ -149,11 +158,13 @@ EOD
 set output 'phase_diagram.svg.tmp'
 set title 'measured basal condition (Fig. 13)'
 set xlabel 'R_a'
-set ylabel 'theta (deg)'
+set ylabel 'θ (deg)'
+set xrange [0:1]
 set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
 set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
-plot $S12 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_xb/v_xs < 0.1)', $S13 using 1:2 with points pt 7 ps 0.8 title 'slip'
+plot $S12 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_{xb}/v_{xs} < 0.1)', $S13 using 1:2 with points pt 7 ps 0.8 title 'slip'
 set output
 unset arrow
 unset label
+unset object
 set autoscale
