@@ -111,7 +111,7 @@ add_library(dem_core STATIC
   core/io/polydata_file.cpp
   core/io/base_report.cpp
   core/io/gnuplot.cpp
-  core/io/sweep_results.cpp
+  core/chute/sweep_results.cpp
   core/engine/sampling.cpp
   core/chute/chute_config.cpp
   core/chute/order_parameter.cpp
@@ -122,7 +122,7 @@ add_library(dem_core STATIC
   core/chute/sweep_plan.cpp
   core/io/checkpoint.cpp
   core/io/particles_vtk.cpp
-  core/io/chute_output.cpp
+  core/chute/chute_output.cpp
 )
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The contact law's vector pass, four lanes: this one file is compiled for

@@ -12,7 +12,7 @@
 
 #include "core/chute/chute_experiment.hpp"
 #include "core/io/base_file.hpp"
-#include "core/io/chute_output.hpp"
+#include "core/chute/chute_output.hpp"
 #include "core/io/snapshot_series.hpp"
 
 namespace dem::apps {

@@ -26,7 +26,7 @@
 #include "core/chute/chute_experiment.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
-#include "core/io/chute_output.hpp"
+#include "core/chute/chute_output.hpp"
 #include "core/io/output_lock.hpp"
 #include "core/roughness/roughness.hpp"
 #include "core/roughness/slip_class.hpp"

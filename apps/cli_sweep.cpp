@@ -32,7 +32,7 @@
 #include "core/chute/sweep_plan.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/io/sweep_results.hpp"
+#include "core/chute/sweep_results.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/chute/chute_experiment.hpp"
-#include "core/io/chute_output.hpp"
+#include "core/chute/chute_output.hpp"
 #include "core/io/lammps_case.hpp"
 
 namespace dem::apps {

@@ -10,7 +10,7 @@
 
 #include "core/bases/base.hpp"
 #include "core/bases/generate.hpp"
-#include "core/io/chute_output.hpp"
+#include "core/chute/chute_output.hpp"
 
 namespace dem::apps {
 

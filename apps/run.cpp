@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "core/common/errors.hpp"
-#include "core/io/chute_output.hpp"
+#include "core/chute/chute_output.hpp"
 
 namespace dem::apps {
 

@@ -71,3 +71,6 @@ if(DEM_BUILD_PYTHON)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE} ${DEM_PYTHON_INSTALL_DIR})
 endif()
+
+# The folders of core/ as layers: no include runs back up (tests/layering_test.sh).
+add_test(NAME layering.includes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})

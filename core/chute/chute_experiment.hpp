@@ -4,7 +4,7 @@
  *  settled, the tilt, the run to a steady state and the measurement window.
  *
  * A scenario composed of the engine and core/chute's pieces, stepped by a
- * driver (core/io/chute_output.hpp) that writes the outputs. Its whole state
+ * driver (core/chute/chute_output.hpp) that writes the outputs. Its whole state
  * can be saved and restored (save()/load()): a restarted experiment
  * continues bitwise like an unbroken one at the same thread count.
  */

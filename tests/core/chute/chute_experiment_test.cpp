@@ -9,7 +9,7 @@
 
 #include "core/bases/lattice.hpp"
 #include "core/chute/chute_experiment.hpp"
-#include "core/io/chute_output.hpp"
+#include "core/chute/chute_output.hpp"
 #include "tests/dims.hpp"
 
 namespace dem::testing {

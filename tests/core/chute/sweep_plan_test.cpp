@@ -11,7 +11,7 @@
 
 #include "core/chute/sweep_plan.hpp"
 #include "core/common/errors.hpp"
-#include "core/io/sweep_results.hpp"
+#include "core/chute/sweep_results.hpp"
 
 namespace dem {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/io/chute_output.hpp"
+#include "core/chute/chute_output.hpp"
 
 #include <chrono>
 #include <cstdio>

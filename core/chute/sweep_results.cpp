@@ -1,4 +1,4 @@
-#include "core/io/sweep_results.hpp"
+#include "core/chute/sweep_results.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "core/io/atomic_file.hpp"
-#include "core/io/chute_output.hpp"
+#include "core/chute/chute_output.hpp"
 #include "core/io/gnuplot.hpp"
 
 namespace dem {
