@@ -286,8 +286,7 @@ void ChuteExperiment<Dim>::record() {
 
 template <int Dim>
 void ChuteExperiment<Dim>::record_instantaneous_measures(const std::vector<double>& order) {
-  ProfileAccumulator<Dim> one(acc_.y_lo_, acc_.y_lo_ + (acc_.n_ - 1) * acc_.spacing_, acc_.spacing_, acc_.width_,
-                              acc_.measure_);
+  ProfileAccumulator<Dim> one = acc_.same_grid();
   one.add(sim_, order);
   const FlowMeasures m = measure_profile(one.profile(config_.dp), config_.dp);
   window_vxb_.push_back(m.v_xb);
@@ -304,7 +303,7 @@ bool ChuteExperiment<Dim>::in_final_window(double t) const {
 
 template <int Dim>
 ProfileAccumulator<Dim>& ChuteExperiment<Dim>::tail_accumulator() {
-  if (tail_acc_.n_ == 0) tail_acc_ = profile_grid();
+  if (tail_acc_.grid_points() == 0) tail_acc_ = profile_grid();
   return tail_acc_;
 }
 
@@ -586,41 +585,48 @@ Base<Dim> get_base(ByteReader& in) {
   return b;
 }
 
-void put_rows(ByteWriter& out, const std::vector<TimeseriesRow>& rows) {
-  out.put<std::uint64_t>(rows.size());
-  for (const auto& r : rows) out.put_pod(r);
-}
-void get_rows(ByteReader& in, std::vector<TimeseriesRow>& rows) {
-  const auto n = in.get_count(sizeof(TimeseriesRow));
-  rows.resize(n);
-  for (auto& r : rows) in.get_pod(r);
-}
-
 }  // namespace
 
-/// A profile accumulator in a checkpoint.
+/// The state after the configuration, the base and the engine, in one list
+/// for save() and load(): the phase, the samples, the steady-state search,
+/// the profile accumulators, the measurement, the result and the snapshots.
 template <int Dim>
-void put_accumulator(ByteWriter& out, const ProfileAccumulator<Dim>& a) {
-  out.put(a.y_lo_), out.put(a.spacing_), out.put(a.width_), out.put(a.measure_);
-  out.put<std::uint64_t>(a.n_), out.put<std::uint64_t>(a.n_samples_);
-  out.put<std::uint64_t>(a.n_contact_samples_);
-  out.put_vector(a.sums_);
-  out.put_vector(a.base_force_);
-}
-
-template <int Dim>
-void get_accumulator(ByteReader& in, ProfileAccumulator<Dim>& a) {
-  in.get_into(a.y_lo_), in.get_into(a.spacing_), in.get_into(a.width_);
-  in.get_into(a.measure_);
-  a.n_ = in.get<std::uint64_t>(), a.n_samples_ = in.get<std::uint64_t>();
-  a.n_contact_samples_ = in.get<std::uint64_t>();
-  in.get_vector(a.sums_);
-  in.get_vector(a.base_force_);
-  if (a.base_force_.size() != static_cast<std::size_t>(Dim) && !(a.base_force_.empty() && a.n_ == 0))
-    throw InputError("checkpoint: the basal force sums have the wrong size (corrupt)");
-  if (a.base_force_.empty()) a.base_force_.assign(Dim, 0.0);
-  if (a.sums_.size() != a.n_ * ProfileAccumulator<Dim>::n_fields)
-    throw InputError("checkpoint: the profile sums do not match their grid (corrupt)");
+template <class Self, class Archive>
+void ChuteExperiment<Dim>::serialize_state(Self& e, Archive& ar) {
+  ar.template as<int>(e.phase_);
+  ar.template as<std::int64_t>(e.n_samples_);
+  const std::size_t n_rows = ar.count(e.rows_.size(), sizeof(TimeseriesRow));
+  if constexpr (Archive::reading) e.rows_.resize(n_rows);
+  for (auto& r : e.rows_) ar.pod(r);
+  ar.vector(e.t_);
+  ar.vector(e.e_);
+  ar.vector(e.q_);
+  ar.pod(e.verdict_);
+  ProfileAccumulator<Dim>::serialize(e.acc_, ar);
+  ProfileAccumulator<Dim>::serialize(e.tail_acc_, ar);
+  ar.value(e.measure_q_), ar.value(e.measure_order_), ar.value(e.measure_trapped_);
+  ar.template as<std::int64_t>(e.measure_n_);
+  ar.value(e.measure_e_first_);
+  ar.vector(e.window_vxb_);
+  ar.vector(e.window_vxs_);
+  auto& r = e.result_;
+  ar.value(r.settled), ar.value(r.settle_time), ar.value(r.tilt_time), ar.template as<int>(r.state);
+  ar.value(r.steady_time), ar.value(r.measure_start), ar.value(r.measure_end), ar.value(r.wall_seconds);
+  const std::size_t n_warn = ar.count(r.warnings.size(), sizeof(std::uint64_t));
+  if constexpr (Archive::reading) {
+    if (n_warn > 4096) throw InputError("checkpoint: implausible warning list");
+    r.warnings.resize(n_warn);
+  }
+  for (auto& w : r.warnings) ar.string(w);
+  const std::size_t n_snap = ar.count(e.snapshots_.size(), sizeof(double) + sizeof(std::uint64_t));
+  if constexpr (Archive::reading) {
+    e.snapshots_.clear();
+    e.snapshots_.resize(n_snap);
+  }
+  for (auto& [t, file] : e.snapshots_) {
+    ar.value(t);
+    ar.string(file);
+  }
 }
 
 template <int Dim>
@@ -629,30 +635,7 @@ std::string ChuteExperiment<Dim>::save() const {
   out.put_pod(config_);
   put_base(out, base_);
   save_simulation(out, sim_);
-  out.put(static_cast<int>(phase_));
-  out.put<std::int64_t>(n_samples_);
-  put_rows(out, rows_);
-  out.put_vector(t_);
-  out.put_vector(e_);
-  out.put_vector(q_);
-  out.put_pod(verdict_);
-  put_accumulator(out, acc_);
-  put_accumulator(out, tail_acc_);
-  out.put(measure_q_), out.put(measure_order_), out.put(measure_trapped_);
-  out.put<std::int64_t>(measure_n_);
-  out.put(measure_e_first_);
-  out.put_vector(window_vxb_);
-  out.put_vector(window_vxs_);
-  const ChuteResult& r = result_;
-  out.put(r.settled), out.put(r.settle_time), out.put(r.tilt_time), out.put(static_cast<int>(r.state));
-  out.put(r.steady_time), out.put(r.measure_start), out.put(r.measure_end), out.put(r.wall_seconds);
-  out.put<std::uint64_t>(r.warnings.size());
-  for (const auto& w : r.warnings) out.put_string(w);
-  out.put<std::uint64_t>(snapshots_.size());
-  for (const auto& s : snapshots_) {
-    out.put(s.first);
-    out.put_string(s.second);
-  }
+  serialize_state(*this, out);
   return out.bytes();
 }
 
@@ -664,34 +647,7 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes) {
   const Base<Dim> base = get_base<Dim>(in);
   ChuteExperiment e(config, base, false);
   load_simulation(in, e.sim_);
-  e.phase_ = static_cast<ChutePhase>(in.get<int>());
-  e.n_samples_ = static_cast<long>(in.get<std::int64_t>());
-  get_rows(in, e.rows_);
-  in.get_vector(e.t_);
-  in.get_vector(e.e_);
-  in.get_vector(e.q_);
-  in.get_pod(e.verdict_);
-  get_accumulator(in, e.acc_);
-  get_accumulator(in, e.tail_acc_);
-  in.get_into(e.measure_q_), in.get_into(e.measure_order_), in.get_into(e.measure_trapped_);
-  e.measure_n_ = static_cast<long>(in.get<std::int64_t>());
-  in.get_into(e.measure_e_first_);
-  in.get_vector(e.window_vxb_);
-  in.get_vector(e.window_vxs_);
-  ChuteResult& r = e.result_;
-  in.get_into(r.settled), in.get_into(r.settle_time), in.get_into(r.tilt_time);
-  r.state = static_cast<FlowState>(in.get<int>());
-  in.get_into(r.steady_time), in.get_into(r.measure_start), in.get_into(r.measure_end);
-  in.get_into(r.wall_seconds);
-  const auto n_warn = in.get_count(sizeof(std::uint64_t));
-  if (n_warn > 4096) throw InputError("checkpoint: implausible warning list");
-  r.warnings.clear();
-  for (std::uint64_t k = 0; k < n_warn; ++k) r.warnings.push_back(in.get_string());
-  const auto n_snap = in.get_count(sizeof(double) + sizeof(std::uint64_t));
-  for (std::uint64_t k = 0; k < n_snap; ++k) {
-    const double t = in.get<double>();
-    e.snapshots_.emplace_back(t, in.get_string());
-  }
+  serialize_state(e, in);
   if (!in.at_end()) throw InputError("checkpoint: unexpected data after the state (corrupt)");
   if (e.phase_ == ChutePhase::done) {  // the result again, from the same state
     if (e.measure_n_ == 0) e.acc_ = ProfileAccumulator<Dim>();

@@ -168,6 +168,9 @@ class ChuteExperiment {
   const std::vector<std::pair<double, std::string>>& snapshots() const { return snapshots_; }
 
  private:
+  /// save()'s and load()'s list of the state (`Self` const for save).
+  template <class Self, class Archive>
+  static void serialize_state(Self& e, Archive& ar);
   explicit ChuteExperiment(const ChuteConfig& config, const Base<Dim>& base, bool insert);
   static Simulation<Dim> make_simulation(const ChuteConfig& config, const Base<Dim>& base,
                                          double& base_top, double& base_bottom);

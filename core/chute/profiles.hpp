@@ -6,9 +6,11 @@
  *  the stress with its kinetic and contact parts.
  */
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/common/errors.hpp"
 #include "core/engine/simulation.hpp"
 
 namespace dem {
@@ -81,8 +83,8 @@ struct BasalTraction {
   bool measured = false;
 };
 
-/** @brief Accumulates the sums of Profile over samples. Plain data: a
- *  checkpoint saves and restores it (sums are kept, not means). */
+/** @brief Accumulates the sums of Profile over samples; a checkpoint saves
+ *  and restores it through serialize() (sums are kept, not means). */
 template <int Dim>
 class ProfileAccumulator {
  public:
@@ -103,8 +105,33 @@ class ProfileAccumulator {
   Profile profile(double dp) const;
   BasalTraction basal_traction() const;
   bool empty() const { return n_samples_ == 0; }
+  /// Grid points (0 for a default-constructed accumulator).
+  std::size_t grid_points() const { return n_; }
+  /// A new accumulator on the same grid and kernel, with no sample.
+  ProfileAccumulator same_grid() const {
+    return ProfileAccumulator(y_lo_, y_lo_ + static_cast<double>(n_ - 1) * spacing_, spacing_, width_, measure_);
+  }
 
-  // State, for checkpoints.
+  /** @brief The state, written or read by `ar` (ByteWriter or ByteReader;
+   *  `Self` const or not): one list for save and load.
+   *  @throws InputError on reading sums that do not fit their grid. */
+  template <class Self, class Archive>
+  static void serialize(Self& a, Archive& ar) {
+    ar.value(a.y_lo_), ar.value(a.spacing_), ar.value(a.width_), ar.value(a.measure_);
+    ar.template as<std::uint64_t>(a.n_), ar.template as<std::uint64_t>(a.n_samples_);
+    ar.template as<std::uint64_t>(a.n_contact_samples_);
+    ar.vector(a.sums_);
+    ar.vector(a.base_force_);
+    if constexpr (Archive::reading) {
+      if (a.base_force_.size() != static_cast<std::size_t>(Dim) && !(a.base_force_.empty() && a.n_ == 0))
+        throw InputError("checkpoint: the basal force sums have the wrong size (corrupt)");
+      if (a.base_force_.empty()) a.base_force_.assign(Dim, 0.0);
+      if (a.sums_.size() != a.n_ * n_fields)
+        throw InputError("checkpoint: the profile sums do not match their grid (corrupt)");
+    }
+  }
+
+ private:
   double y_lo_ = 0.0, spacing_ = 1.0, width_ = 1.0, measure_ = 1.0;
   std::size_t n_ = 0, n_samples_ = 0, n_contact_samples_ = 0;
   /// Per grid point, n_fields sums: see the offsets below. The contact sums
@@ -113,6 +140,7 @@ class ProfileAccumulator {
   /// Sum over samples of the force of the flow on the base (Dim).
   std::vector<double> base_force_;
 
+ public:
   static constexpr int n_sym = Dim * (Dim + 1) / 2;
   // Offsets of the sums of a grid point (m: mass, G: kernel, d = y_i - y):
   static constexpr int f_volume = 0;            ///< sum V G

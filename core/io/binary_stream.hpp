@@ -2,6 +2,11 @@
 /** @file
  * @brief ByteWriter / ByteReader: the payload of a checkpoint, as raw
  *  native-endian bytes (a checkpoint is read back by the same build).
+ *
+ * Both are also archives: the same calls (`value`, `as<Stored>`, `vector`,
+ * `string`, `pod`, `count`) write with a writer and read with a reader, so
+ * that a type lists its state once, in one `serialize(self, archive)` used
+ * by save and load; `Archive::reading` tells the reader's checks apart.
  */
 #include <cstdint>
 #include <algorithm>
@@ -44,6 +49,24 @@ class ByteWriter {
     buf_.append(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   const std::string& bytes() const { return buf_; }
+
+  // The archive interface (see the file comment).
+  static constexpr bool reading = false;
+  template <class T>
+  void value(const T& v) { put(v); }
+  /// `v` stored as a `Stored` (an enum as int, a long as int64).
+  template <class Stored, class T>
+  void as(const T& v) { put<Stored>(static_cast<Stored>(v)); }
+  template <class T>
+  void vector(const std::vector<T>& v) { put_vector(v); }
+  void string(const std::string& s) { put_string(s); }
+  template <class T>
+  void pod(const T& v) { put_pod(v); }
+  /// Writes the count `n` of what follows and returns it.
+  std::size_t count(std::size_t n, std::size_t /*bytes_each*/) {
+    put<std::uint64_t>(n);
+    return n;
+  }
 
  private:
   std::string buf_;
@@ -99,6 +122,20 @@ class ByteReader {
     pos_ += sizeof(T);
   }
   bool at_end() const { return pos_ == buf_.size(); }
+
+  // The archive interface (see the file comment).
+  static constexpr bool reading = true;
+  template <class T>
+  void value(T& v) { get_into(v); }
+  template <class Stored, class T>
+  void as(T& v) { v = static_cast<T>(get<Stored>()); }
+  template <class T>
+  void vector(std::vector<T>& v) { get_vector(v); }
+  void string(std::string& s) { s = get_string(); }
+  template <class T>
+  void pod(T& v) { get_pod(v); }
+  /// Reads a count of what follows (get_count); `n` is the writer's.
+  std::size_t count(std::size_t /*n*/, std::size_t bytes_each) { return get_count(bytes_each); }
 
  private:
   void need(std::size_t n) const {
