@@ -335,17 +335,9 @@ py::dict generate_base_of(const std::string& type, const std::vector<std::string
 }
 
 template <int Dim>
-py::dict bounds_of(double phi, const std::string& convention) {
+std::string bounds_of(double phi, const std::string& convention) {
   if (!(phi > 0.0) || !std::isfinite(phi)) throw py::value_error("phi: must be positive, got " + std::to_string(phi));
-  const RoughnessBounds b = roughness_bounds<Dim>(phi, parse_convention(convention, "convention"));
-  py::dict out;
-  out["phi"] = b.phi;
-  out["lower"] = b.lower;
-  out["upper"] = b.upper;
-  out["dense_on_flat"] = b.dense_on_flat;
-  out["eta_optimal"] = b.optimal_density;
-  out["eps_optimal"] = b.optimal_spacing;
-  return out;
+  return bounds_json(roughness_bounds<Dim>(phi, parse_convention(convention, "convention")));
 }
 
 /// One function of the module for both dimensions: `dim` picks the instance.

@@ -67,7 +67,19 @@ void write_source_text(std::ostream& out, const BaseSource& s) {
   for (const auto& n : s.notes) out << "  note        " << n << "\n";
 }
 
+/// One row of the bounds table (`bounds --json`, and the Python module).
+nlohmann::json bounds_row(const RoughnessBounds& b) {
+  return {{"phi", b.phi},
+          {"lower", b.lower},
+          {"upper", b.upper},
+          {"dense_on_flat", b.dense_on_flat},
+          {"eta_optimal", b.optimal_density},
+          {"eps_optimal", b.optimal_spacing}};
+}
+
 }  // namespace
+
+std::string bounds_json(const RoughnessBounds& b) { return bounds_row(b).dump(); }
 
 std::string base_source_json(const BaseSource& source) { return source_json(source).dump(); }
 
@@ -161,9 +173,7 @@ void write_bounds(std::ostream& out, double phi_min, double phi_max, double phi_
     const double phi = phi_min + i * phi_step;
     const RoughnessBounds b = roughness_bounds<Dim>(phi, c);
     if (json) {
-      rows.push_back({{"phi", phi}, {"lower", b.lower}, {"upper", b.upper},
-                      {"dense_on_flat", b.dense_on_flat}, {"eta_optimal", b.optimal_density},
-                      {"eps_optimal", b.optimal_spacing}});
+      rows.push_back(bounds_row(b));
     } else {
       char buf[160];
       std::snprintf(buf, sizeof buf, "%8.3f%10.4f%10.4f%15.4f%14.4f%14.4f\n", phi, b.lower,

@@ -16,6 +16,10 @@ namespace dem {
 template <int Dim>
 std::string roughness_json(const RoughnessReport<Dim>& report, const BaseSource* source = nullptr);
 
+/** @brief One row of the Fig. 9 table as a JSON object (the keys of
+ *  `bounds --json`'s rows). */
+std::string bounds_json(const RoughnessBounds& b);
+
 /** @brief How a base file was read (the report's `source` object) as JSON. */
 std::string base_source_json(const BaseSource& source);
 

@@ -332,7 +332,7 @@ def bounds(phi: float, dim: int = 3, convention: str = "geometric") -> Dict[str,
     by the optimal packing), ``dense_on_flat`` (a close-packed layer folded on
     the flat plane, Eq. 9), ``eta_optimal`` (the optimal packing's density,
     Eq. 10) and ``eps_optimal`` (its spacing); the keys of ``bounds --json``."""
-    return _core.bounds(dim, float(phi), convention)
+    return json.loads(_core.bounds(dim, float(phi), convention))
 
 
 def phi_0() -> float:
