@@ -206,18 +206,11 @@ py::dict roughness_of(const py::handle& centres, const py::handle& diameters, co
                    const std::string& thresholds_file, const std::optional<double>& wall, const py::handle& labels) {
   if (!(phi > 0.0) || !std::isfinite(phi)) throw py::value_error("phi: must be positive, got " + std::to_string(phi));
   ParticleTable table = table_of<Dim>(centres, diameters, box, wall, labels);
-  RoughnessOptions options;
-  options.convention = parse_convention(convention, "convention");
-  options.substrate = parse_substrate(substrate, "substrate");
-  options.layer_tolerance = layer_tolerance;
-  options.triangulation = parse_triangulation(triangulation, "triangulation");
-  options.keep_voids = true;
+  const Convention conv = parse_convention(convention, "convention");
+  const Substrate sub = parse_substrate(substrate, "substrate");
+  const Triangulation tri = parse_triangulation(triangulation, "triangulation");
   std::optional<CriticalModel> model;
-  if (critical) {
-    model.emplace();
-    model->kind = parse_critical_kind(*critical, "critical");
-    model->delta = delta;
-  }
+  if (critical) model = CriticalModel{parse_critical_kind(*critical, "critical"), delta};
   const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
   const BaseReadOptions reading = axis_options(vertical);
 
@@ -229,13 +222,14 @@ py::dict roughness_of(const py::handle& centres, const py::handle& diameters, co
     std::vector<std::string> warnings = file.source.warnings;
     const double d = file.base.particles.empty() ? std::numeric_limits<double>::quiet_NaN()
                                                  : check_base(file.base, mean_diameter, warnings);
+    // The base's own critical model unless `critical` names one, as `roughness` does.
     RoughnessOptions o = roughness_options_for(file.base, phi);
-    o.convention = options.convention;
-    o.substrate = options.substrate;
-    o.layer_tolerance = options.layer_tolerance;
-    o.triangulation = options.triangulation;
-    o.keep_voids = true;
     if (model) o.critical = *model;
+    o.convention = conv;
+    o.substrate = sub;
+    o.layer_tolerance = layer_tolerance;
+    o.triangulation = tri;
+    o.keep_voids = true;
     report = compute_roughness(file.base, d, o, thresholds);
     report.warnings.insert(report.warnings.begin(), warnings.begin(), warnings.end());
   }
