@@ -153,16 +153,24 @@ foreach(dim 2 3)
 endforeach()
 
 # --- The Python module (python/; when pybind11 and numpy are there) -----------
-find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
-find_package(pybind11 2.10 CONFIG QUIET)
-if(pybind11_FOUND AND Python3_NumPy_FOUND)
-  set(DEM_PYTHON_DEFAULT ON)
-else()
-  set(DEM_PYTHON_DEFAULT OFF)
-endif()
-option(DEM_BUILD_PYTHON "Build the Python module base_roughness (pybind11, numpy)" ${DEM_PYTHON_DEFAULT})
+# DEM_WITH_PYTHON says whether it is built: DEM_BUILD_PYTHON asks for it (on
+# by default), and it is built when the interpreter, its headers, numpy and
+# pybind11 are found (scripts/setup.sh installs them and names Debian's
+# python3); off, nothing of Python is looked for.
+option(DEM_BUILD_PYTHON "Build the Python module base_roughness (pybind11, numpy) when found" ON)
+set(DEM_WITH_PYTHON OFF)
 if(DEM_BUILD_PYTHON)
-  add_subdirectory(python)
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_Interpreter_FOUND AND Python3_Development.Module_FOUND AND Python3_NumPy_FOUND)
+    set(PYBIND11_FINDPYTHON ON)  # pybind11 takes the Python3 found above
+    find_package(pybind11 2.10 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    set(DEM_WITH_PYTHON ON)
+    add_subdirectory(python)
+  else()
+    message(STATUS "Python module not built: needs python3-dev, python3-numpy and pybind11-dev")
+  endif()
 endif()
 
 # --- Install: programs, library, headers, data, CMake package, pkg-config ----

@@ -53,7 +53,7 @@ add_test(NAME cli.chute
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
 
 # The Python module (pytest), against the programs.
-if(DEM_BUILD_PYTHON)
+if(DEM_WITH_PYTHON)
   foreach(suite roughness files chute)
     add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
