@@ -1,5 +1,6 @@
 #include "core/chute/sweep_results.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -135,7 +136,43 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c) {
   return r;
 }
 
+std::vector<Sensitivity> sensitivity(const std::vector<SweepRow>& rows, const std::string& axis) {
+  std::vector<Sensitivity> out(rows.size());
+  if (distinct(rows, axis).size() < 2) return out;
+  // The group of a row: the values of every other parameter the sweep varies.
+  auto key = [&](const SweepRow& r) {
+    std::vector<std::pair<std::string, std::string>> k;
+    for (const auto& p : r.parameters)
+      if (p.first != axis) k.push_back(p);
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::map<std::vector<std::pair<std::string, std::string>>, std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < rows.size(); ++i) groups[key(rows[i])].push_back(i);
+  for (const auto& [k, members] : groups) {
+    Sensitivity s;
+    s.cases = static_cast<int>(members.size());
+    std::vector<double> v;
+    for (std::size_t i : members) {
+      const SweepRow& r = rows[i];
+      if (std::isfinite(r.ratio)) v.push_back(r.ratio);
+      else if (r.flow_state != "arrested" && std::isfinite(r.last_state_ratio))
+        v.push_back(r.last_state_ratio), ++s.not_steady;
+    }
+    if (v.size() == members.size() && v.size() >= 2) {
+      double mean = 0.0, var = 0.0;
+      for (double x : v) mean += x;
+      mean /= static_cast<double>(v.size());
+      for (double x : v) var += (x - mean) * (x - mean);
+      s.sigma = std::sqrt(var / static_cast<double>(v.size()));  // Eq. 12-13: 1/N
+    }
+    for (std::size_t i : members) out[i] = s;
+  }
+  return out;
+}
+
 void write_sweep_results(const std::string& path, const std::vector<SweepRow>& rows) {
+  const std::vector<Sensitivity> sigma_mu = sensitivity(rows, "mu-base"), sigma_e = sensitivity(rows, "e-base");
   std::vector<std::string> names;
   for (const auto& r : rows)
     for (const auto& [k, v] : r.parameters)
@@ -145,8 +182,9 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
     for (const auto& n : names) out << ',' << n;
     out << ",Phi,theta_deg,mu_base,e_base,Ra,Rp,predicted_class,flow_state,v_xb,v_xs,ratio,"
            "flow_height_dp,flow_rate,order,steady_time,run_time,last_state_ratio,mu_bulk,inertial_number_bulk,"
-           "basal_ratio,error\n";
-    for (const auto& r : rows) {
+           "basal_ratio,sigma_mu,sigma_e,error\n";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const SweepRow& r = rows[i];
       out << csv_quoted(r.name);
       for (const auto& n : names) out << ',' << csv_quoted(parameter(r, n));
       out << ',' << field(r.phi) << ',' << field(r.theta) << ',' << field(r.mu_base) << ','
@@ -155,7 +193,8 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
           << field(r.ratio) << ',' << field(r.flow_height_dp) << ',' << field(r.flow_rate) << ','
           << field(r.order) << ',' << field(r.steady_time) << ',' << field(r.run_time) << ','
           << field(r.last_state_ratio) << ',' << field(r.mu_bulk) << ',' << field(r.inertial_number_bulk) << ','
-          << field(r.basal_ratio) << ',' << csv_quoted(r.error) << '\n';
+          << field(r.basal_ratio) << ',' << field(sigma_mu[i].sigma) << ',' << field(sigma_e[i].sigma) << ','
+          << csv_quoted(r.error) << '\n';
     }
   });
 }
@@ -236,6 +275,30 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
       p.series[label.str()].emplace_back(r.ra, r.ratio);
     }
     plots.push_back(p);
+  }
+  {
+    // Fig. 15a, b: sigma_mu and sigma_e against R_a, one point per base
+    // (the group's rows share it); groups counting a flow that was not
+    // steady at its last state drawn apart.
+    Plot p{"sigma_vs_Ra.svg", "spread of v_{xb}/v_{xs} over the flow-base μ and e (Fig. 15, Eq. 12-13)", "R_a",
+           "σ_μ, σ_e", {}, marks + "set yrange [0:*]\n"};
+    for (const char* axis : {"mu-base", "e-base"}) {
+      const std::vector<Sensitivity> s = sensitivity(rows, axis);
+      const std::string name = std::string(axis) == "mu-base" ? "σ_μ (μ_{base} = " : "σ_e (e_{base} = ";
+      std::set<std::vector<std::pair<std::string, std::string>>> drawn;
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (!std::isfinite(s[i].sigma) || !std::isfinite(rows[i].ra)) continue;
+        std::vector<std::pair<std::string, std::string>> group;
+        for (const auto& q : rows[i].parameters)
+          if (q.first != axis) group.push_back(q);
+        if (!drawn.insert(group).second) continue;
+        std::string values;
+        for (const auto& v : distinct(rows, axis)) values += (values.empty() ? "" : ", ") + v;
+        p.series[name + values + ")" + (s[i].not_steady > 0 ? ", with unsteady flows" : "")].emplace_back(
+            rows[i].ra, s[i].sigma);
+      }
+    }
+    if (!p.series.empty()) plots.push_back(p);
   }
   {
     // Bulk friction of the steady flows against R_a; and mu(I) when the

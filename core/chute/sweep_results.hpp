@@ -35,6 +35,26 @@ struct SweepRow {
   double mu_bulk = none, inertial_number_bulk = none, basal_ratio = none;
 };
 
+/** @brief The spread of v_xb/v_xs that one contact parameter causes on one
+ *  base: the paper's Eq. 12 (sigma_mu, over `mu-base`) and Eq. 13 (sigma_e,
+ *  over `e-base`). */
+struct Sensitivity {
+  /// sqrt(1/N sum (v_i - mean)^2) over the N cases of the group (the
+  /// paper's population form, N = 3 there); NaN when undefined.
+  double sigma = SweepRow::none;
+  int cases = 0;       ///< N: the cases of the group
+  int not_steady = 0;  ///< of them, flows that were not steady, counted at their last state
+};
+
+/** @brief For each row, the sensitivity of its group: the rows that differ
+ *  from it in the parameter `axis` ("mu-base" or "e-base") and in nothing
+ *  else the sweep varies (other parameters, seed). v_i is the steady ratio,
+ *  or the last state's for a flow that is not steady (the paper's e = 1 flows
+ *  are "plug-like, unsteady" and are in its Fig. 15b). sigma is NaN when
+ *  `axis` is not varied, the group has fewer than two cases, or one of them
+ *  has no ratio (arrested: v_xb/v_xs is 0/0; unfinished). */
+std::vector<Sensitivity> sensitivity(const std::vector<SweepRow>& rows, const std::string& axis);
+
 /** @brief Reads `case_dir/summary.json` into a row (finished = false with
  *  the reason when it is missing or unreadable). */
 SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c);
@@ -43,7 +63,8 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c);
  *  then `Phi, theta_deg, mu_base, e_base, Ra, Rp, predicted_class, flow_state,
  *  v_xb, v_xs, ratio, flow_height_dp, flow_rate, order, steady_time,
  *  run_time, last_state_ratio, mu_bulk, inertial_number_bulk, basal_ratio,
- *  error` (empty fields for NaN). @throws IoError. */
+ *  sigma_mu, sigma_e, error` (empty fields for NaN; sigma_mu and sigma_e:
+ *  sensitivity() over mu-base and e-base, empty unless the sweep varies them). @throws IoError. */
 void write_sweep_results(const std::string& path, const std::vector<SweepRow>& rows);
 
 /** @brief Figures into `dir` with gnuplot, from the finished steady rows:
@@ -53,7 +74,8 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
  *  that varies (Fig. 4a, 4b; series per Phi or base type),
  *  `phase_diagram.svg` (Fig. 13: theta against R_a, measured non-slip
  *  filled, slip open) and, when mu-base or e-base vary,
- *  `sensitivity_mu_e.svg` (Fig. 15). @return "" or a warning. */
+ *  `sensitivity_mu_e.svg` (the ratios) and `sigma_vs_Ra.svg` (Fig. 15a, b:
+ *  sigma_mu and sigma_e against R_a). @return "" or a warning. */
 std::string write_sweep_figures(const std::string& dir, const std::vector<SweepRow>& rows,
                                 const SlipThresholds& thresholds, int dim);
 

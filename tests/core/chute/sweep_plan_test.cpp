@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "core/chute/sweep_plan.hpp"
@@ -114,9 +115,59 @@ TEST(SweepResults, UnsteadyFlowsKeepTheirLastStateRatio) {
   std::ifstream in(csv);
   std::string header, line;
   std::getline(in, header), std::getline(in, line);
-  EXPECT_NE(header.find(",run_time,last_state_ratio,mu_bulk,inertial_number_bulk,basal_ratio,error"), std::string::npos) << header;
+  EXPECT_NE(header.find(",run_time,last_state_ratio,mu_bulk,inertial_number_bulk,basal_ratio,"), std::string::npos) << header;
   EXPECT_NE(line.find(",accelerating,"), std::string::npos) << line;
   EXPECT_NE(line.find(",0.21,"), std::string::npos) << line;
+}
+
+SweepRow sensitivity_row(const std::string& eps, const std::string& mu, double ratio, const char* state = "steady",
+                         double last = SweepRow::none) {
+  SweepRow r;
+  r.name = "eps-" + eps + "_mu-base-" + mu;
+  r.parameters = {{"eps", eps}, {"mu-base", mu}, {"seed", "1"}};
+  r.finished = true;
+  r.flow_state = state;
+  r.ratio = ratio;
+  r.last_state_ratio = last;
+  r.ra = eps == "0" ? 0.7 : 0.4;
+  return r;
+}
+
+TEST(SweepResults, SensitivityIsThePopulationSpreadOverOneParameter) {
+  // Two bases (eps 0 and 0.4) at mu-base 0.1, 0.5, 1: Eq. 12 over each.
+  const std::vector<SweepRow> rows = {
+      sensitivity_row("0", "0.1", 0.02), sensitivity_row("0.4", "0.1", 0.30),
+      sensitivity_row("0", "0.5", 0.05), sensitivity_row("0.4", "0.5", SweepRow::none, "accelerating", 0.60),
+      sensitivity_row("0", "1", 0.08),   sensitivity_row("0.4", "1", 0.45)};
+  const std::vector<Sensitivity> s = sensitivity(rows, "mu-base");
+  ASSERT_EQ(s.size(), rows.size());
+  // eps 0: 0.02, 0.05, 0.08: mean 0.05, sigma sqrt((0.0009 * 2) / 3).
+  EXPECT_NEAR(s[0].sigma, std::sqrt(0.0018 / 3.0), 1e-15);
+  EXPECT_EQ(s[0].cases, 3);
+  EXPECT_EQ(s[0].not_steady, 0);
+  EXPECT_DOUBLE_EQ(s[2].sigma, s[0].sigma);
+  EXPECT_DOUBLE_EQ(s[4].sigma, s[0].sigma);
+  // eps 0.4: the accelerating flow at its last state: 0.30, 0.60, 0.45.
+  EXPECT_NEAR(s[1].sigma, std::sqrt(0.045 / 3.0), 1e-15);
+  EXPECT_EQ(s[1].not_steady, 1);
+  // Not varied: undefined.
+  EXPECT_TRUE(std::isnan(sensitivity(rows, "e-base")[0].sigma));
+  // An arrested case leaves its group without sigma (0/0 has no ratio).
+  std::vector<SweepRow> arrested = rows;
+  arrested[4] = sensitivity_row("0", "1", SweepRow::none, "arrested", 0.0);
+  const std::vector<Sensitivity> a = sensitivity(arrested, "mu-base");
+  EXPECT_TRUE(std::isnan(a[0].sigma));
+  EXPECT_NEAR(a[1].sigma, s[1].sigma, 1e-15);
+  // The columns of results.csv.
+  const std::string csv = (fs::path(::testing::TempDir()) / "sensitivity_results.csv").string();
+  write_sweep_results(csv, rows);
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header), std::getline(in, line);
+  EXPECT_NE(header.find(",basal_ratio,sigma_mu,sigma_e,error"), std::string::npos) << header;
+  std::ostringstream sigma;
+  sigma << std::setprecision(8) << s[0].sigma;
+  EXPECT_NE(line.find("," + sigma.str() + ",,"), std::string::npos) << line;
 }
 
 }  // namespace
