@@ -143,7 +143,7 @@ target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
 add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp
                      apps/cli_base.cpp apps/cli_chute.cpp apps/cli_sweep.cpp apps/resolve_base.cpp
                      apps/base_file_options.cpp apps/cli_analyze.cpp apps/analyze_run.cpp
-                     apps/lammps_engine.cpp)
+                     apps/lammps_engine.cpp apps/config_options.cpp)
 target_link_libraries(dem_apps PUBLIC dem_core PRIVATE Boost::program_options)
 target_compile_options(dem_apps PRIVATE ${DEM_WARNINGS})
 foreach(dim 2 3)

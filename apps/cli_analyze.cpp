@@ -14,6 +14,7 @@
 
 #include "apps/analyze_run.hpp"
 #include "apps/base_file_options.hpp"
+#include "apps/config_options.hpp"
 #include "apps/cli_parse.hpp"
 #include "apps/run.hpp"
 #include "core/common/errors.hpp"
@@ -43,24 +44,21 @@ int analyze_command(const std::string& program, const std::vector<std::string>& 
                                           "snapshots are skipped");
   add("window", po::value<std::string>(), "T0,T1: average the snapshots from T0 to T1 (simulated s) instead of "
                                           "searching for a steady state");
-  add("dt", with_default(&c.dt), "the run's time step, s: a dump frame's time is its timestep "
-                                                   "times dt unless it has ITEM: TIME");
-  add("theta", po::value(&c.theta_deg)->default_value(Dim == 3 ? 30.0 : 25.0), "the run's inclination, degrees");
-  add("g", with_default(&c.g), "gravity, m/s^2");
-  add("mu-flow", with_default(&c.mu_flow), "the run's flow-flow friction (reported only)");
-  add("e-flow", with_default(&c.e_flow), "the run's flow-flow restitution (reported only)");
-  add("mu-base", with_default(&c.mu_base), "the run's flow-base friction (reported only)");
-  add("e-base", with_default(&c.e_base), "the run's flow-base restitution (reported only)");
-  add("steady-window", with_default(&c.steady_window), "steady-state window, in sqrt(d_p/g)");
-  add("steady-tolerance", with_default(&c.steady_tolerance),
-      "relative change of kinetic energy and flow rate allowed over the window");
-  add("measure-window", with_default(&c.measure_window),
-      "averaging window once steady, in sqrt(d_p/g)");
-  add("kernel-width", with_default(&c.kernel_width), "coarse-graining width, in d_p");
-  add("profile-spacing", with_default(&c.profile_spacing), "profile grid spacing, in d_p");
-  add("out", po::value(&out_dir), "output directory (required)");
-  add("quiet", "no progress line");
-  add("no-plots", "do not run gnuplot");
+  c.theta_deg = c.theta_for(Dim);
+  add_chute_config_options(
+      opts, c,
+      {"dt", "theta", "g", "mu-flow", "e-flow", "mu-base", "e-base", "steady-window", "steady-tolerance",
+       "measure-window", "kernel-width", "profile-spacing"},
+      {{"dt", "the run's time step, s: a dump frame's time is its timestep times dt unless it has ITEM: TIME"},
+       {"theta", "the run's inclination, degrees"},
+       {"mu-flow", "the run's flow-flow friction (reported only)"},
+       {"e-flow", "the run's flow-flow restitution (reported only)"},
+       {"mu-base", "the run's flow-base friction (reported only)"},
+       {"e-base", "the run's flow-base restitution (reported only)"}});
+  auto more = opts.add_options();
+  more("out", po::value(&out_dir), "output directory (required)");
+  more("quiet", "no progress line");
+  more("no-plots", "do not run gnuplot");
   po::options_description reading("reading the base and the snapshots");
   add_base_file_options(reading);
   opts.add(reading);

@@ -18,6 +18,7 @@
 
 #include "apps/base_file_options.hpp"
 #include "apps/cli_parse.hpp"
+#include "apps/config_options.hpp"
 #include "apps/lammps_engine.hpp"
 #include "core/engine/threads.hpp"
 #include "apps/resolve_base.hpp"
@@ -51,54 +52,18 @@ void catch_stop_signals() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-/// Every option that is part of the configuration (command line or --config file).
+/// Every option that is part of the configuration (command line or --config
+/// file): the base's, --phi, and ChuteConfig's table (chute_config_fields).
 template <int Dim>
 void add_config_options(po::options_description& opts, ChuteConfig& c, double& phi) {
   auto add = opts.add_options();
   add("phi", po::value(&phi), "size ratio Phi = d_p/d (sets d_p from the base's d; else --dp)");
-  add("dp", with_default(&c.dp), "flow-particle diameter d_p, m");
-  add("height", with_default(&c.height_dp), "flow height H to fill, in d_p");
-  add("packing", with_default(&c.packing), "packing fraction counting the particles of H");
-  add("theta", po::value(&c.theta_deg)->default_value(Dim == 3 ? 30.0 : 25.0), "inclination, degrees, in (0, 90)");
-  add("g", with_default(&c.g), "gravity, m/s^2");
-  add("dt", with_default(&c.dt), "time step, s");
-  add("retry-dt", with_default(&c.dt_retries),
-      "on a blow-up, rerun from the start at dt/2, up to N times");
-  add("mu-flow", with_default(&c.mu_flow), "flow-flow friction");
-  add("e-flow", with_default(&c.e_flow), "flow-flow restitution");
-  add("mu-base", with_default(&c.mu_base), "flow-base friction");
-  add("e-base", with_default(&c.e_base), "flow-base restitution");
-  add("seed", with_default(&c.seed), "random seed of the insertion");
-  add("law", with_default(&c.law),
-      "contact law: hertz (Hertz-Mindlin with Tsuji damping, the paper's) or linear (spring-dashpot, "
-      "Silbert et al. 2001)");
-  add("stiffness", with_default(&c.stiffness),
-      "the linear law's normal stiffness k_n, N/m (0: from --collision-time, else 2e5 m g / d_p)");
-  add("collision-time", with_default(&c.collision_time),
-      "the linear law's collision time of two flow particles, s (sets k_n; 0: unset)");
-  add("tangential-stiffness-ratio", po::value(&c.tangential_stiffness_ratio)->default_value(c.tangential_stiffness_ratio, "2/7"),
-      "the linear law's k_t / k_n");
-  add("rolling-friction", with_default(&c.rolling_flow),
-      "rolling resistance mu_r of flow-flow pairs, and of flow-base pairs unless --rolling-friction-base "
-      "(constant directional torque mu_r R* |F_n|; 0: none)");
-  add("rolling-friction-base", po::value(&c.rolling_base), "rolling resistance mu_r of flow-base pairs");
-  add("settle-tolerance", with_default(&c.settle_tolerance),
-      "at rest below this kinetic energy per particle, in m g d_p");
-  add("settle-time", with_default(&c.settle_max_time), "longest settling, s");
-  add("time", with_default(&c.max_time), "longest run after the tilt to reach a steady state, s");
-  add("steady-window", with_default(&c.steady_window), "steady-state window, in sqrt(d_p/g)");
-  add("steady-tolerance", with_default(&c.steady_tolerance),
-      "relative change of kinetic energy and flow rate allowed over the window");
-  add("measure-window", with_default(&c.measure_window), "averaging window once steady, in sqrt(d_p/g)");
-  add("sample-interval", with_default(&c.sample_interval), "between samples, in sqrt(d_p/g)");
-  add("stress-interval", with_default(&c.stress_interval),
-      "time steps between samples of the contacts (contact stress, basal traction) in the measurement window");
-  add("snapshot-interval", with_default(&c.snapshot_interval), "VTK snapshots, s (0: none)");
-  add("checkpoint-interval", with_default(&c.checkpoint_interval), "checkpoints, s (0: only at the end)");
-  add("kernel-width", with_default(&c.kernel_width), "Gaussian coarse-graining width, in d_p");
-  add("profile-spacing", with_default(&c.profile_spacing), "profile grid spacing, in d_p");
+  c.theta_deg = c.theta_for(Dim);  // --help shows the dimension's default
+  add_chute_config_options(opts, c);
 }
 
+/// The effective configuration as a --config file: the base's options as
+/// given, then every field of the table that belongs to this run.
 template <int Dim>
 void print_config(std::ostream& out, const po::variables_map& vm, const ChuteConfig& c) {
   out << "# dem" << Dim << "d chute: effective configuration (usable as --config FILE)\n";
@@ -118,21 +83,7 @@ void print_config(std::ostream& out, const po::variables_map& vm, const ChuteCon
     if (vm.count("mc-sweeps")) out << "mc-sweeps = " << vm["mc-sweeps"].as<long>() << "\n";
     if (vm.count("delta")) out << "delta = " << vm["delta"].as<double>() << "\n";
   }
-  out << "dp = " << c.dp << "\nheight = " << c.height_dp << "\npacking = " << c.packing
-      << "\ntheta = " << c.theta_for(Dim) << "\ng = " << c.g << "\ndt = " << c.dt
-      << "\nretry-dt = " << c.dt_retries
-      << "\nmu-flow = " << c.mu_flow << "\ne-flow = " << c.e_flow << "\nmu-base = " << c.mu_base
-      << "\ne-base = " << c.e_base << "\nseed = " << c.seed << "\nlaw = " << c.law;
-  if (c.law == ContactLaw::linear)
-    out << "\nstiffness = " << c.stiffness << "\ncollision-time = " << c.collision_time
-        << "\ntangential-stiffness-ratio = " << c.tangential_stiffness_ratio;
-  out << "\nrolling-friction = " << c.rolling_flow << "\nrolling-friction-base = " << c.rolling_base
-      << "\nsettle-tolerance = " << c.settle_tolerance << "\nsettle-time = " << c.settle_max_time
-      << "\ntime = " << c.max_time << "\nsteady-window = " << c.steady_window
-      << "\nsteady-tolerance = " << c.steady_tolerance << "\nmeasure-window = " << c.measure_window
-      << "\nsample-interval = " << c.sample_interval << "\nstress-interval = " << c.stress_interval << "\nsnapshot-interval = " << c.snapshot_interval
-      << "\ncheckpoint-interval = " << c.checkpoint_interval << "\nkernel-width = " << c.kernel_width
-      << "\nprofile-spacing = " << c.profile_spacing << "\n";
+  print_chute_config(out, c);
 }
 
 /// Every option of `chute`, bound to the values it sets: described once,
@@ -277,8 +228,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   }
 
   if (!vm.count("rolling-friction-base")) c.rolling_base = c.rolling_flow;
-  if (vm["theta"].defaulted()) c.theta_deg = 0.0;  // the dimension's default
-  else if (!(c.theta_deg > 0.0 && c.theta_deg < 90.0))
+  if (!(c.theta_deg > 0.0 && c.theta_deg < 90.0))
     throw InputError("--theta must lie in (0, 90) degrees, got " + std::to_string(c.theta_deg));
   if (vm.count("phi") && !(phi > 0.0 && std::isfinite(phi)))
     throw InputError("--phi must be positive, got " + std::to_string(phi));
@@ -357,7 +307,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "
             << options.base.phi << ", R_a = " << options.base.ra << ", R_p = " << options.base.rp << ", predicted "
             << options.base.predicted_class << "\nflow: " << e.result().n_flow << " particles of d_p = "
-            << c.dp << " m, theta = " << c.theta_for(Dim) << " deg\n";
+            << c.dp << " m, theta = " << c.theta_deg << " deg\n";
   for (const auto& w : warnings) std::cerr << program << " chute: warning: " << w << "\n";
   if (engine == "lammps") {
     for (const auto& w : warnings) e.add_warning(w);

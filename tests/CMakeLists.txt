@@ -22,6 +22,7 @@ add_executable(dem_tests
   core/engine/input_checks_test.cpp
   core/bases/generate_test.cpp
   core/bases/design_test.cpp
+  core/chute/chute_config_test.cpp
   core/chute/chute_experiment_test.cpp
   core/chute/steady_state_test.cpp
   core/chute/sweep_plan_test.cpp

@@ -1,7 +1,9 @@
 #include "core/chute/chute_config.hpp"
 
+#include <array>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/common/errors.hpp"
 #include "core/engine/laws/linear_spring_dashpot.hpp"
@@ -19,6 +21,76 @@ void require(bool ok, const char* option, double value, const char* what) {
 }
 
 }  // namespace
+
+std::span<const ChuteConfigField> chute_config_fields() {
+  using C = ChuteConfig;
+  using S = ChuteConfigField::Scope;
+  static const std::array fields{
+      ChuteConfigField{"dp", &C::dp, "flow-particle diameter d_p, m", "dp"},
+      ChuteConfigField{"height", &C::height_dp, "flow height H to fill, in d_p", "height_dp"},
+      ChuteConfigField{"packing", &C::packing, "packing fraction counting the particles of H", "packing"},
+      ChuteConfigField{"theta", &C::theta_deg, "inclination, degrees, in (0, 90)", "theta_deg"},
+      ChuteConfigField{"g", &C::g, "gravity, m/s^2", "g"},
+      ChuteConfigField{"dt", &C::dt, "time step, s", "dt"},
+      ChuteConfigField{"retry-dt", &C::dt_retries, "on a blow-up, rerun from the start at dt/2, up to N times",
+                       nullptr},
+      ChuteConfigField{"mu-flow", &C::mu_flow, "flow-flow friction", "mu_flow"},
+      ChuteConfigField{"e-flow", &C::e_flow, "flow-flow restitution", "e_flow"},
+      ChuteConfigField{"mu-base", &C::mu_base, "flow-base friction", "mu_base"},
+      ChuteConfigField{"e-base", &C::e_base, "flow-base restitution", "e_base"},
+      ChuteConfigField{"seed", &C::seed, "random seed of the insertion", "seed"},
+      ChuteConfigField{"law", &C::law,
+                       "contact law: hertz (Hertz-Mindlin with Tsuji damping, the paper's) or linear "
+                       "(spring-dashpot, Silbert et al. 2001)",
+                       "law"},
+      // The summary records the stiffness and collision time the run used
+      // (stiffness_N_m, collision_time_s), whichever of the two was given.
+      ChuteConfigField{"stiffness", &C::stiffness,
+                       "the linear law's normal stiffness k_n, N/m (0: from --collision-time, else 2e5 m g / d_p)",
+                       nullptr, S::linear_law},
+      ChuteConfigField{"collision-time", &C::collision_time,
+                       "the linear law's collision time of two flow particles, s (sets k_n; 0: unset)", nullptr,
+                       S::linear_law},
+      ChuteConfigField{"tangential-stiffness-ratio", &C::tangential_stiffness_ratio, "the linear law's k_t / k_n",
+                       "tangential_stiffness_ratio", S::linear_law, "2/7"},
+      ChuteConfigField{"rolling-friction", &C::rolling_flow,
+                       "rolling resistance mu_r of flow-flow pairs, and of flow-base pairs unless "
+                       "--rolling-friction-base (constant directional torque mu_r R* |F_n|; 0: none)",
+                       "rolling_friction_flow"},
+      ChuteConfigField{"rolling-friction-base", &C::rolling_base, "rolling resistance mu_r of flow-base pairs",
+                       "rolling_friction_base", S::every_run, nullptr, true},
+      ChuteConfigField{"settle-tolerance", &C::settle_tolerance,
+                       "at rest below this kinetic energy per particle, in m g d_p", "settle_tolerance"},
+      ChuteConfigField{"settle-time", &C::settle_max_time, "longest settling, s", "settle_max_time"},
+      ChuteConfigField{"time", &C::max_time, "longest run after the tilt to reach a steady state, s", "max_time"},
+      ChuteConfigField{"steady-window", &C::steady_window, "steady-state window, in sqrt(d_p/g)",
+                       "steady_window_tu"},
+      ChuteConfigField{"steady-tolerance", &C::steady_tolerance,
+                       "relative change of kinetic energy and flow rate allowed over the window", "steady_tolerance"},
+      ChuteConfigField{"measure-window", &C::measure_window, "averaging window once steady, in sqrt(d_p/g)",
+                       "measure_window_tu"},
+      ChuteConfigField{"sample-interval", &C::sample_interval, "between samples, in sqrt(d_p/g)",
+                       "sample_interval_tu"},
+      ChuteConfigField{"stress-interval", &C::stress_interval,
+                       "time steps between samples of the contacts (contact stress, basal traction) in the "
+                       "measurement window",
+                       "stress_interval_steps"},
+      ChuteConfigField{"snapshot-interval", &C::snapshot_interval, "VTK snapshots, s (0: none)", nullptr},
+      ChuteConfigField{"checkpoint-interval", &C::checkpoint_interval, "checkpoints, s (0: only at the end)",
+                       nullptr},
+      ChuteConfigField{"kernel-width", &C::kernel_width, "Gaussian coarse-graining width, in d_p",
+                       "kernel_width_dp"},
+      ChuteConfigField{"profile-spacing", &C::profile_spacing, "profile grid spacing, in d_p",
+                       "profile_spacing_dp"},
+  };
+  return fields;
+}
+
+const ChuteConfigField& chute_config_field(const std::string& option) {
+  for (const ChuteConfigField& f : chute_config_fields())
+    if (option == f.option) return f;
+  throw std::logic_error("chute_config_field: no option '" + option + "'");
+}
 
 double ChuteConfig::time_unit() const { return std::sqrt(dp / g); }
 

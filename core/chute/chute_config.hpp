@@ -4,7 +4,9 @@
  *  paper's defaults (section II.A), and its validation.
  */
 #include <cstdint>
+#include <span>
 #include <string>
+#include <variant>
 
 #include "core/engine/material.hpp"
 
@@ -20,7 +22,9 @@ struct ChuteConfig {
   double width_dp = 10.0;       ///< (3D) box width W along z, in d_p (ignored with a base box)
   double height_dp = 40.0;      ///< flow height H to fill, in d_p
   double packing = 0.6;         ///< packing fraction used to count the particles of H
-  double theta_deg = 0.0;       ///< inclination; 0: the default of the dimension (30 3D, 25 2D)
+  /// Inclination, degrees; 0: the default of the dimension (30 3D, 25 2D),
+  /// resolved by ChuteExperiment (its config() holds the angle run).
+  double theta_deg = 0.0;
   double g = 9.81;              ///< gravity, m/s^2
   double dt = 1e-5;             ///< time step, s
   /// On a blow-up, rerun from the start with dt halved, at most this many
@@ -79,5 +83,36 @@ struct ChuteConfig {
   /** @throws InputError naming the option and the bad value. */
   void validate() const;
 };
+
+/** @brief One parameter of ChuteConfig, described once: its option (command
+ *  line, `--config` file, `--print-config`), its help, its key in the
+ *  summary's `inputs` (the sweep's columns are read by those keys). The
+ *  table chute_config_fields() drives all of them. */
+struct ChuteConfigField {
+  using Member = std::variant<double ChuteConfig::*, int ChuteConfig::*, std::uint64_t ChuteConfig::*,
+                              ContactLaw ChuteConfig::*>;
+  /// Which runs the parameter belongs to (the others neither print nor record it).
+  enum class Scope { every_run, linear_law };
+  const char* option;    ///< without the leading `--`
+  Member member;
+  const char* help;      ///< --help text, the unit included
+  const char* json_key;  ///< in summary.json `inputs`; nullptr: not recorded there
+  Scope scope = Scope::every_run;
+  /// --help shows this instead of the default's digits (nullptr: the digits).
+  const char* default_text = nullptr;
+  /// No default of its own: unset unless given (rolling-friction-base
+  /// then takes rolling-friction's value).
+  bool no_default = false;
+  /** @brief Whether the parameter belongs to run `c` (the linear law's only
+   *  to runs of that law). */
+  bool applies_to(const ChuteConfig& c) const { return scope == Scope::every_run || c.law == ContactLaw::linear; }
+};
+
+/** @brief Every parameter of ChuteConfig that a user sets, in the order of
+ *  `--help` and `--print-config` (length_dp and width_dp are not among
+ *  them: the box comes from the base, `--length`/`--width`). */
+std::span<const ChuteConfigField> chute_config_fields();
+/** @brief The field of an option. @throws std::logic_error for an unknown name. */
+const ChuteConfigField& chute_config_field(const std::string& option);
 
 }  // namespace dem

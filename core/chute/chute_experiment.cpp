@@ -104,6 +104,7 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
     : config_(config),
       base_(base),
       sim_(make_simulation(config, base, result_.base_top, result_.base_bottom)) {
+  config_.theta_deg = config_.theta_for(Dim);  // the angle run, for every reader of config()
   const ChuteConfig& c = config_;
   const double tu = c.time_unit();
   steps_per_sample_ = steps_for(c.sample_interval * tu, c.dt);

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
+#include <variant>
 
 #include "core/chute/order_parameter.hpp"
 #include "core/engine/laws/linear_spring_dashpot.hpp"
@@ -127,43 +129,27 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                                const ChuteOutputOptions& options, const std::vector<std::string>& files) {
   using nlohmann::json;
   const ChuteConfig& c = e.config();
-  json inputs = {{"dp", c.dp},
-                 {"height_dp", c.height_dp},
-                 {"packing", c.packing},
-                 {"theta_deg", c.theta_for(Dim)},
-                 {"g", c.g},
-                 {"dt", c.dt},
-                 {"mu_flow", c.mu_flow},
-                 {"e_flow", c.e_flow},
-                 {"mu_base", c.mu_base},
-                 {"e_base", c.e_base},
-                 {"seed", c.seed},
-                 {"law", contact_law_name(c.law)},
-                 {"rolling_friction_flow", c.rolling_flow},
-                 {"rolling_friction_base", c.rolling_base},
-                 {"max_time", c.max_time},
-                 {"settle_tolerance", c.settle_tolerance},
-                 {"settle_max_time", c.settle_max_time},
-                 {"steady_window_tu", c.steady_window},
-                 {"steady_tolerance", c.steady_tolerance},
-                 {"measure_window_tu", c.measure_window},
-                 {"sample_interval_tu", c.sample_interval},
-                 {"stress_interval_steps", c.stress_interval},
-                 {"kernel_width_dp", c.kernel_width},
-                 {"profile_spacing_dp", c.profile_spacing},
-                 {"time_unit_s", c.time_unit()},
+  json inputs = {{"time_unit_s", c.time_unit()},
                  {"base", e.base().origin},
                  {"box", std::vector<double>(e.base().box.length.data(),
                                              e.base().box.length.data() + Dim - 1)},
                  {"threads", options.threads},
                  {"thread_placement", options.thread_placement},
                  {"simd", simd_isa_name(e.simulation().contact_forces().isa())}};
+  for (const ChuteConfigField& f : chute_config_fields())
+    if (f.json_key && f.applies_to(c))
+      std::visit(
+          [&](auto member) {
+            if constexpr (std::is_same_v<std::remove_cvref_t<decltype(c.*member)>, ContactLaw>)
+              inputs[f.json_key] = contact_law_name(c.*member);
+            else inputs[f.json_key] = c.*member;
+          },
+          f.member);
   if (c.law == ContactLaw::linear) {
     // The stiffness the run used, and its collision time for two flow particles.
     const auto& cf = e.simulation().contact_forces();
     const double m = particle_mass(c.dp, Material{}.density);
     inputs["stiffness_N_m"] = cf.coefficients(0, 0).k_n;
-    inputs["tangential_stiffness_ratio"] = c.tangential_stiffness_ratio;
     inputs["collision_time_s"] = LinearSpringDashpot::collision_time(cf.coefficients(0, 0), m / 2.0, 0.0, 1.0);
   }
   const bool steady = r.state == FlowState::steady;

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/chute/chute_config.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/chute/chute_output.hpp"
 #include "core/io/gnuplot.hpp"
@@ -110,9 +111,10 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c) {
   const nlohmann::json inputs = j.value("inputs", nlohmann::json::object());
   r.flow_state = text(j, "flow_state");
   r.phi = number(j, "phi");
-  r.theta = number(inputs, "theta_deg");
-  r.mu_base = number(inputs, "mu_base");
-  r.e_base = number(inputs, "e_base");
+  // The configuration's columns, by the keys of its table.
+  r.theta = number(inputs, chute_config_field("theta").json_key);
+  r.mu_base = number(inputs, chute_config_field("mu-base").json_key);
+  r.e_base = number(inputs, chute_config_field("e-base").json_key);
   r.ra = number(j, "Ra");
   r.rp = number(j, "Rp");
   r.predicted_class = text(j, "predicted_class");
