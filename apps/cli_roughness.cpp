@@ -31,8 +31,8 @@ int roughness_command(const std::string& program, const std::vector<std::string>
       program + " roughness: roughness indicator R_a of a base (paper Eq. 1-11)");
   auto add = opts.add_options();
   add("help,h", "this help");
-  add("input", po::value(&input),
-      "base file in any format below (default: the built-in example)");
+  add("base", po::value(&input), "base file in any format below (default: the built-in example)");
+  add("input", po::value(&input), "old name of --base (kept for now)");
   add("phi", po::value(&phi), "size ratio Phi = d_p/d of flow to base particles");
   add("dp", po::value(&dp), "flow-particle diameter d_p in m (instead of --phi)");
   add("box-x", po::value(&box_x), "periodic length L along x (stream-wise), m (else the file's box)");
@@ -75,7 +75,9 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   bool has_box = false;
   std::optional<BaseSource> source;
   const BaseReadOptions reading_options = base_read_options(vm);
-  if (vm.count("input")) {
+  if (vm.count("base") && vm.count("input")) throw InputError("give --base or its old name --input, not both");
+  const bool from_file = vm.count("base") || vm.count("input");
+  if (from_file) {
     BaseFile<Dim> file = read_base_file<Dim>(input, reading_options);
     base = std::move(file.base);
     has_box = file.has_box;
@@ -84,7 +86,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   } else {
     for (const auto& [name, value] : vm)
       if (!value.defaulted() && reading.find_nothrow(name, false))
-        throw InputError("--" + name + " needs --input (it says how a base file is read)");
+        throw InputError("--" + name + " needs --base (it says how a base file is read)");
     base = example_base<Dim>();
     has_box = true;
   }
@@ -120,7 +122,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
     options.phi = base.particles.empty() ? 1.0 : dp / d;
   } else if (vm.count("phi")) {
     options.phi = phi;
-  } else if (vm.count("input")) {
+  } else if (from_file) {
     throw InputError("give the flow particles' size: --phi (d_p/d) or --dp (m)");
   }  // the built-in example is evaluated at Phi = 1, the ratio it is optimal for
   options.convention = parse_convention(convention);

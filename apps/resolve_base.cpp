@@ -48,7 +48,8 @@ void add_request_options(po::options_description& opts, BaseRequest& r) {
   add("box-x", po::value(&r.box_x), "box length L along x, m (default 30 d_p)");
   if constexpr (Dim == 3) add("box-z", po::value(&r.box_z), "box width W along z, m (default 10 d_p)");
   add_generator_options<Dim>(opts);
-  add("seed", with_default(&r.seed), "random types: seed");
+  add("base-seed", with_default(&r.seed), "seed of a random base (poured, random types), as chute's --base-seed");
+  add("seed", po::value(&r.seed), "old name of --base-seed (kept for now)");
 }
 
 std::string preset_path(int dim, int set) {
@@ -66,6 +67,8 @@ std::string preset_path(int dim, int set) {
 }
 
 void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
+  if (vm.count("seed") && vm.count("base-seed") && !vm["base-seed"].defaulted())
+    throw InputError("give --base-seed or its old name --seed, not both");
   r.hb = vm["hb"].as<double>();
   if (vm.count("eta")) r.eta = vm["eta"].as<double>();
   if (vm.count("mc-sweeps")) r.mc_sweeps = vm["mc-sweeps"].as<long>();

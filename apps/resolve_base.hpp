@@ -32,7 +32,7 @@ template <int Dim>
 void add_generator_options(boost::program_options::options_description& opts);
 
 /** @brief Declares what a generated base is made of, bound to `r`: `--phi`,
- *  `--d`, `--box-x` (and `--box-z`), the generator options and `--seed`
+ *  `--d`, `--box-x` (and `--box-z`), the generator options and `--base-seed`
  *  (`base`, and the Python module's generate_base). The type is the caller's. */
 template <int Dim>
 void add_request_options(boost::program_options::options_description& opts, BaseRequest& r);

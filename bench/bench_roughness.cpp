@@ -13,7 +13,7 @@
  * Files: `BM_ReadDump3D` reads the 3D monolayer from a LAMMPS text dump
  * (`ITEM: ATOMS id type x y z radius`, z up, 17 digits; written once to
  * the temporary directory), `BM_DumpToRoughness3D` reads it and computes
- * R_a as `roughness --input` does (read, base checks, R_a).
+ * R_a as `roughness --base` does (read, base checks, R_a).
  *
  * `BM_BaseFileRoughness3D`, only when `$DEM_BENCH_BASE` names a base file:
  * that base (read once, not timed) through the base checks and R_a with

@@ -249,7 +249,7 @@ def _base_of(out: Dict[str, Any]) -> Base:
 
 
 def read_base(path: str, format: str = "auto", *, dim: int = 3, **options: Any) -> Base:
-    """Reads a base from a particle file, as ``roughness --input`` does.
+    """Reads a base from a particle file, as ``roughness --base`` does.
 
     Formats (``format``, default detected from the content): this project's
     CSV, plain text, LAMMPS data and dump files (gzipped too), LIGGGHTS
@@ -309,7 +309,7 @@ def generate_base(type: str, phi: float = 1.0, *, dim: int = 3, thresholds: Opti
             ``d`` (m; default d_p / Phi with d_p = 5 mm), ``box_x``,
             ``box_z`` (m; default 30 and 10 d_p), ``hb`` (poured: H_b / d),
             ``eta`` (layer), ``orientation`` (hex), ``eps`` (spacing
-            L_ij / d - 1), ``delta`` (2D), ``layers``, ``seed``,
+            L_ij / d - 1), ``delta`` (2D), ``layers``, ``base_seed`` (old name ``seed``),
             ``mc_sweeps``.
 
     Returns:

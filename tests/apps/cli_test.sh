@@ -202,10 +202,10 @@ assert len(layer) == 1, "no layer 2 in %r" % ([l["index"] for l in j["layers"]],
 layer = layer[0]
 assert layer["particles"] == 24, layer["particles"]
 '
-run "$DEM3D" roughness --input "$DENSE" --phi 1 --box-x "$LX" --box-z "$LZ" --json
+run "$DEM3D" roughness --base "$DENSE" --phi 1 --box-x "$LX" --box-z "$LZ" --json
 json_check "dem3d dense hexagonal layer: Ra_mean = 1/sqrt(3)" "$LAYER2
 assert abs(layer[\"Ra_mean\"] - 1 / math.sqrt(3)) <= 1e-9, layer[\"Ra_mean\"]"
-run "$DEM3D" roughness --input "$DENSE" --phi 1 --box-x "$LX" --box-z "$LZ" --convention printed --json
+run "$DEM3D" roughness --base "$DENSE" --phi 1 --box-x "$LX" --box-z "$LZ" --convention printed --json
 json_check "dem3d dense hexagonal layer, --convention printed: Ra_mean = 0.25" "$LAYER2
 assert j[\"convention\"] == \"printed\", j[\"convention\"]
 assert abs(layer[\"Ra_mean\"] - 0.25) <= 1e-9, layer[\"Ra_mean\"]"
@@ -222,27 +222,27 @@ GOOD_ROWS='0.001,0.0025,0.0025,0.005\n0.006,0.0025,0.0025,0.005\n0.0035,0.0025,0
 
 f=$(bad_file nonnumber.csv "# box 0.05 0.05\nx,y,z,d\n0.001,0.0025,0.0025,0.005\n0.006,abc,0.0025,0.005\n")
 expect_input_error "non-number in a row" "nonnumber.csv:4:|abc|number" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file missingcol.csv "# box 0.05 0.05\nx,y,d\n0.001,0.0025,0.005\n")
 expect_input_error "missing column" "missingcol.csv:2:|missing|'z'" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file extracol.csv "# box 0.05 0.05\nx,y,z,d,colour\n0.001,0.0025,0.0025,0.005,1\n")
 expect_input_error "extra column" "extracol.csv:2:|colour" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file nan.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}NaN,0.0025,0.0025,0.005\n")
 expect_input_error "NaN coordinate" "nan.csv:6:|'NaN'" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file negd.csv "# box 0.05 0.05\nx,y,z,d\n0.001,0.0025,0.0025,-0.005\n")
 expect_input_error "negative diameter" "negd.csv:3:|positive" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file negd2d.csv "# box 0.05\nx,y,d\n0.001,0.0025,-0.005\n")
 expect_input_error "negative diameter (2D)" "negd2d.csv:3:|positive" \
-  "$DEM2D" roughness --input "$f" --phi 1
+  "$DEM2D" roughness --base "$f" --phi 1
 
 expect_input_error "unknown --convention value" "--convention|foo" \
   "$DEM3D" roughness --convention foo
@@ -252,25 +252,25 @@ expect_input_error "--phi 0 (2D)" "--phi" "$DEM2D" roughness --phi 0
 
 GOOD=$(bad_file good.csv "# box 0.05 0.05\nx,y,z,d\n$GOOD_ROWS")
 expect_input_error "missing --phi with --input" "--phi" \
-  "$DEM3D" roughness --input "$GOOD"
+  "$DEM3D" roughness --base "$GOOD"
 
 f=$(bad_file wallabove.csv "# box 0.05 0.05\n# wall 0.01\nx,y,z,d\n$GOOD_ROWS")
 expect_input_error "a flat plane above the base" "wallabove.csv:2:|above the top" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file nobox.csv "x,y,z,d\n$GOOD_ROWS")
 expect_input_error "no box given" "nobox.csv|box" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file twoparticles.csv "# box 0.05 0.05\nx,y,z,d\n0.01,0.0025,0.01,0.005\n0.02,0.0025,0.01,0.005\n")
 expect_input_error "3D layer with only two particles" "twoparticles.csv|three" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file poly.csv "# box 0.05 0.05\nx,y,z,d\n0.01,0.0025,0.01,0.005\n0.02,0.0025,0.01,0.006\n0.015,0.0025,0.03,0.005\n")
 expect_input_error "polydisperse base" "poly.csv|polydisperse" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
-run "$DEM3D" roughness --input "$WORK/does_not_exist.csv" --phi 1
+run "$DEM3D" roughness --base "$WORK/does_not_exist.csv" --phi 1
 if [ "$RC" -eq 0 ]; then
   fail "missing input file" "expected a non-zero exit code"
 elif ! grep -qF "does_not_exist.csv" "$ERR"; then
@@ -289,11 +289,11 @@ expect_input_error "dem3d bounds --phi-step 0" "--phi-step" "$DEM3D" bounds --ph
 
 f=$(bad_file outside.csv "# box 0.05 0.05\nx,y,z,d\n0.001,0.0025,0.0025,0.005\n0.056,0.0025,0.0025,0.005\n0.0035,0.0025,0.007,0.005\n")
 expect_warning "particle outside the box is wrapped" "wrapped" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file overlap.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.002,0.0025,0.0025,0.005\n")
 expect_warning "overlapping particles warn" "overlapping" \
-  "$DEM3D" roughness --input "$f" --phi 1
+  "$DEM3D" roughness --base "$f" --phi 1
 
 # --- bounds --------------------------------------------------------------------
 
@@ -349,9 +349,23 @@ assert abs(j[\"eta\"][0] - 0.6046) < 1e-4, j[\"eta\"]
 assert abs(j[\"Hb_over_d\"] - 1.0) < 1e-12, j[\"Hb_over_d\"]"
 if [ -s "$WORK/hex.csv" ] && [ -s "$WORK/hex.vtp" ] && [ -s "$WORK/hex_voids.vtp" ]; then pass "base --out/--vtk write the files"
 else fail "base --out/--vtk write the files" "missing hex.csv, hex.vtp or hex_voids.vtp"; fi
-run "$DEM3D" roughness --input "$WORK/hex.csv" --phi 1 --json
+run "$DEM3D" roughness --base "$WORK/hex.csv" --phi 1 --json
 json_check "the written base reads back with the same R_a" "assert abs(j[\"Ra\"] - 0.57735) < 1e-4, j[\"Ra\"]"
+# Old option names still accepted, with the same result; both names at once refused.
 run "$DEM3D" base --type layer --eta 0.3 --seed 3 --json
+cp "$OUT" "$WORK/old_seed.json"
+run "$DEM3D" roughness --input "$WORK/hex.csv" --phi 1 --json
+cp "$OUT" "$WORK/old_input.json"
+run "$DEM3D" roughness --base "$WORK/hex.csv" --phi 1 --json
+if cmp -s "$OUT" "$WORK/old_input.json"; then pass "roughness --input (old name of --base) gives the same report"
+else fail "roughness --input (old name of --base) gives the same report" "the reports differ"; fi
+expect_input_error "roughness --base with --input refused" "--base|--input|not both" \
+  "$DEM3D" roughness --base "$WORK/hex.csv" --input "$WORK/hex.csv" --phi 1
+expect_input_error "base --base-seed with --seed refused" "--base-seed|--seed|not both" \
+  "$DEM3D" base --type layer --eta 0.3 --seed 3 --base-seed 3
+run "$DEM3D" base --type layer --eta 0.3 --base-seed 3 --json
+if cmp -s "$OUT" "$WORK/old_seed.json"; then pass "base --seed (old name of --base-seed) gives the same base"
+else fail "base --seed (old name of --base-seed) gives the same base" "the reports differ"; fi
 json_check "dem3d base --type layer: eta within 1 %, psi6 reported" "$BASE_KEYS
 assert abs(j[\"eta\"][0] / 0.3 - 1) < 0.01, j[\"eta\"]
 assert j[\"psi6\"] is not None and 0 <= j[\"psi6\"] <= 1"
@@ -380,12 +394,12 @@ for spec in "staggered|--delta 1.2" "arcs|--delta 0.5 --eps 1"; do
   ra_base=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["Ra"])' "$OUT" 2>/dev/null)
   if grep -q "^# critical $model " "$WORK/$model.csv"; then pass "base --type $model: '# critical' in the file"
   else fail "base --type $model: '# critical' in the file" "no '# critical $model' line"; fi
-  run "$DEM2D" roughness --input "$WORK/$model.csv" --phi 1 --json
+  run "$DEM2D" roughness --base "$WORK/$model.csv" --phi 1 --json
   json_check "roughness of a $model base file: the file's model, the base's R_a" "assert j[\"critical\"][\"model\"] == \"$model\", j[\"critical\"]
 assert abs(j[\"Ra\"] - $ra_base) < 1e-12, (j[\"Ra\"], $ra_base)"
   expect_input_error "roughness --delta alone on a $model file" "--delta without --critical" \
-    "$DEM2D" roughness --input "$WORK/$model.csv" --phi 1 --delta 0.7
-  run "$DEM2D" roughness --input "$WORK/$model.csv" --phi 1 --critical standard --json
+    "$DEM2D" roughness --base "$WORK/$model.csv" --phi 1 --delta 0.7
+  run "$DEM2D" roughness --base "$WORK/$model.csv" --phi 1 --critical standard --json
   json_check "roughness --critical standard overrides the file's $model" "assert j[\"critical\"][\"model\"] == \"standard\", j[\"critical\"]
 assert abs(j[\"Ra\"] - $ra_base) > 1e-3, (j[\"Ra\"], $ra_base)"
 done
@@ -393,7 +407,7 @@ run "$DEM3D" base --target-ra 0.7 --json
 json_check "dem3d base --target-ra 0.7 reaches it" "assert j[\"design\"][\"reached\"] is True, j[\"design\"]
 assert abs(j[\"Ra\"] - 0.7) <= 0.02, j[\"Ra\"]"
 run "$DEM3D" base --type flat --out "$WORK/flat.csv"
-run "$DEM3D" roughness --input "$WORK/flat.csv" --phi 1 --json
+run "$DEM3D" roughness --base "$WORK/flat.csv" --phi 1 --json
 json_check "a flat base file has R_a = 0" "assert j[\"Ra\"] == 0 and j[\"class\"] == \"slip\", j[\"Ra\"]"
 expect_input_error "--target-ra above 1 refused (R_a <= 1 by definition)" "(0, 1]" "$DEM2D" base --target-ra 1.5
 expect_input_error "dem2d roughness: --convention is 3D only" "--convention" "$DEM2D" roughness --convention printed
@@ -415,43 +429,43 @@ expect_input_error "dem2d base --type hex (3D only)" "--type|line" "$DEM2D" base
 # --- Base files of other codes (tests/data/bases, made by LAMMPS) -------------
 
 FIX="$(cd "$(dirname "${BASH_SOURCE[0]}")/../data/bases" && pwd)"
-run "$DEM3D" roughness --input "$FIX/dense_z.dump" --phi 1 --json
+run "$DEM3D" roughness --base "$FIX/dense_z.dump" --phi 1 --json
 json_check "roughness of a LAMMPS dump, z up: 0.577, the axis named" '
 assert abs(j["Ra"] - 1 / math.sqrt(3)) < 1e-9, j["Ra"]
 s = j["source"]
 assert s["format"] == "lammps-dump" and s["vertical"] == "z", s
 assert s["particles_in_file"] == 80 and s["particles_taken"] == 80 and s["particles_left_out"] == 0, s
 assert "non-periodic" in s["vertical_reason"], s'
-run "$DEM3D" roughness --input "$FIX/poured_with_flow_z.dump" --phi 1 --types 1 --json
+run "$DEM3D" roughness --base "$FIX/poured_with_flow_z.dump" --phi 1 --types 1 --json
 json_check "roughness --types 1 of a dump holding base and flow" '
 s = j["source"]
 assert s["particles_in_file"] == 222 and s["particles_taken"] == 78, s
 assert s["selection"] == "types 1", s'
 expect_ok_stdout "roughness of a LIGGGHTS VTK file with --box-x/--box-z" "R_a = 0.83" \
-  "$DEM3D" roughness --input "$FIX/liggghts_poured_z.vtk" --phi 1 --box-x 0.04 --box-z 0.04
+  "$DEM3D" roughness --base "$FIX/liggghts_poured_z.vtk" --phi 1 --box-x 0.04 --box-z 0.04
 expect_input_error "a VTK file without a box" "no periodic box|--box-x" \
-  "$DEM3D" roughness --input "$FIX/liggghts_poured_z.vtk" --phi 1
+  "$DEM3D" roughness --base "$FIX/liggghts_poured_z.vtk" --phi 1
 expect_ok_stdout "dem2d roughness of a LAMMPS 2D data file" "R_a = 0.7 " \
-  "$DEM2D" roughness --input "$FIX/line2d.data" --phi 1
+  "$DEM2D" roughness --base "$FIX/line2d.data" --phi 1
 f=$(bad_file zup.csv "# box 0.04 0.0433\nx,y,z,d\n0.0025,0.0,0.0025,0.005\n0.0075,0.0,0.0025,0.005\n0.0125,0.0,0.0025,0.005\n0.0175,0.0,0.0025,0.005\n0.0225,0.0,0.0025,0.005\n0.0275,0.0,0.0025,0.005\n0.0325,0.0,0.0025,0.005\n0.0025,0.02,0.0025,0.005\n0.0075,0.03,0.0025,0.005\n0.0125,0.04,0.0025,0.005\n")
 rm -f "$WORK/zup.vtp"
 expect_input_error "a CSV with z up asks for --vertical z" "zup.csv|--vertical z" \
-  "$DEM3D" roughness --input "$f" --phi 1 --vtk "$WORK/zup.vtp"
+  "$DEM3D" roughness --base "$f" --phi 1 --vtk "$WORK/zup.vtp"
 if [ ! -e "$WORK/zup.vtp" ]; then pass "refused base: no .vtp written"; else fail "refused base: no .vtp written" "zup.vtp exists"; fi
 head -c 1500 "$FIX/poured_z.dump.gz" > "$WORK/cut.dump.gz"
-expect_input_error "a gzip dump cut short" "cut.dump.gz|cut short" "$DEM3D" roughness --input "$WORK/cut.dump.gz" --phi 1
+expect_input_error "a gzip dump cut short" "cut.dump.gz|cut short" "$DEM3D" roughness --base "$WORK/cut.dump.gz" --phi 1
 expect_input_error "--types that select nothing" "--types 5|select no particle" \
-  "$DEM3D" roughness --input "$FIX/poured_with_flow_z.dump" --phi 1 --types 5
-expect_input_error "a bad --vertical" "--vertical|-z" "$DEM3D" roughness --input "$FIX/dense_z.dump" --phi 1 --vertical w
-expect_input_error "an unknown --format" "--format|lammps-dump" "$DEM3D" roughness --input "$FIX/dense_z.dump" --phi 1 --format pdb
+  "$DEM3D" roughness --base "$FIX/poured_with_flow_z.dump" --phi 1 --types 5
+expect_input_error "a bad --vertical" "--vertical|-z" "$DEM3D" roughness --base "$FIX/dense_z.dump" --phi 1 --vertical w
+expect_input_error "an unknown --format" "--format|lammps-dump" "$DEM3D" roughness --base "$FIX/dense_z.dump" --phi 1 --format pdb
 expect_input_error "--format forced on the wrong file" "dense_z.dump|not a LAMMPS data file" \
-  "$DEM3D" roughness --input "$FIX/dense_z.dump" --phi 1 --format lammps-data
-expect_input_error "reading options without --input" "--vertical|--input" "$DEM3D" roughness --vertical z
+  "$DEM3D" roughness --base "$FIX/dense_z.dump" --phi 1 --format lammps-data
+expect_input_error "reading options without --base" "--vertical|--base" "$DEM3D" roughness --vertical z
 for ext in data vtp csv; do
   rm -f "$WORK/rt.$ext"
   run "$DEM3D" base --type poured --hb 1.4 --seed 3 --out "$WORK/rt.$ext" --json
   ra_w=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["Ra"])' "$OUT" 2>/dev/null)
-  run "$DEM3D" roughness --input "$WORK/rt.$ext" --phi 1 --json
+  run "$DEM3D" roughness --base "$WORK/rt.$ext" --phi 1 --json
   json_check "base --out rt.$ext read back: the same R_a" "assert abs(j['Ra'] - $ra_w) < 1e-12, (j['Ra'], $ra_w)"
 done
 if grep -q "^Atoms # sphere" "$WORK/rt.data" && grep -q " xlo xhi" "$WORK/rt.data"; then pass "base --out F.data is a LAMMPS data file"
@@ -476,7 +490,7 @@ for dup in "box 0.05 0.05|box 0.06 0.05" "wall -0.01|wall -0.02" "critical arcs 
   IFS='|' read -r one two <<<"$dup"
   f=$(bad_file dup.csv "# $one\n# $two\n# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}")
   [ "${one%% *}" = box ] && f=$(bad_file dup.csv "# $one\n# $two\nx,y,z,d\n${GOOD_ROWS}")
-  expect_input_error "a repeated '# ${one%% *}' line" "dup.csv:2:|second '# ${one%% *}'|line 1" "$DEM3D" roughness --input "$f" --phi 1
+  expect_input_error "a repeated '# ${one%% *}' line" "dup.csv:2:|second '# ${one%% *}'|line 1" "$DEM3D" roughness --base "$f" --phi 1
 done
 expect_input_error "a negative seed is refused, not wrapped" "--seed|-1|negative" "$DEM3D" base --type layer --seed -1
 expect_input_error "a negative seed in chute" "--seed|negative" "$DEM2D" chute --seed -1 --out "$WORK/negseed"
@@ -498,15 +512,15 @@ expect_input_error "a '%placeholder%' option name ends (no hang)" "unrecognised|
 expect_input_error "the fuzzer's hanging --config file ends, naming its line" "config_placeholder_hang.cfg:10:|mc-%original_token%" timeout 10 "$DEM3D" chute --base-type flat --config "$FIX/../fuzz/config_placeholder_hang.cfg" --print-config
 expect_input_error "--phi 1e9: the box blamed on d_p, with its value" "narrower than 2.2 d_p|5e+06 m|--phi" "$DEM2D" chute --phi 1e9 --out "$WORK/bigphi"
 f=$(bad_file outlier.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.02,1000,0.02,0.005\n")
-expect_input_error "a particle 1000 m above the base" "outlier.csv|above the rest of the base|particle 4" "$DEM3D" roughness --input "$f" --phi 1
+expect_input_error "a particle 1000 m above the base" "outlier.csv|above the rest of the base|particle 4" "$DEM3D" roughness --base "$f" --phi 1
 f=$(bad_file below.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.02,-1000,0.02,0.005\n")
-expect_input_error "a particle 1000 m below the base" "below the rest" "$DEM3D" roughness --input "$f" --phi 1
+expect_input_error "a particle 1000 m below the base" "below the rest" "$DEM3D" roughness --base "$f" --phi 1
 f=$(bad_file twice.csv "# box 0.05 0.05\nx,y,z,d\n${GOOD_ROWS}0.006,0.0025,0.0025,0.005\n")
-expect_input_error "a particle given twice" "twice.csv|particles 2 and 4|same place" "$DEM3D" roughness --input "$f" --phi 1
+expect_input_error "a particle given twice" "twice.csv|particles 2 and 4|same place" "$DEM3D" roughness --base "$f" --phi 1
 python3 -c "
 print('# box 0.05 0.05'); print('x,y,z,d')
 for i in range(200000): print('0.01,0.0025,0.01,0.005')" > "$WORK/copies.csv"
-expect_input_error "200,000 copies of one sphere: refused at once" "particles 1 and 2|same place" "$DEM3D" roughness --input "$WORK/copies.csv" --phi 1
+expect_input_error "200,000 copies of one sphere: refused at once" "particles 1 and 2|same place" "$DEM3D" roughness --base "$WORK/copies.csv" --phi 1
 # A full disk: the VTK file is refused, not left truncated under its name.
 mnt=$WORK/full
 mkdir -p "$mnt"

@@ -20,7 +20,7 @@ FILES = ["poured_x.dump", "poured_y.dump", "poured_z.dump", "poured_-z.dump", "p
 @pytest.mark.parametrize("name", FILES)
 def test_file_read_equals_the_program(name):
     path = os.path.join(FIXTURES, name)
-    cli = run_json(3, "roughness", "--input", path, "--phi", "1")
+    cli = run_json(3, "roughness", "--base", path, "--phi", "1")
     base = br.read_base(path)
     r = base.roughness(1.0)
     assert r.Ra == pytest.approx(cli["Ra"], rel=1e-12)
@@ -39,7 +39,7 @@ def test_lammps_orientations_agree_with_each_other():
 
 def test_reading_options_are_the_programs():
     path = os.path.join(FIXTURES, "poured_with_flow_z.dump")
-    cli = run_json(3, "roughness", "--input", path, "--phi", "1", "--types", "1", "--vertical", "z")
+    cli = run_json(3, "roughness", "--base", path, "--phi", "1", "--types", "1", "--vertical", "z")
     base = br.read_base(path, types=[1], vertical="z")
     assert base.source["selection"] == cli["source"]["selection"]
     assert base.roughness(1.0).Ra == pytest.approx(cli["Ra"], rel=1e-12)
@@ -52,7 +52,7 @@ def test_a_file_without_a_box_needs_one(name):
     assert base.box is None
     with pytest.raises(ValueError, match="no periodic box"):
         base.roughness(1.0)
-    cli = run_json(3, "roughness", "--input", path, "--phi", "1", "--box-x", "0.04", "--box-z", "0.04")
+    cli = run_json(3, "roughness", "--base", path, "--phi", "1", "--box-x", "0.04", "--box-z", "0.04")
     assert base.roughness(1.0, box=(0.04, 0.04)).Ra == pytest.approx(cli["Ra"], rel=1e-12)
 
 
@@ -64,7 +64,7 @@ def program_error(*args):
 
 def test_errors_carry_the_programs_message():
     path = os.path.join(FIXTURES, "poured_with_flow_z.dump")
-    message = program_error("roughness", "--input", path, "--phi", "1", "--types", "5")
+    message = program_error("roughness", "--base", path, "--phi", "1", "--types", "5")
     with pytest.raises(ValueError) as e:
         br.read_base(path, types=[5])
     assert str(e.value) == message
@@ -82,7 +82,7 @@ def test_errors_carry_the_programs_message():
 
 @pytest.mark.parametrize("suffix", [".csv", ".data", ".vtp"])
 def test_written_bases_read_back(suffix, tmp_path):
-    base = br.generate_base("layer", 1.0, eta=0.4, seed=4)
+    base = br.generate_base("layer", 1.0, eta=0.4, base_seed=4)
     path = str(tmp_path / ("base" + suffix))
     base.write(path, phi=1.0 if suffix == ".vtp" else None)
     back = br.read_base(path)

@@ -37,7 +37,7 @@ def same_layers(a, b):
 @pytest.mark.parametrize("name,dim,phi", EXAMPLES)
 def test_examples_equal_the_program(name, dim, phi, data_dir):
     path = os.path.join(data_dir, "examples", name)
-    cli = run_json(dim, "roughness", "--input", path, "--phi", str(phi))
+    cli = run_json(dim, "roughness", "--base", path, "--phi", str(phi))
     base = br.read_base(path, dim=dim)
     r = base.roughness(phi)
     assert r.Ra == pytest.approx(cli["Ra"], rel=1e-12)
@@ -51,7 +51,7 @@ def test_examples_equal_the_program(name, dim, phi, data_dir):
 @pytest.mark.parametrize("dim,kind,options", GENERATED)
 def test_generated_bases_equal_the_program(dim, kind, options, tmp_path):
     phi = 1.0
-    base = br.generate_base(kind, phi, dim=dim, seed=3, **options)
+    base = br.generate_base(kind, phi, dim=dim, base_seed=3, **options)
     # The same request through `base --json`: the same base, the same report.
     words = ["base", "--type", kind, "--phi", str(phi), "--seed", "3"]
     for k, v in options.items():
@@ -67,13 +67,13 @@ def test_generated_bases_equal_the_program(dim, kind, options, tmp_path):
     assert r.Ra == pytest.approx(base.report["Ra"], rel=1e-12)
     path = str(tmp_path / "base.csv")
     base.write(path)
-    read_back = run_json(dim, "roughness", "--input", path, "--phi", str(phi))
+    read_back = run_json(dim, "roughness", "--base", path, "--phi", str(phi))
     assert read_back["Ra"] == pytest.approx(r.Ra, rel=1e-12)
     same_layers(r.layers, read_back["layers"])
 
 
 def test_per_void_arrays_make_the_layer_values():
-    base = br.generate_base("layer", 1.0, eta=0.45, seed=2)
+    base = br.generate_base("layer", 1.0, eta=0.45, base_seed=2)
     r = base.roughness(1.0)
     n = base.centres.shape[0]
     assert r.Ra_ij.shape == r.w_ij.shape == r.area_ij.shape == r.layer_ij.shape
@@ -103,7 +103,7 @@ def test_per_void_arrays_make_the_layer_values():
 
 @pytest.mark.parametrize("vertical,order,sign", [("z", [0, 2, 1], 1), ("-z", [0, 2, 1], -1), ("x", [1, 0, 2], 1)])
 def test_any_vertical_axis_gives_the_same_ra(vertical, order, sign):
-    base = br.generate_base("two-layer", 1.0, eta=0.3, seed=5)  # two layers: upside down differs
+    base = br.generate_base("two-layer", 1.0, eta=0.3, base_seed=5)  # two layers: upside down differs
     ref = base.roughness(1.0)
     flipped = base.centres.copy()
     flipped[:, 1] *= -1
@@ -176,7 +176,7 @@ def test_bad_options_raise_value_error(kwargs, message):
 
 
 def test_input_is_read_in_place_and_outputs_are_not_copied():
-    base = br.generate_base("layer", 1.0, eta=0.5, box_x=0.5, box_z=0.5, seed=1, mc_sweeps=20)
+    base = br.generate_base("layer", 1.0, eta=0.5, box_x=0.5, box_z=0.5, base_seed=1, mc_sweeps=20)
     centres = np.ascontiguousarray(base.centres)
     before = centres.copy()
     n_bytes = centres.nbytes
