@@ -351,98 +351,110 @@ void ChuteExperiment<Dim>::advance() {
 
 template <int Dim>
 void ChuteExperiment<Dim>::after_sample() {
-  const ChuteConfig& c = config_;
-  const double tu = c.time_unit();
   record();
   const double t = sim_.time();
   switch (phase_) {
-    case ChutePhase::settle: {
-      const double ratio = rows_.back().energy_ratio;
-      const bool rest = ratio < c.settle_tolerance;
-      if (rest || t >= c.settle_max_time) {
-        result_.settled = rest;
-        result_.settle_time = t;
-        if (!rest) {
-          std::ostringstream msg;
-          msg << "the sample did not come to rest in " << c.settle_max_time
-              << " s (kinetic energy per particle " << ratio << " m g d_p, tolerance "
-              << c.settle_tolerance << "); tilted anyway";
-          result_.warnings.push_back(msg.str());
-        }
-        sim_.set_gravity(c.g, c.theta_for(Dim) * std::numbers::pi / 180.0);
-        result_.tilt_time = t;
-        phase_ = ChutePhase::flow;
-      }
-      break;
-    }
-    case ChutePhase::flow: {
-      push_sample();
-      const bool last = t - result_.tilt_time >= c.max_time;
-      verdict_ = steady_state(t_, e_, q_, result_.tilt_time, c.steady_window * tu,
-                              c.steady_tolerance, arrest_level, last);
-      if (window_t0_ >= 0.0) verdict_.state = t >= window_t0_ ? FlowState::steady : FlowState::running;
-      if (verdict_.state == FlowState::steady) {
-        result_.state = FlowState::steady;
-        result_.steady_time = t - result_.tilt_time;
-        result_.measure_start = t;
-        acc_ = profile_grid();
-        phase_ = ChutePhase::measure;
-      } else if (verdict_.state != FlowState::running) {
-        result_.state = verdict_.state;
-        finish_profile();
-        phase_ = ChutePhase::done;
-      }
-      break;
-    }
-    case ChutePhase::measure: {
-      push_sample();
-      const double window = c.measure_window * tu;
-      if (t - result_.measure_start < window * (1.0 - 1e-9)) break;
-      // The averaged window must itself pass the steady-state test: a flow
-      // that still drifts is not averaged, the search goes on.
-      const SteadyVerdict check = steady_state(t_, e_, q_, result_.measure_start, window,
-                                               c.steady_tolerance, arrest_level, false);
-      if (window_t0_ >= 0.0 && check.state != FlowState::steady) {
-        std::ostringstream msg;
-        msg << "the given window is not steady by the criterion (kinetic energy changed by "
-            << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
-            << " % between its halves): averaged as asked";
-        result_.warnings.push_back(msg.str());
-      }
-      if (check.state == FlowState::steady || window_t0_ >= 0.0) {
-        result_.measure_end = t;
-        finish_profile();
-        phase_ = ChutePhase::done;
-        break;
-      }
-      std::ostringstream msg;
-      msg << "the measurement window from " << result_.measure_start - result_.tilt_time << " s to "
-          << t - result_.tilt_time << " s after the tilt was not steady (kinetic energy changed by "
-          << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
-          << " % between its halves): discarded";
-      acc_ = ProfileAccumulator<Dim>();
-      measure_q_ = measure_order_ = measure_trapped_ = 0.0;
-      measure_n_ = 0;
-      window_vxb_.clear();
-      window_vxs_.clear();
-      if (t - result_.tilt_time >= c.max_time) {
-        result_.state = check.energy_change > c.steady_tolerance ? FlowState::accelerating
-                                                                  : FlowState::unsteady;
-        result_.warnings.push_back(msg.str() + "; the maximum time is reached");
-        finish_profile();
-        phase_ = ChutePhase::done;
-      } else {
-        result_.warnings.push_back(msg.str() + "; the search for a steady state goes on");
-        result_.state = FlowState::running;
-        phase_ = ChutePhase::flow;
-      }
-      break;
-    }
+    case ChutePhase::settle: after_settle_sample(t); break;
+    case ChutePhase::flow: after_flow_sample(t); break;
+    case ChutePhase::measure: after_measure_sample(t); break;
     case ChutePhase::done: break;
   }
   checkpoint_due_ = samples_per_checkpoint_ > 0 && n_samples_ % samples_per_checkpoint_ == 0;
   snapshot_due_ = samples_per_snapshot_ > 0 && n_samples_ % samples_per_snapshot_ == 0;
   if (checkpoint_due_) sim_.request_rebuild();
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::after_settle_sample(double t) {
+  // At rest (or out of time): tilt.
+  const ChuteConfig& c = config_;
+  const double ratio = rows_.back().energy_ratio;
+  const bool rest = ratio < c.settle_tolerance;
+  if (rest || t >= c.settle_max_time) {
+    result_.settled = rest;
+    result_.settle_time = t;
+    if (!rest) {
+      std::ostringstream msg;
+      msg << "the sample did not come to rest in " << c.settle_max_time
+          << " s (kinetic energy per particle " << ratio << " m g d_p, tolerance "
+          << c.settle_tolerance << "); tilted anyway";
+      result_.warnings.push_back(msg.str());
+    }
+    sim_.set_gravity(c.g, c.theta_for(Dim) * std::numbers::pi / 180.0);
+    result_.tilt_time = t;
+    phase_ = ChutePhase::flow;
+  }
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::after_flow_sample(double t) {
+  // Steady: start the measurement window; arrested, or out of time: done.
+  const ChuteConfig& c = config_;
+  const double tu = c.time_unit();
+  push_sample();
+  const bool last = t - result_.tilt_time >= c.max_time;
+  verdict_ = steady_state(t_, e_, q_, result_.tilt_time, c.steady_window * tu,
+                          c.steady_tolerance, arrest_level, last);
+  if (window_t0_ >= 0.0) verdict_.state = t >= window_t0_ ? FlowState::steady : FlowState::running;
+  if (verdict_.state == FlowState::steady) {
+    result_.state = FlowState::steady;
+    result_.steady_time = t - result_.tilt_time;
+    result_.measure_start = t;
+    acc_ = profile_grid();
+    phase_ = ChutePhase::measure;
+  } else if (verdict_.state != FlowState::running) {
+    result_.state = verdict_.state;
+    finish_profile();
+    phase_ = ChutePhase::done;
+  }
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::after_measure_sample(double t) {
+  // The window full: average it if steady, else discard it and search on.
+  const ChuteConfig& c = config_;
+  const double tu = c.time_unit();
+  push_sample();
+  const double window = c.measure_window * tu;
+  if (t - result_.measure_start < window * (1.0 - 1e-9)) return;
+  // The averaged window must itself pass the steady-state test: a flow
+  // that still drifts is not averaged, the search goes on.
+  const SteadyVerdict check = steady_state(t_, e_, q_, result_.measure_start, window,
+                                           c.steady_tolerance, arrest_level, false);
+  if (window_t0_ >= 0.0 && check.state != FlowState::steady) {
+    std::ostringstream msg;
+    msg << "the given window is not steady by the criterion (kinetic energy changed by "
+        << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
+        << " % between its halves): averaged as asked";
+    result_.warnings.push_back(msg.str());
+  }
+  if (check.state == FlowState::steady || window_t0_ >= 0.0) {
+    result_.measure_end = t;
+    finish_profile();
+    phase_ = ChutePhase::done;
+    return;
+  }
+  std::ostringstream msg;
+  msg << "the measurement window from " << result_.measure_start - result_.tilt_time << " s to "
+      << t - result_.tilt_time << " s after the tilt was not steady (kinetic energy changed by "
+      << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
+      << " % between its halves): discarded";
+  acc_ = ProfileAccumulator<Dim>();
+  measure_q_ = measure_order_ = measure_trapped_ = 0.0;
+  measure_n_ = 0;
+  window_vxb_.clear();
+  window_vxs_.clear();
+  if (t - result_.tilt_time >= c.max_time) {
+    result_.state = check.energy_change > c.steady_tolerance ? FlowState::accelerating
+                                                              : FlowState::unsteady;
+    result_.warnings.push_back(msg.str() + "; the maximum time is reached");
+    finish_profile();
+    phase_ = ChutePhase::done;
+  } else {
+    result_.warnings.push_back(msg.str() + "; the search for a steady state goes on");
+    result_.state = FlowState::running;
+    phase_ = ChutePhase::flow;
+  }
 }
 
 template <int Dim>

@@ -177,6 +177,11 @@ class ChuteExperiment {
   void record();
   /** The phase logic after a sample (shared by advance() and observe()). */
   void after_sample();
+  /// The phase handlers of after_sample(): each decides whether its phase
+  /// ends at this sample (time `t`) and sets up the next.
+  void after_settle_sample(double t);
+  void after_flow_sample(double t);
+  void after_measure_sample(double t);
   /** The instantaneous v_xb, v_xs of the current state, for the error bars. */
   void record_instantaneous_measures(const std::vector<double>& order);
   /** Whether time `t` (default: now) lies in the run's final window. */
