@@ -69,7 +69,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
     throw InputError("give --type (" + std::string(Dim == 3 ? "poured|layer|two-layer|hex|optimal|flat"
                                                             : "line|staggered|arcs|optimal|poured|flat") +
                      ") or --target-ra");
-  read_generator_options(vm, r);
+  read_request_options(vm, r);
   const ParticleFormat out_format =
       vm.count("out") ? output_format(out_csv, parse_particle_format(vm["format"].as<std::string>()), "--out")
                       : ParticleFormat::automatic;

@@ -66,9 +66,13 @@ std::string preset_path(int dim, int set) {
                    (dim == 2 ? "2D set (2D: 11)" : "3D set (3D: 1-10)"));
 }
 
-void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
+void read_request_options(const po::variables_map& vm, BaseRequest& r) {
   if (vm.count("seed") && vm.count("base-seed") && !vm["base-seed"].defaulted())
     throw InputError("give --base-seed or its old name --seed, not both");
+  read_generator_options(vm, r);
+}
+
+void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
   r.hb = vm["hb"].as<double>();
   if (vm.count("eta")) r.eta = vm["eta"].as<double>();
   if (vm.count("mc-sweeps")) r.mc_sweeps = vm["mc-sweeps"].as<long>();

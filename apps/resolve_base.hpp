@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 #include "core/bases/generate.hpp"
 #include "core/chute/chute_output.hpp"
 
@@ -40,6 +40,11 @@ void add_request_options(boost::program_options::options_description& opts, Base
 /** @brief The generator parameters of `vm` in `r` (type, Phi, d, box and
  *  seed are the caller's). @throws InputError for a bad orientation. */
 void read_generator_options(const boost::program_options::variables_map& vm, BaseRequest& r);
+
+/** @brief The options of add_request_options in `r`: read_generator_options,
+ *  and `--base-seed` or its old name `--seed` (not both).
+ *  @throws InputError. */
+void read_request_options(const boost::program_options::variables_map& vm, BaseRequest& r);
 
 /** @brief The base of a run, as its options name it: `--base FILE` (any
  *  format of core/io/base_file.hpp, read with the reading options; how it

@@ -313,7 +313,7 @@ py::dict generate_base_of(const std::string& type, const std::vector<std::string
   BaseRequest request;
   po::options_description opts;
   apps::add_request_options<Dim>(opts, request);
-  apps::read_generator_options(parse_words(opts, words), request);
+  apps::read_request_options(parse_words(opts, words), request);
   request.type = parse_base_type<Dim>(type);
   GeneratedBase<Dim> g;
   RoughnessReport<Dim> report;
