@@ -53,9 +53,21 @@ file(RELATIVE_PATH DEM_DATA_RELATIVE "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # --- Libraries ----------------------------------------------------------------
-# dem_dim2 / dem_dim3 hold only what differs between the dimensions (explicit
-# specialisations of primary templates declared in core/). They depend on
-# core headers only; dem_core composes them. Only dem_dim3 sees CGAL.
+# One library per folder of core/, each linking only the layers below it
+# (common, geometry < engine < roughness < bases < io < chute; the README's
+# Layout); an include that runs back up fails `ctest -R layering`. dem_dim2 / dem_dim3 hold
+# only what differs between the dimensions (explicit specialisations of the
+# primary templates of core/roughness/void_model.hpp): they see core headers
+# only, and dem_roughness links them. Only dem_dim3 sees CGAL, only dem_io
+# VTK and zlib, only dem_engine xsimd. dem_core is all of them.
+add_library(dem_common STATIC
+  core/common/data_directory.cpp
+)
+target_compile_definitions(dem_common PRIVATE DEM_SOURCE_DATA_DIR="${DEM_DATA_DIR}"
+                                              DEM_DATA_RELATIVE="${DEM_DATA_RELATIVE}")
+add_library(dem_geometry INTERFACE)
+target_link_libraries(dem_geometry INTERFACE dem_common Eigen3::Eigen)
+
 add_library(dem_dim2 STATIC
   dim2/void_model_2d.cpp
   dim2/gaps.cpp
@@ -64,20 +76,9 @@ add_library(dem_dim3 STATIC
   dim3/void_model_3d.cpp
   dim3/delaunay_voids.cpp
 )
-foreach(t dem_dim2 dem_dim3)
-  target_include_directories(${t} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${t} PUBLIC Eigen3::Eigen)
-  target_compile_options(${t} PRIVATE ${DEM_WARNINGS})
-endforeach()
 target_link_libraries(dem_dim3 PRIVATE CGAL::CGAL)
 
-add_library(dem_core STATIC
-  core/common/data_directory.cpp
-  core/roughness/layers.cpp
-  core/roughness/fold.cpp
-  core/roughness/bounds.cpp
-  core/roughness/slip_class.cpp
-  core/roughness/roughness.cpp
+add_library(dem_engine STATIC
   core/engine/neighbor_list.cpp
   core/engine/contact_forces.cpp
   core/engine/law_pass.cpp
@@ -87,12 +88,38 @@ add_library(dem_core STATIC
   core/engine/law_pass_avx2.cpp
   core/engine/velocity_verlet.cpp
   core/engine/simulation.cpp
+  core/engine/sampling.cpp
+)
+# The contact law's vector pass, four lanes: this one file is compiled for
+# AVX2 + FMA (called only where the CPU has both, core/engine/law_pass.cpp);
+# the rest of the program stays portable x86-64. xsimd is header-only.
+find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
+target_include_directories(dem_engine PRIVATE ${XSIMD_INCLUDE_DIR})
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set_source_files_properties(core/engine/law_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+endif()
+target_link_libraries(dem_engine PUBLIC dem_geometry OpenMP::OpenMP_CXX)
+
+add_library(dem_roughness STATIC
+  core/roughness/layers.cpp
+  core/roughness/fold.cpp
+  core/roughness/bounds.cpp
+  core/roughness/slip_class.cpp
+  core/roughness/roughness.cpp
+)
+target_link_libraries(dem_roughness PUBLIC dem_geometry dem_dim2 dem_dim3 PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(dem_bases STATIC
   core/bases/lattice.cpp
   core/bases/base_checks.cpp
   core/bases/random_layer.cpp
   core/bases/poured.cpp
   core/bases/generate.cpp
   core/bases/design.cpp
+)
+target_link_libraries(dem_bases PUBLIC dem_roughness dem_engine)
+
+add_library(dem_io STATIC
   core/io/particle_files/text_file.cpp
   core/io/particle_files/column_layout.cpp
   core/io/particle_files/column_text.cpp
@@ -111,8 +138,13 @@ add_library(dem_core STATIC
   core/io/polydata_file.cpp
   core/io/base_report.cpp
   core/io/gnuplot.cpp
+  core/io/checkpoint.cpp
+  core/io/particles_vtk.cpp
+)
+target_link_libraries(dem_io PUBLIC dem_bases PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ZLIB::ZLIB)
+
+add_library(dem_chute STATIC
   core/chute/sweep_results.cpp
-  core/engine/sampling.cpp
   core/chute/chute_config.cpp
   core/chute/order_parameter.cpp
   core/chute/profiles.cpp
@@ -120,24 +152,20 @@ add_library(dem_core STATIC
   core/chute/steady_state.cpp
   core/chute/chute_experiment.cpp
   core/chute/sweep_plan.cpp
-  core/io/checkpoint.cpp
-  core/io/particles_vtk.cpp
   core/chute/chute_output.cpp
 )
-target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The contact law's vector pass, four lanes: this one file is compiled for
-# AVX2 + FMA (called only where the CPU has both, core/engine/law_pass.cpp);
-# the rest of the program stays portable x86-64. xsimd is header-only.
-find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
-target_include_directories(dem_core PRIVATE ${XSIMD_INCLUDE_DIR})
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  set_source_files_properties(core/engine/law_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-endif()
-target_link_libraries(dem_core PUBLIC Eigen3::Eigen dem_dim2 dem_dim3 OpenMP::OpenMP_CXX
-                               PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ZLIB::ZLIB)
-target_compile_definitions(dem_core PRIVATE DEM_SOURCE_DATA_DIR="${DEM_DATA_DIR}"
-                                            DEM_DATA_RELATIVE="${DEM_DATA_RELATIVE}")
-target_compile_options(dem_core PRIVATE ${DEM_WARNINGS})
+target_link_libraries(dem_chute PUBLIC dem_io PRIVATE nlohmann_json::nlohmann_json)
+
+set(DEM_LAYERS dem_common dem_dim2 dem_dim3 dem_engine dem_roughness dem_bases dem_io dem_chute)
+foreach(t ${DEM_LAYERS})
+  target_include_directories(${t} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${t} PRIVATE ${DEM_WARNINGS})
+endforeach()
+foreach(t dem_dim2 dem_dim3 dem_common)
+  target_link_libraries(${t} PUBLIC Eigen3::Eigen)
+endforeach()
+add_library(dem_core INTERFACE)
+target_link_libraries(dem_core INTERFACE dem_chute)
 
 # --- Applications: one core, instantiated twice --------------------------------
 add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp

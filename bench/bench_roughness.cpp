@@ -39,7 +39,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 #include "core/bases/base_checks.hpp"
 #include "core/io/base_file.hpp"
 #include "core/roughness/roughness.hpp"

@@ -1,7 +1,7 @@
 # Install rules (`cmake --install build --prefix P`):
 #   P/bin/dem2d, dem3d                       the programs
 #   P/lib/libbase_roughness_dem.so            the library: one shared object
-#                                             made of dem_dim2, dem_dim3, dem_core
+#                                             made of the layers' libraries (DEM_LAYERS)
 #   P/include/base_roughness_dem/core/...     its headers, included as in the
 #                                             source tree ("core/roughness/roughness.hpp")
 #   P/share/base_roughness_dem/               slip_thresholds.json, presets/, examples/
@@ -11,8 +11,11 @@
 #   P/<DEM_PYTHON_INSTALL_DIR>/base_roughness the Python module (python/CMakeLists.txt)
 include(CMakePackageConfigHelpers)
 
-add_library(base_roughness_dem SHARED
-  $<TARGET_OBJECTS:dem_dim2> $<TARGET_OBJECTS:dem_dim3> $<TARGET_OBJECTS:dem_core>)
+set(DEM_LAYER_OBJECTS)
+foreach(t ${DEM_LAYERS})
+  list(APPEND DEM_LAYER_OBJECTS $<TARGET_OBJECTS:${t}>)
+endforeach()
+add_library(base_roughness_dem SHARED ${DEM_LAYER_OBJECTS})
 set_target_properties(base_roughness_dem PROPERTIES
   EXPORT_NAME dem VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(base_roughness_dem INTERFACE

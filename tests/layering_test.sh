@@ -2,18 +2,15 @@
 # The folders of core/ are layers: a file may include only its own folder and
 # the folders below it (the table below, from the bottom up). An include that
 # runs back up fails this test, naming the file and the line.
-# One exception is listed: the Base<Dim> type (core/bases/base.hpp) carries
-# the critical-void model of core/roughness/convention.hpp, and R_a is
-# computed on a Base, so base.hpp and convention.hpp sit between the two
-# folders; nothing else in bases/ may be included by roughness/.
+# CMake builds one library per folder, linked the same way (CMakeLists.txt).
 # usage: layering_test.sh SOURCE_DIR
 set -uo pipefail
 cd "$1"
 declare -A allowed=(
   [common]=""
-  [geometry]=""
+  [geometry]="common"
   [engine]="common geometry"
-  [roughness]="common geometry bases/base.hpp"
+  [roughness]="common geometry"
   [bases]="common geometry engine roughness"
   [io]="common geometry engine roughness bases"
   [chute]="common geometry engine roughness bases io"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 #include "core/bases/lattice.hpp"
 #include "core/roughness/roughness.hpp"
 

@@ -5,7 +5,7 @@
  */
 #include <vector>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 
 namespace dem {
 

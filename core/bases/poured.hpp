@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 
 namespace dem {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 #include "core/chute/chute_config.hpp"
 #include "core/chute/measures.hpp"
 #include "core/chute/profiles.hpp"

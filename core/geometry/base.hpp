@@ -11,7 +11,7 @@
 
 #include "core/geometry/dim_traits.hpp"
 #include "core/geometry/periodic_box.hpp"
-#include "core/roughness/convention.hpp"
+#include "core/geometry/critical_model.hpp"
 
 namespace dem {
 

@@ -12,7 +12,7 @@
  */
 #include <string>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 #include "core/io/base_file.hpp"
 
 namespace dem {

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 #include "core/io/particle_files/lammps_dump.hpp"
 #include "core/io/particle_files/particle_format.hpp"
 #include "core/io/particle_files/particle_table.hpp"

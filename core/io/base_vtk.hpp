@@ -5,7 +5,7 @@
  */
 #include <string>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 #include "core/roughness/roughness.hpp"
 
 namespace dem {

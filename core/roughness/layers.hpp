@@ -4,7 +4,7 @@
  */
 #include <vector>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 
 namespace dem {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 #include "core/roughness/convention.hpp"
 #include "core/roughness/slip_class.hpp"
 #include "core/roughness/void_model.hpp"

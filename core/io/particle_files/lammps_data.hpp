@@ -6,7 +6,7 @@
  *  z diameter density ...`). Box from the `xlo xhi` lines; other sections
  *  (Velocities, Masses, ...) skipped.
  */
-#include "core/bases/base.hpp"
+#include "core/geometry/base.hpp"
 #include "core/io/particle_files/particle_table.hpp"
 #include "core/io/particle_files/text_file.hpp"
 
