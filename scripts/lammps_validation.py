@@ -127,6 +127,37 @@ def compare_seeds(prefix, title, seeds=(1, 2, 3)):
         print(f"| {s} | " + " | ".join(cells) + " |")
     print()
 
+def compare_realisations(a_names, b_names, title):
+    """Mean and scatter of several realisations a side at every 0.1 s: the
+    engines agree where the difference of their means lies within about
+    two of its standard errors."""
+    a = [r for r in map(load, a_names) if r]
+    b = [r for r in map(load, b_names) if r]
+    if len(a) < 2 or len(b) < 2:
+        print(f"### {title}\n\nnot run yet ({len(a)} and {len(b)} realisations)\n")
+        return
+    print(f"### {title}\n")
+    print(f"{len(a)} realisations here (A), {len(b)} on LAMMPS (B); mean +- standard deviation over them; "
+          "z = (B - A) / sqrt(sd_A^2/n_A + sd_B^2/n_B).\n")
+    print("| t (s) | mean v_x A (m/s) | B | B/A - 1 | z | kinetic energy A (J) | B | B/A - 1 | z |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    t_end = min(min(series(r, "mean_vx_m_s")[-1][0] for r in a), min(series(r, "mean_vx_m_s")[-1][0] for r in b))
+    worst_rel, worst_z = 0.0, 0.0
+    for k in range(1, int(t_end * 10 + 1e-3) + 1):
+        t = k / 10
+        cells = []
+        for key in ("mean_vx_m_s", "kinetic_energy_J"):
+            va = [at(series(r, key), t) for r in a]
+            vb = [at(series(r, key), t) for r in b]
+            ma, mb = statistics.mean(va), statistics.mean(vb)
+            sa, sb = statistics.stdev(va), statistics.stdev(vb)
+            se = math.sqrt(sa * sa / len(va) + sb * sb / len(vb))
+            z = (mb - ma) / se if se > 0 else float("nan")
+            worst_rel, worst_z = max(worst_rel, abs(mb / ma - 1)), max(worst_z, abs(z))
+            cells += [f"{ma:.4g} +- {sa:.2g}", f"{mb:.4g} +- {sb:.2g}", f"{100*(mb/ma-1):+.2f} %", f"{z:+.2f}"]
+        print(f"| {t:.1f} | " + " | ".join(cells) + " |")
+    print(f"\nLargest difference of the means {100*worst_rel:.2f} %, largest |z| {worst_z:.2f}.\n")
+
 
 print("## This engine against LAMMPS on the same flows\n")
 print("Each case is settled by this engine; at the tilt the state goes to LAMMPS as a data file "
@@ -136,7 +167,10 @@ print("Each case is settled by this engine; at the tilt the state goes to LAMMPS
 compare_transient("3d_1s_dem", "3d_1s_lammps", "3D, dense stream-wise base, 30 deg, first second after the tilt")
 compare_transient("3d_1s_lammps", "3d_1s_lammps2", "LAMMPS on 1 (A) and 2 (B) MPI ranks, the same case")
 compare_transient("3d_1s_dem", "3d_1s_dem_t2", "This engine on 1 (A) and 2 (B) threads: another round-off, another trajectory (the scatter to read the engines' difference against)")
+compare_realisations(["3d_1s_dem"] + [f"3d_1s_s{s}_dem" for s in (2, 3, 4)],
+                     ["3d_1s_lammps"] + [f"3d_1s_s{s}_lammps" for s in (2, 3, 4)],
+                     "3D, dense stream-wise base, 30 deg, first second: four realisations a side (seeds 1-4)")
 compare_seeds("2d_quick", "2D quick-start case (line eps = 0.4, Phi = 1, 20 d_p, 25 deg), three seeds")
 compare_seeds("2d_set11_phi0.5_eps0.4", "2D Set 11, Phi = 0.5, eps = 0.4, three seeds")
-compare_seeds("2d_set11_phi2_eps0", "2D Set 11, Phi = 2, eps = 0 (dt = 5e-6 s), six seeds", seeds=(1, 2, 3, 4, 5, 6))
+compare_seeds("2d_set11_phi2_eps0", "2D Set 11, Phi = 2, eps = 0 (dt = 5e-6 s), up to twelve seeds", seeds=tuple(range(1, 13)))
 compare_transient("3d_6s_dem", "3d_6s_lammps", "3D, Phi = 1, H_b = 1.8 d poured base (Set 4), 30 deg, 6 s")

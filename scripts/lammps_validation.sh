@@ -18,7 +18,7 @@
 #   2d_set11_phi0.5_eps0.4_s*, 2d_set11_phi2_eps0_s* (dt = 5e-6 s): Set 11;
 #   3d_6s_{dem,lammps}: the Phi = 1, H_b = 1.8 d poured base of
 #     data/results/subset_3d, 6 s after the tilt.
-# Wall time on the 2-core development machine with 2 jobs: about 1.5 h
+# Wall time on the 2-core development machine with 2 jobs: about 2.5 h
 # (LAMMPS's 6 s run alone about an hour).
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -41,6 +41,13 @@ add 3d_6s_lammps 3 "${poured[@]}" --engine lammps --dump-interval 0.05
 add 3d_1s_dem 3 "${hex3d[@]}" --time 1
 add 3d_1s_lammps 3 "${hex3d[@]}" --time 1 --engine lammps --dump-interval 0.05
 add 3d_6s_dem 3 "${poured[@]}"
+# Three more realisations of the 3D first second (another insertion seed,
+# each settled here and handed to both engines): the engines' means
+# against the realisations' scatter.
+for s in 2 3 4; do
+  add "3d_1s_s${s}_lammps" 3 "${hex3d[@]}" --time 1 --seed "$s" --engine lammps --dump-interval 0.05
+  add "3d_1s_s${s}_dem" 3 "${hex3d[@]}" --time 1 --seed "$s"
+done
 for s in 1 2 3; do
   quick=(--base-type line --eps 0.4 --phi 1 --height 20 --time 10 --seed "$s" --snapshot-interval 0 --checkpoint-interval 0)
   add "2d_quick_s${s}_dem" 2 "${quick[@]}"
@@ -53,8 +60,8 @@ for s in 1 2 3; do
 done
 add 3d_1s_lammps2 3 "${hex3d[@]}" --time 1 --engine lammps --dump-interval 0.05 --ranks 2
 add 3d_1s_dem_t2 3 "${hex3d[@]}" --time 1 --threads 2
-# Six seeds: the flow crystallises on some (a plug of psi6 ~ 0.9 sliding on the line), not on others.
-for s in 1 2 3 4 5 6; do
+# Twelve seeds: the flow crystallises on some (a plug of psi6 ~ 0.9 sliding on the line), not on others.
+for s in 1 2 3 4 5 6 7 8 9 10 11 12; do
   b=(--set 11 --phi 2 --eps 0 --dt 5e-6 --time 15 --seed "$s" --snapshot-interval 0 --checkpoint-interval 0)
   add "2d_set11_phi2_eps0_s${s}_dem" 2 "${b[@]}"
   add "2d_set11_phi2_eps0_s${s}_lammps" 2 "${b[@]}" --engine lammps
