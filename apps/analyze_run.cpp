@@ -1,3 +1,4 @@
+#include "apps/cli_output.hpp"
 #include "apps/analyze_run.hpp"
 
 #include <filesystem>
@@ -87,7 +88,7 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
   std::optional<OutputLock> lock;
   if (job.lock_output) {
     lock.emplace(out_dir);
-    if (!lock->warning().empty()) std::cerr << program << ": warning: " << lock->warning() << "\n";
+    print_warning(program, lock->warning());
   }
   ChuteExperiment<Dim> e = ChuteExperiment<Dim>::replay(c, base, tilt_time);
   if (job.window) e.set_replay_window(job.window->first, job.window->second);
@@ -121,7 +122,7 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
   e.finish_replay();
   options.replay = source;
   const ChuteResult r = write_chute_results(e, options, job.files);
-  for (const auto& w : r.warnings) std::cerr << program << ": warning: " << w << "\n";
+  print_warnings(program, r.warnings);
   std::cout << "flow: " << to_string(r.state);
   if (r.state == FlowState::steady)
     std::cout << " after " << r.steady_time << " s; v_xb = " << r.measures.v_xb << " m/s, v_xs = " << r.measures.v_xs

@@ -4,10 +4,10 @@
  */
 #include <boost/program_options.hpp>
 #include <iostream>
-#include <omp.h>
 #include <optional>
 #include <sstream>
 
+#include "apps/cli_output.hpp"
 #include "apps/cli_parse.hpp"
 #include "apps/resolve_base.hpp"
 #include "apps/run.hpp"
@@ -23,16 +23,6 @@
 namespace po = boost::program_options;
 
 namespace dem::apps {
-
-namespace {
-
-std::string ends_with_or_fail(const std::string& path, const std::string& ext, const char* option) {
-  if (path.size() < ext.size() || path.compare(path.size() - ext.size(), ext.size(), ext) != 0)
-    throw InputError(std::string("--") + option + ": the file name must end in " + ext + ", got '" + path + "'");
-  return path;
-}
-
-}  // namespace
 
 template <int Dim>
 int base_command(const std::string& program, const std::vector<std::string>& args) {
@@ -55,9 +45,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
       "type 1, for read_data) or .vtp (VTK, as --vtk)");
   add("format", po::value<std::string>()->default_value("auto"),
       "format of --out: csv|lammps-data|vtk (auto: from the file name)");
-  add("vtk", po::value(&out_vtk),
-      Dim == 3 ? "write the particles to FILE.vtp and the voids to FILE_voids.vtp (ParaView)"
-               : "write the particles to FILE.vtp (ParaView)");
+  add("vtk", po::value(&out_vtk), vtk_option_help(Dim));
   add("thresholds", po::value(&thresholds_file), "slip-class thresholds (JSON; default data/slip_thresholds.json)");
   add("json", "print one JSON object instead of the readable report");
 
@@ -74,11 +62,8 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
       vm.count("out") ? output_format(out_csv, parse_particle_format(vm["format"].as<std::string>()), "--out")
                       : ParticleFormat::automatic;
   if (!vm.count("out") && !vm["format"].defaulted()) throw InputError("--format needs --out (the file it is the format of)");
-  if (vm.count("vtk")) ends_with_or_fail(out_vtk, ".vtp", "vtk");
-  if (vm.count("threads")) {
-    if (threads < 1) throw InputError("--threads must be at least 1");
-    omp_set_num_threads(threads);
-  }
+  if (vm.count("vtk")) require_extension(out_vtk, ".vtp", "vtk");
+  if (vm.count("threads")) use_threads(threads);
   const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
 
   GeneratedBase<Dim> g;
@@ -105,7 +90,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
       << ", \"reached\": " << (design.reached ? "true" : "false") << ", \"tolerance\": " << design.tolerance
       << ", \"largest\": " << design.largest << ", \"evaluations\": " << design.evaluations << "}}";
     design_json = j.str();
-    if (!design.reached) std::cerr << program << " base: warning: " << design.message << "\n";
+    if (!design.reached) print_warning(program + " base", design.message);
   } else {
     r.type = parse_base_type<Dim>(type);
     r.progress = terminal_progress(program + " base", false);
@@ -114,17 +99,11 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   }
   const bool out_vtk_too = out_format == ParticleFormat::vtk;
   report = measure_base(g, thresholds, vm.count("vtk") > 0 || out_vtk_too);
-  for (const auto& w : report.warnings) std::cerr << program << " base: warning: " << w << "\n";
-  auto write_vtk = [&](const std::string& path) {
-    write_base_vtp(g.base, report, path);
-    if constexpr (Dim == 3)
-      if (!g.base.particles.empty())
-        write_voids_vtp(g.base, report, path.substr(0, path.size() - 4) + "_voids.vtp");
-  };
+  print_warnings(program + " base", report.warnings);
   if (out_format == ParticleFormat::csv) write_base_csv(g.base, out_csv);
   if (out_format == ParticleFormat::lammps_data) write_lammps_data(g.base, out_csv);
-  if (out_format == ParticleFormat::vtk) write_vtk(out_csv);
-  if (vm.count("vtk")) write_vtk(out_vtk);
+  if (out_format == ParticleFormat::vtk) write_base_vtk_files(g.base, report, out_csv);
+  if (vm.count("vtk")) write_base_vtk_files(g.base, report, out_vtk);
   if (vm.count("json")) std::cout << base_json(g, report, design_json) << "\n";
   else write_base_text(std::cout, g, report);
   return 0;

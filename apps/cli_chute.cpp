@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "apps/base_file_options.hpp"
+#include "apps/cli_output.hpp"
 #include "apps/cli_parse.hpp"
 #include "apps/config_options.hpp"
 #include "apps/lammps_engine.hpp"
@@ -164,8 +165,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     store_config_file(preset_path(Dim, vm["set"].as<int>()), config_opts, vm);
   }
   po::notify(vm);
-  if (threads < 1) throw InputError("--threads must be at least 1");
-  const std::string placement = set_threads(threads);
+  const std::string placement = use_threads(threads);
   const bool progress = !vm.count("quiet") && isatty(fileno(stderr));
   ChuteOutputOptions options;
   options.threads = threads;
@@ -178,7 +178,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
 
   auto report = [&](const ChuteResult& r) {
     if (progress) std::cerr << "\n";
-    for (const auto& w : r.warnings) std::cerr << program << " chute: warning: " << w << "\n";
+    print_warnings(program + " chute", r.warnings);
     std::cout << "flow: " << to_string(r.state);
     if (r.state == FlowState::steady)
       std::cout << " after " << r.steady_time << " s; v_xb = " << r.measures.v_xb
@@ -210,7 +210,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     Base<Dim> base = e.base();
     const double d = base.particles.empty() ? c.dp : check_base(base, true, warnings);
     options.base = summarize_base(base, d, c.dp / d, warnings);
-    for (const auto& w : warnings) std::cerr << program << " chute: warning: " << w << "\n";
+    print_warnings(program + " chute", warnings);
     if (out_dir != "" && out_dir != restart_dir) {
       std::error_code ec;
       std::filesystem::create_directories(out_dir, ec);
@@ -222,7 +222,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
       std::filesystem::copy(std::filesystem::path(restart_dir) / "chute.pvd", std::filesystem::path(out_dir) / "chute.pvd",
                             std::filesystem::copy_options::skip_existing, ec);
     }
-    if (!lock.warning().empty()) std::cerr << program << " chute: warning: " << lock.warning() << "\n";
+    print_warning(program + " chute", lock.warning());
     report(run_chute(e, options));
     return 0;
   }
@@ -303,12 +303,12 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   options.dir = out_dir;
   const OutputLock lock(out_dir);
   // Said here, not kept in the summary: a run resumed after a kill ends as the unbroken run.
-  if (!lock.warning().empty()) std::cerr << program << " chute: warning: " << lock.warning() << "\n";
+  print_warning(program + " chute", lock.warning());
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "
             << options.base.phi << ", R_a = " << options.base.ra << ", R_p = " << options.base.rp << ", predicted "
             << options.base.predicted_class << "\nflow: " << e.result().n_flow << " particles of d_p = "
             << c.dp << " m, theta = " << c.theta_deg << " deg\n";
-  for (const auto& w : warnings) std::cerr << program << " chute: warning: " << w << "\n";
+  print_warnings(program + " chute", warnings);
   if (engine == "lammps") {
     for (const auto& w : warnings) e.add_warning(w);
     run_on_lammps(e, lammps, options, program + " chute", progress);

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "apps/cli_output.hpp"
 #include "apps/cli_parse.hpp"
 #include "apps/run.hpp"
 #include "core/bases/base_checks.hpp"
@@ -59,9 +60,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   add("thresholds", po::value(&thresholds_file),
       "slip-class thresholds (JSON; default data/slip_thresholds.json)");
   add("json", "print one JSON object instead of the readable report");
-  add("vtk", po::value<std::string>(),
-      Dim == 3 ? "write the particles to FILE.vtp and the voids to FILE_voids.vtp (ParaView)"
-               : "write the particles to FILE.vtp (ParaView)");
+  add("vtk", po::value<std::string>(), vtk_option_help(Dim));
 
   po::options_description reading("reading the base file");
   add_base_file_options(reading);
@@ -69,6 +68,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
 
   po::variables_map vm;
   if (!parse_options(opts, args, vm, base_file_help())) return 0;
+  if (vm.count("vtk")) require_extension(vm["vtk"].as<std::string>(), ".vtp", "vtk");
 
   std::vector<std::string> warnings;
   Base<Dim> base;
@@ -141,14 +141,8 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
   RoughnessReport<Dim> report = compute_roughness(base, d, options, thresholds);
   report.warnings.insert(report.warnings.begin(), warnings.begin(), warnings.end());
-  for (const auto& w : report.warnings) std::cerr << program << " roughness: warning: " << w << "\n";
-  if (vm.count("vtk")) {
-    std::string path = vm["vtk"].as<std::string>();
-    if (path.size() < 4 || path.substr(path.size() - 4) != ".vtp")
-      throw InputError("--vtk: the file name must end in .vtp, got '" + path + "'");
-    write_base_vtp(base, report, path);
-    if constexpr (Dim == 3) write_voids_vtp(base, report, path.substr(0, path.size() - 4) + "_voids.vtp");
-  }
+  print_warnings(program + " roughness", report.warnings);
+  if (vm.count("vtk")) write_base_vtk_files(base, report, vm["vtk"].as<std::string>());
   const BaseSource* src = source ? &*source : nullptr;
   if (vm.count("json")) std::cout << roughness_json(report, src) << "\n";
   else write_roughness_text(std::cout, report, src);

@@ -26,6 +26,7 @@
 #include <sstream>
 #include <thread>
 
+#include "apps/cli_output.hpp"
 #include "apps/cli_parse.hpp"
 #include "apps/resolve_base.hpp"
 #include "apps/run.hpp"
@@ -381,7 +382,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   for (const auto& c : cases) rows.push_back(read_sweep_row((fs::path(out_dir) / "cases" / c.name).string(), c));
   write_sweep_results((fs::path(out_dir) / "results.csv").string(), rows);
   const std::string warning = write_sweep_figures(out_dir, rows, load_slip_thresholds(), Dim);
-  if (!warning.empty()) std::cerr << program << " sweep: warning: " << warning << "\n";
+  print_warning(program + " sweep", warning);
   std::cout << "results: " << (fs::path(out_dir) / "results.csv").string() << "; figures: " << out_dir
             << "/*.svg\n";
   if (failed > 0) {

@@ -141,6 +141,18 @@ void write_voids_vtp(const Base<3>& base, const RoughnessReport<3>& report, cons
   write_polydata(data, path);
 }
 
+template <int Dim>
+void write_base_vtk_files(const Base<Dim>& base, const RoughnessReport<Dim>& report, const std::string& path) {
+  write_base_vtp(base, report, path);
+  if constexpr (Dim == 3)
+    if (!base.particles.empty()) {
+      const std::string stem = path.size() >= 4 && path.ends_with(".vtp") ? path.substr(0, path.size() - 4) : path;
+      write_voids_vtp(base, report, stem + "_voids.vtp");
+    }
+}
+
+template void write_base_vtk_files<2>(const Base<2>&, const RoughnessReport<2>&, const std::string&);
+template void write_base_vtk_files<3>(const Base<3>&, const RoughnessReport<3>&, const std::string&);
 template void write_base_vtp<2>(const Base<2>&, const RoughnessReport<2>&, const std::string&);
 template void write_base_vtp<3>(const Base<3>&, const RoughnessReport<3>&, const std::string&);
 

@@ -29,6 +29,16 @@ void write_base_vtp(const Base<Dim>& base, const RoughnessReport<Dim>& report,
  *  @throws IoError; the file is written atomically. */
 void write_voids_vtp(const Base<3>& base, const RoughnessReport<3>& report, const std::string& path);
 
+/** @brief The ParaView files of a base, as `--vtk FILE.vtp` writes them:
+ *  `path` (write_base_vtp) and, for a 3D base with particles, the voids
+ *  beside it in `path` less `.vtp` plus `_voids.vtp` (write_voids_vtp).
+ *  @param[in] report computed with `keep_voids = true`
+ *  @throws IoError. */
+template <int Dim>
+void write_base_vtk_files(const Base<Dim>& base, const RoughnessReport<Dim>& report, const std::string& path);
+
+extern template void write_base_vtk_files<2>(const Base<2>&, const RoughnessReport<2>&, const std::string&);
+extern template void write_base_vtk_files<3>(const Base<3>&, const RoughnessReport<3>&, const std::string&);
 extern template void write_base_vtp<2>(const Base<2>&, const RoughnessReport<2>&, const std::string&);
 extern template void write_base_vtp<3>(const Base<3>&, const RoughnessReport<3>&, const std::string&);
 
