@@ -85,7 +85,7 @@ void write_plot(std::ostream& out, const Plot& p, int& block) {
     out << (comma ? ", " : "") << "$S" << k++ << " using 1:2 with " << style << " title '" << label << "'";
     comma = true;
   }
-  out << "\nset output\nunset arrow\nunset label\nunset object\nset autoscale\n";
+  out << "\nset output\nunset arrow\nunset label\nunset object\nunset offsets\nset autoscale\n";
 }
 
 }  // namespace
@@ -218,14 +218,14 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
     s << "Φ = " << phi;
     return s.str();
   };
-  // R_a lies in [0, 1]: the axis always shows the whole range, so both
+  // R_a lies in [0, 1]: the axis always shows the whole range (and a margin: points at 0 and 1 off the frame), so both
   // thresholds are in it; the ratio plots shade the paper's three zones (Fig. 11).
   const std::string lo = field(thresholds.slip_below), hi = field(thresholds.non_slip_from);
-  const std::string marks = "set xrange [0:1]\nset arrow from " + lo + ", graph 0 to " + lo +
+  const std::string marks = "set xrange [-0.02:1.02]\nset arrow from " + lo + ", graph 0 to " + lo +
                             ", graph 1 nohead dt 2 lc rgb 'gray'\nset arrow from " + hi + ", graph 0 to " + hi +
                             ", graph 1 nohead dt 2 lc rgb 'gray'\n";
   const std::string zones =
-      "set xrange [0:1]\nset yrange [-0.08:1.05]\n"
+      "set xrange [-0.02:1.02]\nset yrange [-0.08:1.05]\n"
       "set object 1 rect from graph 0, graph 0 to first " + lo + ", graph 1 fc rgb '#fbe3e1' fs solid noborder behind\n"
       "set object 2 rect from first " + lo + ", graph 0 to first " + hi + ", graph 1 fc rgb '#fdf3d6' fs solid noborder behind\n"
       "set object 3 rect from first " + hi + ", graph 0 to graph 1, graph 1 fc rgb '#e2f0e0' fs solid noborder behind\n"
@@ -264,7 +264,9 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
     plots.push_back(p);
   }
   if (thetas.size() > 1) {  // Fig. 13 needs inclinations
-    Plot p{"phase_diagram.svg", "measured basal condition (Fig. 13)", "R_a", "θ (deg)", {}, marks};
+    // The inclinations at the ends of the range kept off the frame.
+    Plot p{"phase_diagram.svg", "measured basal condition (Fig. 13)", "R_a", "θ (deg)", {},
+           marks + "set offsets 0, 0, graph 0.05, graph 0.05\n"};
     for (const auto& r : ok)
       p.series[r.ratio < non_slip_ratio ? "non-slip (v_{xb}/v_{xs} < 0.1)" : "slip"].emplace_back(r.ra, r.theta);
     plots.push_back(p);

@@ -56,7 +56,7 @@ set output 'ratio_vs_Ra.svg.tmp'
 set title '2D: base velocity against R_a (Fig. 11, 12)'
 set xlabel 'R_a'
 set ylabel 'v_{xb} / v_{xs}'
-set xrange [0:1]
+set xrange [-0.02:1.02]
 set yrange [-0.08:1.05]
 set object 1 rect from graph 0, graph 0 to first 0.51, graph 1 fc rgb '#fbe3e1' fs solid noborder behind
 set object 2 rect from first 0.51, graph 0 to first 0.62, graph 1 fc rgb '#fdf3d6' fs solid noborder behind
@@ -69,6 +69,7 @@ set output
 unset arrow
 unset label
 unset object
+unset offsets
 set autoscale
 $S7 << EOD
 0 0.0195625
@@ -120,51 +121,5 @@ set output
 unset arrow
 unset label
 unset object
-set autoscale
-$S12 << EOD
-0.666667 25
-0.598802 25
-0.8 25
-0.6 25
-0.933333 25
-0.838323 25
-0.7 25
-0.622222 25
-0.9375 25
-0.958084 25
-0.8 25
-0.711111 25
-0.833333 25
-0.8 25
-0.6 25
-0.789474 25
-0.878947 25
-0.95 25
-0.844444 25
-0.633333 25
-0.75 25
-0.835 25
-0.888889 25
-0.666667 25
-EOD
-$S13 << EOD
-0.5 25
-0.444444 25
-0.333333 25
-0.533333 25
-0.4 25
-0.533333 25
-EOD
-set output 'phase_diagram.svg.tmp'
-set title 'measured basal condition (Fig. 13)'
-set xlabel 'R_a'
-set ylabel 'θ (deg)'
-set xrange [0:1]
-set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
-set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
-plot $S12 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_{xb}/v_{xs} < 0.1)', $S13 using 1:2 with points pt 7 ps 0.8 title 'slip'
-set output
-unset arrow
-unset label
-unset object
+unset offsets
 set autoscale

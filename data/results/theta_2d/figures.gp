@@ -1,13 +1,15 @@
 # gnuplot script written by dem sweep; rerun with: gnuplot figures.gp
-set terminal svg size 720,520 dynamic
-set key outside right
+# (for a PNG: set terminal pngcairo size 720,560 and outputs ending in .png)
+set encoding utf8
+set terminal svg size 720,560 dynamic
+set key outside bottom center horizontal maxcols 3
 set grid
 $S0 << EOD
-0.5 0.0293245
-0.9 0.0839989
-0.9 0.0392063
-0.9 0.0410622
-0.9 0.0362702
+0.5 -0.04
+0.9 -0.04
+0.9 -0.04
+0.9 -0.04
+0.9 -0.04
 EOD
 $S1 << EOD
 0.6 0.550417
@@ -52,14 +54,21 @@ EOD
 set output 'ratio_vs_Ra.svg.tmp'
 set title '2D: base velocity against R_a (Fig. 11, 12)'
 set xlabel 'R_a'
-set ylabel 'v_xb / v_xs'
-set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
-set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
-set yrange [-0.05:1.05]
-plot $S0 using 1:2 with points pt 7 ps 0.8 title 'not steady (arrested): last state', $S1 using 1:2 with points pt 7 ps 0.8 title 'theta = 20', $S2 using 1:2 with points pt 7 ps 0.8 title 'theta = 22', $S3 using 1:2 with points pt 7 ps 0.8 title 'theta = 25', $S4 using 1:2 with points pt 7 ps 0.8 title 'theta = 26', $S5 using 1:2 with points pt 7 ps 0.8 title 'theta = 28'
+set ylabel 'v_{xb} / v_{xs}'
+set xrange [-0.02:1.02]
+set yrange [-0.08:1.05]
+set object 1 rect from graph 0, graph 0 to first 0.51, graph 1 fc rgb '#fbe3e1' fs solid noborder behind
+set object 2 rect from first 0.51, graph 0 to first 0.62, graph 1 fc rgb '#fdf3d6' fs solid noborder behind
+set object 3 rect from first 0.62, graph 0 to graph 1, graph 1 fc rgb '#e2f0e0' fs solid noborder behind
+set label 11 'I: slip' at first 0.255, graph 0.96 center
+set label 12 'II' at first 0.565, graph 0.96 center
+set label 13 'III: non-slip' at first 0.81, graph 0.96 center
+plot $S0 using 1:2 with points pt 2 ps 1.2 lc rgb 'black' title 'arrested (no flow), drawn at -0.04', $S1 using 1:2 with points pt 7 ps 0.8 title 'θ = 20', $S2 using 1:2 with points pt 7 ps 0.8 title 'θ = 22', $S3 using 1:2 with points pt 7 ps 0.8 title 'θ = 25', $S4 using 1:2 with points pt 7 ps 0.8 title 'θ = 26', $S5 using 1:2 with points pt 7 ps 0.8 title 'θ = 28'
 set output
 unset arrow
 unset label
+unset object
+unset offsets
 set autoscale
 $S6 << EOD
 0 -6.91113e-05
@@ -94,14 +103,16 @@ $S6 << EOD
 1 0.175744
 EOD
 set output 'ratio_vs_eps.svg.tmp'
-set title 'base velocity against eps (Fig. 4)'
-set xlabel 'eps'
-set ylabel 'v_xb / v_xs'
+set title 'base velocity against ε (Fig. 4)'
+set xlabel 'ε'
+set ylabel 'v_{xb} / v_{xs}'
 set yrange [-0.05:1.05]
-plot $S6 using 1:2 with linespoints pt 7 ps 0.8 title 'Phi = 1'
+plot $S6 using 1:2 with linespoints pt 7 ps 0.8 title 'Φ = 1'
 set output
 unset arrow
 unset label
+unset object
+unset offsets
 set autoscale
 $S7 << EOD
 0.7 20
@@ -140,11 +151,15 @@ EOD
 set output 'phase_diagram.svg.tmp'
 set title 'measured basal condition (Fig. 13)'
 set xlabel 'R_a'
-set ylabel 'theta (deg)'
+set ylabel 'θ (deg)'
+set xrange [-0.02:1.02]
 set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
 set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
-plot $S7 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_xb/v_xs < 0.1)', $S8 using 1:2 with points pt 7 ps 0.8 title 'slip'
+set offsets 0, 0, graph 0.05, graph 0.05
+plot $S7 using 1:2 with points pt 7 ps 0.8 title 'non-slip (v_{xb}/v_{xs} < 0.1)', $S8 using 1:2 with points pt 7 ps 0.8 title 'slip'
 set output
 unset arrow
 unset label
+unset object
+unset offsets
 set autoscale
