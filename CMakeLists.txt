@@ -135,6 +135,7 @@ add_library(dem_io STATIC
   core/io/base_csv.cpp
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp
+  core/io/base_picture.cpp
   core/io/polydata_file.cpp
   core/io/base_report.cpp
   core/io/gnuplot.cpp

@@ -27,7 +27,7 @@ namespace dem::apps {
 template <int Dim>
 int base_command(const std::string& program, const std::vector<std::string>& args) {
   BaseRequest r;
-  std::string type, out_csv, out_vtk, thresholds_file, target;
+  std::string type, out_csv, out_vtk, out_png, thresholds_file, target;
   int threads = 0;
   po::options_description opts(program + " base: generate a base of the paper's Table I, "
                                          "report its H_b, eta and R_a, write it for the engine and ParaView");
@@ -46,6 +46,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   add("format", po::value<std::string>()->default_value("auto"),
       "format of --out: csv|lammps-data|vtk (auto: from the file name)");
   add("vtk", po::value(&out_vtk), vtk_option_help(Dim));
+  add("png", po::value(&out_png), png_option_help(Dim));
   add("thresholds", po::value(&thresholds_file), "slip-class thresholds (JSON; default data/slip_thresholds.json)");
   add("json", "print one JSON object instead of the readable report");
 
@@ -63,6 +64,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
                       : ParticleFormat::automatic;
   if (!vm.count("out") && !vm["format"].defaulted()) throw InputError("--format needs --out (the file it is the format of)");
   if (vm.count("vtk")) require_extension(out_vtk, ".vtp", "vtk");
+  if (vm.count("png")) require_extension(out_png, ".png", "png");
   if (vm.count("threads")) use_threads(threads);
   const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
 
@@ -98,12 +100,13 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
     done_line(r.progress);
   }
   const bool out_vtk_too = out_format == ParticleFormat::vtk;
-  report = measure_base(g, thresholds, vm.count("vtk") > 0 || out_vtk_too);
+  report = measure_base(g, thresholds, vm.count("vtk") > 0 || vm.count("png") > 0 || out_vtk_too);
   print_warnings(program + " base", report.warnings);
   if (out_format == ParticleFormat::csv) write_base_csv(g.base, out_csv);
   if (out_format == ParticleFormat::lammps_data) write_lammps_data(g.base, out_csv);
   if (out_format == ParticleFormat::vtk) write_base_vtk_files(g.base, report, out_csv);
   if (vm.count("vtk")) write_base_vtk_files(g.base, report, out_vtk);
+  if (vm.count("png")) draw_base_png(g.base, report, out_png);
   if (vm.count("json")) std::cout << base_json(g, report, design_json) << "\n";
   else write_base_text(std::cout, g, report);
   return 0;

@@ -9,6 +9,7 @@
 
 #include "core/common/errors.hpp"
 #include "core/engine/threads.hpp"
+#include "core/io/base_picture.hpp"
 
 namespace dem::apps {
 
@@ -24,6 +25,22 @@ inline void print_warnings(const std::string& who, const std::vector<std::string
 inline const char* vtk_option_help(int dim) {
   return dim == 3 ? "write the particles to FILE.vtp and the voids to FILE_voids.vtp (ParaView)"
                   : "write the particles to FILE.vtp (ParaView)";
+}
+
+/** @brief The help of `--png` (roughness, base). */
+inline const char* png_option_help(int dim) {
+  return dim == 3 ? "draw the base into FILE.png: the top layer's voids coloured by R_aij under the particles "
+                    "(top view, as the paper's Fig. 8, 10; gnuplot, offscreen)"
+                  : "draw the base into FILE.png: the discs and the top layer's gaps coloured by R_aij (side view; "
+                    "gnuplot, offscreen)";
+}
+
+/** @brief Draws the base into `path` (write_base_png).
+ *  @throws IoError when the picture could not be made (an asked-for output). */
+template <class Base, class Report>
+void draw_base_png(const Base& base, const Report& report, const std::string& path) {
+  if (const std::string why = write_base_png(base, report, path); !why.empty())
+    throw IoError("--png " + path + ": " + why);
 }
 
 /** @brief `path`, when it ends in `ext`; checked before any work is done.

@@ -61,6 +61,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
       "slip-class thresholds (JSON; default data/slip_thresholds.json)");
   add("json", "print one JSON object instead of the readable report");
   add("vtk", po::value<std::string>(), vtk_option_help(Dim));
+  add("png", po::value<std::string>(), png_option_help(Dim));
 
   po::options_description reading("reading the base file");
   add_base_file_options(reading);
@@ -69,6 +70,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   po::variables_map vm;
   if (!parse_options(opts, args, vm, base_file_help())) return 0;
   if (vm.count("vtk")) require_extension(vm["vtk"].as<std::string>(), ".vtp", "vtk");
+  if (vm.count("png")) require_extension(vm["png"].as<std::string>(), ".png", "png");
 
   std::vector<std::string> warnings;
   Base<Dim> base;
@@ -135,7 +137,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   }
   options.substrate = parse_substrate(substrate);
   options.layer_tolerance = tolerance;
-  options.keep_voids = vm.count("vtk") > 0;
+  options.keep_voids = vm.count("vtk") > 0 || vm.count("png") > 0;
   options.triangulation = parse_triangulation(triangulation);
 
   const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
@@ -143,6 +145,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   report.warnings.insert(report.warnings.begin(), warnings.begin(), warnings.end());
   print_warnings(program + " roughness", report.warnings);
   if (vm.count("vtk")) write_base_vtk_files(base, report, vm["vtk"].as<std::string>());
+  if (vm.count("png")) draw_base_png(base, report, vm["png"].as<std::string>());
   const BaseSource* src = source ? &*source : nullptr;
   if (vm.count("json")) std::cout << roughness_json(report, src) << "\n";
   else write_roughness_text(std::cout, report, src);

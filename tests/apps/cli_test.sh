@@ -351,6 +351,22 @@ if [ -s "$WORK/hex.csv" ] && [ -s "$WORK/hex.vtp" ] && [ -s "$WORK/hex_voids.vtp
 else fail "base --out/--vtk write the files" "missing hex.csv, hex.vtp or hex_voids.vtp"; fi
 run "$DEM3D" roughness --base "$WORK/hex.csv" --phi 1 --json
 json_check "the written base reads back with the same R_a" "assert abs(j[\"Ra\"] - 0.57735) < 1e-4, j[\"Ra\"]"
+# --png: a picture drawn offscreen (gnuplot pngcairo), its script beside it.
+for dim in 2 3; do
+  prog=$DEM3D; [ $dim = 2 ] && prog=$DEM2D
+  rm -f "$WORK/pic$dim.png" "$WORK/pic$dim.gp"
+  run "$prog" base --type poured --hb 1.4 --png "$WORK/pic$dim.png"
+  if [ "$RC" -eq 0 ] && [ "$(head -c 4 "$WORK/pic$dim.png" | od -An -c | tr -d ' ')" = "211PNG" ] && grep -q "pngcairo" "$WORK/pic$dim.gp"; then
+    pass "dem${dim}d base --png: a PNG and its gnuplot script"
+  else fail "dem${dim}d base --png: a PNG and its gnuplot script" "no PNG (rc $RC)"; fi
+done
+run "$DEM3D" roughness --base "$WORK/hex.csv" --phi 1 --png "$WORK/hexpic.png"
+if [ "$RC" -eq 0 ] && [ -s "$WORK/hexpic.png" ] && [ "$(grep -c 'polygon' "$WORK/hexpic.gp")" -gt 10 ]; then
+  pass "roughness --png: the top layer's voids drawn"
+else fail "roughness --png: the top layer's voids drawn" "no PNG or no voids in the script"; fi
+expect_input_error "--png needs a .png name, refused before any work" "--png|.png" \
+  "$DEM3D" roughness --base "$WORK/hex.csv" --phi 1 --png "$WORK/hexpic.svg"
+
 # Old option names still accepted, with the same result; both names at once refused.
 run "$DEM3D" base --type layer --eta 0.3 --seed 3 --json
 cp "$OUT" "$WORK/old_seed.json"
