@@ -136,7 +136,7 @@ template <int Dim>
 void check_chute_options(const std::string& program, const std::vector<std::string>& args) {
   ChuteCli<Dim> o(program);
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(o.run_opts).style(exact_options_style).run(), vm);
+  store_command_line(o.run_opts, args, vm);
 }
 
 template <int Dim>
@@ -149,22 +149,13 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   po::options_description &config_opts = cli.config_opts, &run_opts = cli.run_opts;
 
   po::variables_map vm;
-  const po::parsed_options parsed = po::command_line_parser(args).options(run_opts).style(exact_options_style).run();
-  po::store(parsed, vm);
-  refuse_negative_unsigned(parsed, vm);
-  if (vm.count("help")) {
-    std::cout << run_opts << "\n";
-    return 0;
-  }
-  if (vm.count("config")) {
-    store_config_file(vm["config"].as<std::string>(), config_opts, vm);
-  }
-  if (vm.count("set")) {
+  const auto config_files = [&] {
+    if (vm.count("config")) store_config_file(vm["config"].as<std::string>(), config_opts, vm);
     // A preset is a config file stored last: what the command line or
     // --config gave wins (Boost keeps the first value stored).
-    store_config_file(preset_path(Dim, vm["set"].as<int>()), config_opts, vm);
-  }
-  po::notify(vm);
+    if (vm.count("set")) store_config_file(preset_path(Dim, vm["set"].as<int>()), config_opts, vm);
+  };
+  if (!parse_options(run_opts, args, vm, "", config_files)) return 0;
   const std::string placement = use_threads(threads);
   const bool progress = !vm.count("quiet") && isatty(fileno(stderr));
   ChuteOutputOptions options;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <unistd.h>
 #include <type_traits>
 #include <typeinfo>
@@ -85,23 +86,44 @@ inline void refuse_negative_unsigned(const boost::program_options::parsed_option
   }
 }
 
-/** @brief Parses `args` into `vm`; prints the options and returns false on
- *  `--help`. Unknown options and bad values throw boost's errors, which
- *  run<Dim> reports as bad input. */
-inline bool parse_options(const boost::program_options::options_description& opts,
-                          const std::vector<std::string>& args,
-                          boost::program_options::variables_map& vm,
-                          const std::string& help_epilogue = "") {
+/** @brief Stores the command line `args` in `vm` as every command reads
+ *  it: exact option names (exact_options_style), a negative value to an
+ *  unsigned option refused; with `allow_unregistered`, unknown options are
+ *  kept in the result for the caller (sweep passes them on to chute).
+ *  Nothing is notified yet. */
+inline boost::program_options::parsed_options store_command_line(
+    const boost::program_options::options_description& opts, const std::vector<std::string>& args,
+    boost::program_options::variables_map& vm, bool allow_unregistered = false) {
   namespace po = boost::program_options;
-  const po::parsed_options parsed = po::command_line_parser(args).options(opts).style(exact_options_style).run();
+  po::command_line_parser parser(args);
+  parser.options(opts).style(exact_options_style);
+  if (allow_unregistered) parser.allow_unregistered();
+  const po::parsed_options parsed = parser.run();
   po::store(parsed, vm);
   refuse_negative_unsigned(parsed, vm);
+  return parsed;
+}
+
+/** @brief Parses `args` into `vm` (store_command_line), then, unless
+ *  `--help` was asked (the options are printed, then `help_epilogue`, and
+ *  nothing is returned), calls `before_notify` (chute: its --config file
+ *  and preset, stored after the command line so that the command line's
+ *  values win) and notifies the bound variables. Unknown options and bad
+ *  values throw boost's errors, which run<Dim> reports as bad input.
+ *  @return what the command line held; empty on --help. */
+inline std::optional<boost::program_options::parsed_options> parse_options(
+    const boost::program_options::options_description& opts, const std::vector<std::string>& args,
+    boost::program_options::variables_map& vm, const std::string& help_epilogue = "",
+    const std::function<void()>& before_notify = {}, bool allow_unregistered = false) {
+  namespace po = boost::program_options;
+  po::parsed_options parsed = store_command_line(opts, args, vm, allow_unregistered);
   if (vm.count("help")) {
     std::cout << opts << "\n" << help_epilogue;
-    return false;
+    return std::nullopt;
   }
+  if (before_notify) before_notify();
   po::notify(vm);
-  return true;
+  return parsed;
 }
 
 /** @brief The text of a Boost option error. Boost 1.74's

@@ -229,14 +229,9 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   add("slurm-partition", po::value<std::string>(), "slurm: the partition");
   add("slurm-account", po::value<std::string>(), "slurm: the account");
   po::variables_map vm;
-  const po::parsed_options parsed = po::command_line_parser(args).options(opts).style(exact_options_style).allow_unregistered().run();
-  po::store(parsed, vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return 0;
-  }
-  po::notify(vm);
-  const std::vector<std::string> passthrough = po::collect_unrecognized(parsed.options, po::include_positional);
+  const auto parsed = parse_options(opts, args, vm, "", {}, true);
+  if (!parsed) return 0;
+  const std::vector<std::string> passthrough = po::collect_unrecognized(parsed->options, po::include_positional);
   for (const char* own : {"--out", "--restart", "--set", "--seed", "--base-seed", "--config"})
     for (const auto& a : passthrough)
       if (a == own || a.rfind(std::string(own) + "=", 0) == 0)
