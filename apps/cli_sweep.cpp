@@ -23,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -53,7 +54,10 @@ std::vector<unsigned> parse_seeds(const std::string& text) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (s.empty() || used != s.size()) throw InputError("--seeds: '" + s + "' is not a seed (expected 1,2,3)");
+    // std::stoul reads "-1" as 2^64 - 1: a sign is refused, as a seed past 32 bits is.
+    if (s.empty() || used != s.size() || s.find_first_of("+-") != std::string::npos ||
+        v > std::numeric_limits<unsigned>::max())
+      throw InputError("--seeds: '" + s + "' is not a seed (non-negative integers below 2^32, e.g. 1,2,3)");
     seeds.push_back(static_cast<unsigned>(v));
   }
   return seeds;

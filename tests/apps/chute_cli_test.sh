@@ -353,6 +353,10 @@ else fail "sweep: a 3D set in 2D" "exit $rc"; fi
 rc=$?
 if [ $rc -eq 2 ] && grep -q "set by the sweep" "$WORK/err"; then pass "sweep: --seed is the sweep's (use --seeds)"
 else fail "sweep: --seed is the sweep's" "exit $rc"; fi
+"$DEM2D" sweep --set 11 --seeds 1,-1 --list >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "'-1' is not a seed" "$WORK/err"; then pass "sweep: --seeds -1 refused, not wrapped"
+else fail "sweep: --seeds -1 refused, not wrapped" "exit $rc: $(head -c 200 "$WORK/err")"; fi
 "$DEM3D" sweep --set 7 --list >"$WORK/out" 2>"$WORK/err"
 if grep -q "^8 cases" "$WORK/out" && grep -q "two-layer" "$WORK/out"; then pass "sweep --list: Set 7 has its 8 cases"
 else fail "sweep --list: Set 7" "$(tail -1 "$WORK/out")"; fi
