@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/bases/base_checks.hpp"
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
 #include "apps/base_file_options.hpp"
@@ -143,54 +144,13 @@ Base<Dim> resolve_base(const po::variables_map& vm, std::vector<std::string>& wa
 template <int Dim>
 void fit_base_to_box(Base<Dim>& base, const po::variables_map& vm, double dp,
                      std::vector<std::string>& warnings) {
-  const bool has_box = base.box.length.minCoeff() > 0.0;
   const char* names[2] = {"length", "width"};
+  std::array<BoxLength, DimTraits<Dim>::n_lateral> want;
   for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
-    const char* option = names[k];
-    if (!vm.count(option)) {
-      if (!has_box)
-        throw InputError(base.origin + ": no '# box' line: give --" + option + " (in d_p)");
-      continue;
-    }
-    const double want = vm[option].as<double>() * dp;
-    if (!(want > 0.0) || !std::isfinite(want))
-      throw InputError(std::string("--") + option + " must be positive");
-    if (!has_box) {
-      base.box.length[k] = want;
-      continue;
-    }
-    const double have = base.box.length[k];
-    std::ostringstream msg;
-    if (have > want * (1.0 + 1e-9)) {
-      msg << "the base is wider than the box: its period along " << (k == 0 ? "x" : "z") << " is "
-          << have << " m, --" << option << " asks for " << want << " m";
-      throw InputError(msg.str());
-    }
-    const double copies = std::round(want / have);
-    if (std::abs(copies * have - want) > 1e-9 * want) {
-      msg << "--" << option << " " << want << " m is not a whole number of base periods (" << have
-          << " m)";
-      throw InputError(msg.str());
-    }
-    if (copies * static_cast<double>(std::max<std::size_t>(1, base.particles.size())) > 5e7) {
-      msg << "--" << option << " " << want << " m would repeat the base " << copies << " times along "
-          << (k == 0 ? "x" : "z") << " (" << copies * static_cast<double>(base.particles.size())
-          << " base particles): check the value (in d_p)";
-      throw InputError(msg.str());
-    }
-    if (copies > 1.0) {
-      const auto original = base.particles;
-      const int axis = DimTraits<Dim>::lateral_axes[k];
-      for (int c = 1; c < static_cast<int>(copies); ++c)
-        for (auto p : original) {
-          p.centre[axis] += c * have;
-          base.particles.push_back(p);
-        }
-      base.box.length[k] = copies * have;
-      msg << "the base is repeated " << copies << " times along " << (k == 0 ? "x" : "z");
-      warnings.push_back(msg.str());
-    }
+    want[k].option = names[k];
+    if (vm.count(names[k])) want[k].metres = vm[names[k]].as<double>() * dp;
   }
+  dem::fit_base_to_box(base, want, warnings);
 }
 
 template <int Dim>

@@ -59,11 +59,9 @@ template <int Dim>
 Base<Dim> resolve_base(const boost::program_options::variables_map& vm, std::vector<std::string>& warnings,
                        double dp = 0.005, double phi = 0.0);
 
-/** @brief Fits the base to the chute box. The chute box is the base's box,
- *  unless `--length L` (`--width W` in 3D), in flow-particle diameters
- *  `dp`, ask for another: a base wider than that box is refused, a base
- *  whose box divides it a whole number of times is repeated (with a
- *  warning), anything else refused. @throws InputError naming the option. */
+/** @brief `--length L` (`--width W` in 3D), in flow-particle diameters
+ *  `dp`, as the lengths of dem::fit_base_to_box (core/bases/base_checks.hpp),
+ *  which fits the base to that box. @throws InputError naming the option. */
 template <int Dim>
 void fit_base_to_box(Base<Dim>& base, const boost::program_options::variables_map& vm, double dp,
                      std::vector<std::string>& warnings);

@@ -21,6 +21,7 @@ add_executable(dem_tests
   core/engine/sampling_test.cpp
   core/engine/input_checks_test.cpp
   core/bases/generate_test.cpp
+  core/bases/base_checks_test.cpp
   core/bases/design_test.cpp
   core/chute/chute_config_test.cpp
   core/chute/chute_experiment_test.cpp

@@ -246,6 +246,60 @@ template std::size_t wrap_into_box<2>(Base<2>&);
 template std::size_t wrap_into_box<3>(Base<3>&);
 template OverlapReport find_overlaps<2>(const Base<2>&, double);
 template OverlapReport find_overlaps<3>(const Base<3>&, double);
+template <int Dim>
+void fit_base_to_box(Base<Dim>& base, const std::array<BoxLength, DimTraits<Dim>::n_lateral>& lengths,
+                     std::vector<std::string>& warnings) {
+  const bool has_box = base.box.length.minCoeff() > 0.0;
+  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
+    const char* option = lengths[k].option;
+    if (!lengths[k].metres) {
+      if (!has_box)
+        throw InputError(base.origin + ": no '# box' line: give --" + option + " (in d_p)");
+      continue;
+    }
+    const double want = *lengths[k].metres;
+    if (!(want > 0.0) || !std::isfinite(want))
+      throw InputError(std::string("--") + option + " must be positive");
+    if (!has_box) {
+      base.box.length[k] = want;
+      continue;
+    }
+    const double have = base.box.length[k];
+    std::ostringstream msg;
+    if (have > want * (1.0 + 1e-9)) {
+      msg << "the base is wider than the box: its period along " << (k == 0 ? "x" : "z") << " is "
+          << have << " m, --" << option << " asks for " << want << " m";
+      throw InputError(msg.str());
+    }
+    const double copies = std::round(want / have);
+    if (std::abs(copies * have - want) > 1e-9 * want) {
+      msg << "--" << option << " " << want << " m is not a whole number of base periods (" << have
+          << " m)";
+      throw InputError(msg.str());
+    }
+    if (copies * static_cast<double>(std::max<std::size_t>(1, base.particles.size())) > 5e7) {
+      msg << "--" << option << " " << want << " m would repeat the base " << copies << " times along "
+          << (k == 0 ? "x" : "z") << " (" << copies * static_cast<double>(base.particles.size())
+          << " base particles): check the value (in d_p)";
+      throw InputError(msg.str());
+    }
+    if (copies > 1.0) {
+      const auto original = base.particles;
+      const int axis = DimTraits<Dim>::lateral_axes[k];
+      for (int c = 1; c < static_cast<int>(copies); ++c)
+        for (auto p : original) {
+          p.centre[axis] += c * have;
+          base.particles.push_back(p);
+        }
+      base.box.length[k] = copies * have;
+      msg << "the base is repeated " << copies << " times along " << (k == 0 ? "x" : "z");
+      warnings.push_back(msg.str());
+    }
+  }
+}
+
+template void fit_base_to_box<2>(Base<2>&, const std::array<BoxLength, 1>&, std::vector<std::string>&);
+template void fit_base_to_box<3>(Base<3>&, const std::array<BoxLength, 2>&, std::vector<std::string>&);
 template double check_base<2>(Base<2>&, bool, std::vector<std::string>&);
 template double check_base<3>(Base<3>&, bool, std::vector<std::string>&);
 

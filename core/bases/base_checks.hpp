@@ -3,6 +3,8 @@
  * @brief Checks of a base before its roughness is computed: one diameter,
  *  particles inside the box, no overlaps.
  */
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,25 @@ inline constexpr double contact_overlap = 1e-3;
 template <int Dim>
 double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& warnings);
 
+/** @brief A length the chute box asks for along one lateral axis: in
+ *  metres, or none (the base's own period), and the option that gave it
+ *  (for the messages). */
+struct BoxLength {
+  std::optional<double> metres;
+  const char* option = "length";
+};
+
+/** @brief Fits the base to the chute box. The chute box is the base's box,
+ *  unless `lengths` ask for another: a base wider than that box is refused,
+ *  a base whose box divides it a whole number of times is repeated (with a
+ *  warning), anything else refused; a base without a box takes the one
+ *  asked for (and needs it). @throws InputError naming the option. */
+template <int Dim>
+void fit_base_to_box(Base<Dim>& base, const std::array<BoxLength, DimTraits<Dim>::n_lateral>& lengths,
+                     std::vector<std::string>& warnings);
+
+extern template void fit_base_to_box<2>(Base<2>&, const std::array<BoxLength, 1>&, std::vector<std::string>&);
+extern template void fit_base_to_box<3>(Base<3>&, const std::array<BoxLength, 2>&, std::vector<std::string>&);
 extern template double base_diameter<2>(const Base<2>&, bool, std::vector<std::string>&);
 extern template double base_diameter<3>(const Base<3>&, bool, std::vector<std::string>&);
 extern template std::size_t wrap_into_box<2>(Base<2>&);
