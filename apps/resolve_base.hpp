@@ -1,8 +1,11 @@
 #pragma once
 /** @file
- * @brief The one place where a subcommand turns its options into a base:
- *  `--base FILE` or the built-in example, fitted to the chute box. Later
- *  base sources (`--base-type`, `--set N` presets) belong here.
+ * @brief How chute turns its options into a base (`--base FILE`,
+ *  `--base-type T`, or the built-in example, then fitted to the chute box),
+ *  and the generator options that `base` and the Python module's
+ *  generate_base share. `roughness` reads its `--base` file through the
+ *  same reader (core/io/base_file.hpp) but keeps the base's own box, with
+ *  `--box-x`/`--box-z` in metres, since it has no chute box.
  */
 #include <boost/program_options.hpp>
 #include <string>

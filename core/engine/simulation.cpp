@@ -26,12 +26,15 @@ std::string got(const T& value) {
 }  // namespace
 
 void SimulationConfig::validate() const {
+  // The time step is the user's (--dt of chute); the others are set by the
+  // programs, so their messages name the field, not an option no program has.
   if (!(dt > 0.0) || !std::isfinite(dt)) throw InputError("--dt must be positive and finite" + got(dt));
-  if (!(skin >= 0.0) || !std::isfinite(skin)) throw InputError("--skin must not be negative" + got(skin));
+  if (!(skin >= 0.0) || !std::isfinite(skin))
+    throw InputError("SimulationConfig::skin must not be negative" + got(skin));
   if (reorder_interval < 0)
-    throw InputError("--reorder-interval must not be negative" + got(reorder_interval));
+    throw InputError("SimulationConfig::reorder_interval must not be negative" + got(reorder_interval));
   if (!(overlap_limit > 0.0 && overlap_limit < 1.0))
-    throw InputError("--overlap-limit must lie in (0, 1)" + got(overlap_limit));
+    throw InputError("SimulationConfig::overlap_limit must lie in (0, 1)" + got(overlap_limit));
 }
 
 template <int Dim>

@@ -64,7 +64,7 @@ TYPED_TEST(InputChecksDim, SimulationNamesTheOptionAndTheValue) {
   c = SimulationConfig{};
   c.overlap_limit = 2.0;
   expect_refused([&] { Simulation<Dim>(SimulationBox<Dim>{}, InteractionTable(1), c); },
-                 {"--overlap-limit", "got 2"});
+                 {"overlap_limit", "got 2"});
 
   typename DimTraits<Dim>::Vec length = DimTraits<Dim>::Vec::Constant(10 * dp);
   Simulation<Dim> sim(SimulationBox<Dim>::chute(length), InteractionTable(1), SimulationConfig{});
