@@ -103,8 +103,6 @@ double ChuteConfig::linear_stiffness() const {
 
 void ChuteConfig::validate() const {
   require(dp > 0.0, "dp", dp, "must be positive");
-  require(length_dp > 0.0, "length", length_dp, "(in d_p) must be positive");
-  require(width_dp > 0.0, "width", width_dp, "(in d_p) must be positive");
   require(height_dp > 0.0, "height", height_dp, "(flow height in d_p) must be positive");
   require(packing > 0.0 && packing < 0.9, "packing", packing, "must lie in (0, 0.9)");
   require(theta_deg == 0.0 || (theta_deg > 0.0 && theta_deg < 90.0), "theta", theta_deg,

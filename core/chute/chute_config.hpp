@@ -18,8 +18,10 @@ namespace dem {
  *  base. */
 struct ChuteConfig {
   double dp = 0.005;            ///< flow-particle diameter d_p, m
-  double length_dp = 30.0;      ///< box length L along x, in d_p (ignored with a base box)
-  double width_dp = 10.0;       ///< (3D) box width W along z, in d_p (ignored with a base box)
+  /// Unused: the chute box is the base's (`--length`/`--width` fit the base
+  /// to it, fit_base_to_box). Kept so that the checkpoints of format 5,
+  /// which store this struct's bytes, keep their layout.
+  double length_dp = 30.0, width_dp = 10.0;
   double height_dp = 40.0;      ///< flow height H to fill, in d_p
   double packing = 0.6;         ///< packing fraction used to count the particles of H
   /// Inclination, degrees; 0: the default of the dimension (30 3D, 25 2D),
