@@ -16,7 +16,9 @@ TEST(ChuteConfigFields, EachParameterOnceWithDistinctNamesAndKeys) {
   ChuteConfig c;
   for (const ChuteConfigField& f : chute_config_fields()) {
     EXPECT_TRUE(options.insert(f.option).second) << "option listed twice: " << f.option;
-    if (f.json_key) EXPECT_TRUE(keys.insert(f.json_key).second) << "key listed twice: " << f.json_key;
+    if (f.json_key) {
+      EXPECT_TRUE(keys.insert(f.json_key).second) << "key listed twice: " << f.json_key;
+    }
     const void* address = std::visit([&](auto m) -> const void* { return &(c.*m); }, f.member);
     EXPECT_TRUE(members.insert(address).second) << "member bound twice: " << f.option;
     EXPECT_GT(std::string(f.help).size(), 5u) << f.option;
