@@ -76,3 +76,5 @@ endif()
 
 # The folders of core/ as layers: no include runs back up (tests/layering_test.sh).
 add_test(NAME layering.includes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layering.links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR}
+                                     ${PROJECT_BINARY_DIR})

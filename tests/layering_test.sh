@@ -3,8 +3,30 @@
 # the folders below it (the table below, from the bottom up). An include that
 # runs back up fails this test, naming the file and the line.
 # CMake builds one library per folder, linked the same way (CMakeLists.txt).
-# usage: layering_test.sh SOURCE_DIR
+# With BUILD_DIR, the libraries are checked instead: every link between two
+# layer libraries of CMake's own graph (cmake --graphviz) goes down.
+# usage: layering_test.sh SOURCE_DIR [BUILD_DIR]
 set -uo pipefail
+if [ $# -ge 2 ]; then
+  declare -A rank=([dem_common]=0 [dem_geometry]=1 [dem_dim2]=2 [dem_dim3]=2 [dem_engine]=2
+                   [dem_roughness]=3 [dem_bases]=4 [dem_io]=5 [dem_chute]=6)
+  tmp=$(mktemp -d)
+  trap 'rm -rf "$tmp"' EXIT
+  (cd "$tmp" && cmake --graphviz=graph.dot "$2" > /dev/null) || { echo "layering: cmake --graphviz failed"; exit 1; }
+  bad=0 links=0
+  while read -r from to; do
+    [ -n "${rank[$from]:-}" ] && [ -n "${rank[$to]:-}" ] || continue
+    links=$((links + 1))
+    if [ "${rank[$to]}" -ge "${rank[$from]}" ]; then
+      echo "layering: $from links $to, a layer not below it"
+      bad=$((bad + 1))
+    fi
+  done < <(sed -nE 's|.*// ([A-Za-z0-9_:]+) -> ([A-Za-z0-9_:]+)$|\1 \2|p' "$tmp/graph.dot")
+  echo "layering: $links links between layer libraries checked, $bad running back up"
+  [ $links -ge 8 ] || { echo "layering: expected the layer libraries in the graph"; exit 1; }
+  [ $bad -eq 0 ]
+  exit
+fi
 cd "$1"
 declare -A allowed=(
   [common]=""
