@@ -55,4 +55,6 @@ copy "$work/subset_3d" "$root/data/results/subset_3d"
 copy "$work/subset_3d_phi2" "$root/data/results/subset_3d_phi2"
 copy "$work/theta_2d" "$root/data/results/theta_2d"
 copy "$work/hex_3d" "$root/data/results/hex_3d"
+# Fig. 15 in 2D: Set 11 at three mu-base and three e-base (its own script; copies into data/results/fig15_2d).
+bash "$root/scripts/fig15_2d.sh" "$work"
 echo "data/results updated from $work"
