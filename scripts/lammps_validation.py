@@ -157,6 +157,20 @@ def compare_realisations(a_names, b_names, title):
             cells += [f"{ma:.4g} +- {sa:.2g}", f"{mb:.4g} +- {sb:.2g}", f"{100*(mb/ma-1):+.2f} %", f"{z:+.2f}"]
         print(f"| {t:.1f} | " + " | ".join(cells) + " |")
     print(f"\nLargest difference of the means {100*worst_rel:.2f} %, largest |z| {worst_z:.2f}.\n")
+    print("Velocity profile of the last state (instantaneous, kernel 0.5 d_p), mean over the realisations:\n")
+    print("| y/d_p | u_x A (m/s) | B | B/A - 1 | z |")
+    print("|---|---|---|---|---|")
+    for y in (0.5, 2, 5, 10, 20, 30):
+        ua = [profile_at(r, y) for r in a]
+        ub = [profile_at(r, y) for r in b]
+        if not all(math.isfinite(x) for x in ua + ub):
+            continue
+        ma, mb = statistics.mean(ua), statistics.mean(ub)
+        se = math.sqrt(statistics.variance(ua) / len(ua) + statistics.variance(ub) / len(ub))
+        z = (mb - ma) / se if se > 0 else float("nan")
+        print(f"| {y} | {ma:.4f} +- {statistics.stdev(ua):.2g} | {mb:.4f} +- {statistics.stdev(ub):.2g} | "
+              f"{100*(mb/ma-1):+.2f} % | {z:+.2f} |")
+    print()
 
 
 print("## This engine against LAMMPS on the same flows\n")
