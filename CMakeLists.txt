@@ -39,7 +39,9 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOX
 # zlib: gzip-compressed particle files (LAMMPS dumps .gz).
 find_package(ZLIB REQUIRED)
 
-set(DEM_WARNINGS -Wall -Wextra -Wpedantic)
+# An OpenMP pragma in a file built without OpenMP is an error, not a silent
+# single thread (a layer library must link OpenMP to use it).
+set(DEM_WARNINGS -Wall -Wextra -Wpedantic -Werror=unknown-pragmas)
 include(GNUInstallDirs)
 # Data files (slip thresholds, presets, example bases): installed under
 # <prefix>/share/base_roughness_dem, found there from the installed programs
@@ -107,7 +109,8 @@ add_library(dem_roughness STATIC
   core/roughness/slip_class.cpp
   core/roughness/roughness.cpp
 )
-target_link_libraries(dem_roughness PUBLIC dem_geometry dem_dim2 dem_dim3 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(dem_roughness PUBLIC dem_geometry dem_dim2 dem_dim3 OpenMP::OpenMP_CXX
+                                    PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(dem_bases STATIC
   core/bases/lattice.cpp

@@ -67,8 +67,7 @@ std::string write_base_png(const Base<Dim>& base, const RoughnessReport<Dim>& re
       const double pad = std::max(0.25 * (hi - lo), report.d);
       out << "set yrange [" << lo - pad << ":" << hi + pad << "]\nset ylabel 'y (m)'\n";
       if (std::isfinite(report.d) && report.d > 0.0) out << "set ytics " << report.d << "\n";  // a tic every d
-      out
-          << "set arrow from 0, " << lo << " to " << lx << ", " << lo << " nohead lw 2 lc rgb 'black' back\n";
+      out << "set arrow from 0, " << lo << " to " << lx << ", " << lo << " nohead lw 2 lc rgb 'black' back\n";
     }
     // The voids of the top layer, each at the image of its vertices nearest the first.
     int object = 1;

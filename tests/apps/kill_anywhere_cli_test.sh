@@ -11,7 +11,10 @@ DEM2D=$1
 export DEM_DATA_DIR="$(cd "$3" && pwd)"
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/dem_kill_test.XXXXXX") || exit 1
 trap 'rm -rf "$WORK"' EXIT
-RUN=(--height 8 --settle-time 0.3 --settle-tolerance 1e-3 --time 2.0 --steady-window 4 --measure-window 4
+# The run must outlast 20 kills: 16 d_p of flow take about 3.6 s here
+# (2026-12-17; 8 d_p took 2.0 s, and 20 kills at up to 0.26 s apart then
+# sometimes outlasted the run), the kills come 0.02-0.16 s apart.
+RUN=(--height 16 --settle-time 0.3 --settle-tolerance 1e-3 --time 2.0 --steady-window 4 --measure-window 4
      --sample-interval 0.5 --snapshot-interval 0.02 --checkpoint-interval 0.02 --no-plots --quiet)
 "$DEM2D" chute "${RUN[@]}" --out "$WORK/whole" >/dev/null 2>&1 || { echo "FAIL: the unbroken run"; exit 1; }
 kills=0
@@ -24,7 +27,7 @@ for attempt in $(seq 1 40); do
   fi
   pid=$!
   [ $kills -ge 20 ] && { wait $pid; continue; }
-  sleep "0.$(printf '%02d' $((RANDOM % 25 + 2)))"
+  sleep "0.$(printf '%02d' $((RANDOM % 15 + 2)))"
   if kill -9 $pid 2>/dev/null; then kills=$((kills + 1)); fi
   wait $pid 2>/dev/null
 done
