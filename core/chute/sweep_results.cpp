@@ -169,6 +169,7 @@ std::vector<Sensitivity> sensitivity(const std::vector<SweepRow>& rows, const st
       s.sigma = std::sqrt(var / static_cast<double>(v.size()));  // Eq. 12-13: 1/N
     }
     for (std::size_t i : members) out[i] = s;
+    out[members.front()].first_of_group = true;
   }
   return out;
 }
@@ -289,15 +290,10 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
     for (const char* axis : {"mu-base", "e-base"}) {
       const std::vector<Sensitivity> s = sensitivity(rows, axis);
       const std::string name = std::string(axis) == "mu-base" ? "σ_μ (μ_{base} = " : "σ_e (e_{base} = ";
-      std::set<std::vector<std::pair<std::string, std::string>>> drawn;
+      std::string values;
+      for (const auto& v : distinct(rows, axis)) values += (values.empty() ? "" : ", ") + v;
       for (std::size_t i = 0; i < rows.size(); ++i) {
-        if (!std::isfinite(s[i].sigma) || !std::isfinite(rows[i].ra)) continue;
-        std::vector<std::pair<std::string, std::string>> group;
-        for (const auto& q : rows[i].parameters)
-          if (q.first != axis) group.push_back(q);
-        if (!drawn.insert(group).second) continue;
-        std::string values;
-        for (const auto& v : distinct(rows, axis)) values += (values.empty() ? "" : ", ") + v;
+        if (!s[i].first_of_group || !std::isfinite(s[i].sigma) || !std::isfinite(rows[i].ra)) continue;
         p.series[name + values + ")" + (s[i].not_steady > 0 ? ", with unsteady flows" : "")].emplace_back(
             rows[i].ra, s[i].sigma);
       }

@@ -44,6 +44,8 @@ struct Sensitivity {
   double sigma = SweepRow::none;
   int cases = 0;       ///< N: the cases of the group
   int not_steady = 0;  ///< of them, flows that were not steady, counted at their last state
+  /// The group's first row: the one that stands for it (one point a group in a figure).
+  bool first_of_group = false;
 };
 
 /** @brief For each row, the sensitivity of its group: the rows that differ

@@ -147,6 +147,9 @@ TEST(SweepResults, SensitivityIsThePopulationSpreadOverOneParameter) {
   EXPECT_EQ(s[0].not_steady, 0);
   EXPECT_DOUBLE_EQ(s[2].sigma, s[0].sigma);
   EXPECT_DOUBLE_EQ(s[4].sigma, s[0].sigma);
+  // One row stands for each group.
+  EXPECT_TRUE(s[0].first_of_group && s[1].first_of_group);
+  EXPECT_FALSE(s[2].first_of_group || s[3].first_of_group || s[4].first_of_group || s[5].first_of_group);
   // eps 0.4: the accelerating flow at its last state: 0.30, 0.60, 0.45.
   EXPECT_NEAR(s[1].sigma, std::sqrt(0.045 / 3.0), 1e-15);
   EXPECT_EQ(s[1].not_steady, 1);
