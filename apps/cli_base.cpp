@@ -33,9 +33,8 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
                                          "report its H_b, eta and R_a, write it for the engine and ParaView");
   auto add = opts.add_options();
   add("help,h", "this help");
-  add("type", po::value(&type),
-      Dim == 3 ? "poured|layer|two-layer|hex|optimal|flat (docs/table1-bases.md)"
-               : "line|staggered|arcs|optimal|poured|flat (docs/table1-bases.md)");
+  static const std::string type_help = base_type_names(Dim) + " (docs/table1-bases.md)";
+  add("type", po::value(&type), type_help.c_str());
   add_request_options<Dim>(opts, r);
   add("target-ra", po::value(&target),
       "design mode: a wanted R_a, or 'optimal' (the roughest base at this Phi); replaces --type");
@@ -55,9 +54,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   if (vm.count("target-ra") && vm.count("type"))
     throw InputError("give --type or --target-ra (the design mode chooses the type), not both");
   if (!vm.count("target-ra") && !vm.count("type"))
-    throw InputError("give --type (" + std::string(Dim == 3 ? "poured|layer|two-layer|hex|optimal|flat"
-                                                            : "line|staggered|arcs|optimal|poured|flat") +
-                     ") or --target-ra");
+    throw InputError("give --type (" + base_type_names(Dim) + ") or --target-ra");
   read_request_options(vm, r);
   const ParticleFormat out_format =
       vm.count("out") ? output_format(out_csv, parse_particle_format(vm["format"].as<std::string>()), "--out")

@@ -42,13 +42,12 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   if constexpr (Dim == 3)
     add("convention", with_default(&convention),
         "geometric|printed: reading of the 3D most stable void (docs/definitions.md)");
-  if constexpr (Dim == 2) {
-    add("critical", po::value(&critical),
-        "critical void length: standard (Eq. 6) | arcs (Eq. 14) | staggered (Eq. 15); default: the base "
-        "file's '# critical' line, else standard");
-    add("delta", with_default(&delta),
-        "height (arcs) or thickness (staggered) of the base over d");
-  }
+  add("critical", po::value(&critical),
+      Dim == 2 ? "critical void length: standard (Eq. 6) | arcs (Eq. 14) | staggered (Eq. 15); default: the base "
+                 "file's '# critical' line, else standard"
+               : "critical void area: standard (Eq. 5) | arcs (spherical caps) | staggered (a staggered double "
+                 "layer), docs/definitions.md; default: the base file's '# critical' line, else standard");
+  add("delta", with_default(&delta), "height (arcs) or thickness (staggered) of the base over d");
   add("substrate", with_default(&substrate),
       "flat: the flat plane under the base (layer 1) | repeat: the lowest layer continues below");
   add("layer-tolerance", with_default(&tolerance),

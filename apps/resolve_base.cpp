@@ -27,15 +27,16 @@ void add_generator_options(po::options_description& opts) {
     add("eta", with_default<double>(r.eta),
         "layer: packing density eta; two-layer: eta_s of the upper layer");
     add("orientation", po::value<std::string>()->default_value("streamwise"),
-        "hex, optimal: streamwise (Fig. 2g) | spanwise (Fig. 2h)");
+        "hex, optimal, arcs, staggered: streamwise (Fig. 2g) | spanwise (Fig. 2h)");
     add("mc-sweeps", po::value<long>()->default_value(r.mc_sweeps),
         "layer: hard-disc Monte Carlo sweeps that randomise the layer");
   }
   add("eps", with_default<double>(r.eps),
-      Dim == 3 ? "hex: spacing eps (L_ij = (1 + eps) d)" : "line, arcs: spacing eps (L_ij = (1 + eps) d)");
-  if constexpr (Dim == 2)
-    add("delta", with_default<double>(r.delta),
-        "staggered: thickness delta*d (1..1.866); arcs: height delta*d (0..1]");
+      Dim == 3 ? "hex, arcs: spacing eps (L_ij = (1 + eps) d)" : "line, arcs: spacing eps (L_ij = (1 + eps) d)");
+  add("delta", with_default<double>(r.delta),
+      Dim == 2 ? "staggered: thickness delta*d (1..1.866, up to close packing); arcs: height delta*d (0..1]"
+               : "staggered: thickness delta*d (1..1.816, up to close packing); arcs: height delta*d (0..1], "
+                 "hemispheres at 0.5");
   add("layers", po::value<int>()->default_value(r.layers),
       Dim == 3 ? "hex, optimal: 1 on the flat plane, 2 resting on a dense layer"
                : "line, optimal: 1 on the flat plane, 2 resting on a dense line");
@@ -93,9 +94,9 @@ void add_base_options(po::options_description& opts) {
   auto add = opts.add_options();
   add("base", po::value<std::string>(),
       "base file, in any format of 'roughness --help' (default: the built-in example)");
-  add("base-type", po::value<std::string>(),
-      Dim == 2 ? "generate the base: line|staggered|arcs|optimal|poured|flat (options as 'dem2d base')"
-               : "generate the base: poured|layer|two-layer|hex|optimal|flat (options as 'dem3d base')");
+  static const std::string type_help = "generate the base: " + base_type_names(Dim) + " (options as '" +
+                                       (Dim == 2 ? "dem2d" : "dem3d") + " base')";
+  add("base-type", po::value<std::string>(), type_help.c_str());
   add("base-seed", po::value<unsigned>()->default_value(1), "seed of a generated random base");
   add("length", po::value<double>(), "chute box length L along x, in d_p (default: the base's box)");
   if constexpr (Dim == 3)

@@ -230,11 +230,20 @@ VoidSet<3> periodic_voids(const std::vector<Point>& pts, double lx, double lz) {
 template <>
 VoidSet<3> find_voids<3>(const std::vector<DimTraits<3>::Lateral>& centres,
                          const PeriodicBox<3>& box, Triangulation method) {
-  if (centres.size() < 3)
-    throw InputError("a 3D layer needs at least three particles to be triangulated, got " +
-                     std::to_string(centres.size()));
+  if (centres.empty()) throw InputError("a 3D layer without particles cannot be triangulated");
   const double lx = box.length[0];
   const double lz = box.length[1];
+  if (centres.size() == 1) {
+    // One particle: its periodic images form the box's rectangular lattice,
+    // whose Delaunay triangulation is degenerate (four cocircular corners a
+    // cell) and which no perturbation of the single point can break; both
+    // diagonals give two right triangles of half the box each (2N voids, as
+    // for any N).
+    VoidSet<3> out;
+    out.size.assign(2, 0.5 * lx * lz);
+    out.vertices.assign(2, {0, 0, 0});
+    return out;
+  }
   std::vector<Point> pts;
   pts.reserve(centres.size());
   for (const auto& c : centres)

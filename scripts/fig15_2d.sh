@@ -8,7 +8,7 @@
 # where it had none there): they are copied in, not rerun, under the names
 # and commands of these sweeps; a case missing there runs here.
 #
-#   bash scripts/fig15_2d.sh [work_dir]     # resumable: rerun to continue
+#   [JOBS=N] bash scripts/fig15_2d.sh [work_dir]   # resumable: rerun to continue
 #
 # Wall time on the 2-core development machine: 140 cases, about 40-80 s each.
 set -euo pipefail
@@ -30,7 +30,7 @@ for axis in mu-base e-base; do
       cp "$from/summary.json" "$from/profile.csv" "$to/"
       echo "dem2d ${line#*: } ${opts[*]}" > "$to/command.txt"
     done
-  "$build/dem2d" sweep --set 11 "${vary[@]}" "${opts[@]}" --jobs 2 --out "$out" || true
+  "$build/dem2d" sweep --set 11 "${vary[@]}" "${opts[@]}" --jobs "${JOBS:-2}" --out "$out" || true
   dest="$root/data/results/fig15_2d/$axis"
   mkdir -p "$dest"
   cp "$out"/results.csv "$out"/*.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true

@@ -42,3 +42,6 @@ done
 row "IV.D" 2 --type staggered --delta 1.2
 row "IV.D" 2 --type arcs --delta 0.5 --eps 0.4
 row "IV.D" 2 --type optimal --layers 2
+row "IV.D" 3 --type arcs --delta 0.5
+row "IV.D" 3 --type arcs --delta 0.5 --eps 1
+row "IV.D" 3 --type staggered --delta 1.2

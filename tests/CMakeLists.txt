@@ -32,6 +32,7 @@ add_executable(dem_tests
   bench/chute_case_test.cpp
   dim2/critical_length_test.cpp
   dim3/delaunay_voids_test.cpp
+  dim3/critical_area_test.cpp
 )
 target_include_directories(dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_tests PRIVATE dem_core GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})

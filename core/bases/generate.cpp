@@ -10,6 +10,7 @@
 #include "core/common/errors.hpp"
 #include "core/roughness/bounds.hpp"
 #include "dim2/critical_length.hpp"
+#include "dim3/critical_area.hpp"
 
 namespace dem {
 
@@ -24,8 +25,8 @@ constexpr TypeName type_names[] = {
     {BaseType::poured, "poured", 5},   {BaseType::layer, "layer", 3},
     {BaseType::two_layer, "two-layer", 3}, {BaseType::hex, "hex", 3},
     {BaseType::optimal, "optimal", 5}, {BaseType::flat, "flat", 5},
-    {BaseType::line, "line", 2},       {BaseType::staggered, "staggered", 2},
-    {BaseType::arcs, "arcs", 2},
+    {BaseType::line, "line", 2},       {BaseType::staggered, "staggered", 5},
+    {BaseType::arcs, "arcs", 5},
 };
 bool valid_in(const TypeName& t, int dim) { return t.dims == 5 || t.dims == dim; }
 
@@ -139,17 +140,22 @@ std::string base_type_name(BaseType t) {
   return "?";
 }
 
+std::string base_type_names(int dim) {
+  std::string names;
+  for (const auto& n : type_names) {
+    if (!valid_in(n, dim)) continue;
+    if (!names.empty()) names += '|';
+    names += n.name;
+  }
+  return names;
+}
+
 template <int Dim>
 BaseType parse_base_type(const std::string& name) {
-  std::string valid;
-  for (const auto& n : type_names) {
-    if (!valid_in(n, Dim)) continue;
-    if (name == n.name) return n.type;
-    if (!valid.empty()) valid += '|';
-    valid += n.name;
-  }
+  for (const auto& n : type_names)
+    if (valid_in(n, Dim) && name == n.name) return n.type;
   throw InputError("--type: unknown " + std::string(DimTraits<Dim>::name) + " base type '" + name +
-                   "' (expected " + valid + ")");
+                   "' (expected " + base_type_names(Dim) + ")");
 }
 
 template <int Dim>
@@ -195,11 +201,14 @@ void BaseRequest::validate() const {
       if (!(delta > 0.0 && delta <= 1.0))
         throw InputError("--delta of arcs must lie in (0, 1] (height delta*d), got " + number(delta));
       break;
-    case BaseType::staggered:
-      if (!(delta >= 1.0 && delta <= 1.0 + std::numbers::sqrt3 / 2.0))
-        throw InputError("--delta of a staggered layer must lie in [1, 1.866] (Eq. 16: up to close packing), got " +
+    case BaseType::staggered: {
+      const double most = Dim == 2 ? dim2::staggered_delta_max : dim3::staggered_delta_max;
+      if (!(delta >= 1.0 && delta <= most + 1e-12))
+        throw InputError("--delta of a staggered layer must lie in [1, " + number(most) +
+                         "] (" + (Dim == 2 ? "Eq. 16" : "its 3D form") + ": up to close packing), got " +
                          number(delta));
       break;
+    }
     case BaseType::optimal:
       break;
     case BaseType::flat:
@@ -265,7 +274,25 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
     }
     default:
       if constexpr (Dim == 3) {
-        if (r.type == BaseType::layer) {
+        if (r.type == BaseType::arcs) {
+          base = hex_in_box(d, (1.0 + r.eps) * d, box, r.orientation);
+          base.wall = -r.delta * d;
+          base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
+          g.method = "spherical caps of height " + number(r.delta) +
+                     " d (Fig. 17a in 3D; hemispheres at 0.5): a hexagonal layer cut by the plane, spacing " +
+                     number(1.0 + r.eps) + " d";
+        } else if (r.type == BaseType::staggered) {
+          const double side = dim3::staggered_spacing(r.delta, d);
+          const int across = r.orientation == HexOrientation::streamwise ? 0 : 1;
+          const int rows = std::max(2, 2 * static_cast<int>(std::lround(box[across] / (std::numbers::sqrt3 * side))));
+          const int per = std::max(1, static_cast<int>(std::lround(box[1 - across] / side)));
+          base = staggered_planes(d, r.delta, rows, per, r.orientation);
+          base.wall = base.wall_height();
+          base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
+          g.method = "staggered double layer of thickness " + number(r.delta) +
+                     " d (Fig. 18c in 3D: the upper plane in the lower one's holes), spacing " +
+                     number(side / d) + " d";
+        } else if (r.type == BaseType::layer) {
           const RandomLayer layer = random_layer(d, r.eta, box, r.seed, r.mc_sweeps);
           base.box.length = layer.box;
           for (const auto& c : layer.centres) {

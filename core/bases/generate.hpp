@@ -23,6 +23,9 @@ enum class BaseType { poured, layer, two_layer, hex, optimal, flat, line, stagge
 
 /** @brief The name of a type as the command line spells it ("two-layer"). */
 std::string base_type_name(BaseType t);
+
+/** @brief The base types of dimension `dim`, '|'-separated, as `--type` takes them. */
+std::string base_type_names(int dim);
 /** @brief Parses a type valid in dimension `Dim`.
  *  @throws InputError naming the types of that dimension. */
 template <int Dim>

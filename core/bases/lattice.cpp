@@ -8,6 +8,7 @@
 
 #include "core/common/errors.hpp"
 #include "dim2/critical_length.hpp"
+#include "dim3/critical_area.hpp"
 
 namespace dem {
 
@@ -69,6 +70,25 @@ Base<2> staggered_rows(double d, double delta, int n) {
     base.particles.push_back(p);
   }
   base.origin = "staggered rows, delta = " + std::to_string(delta);
+  return base;
+}
+
+Base<3> staggered_planes(double d, double delta, int n_rows, int n_per_row, HexOrientation o) {
+  const double side = dim3::staggered_spacing(delta, d);
+  Base<3> base = hexagonal_layer(d, side, n_rows, n_per_row, o, {0.0, 0.0}, d / 2.0);
+  // A hole of the lower plane: the centroid of the triangle of particles
+  // (row 0, k 0), (row 0, k 1), (row 1, k 0), a third of a row gap across.
+  DimTraits<3>::Lateral hole;
+  const int a_axis = o == HexOrientation::streamwise ? 0 : 1;
+  hole[a_axis] = side * std::numbers::sqrt3 / 6.0;
+  hole[1 - a_axis] = side / 2.0;
+  const Base<3> upper = hexagonal_layer(d, side, n_rows, n_per_row, o, hole, d / 2.0 + (delta - 1.0) * d);
+  for (auto& p : base.particles) p.label = 0;
+  for (auto p : upper.particles) {
+    p.label = 1;
+    base.particles.push_back(p);
+  }
+  base.origin = "staggered double layer, delta = " + std::to_string(delta);
   return base;
 }
 

@@ -39,6 +39,13 @@ Base<2> disc_line(double d, double spacing, int n, double x0, double height);
  *  (lower row) and 1 (upper row). */
 Base<2> staggered_rows(double d, double delta, int n);
 
+/** @brief A staggered double layer of thickness `delta*d` (the 3D form of
+ *  Fig. 18c): two hexagonal planes of `n_rows` rows of `n_per_row` spheres
+ *  at the spacing of dim3::staggered_spacing, the upper plane's spheres in
+ *  the lower plane's holes, each touching three. Labels 0 (lower) and 1
+ *  (upper); lower centroids at `d/2`. Box as hexagonal_layer. */
+Base<3> staggered_planes(double d, double delta, int n_rows, int n_per_row, HexOrientation o);
+
 /** @brief How well a triangular lattice fits a box (see fitted_triangular_layer). */
 struct LatticeFit {
   int n_rows = 0, n_per_row = 0;

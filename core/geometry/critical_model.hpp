@@ -1,7 +1,7 @@
 #pragma once
 /** @file
  * @brief CriticalModel: which critical void size a base's layers have (the
- *  paper's Eq. 5/6 and the 2D extensions of section IV.D). A property of
+ *  paper's Eq. 5/6 and the extensions of section IV.D). A property of
  *  the base's geometry (a base file's `# critical` line), read by R_a.
  */
 #include <string>
@@ -12,16 +12,20 @@
 namespace dem {
 
 /** @brief Which critical void size applies to a layer (paper Eq. 5/6, and
- *  the 2D extensions of section IV.D).
+ *  the extensions of section IV.D).
  *
  * - `standard`: Eq. (5) in 3D, Eq. (6) in 2D: the reference plane lies
  *   under the layer's particles (a layer resting on a flat plane or on a
  *   lower layer with little staggering).
- * - `arcs` (2D): a line of circular arcs of height `delta*d`, Eq. (14),
+ * - `arcs`: a line of circular arcs (2D, Eq. 14) or a layer of spherical
+ *   caps (3D; hemispheres at delta = 1/2) of height `delta*d`,
  *   `0 < delta <= 1`.
- * - `staggered` (2D): circles on a staggered lattice of thickness
- *   `delta*d`, Eq. (15), `1 <= delta <= 2`; applies to a row that rests on
- *   a staggered row (the reference line is the top of the lower half layer).
+ * - `staggered`: circles on a staggered lattice (2D, Eq. 15) or spheres on
+ *   a staggered double layer (3D) of thickness `delta*d`, `1 <= delta <= 2`;
+ *   applies to a layer that rests on a staggered one (the reference line or
+ *   plane is the top of the lower half layer).
+ * The 3D forms are this project's (the paper derives section IV.D in 2D):
+ * docs/definitions.md.
  */
 struct CriticalModel {
   enum class Kind { standard, arcs, staggered };

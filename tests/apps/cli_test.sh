@@ -262,9 +262,11 @@ f=$(bad_file nobox.csv "x,y,z,d\n$GOOD_ROWS")
 expect_input_error "no box given" "nobox.csv|box" \
   "$DEM3D" roughness --base "$f" --phi 1
 
-f=$(bad_file twoparticles.csv "# box 0.05 0.05\nx,y,z,d\n0.01,0.0025,0.01,0.005\n0.02,0.0025,0.01,0.005\n")
-expect_input_error "3D layer with only two particles" "twoparticles.csv|three" \
-  "$DEM3D" roughness --base "$f" --phi 1
+# A layer of one particle (a stray particle on top of a base): two voids of
+# half the box, each of weight A_cr/A = (3 sqrt(3)/4 d^2)/(1250 mm^2) = 0.02598
+# at Phi = 1, capped roughness 1: R_a = 0.02598.
+f=$(bad_file oneparticle.csv "# box 0.05 0.05\nx,y,z,d\n0.01,0.0025,0.01,0.005\n")
+expect_ok_stdout "3D layer of one particle" "R_a = 0.02598" "$DEM3D" roughness --base "$f" --phi 1
 
 f=$(bad_file poly.csv "# box 0.05 0.05\nx,y,z,d\n0.01,0.0025,0.01,0.005\n0.02,0.0025,0.01,0.006\n0.015,0.0025,0.03,0.005\n")
 expect_input_error "polydisperse base" "poly.csv|polydisperse" \

@@ -109,13 +109,26 @@ TEST(DelaunayVoids3D, CocircularSquareLatticeIsTriangulatedOnce) {
   for (double a : v.size) EXPECT_NEAR(a, s * s / 2.0, 1e-9 * s * s);
 }
 
-TEST(DelaunayVoids3D, FewerThanThreeParticlesAreRefused) {
-  try {
-    find_voids<3>(random_points(2, 0.1, 0.1, 1), box(0.1, 0.1));
-    FAIL() << "two particles accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("three"), std::string::npos);
+TEST(DelaunayVoids3D, LayersOfOneAndTwoParticlesTileTheBox) {
+  // A stray particle on top of a poured base is a layer of its own: a
+  // periodic layer of N particles has 2N voids covering the box.
+  for (const auto& [lx, lz] : {std::pair{0.1, 0.1}, std::pair{0.15, 0.05}}) {
+    for (int n : {1, 2}) {
+      for (unsigned seed : {1u, 2u, 3u}) {
+        const VoidSet<3> v = find_voids<3>(random_points(n, lx, lz, seed), box(lx, lz));
+        ASSERT_EQ(v.n_voids(), 2u * n);
+        double sum = 0.0;
+        for (double a : v.size) sum += a;
+        EXPECT_NEAR(sum, lx * lz, 1e-12 * lx * lz) << n << ' ' << seed;
+      }
+    }
+    // Two particles on a centred lattice (the second at the cell centre):
+    // four equal voids (a square box makes them cocircular: the jitter decides).
+    const VoidSet<3> c = find_voids<3>({{0.0, 0.0}, {lx / 2.0, lz / 2.0}}, box(lx, lz));
+    ASSERT_EQ(c.n_voids(), 4u);
+    for (double a : c.size) EXPECT_NEAR(a, lx * lz / 4.0, 1e-9 * lx * lz);  // after the 1e-10 jitter
   }
+  EXPECT_THROW(find_voids<3>({}, box(0.1, 0.1)), InputError);
 }
 
 TEST(Roughness3D, DenseHexagonalLayerBothOrientationsAndConventions) {
@@ -154,12 +167,9 @@ TEST(Roughness3D, TwoLayerOptimalExample) {
   EXPECT_NEAR(r.layers[2].eta, std::numbers::pi / (9.0 * std::sqrt(3.0)), 1e-12);  // Eq. (10)
   EXPECT_NEAR(r.layers[2].w, 1.0, 1e-12);
   EXPECT_NEAR(r.ra, 1.0, 1e-12);  // the upper bound at Phi = 1
-  EXPECT_THROW(
-      {
-        opt.critical.kind = CriticalModel::Kind::arcs;
-        compute_roughness(base, d, opt, thresholds());
-      },
-      InputError);
+  // Caps of full height (delta = 1) are whole spheres: Eq. (5) again.
+  opt.critical = {CriticalModel::Kind::arcs, 1.0};
+  EXPECT_NEAR(compute_roughness(base, d, opt, thresholds()).ra, r.ra, 1e-12);
 }
 
 }  // namespace

@@ -193,15 +193,18 @@ TYPED_TEST(BaseGenerators, BadRequestsAreRefused) {
     refused(r);
     r.eta = 0.61;  // above close packing
     refused(r);
-  } else {
-    r = {};
-    r.type = BaseType::staggered;
-    r.delta = 1.9;  // beyond close packing, Eq. 16
-    refused(r);
-    r.type = BaseType::arcs;
-    r.delta = 1.5;
+  }
+  r = {};
+  r.type = BaseType::staggered;
+  r.delta = 1.9;  // beyond close packing (Eq. 16 in 2D, its 3D form: 1.8165)
+  refused(r);
+  if constexpr (Dim == 3) {
+    r.delta = 1.82;
     refused(r);
   }
+  r.type = BaseType::arcs;
+  r.delta = 1.5;
+  refused(r);
 }
 
 TEST(BaseGenerators3D, RandomLayersReachEveryEtaOfSet7WithoutOverlap) {
