@@ -73,6 +73,8 @@ target_link_libraries(dem_geometry INTERFACE dem_common Eigen3::Eigen)
 add_library(dem_dim2 STATIC
   dim2/void_model_2d.cpp
   dim2/gaps.cpp
+  dim2/triangular_asperities.cpp
+  dim2/drum.cpp
 )
 add_library(dem_dim3 STATIC
   dim3/void_model_3d.cpp

@@ -32,9 +32,12 @@ void add_generator_options(po::options_description& opts) {
         "layer: hard-disc Monte Carlo sweeps that randomise the layer");
   }
   add("eps", with_default<double>(r.eps),
-      Dim == 3 ? "hex, arcs: spacing eps (L_ij = (1 + eps) d)" : "line, arcs: spacing eps (L_ij = (1 + eps) d)");
+      Dim == 3 ? "hex, arcs: spacing eps (L_ij = (1 + eps) d)"
+               : "line, arcs: spacing eps (L_ij = (1 + eps) d); triangles: apex spacing (1 + eps) b; drum: "
+                 "chord between neighbouring beads (1 + eps) d");
   add("delta", with_default<double>(r.delta),
-      Dim == 2 ? "staggered: thickness delta*d (1..1.866, up to close packing); arcs: height delta*d (0..1]"
+      Dim == 2 ? "staggered: thickness delta*d (1..1.866, up to close packing); arcs: height delta*d (0..1]; "
+                 "triangles: tooth height delta*b (b = d, the tooth width)"
                : "staggered: thickness delta*d (1..1.816, up to close packing); arcs: height delta*d (0..1], "
                  "hemispheres at 0.5");
   add("layers", po::value<int>()->default_value(r.layers),
@@ -80,6 +83,7 @@ void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
   if (vm.count("mc-sweeps")) r.mc_sweeps = vm["mc-sweeps"].as<long>();
   r.eps = vm["eps"].as<double>();
   if (vm.count("delta")) r.delta = vm["delta"].as<double>();
+  if (vm.count("drum-radius")) r.drum_radius = vm["drum-radius"].as<double>();
   r.layers = vm["layers"].as<int>();
   if (vm.count("orientation")) {
     const std::string o = vm["orientation"].as<std::string>();

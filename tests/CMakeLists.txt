@@ -31,6 +31,7 @@ add_executable(dem_tests
   core/chute/rheology_test.cpp
   bench/chute_case_test.cpp
   dim2/critical_length_test.cpp
+  dim2/profile_bases_test.cpp
   dim3/delaunay_voids_test.cpp
   dim3/critical_area_test.cpp
 )

@@ -26,7 +26,8 @@ constexpr TypeName type_names[] = {
     {BaseType::two_layer, "two-layer", 3}, {BaseType::hex, "hex", 3},
     {BaseType::optimal, "optimal", 5}, {BaseType::flat, "flat", 5},
     {BaseType::line, "line", 2},       {BaseType::staggered, "staggered", 5},
-    {BaseType::arcs, "arcs", 5},
+    {BaseType::arcs, "arcs", 5},     {BaseType::triangles, "triangles", 2},
+    {BaseType::drum, "drum", 2},
 };
 bool valid_in(const TypeName& t, int dim) { return t.dims == 5 || t.dims == dim; }
 
@@ -213,6 +214,11 @@ void BaseRequest::validate() const {
       break;
     case BaseType::flat:
       break;
+    case BaseType::triangles:
+    case BaseType::drum:
+      throw InputError("--type " + base_type_name(type) +
+                       ": not a periodic base of particles on a plane (section IV.D); 'dem2d base --type " +
+                       base_type_name(type) + "' reports its R_a, the engine and 'roughness' do not take it");
   }
   if ((type == BaseType::optimal || type == BaseType::hex || type == BaseType::line) && layers != 1 &&
       layers != 2)

@@ -19,7 +19,13 @@ namespace dem {
  *  (Set 7), hex and optimal (Set 8), flat (Set 9). 2D: line (Set 11),
  *  staggered and arcs (section IV.D, Fig. 17-18), optimal, poured, flat.
  *  `optimal` is `hex` (3D) or `line` (2D) at the optimal spacing of Eq. 10. */
-enum class BaseType { poured, layer, two_layer, hex, optimal, flat, line, staggered, arcs };
+enum class BaseType { poured, layer, two_layer, hex, optimal, flat, line, staggered, arcs, triangles, drum };
+
+/** @brief True for the 2D bases of section IV.D that are not a periodic line
+ *  of discs (triangular asperities, beads on a drum wall): `base` reports
+ *  their R_a from dim2/triangular_asperities.hpp and dim2/drum.hpp;
+ *  generate_base refuses them. */
+inline bool is_profile_base(BaseType t) { return t == BaseType::triangles || t == BaseType::drum; }
 
 /** @brief The name of a type as the command line spells it ("two-layer"). */
 std::string base_type_name(BaseType t);
@@ -43,7 +49,8 @@ struct BaseRequest {
   double eta = 0.3;    ///< layer: eta; two-layer: eta_s of the upper layer
   HexOrientation orientation = HexOrientation::streamwise;  ///< hex, optimal
   double eps = 0.0;    ///< spacing eps = L_ij / d - 1 (hex, line, arcs)
-  double delta = 1.2;  ///< staggered: thickness / d; arcs: height / d
+  double delta = 1.2;  ///< staggered: thickness / d; arcs, triangles: height / d
+  double drum_radius = 0.0;  ///< drum: radius of the drum wall, m
   /// hex, line, optimal: 1, the regular layer on the flat plane; 2, resting
   /// on a dense layer (rotated by 30 deg in 3D, as Fig. 10b)
   int layers = 1;

@@ -428,6 +428,17 @@ run "$DEM3D" base --type flat --out "$WORK/flat.csv"
 run "$DEM3D" roughness --base "$WORK/flat.csv" --phi 1 --json
 json_check "a flat base file has R_a = 0" "assert j[\"Ra\"] == 0 and j[\"class\"] == \"slip\", j[\"Ra\"]"
 expect_input_error "--target-ra above 1 refused (R_a <= 1 by definition)" "(0, 1]" "$DEM2D" base --target-ra 1.5
+# Section IV.D bases that are not lines of discs: their R_a, no file.
+run "$DEM2D" base --type triangles --delta 0.5 --eps 1 --json
+json_check "dem2d base --type triangles: right-angled teeth at spacing 2 b, R_a = 0.5" \
+  "assert abs(j[\"Ra\"] - 0.5) < 1e-12 and j[\"contact\"] == \"flanks\", j"
+run "$DEM2D" base --type drum --drum-radius 1000 --eps 0.4 --phi 1 --json
+json_check "dem2d base --type drum: a large drum is the line of discs (R_a 0.7)" "assert abs(j[\"Ra\"] - 0.7) < 1e-4, j"
+expect_input_error "base --type drum without --drum-radius" "--drum-radius" "$DEM2D" base --type drum
+expect_input_error "base --type triangles --out refused (a profile, no particles)" "--out|profile" \
+  "$DEM2D" base --type triangles --out "$WORK/teeth.csv"
+expect_input_error "chute --base-type triangles refused" "triangles|not a periodic" \
+  "$DEM2D" chute --base-type triangles --time 0.01 --out "$WORK/teeth_chute"
 expect_input_error "dem2d roughness: --convention is 3D only" "--convention" "$DEM2D" roughness --convention printed
 expect_input_error "dem2d bounds: --convention is 3D only" "--convention" "$DEM2D" bounds --convention printed
 
