@@ -206,6 +206,13 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             {"v_xb_error", number_or_null(steady && std::isfinite(r.v_xb_error), r.v_xb_error)},
             {"v_xs_error", number_or_null(steady && std::isfinite(r.v_xs_error), r.v_xs_error)},
             {"ratio_error", number_or_null(steady && std::isfinite(r.ratio_error), r.ratio_error)},
+            {"v_xb_layer", number_or_null(steady, m.v_xb_layer)},
+            {"ratio_layer", number_or_null(steady && m.v_xs != 0.0, m.ratio_layer)},
+            {"v_xb_definitions",
+             {{"v_xb", "u_x of the coarse-grained profile at d_p/2 above the base top (used by ratio, the "
+                       "classes and every comparison)"},
+              {"v_xb_layer", "phi-weighted mean u_x over 0 < y <= d_p above the base top: the flow material "
+                             "whose centres lie within d_p of it"}}},
             {"sampled_every", e.sampled_every()},
             {"flow_height", number_or_null(steady, m.height)},
             {"flow_height_dp", number_or_null(steady, m.height / c.dp)},
@@ -225,6 +232,8 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
              {{"v_xb", m.v_xb},
               {"v_xs", m.v_xs},
               {"ratio", r.state == FlowState::arrested ? json() : json(m.ratio)},
+              {"v_xb_layer", m.v_xb_layer},
+              {"ratio_layer", r.state == FlowState::arrested ? json() : json(m.ratio_layer)},
               {"flow_height", m.height},
               {"flow_rate", r.flow_rate}}},
             {"rheology", rheology},

@@ -49,6 +49,19 @@ FlowMeasures measure_profile(const Profile& profile, double dp, double g_normal)
   m.v_xb = Profile::at(profile.y, profile.vx, 0.5 * dp);
   m.v_xs = Profile::at(profile.y, profile.vx, m.y_surface);
   m.ratio = m.v_xs != 0.0 ? m.v_xb / m.v_xs : 0.0;
+  {  // the phi-weighted mean of u_x over 0 < y <= d_p (trapezoids clipped to it)
+    double num = 0.0, den = 0.0;
+    for (std::size_t k = 0; k + 1 < profile.size(); ++k) {
+      const double a = std::max(0.0, profile.y[k]), b = std::min(dp, profile.y[k + 1]);
+      if (!(b > a)) continue;
+      const double pa = Profile::at(profile.y, profile.phi, a), pb = Profile::at(profile.y, profile.phi, b);
+      const double ua = Profile::at(profile.y, profile.vx, a), ub = Profile::at(profile.y, profile.vx, b);
+      num += 0.5 * (pa * ua + pb * ub) * (b - a);
+      den += 0.5 * (pa + pb) * (b - a);
+    }
+    m.v_xb_layer = den > 0.0 ? num / den : 0.0;
+    m.ratio_layer = m.v_xs != 0.0 ? m.v_xb_layer / m.v_xs : 0.0;
+  }
   m.bagnold = fit_bagnold(profile, m.height, dp);
   // Bulk mu and I over the middle half; the depth-averaged velocity.
   double mu = 0.0, in = 0.0, n_mu = 0.0, n_in = 0.0, integral = 0.0;

@@ -29,6 +29,10 @@ struct FlowMeasures {
   double v_xb = 0.0;      ///< u_x at y = d_p/2
   double v_xs = 0.0;      ///< u_x at y = y_surface
   double ratio = 0.0;     ///< v_xb / v_xs (0 when v_xs = 0)
+  /// Second definition of the base velocity: the mean u_x of the flow
+  /// material within d_p of the base top, phi-weighted (see measure_profile).
+  double v_xb_layer = 0.0;
+  double ratio_layer = 0.0;  ///< v_xb_layer / v_xs (0 when v_xs = 0)
   BagnoldFit bagnold;
   /// Bulk rheology: means of mu and I over the middle half of the flow
   /// (h/4 <= y <= 3h/4; NaN without stress there).
@@ -48,6 +52,12 @@ struct FlowMeasures {
  *  is the highest height at which the packing fraction is still half its
  *  bulk value (the centres of the surface layer). The flow height is
  *  \f$h = y_s + d_p/2\f$. `g_normal` (g cos theta) gives the Froude number. */
+/** A second base velocity, because the paper says only "the velocity at
+ *  the bottom of the sample": \f$v_{xb,\rm layer} = \int_0^{d_p} \phi\,u_x\,dy
+ *  \,/ \int_0^{d_p} \phi\,dy\f$, the mean velocity of the flow material whose
+ *  centres lie within d_p of the base top (the coarse-grained form of the
+ *  particles' mean there); lower than \f$u_x(d_p/2)\f$ where the density
+ *  rises from the base top. */
 FlowMeasures measure_profile(const Profile& profile, double dp, double g_normal = 0.0);
 
 /** @brief Bagnold fit of `profile.vx` for a flow of height `h`. */

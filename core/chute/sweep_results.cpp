@@ -121,6 +121,8 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c) {
   r.v_xb = number(j, "v_xb");
   r.v_xs = number(j, "v_xs");
   r.ratio = number(j, "ratio");
+  r.v_xb_layer = number(j, "v_xb_layer");  // absent (NaN) in summaries written before it existed
+  r.ratio_layer = number(j, "ratio_layer");
   r.flow_height_dp = number(j, "flow_height_dp");
   r.flow_rate = number(j, "flow_rate");
   r.order = j.contains("order_parameter") ? number(j["order_parameter"], "mean") : nan;
@@ -185,7 +187,7 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
     for (const auto& n : names) out << ',' << n;
     out << ",Phi,theta_deg,mu_base,e_base,Ra,Rp,predicted_class,flow_state,v_xb,v_xs,ratio,"
            "flow_height_dp,flow_rate,order,steady_time,run_time,last_state_ratio,mu_bulk,inertial_number_bulk,"
-           "basal_ratio,sigma_mu,sigma_e,error\n";
+           "basal_ratio,v_xb_layer,ratio_layer,sigma_mu,sigma_e,error\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const SweepRow& r = rows[i];
       out << csv_quoted(r.name);
@@ -196,7 +198,8 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
           << field(r.ratio) << ',' << field(r.flow_height_dp) << ',' << field(r.flow_rate) << ','
           << field(r.order) << ',' << field(r.steady_time) << ',' << field(r.run_time) << ','
           << field(r.last_state_ratio) << ',' << field(r.mu_bulk) << ',' << field(r.inertial_number_bulk) << ','
-          << field(r.basal_ratio) << ',' << field(sigma_mu[i].sigma) << ',' << field(sigma_e[i].sigma) << ','
+          << field(r.basal_ratio) << ',' << field(r.v_xb_layer) << ',' << field(r.ratio_layer) << ','
+          << field(sigma_mu[i].sigma) << ',' << field(sigma_e[i].sigma) << ','
           << csv_quoted(r.error) << '\n';
     }
   });

@@ -30,6 +30,8 @@ struct SweepRow {
   /// v_xb/v_xs of the last instantaneous profile (summary `last_state`),
   /// for flows that are not steady (accelerating, unsteady).
   double last_state_ratio = none;
+  /// The second base velocity (FlowMeasures::v_xb_layer) and its ratio.
+  double v_xb_layer = none, ratio_layer = none;
   /// Bulk rheology of the summary (`rheology`): mu and I over the middle
   /// half of the flow, the basal traction's ratio.
   double mu_bulk = none, inertial_number_bulk = none, basal_ratio = none;
@@ -65,6 +67,7 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c);
  *  then `Phi, theta_deg, mu_base, e_base, Ra, Rp, predicted_class, flow_state,
  *  v_xb, v_xs, ratio, flow_height_dp, flow_rate, order, steady_time,
  *  run_time, last_state_ratio, mu_bulk, inertial_number_bulk, basal_ratio,
+ *  v_xb_layer, ratio_layer,
  *  sigma_mu, sigma_e, error` (empty fields for NaN; sigma_mu and sigma_e:
  *  sensitivity() over mu-base and e-base, empty unless the sweep varies them). @throws IoError. */
 void write_sweep_results(const std::string& path, const std::vector<SweepRow>& rows);

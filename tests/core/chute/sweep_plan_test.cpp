@@ -104,7 +104,7 @@ TEST(SweepResults, UnsteadyFlowsKeepTheirLastStateRatio) {
   fs::create_directories(dir / "c");
   std::ofstream(dir / "c" / "summary.json")
       << R"({"inputs": {"theta_deg": 30}, "phi": 2, "Ra": 0.46, "flow_state": "accelerating",
-            "v_xb": null, "v_xs": null, "ratio": null, "run_time": 9,
+            "v_xb": null, "v_xs": null, "ratio": null, "run_time": 9, "v_xb_layer": null,
             "last_state": {"ratio": 0.21, "v_xb": 1.8, "v_xs": 8.4}})";
   const SweepRow rc = read_sweep_row((dir / "c").string(), SweepCase{"c", {}, {{"hb", "1.0"}}});
   ASSERT_TRUE(rc.finished);
@@ -167,7 +167,7 @@ TEST(SweepResults, SensitivityIsThePopulationSpreadOverOneParameter) {
   std::ifstream in(csv);
   std::string header, line;
   std::getline(in, header), std::getline(in, line);
-  EXPECT_NE(header.find(",basal_ratio,sigma_mu,sigma_e,error"), std::string::npos) << header;
+  EXPECT_NE(header.find(",basal_ratio,v_xb_layer,ratio_layer,sigma_mu,sigma_e,error"), std::string::npos) << header;
   std::ostringstream sigma;
   sigma << std::setprecision(8) << s[0].sigma;
   EXPECT_NE(line.find("," + sigma.str() + ",,"), std::string::npos) << line;
