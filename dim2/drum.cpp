@@ -6,25 +6,20 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <string>
 
 #include "core/common/errors.hpp"
+#include "core/common/number_text.hpp"
 
 namespace dem::dim2 {
 
 namespace {
 
-std::string number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 void check_drum(double d, double drum_radius) {
-  if (!(d > 0.0) || !std::isfinite(d)) throw InputError("bead diameter must be positive, got " + number(d));
+  if (!(d > 0.0) || !std::isfinite(d)) throw InputError("bead diameter must be positive, got " + number_text(d));
   if (!(drum_radius > d) || !std::isfinite(drum_radius))
-    throw InputError("--drum-radius " + number(drum_radius) + " m must exceed the bead diameter (" + number(d) +
+    throw InputError("--drum-radius " + number_text(drum_radius) + " m must exceed the bead diameter (" + number_text(d) +
                      " m)");
 }
 
@@ -32,18 +27,18 @@ void check_drum(double d, double drum_radius) {
 
 DrumBeads drum_ring(double d, double drum_radius, double eps) {
   check_drum(d, drum_radius);
-  if (!(eps >= 0.0) || !std::isfinite(eps)) throw InputError("--eps must be >= 0, got " + number(eps));
+  if (!(eps >= 0.0) || !std::isfinite(eps)) throw InputError("--eps must be >= 0, got " + number_text(eps));
   const double rho = drum_radius - d / 2.0;
   const double chord = (1.0 + eps) * d;
   if (chord > 2.0 * rho)
-    throw InputError("--eps: a chord of " + number(chord) + " m does not fit a drum of radius " +
-                     number(drum_radius) + " m");
+    throw InputError("--eps: a chord of " + number_text(chord) + " m does not fit a drum of radius " +
+                     number_text(drum_radius) + " m");
   const double theta = 2.0 * std::asin(chord / (2.0 * rho));
   int n = static_cast<int>(std::lround(2.0 * std::numbers::pi / theta));
   // Round down when rounding up would make neighbours overlap.
   while (n > 3 && 2.0 * rho * std::sin(std::numbers::pi / n) < d) --n;
   if (n < 3 || 2.0 * rho * std::sin(std::numbers::pi / n) < d * (1.0 - 1e-12))
-    throw InputError("a drum of radius " + number(drum_radius) + " m does not hold three beads of " + number(d) +
+    throw InputError("a drum of radius " + number_text(drum_radius) + " m does not hold three beads of " + number_text(d) +
                      " m");
   DrumBeads b;
   b.d = d;
@@ -57,8 +52,8 @@ double drum_most_stable_arc(double phi, double d, double drum_radius) {
   const double rho = drum_radius - d / 2.0;
   const double s = (1.0 + phi) * d / (4.0 * rho);
   if (!(phi > 0.0) || s > 1.0 || phi * d >= 2.0 * drum_radius)
-    throw InputError("a flow disc of Phi = " + number(phi) + " does not fit between beads in a drum of radius " +
-                     number(drum_radius) + " m");
+    throw InputError("a flow disc of Phi = " + number_text(phi) + " does not fit between beads in a drum of radius " +
+                     number_text(drum_radius) + " m");
   return rho * 4.0 * std::asin(s);
 }
 
@@ -90,7 +85,7 @@ DrumRoughness drum_roughness(const DrumBeads& beads, double phi) {
     const double chord = 2.0 * rho * std::sin(gap / 2.0);
     if (chord < beads.d * (1.0 - 1e-9))
       throw InputError("beads " + std::to_string(i) + " and " + std::to_string((i + 1) % a.size()) +
-                       " overlap (centres " + number(chord) + " m apart, d = " + number(beads.d) + " m)");
+                       " overlap (centres " + number_text(chord) + " m apart, d = " + number_text(beads.d) + " m)");
     const double arc = rho * gap;
     const double local = std::min(arc / r.l_m, cap);
     sum_r += local;

@@ -7,26 +7,19 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <sstream>
 
 #include "core/common/errors.hpp"
+#include "core/common/number_text.hpp"
 
 namespace dem::dim2 {
 
-namespace {
-std::string number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-}  // namespace
 
 AsperityRoughness triangular_asperity_roughness(const TriangularAsperities& t) {
-  if (!(t.phi > 0.0) || !std::isfinite(t.phi)) throw InputError("--phi must be positive, got " + number(t.phi));
+  if (!(t.phi > 0.0) || !std::isfinite(t.phi)) throw InputError("--phi must be positive, got " + number_text(t.phi));
   if (!(t.delta > 0.0) || !std::isfinite(t.delta))
-    throw InputError("--delta (tooth height over width) must be positive, got " + number(t.delta));
+    throw InputError("--delta (tooth height over width) must be positive, got " + number_text(t.delta));
   if (!(t.eps >= 0.0) || !std::isfinite(t.eps))
-    throw InputError("--eps must be >= 0 (apex spacing (1 + eps) b), got " + number(t.eps));
+    throw InputError("--eps must be >= 0 (apex spacing (1 + eps) b), got " + number_text(t.eps));
   AsperityRoughness a;
   const double root = std::sqrt(1.0 + 4.0 * t.delta * t.delta);
   const double sin_alpha = 2.0 * t.delta / root;   // tan(alpha) = h / (b/2) = 2 delta

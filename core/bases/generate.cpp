@@ -8,6 +8,7 @@
 #include "core/bases/poured.hpp"
 #include "core/bases/random_layer.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/number_text.hpp"
 #include "core/roughness/bounds.hpp"
 #include "dim2/critical_length.hpp"
 #include "dim3/critical_area.hpp"
@@ -30,12 +31,6 @@ constexpr TypeName type_names[] = {
     {BaseType::drum, "drum", 2},
 };
 bool valid_in(const TypeName& t, int dim) { return t.dims == 5 || t.dims == dim; }
-
-std::string number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 /** The requested box, defaulting to the paper's 30 d_p x 10 d_p. */
 template <int Dim>
@@ -104,7 +99,7 @@ Base<3> optimal_on_dense(double d, double side, DimTraits<3>::Lateral box, Gener
   const double got = base.box.length.prod() / static_cast<double>(upper.n_particles());
   if (std::abs(got / area - 1.0) > 1e-6)
     g.notes.push_back("optimal layer on the dense layer's period: area per particle " +
-                      number(got / (d * d)) + " d^2 (optimal " + number(area / (d * d)) + " d^2)");
+                      number_text(got / (d * d)) + " d^2 (optimal " + number_text(area / (d * d)) + " d^2)");
   return base;
 }
 
@@ -128,8 +123,8 @@ Base<2> optimal_on_dense(double d, double spacing, DimTraits<2>::Lateral box, Ge
   for (int k = 0; k < best_up; ++k) at.emplace_back(d / 2.0 + k * s);
   add_resting(base, at, d, -d, 1);
   if (std::abs(s / spacing - 1.0) > 1e-6)
-    g.notes.push_back("upper spacing on the dense line's period: " + number(s / d) + " d (optimal " +
-                      number(spacing / d) + " d)");
+    g.notes.push_back("upper spacing on the dense line's period: " + number_text(s / d) + " d (optimal " +
+                      number_text(spacing / d) + " d)");
   return base;
 }
 
@@ -166,48 +161,48 @@ void BaseRequest::validate() const {
   if (!known)
     throw InputError("--type " + base_type_name(type) + " is not a " + DimTraits<Dim>::name + " base type");
   if (!(phi > 0.0) || !std::isfinite(phi))
-    throw InputError("--phi must be positive, got " + number(phi));
-  if (!(d >= 0.0) || !std::isfinite(d)) throw InputError("--d must be positive, got " + number(d));
+    throw InputError("--phi must be positive, got " + number_text(phi));
+  if (!(d >= 0.0) || !std::isfinite(d)) throw InputError("--d must be positive, got " + number_text(d));
   const double dd = base_diameter();
   for (auto [option, value] : {std::pair{"--box-x", box_x}, std::pair{"--box-z", box_z}}) {
     if (Dim == 2 && std::string(option) == "--box-z") continue;
     if (!(value >= 0.0) || !std::isfinite(value))
-      throw InputError(std::string(option) + " must be positive, got " + number(value));
+      throw InputError(std::string(option) + " must be positive, got " + number_text(value));
     if (value > 0.0 && value < dd)
-      throw InputError(std::string(option) + " " + number(value) +
-                       " m is smaller than a base particle (d = " + number(dd) + " m)");
+      throw InputError(std::string(option) + " " + number_text(value) +
+                       " m is smaller than a base particle (d = " + number_text(dd) + " m)");
   }
   switch (type) {
     case BaseType::poured:
       if (!(hb >= 1.0))
-        throw InputError("--hb must be at least 1 (H_b >= d: one particle layer), got " + number(hb));
-      if (!(hb <= 10.0)) throw InputError("--hb above 10 d is not a base, got " + number(hb));
+        throw InputError("--hb must be at least 1 (H_b >= d: one particle layer), got " + number_text(hb));
+      if (!(hb <= 10.0)) throw InputError("--hb above 10 d is not a base, got " + number_text(hb));
       break;
     case BaseType::layer:
     case BaseType::two_layer: {
       const double close = std::numbers::pi / (3.0 * std::numbers::sqrt3);
-      if (!(eta > 0.0)) throw InputError("--eta must be positive, got " + number(eta));
+      if (!(eta > 0.0)) throw InputError("--eta must be positive, got " + number_text(eta));
       if (!(eta <= close))
-        throw InputError("--eta " + number(eta) +
+        throw InputError("--eta " + number_text(eta) +
                          " is above the close packing of a layer, pi/(3 sqrt 3) = 0.6046");
       break;
     }
     case BaseType::hex:
     case BaseType::line:
       if (!(eps >= 0.0) || !std::isfinite(eps))
-        throw InputError("--eps must be >= 0 (spacing L_ij = (1 + eps) d), got " + number(eps));
+        throw InputError("--eps must be >= 0 (spacing L_ij = (1 + eps) d), got " + number_text(eps));
       break;
     case BaseType::arcs:
-      if (!(eps >= 0.0) || !std::isfinite(eps)) throw InputError("--eps must be >= 0, got " + number(eps));
+      if (!(eps >= 0.0) || !std::isfinite(eps)) throw InputError("--eps must be >= 0, got " + number_text(eps));
       if (!(delta > 0.0 && delta <= 1.0))
-        throw InputError("--delta of arcs must lie in (0, 1] (height delta*d), got " + number(delta));
+        throw InputError("--delta of arcs must lie in (0, 1] (height delta*d), got " + number_text(delta));
       break;
     case BaseType::staggered: {
       const double most = Dim == 2 ? dim2::staggered_delta_max : dim3::staggered_delta_max;
       if (!(delta >= 1.0 && delta <= most + 1e-12))
-        throw InputError("--delta of a staggered layer must lie in [1, " + number(most) +
+        throw InputError("--delta of a staggered layer must lie in [1, " + number_text(most) +
                          "] (" + (Dim == 2 ? "Eq. 16" : "its 3D form") + ": up to close packing), got " +
-                         number(delta));
+                         number_text(delta));
       break;
     }
     case BaseType::optimal:
@@ -236,8 +231,8 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
   const auto box = requested_box<Dim>(r);
   for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
     if (box[k] < d)
-      throw InputError("the box (" + number(box[k]) + " m) is smaller than a base particle (d = " +
-                       number(d) + " m)");
+      throw InputError("the box (" + number_text(box[k]) + " m) is smaller than a base particle (d = " +
+                       number_text(d) + " m)");
   Base<Dim>& base = g.base;
   switch (r.type) {
     case BaseType::flat:
@@ -260,7 +255,7 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
       if (optimal && side <= d * (1.0 + 1e-12))
         g.notes.push_back("Phi <= Phi_0: the critical void is smaller than a dense layer's; the optimal layer is dense");
       const std::string what = (optimal ? "optimal layer (Eq. 10), spacing " : "regular layer, spacing ") +
-                               number(side / d) + " d";
+                               number_text(side / d) + " d";
       if (r.layers == 2) {
         base = optimal_on_dense(d, side, box, g);
         g.method = what + ", resting on a dense layer (Fig. 10" + (Dim == 3 ? "b" : "d") + ")";
@@ -284,9 +279,9 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
           base = hex_in_box(d, (1.0 + r.eps) * d, box, r.orientation);
           base.wall = -r.delta * d;
           base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
-          g.method = "spherical caps of height " + number(r.delta) +
+          g.method = "spherical caps of height " + number_text(r.delta) +
                      " d (Fig. 17a in 3D; hemispheres at 0.5): a hexagonal layer cut by the plane, spacing " +
-                     number(1.0 + r.eps) + " d";
+                     number_text(1.0 + r.eps) + " d";
         } else if (r.type == BaseType::staggered) {
           const double side = dim3::staggered_spacing(r.delta, d);
           const int across = r.orientation == HexOrientation::streamwise ? 0 : 1;
@@ -295,9 +290,9 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
           base = staggered_planes(d, r.delta, rows, per, r.orientation);
           base.wall = base.wall_height();
           base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
-          g.method = "staggered double layer of thickness " + number(r.delta) +
+          g.method = "staggered double layer of thickness " + number_text(r.delta) +
                      " d (Fig. 18c in 3D: the upper plane in the lower one's holes), spacing " +
-                     number(side / d) + " d";
+                     number_text(side / d) + " d";
         } else if (r.type == BaseType::layer) {
           const RandomLayer layer = random_layer(d, r.eta, box, r.seed, r.mc_sweeps);
           base.box.length = layer.box;
@@ -310,16 +305,16 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
           base.wall = -d;
           g.psi6 = layer.psi6;
           g.psi6_local = layer.psi6_local;
-          g.method = "random layer (Set 7) at eta = " + number(r.eta) + ": " + layer.method + ", then " +
+          g.method = "random layer (Set 7) at eta = " + number_text(r.eta) + ": " + layer.method + ", then " +
                      std::to_string(layer.mc_sweeps) + " hard-disc Monte Carlo sweeps";
         } else {  // two-layer
           base = hex_in_box(d, d, box, HexOrientation::streamwise);
           for (auto& p : base.particles) p.label = 0;
           const double area = base.box.length.prod();
           const auto n = static_cast<std::size_t>(std::llround(r.eta * 6.0 * area / (std::numbers::pi * d * d)));
-          if (n == 0) throw InputError("--eta " + number(r.eta) + " gives no particle in this box");
+          if (n == 0) throw InputError("--eta " + number_text(r.eta) + " gives no particle in this box");
           add_resting(base, random_pockets(base, d, n, r.seed), d, -d, 1);
-          g.method = "two layers (Set 7): a random layer of eta_s = " + number(r.eta) +
+          g.method = "two layers (Set 7): a random layer of eta_s = " + number_text(r.eta) +
                      " in the pockets of a dense layer";
         }
       } else {
@@ -330,14 +325,14 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
           base = staggered_rows(d, r.delta, n);
           base.wall = base.wall_height();
           base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
-          g.method = "staggered layer of thickness " + number(r.delta) + " d (Fig. 18c), spacing " +
-                     number(spacing / d) + " d (Eq. 16)";
+          g.method = "staggered layer of thickness " + number_text(r.delta) + " d (Fig. 18c), spacing " +
+                     number_text(spacing / d) + " d (Eq. 16)";
         } else {  // arcs
           base = disc_line(d, spacing, n, 0.0, -d / 2.0);
           base.wall = -r.delta * d;
           base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
-          g.method = "arcs of height " + number(r.delta) + " d (Fig. 17a): discs cut by the plane, spacing " +
-                     number(1.0 + r.eps) + " d";
+          g.method = "arcs of height " + number_text(r.delta) + " d (Fig. 17a): discs cut by the plane, spacing " +
+                     number_text(1.0 + r.eps) + " d";
         }
       }
       break;

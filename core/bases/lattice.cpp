@@ -12,6 +12,18 @@
 
 namespace dem {
 
+namespace {
+/// Labels `lower`'s particles 0 and appends `upper`'s labelled 1.
+template <int Dim>
+void stack_labelled(Base<Dim>& lower, const Base<Dim>& upper) {
+  for (auto& p : lower.particles) p.label = 0;
+  for (auto p : upper.particles) {
+    p.label = 1;
+    lower.particles.push_back(p);
+  }
+}
+}  // namespace
+
 Base<3> hexagonal_layer(double d, double side, int n_rows, int n_per_row, HexOrientation o,
                         DimTraits<3>::Lateral origin, double height) {
   if (n_rows <= 0 || n_per_row <= 0 || n_rows % 2 != 0)
@@ -64,11 +76,7 @@ Base<2> staggered_rows(double d, double delta, int n) {
   const double spacing = dim2::staggered_spacing(delta, d);
   Base<2> base = disc_line(d, spacing, n, 0.0, d / 2.0);
   const Base<2> upper = disc_line(d, spacing, n, spacing / 2.0, d / 2.0 + (delta - 1.0) * d);
-  for (auto& p : base.particles) p.label = 0;
-  for (auto p : upper.particles) {
-    p.label = 1;
-    base.particles.push_back(p);
-  }
+  stack_labelled(base, upper);
   base.origin = "staggered rows, delta = " + std::to_string(delta);
   return base;
 }
@@ -83,11 +91,7 @@ Base<3> staggered_planes(double d, double delta, int n_rows, int n_per_row, HexO
   hole[a_axis] = side * std::numbers::sqrt3 / 6.0;
   hole[1 - a_axis] = side / 2.0;
   const Base<3> upper = hexagonal_layer(d, side, n_rows, n_per_row, o, hole, d / 2.0 + (delta - 1.0) * d);
-  for (auto& p : base.particles) p.label = 0;
-  for (auto p : upper.particles) {
-    p.label = 1;
-    base.particles.push_back(p);
-  }
+  stack_labelled(base, upper);
   base.origin = "staggered double layer, delta = " + std::to_string(delta);
   return base;
 }
