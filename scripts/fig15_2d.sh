@@ -19,6 +19,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 work="${1:-$build/paper_results}"
+pin_programs "$work"
 opts=(--time 15 --snapshot-interval 0 --retry-dt 1)
 flat=(--vary base-type=flat --vary phi=1 --vary eps=0)
 
@@ -30,7 +31,7 @@ copy_default() {
   while [ "$1" != "--" ]; do args+=("$1"); shift; done
   shift
   local from_dir=$1 from_axis=$2 out=$3 axis=$4
-  "$build/dem2d" sweep "${args[@]}" --vary "$axis=0.1,0.5,1" "${opts[@]}" --list | grep "_$axis-0.5_" |
+  "$dem2d" sweep "${args[@]}" --vary "$axis=0.1,0.5,1" "${opts[@]}" --list | grep "_$axis-0.5_" |
     while IFS= read -r line; do
       name=${line%%: *}
       if [ -n "$from_axis" ]; then src=${name/_$axis-0.5/_$from_axis-0.5}; else src=${name/_$axis-0.5/}; fi
@@ -51,7 +52,7 @@ sweep() {
   local args=("${@:1:$#-1}")
   local out="$work/fig15_2d_$name"
   mkdir -p "$out/cases"
-  "$build/dem2d" sweep "${args[@]}" --vary "$axis=0.1,0.5,1" "${opts[@]}" --jobs "${JOBS:-2}" --out "$out" || true
+  "$dem2d" sweep "${args[@]}" --vary "$axis=0.1,0.5,1" "${opts[@]}" --jobs "${JOBS:-2}" --out "$out" || true
   local dest="$root/data/results/fig15_2d/$name"
   mkdir -p "$dest"
   cp "$out"/results.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true

@@ -20,6 +20,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 work="${1:-$build/paper_results}"
+pin_programs "$work"
 axes=(--set 10 --vary phi=0.5,1,2 --vary hb=1.0,1.4,1.8,2.0)
 opts=(--snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
 # Phi = 1, H_b = 1.8 d at 28 deg is data/results/steady_3d/theta28: the same
@@ -34,7 +35,7 @@ fi
 for run in "28 14" "30 6"; do
   set -- $run
   out="$work/fig4_3d_theta$1"
-  "$build/dem3d" sweep "${axes[@]}" --vary theta="$1" --time "$2" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
+  "$dem3d" sweep "${axes[@]}" --vary theta="$1" --time "$2" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
   dest="$root/data/results/fig4_3d/theta$1"
   mkdir -p "$dest"
   cp "$out"/results.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true

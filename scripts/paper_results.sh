@@ -15,22 +15,23 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 work="${1:-$build/paper_results}"
+pin_programs "$work"
 mkdir -p "$work"
 
-"$build/dem2d" sweep --set 11 --time 15 --snapshot-interval 0 --out "$work/set11_2d" || true
+"$dem2d" sweep --set 11 --time 15 --snapshot-interval 0 --out "$work/set11_2d" || true
 # The one Set 11 case that blows up at dt = 1e-5 s (2.5 mm base discs), at 5e-6 s.
 [ -s "$work/set11_rerun/phi-2_eps-0.4_seed1_dt5e-6/summary.json" ] ||
-  "$build/dem2d" chute --set 11 --phi 2 --eps 0.4 --dt 5e-6 --time 15 --snapshot-interval 0 --quiet \
+  "$dem2d" chute --set 11 --phi 2 --eps 0.4 --dt 5e-6 --time 15 --snapshot-interval 0 --quiet \
     --out "$work/set11_rerun/phi-2_eps-0.4_seed1_dt5e-6"
-"$build/dem3d" sweep --set 4 --vary phi=1,0.5 --vary hb=1.8,1.0 --time 6 --snapshot-interval 0.5 \
+"$dem3d" sweep --set 4 --vary phi=1,0.5 --vary hb=1.8,1.0 --time 6 --snapshot-interval 0.5 \
   --out "$work/subset_3d" || true
 # Phi = 2: 2.5 mm base spheres, run at dt = 5e-6 s (flow-notes), 4 s after the tilt.
-"$build/dem3d" sweep --set 4 --vary phi=2 --vary hb=1.8,1.0 --dt 5e-6 --time 4 --snapshot-interval 0.5 \
+"$dem3d" sweep --set 4 --vary phi=2 --vary hb=1.8,1.0 --dt 5e-6 --time 4 --snapshot-interval 0.5 \
   --out "$work/subset_3d_phi2" || true
 # Fig. 12 in 2D: Set 11 at Phi = 1 at the five inclinations of Set 10.
-"$build/dem2d" sweep --set 11 --vary phi=1 --vary theta=20,22,25,26,28 --time 15 --snapshot-interval 0 \
+"$dem2d" sweep --set 11 --vary phi=1 --vary theta=20,22,25,26,28 --time 15 --snapshot-interval 0 \
   --retry-dt 1 --out "$work/theta_2d" || true
-"$build/dem3d" sweep --set 8 --only base-type-hex --time 3 --snapshot-interval 0.5 \
+"$dem3d" sweep --set 8 --only base-type-hex --time 3 --snapshot-interval 0.5 \
   --out "$work/hex_3d" || true
 
 copy() {  # copy SWEEP_DIR DEST: the tables, figures and per-case results
