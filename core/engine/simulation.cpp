@@ -61,6 +61,7 @@ std::size_t Simulation<Dim>::add_particle(const Vec& x, const Vec& v, double d, 
     rebuild_requested_ = true;
   }
   d_max_ = std::max(d_max_, d);
+  d_min_ = d_min_ > 0.0 ? std::min(d_min_, d) : d;
   return p_.add(x, v, d, table_.material(species).density, species, fixed, config_.inertia);
 }
 
@@ -180,11 +181,14 @@ void Simulation<Dim>::advance(int kicks) {
       if (!p_.x[i].allFinite() || !p_.v[i].allFinite()) bad = static_cast<int>(i);
     blow_up("non-finite position or velocity", bad);
   }
-  if (std::sqrt(v2_max) * config_.dt > 0.5 * list_.skin()) {
+  if (const double jump = blow_up_step(config_.overlap_limit, d_min_); std::sqrt(v2_max) * config_.dt > jump) {
     int fast = -1;
     for (std::size_t i = 0; i < p_.size() && fast < 0; ++i)
       if (p_.v[i].squaredNorm() == v2_max) fast = static_cast<int>(i);
-    blow_up("a particle moved more than half the neighbour skin in one step", fast);
+    std::ostringstream what;
+    what << "a particle moved more than " << jump / d_min_ << " d (half the overlap limit, of the smallest diameter "
+         << d_min_ << " m) in one step";
+    blow_up(what.str(), fast);
   }
   compute_forces(&drift);
 }

@@ -25,7 +25,7 @@ inline constexpr int flow_reorder_interval = 1000;
 struct SimulationConfig {
   double dt = 1e-5;             ///< time step, s
   double skin = 0.0;            ///< neighbour skin, m; 0: a tenth of the largest diameter
-  double overlap_limit = 0.2;   ///< blow-up: overlap above this fraction of d
+  double overlap_limit = 0.2;   ///< blow-up: overlap above this fraction of d (see blow_up_step)
   Inertia inertia = Inertia::sphere;
   /// Sort the particles spatially at every step that is a multiple of this
   /// (0: never). Keeps memory access local, and the threads' particle
@@ -43,6 +43,16 @@ struct SimulationConfig {
   /** @throws InputError naming the bad value. */
   void validate() const;
 };
+
+/** @brief The blow-up test on speed: the largest distance, m, a particle may
+ *  move in one step, half the overlap limit (a fraction of d) of the
+ *  smallest diameter `d_min`. Two particles approaching each other head-on
+ *  faster would close more than the overlap limit within one step, so the
+ *  overlap test could no longer see a collision go wrong. The speed itself
+ *  is no test: a plug sliding fast and uniformly (50 m/s on a flat plane)
+ *  is not blowing up; the neighbour list follows it by rebuilding as often
+ *  as it must (at every step, should a particle move half the skin in one). */
+inline double blow_up_step(double overlap_limit, double d_min) { return 0.5 * overlap_limit * d_min; }
 
 /** @brief Energies of the system, J. */
 struct Energy {
@@ -114,6 +124,8 @@ class Simulation {
   const SimulationBox<Dim>& box() const { return box_; }
   const ContactStats& contact_stats() const { return stats_; }
   const NeighborList<Dim>& neighbor_list() const { return list_; }
+  /** @brief The smallest diameter of the particles added so far, m (0: none). */
+  double d_min() const { return d_min_; }
   const ContactForces<Dim>& contact_forces() const { return forces_; }
   /** @brief Every contact with the force of the last step, into `out`
    *  (ContactForces::contacts). */
@@ -151,6 +163,7 @@ class Simulation {
   bool forces_valid_ = false;
   bool rebuild_requested_ = false;
   double d_max_ = 0.0;  ///< largest diameter so far
+  double d_min_ = 0.0;  ///< smallest diameter so far (0: none yet)
   long last_reorder_step_ = -1;
   double time_ = 0.0;
   long steps_ = 0;

@@ -9,6 +9,7 @@
 
 #include "core/common/errors.hpp"
 #include "core/engine/laws/hertz_mindlin.hpp"
+#include "core/engine/simulation.hpp"
 #include "core/io/atomic_file.hpp"
 
 namespace dem {
@@ -98,13 +99,15 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
       out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base, k.damping, k.law) << " yplane "
           << *k.wall_y << " NULL\n";
     if (k.dim == 2) out << "fix             twod all enforce2d\n";
-    // A blow-up stops the run as it stops this engine's: a particle moving
-    // more than half the skin in a step (LAMMPS would go on: with the open
-    // y boundary shrink-wrapped, no atom is lost).
+    // A blow-up stops the run as it stops this engine's (blow_up_step: a
+    // particle moving more than half the overlap limit of the smallest
+    // diameter in a step; LAMMPS would go on: with the open y boundary
+    // shrink-wrapped, no atom is lost).
+    const double jump = blow_up_step(SimulationConfig{}.overlap_limit, k.d_min > 0.0 ? k.d_min : k.d_flow);
     out << "variable        speed2 atom vx*vx+vy*vy+vz*vz\n"
         << "compute         vmax2 flow reduce max v_speed2\n"
         << "variable        vmax equal sqrt(c_vmax2)\n"
-        << "fix             blowup flow halt 100 v_vmax > " << 0.5 * skin / k.dt
+        << "fix             blowup flow halt 100 v_vmax > " << jump / k.dt
         << " error hard message yes\n";
     out << "timestep        " << k.dt << "\n"
         << "compute         flowke flow ke\n"

@@ -57,6 +57,7 @@ struct LammpsDeck {
   double dt = 1e-5;
   double skin = 0.0;               ///< neighbor skin, m (0: a tenth of d_p)
   double d_flow = 0.005;           ///< for the default skin
+  double d_min = 0.0;              ///< smallest diameter, m, for the blow-up test (0: d_flow)
   std::optional<double> wall_y;    ///< the flat plane, y (none: the base particles only)
   long first_step = 0;             ///< reset_timestep: the deck's clock starts here (the tilt)
   long steps = 0;                  ///< run (negative: `-var steps N` on the command line)

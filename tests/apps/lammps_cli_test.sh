@@ -35,7 +35,7 @@ for f in ("profile.csv", "timeseries.csv", "lammps/in.chute", "lammps/case.data"
     assert os.path.getsize(os.path.join(d, f)) > 0, f
 deck = open(os.path.join(d, "lammps/in.chute")).read()
 for w in ("hertz/material", "damping tsuji", "tangential mindlin NULL 0.0", "wall/gran", "enforce2d", "reset_timestep",
-          "halt 100 v_vmax > 25"):  # a blow-up stops LAMMPS as it stops this engine (half the skin in a step)
+          "halt 100 v_vmax > 50"):  # a blow-up stops LAMMPS as it stops this engine (0.1 d in a step: blow_up_step)
     assert w in deck, w
 # The flow moved down the slope on LAMMPS: the mean velocity grows after the tilt.
 rows = [l.split(",") for l in open(os.path.join(d, "timeseries.csv")).read().split("\n")[1:] if l]

@@ -127,6 +127,67 @@ TYPED_TEST(Conservation, FrictionalInelasticBoxConservesMomentumAndLosesEnergy) 
   EXPECT_LT((momentum(sim.particles()) - p0).norm(), 1e-12 * scale);
 }
 
+TYPED_TEST(Conservation, FastUniformMotionIsNoBlowUpAndChangesNothingRelative) {
+  // Galilean invariance: the frictional, inelastic periodic gas moving as a
+  // whole at U, 0.08 d per step (faster than half the skin per step, so the
+  // list is rebuilt at every step; below the blow-up test's 0.1 d), collides
+  // exactly as at rest. A contact missed by the list, or a blow-up test on
+  // speed alone, fails it.
+  constexpr int Dim = TypeParam::value;
+  const double dt = 2e-6;
+  const double u_plug = 0.08 * dp / dt;  // 200 m/s
+  const int per_side = Dim == 2 ? 12 : 5;
+  Simulation<Dim> rest = periodic_gas<Dim>(0.5, 0.5, dt, per_side, 4);
+  Simulation<Dim> moving = periodic_gas<Dim>(0.5, 0.5, dt, per_side, 4);
+  for (auto& v : moving.particles().v) v[0] += u_plug;
+  const long steps = 3000;
+  const long builds_before = moving.neighbor_list().n_builds();
+  rest.run(steps);
+  moving.run(steps);
+  EXPECT_GE(moving.neighbor_list().n_builds() - builds_before, steps);  // one per step
+  EXPECT_GT(rest.contact_stats().n_contacts + 0u, 0u);
+  double worst = 0.0, scale = 0.0;
+  const auto& a = rest.particles();
+  const auto& b = moving.particles();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    typename DimTraits<Dim>::Vec dv = b.v[i] - a.v[i];
+    dv[0] -= u_plug;
+    worst = std::max(worst, dv.norm());
+    scale = std::max(scale, a.v[i].norm());
+  }
+  // Round-off of the shifted positions: 1e-7 of the speeds measured.
+  EXPECT_LT(worst, 1e-6 * scale) << worst << " m/s of " << scale;
+}
+
+TYPED_TEST(Conservation, AParticleJumpingHalfTheOverlapLimitInOneStepIsABlowUp) {
+  // blow_up_step: half the overlap limit (0.2) of the smallest diameter,
+  // 0.1 d, per step. A lone particle just below it runs; just above it stops
+  // the run at the first step, naming the particle and the limit.
+  constexpr int Dim = TypeParam::value;
+  const double dt = 1e-5;
+  for (const double per_step : {0.099, 0.101}) {
+    SimulationBox<Dim> box;
+    box.length = DimTraits<Dim>::Vec::Constant(20 * dp);
+    box.periodic.fill(true);
+    Simulation<Dim> sim(box, testing::one_species(0.5, 0.5), testing::config_with_dt(dt));
+    sim.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(per_step * dp / dt, 0.0), dp, 0);
+    sim.add_particle(vec<Dim>(0.0, 10 * dp), vec<Dim>(0.0, 0.0), 2 * dp, 0);
+    if (per_step < 0.1) {
+      EXPECT_NO_THROW(sim.run(10));
+      continue;
+    }
+    try {
+      sim.run(10);
+      FAIL() << "no blow-up at " << per_step << " d per step";
+    } catch (const SimulationError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("more than 0.1 d"), std::string::npos) << what;
+      EXPECT_NE(what.find("particle 0 "), std::string::npos) << what;
+      EXPECT_EQ(sim.n_steps(), 1) << what;
+    }
+  }
+}
+
 TYPED_TEST(Conservation, SameInputGivesBitwiseIdenticalTrajectories) {
   constexpr int Dim = TypeParam::value;
   Simulation<Dim> a = periodic_gas<Dim>(0.5, 0.5, 2e-6, 6, 3);
