@@ -5,7 +5,6 @@
 #include <boost/program_options.hpp>
 #include <iomanip>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 
@@ -22,8 +21,6 @@
 #include "core/io/base_report.hpp"
 #include "core/io/base_vtk.hpp"
 #include "core/roughness/slip_class.hpp"
-#include "dim2/drum.hpp"
-#include "dim2/triangular_asperities.hpp"
 
 namespace po = boost::program_options;
 
@@ -41,76 +38,9 @@ int report_profile_base(const BaseRequest& r, const po::variables_map& vm,
                        (r.type == BaseType::triangles ? "triangular asperities is a profile, not particles"
                                                       : "beads on a drum wall is not a periodic flat base") +
                        ": neither the engine nor 'roughness' takes it, so there is no file to write");
-  if (r.type == BaseType::drum && !vm.count("drum-radius"))
-    throw InputError("--type drum needs --drum-radius (m)");
-  if (r.type != BaseType::drum && vm.count("drum-radius"))
-    throw InputError("--drum-radius applies to --type drum only");
-  if (!(r.phi > 0.0) || !std::isfinite(r.phi)) throw InputError("--phi must be positive");
-  nlohmann::ordered_json j;
-  std::ostringstream text;
-  text << std::setprecision(4);
-  const double d = r.base_diameter();
-  double ra = 0.0;
-  j["dim"] = 2;
-  j["type"] = base_type_name(r.type);
-  j["phi"] = r.phi;
-  j["d"] = d;
-  if (r.type == BaseType::triangles) {
-    const dim2::AsperityRoughness a = dim2::triangular_asperity_roughness({r.phi, r.delta, r.eps});
-    ra = a.ra;
-    j["method"] = "triangular asperities (Fig. 17b): isosceles teeth of width b = d and height delta b, apex "
-                  "spacing (1 + eps) b, on the flat plane; lengths in b (docs/definitions.md)";
-    j["delta"] = r.delta;
-    j["eps"] = r.eps;
-    j["flank_angle_deg"] = a.flank_angle_deg;
-    j["L_m"] = a.l_m;
-    j["L_flank"] = a.l_flank;
-    j["L_cr"] = a.l_cr;
-    j["L_ij"] = a.l_ij;
-    j["contact"] = a.apex_contact ? "apexes" : "flanks";
-    j["critical_on"] = a.critical_on_apexes ? "apexes" : "flanks";
-    j["Rai"] = a.r_ai;
-    j["cap"] = a.cap;
-    j["w"] = a.w;
-    text << "base type     triangles (2D, section IV.D, Fig. 17b)\n"
-         << "teeth         width b = d = " << d << " m, height " << r.delta << " b (flank angle "
-         << a.flank_angle_deg << " deg), apex spacing L_ij = " << a.l_ij << " b\n"
-         << "flow          Phi = d_p/b = " << r.phi << "\n"
-         << "lengths       L_m = " << a.l_m << " b, L_flank = " << a.l_flank << " b (flank contact beyond), L_cr = "
-         << a.l_cr << " b (reached on the " << (a.critical_on_apexes ? "apexes" : "flanks") << ")\n"
-         << "void          the flow disc rests on the " << (a.apex_contact ? "apexes" : "flanks")
-         << (a.l_ij > a.l_cr ? " and reaches the floor (L_ij > L_cr)" : "") << "; R_ai = " << a.r_ai
-         << ", cap " << a.cap << ", w = " << a.w << "\n";
-  } else {
-    const dim2::DrumBeads beads = dim2::drum_ring(d, vm["drum-radius"].as<double>(), r.eps);
-    const dim2::DrumRoughness dr = dim2::drum_roughness(beads, r.phi);
-    ra = dr.ra;
-    j["method"] = "beads in a drum (Fig. 17d): " + std::to_string(beads.angles.size()) +
-                  " equally spaced beads touching the drum wall inside; voids as arcs along the circle of "
-                  "their centres (docs/definitions.md)";
-    j["drum_radius"] = beads.drum_radius;
-    j["beads"] = beads.angles.size();
-    j["eps_reached"] = dr.eps_reached;
-    j["l_m"] = dr.l_m;
-    j["l_cr"] = dr.l_cr;
-    j["arc_mean"] = dr.arc_mean;
-    j["Ra_layer"] = dr.ra_layer;
-    j["Ra_std"] = dr.ra_std;
-    j["w"] = dr.w;
-    text << "base type     drum (2D, section IV.D, Fig. 17d)\n"
-         << "beads         " << beads.angles.size() << " of d = " << d << " m on a drum of radius "
-         << beads.drum_radius << " m (" << beads.drum_radius / d << " d), spacing eps = " << dr.eps_reached << "\n"
-         << "flow          Phi = d_p/d = " << r.phi << "\n"
-         << "arcs          l_m = " << dr.l_m / d << " d, l_cr = " << dr.l_cr / d << " d, mean void arc "
-         << dr.arc_mean / d << " d (flat line: " << 1.0 + r.phi << " d, "
-         << (r.phi >= 1.0 ? 2.0 * std::sqrt(r.phi) : 1.0 + r.phi) << " d)\n"
-         << "layer         R_aj = " << dr.ra_layer << ", w = " << dr.w << " (over the smooth wall)\n";
-  }
-  const std::string slip = to_string(classify_ra(ra, thresholds));
-  j["Ra"] = ra;
-  j["class"] = slip;
-  if (vm.count("json")) std::cout << j.dump(2) << "\n";
-  else std::cout << text.str() << "\n  R_a = " << ra << "  ->  " << slip << "\n";
+  const ProfileBaseReport report = profile_base_report(r, thresholds);
+  if (vm.count("json")) std::cout << report.json << "\n";
+  else std::cout << report.text;
   return 0;
 }
 
@@ -128,8 +58,6 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   static const std::string type_help = base_type_names(Dim) + " (docs/table1-bases.md)";
   add("type", po::value(&type), type_help.c_str());
   add_request_options<Dim>(opts, r);
-  if constexpr (Dim == 2)
-    add("drum-radius", po::value<double>(), "drum: radius of the drum wall, m (beads of diameter d touching it inside)");
   add("target-ra", po::value(&target),
       "design mode: a wanted R_a, or 'optimal' (the roughest base at this Phi); replaces --type");
   add("threads", po::value(&threads), "OpenMP threads (poured; default OMP_NUM_THREADS)");

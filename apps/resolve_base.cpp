@@ -53,6 +53,9 @@ void add_request_options(po::options_description& opts, BaseRequest& r) {
   add("box-x", po::value(&r.box_x), "box length L along x, m (default 30 d_p)");
   if constexpr (Dim == 3) add("box-z", po::value(&r.box_z), "box width W along z, m (default 10 d_p)");
   add_generator_options<Dim>(opts);
+  if constexpr (Dim == 2)
+    add("drum-radius", po::value(&r.drum_radius),
+        "drum: radius of the drum wall, m (beads of diameter d touching it inside)");
   add("base-seed", with_default(&r.seed), "seed of a random base (poured, random types), as chute's --base-seed");
   add("seed", po::value(&r.seed), "old name of --base-seed (kept for now)");
 }
@@ -83,7 +86,6 @@ void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
   if (vm.count("mc-sweeps")) r.mc_sweeps = vm["mc-sweeps"].as<long>();
   r.eps = vm["eps"].as<double>();
   if (vm.count("delta")) r.delta = vm["delta"].as<double>();
-  if (vm.count("drum-radius")) r.drum_radius = vm["drum-radius"].as<double>();
   r.layers = vm["layers"].as<int>();
   if (vm.count("orientation")) {
     const std::string o = vm["orientation"].as<std::string>();

@@ -328,6 +328,16 @@ py::dict generate_base_of(const std::string& type, const std::vector<std::string
   return out;
 }
 
+std::string profile_base_of(const std::string& type, const std::vector<std::string>& words,
+                            const std::string& thresholds) {
+  BaseRequest request;
+  po::options_description opts;
+  apps::add_request_options<2>(opts, request);
+  apps::read_request_options(parse_words(opts, words), request);
+  request.type = parse_base_type<2>(type);
+  return profile_base_report(request, load_slip_thresholds(thresholds)).json;
+}
+
 template <int Dim>
 std::string bounds_of(double phi, const std::string& convention) {
   if (!(phi > 0.0) || !std::isfinite(phi)) throw py::value_error("phi: must be positive, got " + std::to_string(phi));
@@ -409,6 +419,7 @@ PYBIND11_MODULE(_core, m) {
             [&] { return generate_base_of<3>(type, words, thresholds); });
       },
       py::arg("dim"), py::arg("type"), py::arg("words"), py::arg("thresholds"));
+  m.def("profile_base", &profile_base_of, py::arg("type"), py::arg("words"), py::arg("thresholds"));
   m.def(
       "bounds",
       [](int dim, double phi, const std::string& convention) {

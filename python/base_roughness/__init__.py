@@ -36,7 +36,7 @@ __version__: str = _core.__version__
 
 __all__ = [
     "Base", "ChuteRun", "Roughness", "RoughnessWarning", "bounds", "data_directory", "generate_base",
-    "load_chute", "phi_0", "read_base", "read_csv_table", "roughness", "slip_class", "thresholds", "write_base",
+    "load_chute", "phi_0", "profile_base", "read_base", "read_csv_table", "roughness", "slip_class", "thresholds", "write_base",
 ]
 
 # The installed package finds the installed data beside it ($DEM_DATA_DIR wins).
@@ -324,6 +324,29 @@ def generate_base(type: str, phi: float = 1.0, *, dim: int = 3, thresholds: Opti
     base = _base_of(out)
     base.report = json.loads(out["report"])
     return base
+
+
+def profile_base(type: str, phi: float = 1.0, *, thresholds: Optional[str] = None,
+                 **options: Any) -> Dict[str, Any]:
+    """R_a of a 2D base of section IV.D that is a profile, not a line of
+    discs, as ``dem2d base --type T --json`` reports it (generate_base
+    refuses these: the engine does not take them).
+
+    Args:
+        type: ``triangles`` (Fig. 17b: isosceles teeth of width b = d,
+            height ``delta`` b, apex spacing (1 + ``eps``) b) or ``drum``
+            (Fig. 17d: beads of diameter d inside a drum wall of radius
+            ``drum_radius`` m, chords (1 + ``eps``) d).
+        phi: the size ratio Phi = d_p / d (d_p / b for the teeth).
+        **options: ``d`` (m), ``eps``, ``delta``, ``drum_radius``, as
+            ``base``'s options with underscores for dashes.
+
+    Returns:
+        dict: ``Ra``, ``class``, ``method`` and the lengths of the type
+        (``L_m``, ``L_cr``, ``Rai``... for the teeth; ``l_m``, ``l_cr``,
+        ``beads``... for the drum; docs/definitions.md).
+    """
+    return json.loads(_core.profile_base(str(type), _words({"phi": phi, **options}), thresholds or ""))
 
 
 def bounds(phi: float, dim: int = 3, convention: str = "geometric") -> Dict[str, float]:

@@ -218,3 +218,30 @@ def test_bounds_and_classes_equal_the_program():
     assert br.phi_0() == pytest.approx(2 / math.sqrt(3) - 1, rel=1e-15)
     with pytest.raises(ValueError):
         br.slip_class(float("nan"))
+
+
+@pytest.mark.parametrize("kind,options", [("triangles", {"delta": 0.5, "eps": 0.3}), ("triangles", {"delta": 1.0}),
+                                          ("drum", {"drum_radius": 0.05, "eps": 0.4})])
+def test_profile_bases_equal_the_program(kind, options):
+    rep = br.profile_base(kind, 1.0, **options)
+    words = ["base", "--type", kind, "--phi", "1"]
+    for k, v in options.items():
+        words += ["--" + k.replace("_", "-"), str(v)]
+    assert rep == run_json(2, *words)
+    assert 0.0 < rep["Ra"] <= 1.0 and rep["class"] in ("slip", "transition", "non-slip")
+
+
+def test_a_drum_wide_as_a_plane_is_the_line_base():
+    # Beads on a drum wall of radius 1000 d: the line of discs at the same spacing.
+    line = br.generate_base("line", 1.0, dim=2, eps=0.4).report["Ra"]
+    drum = br.profile_base("drum", 1.0, drum_radius=5.0, eps=0.4)["Ra"]
+    assert drum == pytest.approx(line, abs=1e-3)
+
+
+def test_profile_base_errors_are_the_programs():
+    with pytest.raises(ValueError, match="--type drum needs --drum-radius"):
+        br.profile_base("drum", 1.0)
+    with pytest.raises(ValueError, match="not a profile base"):
+        br.profile_base("line", 1.0)
+    with pytest.raises(ValueError, match="not a periodic base of particles"):
+        br.generate_base("triangles", 1.0, dim=2)
