@@ -5,6 +5,7 @@ set terminal svg size 720,560 dynamic
 set key outside bottom center horizontal maxcols 3
 set grid
 $S0 << EOD
+0 0.561571
 0 0.562164
 EOD
 $S1 << EOD
@@ -30,6 +31,24 @@ unset object
 unset offsets
 set autoscale
 $S2 << EOD
+0 0.0336139
+EOD
+set output 'sigma_vs_Ra.svg.tmp'
+set title 'spread of v_{xb}/v_{xs} over the flow-base μ and e (Fig. 15, Eq. 12-13)'
+set xlabel 'R_a'
+set ylabel 'σ_μ, σ_e'
+set xrange [-0.02:1.02]
+set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
+set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
+set yrange [0:*]
+plot $S2 using 1:2 with points pt 7 ps 0.8 title 'σ_e (e_{base} = 0.1, 0.5, 1), with unsteady flows'
+set output
+unset arrow
+unset label
+unset object
+unset offsets
+set autoscale
+$S3 << EOD
 0 0.47266
 EOD
 set output 'mu_vs_Ra.svg.tmp'
@@ -39,7 +58,7 @@ set ylabel 'μ = -s_{xy} / s_{yy} (bulk)'
 set xrange [-0.02:1.02]
 set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 2 lc rgb 'gray'
 set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray'
-plot $S2 using 1:2 with points pt 7 ps 0.8 title 'Φ = 1'
+plot $S3 using 1:2 with points pt 7 ps 0.8 title 'Φ = 1'
 set output
 unset arrow
 unset label
