@@ -18,6 +18,7 @@ add_executable(dem_tests
   core/engine/threads_test.cpp
   core/engine/conservation_test.cpp
   core/engine/boundaries_test.cpp
+  core/engine/neighbor_list_test.cpp
   core/engine/sampling_test.cpp
   core/engine/input_checks_test.cpp
   core/bases/generate_test.cpp

@@ -134,40 +134,55 @@ template <int Dim>
 void ContactForces<Dim>::scatter(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t n_c, std::size_t i_end,
                                  Scratch& scratch, ContactStats& st) const {
   const bool rolling = (features_ & rolling_resistance) != 0;
-  for (std::size_t k = 0; k < n_c; ++k) {
-    const std::size_t i = static_cast<std::size_t>(scratch.contact_i[k]);
-    const int j = scratch.contact_j[k];
-    list.held(scratch.contact_e[k]) = 1;
-    Vec force;
-    for (int a = 0; a < Dim; ++a) force[a] = scratch.force[a][k];
-    Omega tn, tr;
-    if constexpr (Dim == 3) {
-      for (int a = 0; a < 3; ++a) {
-        tn[a] = scratch.normal_torque[a][k];
-        tr[a] = rolling ? scratch.rolling[a][k] : 0.0;
+  Vec* const f = p.f.data();
+  Omega* const torque = p.torque.data();
+  const double* const radius = p.radius.data();
+  const int* const ci = scratch.contact_i.data();
+  // The contacts of one particle i are consecutive (the list is sorted by
+  // owner) and their j are all above i: its force and torque are held in
+  // registers over its run and stored once, with the same additions in
+  // the same order as adding into the particle's own (bitwise the same).
+  for (std::size_t k = 0; k < n_c;) {
+    const std::size_t i = static_cast<std::size_t>(ci[k]);
+    const double ri = radius[i];
+    Vec fi = f[i];
+    Omega ti = torque[i];
+    for (; k < n_c && static_cast<std::size_t>(ci[k]) == i; ++k) {
+      const int j = scratch.contact_j[k];
+      list.held(scratch.contact_e[k]) = 1;
+      Vec force;
+      for (int a = 0; a < Dim; ++a) force[a] = scratch.force[a][k];
+      Omega tn, tr;
+      if constexpr (Dim == 3) {
+        for (int a = 0; a < 3; ++a) {
+          tn[a] = scratch.normal_torque[a][k];
+          tr[a] = rolling ? scratch.rolling[a][k] : 0.0;
+        }
+      } else {
+        tn = scratch.normal_torque[0][k];
+        tr = rolling ? scratch.rolling[0][k] : 0.0;
       }
-    } else {
-      tn = scratch.normal_torque[0][k];
-      tr = rolling ? scratch.rolling[0][k] : 0.0;
+      const double rj = radius[j];
+      fi += force;
+      if (rolling) ti += Omega(tr - ri * tn);
+      else ti -= ri * tn;
+      if (static_cast<std::size_t>(j) < i_end) [[likely]] {  // j > i: in this range unless beyond its end
+        f[j] -= force;
+        if (rolling) torque[j] -= Omega(tr + rj * tn);
+        else torque[j] -= rj * tn;
+      } else {
+        scratch.remote.push_back({j, Vec(-force), rolling ? Omega(-(tr + rj * tn)) : Omega(-rj * tn)});
+      }
+      const double overlap = scratch.overlap[k];
+      const double d_min = 2.0 * std::min(ri, rj);
+      if (overlap > st.max_overlap * d_min) [[unlikely]] {
+        st.max_overlap = overlap / d_min;
+        st.i = static_cast<int>(i);
+        st.j = j;
+      }
     }
-    const double ri = p.radius[i], rj = p.radius[j];
-    p.f[i] += force;
-    if (rolling) p.torque[i] += Omega(tr - ri * tn);
-    else p.torque[i] -= ri * tn;
-    if (static_cast<std::size_t>(j) < i_end) [[likely]] {  // j > i: in this range unless beyond its end
-      p.f[j] -= force;
-      if (rolling) p.torque[j] -= Omega(tr + rj * tn);
-      else p.torque[j] -= rj * tn;
-    } else {
-      scratch.remote.push_back({j, Vec(-force), rolling ? Omega(-(tr + rj * tn)) : Omega(-rj * tn)});
-    }
-    const double overlap = scratch.overlap[k];
-    const double d_min = 2.0 * std::min(ri, rj);
-    if (overlap > st.max_overlap * d_min) [[unlikely]] {
-      st.max_overlap = overlap / d_min;
-      st.i = static_cast<int>(i);
-      st.j = j;
-    }
+    f[i] = fi;
+    torque[i] = ti;
   }
 }
 

@@ -136,8 +136,15 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
   // Pairs from a half stencil of cells: each cell with itself (pairs in
   // list order) and with the 13 cells "after" it (a neighbour offset whose
   // first non-zero component is positive); each pair is stored under its
-  // lower index. A periodic axis of one or two cells makes the stencil meet
-  // the same cell twice: the duplicates are removed below.
+  // lower index, with the periodic image of the other particle.
+  //
+  // The image is the cell offset's: an offset that wraps around a periodic
+  // axis puts the neighbour cell's particles one box length away along it.
+  // A pair within reach (r_i + r_j + skin, at most the cell width, at most
+  // half the periodic length) has that image, the minimum image: along an
+  // axis any other image puts it at least L - reach >= reach apart. So a
+  // periodic axis of two cells, where two offsets meet the same cell, finds
+  // each pair within reach once, through the offset of its image.
   std::vector<std::array<int, Dim>> stencil;
   {
     std::array<int, Dim> off{};
@@ -155,34 +162,54 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
   const int n_threads = threads_for(n);
   auto& found = found_;  // per thread, capacity kept between builds
   found.resize(n_threads);
-  auto test_pair = [&](int a, int b, std::vector<Found>& out) {
-    if (p.fixed[a] && p.fixed[b]) return;
-    const int i = std::min(a, b), j = std::max(a, b);
-    Vec dx = p.x[i] - p.x[j];
+  const Vec* const x = p.x.data();
+  const double* const radius = p.radius.data();
+  const auto& fixed = p.fixed;
+  const int* const cells = cell_particles_.data();
+  const int* const start = cell_start_.data();
+  const double skin = skin_;
+  // The image code of shift s (sum_a (s_a + 1) 3^a, as shifts_).
+  auto image_code = [](const std::array<int, Dim>& s) {
     int code = 0, pow3 = 1;
-    for (int ax = 0; ax < Dim; ++ax, pow3 *= 3) {
-      int s = 0;
-      if (box.periodic[ax]) {
-        const double half = 0.5 * box.length[ax];
-        if (dx[ax] > half) s = 1;
-        else if (dx[ax] < -half) s = -1;
-        dx[ax] -= s * box.length[ax];
-      }
-      code += (s + 1) * pow3;
-    }
-    const double reach = p.radius[i] + p.radius[j] + skin_;
-    if (dx.squaredNorm() < reach * reach) out.push_back({i, j, static_cast<std::uint8_t>(code)});
+    for (int a = 0; a < Dim; ++a, pow3 *= 3) code += (s[a] + 1) * pow3;
+    return static_cast<std::uint8_t>(code);
   };
 #pragma omp parallel num_threads(n_threads)
   {
     auto& out = found[omp_get_thread_num()];
-    out.clear();
+    std::size_t n_out = 0;
+    // The pairs of particles qa of [a0, a1) with qb of [b0, b1) (qb > qa
+    // when the ranges are one cell's), `s_ab` the image of b seen from a:
+    // candidates are written unconditionally and kept by the distance test
+    // (no branch on it).
+    auto test_cells = [&](int a0, int a1, int b0, int b1, bool same, const Vec& s_ab, const Vec& s_ba,
+                          std::uint8_t code_ab, std::uint8_t code_ba) {
+      const std::size_t most = static_cast<std::size_t>(a1 - a0) * static_cast<std::size_t>(b1 - b0);
+      if (out.size() < n_out + most) out.resize(std::max(2 * out.size(), n_out + most));
+      Found* const o = out.data();
+      for (int qa = a0; qa < a1; ++qa) {
+        const int a = cells[qa];
+        const bool fixed_a = fixed[a];
+        for (int qb = same ? qa + 1 : b0; qb < b1; ++qb) {
+          const int b = cells[qb];
+          if (fixed_a && fixed[b]) continue;
+          const bool a_low = a < b;
+          const int i = a_low ? a : b, j = a_low ? b : a;
+          const Vec dx = x[i] - x[j] - (a_low ? s_ab : s_ba);
+          const double reach = radius[i] + radius[j] + skin;
+          o[n_out] = {i, j, a_low ? code_ab : code_ba};
+          n_out += dx.squaredNorm() < reach * reach ? 1 : 0;
+        }
+      }
+    };
+    const Vec zero = Vec::Zero();
+    std::array<int, Dim> none{};
+    const std::uint8_t centre = image_code(none);
 #pragma omp for schedule(static)
     for (std::size_t c = 0; c < total; ++c) {
-      const int b0 = cell_start_[c], b1 = cell_start_[c + 1];
+      const int b0 = start[c], b1 = start[c + 1];
       if (b0 == b1) continue;
-      for (int qa = b0; qa < b1; ++qa)
-        for (int qb = qa + 1; qb < b1; ++qb) test_pair(cell_particles_[qa], cell_particles_[qb], out);
+      test_cells(b0, b1, b0, b1, true, zero, zero, centre, centre);
       std::array<int, Dim> cc{};
       int rest = static_cast<int>(c);
       for (int a = 0; a < Dim; ++a) {
@@ -190,21 +217,27 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
         rest /= n_cells[a];
       }
       for (const auto& off : stencil) {
-        std::array<int, Dim> nb = cc;
+        std::array<int, Dim> nb = cc, s{}, minus_s{};
+        Vec shift = Vec::Zero();
         bool inside = true;
         for (int a = 0; a < Dim; ++a) {
           nb[a] += off[a];
-          if (box.periodic[a]) nb[a] = (nb[a] + n_cells[a]) % n_cells[a];
-          else if (nb[a] < 0 || nb[a] >= n_cells[a]) inside = false;
+          if (box.periodic[a]) {
+            s[a] = nb[a] < 0 ? -1 : (nb[a] >= n_cells[a] ? 1 : 0);
+            nb[a] -= s[a] * n_cells[a];
+            shift[a] = s[a] * box.length[a];
+          } else if (nb[a] < 0 || nb[a] >= n_cells[a]) {
+            inside = false;
+          }
+          minus_s[a] = -s[a];
         }
         if (!inside) continue;
         const int k = g.index(nb);
-        for (int qa = b0; qa < b1; ++qa)
-          for (int qb = cell_start_[k]; qb < cell_start_[k + 1]; ++qb)
-            if (cell_particles_[qa] != cell_particles_[qb])
-              test_pair(cell_particles_[qa], cell_particles_[qb], out);
+        if (start[k] == start[k + 1]) continue;
+        test_cells(b0, b1, start[k], start[k + 1], false, shift, Vec(-shift), image_code(s), image_code(minus_s));
       }
     }
+    out.resize(n_out);
   }
 }
 
