@@ -1,15 +1,23 @@
 #!/usr/bin/env bash
 # Times bench_engine against LAMMPS and LIGGGHTS on the same developed chute
-# states, one core each (and bench_engine on two threads), and prints the
-# ratios. Installs lammps and liggghts (Debian packages) when missing.
-#   bash bench/run_peers.sh [build-dir] [steps] [threads]
-# threads: bench_engine's thread counts, "1,2" (default) or "1" (on a
-# machine where another job holds a core, two threads measure nothing).
+# states, one core each, and prints the ratios; then bench_engine on one and
+# two threads, interleaved. Installs lammps and liggghts (Debian packages)
+# when missing.
+#   bash bench/run_peers.sh [build-dir] [steps] [threads] [rounds]
+# threads: "1,2" (default) or "1" (on a machine where another job holds a
+# core, two threads measure nothing).
+# rounds: each round times bench_engine, LAMMPS, bench_engine, LIGGGHTS,
+# bench_engine (one developed state, kept as a checkpoint); each peer is set
+# against the geometric mean of the bench_engine runs just before and after
+# it, so that a host whose speed drifts from one minute to the next (a
+# shared machine) shifts both sides of a ratio alike. The medians over the
+# rounds are printed (default 3 rounds).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${1:-$here/../build}"
 steps="${2:-20000}"
 threads="${3:-1,2}"
+rounds="${4:-3}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
@@ -25,28 +33,46 @@ done
 rate() {  # "Loop time of T on 1 procs for S steps with N atoms" -> N*S/T
   awk '/^Loop time of/ {printf "%.4g\n", $12 * $9 / $4}' "$1"
 }
+field() {  # field NAME THREADS FILE: NAME=value of bench_engine's line for THREADS
+  awk -v n="$1" -v t="threads=$2 " '$0 ~ t {for (i = 1; i <= NF; i++) if (index($i, n "=") == 1) {sub(/.*=/, "", $i); print $i}}' "$3"
+}
+median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
-printf "%-9s %-10s %8s %10s %22s\n" case code threads particles particle_steps_per_s
+printf "%-9s %-12s %7s %10s %26s\n" case code threads particles "particle_steps_per_s (median)"
 for case in chute3d chute2d; do
   dim=3; theta=30
   [ "$case" = chute2d ] && { dim=2; theta=25; }
-  OMP_PROC_BIND="${OMP_PROC_BIND:-true}" "$build/bench/bench_engine" --case "$case" --threads "$threads" --steps "$steps" \
-      --write-data "$work/$case.data" > "$work/ours.$case"
-  ours1=$(awk '/threads=1 / {for (i=1;i<=NF;i++) if ($i ~ /^particle_steps_per_s=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
-  ours2=$(awk '/threads=2 / {for (i=1;i<=NF;i++) if ($i ~ /^particle_steps_per_s=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
-  n=$(awk '/threads=1 / {for (i=1;i<=NF;i++) if ($i ~ /^particles=/) {sub(/.*=/,"",$i); print $i}}' "$work/ours.$case")
-  (cd "$work" && OMP_NUM_THREADS=1 lmp -var steps "$steps" -in "$case.data.in" -log none > "lammps.$case")
-  (cd "$work" && OMP_NUM_THREADS=1 liggghts -var data "$case.data.liggghts" -var dim $dim -var theta $theta \
-      -var steps "$steps" -in "$here/peers/in.liggghts.chute" -log none > "liggghts.$case")
-  lmp_rate=$(rate "$work/lammps.$case")
-  lig_rate=$(rate "$work/liggghts.$case")
-  printf "%-9s %-10s %8s %10s %22s\n" "$case" bench_engine 1 "$n" "$ours1"
-  [ -n "$ours2" ] && printf "%-9s %-10s %8s %10s %22s\n" "$case" bench_engine 2 "$n" "$ours2"
-  printf "%-9s %-10s %8s %10s %22s\n" "$case" LAMMPS 1 "$n" "$lmp_rate"
-  printf "%-9s %-10s %8s %10s %22s\n" "$case" LIGGGHTS 1 "$n" "$lig_rate"
-  awk -v a="$ours1" -v b="$ours2" -v l="$lmp_rate" -v g="$lig_rate" -v c="$case" 'BEGIN {
-    best = (l > g) ? l : g;
-    printf "%s: 1 thread / faster peer = %.2f", c, a / best;
-    if (b != "") printf ", 2 threads / 1 thread = %.2f", b / a;
-    printf "\n" }'
+  ours() {  # one timed bench_engine run on the developed state; prints its speed
+    OMP_PROC_BIND="${OMP_PROC_BIND:-true}" "$build/bench/bench_engine" --case "$case" --threads 1 --steps "$steps" \
+        --state "$work/$case.state" --write-data "$work/$case.data" > "$work/ours.$case"
+    field particle_steps_per_s 1 "$work/ours.$case"
+  }
+  : > "$work/rounds.$case"
+  for r in $(seq "$rounds"); do
+    o1=$(ours)
+    (cd "$work" && OMP_NUM_THREADS=1 lmp -var steps "$steps" -in "$case.data.in" -log none > "lammps.$case")
+    o2=$(ours)
+    (cd "$work" && OMP_NUM_THREADS=1 liggghts -var data "$case.data.liggghts" -var dim $dim -var theta $theta \
+        -var steps "$steps" -in "$here/peers/in.liggghts.chute" -log none > "liggghts.$case")
+    o3=$(ours)
+    echo "$o1 $(rate "$work/lammps.$case") $o2 $(rate "$work/liggghts.$case") $o3" >> "$work/rounds.$case"
+  done
+  n=$(field particles 1 "$work/ours.$case")
+  # Per round: ours (the three runs' mean), each peer, and ours / peer with ours
+  # the geometric mean of the runs around that peer.
+  awk '{l = $1 > 0 ? sqrt($1 * $3) : 0; g = sqrt($3 * $5);
+        print ($1 + $3 + $5) / 3, $2, $4, l / $2, g / $4, (l / $2 < g / $4) ? l / $2 : g / $4}' \
+      "$work/rounds.$case" > "$work/ratios.$case"
+  col() { awk -v c="$1" '{print $c}' "$work/ratios.$case" | median; }
+  printf "%-9s %-12s %7s %10s %26s\n" "$case" bench_engine 1 "$n" "$(col 1)"
+  printf "%-9s %-12s %7s %10s %26s\n" "$case" LAMMPS 1 "$n" "$(col 2)"
+  printf "%-9s %-12s %7s %10s %26s\n" "$case" LIGGGHTS 1 "$n" "$(col 3)"
+  echo "$case: per round, bench_engine / LAMMPS and / LIGGGHTS (each against the bench_engine runs around it):"
+  awk '{printf "  round %d: %.2f, %.2f\n", NR, $4, $5}' "$work/ratios.$case"
+  printf "%s: 1 thread / faster peer = %.2f (median of %d rounds)\n" "$case" "$(col 6)" "$rounds"
+  if [ "$threads" != 1 ] && [ "$n" -ge 2048 ]; then
+    OMP_PROC_BIND="${OMP_PROC_BIND:-true}" "$build/bench/bench_engine" --case "$case" --threads "$threads" \
+        --steps "$((steps / 4))" --repeat 4 --state "$work/$case.state" > "$work/threads.$case"
+    grep "^summary" "$work/threads.$case" | sed "s/^summary /$case, interleaved: /"
+  fi
 done
