@@ -261,9 +261,8 @@ void NeighborList<Dim>::sort_entries(std::size_t n) {
         ++fill[f.i];
       }
   }
-  // Per particle: sort by neighbour index and count the distinct ones
-  // (in parallel), then compact in order.
-  std::vector<std::size_t> kept(n + 1, 0);
+  // Per particle: sort by neighbour index (in parallel). The search finds
+  // each pair once (search_pairs), so there is nothing to remove.
 #pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t b = offsets_[i], e = offsets_[i + 1];
@@ -272,34 +271,7 @@ void NeighborList<Dim>::sort_entries(std::size_t n) {
         std::swap(j_[c - 1], j_[c]);
         std::swap(image_[c - 1], image_[c]);
       }
-    std::size_t k = 0;
-    for (std::size_t a = b; a < e; ++a) k += (a == b || j_[a] != j_[a - 1]) ? 1 : 0;
-    kept[i + 1] = k;
   }
-  std::size_t write = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t b = offsets_[i], e = offsets_[i + 1];
-    offsets_[i] = write;
-    if (kept[i + 1] == e - b) {  // no duplicates (the usual case): move the block
-      if (write != b)
-        for (std::size_t a = b; a < e; ++a, ++write) {
-          j_[write] = j_[a];
-          image_[write] = image_[a];
-        }
-      else
-        write = e;
-      continue;
-    }
-    for (std::size_t a = b; a < e; ++a)
-      if (a == b || j_[a] != j_[a - 1]) {
-        j_[write] = j_[a];
-        image_[write] = image_[a];
-        ++write;
-      }
-  }
-  offsets_[n] = write;
-  j_.resize(write);
-  image_.resize(write);
 }
 
 template <int Dim>

@@ -126,7 +126,7 @@ class NeighborList {
   void bin(const Particles<Dim>& p, const Grid& g);
   /// found_: the pairs within reach, per thread, from a half stencil.
   void search_pairs(const Particles<Dim>& p, const SimulationBox<Dim>& box, const Grid& g);
-  /// offsets_, j_, image_ from found_: by owner, then neighbour, duplicates removed.
+  /// offsets_, j_, image_ from found_: by owner, then neighbour (each pair is found once).
   void sort_entries(std::size_t n);
   /// xi_, held_: the springs of the old list for the pairs still in it.
   void carry_history(std::size_t n, std::size_t n_old, bool have_old);

@@ -87,7 +87,9 @@ TYPED_TEST(NeighborLists, HoldExactlyThePairsWithinReachThroughTheirImage) {
         std::array<double, Dim> s{};
         for (int a = 0; a < Dim; ++a) s[a] = list.shift(e)[a];
         got.emplace_back(static_cast<int>(i), list.neighbor(e), s);
-        if (e > list.begin(i)) EXPECT_LT(list.neighbor(e - 1), list.neighbor(e)) << "sorted, no duplicates";
+        if (e > list.begin(i)) {
+          EXPECT_LT(list.neighbor(e - 1), list.neighbor(e)) << "sorted, no duplicates";
+        }
       }
     }
     EXPECT_GT(expected.size(), static_cast<std::size_t>(n / 2)) << cells << " cells";
