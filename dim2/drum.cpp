@@ -15,7 +15,6 @@ namespace dem::dim2 {
 
 namespace {
 
-
 void check_drum(double d, double drum_radius) {
   if (!(d > 0.0) || !std::isfinite(d)) throw InputError("bead diameter must be positive, got " + number_text(d));
   if (!(drum_radius > d) || !std::isfinite(drum_radius))

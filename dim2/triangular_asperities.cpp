@@ -13,7 +13,6 @@
 
 namespace dem::dim2 {
 
-
 AsperityRoughness triangular_asperity_roughness(const TriangularAsperities& t) {
   if (!(t.phi > 0.0) || !std::isfinite(t.phi)) throw InputError("--phi must be positive, got " + number_text(t.phi));
   if (!(t.delta > 0.0) || !std::isfinite(t.delta))

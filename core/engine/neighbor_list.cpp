@@ -168,7 +168,8 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
   const int* const cells = cell_particles_.data();
   const int* const start = cell_start_.data();
   const double skin = skin_;
-  // The image code of shift s (sum_a (s_a + 1) 3^a, as shifts_).
+  // The image code of shift s (sum_a (s_a + 1) 3^a), the index of its
+  // vector in shifts_.
   auto image_code = [](const std::array<int, Dim>& s) {
     int code = 0, pow3 = 1;
     for (int a = 0; a < Dim; ++a, pow3 *= 3) code += (s[a] + 1) * pow3;
@@ -218,14 +219,12 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
       }
       for (const auto& off : stencil) {
         std::array<int, Dim> nb = cc, s{}, minus_s{};
-        Vec shift = Vec::Zero();
         bool inside = true;
         for (int a = 0; a < Dim; ++a) {
           nb[a] += off[a];
           if (box.periodic[a]) {
             s[a] = nb[a] < 0 ? -1 : (nb[a] >= n_cells[a] ? 1 : 0);
             nb[a] -= s[a] * n_cells[a];
-            shift[a] = s[a] * box.length[a];
           } else if (nb[a] < 0 || nb[a] >= n_cells[a]) {
             inside = false;
           }
@@ -234,7 +233,8 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
         if (!inside) continue;
         const int k = g.index(nb);
         if (start[k] == start[k + 1]) continue;
-        test_cells(b0, b1, start[k], start[k + 1], false, shift, Vec(-shift), image_code(s), image_code(minus_s));
+        const std::uint8_t code_ab = image_code(s), code_ba = image_code(minus_s);
+        test_cells(b0, b1, start[k], start[k + 1], false, shifts_[code_ab], shifts_[code_ba], code_ab, code_ba);
       }
     }
     out.resize(n_out);

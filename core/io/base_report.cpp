@@ -149,7 +149,6 @@ ProfileBaseReport profile_base_report(const BaseRequest& r, const SlipThresholds
          << (r.phi >= 1.0 ? 2.0 * std::sqrt(r.phi) : 1.0 + r.phi) << " d)\n"
          << "layer         R_aj = " << dr.ra_layer << ", w = " << dr.w << " (over the smooth wall)\n";
   }
-  const std::string slip = to_string(classify_ra(ra, thresholds));
   ProfileBaseReport out;
   out.ra = ra;
   out.cls = classify_ra(ra, thresholds);
