@@ -26,12 +26,18 @@ A later case with the same (theta, Phi, eps) replaces an earlier one (list
 the files oldest first).
 """
 import csv
+import json
 import os
 import shutil
 import subprocess
 import sys
 
+# Measured class: core/chute/chute_output.hpp's non_slip_ratio (the
+# summaries' non_slip_measured); the R_a thresholds from the file the
+# programs read.
 NON_SLIP_RATIO = 0.1
+DATA = os.environ.get("DEM_DATA_DIR", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data"))
+LIMITS = json.load(open(os.path.join(DATA, "slip_thresholds.json")))
 out = sys.argv[1]
 cases = {}
 for path in sys.argv[2:]:
@@ -81,13 +87,13 @@ gp += ["EOD",
        "set output 'phase_zones.svg.tmp'",
        "set title '2D: measured basal condition and zone II per inclination (Fig. 13)'",
        "set xlabel 'R_a'", "set ylabel 'θ (deg)'", "set xrange [0.3:1.02]", "set offsets 0, 0, 1, 1",
-       "set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 3 lc rgb 'gray40'",
-       "set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray40'",
+       "set arrow from %(Ra_slip_below)g, graph 0 to %(Ra_slip_below)g, graph 1 nohead dt 3 lc rgb 'gray40'" % LIMITS,
+       "set arrow from %(Ra_non_slip_from)g, graph 0 to %(Ra_non_slip_from)g, graph 1 nohead dt 2 lc rgb 'gray40'" % LIMITS,
        "plot $Z using 1:2:3:4 with xerrorbars lw 6 lc rgb '#f2c14e' pt -1 title 'zone II (between b_{slip} and b_{non-slip})', "
-       "$NS using 1:2 with points pt 7 lc rgb '#2a7f3f' title 'non-slip (v_{xb}/v_{xs} < 0.1)', "
+       "$NS using 1:2 with points pt 7 lc rgb '#2a7f3f' title 'non-slip (v_{xb}/v_{xs} < %g)', " % NON_SLIP_RATIO +
        "$SL using 1:2 with points pt 6 lc rgb '#c0392b' title 'slip', "
-       "NaN with lines dt 3 lc rgb 'gray40' title 'paper (3D, 30°): 0.51', "
-       "NaN with lines dt 2 lc rgb 'gray40' title 'paper (3D, 30°): 0.62'",
+       "NaN with lines dt 3 lc rgb 'gray40' title 'paper (3D, 30°): %(Ra_slip_below)g', "
+       "NaN with lines dt 2 lc rgb 'gray40' title 'paper (3D, 30°): %(Ra_non_slip_from)g'" % LIMITS,
        "set output", "system('mv phase_zones.svg.tmp phase_zones.svg')"]
 with open(os.path.join(out, "figures.gp"), "w") as f:
     f.write("\n".join(gp) + "\n")
@@ -98,7 +104,7 @@ fmt = lambda x: "-" if x is None else "%.3f" % x
 md = ["# Fig. 13 in 2D: zone II per inclination",
       "",
       "Written by `python3 scripts/fig13_zones.py %s %s` (definitions in the" % (out, " ".join(sys.argv[2:])),
-      "script: non-slip when `v_xb/v_xs < 0.1`; bases with `eps >= Phi`, whose",
+      "script: non-slip when `v_xb/v_xs < %g`; bases with `eps >= Phi`, whose" % NON_SLIP_RATIO,
       "gaps each hold a flow disc whole, left out; `b_nonslip` the smallest",
       "`R_a` of a non-slip case, `b_slip` the largest of a slip case).",
       "",

@@ -20,6 +20,9 @@ import subprocess
 import sys
 
 work, out = sys.argv[1], sys.argv[2]
+# The slip classes' thresholds, from the file the programs read.
+DATA = os.environ.get("DEM_DATA_DIR", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data"))
+LIMITS = json.load(open(os.path.join(DATA, "slip_thresholds.json")))
 SET_OF_PHI = {0.4: 1, 0.5: 2, 0.67: 3, 1.0: 4, 1.25: 5, 2.0: 6}
 NAME = re.compile(r"phi([0-9.]+)_hb([0-9.]+)_seed([0-9]+)\.json$")
 
@@ -103,7 +106,8 @@ gp += ["set output 'Rp_vs_Ra.svg.tmp'",
            ["$B%d using 1:2:3 with xerrorbars pt 7 ps 0.6 title 'Set %d, {/Symbol F} = %g'"
             % (i, SET_OF_PHI[phi], phi) for i, phi in enumerate(phis)]
            + ["x with lines dt 2 lc rgb 'black' title '1:1'",
-              "0.8 with lines dt 3 lc rgb 'gray40' title 'R_p = 0.8 (non-slip, III.F)'"]),
+              "%(Rp_non_slip_above)g with lines dt 3 lc rgb 'gray40' title 'R_p = %(Rp_non_slip_above)g (non-slip, III.F)'"
+              % LIMITS]),
        "set output", "system('mv Rp_vs_Ra.svg.tmp Rp_vs_Ra.svg')",
        "set output 'Ra_vs_Hb.svg.tmp'",
        "set title 'R_a of the poured bases against H_b (mean and std over the seeds)'",
@@ -111,8 +115,9 @@ gp += ["set output 'Rp_vs_Ra.svg.tmp'",
        "plot " + ", ".join(
            ["$H%d using 1:2:3 with yerrorlines pt 7 ps 0.6 title 'Set %d, {/Symbol F} = %g'"
             % (i, SET_OF_PHI[phi], phi) for i, phi in enumerate(phis)]
-           + ["0.62 with lines dt 2 lc rgb 'black' title 'R_a = 0.62 (non-slip above)'",
-              "0.51 with lines dt 3 lc rgb 'black' title 'R_a = 0.51 (slip below)'"]),
+           + ["%(Ra_non_slip_from)g with lines dt 2 lc rgb 'black' title 'R_a = %(Ra_non_slip_from)g (non-slip above)'"
+              % LIMITS,
+              "%(Ra_slip_below)g with lines dt 3 lc rgb 'black' title 'R_a = %(Ra_slip_below)g (slip below)'" % LIMITS]),
        "set output", "system('mv Ra_vs_Hb.svg.tmp Ra_vs_Hb.svg')"]
 with open(os.path.join(out, "figures.gp"), "w") as f:
     f.write("\n".join(gp) + "\n")
