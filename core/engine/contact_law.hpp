@@ -132,9 +132,12 @@ template <class Law, int Features, class T, int Dim>
   const T len2 = dot(xi, xi);
   for (int a = 0; a < Dim; ++a) xi[a] = xi[a] - xn * n[a];
   const T q = xn * xn / lane_max(len2, T(std::numeric_limits<double>::min()));
-  const T series = T(1.0) + q * (T(0.5) + T(0.375) * q);
-  const T exact = T(1.0) / lane_sqrt(lane_max(T(1.0) - q, T(1e-300)));
-  const T keep = lane_select(q < T(1e-5), series, lane_select(q < T(1.0 - 1e-12), exact, T(0.0)));
+  const auto small = q < T(1e-5);
+  T keep = T(1.0) + q * (T(0.5) + T(0.375) * q);
+  if (lane_any(!small)) [[unlikely]] {  // a spring turned by more than 0.2 deg in one step: rare
+    const T exact = T(1.0) / lane_sqrt(lane_max(T(1.0) - q, T(1e-300)));
+    keep = lane_select(small, keep, lane_select(q < T(1.0 - 1e-12), exact, T(0.0)));
+  }
   const T neg_kt = -normal.k_t;
   LaneVec<T, Dim> vt, ft;
   for (int a = 0; a < Dim; ++a) {
