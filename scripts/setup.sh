@@ -73,3 +73,53 @@ pin_programs() {
   dem2d="$1/bin/dem2d"
   dem3d="$1/bin/dem3d"
 }
+
+# The Fig. 15 sweeps (scripts/fig15_2d.sh, fig15_3d.sh), with the caller's
+# `opts` (the options of every case) and `work` (the work directory).
+#
+# copy_default PROGRAM SWEEP_ARGS... -- FROM_DIR FROM_AXIS OUT AXIS: the 0.5
+# case of AXIS, from the finished case of FROM_DIR (named with FROM_AXIS-0.5,
+# or without it when FROM_AXIS is empty), into the sweep directory OUT,
+# unless there already: the same configuration, not run twice. PROGRAM:
+# dem2d or dem3d.
+copy_default() {
+  local program=$1
+  shift
+  local args=()
+  while [ "$1" != "--" ]; do args+=("$1"); shift; done
+  shift
+  local from_dir=$1 from_axis=$2 out=$3 axis=$4
+  "${!program}" sweep "${args[@]}" --vary "$axis=0.1,0.5,1" "${opts[@]}" --list | grep "_$axis-0.5_" |
+    while IFS= read -r line; do
+      name=${line%%: *}
+      if [ -n "$from_axis" ]; then src=${name/_$axis-0.5/_$from_axis-0.5}; else src=${name/_$axis-0.5/}; fi
+      from="$from_dir/$src"
+      to="$out/cases/$name"
+      [ -s "$from/summary.json" ] && [ ! -e "$to" ] || continue
+      mkdir -p "$to"
+      cp "$from/summary.json" "$from/profile.csv" "$to/"
+      echo "$program ${line#*: } ${opts[*]}" > "$to/command.txt"
+    done
+}
+
+# fig15_sweep PROGRAM FIGURE NAME SWEEP_ARGS... AXIS: the sweep of AXIS over
+# 0.1, 0.5, 1 in $work/FIGURE_NAME, its results copied to
+# data/results/FIGURE/NAME (results.csv, the figures, each finished case's
+# summary and command).
+fig15_sweep() {
+  local program=$1 figure=$2 name=$3
+  shift 3
+  local axis=${*: -1}
+  local args=("${@:1:$#-1}")
+  local out="$work/${figure}_$name"
+  mkdir -p "$out/cases"
+  "${!program}" sweep "${args[@]}" --vary "$axis=0.1,0.5,1" "${opts[@]}" --jobs "${JOBS:-2}" --out "$out" || true
+  local dest="$root/data/results/$figure/$name"
+  mkdir -p "$dest"
+  cp "$out"/results.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true
+  for c in "$out"/cases/*/; do
+    [ -s "$c/summary.json" ] || continue
+    mkdir -p "$dest/cases/$(basename "$c")"
+    cp "$c"/summary.json "$c"/command.txt "$dest/cases/$(basename "$c")/"
+  done
+}

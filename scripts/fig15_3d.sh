@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Fig. 15 in 3D (the paper's Sec. IV.B, Eq. 12-13): the flow-base friction
+# mu-base = 0.1, 0.5, 1.0 (one sweep a group of bases) and restitution
+# e-base = 0.1, 0.5, 1.0 (another) on the flat plane (Set 9, R_a = 0) and on
+# six poured bases of Set 10 (Phi = 0.5, 1, 2 at H_b = 1.0 and 1.8 d: R_a
+# from about 0.45 to 0.9), at 28 deg, the steepest angle at which the
+# paper's flow became steady here well inside 14 s (data/results/steady_3d),
+# to a steady state or 14 s after the tilt. Each sweep computes sigma_mu or
+# sigma_e per base (results.csv, sigma_vs_Ra.svg); they are copied to
+# data/results/fig15_3d/. The 0.5 runs of the poured bases are those of
+# scripts/fig4_3d.sh at 28 deg (the same configuration), copied from its
+# work directory where they are done; the flat plane's e-base 0.5 run is its
+# mu-base sweep's.
+#
+#   [JOBS=N] bash scripts/fig15_3d.sh [work_dir]   # resumable: rerun to continue
+#
+# The same work_dir as scripts/fig4_3d.sh lets this one take its 28 deg runs.
+# Wall time on the 2-core development machine: 1.5-4 h a case on one core;
+# 28 cases to run (the flat plane's first), several days of one core;
+# checkpoints every 0.25 s of simulated time.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/scripts/setup.sh"
+work="${1:-$build/paper_results}"
+pin_programs "$work"
+opts=(--time 14 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
+flat=(--set 9 --vary theta=28)
+poured=(--set 10 --vary phi=0.5,1,2 --vary hb=1.0,1.8 --vary theta=28)
+
+# The flat plane first (few cases, the paper's main contrast).
+fig15_sweep dem3d fig15_3d flat_mu-base "${flat[@]}" mu-base
+mkdir -p "$work/fig15_3d_flat_e-base/cases"
+copy_default dem3d "${flat[@]}" -- "$work/fig15_3d_flat_mu-base/cases" mu-base "$work/fig15_3d_flat_e-base" e-base
+fig15_sweep dem3d fig15_3d flat_e-base "${flat[@]}" e-base
+for axis in mu-base e-base; do
+  mkdir -p "$work/fig15_3d_$axis/cases"
+  copy_default dem3d "${poured[@]}" -- "$work/fig4_3d_theta28/cases" "" "$work/fig15_3d_$axis" "$axis"
+  fig15_sweep dem3d fig15_3d "$axis" "${poured[@]}" "$axis"
+done
+echo "data/results/fig15_3d updated from $work"
