@@ -26,18 +26,16 @@ A later case with the same (theta, Phi, eps) replaces an earlier one (list
 the files oldest first).
 """
 import csv
-import json
 import os
-import shutil
-import subprocess
 import sys
+
+import figure_files
 
 # Measured class: core/chute/chute_output.hpp's non_slip_ratio (the
 # summaries' non_slip_measured); the R_a thresholds from the file the
 # programs read.
 NON_SLIP_RATIO = 0.1
-DATA = os.environ.get("DEM_DATA_DIR", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data"))
-LIMITS = json.load(open(os.path.join(DATA, "slip_thresholds.json")))
+LIMITS = figure_files.slip_thresholds()
 out = sys.argv[1]
 cases = {}
 for path in sys.argv[2:]:
@@ -73,9 +71,7 @@ with open(os.path.join(out, "zones.csv.tmp"), "w", newline="") as f:
         w.writerow({k: ("" if v is None else ("%.4g" % v if isinstance(v, float) else v)) for k, v in r.items()})
 os.replace(os.path.join(out, "zones.csv.tmp"), os.path.join(out, "zones.csv"))
 
-gp = ["# gnuplot script written by scripts/fig13_zones.py; rerun with: gnuplot figures.gp",
-      "set encoding utf8", "set terminal svg size 720,560 dynamic",
-      "set key outside bottom center horizontal maxcols 2", "set grid",
+gp = figure_files.header("fig13_zones.py", key="outside bottom center horizontal maxcols 2") + [
       "$NS << EOD"] + ["%g %g" % (v[0], k[0]) for k, v in sorted(cases.items()) if v[1] < NON_SLIP_RATIO] + [
       "EOD", "$SL << EOD"] + ["%g %g" % (v[0], k[0]) for k, v in sorted(cases.items()) if v[1] >= NON_SLIP_RATIO] + [
       "EOD", "$Z << EOD"]
@@ -83,8 +79,7 @@ for r in rows:
     if r["b_nonslip"] is not None and r["b_slip"] is not None:
         lo, hi = sorted((r["b_nonslip"], r["b_slip"]))
         gp.append("%g %g %g %g" % ((lo + hi) / 2, r["theta_deg"], lo, hi))
-gp += ["EOD",
-       "set output 'phase_zones.svg.tmp'",
+gp += ["EOD"] + figure_files.svg("phase_zones.svg", [
        "set title '2D: measured basal condition and zone II per inclination (Fig. 13)'",
        "set xlabel 'R_a'", "set ylabel 'θ (deg)'", "set xrange [0.3:1.02]", "set offsets 0, 0, 1, 1",
        "set arrow from %(Ra_slip_below)g, graph 0 to %(Ra_slip_below)g, graph 1 nohead dt 3 lc rgb 'gray40'" % LIMITS,
@@ -93,12 +88,8 @@ gp += ["EOD",
        "$NS using 1:2 with points pt 7 lc rgb '#2a7f3f' title 'non-slip (v_{xb}/v_{xs} < %g)', " % NON_SLIP_RATIO +
        "$SL using 1:2 with points pt 6 lc rgb '#c0392b' title 'slip', "
        "NaN with lines dt 3 lc rgb 'gray40' title 'paper (3D, 30°): %(Ra_slip_below)g', "
-       "NaN with lines dt 2 lc rgb 'gray40' title 'paper (3D, 30°): %(Ra_non_slip_from)g'" % LIMITS,
-       "set output", "system('mv phase_zones.svg.tmp phase_zones.svg')"]
-with open(os.path.join(out, "figures.gp"), "w") as f:
-    f.write("\n".join(gp) + "\n")
-if shutil.which("gnuplot"):
-    subprocess.run(["gnuplot", "figures.gp"], cwd=out, check=True)
+       "NaN with lines dt 2 lc rgb 'gray40' title 'paper (3D, 30°): %(Ra_non_slip_from)g'" % LIMITS])
+figure_files.write(out, gp)
 
 fmt = lambda x: "-" if x is None else "%.3f" % x
 md = ["# Fig. 13 in 2D: zone II per inclination",

@@ -14,15 +14,13 @@ import glob
 import json
 import os
 import re
-import shutil
 import statistics
-import subprocess
 import sys
 
+import figure_files
+
 work, out = sys.argv[1], sys.argv[2]
-# The slip classes' thresholds, from the file the programs read.
-DATA = os.environ.get("DEM_DATA_DIR", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data"))
-LIMITS = json.load(open(os.path.join(DATA, "slip_thresholds.json")))
+LIMITS = figure_files.slip_thresholds()
 SET_OF_PHI = {0.4: 1, 0.5: 2, 0.67: 3, 1.0: 4, 1.25: 5, 2.0: 6}
 NAME = re.compile(r"phi([0-9.]+)_hb([0-9.]+)_seed([0-9]+)\.json$")
 
@@ -89,9 +87,7 @@ write_csv("by_hb.csv", by_hb)
 
 # Figures (gnuplot, as the sweeps' figures.gp).
 phis = sorted({r["phi"] for r in rows})
-gp = ["# gnuplot script written by scripts/fig14_bases.py; rerun with: gnuplot figures.gp",
-      "set encoding utf8", "set terminal svg size 720,560 dynamic",
-      "set key outside bottom center horizontal maxcols 3", "set grid"]
+gp = figure_files.header("fig14_bases.py", key="outside bottom center horizontal maxcols 3")
 for i, phi in enumerate(phis):
     gp.append("$B%d << EOD" % i)
     gp += ["%.6g %.6g %.6g" % (r["Ra"], r["Rp"], r["top_Raij_std"]) for r in rows if r["phi"] == phi]
@@ -99,7 +95,7 @@ for i, phi in enumerate(phis):
     gp.append("$H%d << EOD" % i)
     gp += ["%.6g %.6g %.6g" % (g["Hb_over_d"], g["Ra_mean"], g["Ra_sd"]) for g in by_hb if g["phi"] == phi]
     gp.append("EOD")
-gp += ["set output 'Rp_vs_Ra.svg.tmp'",
+gp += figure_files.svg("Rp_vs_Ra.svg", [
        "set title 'Fig. 14: R_p against R_a, poured bases of Sets 1-6 (bars: std of the top layer R_{aij})'",
        "set xlabel 'R_a'", "set ylabel 'R_p'", "set xrange [0.3:1.02]", "set yrange [0.3:1.02]",
        "plot " + ", ".join(
@@ -107,9 +103,8 @@ gp += ["set output 'Rp_vs_Ra.svg.tmp'",
             % (i, SET_OF_PHI[phi], phi) for i, phi in enumerate(phis)]
            + ["x with lines dt 2 lc rgb 'black' title '1:1'",
               "%(Rp_non_slip_above)g with lines dt 3 lc rgb 'gray40' title 'R_p = %(Rp_non_slip_above)g (non-slip, III.F)'"
-              % LIMITS]),
-       "set output", "system('mv Rp_vs_Ra.svg.tmp Rp_vs_Ra.svg')",
-       "set output 'Ra_vs_Hb.svg.tmp'",
+              % LIMITS])])
+gp += figure_files.svg("Ra_vs_Hb.svg", [
        "set title 'R_a of the poured bases against H_b (mean and std over the seeds)'",
        "set xlabel 'H_b/d'", "set ylabel 'R_a'", "set xrange [0.95:2.05]", "set yrange [0.3:1.02]",
        "plot " + ", ".join(
@@ -117,12 +112,8 @@ gp += ["set output 'Rp_vs_Ra.svg.tmp'",
             % (i, SET_OF_PHI[phi], phi) for i, phi in enumerate(phis)]
            + ["%(Ra_non_slip_from)g with lines dt 2 lc rgb 'black' title 'R_a = %(Ra_non_slip_from)g (non-slip above)'"
               % LIMITS,
-              "%(Ra_slip_below)g with lines dt 3 lc rgb 'black' title 'R_a = %(Ra_slip_below)g (slip below)'" % LIMITS]),
-       "set output", "system('mv Ra_vs_Hb.svg.tmp Ra_vs_Hb.svg')"]
-with open(os.path.join(out, "figures.gp"), "w") as f:
-    f.write("\n".join(gp) + "\n")
-if shutil.which("gnuplot"):
-    subprocess.run(["gnuplot", "figures.gp"], cwd=out, check=True)
+              "%(Ra_slip_below)g with lines dt 3 lc rgb 'black' title 'R_a = %(Ra_slip_below)g (slip below)'" % LIMITS])])
+figure_files.write(out, gp)
 
 # Markdown tables.
 md = ["# Fig. 14 and the Set 6 check: poured bases from `dem3d base` alone",

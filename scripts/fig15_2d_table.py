@@ -13,15 +13,13 @@ that accelerated for the whole run enters by its last state, as in the
 sweeps (the table says which).
 """
 import csv
-import json
 import os
-import shutil
-import subprocess
 import sys
 
+import figure_files
+
 out = sys.argv[1]
-DATA = os.environ.get("DEM_DATA_DIR", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data"))
-LIMITS = json.load(open(os.path.join(DATA, "slip_thresholds.json")))
+LIMITS = figure_files.slip_thresholds()
 
 
 def read(name):
@@ -82,24 +80,18 @@ with open(os.path.join(out, "table.md.tmp"), "w") as f:
     f.write("\n".join(md) + "\n")
 os.replace(os.path.join(out, "table.md.tmp"), os.path.join(out, "table.md"))
 
-gp = ["# gnuplot script written by scripts/fig15_2d_table.py; rerun with: gnuplot figures.gp",
-      "set encoding utf8", "set terminal svg size 720,520 dynamic",
-      "set key outside bottom center horizontal", "set grid"]
+gp = figure_files.header("fig15_2d_table.py", size="720,520")
 for axis in ("mu", "e"):
     gp.append("$%s << EOD" % axis.upper())
     gp += ["%.6g %s" % (b["Ra"], b["sigma_" + axis]) for _, b in rows if b.get("sigma_" + axis)]
     gp.append("EOD")
-gp += ["set output 'sigma_mu_e_vs_Ra.svg.tmp'",
+gp += figure_files.svg("sigma_mu_e_vs_Ra.svg", [
        "set title '2D, Set 11 and the flat plane at 25°: σ_μ and σ_e against R_a (Fig. 15)'",
        "set xlabel 'R_a'", "set ylabel 'standard deviation of v_{xb}/v_{xs}'", "set xrange [-0.03:1.03]",
        "set arrow from %(Ra_slip_below)g, graph 0 to %(Ra_slip_below)g, graph 1 nohead dt 3 lc rgb 'gray40'" % LIMITS,
        "set arrow from %(Ra_non_slip_from)g, graph 0 to %(Ra_non_slip_from)g, graph 1 nohead dt 2 lc rgb 'gray40'"
        % LIMITS,
        "plot $MU using 1:2 with points pt 7 lc rgb '#c0392b' title 'σ_μ (μ-base 0.1, 0.5, 1)', "
-       "$E using 1:2 with points pt 6 lc rgb '#2a5f9f' title 'σ_e (e-base 0.1, 0.5, 1)'",
-       "set output", "system('mv sigma_mu_e_vs_Ra.svg.tmp sigma_mu_e_vs_Ra.svg')"]
-with open(os.path.join(out, "figures.gp"), "w") as f:
-    f.write("\n".join(gp) + "\n")
-if shutil.which("gnuplot"):
-    subprocess.run(["gnuplot", "figures.gp"], cwd=out, check=True)
+       "$E using 1:2 with points pt 6 lc rgb '#2a5f9f' title 'σ_e (e-base 0.1, 0.5, 1)'"])
+figure_files.write(out, gp)
 print("\n".join(md))
