@@ -52,13 +52,13 @@ template <class T>
   if constexpr (std::is_same_v<T, double>) return std::fabs(a);
   else return abs(a);
 }
-/// `a` where `mask`, else `b`, lane by lane.
 /// Whether any lane of `mask` is set.
 template <class M>
 [[gnu::always_inline]] inline bool lane_any(const M& mask) {
   if constexpr (std::is_same_v<M, bool>) return mask;
   else return any(mask);
 }
+/// `a` where `mask`, else `b`, lane by lane.
 template <class M, class T>
 [[gnu::always_inline]] inline T lane_select(const M& mask, const T& a, const T& b) {
   if constexpr (std::is_same_v<T, double>) return mask ? a : b;
