@@ -215,5 +215,35 @@ TYPED_TEST(LawPassTest, PassIsTheLawOfOneContact) {
   }
 }
 
+/// A stored spring with a part along the new normal is turned into the
+/// tangent plane keeping its length (closed form: the projection, rescaled
+/// to |xi|), for turns below the series' range (q < 1e-5), inside it and far
+/// beyond (the exact rescaling); no slip, no relative motion, so the spring
+/// is only turned.
+TYPED_TEST(LawPassTest, TurnedSpringKeepsItsLengthInTheTangentPlane) {
+  constexpr int Dim = TypeParam::value;
+  const Material m;
+  PairProperties pp;
+  pp.friction = 1e6;  // no Coulomb cap
+  for (ContactLaw law : {ContactLaw::hertz_mindlin, ContactLaw::linear}) {
+    const LawCoefficients<double> c = make_coefficients(law, m, m, pp);
+    with_law(law, 0, [&]<class Law, int Features>() {
+      for (double q : {0.0, 1e-9, 3e-6, 2e-5, 1e-3, 0.3, 0.9}) {
+        LaneVec<double, Dim> n{}, v{}, xi{};
+        LaneOmega<double, Dim> w{};
+        n[Dim - 1] = 1.0;  // the normal; the spring leans into it by asin(sqrt(q))
+        const double len = 1e-6;
+        xi[0] = len * std::sqrt(1.0 - q);
+        xi[Dim - 1] = len * std::sqrt(q);
+        const ContactForce<double, Dim> f =
+            contact_force<Law, Features>(c, 1e-5, n, v, w, 0.0025, 1e-4, 1e-5, xi);
+        (void)f;
+        EXPECT_NEAR(xi[0], len, 1e-12 * len) << contact_law_name(law) << ", q " << q;
+        for (int a = 1; a < Dim; ++a) EXPECT_EQ(xi[a], 0.0) << contact_law_name(law) << ", q " << q;
+      }
+    });
+  }
+}
+
 }  // namespace
 }  // namespace dem
