@@ -16,8 +16,8 @@
 #
 # The same work_dir as scripts/fig4_3d.sh lets this one take its 28 deg runs.
 # Wall time on the 2-core development machine: 1.5-4 h a case on one core;
-# 28 cases to run (the flat plane's first), several days of one core;
-# checkpoints every 0.25 s of simulated time.
+# 28 cases to run (the flat plane's first, the 0.5 runs of the poured bases
+# last), several days of one core; checkpoints every 0.25 s of simulated time.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
@@ -32,6 +32,12 @@ fig15_sweep dem3d fig15_3d flat_mu-base "${flat[@]}" mu-base
 mkdir -p "$work/fig15_3d_flat_e-base/cases"
 copy_default dem3d "${flat[@]}" -- "$work/fig15_3d_flat_mu-base/cases" mu-base "$work/fig15_3d_flat_e-base" e-base
 fig15_sweep dem3d fig15_3d flat_e-base "${flat[@]}" e-base
+# The poured bases' 0.1 and 1 runs first, of both axes; their 0.5 runs last,
+# taken from fig4_3d's work directory, which has them by then: a base is not
+# run twice when the two scripts run side by side.
+for axis in mu-base e-base; do
+  fig15_values=0.1,1 fig15_sweep dem3d fig15_3d "$axis" "${poured[@]}" "$axis"
+done
 for axis in mu-base e-base; do
   mkdir -p "$work/fig15_3d_$axis/cases"
   copy_default dem3d "${poured[@]}" -- "$work/fig4_3d_theta28/cases" "" "$work/fig15_3d_$axis" "$axis"

@@ -103,9 +103,9 @@ copy_default() {
 }
 
 # fig15_sweep PROGRAM FIGURE NAME SWEEP_ARGS... AXIS: the sweep of AXIS over
-# 0.1, 0.5, 1 in $work/FIGURE_NAME, its results copied to
-# data/results/FIGURE/NAME (results.csv, the figures, each finished case's
-# summary and command).
+# 0.1, 0.5, 1 (or the values of $fig15_values) in $work/FIGURE_NAME, its
+# results copied to data/results/FIGURE/NAME (results.csv, the figures, each
+# finished case's summary and command).
 fig15_sweep() {
   local program=$1 figure=$2 name=$3
   shift 3
@@ -113,7 +113,7 @@ fig15_sweep() {
   local args=("${@:1:$#-1}")
   local out="$work/${figure}_$name"
   mkdir -p "$out/cases"
-  "${!program}" sweep "${args[@]}" --vary "$axis=0.1,0.5,1" "${opts[@]}" --jobs "${JOBS:-2}" --out "$out" || true
+  "${!program}" sweep "${args[@]}" --vary "$axis=${fig15_values:-0.1,0.5,1}" "${opts[@]}" --jobs "${JOBS:-2}" --out "$out" || true
   local dest="$root/data/results/$figure/$name"
   mkdir -p "$dest"
   cp "$out"/results.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true
