@@ -192,8 +192,9 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
                          " (only --out, --threads, --quiet and --no-plots may be)");
     options.dir = out_dir.empty() ? restart_dir : out_dir;
     const OutputLock lock(options.dir);
-    const std::string payload = read_checkpoint(checkpoint_path(restart_dir), Dim);
-    ChuteExperiment<Dim> e = ChuteExperiment<Dim>::load(payload);
+    std::uint32_t version = 0;
+    const std::string payload = read_checkpoint(checkpoint_path(restart_dir), Dim, &version);
+    ChuteExperiment<Dim> e = ChuteExperiment<Dim>::load(payload, version);
     c = e.config();
     // The roughness of the saved base, for the summary, and the base's
     // warnings again (trapping voids, ...), as the first run printed them.

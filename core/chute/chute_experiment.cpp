@@ -242,6 +242,7 @@ void ChuteExperiment<Dim>::finish_replay() {
     measure_n_ = 0;
     window_vxb_.clear();
     window_vxs_.clear();
+    window_vxb_layer_.clear();
   }
   result_.state = verdict_.energy_change > config_.steady_tolerance ? FlowState::accelerating : FlowState::unsteady;
   if (rows_.empty()) throw InputError("analyze: no snapshot after the tilt");
@@ -292,6 +293,7 @@ void ChuteExperiment<Dim>::record_instantaneous_measures(const std::vector<doubl
   const FlowMeasures m = measure_profile(one.profile(config_.dp), config_.dp);
   window_vxb_.push_back(m.v_xb);
   window_vxs_.push_back(m.v_xs);
+  window_vxb_layer_.push_back(m.v_xb_layer);
 }
 
 
@@ -444,6 +446,7 @@ void ChuteExperiment<Dim>::after_measure_sample(double t) {
   measure_n_ = 0;
   window_vxb_.clear();
   window_vxs_.clear();
+  window_vxb_layer_.clear();
   if (t - result_.tilt_time >= c.max_time) {
     result_.state = check.energy_change > c.steady_tolerance ? FlowState::accelerating
                                                               : FlowState::unsteady;
@@ -511,14 +514,20 @@ void ChuteExperiment<Dim>::finish_profile() {
     }
   }
   if (result_.profile_averaged) {
+    // The ratio's error by propagation (v_xb = 0: the error of v_xb over v_xs).
+    auto ratio_error = [](double ratio, double vb, double vb_error, double vs, double vs_error) {
+      if (vs == 0.0) return std::numeric_limits<double>::quiet_NaN();
+      if (vb == 0.0) return vb_error / std::abs(vs);
+      return std::abs(ratio) * std::hypot(vb_error / vb, vs_error / vs);
+    };
     const MeanAndError b = batch_mean_error(window_vxb_), s = batch_mean_error(window_vxs_);
+    const MeanAndError l = batch_mean_error(window_vxb_layer_);
+    const FlowMeasures& m = result_.measures;
     result_.v_xb_error = b.error;
     result_.v_xs_error = s.error;
-    const FlowMeasures& m = result_.measures;
-    if (m.v_xs != 0.0 && m.v_xb != 0.0)
-      result_.ratio_error = std::abs(m.ratio) * std::hypot(b.error / m.v_xb, s.error / m.v_xs);
-    else if (m.v_xs != 0.0)
-      result_.ratio_error = b.error / std::abs(m.v_xs);
+    result_.v_xb_layer_error = l.error;
+    result_.ratio_error = ratio_error(m.ratio, m.v_xb, b.error, m.v_xs, s.error);
+    result_.ratio_layer_error = ratio_error(m.ratio_layer, m.v_xb_layer, l.error, m.v_xs, s.error);
   }
 }
 
@@ -605,7 +614,7 @@ Base<Dim> get_base(ByteReader& in) {
 /// the profile accumulators, the measurement, the result and the snapshots.
 template <int Dim>
 template <class Self, class Archive>
-void ChuteExperiment<Dim>::serialize_state(Self& e, Archive& ar) {
+void ChuteExperiment<Dim>::serialize_state(Self& e, Archive& ar, std::uint32_t version) {
   ar.template as<int>(e.phase_);
   ar.template as<std::int64_t>(e.n_samples_);
   const std::size_t n_rows = ar.count(e.rows_.size(), sizeof(TimeseriesRow));
@@ -622,6 +631,9 @@ void ChuteExperiment<Dim>::serialize_state(Self& e, Archive& ar) {
   ar.value(e.measure_e_first_);
   ar.vector(e.window_vxb_);
   ar.vector(e.window_vxs_);
+  if (version >= 6) ar.vector(e.window_vxb_layer_);
+  else if constexpr (Archive::reading)  // not saved: unknown (its error NaN)
+    e.window_vxb_layer_.assign(e.window_vxb_.size(), std::numeric_limits<double>::quiet_NaN());
   auto& r = e.result_;
   ar.value(r.settled), ar.value(r.settle_time), ar.value(r.tilt_time), ar.template as<int>(r.state);
   ar.value(r.steady_time), ar.value(r.measure_start), ar.value(r.measure_end), ar.value(r.wall_seconds);
@@ -648,19 +660,19 @@ std::string ChuteExperiment<Dim>::save() const {
   out.put_pod(config_);
   put_base(out, base_);
   save_simulation(out, sim_);
-  serialize_state(*this, out);
+  serialize_state(*this, out, checkpoint_version);
   return out.bytes();
 }
 
 template <int Dim>
-ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes) {
+ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes, std::uint32_t version) {
   ByteReader in(bytes, "checkpoint");
   ChuteConfig config;
   in.get_pod(config);
   const Base<Dim> base = get_base<Dim>(in);
   ChuteExperiment e(config, base, false);
   load_simulation(in, e.sim_);
-  serialize_state(e, in);
+  serialize_state(e, in, version);
   if (!in.at_end()) throw InputError("checkpoint: unexpected data after the state (corrupt)");
   if (e.phase_ == ChutePhase::done) {  // the result again, from the same state
     if (e.measure_n_ == 0) e.acc_ = ProfileAccumulator<Dim>();

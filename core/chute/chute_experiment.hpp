@@ -9,6 +9,7 @@
  * continues bitwise like an unbroken one at the same thread count.
  */
 #include <chrono>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "core/chute/profiles.hpp"
 #include "core/chute/steady_state.hpp"
 #include "core/engine/simulation.hpp"
+#include "core/io/checkpoint.hpp"
 #include "core/io/binary_stream.hpp"
 
 namespace dem {
@@ -68,6 +70,10 @@ struct ChuteResult {
   double v_xb_error = std::numeric_limits<double>::quiet_NaN();
   double v_xs_error = std::numeric_limits<double>::quiet_NaN();
   double ratio_error = std::numeric_limits<double>::quiet_NaN();
+  /// The same of the second base velocity (FlowMeasures::v_xb_layer) and
+  /// of ratio_layer.
+  double v_xb_layer_error = std::numeric_limits<double>::quiet_NaN();
+  double ratio_layer_error = std::numeric_limits<double>::quiet_NaN();
   double flow_rate = 0.0;        ///< mean over the window (or last value)
   double energy_drift = 0.0;     ///< relative change of the kinetic energy over the window
   double order_mean = 0.0;       ///< mean order parameter over the window
@@ -126,8 +132,10 @@ class ChuteExperiment {
    *  packing times the height H d_p over the base area, in particles. */
   static double flow_particle_count(const ChuteConfig& config, const Base<Dim>& base);
 
-  /** @brief Rebuilds an experiment from save()'s bytes. */
-  static ChuteExperiment load(const std::string& bytes);
+  /** @brief Rebuilds an experiment from save()'s bytes, of checkpoint
+   *  format `version` (read_checkpoint()): of version 5, the measurement
+   *  window's v_xb_layer series is unknown, and so its error (NaN). */
+  static ChuteExperiment load(const std::string& bytes, std::uint32_t version = checkpoint_version);
   /** @brief The whole state (config, base, simulation, accumulators). */
   std::string save() const;
 
@@ -170,7 +178,7 @@ class ChuteExperiment {
  private:
   /// save()'s and load()'s list of the state (`Self` const for save).
   template <class Self, class Archive>
-  static void serialize_state(Self& e, Archive& ar);
+  static void serialize_state(Self& e, Archive& ar, std::uint32_t version);
   explicit ChuteExperiment(const ChuteConfig& config, const Base<Dim>& base, bool insert);
   static Simulation<Dim> make_simulation(const ChuteConfig& config, const Base<Dim>& base,
                                          double& base_top, double& base_bottom);
@@ -214,7 +222,7 @@ class ChuteExperiment {
   double measure_q_ = 0.0, measure_order_ = 0.0, measure_trapped_ = 0.0;
   long measure_n_ = 0;
   double measure_e_first_ = 0.0;
-  std::vector<double> window_vxb_, window_vxs_;  ///< per sample of the window
+  std::vector<double> window_vxb_, window_vxs_, window_vxb_layer_;  ///< per sample of the window
   bool replay_ = false;
   double window_t0_ = -1.0;  ///< set_replay_window (replays only; negative: search)
   std::vector<std::pair<double, std::string>> snapshots_;

@@ -208,6 +208,8 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             {"ratio_error", number_or_null(steady && std::isfinite(r.ratio_error), r.ratio_error)},
             {"v_xb_layer", number_or_null(steady, m.v_xb_layer)},
             {"ratio_layer", number_or_null(steady && m.v_xs != 0.0, m.ratio_layer)},
+            {"v_xb_layer_error", number_or_null(steady && std::isfinite(r.v_xb_layer_error), r.v_xb_layer_error)},
+            {"ratio_layer_error", number_or_null(steady && std::isfinite(r.ratio_layer_error), r.ratio_layer_error)},
             {"v_xb_definitions",
              {{"v_xb", "u_x of the coarse-grained profile at d_p/2 above the base top (used by ratio, the "
                        "classes and every comparison)"},

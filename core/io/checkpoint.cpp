@@ -36,7 +36,7 @@ void write_checkpoint(const std::string& path, int dim, const std::string& paylo
   });
 }
 
-std::string read_checkpoint(const std::string& path, int dim) {
+std::string read_checkpoint(const std::string& path, int dim, std::uint32_t* version_out) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open the checkpoint");
   std::ostringstream all;
@@ -50,9 +50,10 @@ std::string read_checkpoint(const std::string& path, int dim) {
   const auto file_dim = head.get<std::uint32_t>();
   const auto size = head.get<std::uint64_t>();
   const auto checksum = head.get<std::uint64_t>();
-  if (version != checkpoint_version)
+  if (version < oldest_checkpoint_version || version > checkpoint_version)
     throw InputError(path + ": checkpoint format version " + std::to_string(version) +
-                     ", this program reads version " + std::to_string(checkpoint_version));
+                     ", this program reads versions " + std::to_string(oldest_checkpoint_version) + " to " +
+                     std::to_string(checkpoint_version));
   if (static_cast<int>(file_dim) != dim)
     throw InputError(path + ": a " + std::to_string(file_dim) + "D checkpoint, this program is " +
                      std::to_string(dim) + "D");
@@ -63,6 +64,7 @@ std::string read_checkpoint(const std::string& path, int dim) {
   std::string payload = bytes.substr(header_size);
   if (fnv1a64(payload) != checksum)
     throw InputError(path + ": corrupt checkpoint (checksum mismatch)");
+  if (version_out) *version_out = version;
   return payload;
 }
 

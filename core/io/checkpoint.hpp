@@ -15,7 +15,10 @@
 
 namespace dem {
 
-inline constexpr std::uint32_t checkpoint_version = 5;  // 2: the base's wall and critical model; 3: the window's instantaneous v_xb, v_xs; 4: the stress sums; 5: the contact law and rolling resistance
+inline constexpr std::uint32_t checkpoint_version = 6;  // 2: the base's wall and critical model; 3: the window's instantaneous v_xb, v_xs; 4: the stress sums; 5: the contact law and rolling resistance; 6: the window's instantaneous v_xb_layer
+/// The oldest version read_checkpoint() accepts (what a newer version added
+/// is then absent: the reader of the payload is given the version).
+inline constexpr std::uint32_t oldest_checkpoint_version = 5;
 
 /** @brief FNV-1a, 64 bits. */
 std::uint64_t fnv1a64(const std::string& bytes);
@@ -24,11 +27,13 @@ std::uint64_t fnv1a64(const std::string& bytes);
  *  @throws IoError */
 void write_checkpoint(const std::string& path, int dim, const std::string& payload);
 
-/** @brief Reads a checkpoint written by write_checkpoint for dimension `dim`.
+/** @brief Reads a checkpoint written by write_checkpoint for dimension `dim`,
+ *  of a version from oldest_checkpoint_version to checkpoint_version; its
+ *  version into `*version` when given.
  *  @throws IoError when it cannot be read; InputError naming the file when it
  *  is not a checkpoint, of another version or dimension, truncated, or its
  *  checksum does not match. */
-std::string read_checkpoint(const std::string& path, int dim);
+std::string read_checkpoint(const std::string& path, int dim, std::uint32_t* version = nullptr);
 
 /** @brief Appends the full state of `sim` (particles with forces, clock,
  *  contact history) to `out`. Call between steps. */

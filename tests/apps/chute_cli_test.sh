@@ -172,6 +172,36 @@ rc=$?
 if [ $rc -eq 2 ] && grep -q "not a checkpoint" "$WORK/err"; then pass "non-checkpoint refused"
 else fail "non-checkpoint refused" "exit $rc"; fi
 
+# A checkpoint of an older format (tests/data/checkpoints/README.md): format
+# 5, saved inside the measurement window the run is accepted in, before the
+# window's v_xb_layer series was saved. The restart finishes the run; the
+# error of v_xb_layer, whose series is incomplete, is null, not a number
+# from the part after the restart.
+old_dir="$(cd "$(dirname "$0")/../data/checkpoints" && pwd)"
+mkdir -p "$WORK/v5"
+cp "$old_dir/v5_2d_measuring/checkpoint.bin" "$WORK/v5/"
+"$DEM2D" chute --restart "$WORK/v5" --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && python3 -c "
+import json,sys
+j=json.load(open('$WORK/v5/summary.json'))
+ok = j['flow_state'] == 'steady' and j['v_xb_error'] > 0 and j['v_xb_layer'] > 0 and \
+     j['v_xb_layer_error'] is None and j['ratio_layer_error'] is None
+sys.exit(0 if ok else 1)"; then
+  pass "a format-5 checkpoint restarts; v_xb_layer_error null"
+else fail "a format-5 checkpoint restarts" "exit $rc or $(head -c 300 "$WORK/v5/summary.json" 2>/dev/null)"; fi
+# Versions outside 5-6 are refused, with the range read (the version is the
+# uint32 after the 8-byte magic).
+for v in 4 7; do
+  cp "$old_dir/v5_2d_measuring/checkpoint.bin" "$WORK/bad/checkpoint.bin"
+  printf "\\x0$v" | dd of="$WORK/bad/checkpoint.bin" bs=1 seek=8 conv=notrunc 2>/dev/null
+  "$DEM2D" chute --restart "$WORK/bad" --quiet >"$WORK/out" 2>"$WORK/err"
+  rc=$?
+  if [ $rc -eq 2 ] && grep -q "checkpoint format version $v, this program reads versions 5 to 6" "$WORK/err"; then
+    pass "a checkpoint of format $v refused"
+  else fail "a checkpoint of format $v refused" "exit $rc"; fi
+done
+
 # Bad input: exit 2, the option named, nothing written.
 bad() {  # bad NAME PATTERN EXE ARGS...
   local name=$1 pattern=$2 exe=$3

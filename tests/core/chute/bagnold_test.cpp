@@ -53,6 +53,14 @@ TEST(Bagnold, SteadyNonSlipFlowFollowsBagnold) {
   ASSERT_EQ(res.state, FlowState::steady) << to_string(res.state);
   EXPECT_LT(res.measures.ratio, 0.15) << "v_xb/v_xs of a non-slip base";
   EXPECT_GT(res.measures.v_xs, 0.5) << "m/s: the flow moves";
+  // The standard errors of both base velocities (batch means of the
+  // window's instantaneous profiles): finite, and small against the value.
+  for (const double err : {res.v_xb_error, res.v_xb_layer_error, res.v_xs_error}) {
+    EXPECT_TRUE(std::isfinite(err));
+    EXPECT_GT(err, 0.0);
+  }
+  EXPECT_LT(res.v_xb_layer_error, 0.3 * res.measures.v_xb_layer);
+  EXPECT_LT(res.ratio_layer_error, 0.3 * res.measures.ratio_layer);
   EXPECT_GT(res.measures.bagnold.r2, 0.95);
   EXPECT_GT(res.measures.bagnold.a, 0.0);
 
