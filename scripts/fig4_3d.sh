@@ -8,7 +8,8 @@
 # at the paper's 30 deg for 6 s (last states where the flow accelerates, as
 # it does on that base). Each sweep writes results.csv (with R_a, the flow
 # state and both base velocities) and its figures, ratio_vs_hb.svg among
-# them; they are copied to data/results/fig4_3d/.
+# them; they are copied to data/results/fig4_3d/, and scripts/fig4_3d_table.py
+# gathers every angle's cases there (table.md, bases.csv, Fig. 4a, 4b, 11a).
 #
 #   [JOBS=N] bash scripts/fig4_3d.sh [work_dir]   # resumable: rerun to continue
 #
@@ -25,7 +26,7 @@ axes=(--set 10 --vary phi=0.5,1,2 --vary hb=1.0,1.4,1.8,2.0)
 opts=(--snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
 # Phi = 1, H_b = 1.8 d at 28 deg is data/results/steady_3d/theta28: the same
 # configuration (Set 10 and Set 4 differ only in their axes), run to 20 s and
-# steady 11.1 s after the tilt, inside 14 s: copied in, not rerun.
+# steady 11.6 s after the tilt, inside 14 s: copied in, not rerun.
 c="$work/fig4_3d_theta28/cases/phi-1_hb-1.8_theta-28_seed1"
 if [ ! -e "$c" ]; then
   mkdir -p "$c"
@@ -45,4 +46,5 @@ for run in "28 14" "30 6"; do
     cp "$c"/summary.json "$c"/command.txt "$c"/profile.csv "$c"/timeseries.csv "$dest/cases/$(basename "$c")/"
   done
 done
+python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
 echo "data/results/fig4_3d updated from $work"

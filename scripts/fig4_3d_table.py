@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Fig. 4 in 3D from the cases of scripts/fig4_3d.sh: v_xb/v_xs against
+H_b/d (Fig. 4a), against the packing density of the base surface eta_s
+(Fig. 4b) and against R_a (Fig. 11a), every angle run in one figure each.
+Writes, in DIR (data/results/fig4_3d): bases.csv (one row a flow),
+table.md (the Markdown table), figures.gp and the SVGs gnuplot makes from it.
+
+  python3 scripts/fig4_3d_table.py DIR
+
+Reads DIR/theta*/cases/*/summary.json. eta_s is the base's, from
+data/results/fig14_bases/bases.csv (the same poured bases: Set, Phi, H_b and
+base seed; their R_a is checked to agree). A flow that did not become steady
+enters by its last state, drawn open and marked in the table.
+"""
+import csv
+import glob
+import json
+import os
+import re
+import sys
+
+import figure_files
+
+out = sys.argv[1]
+LIMITS = figure_files.slip_thresholds()
+PAPER_PHI2 = 0.7  # the paper's Fig. 4: "considerable slip (~0.7) regardless of H_b and eta_s" at Phi = 2
+
+bases = {}
+with open(os.path.join(figure_files.DATA, "results", "fig14_bases", "bases.csv")) as f:
+    for r in csv.DictReader(f):
+        bases[(float(r["phi"]), float(r["hb_target"]), int(r["seed"]))] = r
+
+rows = []
+for path in sorted(glob.glob(os.path.join(out, "theta*", "cases", "*", "summary.json"))):
+    case = os.path.basename(os.path.dirname(path))
+    m = re.match(r"phi-([0-9.]+)_hb-([0-9.]+)_theta-([0-9.]+)_seed([0-9]+)$", case)
+    if not m:
+        continue
+    phi, hb, theta = float(m.group(1)), float(m.group(2)), float(m.group(3))
+    command = open(os.path.join(os.path.dirname(path), "command.txt")).read()
+    seed = re.search(r"--base-seed ([0-9]+)", command)
+    seed = int(seed.group(1)) if seed else 1
+    j = json.load(open(path))
+    base = bases.get((phi, hb, seed))
+    if base is None or abs(float(base["Ra"]) - j["Ra"]) > 1e-4:
+        sys.exit("fig4_3d_table.py: %s: no base of fig14_bases/bases.csv with Phi %g, H_b %g, seed %d and R_a %.6f"
+                 % (case, phi, hb, seed, j["Ra"]))
+    steady = j["flow_state"] == "steady"
+    ratio = j["ratio"] if steady else j["last_state"]["ratio"]
+    rows.append({
+        "theta_deg": theta, "Phi": phi, "Hb_over_d": float(base["Hb_over_d"]), "eta_s": float(base["eta_s"]),
+        "Ra": j["Ra"], "Rp": j["Rp"], "predicted_class": j["predicted_class"], "flow_state": j["flow_state"],
+        "steady_time": j["steady_time"] if steady else None, "ratio": ratio,
+        "ratio_error": j.get("ratio_error") if steady else None,
+        "ratio_layer": j.get("ratio_layer") if steady else j["last_state"].get("ratio_layer"),
+        "v_xs": j["v_xs"] if steady else j["last_state"]["v_xs"],
+        "q6": j["order_parameter"]["mean"], "run_time_h": j["run_time"] / 3600.0})
+if not rows:
+    sys.exit("fig4_3d_table.py: no finished case under " + out)
+rows.sort(key=lambda r: (r["theta_deg"], r["Phi"], r["Hb_over_d"]))
+
+fields = list(rows[0].keys())
+with open(os.path.join(out, "bases.csv.tmp"), "w", newline="") as f:
+    w = csv.writer(f, lineterminator="\n")
+    w.writerow(fields)
+    for r in rows:
+        w.writerow(["" if r[k] is None else ("%.6g" % r[k] if isinstance(r[k], float) else r[k]) for k in fields])
+os.replace(os.path.join(out, "bases.csv.tmp"), os.path.join(out, "bases.csv"))
+
+
+def ratio_cell(r):
+    if r["flow_state"] != "steady":
+        return "%.3f (%s, last state)" % (r["ratio"], r["flow_state"])
+    err = " +- %.4f" % r["ratio_error"] if r["ratio_error"] is not None else ""
+    return "%.4f%s" % (r["ratio"], err)
+
+
+md = ["| theta | Phi | H_b/d | eta_s | R_a | R_p | state | v_xb/v_xs | ratio_layer | v_xs (m/s) | q6 | wall time |",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+for r in rows:
+    state = "steady %.1f s after the tilt" % r["steady_time"] if r["flow_state"] == "steady" else r["flow_state"]
+    layer = "%.4f" % r["ratio_layer"] if r["ratio_layer"] is not None else "-"
+    md.append("| %g | %g | %.2f | %.3f | %.3f | %.3f | %s | %s | %s | %.2f | %.3f | %.2f h |" % (
+        r["theta_deg"], r["Phi"], r["Hb_over_d"], r["eta_s"], r["Ra"], r["Rp"], state, ratio_cell(r),
+        layer, r["v_xs"], r["q6"], r["run_time_h"]))
+with open(os.path.join(out, "table.md.tmp"), "w") as f:
+    f.write("\n".join(md) + "\n")
+os.replace(os.path.join(out, "table.md.tmp"), os.path.join(out, "table.md"))
+
+# One data block per (angle, Phi, steady or not): columns H_b/d, eta_s, R_a, ratio.
+gp = figure_files.header("fig4_3d_table.py", size="720,540")
+series = {}
+for r in rows:
+    series.setdefault((r["theta_deg"], r["Phi"], r["flow_state"] == "steady"), []).append(r)
+colours = {0.5: "#2a5f9f", 1.0: "#c0392b", 2.0: "#27ae60", 0.67: "#8e44ad", 1.25: "#d35400"}
+blocks = []
+for n, ((theta, phi, steady), rs) in enumerate(sorted(series.items())):
+    name = "$S%d" % n
+    gp.append("%s << EOD" % name)
+    gp += ["%.6g %.6g %.6g %.6g" % (r["Hb_over_d"], r["eta_s"], r["Ra"], r["ratio"]) for r in rs]
+    gp.append("EOD")
+    blocks.append((name, theta, phi, steady))
+
+
+def plot(column):
+    parts = []
+    for name, theta, phi, steady in blocks:
+        point = (7 if theta < 30 else 5) if steady else (6 if theta < 30 else 4)
+        title = "Φ = %g, %g°%s" % (phi, theta, "" if steady else " (last state)")
+        parts.append("%s using %d:4 with linespoints pt %d ps 0.9 lc rgb '%s' title '%s'"
+                     % (name, column, point, colours.get(phi, "black"), title))
+    parts.append("%g with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~%g'" % (PAPER_PHI2, PAPER_PHI2))
+    return "plot " + ", ".join(parts)
+
+
+common = ["set ylabel 'v_{xb} / v_{xs}'", "set yrange [-0.02:1.02]"]
+gp += figure_files.svg("ratio_vs_hb.svg", common + [
+    "set title '3D, poured bases (Set 10): base velocity against H_b/d (Fig. 4a)'", "set xlabel 'H_b / d'",
+    "set xrange [0.9:2.1]", "set arrow 1 from 1.8, graph 0 to 1.8, graph 1 nohead dt 3 lc rgb 'gray40'",
+    plot(1), "unset arrow 1"])
+gp += figure_files.svg("ratio_vs_eta_s.svg", common + [
+    "set title '3D, poured bases (Set 10): base velocity against η_s (Fig. 4b)'", "set xlabel 'η_s'",
+    "set autoscale x", "set arrow 1 from 0.2, graph 0 to 0.2, graph 1 nohead dt 3 lc rgb 'gray40'",
+    plot(2), "unset arrow 1"])
+gp += figure_files.svg("ratio_vs_Ra.svg", common + [
+    "set title '3D, poured bases (Set 10): base velocity against R_a (Fig. 11a)'", "set xlabel 'R_a'",
+    "set xrange [0.3:1.02]",
+    "set arrow 1 from %(Ra_slip_below)g, graph 0 to %(Ra_slip_below)g, graph 1 nohead dt 3 lc rgb 'gray40'" % LIMITS,
+    "set arrow 2 from %(Ra_non_slip_from)g, graph 0 to %(Ra_non_slip_from)g, graph 1 nohead dt 2 lc rgb 'gray40'"
+    % LIMITS, plot(3)])
+figure_files.write(out, gp)
+print("\n".join(md))
