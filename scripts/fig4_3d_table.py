@@ -7,10 +7,13 @@ table.md (the Markdown table), figures.gp and the SVGs gnuplot makes from it.
 
   python3 scripts/fig4_3d_table.py DIR
 
-Reads DIR/theta*/cases/*/summary.json. eta_s is the base's, from
-data/results/fig14_bases/bases.csv (the same poured bases: Set, Phi, H_b and
-base seed; their R_a is checked to agree). A flow that did not become steady
-enters by its last state, drawn open and marked in the table.
+Reads DIR/theta*/cases/*/summary.json (the poured bases of Set 10; eta_s
+and H_b/d from data/results/fig14_bases/bases.csv, the same bases: Phi, H_b
+and base seed) and, where scripts/sets789_3d.sh has run, the random layers
+of Set 7 (data/results/sets789_3d/set7/cases/*/: summary.json, and base.json
+for H_b/d and the eta_s of the top layer). The R_a of each base is checked
+against its flow's. A flow that did not become steady enters by its last
+state, drawn open and marked in the table.
 """
 import csv
 import glob
@@ -30,6 +33,27 @@ with open(os.path.join(figure_files.DATA, "results", "fig14_bases", "bases.csv")
     for r in csv.DictReader(f):
         bases[(float(r["phi"]), float(r["hb_target"]), int(r["seed"]))] = r
 
+
+
+def flow_row(j, base, theta, phi, hb_over_d, eta_s):
+    """One row of the table from a case's summary."""
+    steady = j["flow_state"] == "steady"
+    last = j["last_state"]
+    return {
+        "base": base, "theta_deg": theta, "Phi": phi, "Hb_over_d": hb_over_d, "eta_s": eta_s,
+        "Ra": j["Ra"], "Rp": j["Rp"], "predicted_class": j["predicted_class"], "flow_state": j["flow_state"],
+        "steady_time": j["steady_time"] if steady else None, "ratio": j["ratio"] if steady else last["ratio"],
+        "ratio_error": j.get("ratio_error") if steady else None,
+        "ratio_layer": j.get("ratio_layer") if steady else last.get("ratio_layer"),
+        "v_xs": j["v_xs"] if steady else last["v_xs"],
+        "q6": j["order_parameter"]["mean"], "run_time_h": j["run_time"] / 3600.0}
+
+
+def same_ra(case, a, b):
+    if abs(a - b) > 1e-4:
+        sys.exit("fig4_3d_table.py: %s: the base's R_a %.6f is not the flow's %.6f" % (case, a, b))
+
+
 rows = []
 for path in sorted(glob.glob(os.path.join(out, "theta*", "cases", "*", "summary.json"))):
     case = os.path.basename(os.path.dirname(path))
@@ -42,22 +66,25 @@ for path in sorted(glob.glob(os.path.join(out, "theta*", "cases", "*", "summary.
     seed = int(seed.group(1)) if seed else 1
     j = json.load(open(path))
     base = bases.get((phi, hb, seed))
-    if base is None or abs(float(base["Ra"]) - j["Ra"]) > 1e-4:
-        sys.exit("fig4_3d_table.py: %s: no base of fig14_bases/bases.csv with Phi %g, H_b %g, seed %d and R_a %.6f"
-                 % (case, phi, hb, seed, j["Ra"]))
-    steady = j["flow_state"] == "steady"
-    ratio = j["ratio"] if steady else j["last_state"]["ratio"]
-    rows.append({
-        "theta_deg": theta, "Phi": phi, "Hb_over_d": float(base["Hb_over_d"]), "eta_s": float(base["eta_s"]),
-        "Ra": j["Ra"], "Rp": j["Rp"], "predicted_class": j["predicted_class"], "flow_state": j["flow_state"],
-        "steady_time": j["steady_time"] if steady else None, "ratio": ratio,
-        "ratio_error": j.get("ratio_error") if steady else None,
-        "ratio_layer": j.get("ratio_layer") if steady else j["last_state"].get("ratio_layer"),
-        "v_xs": j["v_xs"] if steady else j["last_state"]["v_xs"],
-        "q6": j["order_parameter"]["mean"], "run_time_h": j["run_time"] / 3600.0})
+    if base is None:
+        sys.exit("fig4_3d_table.py: %s: no base of fig14_bases/bases.csv with Phi %g, H_b %g, seed %d"
+                 % (case, phi, hb, seed))
+    same_ra(case, float(base["Ra"]), j["Ra"])
+    rows.append(flow_row(j, "poured", theta, phi, float(base["Hb_over_d"]), float(base["eta_s"])))
+set7 = os.path.join(figure_files.DATA, "results", "sets789_3d", "set7", "cases")
+for path in sorted(glob.glob(os.path.join(set7, "*", "summary.json"))):
+    case = os.path.basename(os.path.dirname(path))
+    base_json = os.path.join(os.path.dirname(path), "base.json")
+    if not os.path.exists(base_json):
+        continue
+    j, b = json.load(open(path)), json.load(open(base_json))
+    same_ra(case, b["Ra"], j["Ra"])
+    top = [layer for layer in b["roughness"]["layers"] if layer["kind"] == "particles"][-1]
+    kind = "two-layer" if case.startswith("base-type-two-layer") else "layer"
+    rows.append(flow_row(j, kind, j["inputs"]["theta_deg"], j["phi"], b["Hb_over_d"], top["eta"]))
 if not rows:
     sys.exit("fig4_3d_table.py: no finished case under " + out)
-rows.sort(key=lambda r: (r["theta_deg"], r["Phi"], r["Hb_over_d"]))
+rows.sort(key=lambda r: (r["base"] != "poured", r["base"], r["theta_deg"], r["Phi"], r["Hb_over_d"]))
 
 fields = list(rows[0].keys())
 with open(os.path.join(out, "bases.csv.tmp"), "w", newline="") as f:
@@ -75,13 +102,14 @@ def ratio_cell(r):
     return "%.4f%s" % (r["ratio"], err)
 
 
-md = ["| theta | Phi | H_b/d | eta_s | R_a | R_p | state | v_xb/v_xs | ratio_layer | v_xs (m/s) | q6 | wall time |",
-      "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+NAMES = {"poured": "poured (Set 10)", "layer": "random layer (Set 7)", "two-layer": "two layers (Set 7)"}
+md = ["| base | theta | Phi | H_b/d | eta_s | R_a | R_p | state | v_xb/v_xs | ratio_layer | v_xs (m/s) | q6 | wall time |",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for r in rows:
     state = "steady %.1f s after the tilt" % r["steady_time"] if r["flow_state"] == "steady" else r["flow_state"]
     layer = "%.4f" % r["ratio_layer"] if r["ratio_layer"] is not None else "-"
-    md.append("| %g | %g | %.2f | %.3f | %.3f | %.3f | %s | %s | %s | %.2f | %.3f | %.2f h |" % (
-        r["theta_deg"], r["Phi"], r["Hb_over_d"], r["eta_s"], r["Ra"], r["Rp"], state, ratio_cell(r),
+    md.append("| %s | %g | %g | %.2f | %.3f | %.3f | %.3f | %s | %s | %s | %.2f | %.3f | %.2f h |" % (
+        NAMES[r["base"]], r["theta_deg"], r["Phi"], r["Hb_over_d"], r["eta_s"], r["Ra"], r["Rp"], state, ratio_cell(r),
         layer, r["v_xs"], r["q6"], r["run_time_h"]))
 with open(os.path.join(out, "table.md.tmp"), "w") as f:
     f.write("\n".join(md) + "\n")
@@ -91,39 +119,45 @@ os.replace(os.path.join(out, "table.md.tmp"), os.path.join(out, "table.md"))
 gp = figure_files.header("fig4_3d_table.py", size="720,540")
 series = {}
 for r in rows:
-    series.setdefault((r["theta_deg"], r["Phi"], r["flow_state"] == "steady"), []).append(r)
+    series.setdefault((r["base"], r["theta_deg"], r["Phi"], r["flow_state"] == "steady"), []).append(r)
 colours = {0.5: "#2a5f9f", 1.0: "#c0392b", 2.0: "#27ae60", 0.67: "#8e44ad", 1.25: "#d35400"}
 blocks = []
-for n, ((theta, phi, steady), rs) in enumerate(sorted(series.items())):
+for n, ((kind, theta, phi, steady), rs) in enumerate(sorted(series.items())):
     name = "$S%d" % n
     gp.append("%s << EOD" % name)
     gp += ["%.6g %.6g %.6g %.6g" % (r["Hb_over_d"], r["eta_s"], r["Ra"], r["ratio"]) for r in rs]
     gp.append("EOD")
-    blocks.append((name, theta, phi, steady))
+    blocks.append((name, kind, theta, phi, steady))
 
 
 def plot(column):
     parts = []
-    for name, theta, phi, steady in blocks:
-        point = (7 if theta < 30 else 5) if steady else (6 if theta < 30 else 4)
-        title = "Φ = %g, %g°%s" % (phi, theta, "" if steady else " (last state)")
-        parts.append("%s using %d:4 with linespoints pt %d ps 0.9 lc rgb '%s' title '%s'"
-                     % (name, column, point, colours.get(phi, "black"), title))
+    for name, kind, theta, phi, steady in blocks:
+        # Filled: steady, open: last state (gnuplot's open shape is the filled one's
+        # number less one). Poured: circles below 30 deg, triangles at 30; Set 7:
+        # squares (one layer), diamonds (two).
+        filled = {"poured": 7 if theta < 30 else 9, "layer": 5, "two-layer": 13}[kind]
+        point = filled if steady else filled - 1
+        title = "%sΦ = %g, %g°%s" % ("" if kind == "poured" else NAMES[kind].split(" (")[0] + ", ", phi, theta,
+                                     "" if steady else " (last state)")
+        style = "linespoints" if kind == "poured" else "points"
+        parts.append("%s using %d:4 with %s pt %d ps 0.9 lc rgb '%s' title '%s'"
+                     % (name, column, style, point, colours.get(phi, "black"), title))
     parts.append("%g with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~%g'" % (PAPER_PHI2, PAPER_PHI2))
     return "plot " + ", ".join(parts)
 
 
 common = ["set ylabel 'v_{xb} / v_{xs}'", "set yrange [-0.02:1.02]"]
 gp += figure_files.svg("ratio_vs_hb.svg", common + [
-    "set title '3D, poured bases (Set 10): base velocity against H_b/d (Fig. 4a)'", "set xlabel 'H_b / d'",
+    "set title '3D: base velocity against H_b/d (Fig. 4a)'", "set xlabel 'H_b / d'",
     "set xrange [0.9:2.1]", "set arrow 1 from 1.8, graph 0 to 1.8, graph 1 nohead dt 3 lc rgb 'gray40'",
     plot(1), "unset arrow 1"])
 gp += figure_files.svg("ratio_vs_eta_s.svg", common + [
-    "set title '3D, poured bases (Set 10): base velocity against η_s (Fig. 4b)'", "set xlabel 'η_s'",
+    "set title '3D: base velocity against η_s (Fig. 4b)'", "set xlabel 'η_s'",
     "set autoscale x", "set arrow 1 from 0.2, graph 0 to 0.2, graph 1 nohead dt 3 lc rgb 'gray40'",
     plot(2), "unset arrow 1"])
 gp += figure_files.svg("ratio_vs_Ra.svg", common + [
-    "set title '3D, poured bases (Set 10): base velocity against R_a (Fig. 11a)'", "set xlabel 'R_a'",
+    "set title '3D: base velocity against R_a (Fig. 11a)'", "set xlabel 'R_a'",
     "set xrange [0.3:1.02]",
     "set arrow 1 from %(Ra_slip_below)g, graph 0 to %(Ra_slip_below)g, graph 1 nohead dt 3 lc rgb 'gray40'" % LIMITS,
     "set arrow 2 from %(Ra_non_slip_from)g, graph 0 to %(Ra_non_slip_from)g, graph 1 nohead dt 2 lc rgb 'gray40'"

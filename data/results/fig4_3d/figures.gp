@@ -13,7 +13,7 @@ EOD
 set output 'ratio_vs_hb.svg.tmp'
 set ylabel 'v_{xb} / v_{xs}'
 set yrange [-0.02:1.02]
-set title '3D, poured bases (Set 10): base velocity against H_b/d (Fig. 4a)'
+set title '3D: base velocity against H_b/d (Fig. 4a)'
 set xlabel 'H_b / d'
 set xrange [0.9:2.1]
 set arrow 1 from 1.8, graph 0 to 1.8, graph 1 nohead dt 3 lc rgb 'gray40'
@@ -24,7 +24,7 @@ system('mv ratio_vs_hb.svg.tmp ratio_vs_hb.svg')
 set output 'ratio_vs_eta_s.svg.tmp'
 set ylabel 'v_{xb} / v_{xs}'
 set yrange [-0.02:1.02]
-set title '3D, poured bases (Set 10): base velocity against η_s (Fig. 4b)'
+set title '3D: base velocity against η_s (Fig. 4b)'
 set xlabel 'η_s'
 set autoscale x
 set arrow 1 from 0.2, graph 0 to 0.2, graph 1 nohead dt 3 lc rgb 'gray40'
@@ -35,7 +35,7 @@ system('mv ratio_vs_eta_s.svg.tmp ratio_vs_eta_s.svg')
 set output 'ratio_vs_Ra.svg.tmp'
 set ylabel 'v_{xb} / v_{xs}'
 set yrange [-0.02:1.02]
-set title '3D, poured bases (Set 10): base velocity against R_a (Fig. 11a)'
+set title '3D: base velocity against R_a (Fig. 11a)'
 set xlabel 'R_a'
 set xrange [0.3:1.02]
 set arrow 1 from 0.51, graph 0 to 0.51, graph 1 nohead dt 3 lc rgb 'gray40'

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Flows over the Table I bases that are not poured, in 3D at the paper's
+# 30 deg for its 6 s after the tilt (last states where the flow
+# accelerates, said so in each results.csv): Set 7, the random layers (one
+# layer at eta = 0.2-0.6, two layers at eta_s = 0.2, 0.3: Fig. 4b's other
+# bases, drawn there by scripts/fig4_3d_table.py), Set 8, the ordered bases
+# (the dense hexagonal layer in both orientations, the optimal packings of
+# one and two layers), and Set 9, the flat plane. Beside each Set 7 case,
+# base.json: `dem3d base --json` of its base (H_b/d, eta_s of its top
+# layer). Results into data/results/sets789_3d/set7, set8, set9.
+#
+#   [JOBS=N] bash scripts/sets789_3d.sh [work_dir]   # resumable: rerun to continue
+#
+# Wall time on the 2-core development machine: 30-60 min a case on one
+# core, 13 cases; checkpoints every 0.25 s of simulated time.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/scripts/setup.sh"
+work="${1:-$build/paper_results}"
+pin_programs "$work"
+opts=(--time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
+for set in 7 8 9; do
+  out="$work/set${set}_3d"
+  "$dem3d" sweep --set "$set" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
+  dest="$root/data/results/sets789_3d/set$set"
+  mkdir -p "$dest"
+  cp "$out"/results.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true
+  # Each case's summary, command, profile and time series; a Set 7 case's base.
+  "$dem3d" sweep --set "$set" "${opts[@]}" --list | grep ': ' | while IFS= read -r line; do
+    name=${line%%: *}
+    c="$out/cases/$name"
+    [ -s "$c/summary.json" ] || continue
+    mkdir -p "$dest/cases/$name"
+    cp "$c"/summary.json "$c"/command.txt "$c"/profile.csv "$c"/timeseries.csv "$dest/cases/$name/"
+    if [ "$set" = 7 ] && [ ! -s "$dest/cases/$name/base.json" ]; then
+      type=$(sed -n 's/.*--base-type \([a-z-]*\).*/\1/p' <<<"$line")
+      eta=$(sed -n 's/.*--eta \([0-9.]*\).*/\1/p' <<<"$line")
+      seed=$(sed -n 's/.*--base-seed \([0-9]*\).*/\1/p' <<<"$line")
+      "$dem3d" base --type "$type" --phi 1 --eta "$eta" --base-seed "$seed" --json \
+        >"$dest/cases/$name/base.json.tmp" && mv "$dest/cases/$name/base.json.tmp" "$dest/cases/$name/base.json"
+    fi
+  done
+done
+python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
+echo "data/results/sets789_3d updated from $work"
