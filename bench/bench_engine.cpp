@@ -5,7 +5,7 @@
  *   bench_engine --case chute3d|chute2d|chute3d-large [--threads N[,M...]]
  *                [--steps N] [--settle-steps N] [--develop-steps N]
  *                [--repeat N] [--tiles K[xM]] [--write-data FILE] [--state FILE]
- *                [--law hertz|linear]
+ *                [--law hertz|linear] [--skin D]
  *
  * chute3d: box ~30 d x 10 d, 13,700 spheres (flow height ~40 d at packing
  * 0.6) on a fixed dense monolayer, theta = 30 deg. chute2d: 1,000 discs,
@@ -19,7 +19,8 @@
  * developed state for the LAMMPS and LIGGGHTS decks of bench/peers/.
  * --state FILE reads the developed state from the checkpoint FILE when it
  * exists, and otherwise writes it there after developing it (quick
- * comparisons of builds on the same state).
+ * comparisons of builds on the same state). --skin D: the neighbour skin,
+ * D diameters (default 0.1).
  *
  * --repeat N runs the list of thread counts N times, interleaved (1, 2, 1,
  * 2, ...), so that every ratio compares runs minutes apart at most on a
@@ -72,7 +73,8 @@ struct Options {
   std::fprintf(stderr,
                "bench_engine: %s\nusage: bench_engine --case chute3d|chute2d|chute3d-large "
                "[--threads 1,2] [--steps N] [--settle-steps N] [--develop-steps N] "
-               "[--repeat N] [--tiles K[xM]] [--write-data FILE] [--state FILE] [--law hertz|linear]\n",
+               "[--repeat N] [--tiles K[xM]] [--write-data FILE] [--state FILE] [--law hertz|linear] "
+               "[--skin D]\n",
                why);
   std::exit(2);
 }
@@ -115,7 +117,14 @@ Options parse(int argc, char** argv) {
     }
     else if (a == "--write-data") o.write_data = v;
     else if (a == "--state") o.state = v;
-    else if (a == "--law") {
+    else if (a == "--skin") {
+      try {
+        bench::case_skin_d() = std::stod(v);
+      } catch (const std::logic_error&) {
+        usage("--skin takes a number of diameters");
+      }
+      if (!(bench::case_skin_d() > 0.0)) usage("--skin must be positive");
+    } else if (a == "--law") {
       if (v != "hertz" && v != "linear") usage("--law is hertz or linear");
       bench::case_law() = v == "linear" ? ContactLaw::linear : ContactLaw::hertz_mindlin;
     }
@@ -153,6 +162,7 @@ struct Timing {
   double seconds = 0.0, cpu = 0.0, rate = 0.0;  ///< rate: particle-steps per second
   std::size_t n = 0, contacts = 0, entries = 0;
   long builds = 0;
+  double skin = 0.0;  ///< neighbour skin, m
   double vx = 0.0;  ///< mean stream-wise velocity of the flowing particles at the start, m/s
   std::string placement;  ///< set_threads
 };
@@ -176,6 +186,7 @@ Timing time_run(Simulation<Dim> sim, int threads, long steps) {
   t.rate = static_cast<double>(t.n) * static_cast<double>(steps) / t.seconds;
   t.contacts = sim.contact_stats().n_contacts;
   t.builds = sim.neighbor_list().n_builds();
+  t.skin = sim.neighbor_list().skin();
   t.entries = sim.neighbor_list().n_entries();
   return t;
 }
@@ -222,8 +233,8 @@ void time_steps(const Make& make, const std::string& name, const Options& o,
                     ref_after, t.rate / ref);
       }
       if (o.repeat > 1) std::printf(" round=%d", round + 1);
-      std::printf(" contacts=%zu list_entries=%zu list_builds=%ld flow_mean_vx=%.3f\n", t.contacts, t.entries,
-                  t.builds, t.vx);
+      std::printf(" contacts=%zu list_entries=%zu list_builds=%ld skin_d=%.3g flow_mean_vx=%.3f\n", t.contacts,
+                  t.entries, t.builds, t.skin / bench::d, t.vx);
       std::fflush(stdout);
     }
   }
@@ -281,6 +292,7 @@ Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o
     deck.theta_deg = theta_deg;
     deck.steps = -1;  // -var steps N
     deck.thermo_every = 5000;
+    deck.skin = bench::case_skin_d() * bench::d;  // 0: a tenth of d, as ours
     write_lammps_deck(deck, o.write_data + ".in");
   }
   return sim;

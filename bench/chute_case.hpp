@@ -14,9 +14,17 @@ namespace dem::bench {
 constexpr double d = 0.005;  ///< the paper's d_p, and the base's d (Phi = 1)
 
 /** Paper time step; particles sorted spatially as in chute runs. */
+/** The neighbour skin of the cases in diameters (bench_engine --skin; 0:
+ *  the engine's default, a tenth of the largest diameter). */
+inline double& case_skin_d() {
+  static double skin_d = 0.0;
+  return skin_d;
+}
+
 inline SimulationConfig config() {
   SimulationConfig c;
   c.reorder_interval = flow_reorder_interval;
+  c.skin = case_skin_d() * d;
   return c;
 }
 

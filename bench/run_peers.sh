@@ -11,13 +11,16 @@
 # against the geometric mean of the bench_engine runs just before and after
 # it, so that a host whose speed drifts from one minute to the next (a
 # shared machine) shifts both sides of a ratio alike. The medians over the
-# rounds are printed (default 3 rounds).
+# rounds are printed (default 3 rounds). SKIN=D: the neighbour skin of all
+# three codes, D diameters (default 0.1, the case's).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${1:-$here/../build}"
 steps="${2:-20000}"
 threads="${3:-1,2}"
 rounds="${4:-3}"
+skin="${SKIN:-0.1}"
+skin_m=$(awk -v s="$skin" 'BEGIN {printf "%.6g", s * 0.005}')
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
@@ -44,7 +47,7 @@ for case in chute3d chute2d; do
   [ "$case" = chute2d ] && { dim=2; theta=25; }
   ours() {  # one timed bench_engine run on the developed state; prints its speed
     OMP_PROC_BIND="${OMP_PROC_BIND:-true}" "$build/bench/bench_engine" --case "$case" --threads 1 --steps "$steps" \
-        --state "$work/$case.state" --write-data "$work/$case.data" > "$work/ours.$case"
+        --state "$work/$case.state" --write-data "$work/$case.data" --skin "$skin" > "$work/ours.$case"
     field particle_steps_per_s 1 "$work/ours.$case"
   }
   : > "$work/rounds.$case"
@@ -53,7 +56,7 @@ for case in chute3d chute2d; do
     (cd "$work" && OMP_NUM_THREADS=1 lmp -var steps "$steps" -in "$case.data.in" -log none > "lammps.$case")
     o2=$(ours)
     (cd "$work" && OMP_NUM_THREADS=1 liggghts -var data "$case.data.liggghts" -var dim $dim -var theta $theta \
-        -var steps "$steps" -in "$here/peers/in.liggghts.chute" -log none > "liggghts.$case")
+        -var steps "$steps" -var skin "$skin_m" -in "$here/peers/in.liggghts.chute" -log none > "liggghts.$case")
     o3=$(ours)
     echo "$o1 $(rate "$work/lammps.$case") $o2 $(rate "$work/liggghts.$case") $o3" >> "$work/rounds.$case"
   done
@@ -72,7 +75,7 @@ for case in chute3d chute2d; do
   printf "%s: 1 thread / faster peer = %.2f (median of %d rounds)\n" "$case" "$(col 6)" "$rounds"
   if [ "$threads" != 1 ] && [ "$n" -ge 2048 ]; then
     OMP_PROC_BIND="${OMP_PROC_BIND:-true}" "$build/bench/bench_engine" --case "$case" --threads "$threads" \
-        --steps "$((steps / 4))" --repeat 4 --state "$work/$case.state" > "$work/threads.$case"
+        --steps "$((steps / 4))" --repeat 4 --state "$work/$case.state" --skin "$skin" > "$work/threads.$case"
     grep "^summary" "$work/threads.$case" | sed "s/^summary /$case, interleaved: /"
   fi
 done

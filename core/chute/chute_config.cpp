@@ -32,6 +32,11 @@ std::span<const ChuteConfigField> chute_config_fields() {
       ChuteConfigField{"theta", &C::theta_deg, "inclination, degrees, in (0, 90)", "theta_deg"},
       ChuteConfigField{"g", &C::g, "gravity, m/s^2", "g"},
       ChuteConfigField{"dt", &C::dt, "time step, s", "dt"},
+      ChuteConfigField{"skin", &C::skin,
+                       "neighbour-list skin, in d_p (LAMMPS's neighbor skin): the pairs closer than the sum of their "
+                       "radii plus this are listed, the list rebuilt when a particle has moved half of it; "
+                       "numerics, not physics (0: a tenth of the largest diameter, the rule of runs before the option)",
+                       "skin_dp"},
       ChuteConfigField{"retry-dt", &C::dt_retries, "on a blow-up, rerun from the start at dt/2, up to N times",
                        nullptr},
       ChuteConfigField{"mu-flow", &C::mu_flow, "flow-flow friction", "mu_flow"},
@@ -124,6 +129,7 @@ void ChuteConfig::validate() const {
           tangential_stiffness_ratio, "must lie in (0, 10]");
   require(rolling_flow >= 0.0, "rolling-friction", rolling_flow, "must not be negative");
   require(rolling_base >= 0.0, "rolling-friction-base", rolling_base, "must not be negative");
+  require(skin >= 0.0 && skin <= 2.0, "skin", skin, "must lie in [0, 2]");
   require(settle_tolerance > 0.0, "settle-tolerance", settle_tolerance, "must be positive");
   require(settle_max_time > 0.0, "settle-time", settle_max_time, "must be positive");
   require(max_time > 0.0, "time", max_time, "must be positive");

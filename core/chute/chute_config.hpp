@@ -58,7 +58,7 @@ struct ChuteConfig {
   double profile_spacing = 0.1;     ///< profile grid spacing, in d_p
   double kernel_width = 0.5;        ///< Gaussian coarse-graining width, in d_p
 
-  // Contact law. Last: checkpoints store this struct's bytes (version 5 on),
+  // Contact law, then the skin. Last: checkpoints store this struct's bytes (version 5 on),
   // and the payloads of version 4 kept as fuzz seeds and regression inputs
   // were converted by inserting these fields at the end.
   /// Contact law of every pair (`--law`): Hertz–Mindlin, the paper's, or the
@@ -72,6 +72,11 @@ struct ChuteConfig {
   double tangential_stiffness_ratio = 2.0 / 7.0;  ///< the linear law's k_t / k_n
   /// Rolling resistance mu_r of flow-flow and flow-base pairs (0: none, the paper's).
   double rolling_flow = 0.0, rolling_base = 0.0;
+  /// Neighbour-list skin, in d_p (`--skin`; 0: a tenth of the largest
+  /// diameter, the rule of the runs before checkpoint format 6, which a run
+  /// resumed from a format-5 checkpoint keeps). Last, after the fields of
+  /// format 5: a format-5 checkpoint holds this struct's bytes up to it.
+  double skin = 0.3;
 
   /** @brief The inclination in degrees for dimension `dim` (default resolved). */
   double theta_for(int dim) const { return theta_deg > 0.0 ? theta_deg : (dim == 3 ? 30.0 : 25.0); }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <iomanip>
 #include <limits>
 #include <numbers>
@@ -68,6 +69,7 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
   table.set_pair(base_species, base_species, with_base);
   SimulationConfig sc;
   sc.dt = c.dt;
+  sc.skin = c.skin * c.dp;  // 0: the engine's default
   sc.reorder_interval = flow_reorder_interval;
   Simulation<Dim> sim(SimulationBox<Dim>::chute(base.box), table, sc);
   // The base's top and its flat plane (given, or under the lowest particle).
@@ -668,7 +670,13 @@ template <int Dim>
 ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes, std::uint32_t version) {
   ByteReader in(bytes, "checkpoint");
   ChuteConfig config;
-  in.get_pod(config);
+  if (version >= 6) {
+    in.get_pod(config);
+  } else {  // format 5: the struct without its last field, the skin (the old rule, 0)
+    static_assert(offsetof(ChuteConfig, skin) + sizeof(double) == sizeof(ChuteConfig));
+    in.get_pod_prefix(config, offsetof(ChuteConfig, skin));
+    config.skin = 0.0;
+  }
   const Base<Dim> base = get_base<Dim>(in);
   ChuteExperiment e(config, base, false);
   load_simulation(in, e.sim_);

@@ -121,6 +121,16 @@ class ByteReader {
     std::memcpy(&v, buf_.data() + pos_, sizeof(T));
     pos_ += sizeof(T);
   }
+  /** @brief The first `n` bytes of `v` (an older layout of a struct that
+   *  grew at its end); the rest of `v` is left as it was. */
+  template <class T>
+  void get_pod_prefix(T& v, std::size_t n) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    if (n > sizeof(T)) fail();
+    need(n);
+    std::memcpy(&v, buf_.data() + pos_, n);
+    pos_ += n;
+  }
   bool at_end() const { return pos_ == buf_.size(); }
 
   // The archive interface (see the file comment).

@@ -79,7 +79,8 @@ done
 # --print-config gives a file that --config reads back to the same configuration.
 "$DEM2D" chute --height 3 "${TINY[@]}" --theta 27 --mu-base 0.3 --print-config >"$WORK/cfg" 2>"$WORK/err"
 "$DEM2D" chute --config "$WORK/cfg" --print-config >"$WORK/cfg2" 2>>"$WORK/err"
-if cmp -s "$WORK/cfg" "$WORK/cfg2" && grep -q "theta = 27" "$WORK/cfg"; then pass "print-config round trip"
+if cmp -s "$WORK/cfg" "$WORK/cfg2" && grep -q "theta = 27" "$WORK/cfg" && grep -q "^skin = 0.3$" "$WORK/cfg"; then
+  pass "print-config round trip (the skin among the settings)"
 else fail "print-config round trip" "configurations differ"; fi
 
 # A base from a LAMMPS dump (tests/data/bases): read with its reading
@@ -186,9 +187,9 @@ if [ $rc -eq 0 ] && python3 -c "
 import json,sys
 j=json.load(open('$WORK/v5/summary.json'))
 ok = j['flow_state'] == 'steady' and j['v_xb_error'] > 0 and j['v_xb_layer'] > 0 and \
-     j['v_xb_layer_error'] is None and j['ratio_layer_error'] is None
+     j['v_xb_layer_error'] is None and j['ratio_layer_error'] is None and j['inputs']['skin_dp'] == 0
 sys.exit(0 if ok else 1)"; then
-  pass "a format-5 checkpoint restarts; v_xb_layer_error null"
+  pass "a format-5 checkpoint restarts with its skin rule; v_xb_layer_error null"
 else fail "a format-5 checkpoint restarts" "exit $rc or $(head -c 300 "$WORK/v5/summary.json" 2>/dev/null)"; fi
 # Versions outside 5-6 are refused, with the range read (the version is the
 # uint32 after the 8-byte magic).

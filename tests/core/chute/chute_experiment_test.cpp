@@ -79,6 +79,25 @@ TYPED_TEST(ChuteExperimentTest, RestartContinuesBitwise) {
   EXPECT_EQ(a.timeseries().back().kinetic, b.timeseries().back().kinetic);
 }
 
+TYPED_TEST(ChuteExperimentTest, SkinIsInFlowParticleDiameters) {
+  constexpr int Dim = TypeParam::value;
+  ChuteConfig c = tiny_config();
+  EXPECT_EQ(c.skin, 0.3);  // the default
+  c.skin = 0.5;
+  EXPECT_DOUBLE_EQ(ChuteExperiment<Dim>(c, flat_base<Dim>(c.dp, 8, 5)).simulation().neighbor_list().skin(),
+                   0.5 * c.dp);
+  // 0: the rule before the option, a tenth of the largest diameter (a base
+  // particle twice d_p here), which a run resumed from a format-5
+  // checkpoint keeps.
+  c.skin = 0.0;
+  Base<Dim> base = flat_base<Dim>(c.dp, 8, 5);
+  BaseParticle<Dim> big;
+  big.centre.setZero();
+  big.diameter = 2.0 * c.dp;
+  base.particles.push_back(big);
+  EXPECT_DOUBLE_EQ(ChuteExperiment<Dim>(c, base).simulation().neighbor_list().skin(), 0.2 * c.dp);
+}
+
 TYPED_TEST(ChuteExperimentTest, TimeLeftBoundsTheRestOfTheRun) {
   constexpr int Dim = TypeParam::value;
   const ChuteConfig c = tiny_config();

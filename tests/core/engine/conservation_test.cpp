@@ -432,10 +432,10 @@ TYPED_TEST(Conservation, ThreadCountChangesOnlyTheRoundOff) {
 /// x (and z): long-lasting frictional contacts. A small skin rebuilds the
 /// neighbour list (and, with `reorder_interval`, sorts the particles) often.
 template <int Dim>
-Simulation<Dim> creeping_pile(int reorder_interval) {
+Simulation<Dim> creeping_pile(int reorder_interval, double skin = 0.01 * dp) {
   typename DimTraits<Dim>::Vec length = DimTraits<Dim>::Vec::Constant(8 * dp);
   SimulationConfig c = testing::config_with_dt(2e-6);
-  c.skin = 0.01 * dp;
+  c.skin = skin;
   c.reorder_interval = reorder_interval;
   Simulation<Dim> sim(SimulationBox<Dim>::chute(length), testing::one_species(0.5, 0.5), c);
   std::mt19937_64 rng(11);
@@ -476,6 +476,32 @@ TYPED_TEST(Conservation, SpatialReorderingKeepsTrajectoriesAndContactHistory) {
   double worst = 0.0, speed = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     worst = std::max(worst, (a.v[i] - b.v[where[i]]).norm());
+    speed = std::max(speed, a.v[i].norm());
+  }
+  EXPECT_GT(speed, 1e-3);  // it does flow
+  EXPECT_LT(worst, 1e-9 + 1e-8 * speed);
+}
+
+TYPED_TEST(Conservation, TheSkinChangesRoundOffOnly) {
+  // The skin decides which pairs are listed and when the list is rebuilt,
+  // not the forces: a skin thirty times larger (0.3 d, a build a few
+  // hundred steps apart instead of every few) gives the same flow to
+  // round-off (positions are wrapped into the box at other steps).
+  constexpr int Dim = TypeParam::value;
+  Simulation<Dim> small = creeping_pile<Dim>(0, 0.01 * dp);
+  Simulation<Dim> large = creeping_pile<Dim>(0, 0.3 * dp);
+  const long builds_small = small.neighbor_list().n_builds(), builds_large = large.neighbor_list().n_builds();
+  small.run(3000);
+  large.run(3000);
+  EXPECT_GT(builds_small, 10 * builds_large);
+  EXPECT_GT(large.neighbor_list().n_entries(), small.neighbor_list().n_entries());
+  ASSERT_EQ(small.contact_stats().n_contacts, large.contact_stats().n_contacts);
+  const auto& a = small.particles();
+  const auto& b = large.particles();
+  double worst = 0.0, speed = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.id[i], b.id[i]);
+    worst = std::max(worst, (a.v[i] - b.v[i]).norm());
     speed = std::max(speed, a.v[i].norm());
   }
   EXPECT_GT(speed, 1e-3);  // it does flow

@@ -409,7 +409,8 @@ TEST(FuzzRegressions, DamagedCheckpointsAreRefused) {
     const std::string all = bytes.str();
     ASSERT_FALSE(all.empty());
     const std::string payload = all.substr(1);
-    if (all[0] & 1) EXPECT_THROW((void)dem::ChuteExperiment<2>::load(payload), dem::InputError);
-    else EXPECT_THROW((void)dem::ChuteExperiment<3>::load(payload), dem::InputError);
+    // Payloads of format 5, read as such.
+    if (all[0] & 1) EXPECT_THROW((void)dem::ChuteExperiment<2>::load(payload, 5), dem::InputError);
+    else EXPECT_THROW((void)dem::ChuteExperiment<3>::load(payload, 5), dem::InputError);
   }
 }
