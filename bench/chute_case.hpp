@@ -13,7 +13,6 @@ namespace dem::bench {
 
 constexpr double d = 0.005;  ///< the paper's d_p, and the base's d (Phi = 1)
 
-/** Paper time step; particles sorted spatially as in chute runs. */
 /** The neighbour skin of the cases in diameters (bench_engine --skin; 0:
  *  the engine's default, a tenth of the largest diameter). */
 inline double& case_skin_d() {
@@ -21,6 +20,8 @@ inline double& case_skin_d() {
   return skin_d;
 }
 
+/** Paper time step; particles sorted spatially as in chute runs; the skin of
+ *  case_skin_d(). */
 inline SimulationConfig config() {
   SimulationConfig c;
   c.reorder_interval = flow_reorder_interval;
