@@ -484,9 +484,9 @@ TYPED_TEST(Conservation, SpatialReorderingKeepsTrajectoriesAndContactHistory) {
 
 TYPED_TEST(Conservation, TheSkinChangesRoundOffOnly) {
   // The skin decides which pairs are listed and when the list is rebuilt,
-  // not the forces: a skin thirty times larger (0.3 d, a build a few
-  // hundred steps apart instead of every few) gives the same flow to
-  // round-off (positions are wrapped into the box at other steps).
+  // not the forces: a skin thirty times larger (0.3 d against 0.01 d, over
+  // ten times fewer builds) gives the same flow to round-off (positions
+  // are wrapped into the box at other steps).
   constexpr int Dim = TypeParam::value;
   Simulation<Dim> small = creeping_pile<Dim>(0, 0.01 * dp);
   Simulation<Dim> large = creeping_pile<Dim>(0, 0.3 * dp);
