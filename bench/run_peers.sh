@@ -12,7 +12,11 @@
 # it, so that a host whose speed drifts from one minute to the next (a
 # shared machine) shifts both sides of a ratio alike. The medians over the
 # rounds are printed (default 3 rounds). SKIN=D: the neighbour skin of all
-# three codes, D diameters (default 0.1, the case's).
+# three codes, D diameters (default 0.1, the case's). CPU=N: the one-thread
+# runs of all three codes on logical CPU N (taskset): a shared host's CPUs
+# need not run at one speed (on the development machine, 2026-12-18, CPU 1
+# ran bench_engine 30 % slower than CPU 0, run after run), so a ratio of two
+# codes is measured on one CPU, and an unpinned one wanders between levels.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${1:-$here/../build}"
@@ -20,6 +24,8 @@ steps="${2:-20000}"
 threads="${3:-1,2}"
 rounds="${4:-3}"
 skin="${SKIN:-0.1}"
+pin=()
+[ -n "${CPU:-}" ] && pin=(taskset -c "$CPU")
 skin_m=$(awk -v s="$skin" 'BEGIN {printf "%.6g", s * 0.005}')
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -46,16 +52,16 @@ for case in chute3d chute2d; do
   dim=3; theta=30
   [ "$case" = chute2d ] && { dim=2; theta=25; }
   ours() {  # one timed bench_engine run on the developed state; prints its speed
-    OMP_PROC_BIND="${OMP_PROC_BIND:-true}" "$build/bench/bench_engine" --case "$case" --threads 1 --steps "$steps" \
+    OMP_PROC_BIND="${OMP_PROC_BIND:-true}" "${pin[@]}" "$build/bench/bench_engine" --case "$case" --threads 1 --steps "$steps" \
         --state "$work/$case.state" --write-data "$work/$case.data" --skin "$skin" > "$work/ours.$case"
     field particle_steps_per_s 1 "$work/ours.$case"
   }
   : > "$work/rounds.$case"
   for r in $(seq "$rounds"); do
     o1=$(ours)
-    (cd "$work" && OMP_NUM_THREADS=1 lmp -var steps "$steps" -in "$case.data.in" -log none > "lammps.$case")
+    (cd "$work" && OMP_NUM_THREADS=1 "${pin[@]}" lmp -var steps "$steps" -in "$case.data.in" -log none > "lammps.$case")
     o2=$(ours)
-    (cd "$work" && OMP_NUM_THREADS=1 liggghts -var data "$case.data.liggghts" -var dim $dim -var theta $theta \
+    (cd "$work" && OMP_NUM_THREADS=1 "${pin[@]}" liggghts -var data "$case.data.liggghts" -var dim $dim -var theta $theta \
         -var steps "$steps" -var skin "$skin_m" -in "$here/peers/in.liggghts.chute" -log none > "liggghts.$case")
     o3=$(ours)
     echo "$o1 $(rate "$work/lammps.$case") $o2 $(rate "$work/liggghts.$case") $o3" >> "$work/rounds.$case"
