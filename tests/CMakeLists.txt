@@ -31,6 +31,7 @@ add_executable(dem_tests
   core/chute/sweep_plan_test.cpp
   core/chute/bagnold_test.cpp
   core/chute/rheology_test.cpp
+  core/chute/order_parameter_test.cpp
   bench/chute_case_test.cpp
   dim2/critical_length_test.cpp
   dim2/profile_bases_test.cpp

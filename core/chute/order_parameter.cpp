@@ -93,6 +93,38 @@ void for_each_neighbour(const Simulation<Dim>& sim, int species, double cutoff, 
   }
 }
 
+/// Adds Y_6m(r / |r|), m = 0..6, to q, up to a sign fixed for each m (q6
+/// needs |q_6m| only), polar axis y: N_m P_6^(m)(u) ((x + i z) / |r|)^m with
+/// u = y / |r|, P_6^(m) the m-th derivative of the Legendre polynomial P_6
+/// and N_m = sqrt(13 / (4 pi) (6 - m)! / (6 + m)!), since
+/// sin(theta) e^(i phi) = (x + i z) / |r|: polynomials, no trigonometry.
+void add_y6(const Eigen::Vector3d& r, std::array<std::complex<double>, 7>& q) {
+  static const std::array<double, 7> norm = [] {
+    std::array<double, 7> c{};
+    for (int m = 0; m <= 6; ++m) {
+      double ratio = 1.0;  // (6 - m)! / (6 + m)!
+      for (int k = 6 - m + 1; k <= 6 + m; ++k) ratio /= k;
+      c[m] = std::sqrt(13.0 / (4.0 * std::numbers::pi) * ratio) / 16.0;  // P_6 = (231 u^6 - ...) / 16
+    }
+    return c;
+  }();
+  const double inv = 1.0 / r.norm();
+  const double u = r.y() * inv, u2 = u * u;
+  const std::array<double, 7> d = {(((231.0 * u2 - 315.0) * u2 + 105.0) * u2 - 5.0),
+                                   ((1386.0 * u2 - 1260.0) * u2 + 210.0) * u,
+                                   (6930.0 * u2 - 3780.0) * u2 + 210.0,
+                                   (27720.0 * u2 - 7560.0) * u,
+                                   83160.0 * u2 - 7560.0,
+                                   166320.0 * u,
+                                   166320.0};
+  const std::complex<double> s(r.x() * inv, r.z() * inv);
+  std::complex<double> power = 1.0;
+  for (int m = 0; m <= 6; ++m) {
+    q[m] += (norm[m] * d[m]) * power;
+    power *= s;
+  }
+}
+
 }  // namespace
 
 template <>
@@ -116,11 +148,7 @@ std::vector<double> local_order<3>(const Simulation<3>& sim, int species, double
   std::vector<std::array<std::complex<double>, 7>> q(n);  // m = 0..6
   std::vector<int> count(n, 0);
   for_each_neighbour<3>(sim, species, cutoff, [&](int i, int, const Eigen::Vector3d& r) {
-    const double len = r.norm();
-    const double theta = std::acos(std::clamp(r.y() / len, -1.0, 1.0));  // polar axis y
-    const double phi = std::atan2(r.z(), r.x());
-    for (unsigned m = 0; m <= 6; ++m)
-      q[i][m] += std::sph_legendre(6u, m, theta) * std::polar(1.0, m * phi);
+    add_y6(r, q[i]);
     ++count[i];
   });
   std::vector<double> out(n, 0.0);
