@@ -2,8 +2,9 @@
 # Fig. 15 in 3D (the paper's Sec. IV.B, Eq. 12-13): the flow-base friction
 # mu-base = 0.1, 0.5, 1.0 (one sweep a group of bases) and restitution
 # e-base = 0.1, 0.5, 1.0 (another) on the flat plane (Set 9, R_a = 0) and on
-# six poured bases of Set 10 (Phi = 0.5, 1, 2 at H_b = 1.0 and 1.8 d: R_a
-# from about 0.45 to 0.9), at 28 deg, the steepest angle at which the
+# four poured bases of Set 10 (Phi = 1, 2 at H_b = 1.0 and 1.8 d: R_a
+# 0.46, 0.65, 0.69, 0.84, on both sides of the paper's 0.6, below which it
+# finds e to matter; Phi = 0.5, R_a 0.86-0.92, left out for the cost), at 28 deg, the steepest angle at which the
 # paper's flow became steady here well inside 14 s (data/results/steady_3d),
 # to a steady state or 14 s after the tilt. Each sweep computes sigma_mu or
 # sigma_e per base (results.csv, sigma_vs_Ra.svg); they are copied to
@@ -15,8 +16,8 @@
 #   [JOBS=N] bash scripts/fig15_3d.sh [work_dir]   # resumable: rerun to continue
 #
 # The same work_dir as scripts/fig4_3d.sh lets this one take its 28 deg runs.
-# Wall time on the 2-core development machine: 1.5-4 h a case on one core;
-# 28 cases to run (the flat plane's first, the 0.5 runs of the poured bases
+# Wall time on the 2-core development machine: 1-4 h a case on one core;
+# 20 cases to run (the flat plane's first, the 0.5 runs of the poured bases
 # last), several days of one core; checkpoints every 0.25 s of simulated time.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -25,7 +26,7 @@ work="${1:-$build/paper_results}"
 pin_programs "$work"
 opts=(--time 14 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
 flat=(--set 9 --vary theta=28)
-poured=(--set 10 --vary phi=0.5,1,2 --vary hb=1.0,1.8 --vary theta=28)
+poured=(--set 10 --vary phi=1,2 --vary hb=1.0,1.8 --vary theta=28)
 
 # The flat plane first (few cases, the paper's main contrast).
 fig15_sweep dem3d fig15_3d flat_mu-base "${flat[@]}" mu-base
