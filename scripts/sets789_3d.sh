@@ -7,32 +7,38 @@
 # (the dense hexagonal layer in both orientations, the optimal packings of
 # one and two layers), and Set 9, the flat plane. Beside each Set 7 case,
 # base.json: `dem3d base --json` of its base (H_b/d, eta_s of its top
-# layer). Results into data/results/sets789_3d/set7, set8, set9.
+# layer). Then the reproducibility check: Set 7's one layer at eta = 0.4
+# with a second seed (its insertion and its base), beside the first.
+# Results into data/results/sets789_3d/set7, set8, set9, set7_seeds.
 #
 #   [JOBS=N] bash scripts/sets789_3d.sh [work_dir]   # resumable: rerun to continue
 #
 # Wall time on the 2-core development machine: 30-60 min a case on one
-# core, 13 cases; checkpoints every 0.25 s of simulated time.
+# core (34 min for the first Set 7 cases, two at once), 14 cases;
+# checkpoints every 0.25 s of simulated time.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 opts=(--time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
-for set in 7 8 9; do
-  out="$work/set${set}_3d"
-  "$dem3d" sweep --set "$set" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
-  dest="$root/data/results/sets789_3d/set$set"
+
+# keep NAME SWEEP_ARGS...: the sweep's results.csv, figures, and each
+# finished case's summary, command, profile and time series (a Set 7
+# case's base.json too) from $work/NAME into data/results/sets789_3d/DEST,
+# DEST being NAME without its "_3d".
+keep() {
+  local out="$work/$1" dest="$root/data/results/sets789_3d/${1/_3d/}"
+  shift
   mkdir -p "$dest"
   cp "$out"/results.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true
-  # Each case's summary, command, profile and time series; a Set 7 case's base.
-  "$dem3d" sweep --set "$set" "${opts[@]}" --list | grep ': ' | while IFS= read -r line; do
+  "$dem3d" sweep "$@" "${opts[@]}" --list | grep ': ' | while IFS= read -r line; do
     name=${line%%: *}
     c="$out/cases/$name"
     [ -s "$c/summary.json" ] || continue
     mkdir -p "$dest/cases/$name"
     cp "$c"/summary.json "$c"/command.txt "$c"/profile.csv "$c"/timeseries.csv "$dest/cases/$name/"
-    if [ "$set" = 7 ] && [ ! -s "$dest/cases/$name/base.json" ]; then
+    if [[ $line == *"--set 7 "* ]] && [ ! -s "$dest/cases/$name/base.json" ]; then
       type=$(sed -n 's/.*--base-type \([a-z-]*\).*/\1/p' <<<"$line")
       eta=$(sed -n 's/.*--eta \([0-9.]*\).*/\1/p' <<<"$line")
       seed=$(sed -n 's/.*--base-seed \([0-9]*\).*/\1/p' <<<"$line")
@@ -40,6 +46,22 @@ for set in 7 8 9; do
         >"$dest/cases/$name/base.json.tmp" && mv "$dest/cases/$name/base.json.tmp" "$dest/cases/$name/base.json"
     fi
   done
+}
+
+for set in 7 8 9; do
+  "$dem3d" sweep --set "$set" "${opts[@]}" --jobs "${JOBS:-1}" --out "$work/set${set}_3d" || true
+  keep "set${set}_3d" --set "$set"
 done
+# The second seed: the first seed's case copied in (the same configuration,
+# not run twice), the second run.
+seeds=(--set 7 --only base-type-layer_eta-0.4_ --seeds 1,2)
+first="$work/set7_3d/cases/base-type-layer_eta-0.4_seed1"
+to="$work/set7_seeds_3d/cases/base-type-layer_eta-0.4_seed1"
+if [ -s "$first/summary.json" ] && [ ! -e "$to" ]; then
+  mkdir -p "$to"
+  cp "$first"/summary.json "$first"/command.txt "$first"/profile.csv "$first"/timeseries.csv "$to/"
+fi
+"$dem3d" sweep "${seeds[@]}" "${opts[@]}" --jobs "${JOBS:-1}" --out "$work/set7_seeds_3d" || true
+keep set7_seeds_3d "${seeds[@]}"
 python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
 echo "data/results/sets789_3d updated from $work"
