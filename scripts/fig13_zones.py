@@ -1,33 +1,45 @@
 #!/usr/bin/env python3
-"""Fig. 13's zone boundaries from sweeps of ordered 2D lines (Set 11): per
-inclination, where the measured basal condition changes from slip to
-non-slip along R_a. Reads results.csv files of `sweep` (columns Phi,
-theta_deg, eps, Ra, flow_state, ratio) and writes, in OUT_DIR, zones.csv,
-README.md (the table), figures.gp and phase_zones.svg.
+"""Fig. 13's zone boundaries from chute sweeps: per inclination, where the
+measured basal condition changes from slip to non-slip along R_a. Reads
+results.csv files of `sweep` (columns case, Phi, theta_deg, Ra,
+flow_state, ratio, last_state_ratio; eps for the 2D lines of Set 11) and
+writes, in OUT_DIR, zones.csv, README.md (the table), figures.gp and
+phase_zones.svg.
 
-  python3 scripts/fig13_zones.py OUT_DIR RESULTS.csv [RESULTS.csv ...]
+  python3 scripts/fig13_zones.py [--dim 3] [--last-states] [--made-by COMMAND] OUT_DIR RESULTS.csv [...]
+
+--made-by: the command README.md names as its maker (default: this one).
 
 Definitions (the paper draws its boundaries "based on fitted trend-lines"
 and gives no procedure):
 - a case is non-slip when its steady v_xb/v_xs < 0.1 (the sweeps' measured
   class), slip otherwise; arrested and unsteady flows are left out (no
-  steady ratio);
-- a base whose gaps are at least the most stable void, eps >= Phi
-  (L_ij >= (1 + Phi) d), is left out: every gap holds a flow disc whole, so
-  the flow runs over the dense line those discs make, which R_a does not
-  describe (data/results/README.md, Fig. 12 in 2D);
+  steady ratio). With --last-states, a flow still accelerating at the end
+  of its run counts with the ratio of its last state (last_state_ratio),
+  drawn open and counted apart in the table: the paper's 3D flows at
+  30 deg, which here need 13 s to become steady (data/results/steady_3d),
+  run for the paper's 6 s;
+- in 2D (--dim 2, the default), a base whose gaps are at least the most
+  stable void, eps >= Phi (L_ij >= (1 + Phi) d), is left out: every gap
+  holds a flow disc whole, so the flow runs over the dense line those discs
+  make, which R_a does not describe (data/results/README.md, Fig. 12 in
+  2D); in 3D every base counts (its trapped particles are in its summary);
 - per inclination, b_nonslip is the smallest R_a of a non-slip case (every
   case below it slips) and b_slip the largest R_a of a slip case (every case
   above it is non-slip). Zone II spans the two: when b_slip < b_nonslip the
   data only bracket the transition there (no case inside), when
   b_slip > b_nonslip both classes occur in it (a mixed zone, as the paper's
   Zone II). With one class only, the zone is below or above every case.
-A later case with the same (theta, Phi, eps) replaces an earlier one (list
-the files oldest first).
+A later case with the same (theta, Phi, eps) in 2D, the same theta and
+the same words of its case name but the angle in 3D (one configuration:
+a run copied into two sweeps counts once),
+replaces an earlier one (list the files oldest first), except that a
+last state does not replace a steady state.
 """
 import csv
 import os
 import sys
+import textwrap
 
 import figure_files
 
@@ -36,31 +48,59 @@ import figure_files
 # programs read.
 NON_SLIP_RATIO = 0.1
 LIMITS = figure_files.slip_thresholds()
-out = sys.argv[1]
-cases = {}
-for path in sys.argv[2:]:
+args = sys.argv[1:]
+dim, last_states, made_by = 2, False, "python3 scripts/fig13_zones.py " + " ".join(sys.argv[1:])
+while args and args[0].startswith("--"):
+    opt = args.pop(0)
+    if opt == "--last-states":
+        last_states = True
+    elif opt == "--made-by" and args:
+        made_by = args.pop(0)
+    elif opt == "--dim" and args and args[0] in ("2", "3"):
+        dim = int(args.pop(0))
+    else:
+        sys.exit("fig13_zones.py: unknown option %s (--dim 2|3, --last-states, --made-by COMMAND)" % opt)
+if len(args) < 2:
+    sys.exit(__doc__)
+out, files = args[0], args[1:]
+cases = {}  # key -> (Ra, ratio, steady)
+for path in files:
     for r in csv.DictReader(open(path)):
-        if r["flow_state"] != "steady" or not r["ratio"]:
+        if r["flow_state"] == "steady" and r["ratio"]:
+            ratio, steady = float(r["ratio"]), True
+        elif last_states and r["flow_state"] == "accelerating" and r.get("last_state_ratio"):
+            ratio, steady = float(r["last_state_ratio"]), False
+        else:
             continue
-        phi, eps = float(r["Phi"]), float(r["eps"])
-        if eps >= phi - 1e-12:
-            continue
-        cases[(float(r["theta_deg"]), phi, eps)] = (float(r["Ra"]), float(r["ratio"]))
+        if dim == 2:
+            phi, eps = float(r["Phi"]), float(r["eps"])
+            if eps >= phi - 1e-12:
+                continue
+            key = (float(r["theta_deg"]), phi, eps)
+        else:
+            # The case name's words but its angle, in any order: Set 4's
+            # hb-1.8_phi-1_seed1 is Set 10's phi-1_hb-1.8_theta-28_seed1.
+            key = (float(r["theta_deg"]),
+                   frozenset(w for w in r["case"].split("_") if not w.startswith("theta-")))
+        if key in cases and cases[key][2] and not steady:
+            continue  # a steady state outranks a last state of the same flow
+        cases[key] = (float(r["Ra"]), ratio, steady)
 if not cases:
-    sys.exit("fig13_zones.py: no steady case in " + ", ".join(sys.argv[2:]))
+    sys.exit("fig13_zones.py: no %scase in %s" % ("" if last_states else "steady ", ", ".join(files)))
 
 rows = []
 for theta in sorted({k[0] for k in cases}):
     here = [v for k, v in cases.items() if k[0] == theta]
-    slip = [ra for ra, ratio in here if ratio >= NON_SLIP_RATIO]
-    non = [ra for ra, ratio in here if ratio < NON_SLIP_RATIO]
+    slip = [ra for ra, ratio, _ in here if ratio >= NON_SLIP_RATIO]
+    non = [ra for ra, ratio, _ in here if ratio < NON_SLIP_RATIO]
     b_non = min(non) if non else None
     b_slip = max(slip) if slip else None
     if b_non is None or b_slip is None:
         kind = "non-slip only" if b_slip is None else "slip only"
     else:
         kind = "mixed" if b_slip > b_non else "bracket"
-    rows.append({"theta_deg": theta, "cases": len(here), "slip": len(slip), "non_slip": len(non),
+    rows.append({"theta_deg": theta, "cases": len(here), "last_states": sum(not st for _, _, st in here),
+                 "slip": len(slip), "non_slip": len(non),
                  "b_nonslip": b_non, "b_slip": b_slip, "zone_II": kind})
 
 os.makedirs(out, exist_ok=True)
@@ -71,39 +111,51 @@ with open(os.path.join(out, "zones.csv.tmp"), "w", newline="") as f:
         w.writerow({k: ("" if v is None else ("%.4g" % v if isinstance(v, float) else v)) for k, v in r.items()})
 os.replace(os.path.join(out, "zones.csv.tmp"), os.path.join(out, "zones.csv"))
 
-gp = figure_files.header("fig13_zones.py", key="outside bottom center horizontal maxcols 2") + [
-      "$NS << EOD"] + ["%g %g" % (v[0], k[0]) for k, v in sorted(cases.items()) if v[1] < NON_SLIP_RATIO] + [
-      "EOD", "$SL << EOD"] + ["%g %g" % (v[0], k[0]) for k, v in sorted(cases.items()) if v[1] >= NON_SLIP_RATIO] + [
-      "EOD", "$Z << EOD"]
+
+
+def points(non_slip, steady):
+    """The (R_a, theta) of the cases of one class, steady or last states."""
+    return ["%g %g" % (v[0], k[0]) for k, v in sorted(cases.items())
+            if (v[1] < NON_SLIP_RATIO) == non_slip and v[2] == steady]
+
+
+gp = figure_files.header("fig13_zones.py", key="outside bottom center horizontal maxcols 2") + (
+      ["$NS << EOD"] + points(True, True) + ["EOD", "$SL << EOD"] + points(False, True) + ["EOD"] +
+      ["$NSL << EOD"] + points(True, False) + ["EOD", "$SLL << EOD"] + points(False, False) + ["EOD"] +
+      ["$Z << EOD"])
 for r in rows:
     if r["b_nonslip"] is not None and r["b_slip"] is not None:
         lo, hi = sorted((r["b_nonslip"], r["b_slip"]))
         gp.append("%g %g %g %g" % ((lo + hi) / 2, r["theta_deg"], lo, hi))
 gp += ["EOD"] + figure_files.svg("phase_zones.svg", [
-       "set title '2D: measured basal condition and zone II per inclination (Fig. 13)'",
+       "set title '%dD: measured basal condition and zone II per inclination (Fig. 13)'" % dim,
        "set xlabel 'R_a'", "set ylabel 'θ (deg)'", "set xrange [0.3:1.02]", "set offsets 0, 0, 1, 1",
        "set arrow from %(Ra_slip_below)g, graph 0 to %(Ra_slip_below)g, graph 1 nohead dt 3 lc rgb 'gray40'" % LIMITS,
        "set arrow from %(Ra_non_slip_from)g, graph 0 to %(Ra_non_slip_from)g, graph 1 nohead dt 2 lc rgb 'gray40'" % LIMITS,
        "plot $Z using 1:2:3:4 with xerrorbars lw 6 lc rgb '#f2c14e' pt -1 title 'zone II (between b_{slip} and b_{non-slip})', "
        "$NS using 1:2 with points pt 7 lc rgb '#2a7f3f' title 'non-slip (v_{xb}/v_{xs} < %g)', " % NON_SLIP_RATIO +
-       "$SL using 1:2 with points pt 6 lc rgb '#c0392b' title 'slip', "
+       "$SL using 1:2 with points pt 5 lc rgb '#c0392b' title 'slip', " +
+       ("$NSL using 1:2 with points pt 6 lc rgb '#2a7f3f' title 'non-slip, last state (accelerating)', "
+        "$SLL using 1:2 with points pt 4 lc rgb '#c0392b' title 'slip, last state (accelerating)', "
+        if last_states else "") +
        "NaN with lines dt 3 lc rgb 'gray40' title 'paper (3D, 30°): %(Ra_slip_below)g', "
        "NaN with lines dt 2 lc rgb 'gray40' title 'paper (3D, 30°): %(Ra_non_slip_from)g'" % LIMITS])
 figure_files.write(out, gp)
 
 fmt = lambda x: "-" if x is None else "%.3f" % x
-md = ["# Fig. 13 in 2D: zone II per inclination",
+defs = ("Written by `%s` (definitions in scripts/fig13_zones.py: non-slip when `v_xb/v_xs < %g`; " %
+        (made_by, NON_SLIP_RATIO) +
+        ("bases with `eps >= Phi`, whose gaps each hold a flow disc whole, left out; " if dim == 2 else "") +
+        "`b_nonslip` the smallest `R_a` of a non-slip case, `b_slip` the largest of a slip case" +
+        ("; flows still accelerating at the end counted with their last state" if last_states else "") + ").")
+md = ["# Fig. 13 in %dD: zone II per inclination" % dim, ""] + textwrap.wrap(defs, 74) + [
       "",
-      "Written by `python3 scripts/fig13_zones.py %s %s` (definitions in the" % (out, " ".join(sys.argv[2:])),
-      "script: non-slip when `v_xb/v_xs < %g`; bases with `eps >= Phi`, whose" % NON_SLIP_RATIO,
-      "gaps each hold a flow disc whole, left out; `b_nonslip` the smallest",
-      "`R_a` of a non-slip case, `b_slip` the largest of a slip case).",
-      "",
-      "| theta | cases | slip / non-slip | b_nonslip | b_slip | zone II |",
+      "| theta | cases (of them last states) | slip / non-slip | b_nonslip | b_slip | zone II |",
       "|---|---|---|---|---|---|"]
 for r in rows:
-    md.append("| %g deg | %d | %d / %d | %s | %s | %s |" % (r["theta_deg"], r["cases"], r["slip"], r["non_slip"],
-                                                         fmt(r["b_nonslip"]), fmt(r["b_slip"]), r["zone_II"]))
+    md.append("| %g deg | %d (%d) | %d / %d | %s | %s | %s |" % (
+        r["theta_deg"], r["cases"], r["last_states"], r["slip"], r["non_slip"],
+        fmt(r["b_nonslip"]), fmt(r["b_slip"]), r["zone_II"]))
 with open(os.path.join(out, "README.md.tmp"), "w") as f:
     f.write("\n".join(md) + "\n")
 os.replace(os.path.join(out, "README.md.tmp"), os.path.join(out, "README.md"))

@@ -61,7 +61,7 @@ add_test(NAME cli.chute
 
 # The Python module (pytest), against the programs.
 if(DEM_WITH_PYTHON)
-  foreach(suite roughness files chute)
+  foreach(suite roughness files chute figure_scripts)
     add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)

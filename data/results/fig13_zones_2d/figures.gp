@@ -51,6 +51,10 @@ $SL << EOD
 0.5 26
 0.5 28
 EOD
+$NSL << EOD
+EOD
+$SLL << EOD
+EOD
 $Z << EOD
 0.65 20 0.6 0.7
 0.566068 25 0.533333 0.598802
@@ -65,6 +69,6 @@ set xrange [0.3:1.02]
 set offsets 0, 0, 1, 1
 set arrow from 0.51, graph 0 to 0.51, graph 1 nohead dt 3 lc rgb 'gray40'
 set arrow from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray40'
-plot $Z using 1:2:3:4 with xerrorbars lw 6 lc rgb '#f2c14e' pt -1 title 'zone II (between b_{slip} and b_{non-slip})', $NS using 1:2 with points pt 7 lc rgb '#2a7f3f' title 'non-slip (v_{xb}/v_{xs} < 0.1)', $SL using 1:2 with points pt 6 lc rgb '#c0392b' title 'slip', NaN with lines dt 3 lc rgb 'gray40' title 'paper (3D, 30°): 0.51', NaN with lines dt 2 lc rgb 'gray40' title 'paper (3D, 30°): 0.62'
+plot $Z using 1:2:3:4 with xerrorbars lw 6 lc rgb '#f2c14e' pt -1 title 'zone II (between b_{slip} and b_{non-slip})', $NS using 1:2 with points pt 7 lc rgb '#2a7f3f' title 'non-slip (v_{xb}/v_{xs} < 0.1)', $SL using 1:2 with points pt 5 lc rgb '#c0392b' title 'slip', NaN with lines dt 3 lc rgb 'gray40' title 'paper (3D, 30°): 0.51', NaN with lines dt 2 lc rgb 'gray40' title 'paper (3D, 30°): 0.62'
 set output
 system('mv phase_zones.svg.tmp phase_zones.svg')
