@@ -53,6 +53,7 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   sort_entries(p.size());
   carry_history(p.size(), n_old, have_old);
   x_build_ = p.x;
+  drift_centre_ = Vec::Zero();
   ++n_builds_;
 }
 
@@ -380,6 +381,7 @@ void NeighborList<Dim>::set_history(const Particles<Dim>& p, const std::vector<P
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   x_build_.clear();  // needs_rebuild() is true until the next build
+  drift_centre_ = Vec::Zero();
 }
 
 template <int Dim>

@@ -24,8 +24,18 @@ struct PairSpring {
 };
 
 /** @brief Half neighbour list (each pair once, under its lower index) of the
- *  pairs closer than the sum of their radii plus a skin. Rebuilt when a
- *  particle has moved more than half the skin since the last build; at a
+ *  pairs closer than the sum of their radii plus a skin. Rebuilt before a
+ *  pair left out can touch: when the displacements since the last build,
+ *  \f$\Delta_i\f$, allow two particles to have closed in by more than the
+ *  skin \f$s\f$. Since \f$|\Delta_i - \Delta_j| \le |\Delta_i - c| +
+ *  |\Delta_j - c|\f$ for any point \f$c\f$, the list holds while
+ *  \f$\max_i |\Delta_i - c| \le s/2\f$ for some \f$c\f$: with \f$c = 0\f$
+ *  the usual rule (no particle moved more than half the skin), with
+ *  \f$c\f$ the centre of the box of the last step's displacements
+ *  (drift_centre()) a bound that a flow moving as a whole, or sheared
+ *  over a fixed base, meets twice as long; the list is rebuilt when both
+ *  fail, or when a particle moved more than the whole skin (which keeps
+ *  the positions within a skin of the box between the builds). At a
  *  build, positions are wrapped into the periodic box and each pair gets
  *  the periodic image it interacts through (minimum image). The tangential
  *  displacement of each pair lives beside its entry and is carried over
@@ -53,11 +63,24 @@ class NeighborList {
   /** @brief True when some particle moved more than half the skin since the
    *  last build (or none was done, or the particle count changed). */
   bool needs_rebuild(const Particles<Dim>& p) const;
-  /** @brief needs_rebuild() for `n` particles whose largest squared
-   *  displacement from reference_positions() is `d2_max` (measured by the
-   *  caller, e.g. during the drift). */
-  bool needs_rebuild(std::size_t n, double d2_max) const {
-    return x_build_.size() != n || n_builds_ == 0 || d2_max > 0.25 * skin_ * skin_;
+  /** @brief The rule of the class comment for `n` particles whose largest
+   *  squared displacement from reference_positions() is `d2_max` and whose
+   *  largest squared distance of a displacement from drift_centre() is
+   *  `d2_centred_max` (both measured by the caller, during the drift). */
+  bool needs_rebuild(std::size_t n, double d2_max, double d2_centred_max) const {
+    const double s2 = skin_ * skin_;
+    return x_build_.size() != n || n_builds_ == 0 || d2_max > s2 ||
+           std::min(d2_max, d2_centred_max) > 0.25 * s2;
+  }
+  /** @brief The point the displacements since the last build are measured
+   *  against besides 0: zero after a build, then the centre of the box of
+   *  the displacements of the step before (follow_drift()). */
+  const Vec& drift_centre() const { return drift_centre_; }
+  /** @brief Takes the centre of the box [lo, hi] of this step's
+   *  displacements as the next step's drift_centre() (zero for an empty
+   *  box). */
+  void follow_drift(const Vec& lo, const Vec& hi) {
+    drift_centre_ = (lo.array() <= hi.array()).all() ? Vec(0.5 * (lo + hi)) : Vec(Vec::Zero());
   }
   /** @brief Positions at the last build (empty before it, or after
    *  set_history()). */
@@ -100,6 +123,7 @@ class NeighborList {
   std::vector<Vec> xi_;
   std::vector<std::uint8_t> held_;
   std::vector<Vec> x_build_;
+  Vec drift_centre_ = Vec::Zero();
   std::array<Vec, 27> shifts_{};
   /// The linked cells of a build: at least one interaction range wide,
   /// periodic axes wrapped, open ones spanning the particles.

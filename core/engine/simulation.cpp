@@ -98,7 +98,7 @@ void Simulation<Dim>::blow_up(const std::string& what, int i) const {
 }
 
 template <int Dim>
-void Simulation<Dim>::compute_forces(const DriftStats* drift) {
+void Simulation<Dim>::compute_forces(const DriftStats<Dim>* drift) {
   const std::size_t n = p_.size();
   if (drift == nullptr) {
 #pragma omp parallel for num_threads(threads_for(n)) schedule(static)
@@ -107,8 +107,8 @@ void Simulation<Dim>::compute_forces(const DriftStats* drift) {
       p_.torque[i] = DimTraits<Dim>::zero_omega();
     }
   }
-  const bool rebuild =
-      rebuild_requested_ || (drift ? list_.needs_rebuild(n, drift->d2_max) : list_.needs_rebuild(p_));
+  const bool rebuild = rebuild_requested_ || (drift ? list_.needs_rebuild(n, drift->d2_max, drift->d2_centred_max)
+                                                     : list_.needs_rebuild(p_));
   if (config_.reorder_interval > 0 && steps_ % config_.reorder_interval == 0 &&
       steps_ != last_reorder_step_) {
     last_reorder_step_ = steps_;
@@ -117,6 +117,8 @@ void Simulation<Dim>::compute_forces(const DriftStats* drift) {
   if (rebuild) {
     rebuild_requested_ = false;
     list_.build(p_, box_);
+  } else if (drift) {
+    list_.follow_drift(drift->d_lo, drift->d_hi);
   }
   // A recomputation at the same positions (the first step, or after adding
   // particles or walls) does not advance the tangential springs: they hold
@@ -170,8 +172,8 @@ void Simulation<Dim>::sort_particles() {
 
 template <int Dim>
 void Simulation<Dim>::advance(int kicks) {
-  const DriftStats drift =
-      VelocityVerlet<Dim>::kick_drift_reset(p_, config_.dt, kicks, gravity_, list_.reference_positions());
+  const DriftStats<Dim> drift = VelocityVerlet<Dim>::kick_drift_reset(p_, config_.dt, kicks, gravity_,
+                                                                      list_.reference_positions(), list_.drift_centre());
   const double v2_max = drift.v2_max;
   ++steps_;
   time_ += config_.dt;

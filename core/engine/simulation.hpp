@@ -51,7 +51,7 @@ struct SimulationConfig {
  *  overlap test could no longer see a collision go wrong. The speed itself
  *  is no test: a plug sliding fast and uniformly (50 m/s on a flat plane)
  *  is not blowing up; the neighbour list follows it by rebuilding as often
- *  as it must (at every step, should a particle move half the skin in one). */
+ *  as its rule asks (NeighborList), at every step if need be. */
 inline double blow_up_step(double overlap_limit, double d_min) { return 0.5 * overlap_limit * d_min; }
 
 /** @brief Energies of the system, J. */
@@ -145,7 +145,7 @@ class Simulation {
  private:
   /// Forces of the current positions; `drift` given: the drift pass has
   /// already reset the forces and measured the displacements.
-  void compute_forces(const DriftStats* drift = nullptr);
+  void compute_forces(const DriftStats<Dim>* drift = nullptr);
   /// Kicks (1 or 2, see VelocityVerlet::kick_drift_reset), drift, clock,
   /// blow-up checks and the new forces: all of a step but its last kick.
   void advance(int kicks);

@@ -9,6 +9,7 @@
 namespace dem {
 
 /** @brief What a drift pass saw. */
+template <int Dim>
 struct DriftStats {
   /// Largest squared speed after the kick; NaN or infinity when a velocity
   /// or position is not finite.
@@ -16,6 +17,11 @@ struct DriftStats {
   /// Largest squared displacement from the reference positions (infinity
   /// when there are none for these particles).
   double d2_max = 0.0;
+  /// Largest squared distance of a displacement from the given centre
+  /// (infinity when there are no reference positions).
+  double d2_centred_max = 0.0;
+  /// The box of the displacements, per axis (lo > hi when there are none).
+  typename DimTraits<Dim>::Vec d_lo, d_hi;
 };
 
 /** @brief Velocity Verlet for translation and rotation (spheres and discs
@@ -32,10 +38,12 @@ struct VelocityVerlet {
    *  `kicks` half kicks (2: the second half kick of the previous step and
    *  the first of this one, same arithmetic as two calls of kick()),
    *  the drift, the displacement from `x_ref` (the neighbour list's
-   *  reference positions), and the forces and torques reset to gravity
-   *  \f$m g\f$ (zero for fixed particles) for the next force pass. */
-  static DriftStats kick_drift_reset(Particles<Dim>& p, double dt, int kicks, const Vec& gravity,
-                                     const std::vector<Vec>& x_ref);
+   *  reference positions: its largest length, its largest distance from
+   *  `centre`, and the box of the displacements), and the forces and
+   *  torques reset to gravity \f$m g\f$ (zero for fixed particles) for
+   *  the next force pass. */
+  static DriftStats<Dim> kick_drift_reset(Particles<Dim>& p, double dt, int kicks, const Vec& gravity,
+                                          const std::vector<Vec>& x_ref, const Vec& centre);
 };
 
 extern template struct VelocityVerlet<2>;

@@ -457,8 +457,10 @@ Simulation<Dim> creeping_pile(int reorder_interval, double skin = 0.01 * dp) {
 
 TYPED_TEST(Conservation, SpatialReorderingKeepsTrajectoriesAndContactHistory) {
   constexpr int Dim = TypeParam::value;
-  Simulation<Dim> plain = creeping_pile<Dim>(0);
-  Simulation<Dim> sorted = creeping_pile<Dim>(1);
+  // A skin small enough for several builds in the run (the pile creeps as
+  // a whole, which the list's rule follows for long).
+  Simulation<Dim> plain = creeping_pile<Dim>(0, 0.003 * dp);
+  Simulation<Dim> sorted = creeping_pile<Dim>(1, 0.003 * dp);
   const long builds = sorted.neighbor_list().n_builds();
   plain.run(3000);
   sorted.run(3000);

@@ -1,17 +1,21 @@
 /** @file
  * @brief The neighbour list against a brute-force search over every pair and
  *  every periodic image, in both dimensions, for periodic axes of two, three
- *  and many cells, polydisperse particles and fixed ones.
+ *  and many cells, polydisperse particles and fixed ones; its rebuild rule
+ *  against the contacts of flows that move as a whole or shear over a fixed
+ *  layer.
  */
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
 #include <tuple>
 #include <vector>
 
 #include "core/engine/neighbor_list.hpp"
+#include "core/engine/simulation.hpp"
 #include "dims.hpp"
 #include "engine_setup.hpp"
 
@@ -94,6 +98,74 @@ TYPED_TEST(NeighborLists, HoldExactlyThePairsWithinReachThroughTheirImage) {
     }
     EXPECT_GT(expected.size(), static_cast<std::size_t>(n / 2)) << cells << " cells";
     EXPECT_EQ(got, expected) << cells << " cells";
+  }
+}
+
+
+/// A loose periodic layer of spheres (discs) moving at `u(y)` along x with
+/// random velocities of up to `thermal` on top, over a fixed layer when
+/// `fixed_layer`; no gravity, no walls.
+template <int Dim>
+Simulation<Dim> moving_layer(double skin, bool fixed_layer, double (*u)(double), double thermal) {
+  using Vec = typename DimTraits<Dim>::Vec;
+  const int nx = 8, ny = 5, nz = Dim == 3 ? 5 : 1;
+  const double spacing = 1.06 * dp;
+  Vec length = Vec::Constant(nz * spacing);
+  length[0] = nx * spacing;
+  SimulationConfig c = testing::config_with_dt(1e-6);
+  c.skin = skin;
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(length), testing::one_species(0.9, 0.5), c);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  for (int k = 0; k < nx * ny * nz; ++k) {
+    const int ix = k % nx, iy = (k / nx) % ny, iz = k / (nx * ny);
+    Vec x, v;
+    x[0] = (ix + 0.5) * spacing;
+    x[1] = (iy + 0.5) * spacing;
+    if constexpr (Dim == 3) x[2] = (iz + 0.5) * spacing;
+    const bool fixed = fixed_layer && iy == 0;
+    for (int a = 0; a < Dim; ++a) v[a] = fixed ? 0.0 : thermal * r(rng);
+    if (!fixed) v[0] += u(x[1]);
+    sim.add_particle(x, v, dp, 0, fixed);
+  }
+  return sim;
+}
+
+// The list must hold every touching pair at every step whatever the rule
+// lets it skip: checked against a brute-force search (every pair, every
+// image) every few steps of a plug (the whole layer at 4 m/s with 0.5 m/s
+// of random motion, no fixed particle) and of a shear over a fixed layer
+// (u = 1000 y / s); and the rule must rebuild less often than "no particle
+// moved half the skin" would: at most 0.6 times the builds that rule needs
+// at the largest speed, v_max dt steps / (s / 2).
+TYPED_TEST(NeighborLists, TheRebuildRuleMissesNoContact) {
+  constexpr int Dim = TypeParam::value;
+  const double skin = 0.1 * dp;
+  struct Flow {
+    const char* name;
+    bool fixed_layer;
+    double (*u)(double);
+  };
+  const Flow flows[] = {{"plug", false, [](double) { return 4.0; }},
+                        {"shear over a fixed layer", true, [](double y) { return 1000.0 * y; }}};
+  for (const Flow& f : flows) {
+    Simulation<Dim> sim = moving_layer<Dim>(skin, f.fixed_layer, f.u, 0.5);
+    const long steps = 2000;
+    long checked = 0, touching = 0;
+    double v_max = 0.0;
+    for (long s = 0; s < steps; ++s) {
+      sim.step();
+      for (const auto& v : sim.particles().v) v_max = std::max(v_max, v.norm());
+      if (s % 5 != 0) continue;
+      const std::size_t expected = brute_force(sim.particles(), sim.box(), 0.0).size();
+      ASSERT_EQ(sim.contact_stats().n_contacts, expected) << f.name << ", step " << s;
+      touching += static_cast<long>(expected);
+      ++checked;
+    }
+    EXPECT_GT(touching, checked) << f.name << ": contacts to miss";
+    const double half_skin_builds = steps * v_max * sim.dt() / (0.5 * skin);
+    EXPECT_GT(half_skin_builds, 10.0) << f.name;
+    EXPECT_LT(sim.neighbor_list().n_builds(), 0.6 * half_skin_builds) << f.name;
   }
 }
 
