@@ -84,7 +84,7 @@ for path in sorted(glob.glob(os.path.join(set7, "*", "summary.json"))):
     rows.append(flow_row(j, kind, j["inputs"]["theta_deg"], j["phi"], b["Hb_over_d"], top["eta"]))
 if not rows:
     sys.exit("fig4_3d_table.py: no finished case under " + out)
-rows.sort(key=lambda r: (r["base"] != "poured", r["base"], r["theta_deg"], r["Phi"], r["Hb_over_d"]))
+rows.sort(key=lambda r: (r["base"] != "poured", r["base"], r["theta_deg"], r["Phi"], r["Hb_over_d"], r["eta_s"]))
 
 fields = list(rows[0].keys())
 with open(os.path.join(out, "bases.csv.tmp"), "w", newline="") as f:

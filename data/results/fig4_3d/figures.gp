@@ -4,11 +4,23 @@ set terminal svg size 720,540 dynamic
 set key outside bottom center horizontal
 set grid
 $S0 << EOD
-0.999989 0.411898 0.85858 0.0327541
+1 0.200713 0.793741 0.0444216
+1 0.300197 0.789061 0.0354462
+1 0.350811 0.750258 0.0422145
+1 0.39968 0.706603 0.0419678
+1 0.499164 0.634606 0.0496167
+1 0.599265 0.579397 0.09913
 EOD
 $S1 << EOD
+0.999989 0.411898 0.85858 0.0327541
+EOD
+$S2 << EOD
 0.999995 0.418879 0.686921 0.040899
 1.79634 0.18675 0.835824 0.0304041
+EOD
+$S3 << EOD
+1.8165 0.199162 0.857588 0.0574309
+1.8165 0.300522 0.793385 0.049313
 EOD
 set output 'ratio_vs_hb.svg.tmp'
 set ylabel 'v_{xb} / v_{xs}'
@@ -17,7 +29,7 @@ set title '3D: base velocity against H_b/d (Fig. 4a)'
 set xlabel 'H_b / d'
 set xrange [0.9:2.1]
 set arrow 1 from 1.8, graph 0 to 1.8, graph 1 nohead dt 3 lc rgb 'gray40'
-plot $S0 using 1:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S1 using 1:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~0.7'
+plot $S0 using 1:4 with points pt 4 ps 0.9 lc rgb '#c0392b' title 'random layer, Φ = 1, 30° (last state)', $S1 using 1:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S2 using 1:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', $S3 using 1:4 with points pt 12 ps 0.9 lc rgb '#c0392b' title 'two layers, Φ = 1, 30° (last state)', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~0.7'
 unset arrow 1
 set output
 system('mv ratio_vs_hb.svg.tmp ratio_vs_hb.svg')
@@ -28,7 +40,7 @@ set title '3D: base velocity against η_s (Fig. 4b)'
 set xlabel 'η_s'
 set autoscale x
 set arrow 1 from 0.2, graph 0 to 0.2, graph 1 nohead dt 3 lc rgb 'gray40'
-plot $S0 using 2:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S1 using 2:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~0.7'
+plot $S0 using 2:4 with points pt 4 ps 0.9 lc rgb '#c0392b' title 'random layer, Φ = 1, 30° (last state)', $S1 using 2:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S2 using 2:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', $S3 using 2:4 with points pt 12 ps 0.9 lc rgb '#c0392b' title 'two layers, Φ = 1, 30° (last state)', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~0.7'
 unset arrow 1
 set output
 system('mv ratio_vs_eta_s.svg.tmp ratio_vs_eta_s.svg')
@@ -40,6 +52,6 @@ set xlabel 'R_a'
 set xrange [0.3:1.02]
 set arrow 1 from 0.51, graph 0 to 0.51, graph 1 nohead dt 3 lc rgb 'gray40'
 set arrow 2 from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray40'
-plot $S0 using 3:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S1 using 3:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~0.7'
+plot $S0 using 3:4 with points pt 4 ps 0.9 lc rgb '#c0392b' title 'random layer, Φ = 1, 30° (last state)', $S1 using 3:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S2 using 3:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', $S3 using 3:4 with points pt 12 ps 0.9 lc rgb '#c0392b' title 'two layers, Φ = 1, 30° (last state)', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~0.7'
 set output
 system('mv ratio_vs_Ra.svg.tmp ratio_vs_Ra.svg')
