@@ -28,7 +28,7 @@ and gives no procedure):
   case below it slips) and b_slip the largest R_a of a slip case (every case
   above it is non-slip). Zone II spans the two: when b_slip < b_nonslip the
   data only bracket the transition there (no case inside), when
-  b_slip > b_nonslip both classes occur in it (a mixed zone, as the paper's
+  b_slip >= b_nonslip both classes occur in it (a mixed zone, as the paper's
   Zone II). With one class only, the zone is below or above every case.
 A later case with the same (theta, Phi, eps) in 2D, the same theta and
 the same words of its case name but the angle in 3D (one configuration:
@@ -98,7 +98,7 @@ for theta in sorted({k[0] for k in cases}):
     if b_non is None or b_slip is None:
         kind = "non-slip only" if b_slip is None else "slip only"
     else:
-        kind = "mixed" if b_slip > b_non else "bracket"
+        kind = "mixed" if b_slip >= b_non else "bracket"
     rows.append({"theta_deg": theta, "cases": len(here), "last_states": sum(not st for _, _, st in here),
                  "slip": len(slip), "non_slip": len(non),
                  "b_nonslip": b_non, "b_slip": b_slip, "zone_II": kind})

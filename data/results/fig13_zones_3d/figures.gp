@@ -19,6 +19,7 @@ $NSL << EOD
 0.921324 30
 0.859899 30
 0.650078 30
+0.57735 30
 0.793741 30
 0.789061 30
 0.750258 30
@@ -31,10 +32,9 @@ EOD
 $SLL << EOD
 0.459213 30
 0.57735 30
-0.57735 30
 EOD
 $Z << EOD
-0.578373 30 0.57735 0.579397
+0.57735 30 0.57735 0.57735
 EOD
 set output 'phase_zones.svg.tmp'
 set title '3D: measured basal condition and zone II per inclination (Fig. 13)'
