@@ -11,7 +11,10 @@
 # them; they are copied to data/results/fig4_3d/, and scripts/fig4_3d_table.py
 # gathers every angle's cases there (table.md, bases.csv, Fig. 4a, 4b, 11a).
 #
-#   [JOBS=N] bash scripts/fig4_3d.sh [work_dir]   # resumable: rerun to continue
+#   [JOBS=N] [ANGLES="28 30"] bash scripts/fig4_3d.sh [work_dir]   # resumable: rerun to continue
+#
+# ANGLES: the angles to run, of 28 (to 14 s) and 30 (to 6 s); both by
+# default, in that order; ANGLES=30 runs the cheaper sweep alone.
 #
 # Wall time on the 2-core development machine: about 1.5-3 h a case at
 # 28 deg on one core (Phi = 2 at dt = 5e-6 s after a blow-up, --retry-dt),
@@ -33,8 +36,10 @@ if [ ! -e "$c" ]; then
   cp "$root"/data/results/steady_3d/theta28/{summary.json,profile.csv,timeseries.csv} "$c/"
   echo "dem3d chute --set 10 --phi 1 --hb 1.8 --theta 28 --seed 1 --base-seed 1 --time 14 ${opts[*]}" > "$c/command.txt"
 fi
-for run in "28 14" "30 6"; do
-  set -- $run
+declare -A run_time=([28]=14 [30]=6)
+for angle in ${ANGLES:-28 30}; do
+  [ -n "${run_time[$angle]:-}" ] || { echo "fig4_3d.sh: ANGLES: $angle is not one of 28, 30" >&2; exit 2; }
+  set -- "$angle" "${run_time[$angle]}"
   out="$work/fig4_3d_theta$1"
   "$dem3d" sweep "${axes[@]}" --vary theta="$1" --time "$2" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
   dest="$root/data/results/fig4_3d/theta$1"
