@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -362,6 +363,27 @@ TYPED_TEST(Boundaries, NonFiniteStateIsCaught) {
   } catch (const SimulationError& e) {
     EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("particle 1"), std::string::npos) << e.what();
+  }
+}
+
+// A position made non-finite while the velocities stay finite (the drift
+// pass checks the positions apart from the speeds).
+TYPED_TEST(Boundaries, NonFinitePositionIsCaught) {
+  constexpr int Dim = TypeParam::value;
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()}) {
+    Simulation<Dim> sim(SimulationBox<Dim>{}, testing::one_species(0.5, 0.5), SimulationConfig{});
+    sim.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), dp, 0);
+    sim.add_particle(vec<Dim>(3 * dp, 0.0), vec<Dim>(0.0, 0.0), dp, 0);
+    sim.step();
+    sim.particles().x[1][1] = bad;
+    try {
+      sim.step();
+      FAIL() << bad << " in a position not detected";
+    } catch (const SimulationError& e) {
+      EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("particle 1"), std::string::npos) << e.what();
+    }
   }
 }
 
