@@ -268,8 +268,7 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
     split[t] = lo;
   }
   const bool prefetch = p.memory_bytes() + list.memory_bytes() >= prefetch_from_bytes_;
-#pragma omp parallel num_threads(n_threads)
-  {
+  parallel_region(n_threads, [&] {
     const int tid = omp_get_thread_num();
     const std::size_t b = split[tid], e = split[tid + 1];
     scratch_[tid].remote.clear();
@@ -283,7 +282,7 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
             p.torque[r.j] += r.t;
           }
     }
-  }
+  });
   for (int k = 0; k < n_threads; ++k) {
     stats.n_contacts += per_thread[k].n_contacts;
     if (per_thread[k].max_overlap > stats.max_overlap) {
@@ -315,8 +314,7 @@ void ContactForces<Dim>::wall_forces(Particles<Dim>& p, const std::vector<PlaneW
     auto& local = per_thread_;  // the pair pass's, merged before: no allocation per step
     local.assign(n_threads, ContactStats{});
     with_law(law_, features_, [&]<class Law, int Features>() {
-#pragma omp parallel num_threads(n_threads)
-      {
+      parallel_region(n_threads, [&] {
         ContactStats& mine = local[omp_get_thread_num()];
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
@@ -344,7 +342,7 @@ void ContactForces<Dim>::wall_forces(Particles<Dim>& p, const std::vector<PlaneW
             mine.i = static_cast<int>(i);
           }
         }
-      }
+      });
     });
     std::size_t contacts = 0;
     double max_overlap = 0.0;

@@ -18,9 +18,11 @@ bool NeighborList<Dim>::needs_rebuild(const Particles<Dim>& p) const {
   const double limit2 = 0.25 * skin_ * skin_;
   const std::size_t n = p.size();
   bool moved = false;
-#pragma omp parallel for num_threads(threads_for(n)) reduction(|| : moved) schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if ((p.x[i] - x_build_[i]).squaredNorm() > limit2) moved = true;
+  parallel_region(threads_for(n), [&] {
+#pragma omp for reduction(|| : moved) schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if ((p.x[i] - x_build_[i]).squaredNorm() > limit2) moved = true;
+  });
   return moved;
 }
 
@@ -176,8 +178,7 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
     for (int a = 0; a < Dim; ++a, pow3 *= 3) code += (s[a] + 1) * pow3;
     return static_cast<std::uint8_t>(code);
   };
-#pragma omp parallel num_threads(n_threads)
-  {
+  parallel_region(n_threads, [&] {
     auto& out = found[omp_get_thread_num()];
     std::size_t n_out = 0;
     // The pairs of particles qa of [a0, a1) with qb of [b0, b1) (qb > qa
@@ -239,7 +240,7 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
       }
     }
     out.resize(n_out);
-  }
+  });
 }
 
 template <int Dim>
@@ -264,15 +265,17 @@ void NeighborList<Dim>::sort_entries(std::size_t n) {
   }
   // Per particle: sort by neighbour index (in parallel). The search finds
   // each pair once (search_pairs), so there is nothing to remove.
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t b = offsets_[i], e = offsets_[i + 1];
-    for (std::size_t a = b + 1; a < e; ++a)
-      for (std::size_t c = a; c > b && j_[c - 1] > j_[c]; --c) {
-        std::swap(j_[c - 1], j_[c]);
-        std::swap(image_[c - 1], image_[c]);
-      }
-  }
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t b = offsets_[i], e = offsets_[i + 1];
+      for (std::size_t a = b + 1; a < e; ++a)
+        for (std::size_t c = a; c > b && j_[c - 1] > j_[c]; --c) {
+          std::swap(j_[c - 1], j_[c]);
+          std::swap(image_[c - 1], image_[c]);
+        }
+    }
+  });
 }
 
 template <int Dim>
@@ -280,19 +283,21 @@ void NeighborList<Dim>::carry_history(std::size_t n, std::size_t n_old, bool hav
   const std::size_t write = j_.size();
   xi_.assign(write, Vec::Zero());
   held_.assign(write, 0);
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (have_old && i < n_old) {  // carry the history over (both lists sorted by j)
-      std::size_t o = old_offsets_[i];
-      for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
-        while (o < old_offsets_[i + 1] && old_j_[o] < j_[a]) ++o;
-        if (o < old_offsets_[i + 1] && old_j_[o] == j_[a]) {
-          xi_[a] = old_xi_[o];
-          held_[a] = xi_[a] != Vec::Zero() ? 1 : 0;
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (have_old && i < n_old) {  // carry the history over (both lists sorted by j)
+        std::size_t o = old_offsets_[i];
+        for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
+          while (o < old_offsets_[i + 1] && old_j_[o] < j_[a]) ++o;
+          if (o < old_offsets_[i + 1] && old_j_[o] == j_[a]) {
+            xi_[a] = old_xi_[o];
+            held_[a] = xi_[a] != Vec::Zero() ? 1 : 0;
+          }
         }
       }
     }
-  }
+  });
 }
 
 template <int Dim>

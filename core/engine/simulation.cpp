@@ -101,11 +101,13 @@ template <int Dim>
 void Simulation<Dim>::compute_forces(const DriftStats<Dim>* drift) {
   const std::size_t n = p_.size();
   if (drift == nullptr) {
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      p_.f[i] = p_.fixed[i] ? Vec::Zero() : Vec(gravity_ / p_.inv_mass[i]);
-      p_.torque[i] = DimTraits<Dim>::zero_omega();
-    }
+    parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        p_.f[i] = p_.fixed[i] ? Vec::Zero() : Vec(gravity_ / p_.inv_mass[i]);
+        p_.torque[i] = DimTraits<Dim>::zero_omega();
+      }
+    });
   }
   const bool rebuild = rebuild_requested_ || (drift ? list_.needs_rebuild(n, drift->d2_max, drift->d2_centred_max)
                                                      : list_.needs_rebuild(p_));

@@ -19,6 +19,22 @@ inline int threads_for(std::size_t n) {
   return std::min(omp_get_max_threads(), by_size);
 }
 
+/** @brief Runs `body()` as an OpenMP parallel region of `n_threads`
+ *  threads (each thread calls it once), or straight on the calling thread
+ *  when `n_threads` is 1: libgomp allocates and frees a team for each
+ *  one-thread region (about 4 % of a step of the 1,000-disc chute,
+ *  measured 2026-12-18). The worksharing loops inside (`#pragma omp for`,
+ *  with their reductions) then run on that one thread, in the same order. */
+template <class Body>
+void parallel_region(int n_threads, Body&& body) {
+  if (n_threads <= 1) {
+    body();
+    return;
+  }
+#pragma omp parallel num_threads(n_threads)
+  body();
+}
+
 /** @brief Sets the OpenMP thread count to `n` and, for n > 1, binds thread
  *  k to the k-th core the process may run on (what OMP_PROC_BIND=true does,
  *  placed by the program itself): unbound two-thread runs of the engine

@@ -11,12 +11,14 @@ template <int Dim>
 void VelocityVerlet<Dim>::kick(Particles<Dim>& p, double dt) {
   const std::size_t n = p.size();
   const double h = 0.5 * dt;
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.fixed[i]) continue;
-    p.v[i] += (h * p.inv_mass[i]) * p.f[i];
-    p.w[i] += (h * p.inv_inertia[i]) * p.torque[i];
-  }
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.fixed[i]) continue;
+      p.v[i] += (h * p.inv_mass[i]) * p.f[i];
+      p.w[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    }
+  });
 }
 
 template <int Dim>
@@ -33,57 +35,59 @@ DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double 
   // The sum of the moved positions' coordinates: not finite when a position
   // is (v2_sum catches the velocities, and an overflowing speed).
   double x_sum = 0.0;
-  // The arrays' addresses held in registers (the stores through them cannot
-  // move them).
-  using Omega = typename DimTraits<Dim>::Omega;
-  Vec* const __restrict px = p.x.data();
-  Vec* const __restrict pv = p.v.data();
-  Vec* const __restrict pf = p.f.data();
-  Omega* const __restrict pw = p.w.data();
-  Omega* const __restrict pt = p.torque.data();
-  const double* const __restrict inv_m = p.inv_mass.data();
-  const double* const __restrict inv_i = p.inv_inertia.data();
-  const std::uint8_t* const __restrict fixed = p.fixed.data();
-  const Vec* const __restrict ref = x_ref.data();
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static) \
-    reduction(max : v2_max, d2_max, d2c_max, hi0, hi1, hi2) reduction(min : lo0, lo1, lo2) reduction(+ : v2_sum, x_sum)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec x = px[i];
-    if (fixed[i]) {
-      pf[i] = Vec::Zero();
-      pt[i] = DimTraits<Dim>::zero_omega();
-    } else {
-      const double a = h * inv_m[i], b = h * inv_i[i];
-      Vec v = pv[i];
-      const Vec f = pf[i];
-      Omega w = pw[i];
-      const Omega t = pt[i];
-      if (kicks == 2) {
+  parallel_region(threads_for(n), [&] {
+    // The arrays' addresses held in registers (the stores through them
+    // cannot move them).
+    using Omega = typename DimTraits<Dim>::Omega;
+    Vec* const __restrict px = p.x.data();
+    Vec* const __restrict pv = p.v.data();
+    Vec* const __restrict pf = p.f.data();
+    Omega* const __restrict pw = p.w.data();
+    Omega* const __restrict pt = p.torque.data();
+    const double* const __restrict inv_m = p.inv_mass.data();
+    const double* const __restrict inv_i = p.inv_inertia.data();
+    const std::uint8_t* const __restrict fixed = p.fixed.data();
+    const Vec* const __restrict ref = x_ref.data();
+#pragma omp for schedule(static) reduction(max : v2_max, d2_max, d2c_max, hi0, hi1, hi2) \
+    reduction(min : lo0, lo1, lo2) reduction(+ : v2_sum, x_sum)
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec x = px[i];
+      if (fixed[i]) {
+        pf[i] = Vec::Zero();
+        pt[i] = DimTraits<Dim>::zero_omega();
+      } else {
+        const double a = h * inv_m[i], b = h * inv_i[i];
+        Vec v = pv[i];
+        const Vec f = pf[i];
+        Omega w = pw[i];
+        const Omega t = pt[i];
+        if (kicks == 2) {
+          v += a * f;
+          w += b * t;
+        }
         v += a * f;
         w += b * t;
+        x += dt * v;
+        pv[i] = v;
+        pw[i] = w;
+        px[i] = x;
+        pf[i] = gravity / inv_m[i];
+        pt[i] = DimTraits<Dim>::zero_omega();
+        const double v2 = v.squaredNorm();
+        v2_max = std::max(v2_max, v2);
+        v2_sum += v2;
+        x_sum += x.sum();
       }
-      v += a * f;
-      w += b * t;
-      x += dt * v;
-      pv[i] = v;
-      pw[i] = w;
-      px[i] = x;
-      pf[i] = gravity / inv_m[i];
-      pt[i] = DimTraits<Dim>::zero_omega();
-      const double v2 = v.squaredNorm();
-      v2_max = std::max(v2_max, v2);
-      v2_sum += v2;
-      x_sum += x.sum();
+      if (have_ref) {  // the displacement from the reference position
+        const Vec d = x - ref[i];
+        d2_max = std::max(d2_max, d.squaredNorm());
+        d2c_max = std::max(d2c_max, (d - centre).squaredNorm());
+        lo0 = std::min(lo0, d[0]), hi0 = std::max(hi0, d[0]);
+        lo1 = std::min(lo1, d[1]), hi1 = std::max(hi1, d[1]);
+        if constexpr (Dim == 3) lo2 = std::min(lo2, d[2]), hi2 = std::max(hi2, d[2]);
+      }
     }
-    if (have_ref) {  // the displacement from the reference position
-      const Vec d = x - ref[i];
-      d2_max = std::max(d2_max, d.squaredNorm());
-      d2c_max = std::max(d2c_max, (d - centre).squaredNorm());
-      lo0 = std::min(lo0, d[0]), hi0 = std::max(hi0, d[0]);
-      lo1 = std::min(lo1, d[1]), hi1 = std::max(hi1, d[1]);
-      if constexpr (Dim == 3) lo2 = std::min(lo2, d[2]), hi2 = std::max(hi2, d[2]);
-    }
-  }
+  });
   DriftStats<Dim> st;
   st.v2_max = std::isfinite(v2_sum) && std::isfinite(x_sum) ? v2_max : std::numeric_limits<double>::quiet_NaN();
   st.d2_max = have_ref ? d2_max : inf;
