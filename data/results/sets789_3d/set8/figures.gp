@@ -8,6 +8,7 @@ $S0 << EOD
 0.57735 0.110468
 0.57735 0.0864525
 1 0.0648087
+1 0.110095
 EOD
 set output 'ratio_vs_Ra.svg.tmp'
 set title '3D: base velocity against R_a (Fig. 11, 12)'
