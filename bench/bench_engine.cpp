@@ -256,9 +256,10 @@ Simulation<Dim> developed(std::size_t n_flow, double theta_deg, const Options& o
   set_threads(o.threads.back());
   if (!o.state.empty() && std::filesystem::exists(o.state)) {
     Simulation<Dim> sim = bench::empty_chute<Dim>(30, 10);
-    const std::string bytes = read_checkpoint(o.state, Dim);
+    std::uint32_t version = 0;
+    const std::string bytes = read_checkpoint(o.state, Dim, &version);
     ByteReader in(bytes, o.state);
-    load_simulation(in, sim);
+    load_simulation(in, sim, version);
     // The box is not in the checkpoint: a state of another box (an older
     // version of the case) would run, wrongly, in this one. (Positions are
     // wrapped at list builds only: between them a particle may be up to

@@ -365,7 +365,6 @@ void ChuteExperiment<Dim>::after_sample() {
   }
   checkpoint_due_ = samples_per_checkpoint_ > 0 && n_samples_ % samples_per_checkpoint_ == 0;
   snapshot_due_ = samples_per_snapshot_ > 0 && n_samples_ % samples_per_snapshot_ == 0;
-  if (checkpoint_due_) sim_.request_rebuild();
 }
 
 template <int Dim>
@@ -679,7 +678,7 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes, std::u
   }
   const Base<Dim> base = get_base<Dim>(in);
   ChuteExperiment e(config, base, false);
-  load_simulation(in, e.sim_);
+  load_simulation(in, e.sim_, version);
   serialize_state(e, in, version);
   if (!in.at_end()) throw InputError("checkpoint: unexpected data after the state (corrupt)");
   if (e.phase_ == ChutePhase::done) {  // the result again, from the same state

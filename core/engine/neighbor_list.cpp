@@ -32,6 +32,24 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   // a half stencil of cells, the entries sorted by owner and neighbour,
   // the history of the old list carried over.
   for (auto& x : p.x) box.wrap(x);
+  build_wrapped(p, box);
+}
+
+template <int Dim>
+void NeighborList<Dim>::resume(Particles<Dim>& p, const SimulationBox<Dim>& box, const BuildState& s) {
+  if (s.x_build.size() != p.size())
+    throw InputError("neighbour list: the positions of its last build are of " + std::to_string(s.x_build.size()) +
+                     " particles, not " + std::to_string(p.size()));
+  std::vector<Vec> x_now = std::move(p.x);
+  p.x = s.x_build;
+  build_wrapped(p, box);
+  p.x = std::move(x_now);
+  drift_centre_ = s.drift_centre;
+  n_builds_ = s.n_builds;
+}
+
+template <int Dim>
+void NeighborList<Dim>::build_wrapped(Particles<Dim>& p, const SimulationBox<Dim>& box) {
   const Grid grid = set_up_grid(p, box);
   bin(p, grid);
   // Periodic images: code = sum_a (s_a + 1) 3^a, shift = sum_a s_a L_a e_a.

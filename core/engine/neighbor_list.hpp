@@ -93,6 +93,25 @@ class NeighborList {
    *  exactly as it would from a list holding them. For a restart. */
   void set_history(const Particles<Dim>& p, const std::vector<PairSpring<Dim>>& h);
 
+  /** @brief What the list is rebuilt from between two builds, besides the
+   *  springs: the positions of its last build (wrapped into the box then),
+   *  the drift centre and the build count. A checkpoint keeps it, so that a
+   *  restart continues with the list the saved run had. */
+  struct BuildState {
+    std::vector<Vec> x_build;
+    Vec drift_centre = Vec::Zero();
+    long n_builds = 0;
+  };
+  BuildState build_state() const { return {x_build_, drift_centre_, n_builds_}; }
+  /** @brief The list of the run that build_state() `s` was taken from, at
+   *  that moment: after set_history() with that run's springs, builds from
+   *  `s.x_build` (the same positions, hence the same entries, the springs
+   *  carried over) without moving the particles, and takes the drift centre
+   *  and build count over, so that the rebuilds to come fall at the steps
+   *  where the saved run's fell (bitwise the same trajectory).
+   *  @throws InputError when `s` is of another particle count. */
+  void resume(Particles<Dim>& p, const SimulationBox<Dim>& box, const BuildState& s);
+
   double skin() const { return skin_; }
   /** @brief A new skin for the builds to come; the entries and their
    *  history stay, and the next build carries them over as usual. */
@@ -143,6 +162,8 @@ class NeighborList {
       return k;
     }
   };
+  /// build() of positions already in the box.
+  void build_wrapped(Particles<Dim>& p, const SimulationBox<Dim>& box);
   /// The steps of build(): @throws InputError (set_up_grid) for a periodic
   /// length below twice the interaction range.
   Grid set_up_grid(const Particles<Dim>& p, const SimulationBox<Dim>& box) const;

@@ -217,6 +217,7 @@ template <int Dim>
 ContactHistory<Dim> Simulation<Dim>::contact_history() const {
   ContactHistory<Dim> h;
   h.pairs = list_.springs(p_);
+  h.list = list_.build_state();
   const std::size_t n = p_.size();
   for (const auto& springs : forces_.wall_springs()) {
     std::vector<Vec> by_id(n, Vec::Zero());
@@ -241,7 +242,8 @@ void Simulation<Dim>::restore(double time, long n_steps, const ContactHistory<Di
   }
   forces_.set_wall_springs(std::move(walls));
   forces_valid_ = true;
-  rebuild_requested_ = true;
+  rebuild_requested_ = history.list.x_build.empty();
+  if (!rebuild_requested_) list_.resume(p_, box_, history.list);
 }
 
 template <int Dim>

@@ -67,6 +67,9 @@ template <int Dim>
 struct ContactHistory {
   std::vector<PairSpring<Dim>> pairs;
   std::vector<std::vector<typename DimTraits<Dim>::Vec>> walls;
+  /// The neighbour list's state (its positions empty: the list is built
+  /// afresh at the next step, as after a checkpoint of format 6 or older).
+  typename NeighborList<Dim>::BuildState list;
 };
 
 /** @brief A DEM simulation of spheres (3D) or discs (2D). */
@@ -93,21 +96,21 @@ class Simulation {
    *  half kick of a step and the first of the next share a pass. */
   void run(long n_steps);
 
-  /** @brief The next force computation rebuilds the neighbour list (and
-   *  wraps the positions) whether or not a particle moved far enough. A run
-   *  that does this at every checkpoint continues bitwise like one restarted
-   *  from that checkpoint (see restore()). */
-  void request_rebuild() { rebuild_requested_ = true; }
   /** @brief Sorts the particles spatially now (as reorder_interval does at
    *  its steps: the open axes slowest, in cells of two diameters); the
    *  list, its history and the wall springs follow. Changes the order of
    *  the force sums, hence the round-off: a run that does it is not bitwise
    *  one that does not. */
   void sort_particles();
-  /** @brief The springs of every contact now, keyed by particle ids. */
+  /** @brief The springs of every contact now, keyed by particle ids, and
+   *  the neighbour list's state. */
   ContactHistory<Dim> contact_history() const;
-  /** @brief Restart: sets the clock and the contact history (applied at the
-   *  next list build, which then happens at the next force computation).
+  /** @brief Restart: sets the clock and the contact history. With the
+   *  list's state (`history.list`, of these particles in this order), the
+   *  list is the saved run's again (NeighborList::resume) and the run
+   *  continues bitwise as the saved one did, from whatever step it was
+   *  saved at; without it, the list is built at the next force computation
+   *  (the positions wrapped), a valid continuation but not the saved run's.
    *  The caller has restored every array of particles() (same particles,
    *  forces and torques of the last step included): they are taken as the
    *  current forces, as after an uninterrupted step. */

@@ -94,10 +94,13 @@ void save_simulation(ByteWriter& out, const Simulation<Dim>& sim) {
   }
   out.put<std::uint64_t>(h.walls.size());
   for (const auto& w : h.walls) out.put_vector(w);
+  out.put_vector(h.list.x_build);  // format 7
+  out.put(h.list.drift_centre);
+  out.put<std::int64_t>(h.list.n_builds);
 }
 
 template <int Dim>
-void load_simulation(ByteReader& in, Simulation<Dim>& sim) {
+void load_simulation(ByteReader& in, Simulation<Dim>& sim, std::uint32_t version) {
   using Vec = typename DimTraits<Dim>::Vec;
   const double time = in.get<double>();
   const long steps = static_cast<long>(in.get<std::int64_t>());
@@ -164,13 +167,24 @@ void load_simulation(ByteReader& in, Simulation<Dim>& sim) {
   if (n_walls > 64) throw InputError("checkpoint: implausible number of walls");
   h.walls.resize(n_walls);
   for (auto& w : h.walls) in.get_vector(w);
+  if (version >= 7) {  // the neighbour list's state
+    in.get_vector(h.list.x_build);
+    in.get_into(h.list.drift_centre);
+    h.list.n_builds = static_cast<long>(in.get<std::int64_t>());
+    if (!h.list.x_build.empty() && h.list.x_build.size() != n)
+      throw InputError("checkpoint: the neighbour list's positions are not of the particles (corrupt)");
+    for (const auto& x : h.list.x_build)
+      if (!x.allFinite()) throw InputError("checkpoint: a non-finite neighbour-list position (corrupt)");
+    if (!h.list.drift_centre.allFinite() || h.list.n_builds < 0)
+      throw InputError("checkpoint: impossible neighbour-list state (corrupt)");
+  }
   sim.set_gravity(g);
   sim.restore(time, steps, h);
 }
 
 template void save_simulation<2>(ByteWriter&, const Simulation<2>&);
 template void save_simulation<3>(ByteWriter&, const Simulation<3>&);
-template void load_simulation<2>(ByteReader&, Simulation<2>&);
-template void load_simulation<3>(ByteReader&, Simulation<3>&);
+template void load_simulation<2>(ByteReader&, Simulation<2>&, std::uint32_t);
+template void load_simulation<3>(ByteReader&, Simulation<3>&, std::uint32_t);
 
 }  // namespace dem

@@ -15,7 +15,7 @@
 
 namespace dem {
 
-inline constexpr std::uint32_t checkpoint_version = 6;  // 2: the base's wall and critical model; 3: the window's instantaneous v_xb, v_xs; 4: the stress sums; 5: the contact law and rolling resistance; 6: the window's instantaneous v_xb_layer and the neighbour skin
+inline constexpr std::uint32_t checkpoint_version = 7;  // 2: the base's wall and critical model; 3: the window's instantaneous v_xb, v_xs; 4: the stress sums; 5: the contact law and rolling resistance; 6: the window's instantaneous v_xb_layer and the neighbour skin; 7: the neighbour list's state
 /// The oldest version read_checkpoint() accepts (what a newer version added
 /// is then absent: the reader of the payload is given the version).
 inline constexpr std::uint32_t oldest_checkpoint_version = 5;
@@ -36,7 +36,8 @@ void write_checkpoint(const std::string& path, int dim, const std::string& paylo
 std::string read_checkpoint(const std::string& path, int dim, std::uint32_t* version = nullptr);
 
 /** @brief Appends the full state of `sim` (particles with forces, clock,
- *  contact history) to `out`. Call between steps. */
+ *  contact history, the neighbour list's state) to `out`. Call between
+ *  steps. */
 template <int Dim>
 void save_simulation(ByteWriter& out, const Simulation<Dim>& sim);
 
@@ -45,15 +46,16 @@ void save_simulation(ByteWriter& out, const Simulation<Dim>& sim);
  *  first particles inserted in the saved run (the fixed base, say): they
  *  are matched by id (Particles::id, as the saved run may have sorted its
  *  particles), the others are added, and the saved order is taken over.
- *  The next step continues bitwise like the saved run did when that run
- *  requested a neighbour-list rebuild at the save (Simulation::request_rebuild).
+ *  `version`: the checkpoint's format. From format 7 on the run continues
+ *  bitwise as the saved one did (Simulation::restore with the list's
+ *  state); from an older one the list is built afresh at the next step.
  *  @throws InputError when the saved particles do not match. */
 template <int Dim>
-void load_simulation(ByteReader& in, Simulation<Dim>& sim);
+void load_simulation(ByteReader& in, Simulation<Dim>& sim, std::uint32_t version = checkpoint_version);
 
 extern template void save_simulation<2>(ByteWriter&, const Simulation<2>&);
 extern template void save_simulation<3>(ByteWriter&, const Simulation<3>&);
-extern template void load_simulation<2>(ByteReader&, Simulation<2>&);
-extern template void load_simulation<3>(ByteReader&, Simulation<3>&);
+extern template void load_simulation<2>(ByteReader&, Simulation<2>&, std::uint32_t);
+extern template void load_simulation<3>(ByteReader&, Simulation<3>&, std::uint32_t);
 
 }  // namespace dem

@@ -106,10 +106,12 @@ for bad in "--height 1e9|--max-particles" "--dt 1e-12|--max-steps" "--base-type 
   else fail "chute $args" "rc $rc; $(head -c 300 "$WORK/err")"; fi
 done
 
-# SIGTERM and SIGINT: the run writes its checkpoint, says how to go on, exits 128 + signal.
+# SIGTERM and SIGINT: the run writes its checkpoint, says how to go on, exits 128 + signal;
+# the restart from it ends bitwise as the unbroken run (the same profile).
+SIG=(--height 3 --settle-time 0.1 --settle-tolerance 1e-3 --time 3 --snapshot-interval 0 --checkpoint-interval 100)
+"$DEM2D" chute "${SIG[@]}" --quiet --no-plots --out "$WORK/sig_whole" >/dev/null 2>&1
 for sig in TERM INT; do
-  "$DEM2D" chute --height 3 --settle-time 0.1 --settle-tolerance 1e-3 --time 3 --snapshot-interval 0 \
-    --checkpoint-interval 100 --quiet --no-plots --out "$WORK/sig$sig" >/dev/null 2>"$WORK/err_sig" &
+  "$DEM2D" chute "${SIG[@]}" --quiet --no-plots --out "$WORK/sig$sig" >/dev/null 2>"$WORK/err_sig" &
   pid=$!
   for _ in $(seq 1 50); do [ -e "$WORK/sig$sig/.lock" ] && break; sleep 0.1; done
   sleep 0.5
@@ -118,8 +120,9 @@ for sig in TERM INT; do
   rc=$?
   want=143; [ "$sig" = INT ] && want=130
   if [ $rc -eq $want ] && grep -q -- "--restart" "$WORK/err_sig" && [ -s "$WORK/sig$sig/checkpoint.bin" ] &&
-     "$DEM2D" chute --restart "$WORK/sig$sig" --quiet --no-plots >/dev/null 2>&1 && [ -s "$WORK/sig$sig/summary.json" ]; then
-    pass "SIG$sig: checkpoint written, exit $want, the restart finishes the run"
+     "$DEM2D" chute --restart "$WORK/sig$sig" --quiet --no-plots >/dev/null 2>&1 && [ -s "$WORK/sig$sig/summary.json" ] &&
+     cmp -s "$WORK/sig_whole/profile.csv" "$WORK/sig$sig/profile.csv"; then
+    pass "SIG$sig: checkpoint written, exit $want, the restart finishes the run as the unbroken run"
   else fail "SIG$sig" "rc $rc (want $want); $(head -c 300 "$WORK/err_sig")"; fi
 done
 
@@ -191,14 +194,14 @@ ok = j['flow_state'] == 'steady' and j['v_xb_error'] > 0 and j['v_xb_layer'] > 0
 sys.exit(0 if ok else 1)"; then
   pass "a format-5 checkpoint restarts with its skin rule; v_xb_layer_error null"
 else fail "a format-5 checkpoint restarts" "exit $rc or $(head -c 300 "$WORK/v5/summary.json" 2>/dev/null)"; fi
-# Versions outside 5-6 are refused, with the range read (the version is the
+# Versions outside 5-7 are refused, with the range read (the version is the
 # uint32 after the 8-byte magic).
-for v in 4 7; do
+for v in 4 8; do
   cp "$old_dir/v5_2d_measuring/checkpoint.bin" "$WORK/bad/checkpoint.bin"
   printf "\\x0$v" | dd of="$WORK/bad/checkpoint.bin" bs=1 seek=8 conv=notrunc 2>/dev/null
   "$DEM2D" chute --restart "$WORK/bad" --quiet >"$WORK/out" 2>"$WORK/err"
   rc=$?
-  if [ $rc -eq 2 ] && grep -q "checkpoint format version $v, this program reads versions 5 to 6" "$WORK/err"; then
+  if [ $rc -eq 2 ] && grep -q "checkpoint format version $v, this program reads versions 5 to 7" "$WORK/err"; then
     pass "a checkpoint of format $v refused"
   else fail "a checkpoint of format $v refused" "exit $rc"; fi
 done

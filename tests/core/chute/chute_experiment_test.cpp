@@ -44,28 +44,9 @@ template <class D>
 class ChuteExperimentTest : public ::testing::Test {};
 TYPED_TEST_SUITE(ChuteExperimentTest, Dims, DimNames);
 
-TYPED_TEST(ChuteExperimentTest, RestartContinuesBitwise) {
-  constexpr int Dim = TypeParam::value;
-  ChuteConfig c = tiny_config();
-  c.mu_base = 0.5;
-  const Base<Dim> base = flat_base<Dim>(c.dp, 8, 5);
-  ChuteExperiment<Dim> a(c, base);
-  std::string saved;
-  int n_checkpoints = 0;
-  // Past the tilt, stop at the second checkpoint after it.
-  while (!a.done()) {
-    a.advance();
-    if (a.checkpoint_due() && a.phase() != ChutePhase::settle && ++n_checkpoints == 2) {
-      saved = a.save();
-      break;
-    }
-  }
-  ASSERT_FALSE(saved.empty());
-  ChuteExperiment<Dim> b = ChuteExperiment<Dim>::load(saved);
-  for (int k = 0; k < 12 && !a.done(); ++k) {
-    a.advance();
-    b.advance();
-  }
+/// Positions, velocities and spins of two runs, bitwise.
+template <int Dim>
+void expect_same_particles(const ChuteExperiment<Dim>& a, const ChuteExperiment<Dim>& b) {
   const auto& pa = a.simulation().particles();
   const auto& pb = b.simulation().particles();
   ASSERT_EQ(pa.size(), pb.size());
@@ -77,6 +58,66 @@ TYPED_TEST(ChuteExperimentTest, RestartContinuesBitwise) {
   }
   EXPECT_EQ(a.timeseries().size(), b.timeseries().size());
   EXPECT_EQ(a.timeseries().back().kinetic, b.timeseries().back().kinetic);
+}
+
+// Saved at the second checkpoint after the tilt (what a killed run resumes
+// from), and at a sample that is not a checkpoint (what SIGINT or SIGTERM
+// saves): both continue as the unbroken run.
+TYPED_TEST(ChuteExperimentTest, RestartContinuesBitwise) {
+  constexpr int Dim = TypeParam::value;
+  for (const bool at_checkpoint : {true, false}) {
+    SCOPED_TRACE(at_checkpoint ? "at a checkpoint" : "between checkpoints");
+    ChuteConfig c = tiny_config();
+    c.mu_base = 0.5;
+    const Base<Dim> base = flat_base<Dim>(c.dp, 8, 5);
+    ChuteExperiment<Dim> a(c, base);
+    std::string saved;
+    int n_checkpoints = 0, n_flow_samples = 0;
+    while (!a.done()) {
+      a.advance();
+      if (a.phase() == ChutePhase::settle) continue;
+      ++n_flow_samples;
+      if (at_checkpoint ? a.checkpoint_due() && ++n_checkpoints == 2 : !a.checkpoint_due() && n_flow_samples >= 7) {
+        saved = a.save();
+        break;
+      }
+    }
+    ASSERT_FALSE(saved.empty());
+    const long builds_at_save = a.simulation().neighbor_list().n_builds();
+    ChuteExperiment<Dim> b = ChuteExperiment<Dim>::load(saved);
+    for (int k = 0; k < 12 && !a.done(); ++k) {
+      a.advance();
+      b.advance();
+    }
+    expect_same_particles(a, b);
+    EXPECT_GT(a.simulation().neighbor_list().n_builds(), builds_at_save);  // the list was rebuilt since
+    EXPECT_EQ(a.simulation().neighbor_list().n_builds(), b.simulation().neighbor_list().n_builds());
+  }
+}
+
+// Checkpoints do not touch the trajectory: a run that writes them is
+// bitwise the run that does not.
+TYPED_TEST(ChuteExperimentTest, CheckpointsLeaveTheTrajectory) {
+  constexpr int Dim = TypeParam::value;
+  ChuteConfig c = tiny_config();
+  c.mu_base = 0.5;
+  c.max_time = 0.15;
+  const Base<Dim> base = flat_base<Dim>(c.dp, 8, 5);
+  ChuteExperiment<Dim> a(c, base);
+  c.checkpoint_interval = 0.0;
+  ChuteExperiment<Dim> b(c, base);
+  int n_checkpoints = 0;
+  while (!a.done() && !b.done()) {
+    a.advance();
+    b.advance();
+    if (a.checkpoint_due()) {
+      ++n_checkpoints;
+      (void)a.save();
+    }
+  }
+  EXPECT_GT(n_checkpoints, 2);
+  EXPECT_TRUE(a.done() && b.done());
+  expect_same_particles(a, b);
 }
 
 TYPED_TEST(ChuteExperimentTest, SkinIsInFlowParticleDiameters) {

@@ -205,18 +205,28 @@ TYPED_TEST(Conservation, RestartOfASortedRunContinuesBitwiseOnTwoThreads) {
   const int per_side = Dim == 2 ? 48 : 13;  // enough particles for two threads
   const RestoreThreads restore;
   omp_set_num_threads(2);
-  Simulation<Dim> a = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 6, 50);
-  a.run(120);  // sorted at steps 0, 50 and 100
-  a.request_rebuild();  // as a chute run does at each checkpoint
+  // Fast enough (about 1 m/s) for the neighbour list to be rebuilt every few
+  // dozen steps, before the save and after it.
+  auto gas = [&] {
+    Simulation<Dim> s = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 6, 50);
+    for (auto& v : s.particles().v) v *= 10.0;
+    return s;
+  };
+  Simulation<Dim> a = gas();
+  a.run(120);  // sorted at steps 0, 50 and 100; saved between two list builds
+  const long builds_at_save = a.neighbor_list().n_builds();
+  EXPECT_GT(builds_at_save, 1);
   ByteWriter out;
   save_simulation(out, a);
-  Simulation<Dim> b = periodic_gas<Dim>(0.5, 0.5, 2e-6, per_side, 6, 50);
+  Simulation<Dim> b = gas();
   ByteReader in(out.bytes(), "restart");
   load_simulation(in, b);
   a.run(200);  // sorted again at 150, 200, 250, 300
   b.run(200);
   const auto& pa = a.particles();
   EXPECT_EQ(first_difference(pa, b.particles()), "");
+  EXPECT_GT(a.neighbor_list().n_builds(), builds_at_save);
+  EXPECT_EQ(a.neighbor_list().n_builds(), b.neighbor_list().n_builds());
   bool sorted = false;
   for (std::size_t i = 0; i < pa.size(); ++i) sorted = sorted || pa.id[i] != i;
   EXPECT_TRUE(sorted);
