@@ -10,6 +10,8 @@
 # state and both base velocities) and its figures, ratio_vs_hb.svg among
 # them; they are copied to data/results/fig4_3d/, and scripts/fig4_3d_table.py
 # gathers every angle's cases there (table.md, bases.csv, Fig. 4a, 4b, 11a).
+# Last, the reproducibility check: the paper's base (Phi = 1, H_b = 1.8 d)
+# at 30 deg with a second seed (seeds_theta30/).
 #
 #   [JOBS=N] [ANGLES="28 30"] bash scripts/fig4_3d.sh [work_dir]   # resumable: rerun to continue
 #
@@ -36,20 +38,33 @@ if [ ! -e "$c" ]; then
   cp "$root"/data/results/steady_3d/theta28/{summary.json,profile.csv,timeseries.csv} "$c/"
   echo "dem3d chute --set 10 --phi 1 --hb 1.8 --theta 28 --seed 1 --base-seed 1 --time 14 ${opts[*]}" > "$c/command.txt"
 fi
+# keep OUT DEST: the sweep's results.csv and figures, and each finished
+# case's summary, command, profile and time series, from OUT into DEST.
+keep() {
+  mkdir -p "$2"
+  cp "$1"/results.csv "$1"/*.svg "$1"/figures.gp "$2/" 2>/dev/null || true
+  for c in "$1"/cases/*/; do
+    [ -s "$c/summary.json" ] || continue
+    mkdir -p "$2/cases/$(basename "$c")"
+    cp "$c"/summary.json "$c"/command.txt "$c"/profile.csv "$c"/timeseries.csv "$2/cases/$(basename "$c")/"
+  done
+}
 declare -A run_time=([28]=14 [30]=6)
 for angle in ${ANGLES:-28 30}; do
   [ -n "${run_time[$angle]:-}" ] || { echo "fig4_3d.sh: ANGLES: $angle is not one of 28, 30" >&2; exit 2; }
   set -- "$angle" "${run_time[$angle]}"
   out="$work/fig4_3d_theta$1"
   "$dem3d" sweep "${axes[@]}" --vary theta="$1" --time "$2" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
-  dest="$root/data/results/fig4_3d/theta$1"
-  mkdir -p "$dest"
-  cp "$out"/results.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true
-  for c in "$out"/cases/*/; do
-    [ -s "$c/summary.json" ] || continue
-    mkdir -p "$dest/cases/$(basename "$c")"
-    cp "$c"/summary.json "$c"/command.txt "$c"/profile.csv "$c"/timeseries.csv "$dest/cases/$(basename "$c")/"
-  done
+  keep "$out" "$root/data/results/fig4_3d/theta$1"
 done
+# The second seed of the paper's base (Phi = 1, H_b = 1.8 d) at 30 deg,
+# beside the first (into data/results/fig4_3d/seeds_theta30: not a theta*
+# folder, so that fig4_3d_table.py does not count the first seed twice).
+if [[ " ${ANGLES:-28 30} " == *" 30 "* ]]; then
+  seeds=("${axes[@]}" --vary theta=30 --time 6 --only phi-1_hb-1.8_ --seeds 1,2)
+  out="$work/fig4_3d_seeds_theta30"
+  seed_pair "$dem3d" "$out" "$work/fig4_3d_theta30/cases/phi-1_hb-1.8_theta-30_seed1" "${seeds[@]}"
+  keep "$out" "$root/data/results/fig4_3d/seeds_theta30"
+fi
 python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
 echo "data/results/fig4_3d updated from $work"

@@ -52,16 +52,9 @@ for set in 7 8 9; do
   "$dem3d" sweep --set "$set" "${opts[@]}" --jobs "${JOBS:-1}" --out "$work/set${set}_3d" || true
   keep "set${set}_3d" --set "$set"
 done
-# The second seed: the first seed's case copied in (the same configuration,
-# not run twice), the second run.
+# The second seed beside the first.
 seeds=(--set 7 --only base-type-layer_eta-0.4_ --seeds 1,2)
-first="$work/set7_3d/cases/base-type-layer_eta-0.4_seed1"
-to="$work/set7_seeds_3d/cases/base-type-layer_eta-0.4_seed1"
-if [ -s "$first/summary.json" ] && [ ! -e "$to" ]; then
-  mkdir -p "$to"
-  cp "$first"/summary.json "$first"/command.txt "$first"/profile.csv "$first"/timeseries.csv "$to/"
-fi
-"$dem3d" sweep "${seeds[@]}" "${opts[@]}" --jobs "${JOBS:-1}" --out "$work/set7_seeds_3d" || true
+seed_pair "$dem3d" "$work/set7_seeds_3d" "$work/set7_3d/cases/base-type-layer_eta-0.4_seed1" "${seeds[@]}"
 keep set7_seeds_3d "${seeds[@]}"
 python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
 echo "data/results/sets789_3d updated from $work"

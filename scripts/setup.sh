@@ -123,3 +123,21 @@ fig15_sweep() {
     cp "$c"/summary.json "$c"/command.txt "$dest/cases/$(basename "$c")/"
   done
 }
+
+# seed_pair PROGRAM OUT FIRST SWEEP_ARGS...: a figure's reproducibility
+# check, one configuration with a second seed (its insertion and its base)
+# beside the first: FIRST, the first seed's finished case, is copied into
+# the sweep directory OUT (the same configuration, not run twice), then the
+# sweep SWEEP_ARGS (which end in --seeds 1,2) runs the second, with the
+# caller's `opts` and JOBS. PROGRAM: the path of dem2d or dem3d.
+seed_pair() {
+  local program=$1 out=$2 first=$3
+  shift 3
+  local to
+  to="$out/cases/$(basename "$first")"
+  if [ -s "$first/summary.json" ] && [ ! -e "$to" ]; then
+    mkdir -p "$to"
+    cp "$first"/summary.json "$first"/command.txt "$first"/profile.csv "$first"/timeseries.csv "$to/"
+  fi
+  "$program" sweep "$@" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
+}
