@@ -217,8 +217,9 @@ template <int Dim>
 ContactHistory<Dim> Simulation<Dim>::contact_history() const {
   ContactHistory<Dim> h;
   h.pairs = list_.springs(p_);
-  h.list = list_.build_state();
   const std::size_t n = p_.size();
+  h.list = list_.build_state();
+  if (h.list.x_build.size() != n) h.list = {};  // particles added since the last build: rebuilt at the next step
   for (const auto& springs : forces_.wall_springs()) {
     std::vector<Vec> by_id(n, Vec::Zero());
     for (std::size_t i = 0; i < n && i < springs.size(); ++i) by_id[p_.id[i]] = springs[i];

@@ -233,6 +233,24 @@ TYPED_TEST(Conservation, RestartOfASortedRunContinuesBitwiseOnTwoThreads) {
   EXPECT_GT(a.contact_stats().n_contacts, 20u);
 }
 
+// Saved after a particle was added since the last list build: the list's
+// state is not of these particles, the restart builds the list afresh at
+// its first step, as the saved run does.
+TYPED_TEST(Conservation, RestartAfterAnAddedParticleContinuesBitwise) {
+  constexpr int Dim = TypeParam::value;
+  Simulation<Dim> a = periodic_gas<Dim>(0.5, 0.5, 2e-6, 4, 6);
+  a.run(20);
+  a.add_particle(DimTraits<Dim>::Vec::Zero(), DimTraits<Dim>::Vec::Zero(), 0.3 * dp, 0);  // between four (eight) of the lattice
+  ByteWriter out;
+  save_simulation(out, a);
+  Simulation<Dim> b = periodic_gas<Dim>(0.5, 0.5, 2e-6, 4, 6);
+  ByteReader in(out.bytes(), "restart");
+  load_simulation(in, b);
+  a.run(50);
+  b.run(50);
+  EXPECT_EQ(first_difference(a.particles(), b.particles()), "");
+}
+
 TYPED_TEST(Conservation, RestartRefusesParticleIdsThatAreNotAPermutation) {
   constexpr int Dim = TypeParam::value;
   for (const bool duplicate : {true, false}) {
