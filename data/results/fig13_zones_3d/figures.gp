@@ -33,9 +33,11 @@ EOD
 $SLL << EOD
 0.459213 30
 0.57735 30
+1 30
+0 30
 EOD
 $Z << EOD
-0.57735 30 0.57735 0.57735
+0.788675 30 0.57735 1
 EOD
 set output 'phase_zones.svg.tmp'
 set title '3D: measured basal condition and zone II per inclination (Fig. 13)'
