@@ -39,14 +39,30 @@ if [ ! -e "$c" ]; then
   echo "dem3d chute --set 10 --phi 1 --hb 1.8 --theta 28 --seed 1 --base-seed 1 --time 14 ${opts[*]}" > "$c/command.txt"
 fi
 # keep OUT DEST: the sweep's results.csv and figures, and each finished
-# case's summary, command, profile and time series, from OUT into DEST.
+# case's summary, command, profile and time series, from OUT into DEST,
+# with base.json: `dem3d base --json` of its base (H_b/d and eta_s for
+# fig4_3d_table.py), kept when its R_a is the flow's: a poured base is a
+# DEM pouring, whose realisation a program's round-off may change, and a
+# case run by an older program then takes data/results/fig14_bases'.
 keep() {
   mkdir -p "$2"
   cp "$1"/results.csv "$1"/*.svg "$1"/figures.gp "$2/" 2>/dev/null || true
   for c in "$1"/cases/*/; do
     [ -s "$c/summary.json" ] || continue
-    mkdir -p "$2/cases/$(basename "$c")"
-    cp "$c"/summary.json "$c"/command.txt "$c"/profile.csv "$c"/timeseries.csv "$2/cases/$(basename "$c")/"
+    local to
+    to="$2/cases/$(basename "$c")"
+    mkdir -p "$to"
+    cp "$c"/summary.json "$c"/command.txt "$c"/profile.csv "$c"/timeseries.csv "$to/"
+    if [ ! -s "$to/base.json" ]; then
+      read -r phi hb seed < <(sed -n 's/.*--phi \([0-9.]*\) --hb \([0-9.]*\) .*--base-seed \([0-9]*\).*/\1 \2 \3/p' "$c/command.txt")
+      "$dem3d" base --type poured --phi "$phi" --hb "$hb" --base-seed "$seed" --json >"$to/base.json.tmp" || true
+      if python3 -c 'import json, sys; sys.exit(abs(json.load(open(sys.argv[1]))["Ra"] - json.load(open(sys.argv[2]))["Ra"]) > 1e-4)' \
+        "$to/base.json.tmp" "$c/summary.json" 2>/dev/null; then
+        mv "$to/base.json.tmp" "$to/base.json"
+      else
+        rm -f "$to/base.json.tmp"
+      fi
+    fi
   done
 }
 declare -A run_time=([28]=14 [30]=6)

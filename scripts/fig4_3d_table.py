@@ -8,8 +8,12 @@ table.md (the Markdown table), figures.gp and the SVGs gnuplot makes from it.
   python3 scripts/fig4_3d_table.py DIR
 
 Reads DIR/theta*/cases/*/summary.json (the poured bases of Set 10; eta_s
-and H_b/d from data/results/fig14_bases/bases.csv, the same bases: Phi, H_b
-and base seed) and, where scripts/sets789_3d.sh has run, the random layers
+and H_b/d from the case's base.json, `dem3d base --json` of its base,
+written by scripts/fig4_3d.sh where its R_a is the flow's, or, for a case
+without one, from data/results/fig14_bases/bases.csv, the same recipe: Phi,
+H_b and base seed; a poured base is a DEM pouring, whose realisation a
+program's round-off may change: where that base's R_a is not the flow's,
+its H_b/d and eta_s stand in, said so on stderr) and, where scripts/sets789_3d.sh has run, the random layers
 of Set 7 (data/results/sets789_3d/set7/cases/*/: summary.json, and base.json
 for H_b/d and the eta_s of the top layer). The R_a of each base is checked
 against its flow's. A flow that did not become steady enters by its last
@@ -54,6 +58,18 @@ def same_ra(case, a, b):
         sys.exit("fig4_3d_table.py: %s: the base's R_a %.6f is not the flow's %.6f" % (case, a, b))
 
 
+def base_report(case_dir, j):
+    """H_b/d and the eta of the top particle layer from the case's base.json
+    (its R_a checked against the flow's), or None without one."""
+    path = os.path.join(case_dir, "base.json")
+    if not os.path.exists(path):
+        return None
+    b = json.load(open(path))
+    same_ra(os.path.basename(case_dir), b["Ra"], j["Ra"])
+    top = [layer for layer in b["roughness"]["layers"] if layer["kind"] == "particles"][-1]
+    return b["Hb_over_d"], top["eta"]
+
+
 rows = []
 for path in sorted(glob.glob(os.path.join(out, "theta*", "cases", "*", "summary.json"))):
     case = os.path.basename(os.path.dirname(path))
@@ -65,23 +81,26 @@ for path in sorted(glob.glob(os.path.join(out, "theta*", "cases", "*", "summary.
     seed = re.search(r"--base-seed ([0-9]+)", command)
     seed = int(seed.group(1)) if seed else 1
     j = json.load(open(path))
-    base = bases.get((phi, hb, seed))
-    if base is None:
-        sys.exit("fig4_3d_table.py: %s: no base of fig14_bases/bases.csv with Phi %g, H_b %g, seed %d"
-                 % (case, phi, hb, seed))
-    same_ra(case, float(base["Ra"]), j["Ra"])
-    rows.append(flow_row(j, "poured", theta, phi, float(base["Hb_over_d"]), float(base["eta_s"])))
+    report = base_report(os.path.dirname(path), j)
+    if report is None:
+        base = bases.get((phi, hb, seed))
+        if base is None:
+            sys.exit("fig4_3d_table.py: %s: no base.json and no base of fig14_bases/bases.csv with Phi %g, "
+                     "H_b %g, seed %d" % (case, phi, hb, seed))
+        if abs(float(base["Ra"]) - j["Ra"]) > 1e-4:  # another pouring of the same recipe
+            print("fig4_3d_table.py: %s: H_b/d and eta_s of fig14_bases' base of the same recipe (R_a %.4f; "
+                  "the flow's base: %.4f)" % (case, float(base["Ra"]), j["Ra"]), file=sys.stderr)
+        report = float(base["Hb_over_d"]), float(base["eta_s"])
+    rows.append(flow_row(j, "poured", theta, phi, *report))
 set7 = os.path.join(figure_files.DATA, "results", "sets789_3d", "set7", "cases")
 for path in sorted(glob.glob(os.path.join(set7, "*", "summary.json"))):
     case = os.path.basename(os.path.dirname(path))
-    base_json = os.path.join(os.path.dirname(path), "base.json")
-    if not os.path.exists(base_json):
+    j = json.load(open(path))
+    report = base_report(os.path.dirname(path), j)
+    if report is None:
         continue
-    j, b = json.load(open(path)), json.load(open(base_json))
-    same_ra(case, b["Ra"], j["Ra"])
-    top = [layer for layer in b["roughness"]["layers"] if layer["kind"] == "particles"][-1]
     kind = "two-layer" if case.startswith("base-type-two-layer") else "layer"
-    rows.append(flow_row(j, kind, j["inputs"]["theta_deg"], j["phi"], b["Hb_over_d"], top["eta"]))
+    rows.append(flow_row(j, kind, j["inputs"]["theta_deg"], j["phi"], *report))
 if not rows:
     sys.exit("fig4_3d_table.py: no finished case under " + out)
 rows.sort(key=lambda r: (r["base"] != "poured", r["base"], r["theta_deg"], r["Phi"], r["Hb_over_d"], r["eta_s"]))
