@@ -50,7 +50,6 @@ template <int Dim>
 int base_command(const std::string& program, const std::vector<std::string>& args) {
   BaseRequest r;
   std::string type, out_csv, out_vtk, out_png, thresholds_file, target;
-  int threads = 0;
   po::options_description opts(program + " base: generate a base of the paper's Table I, "
                                          "report its H_b, eta and R_a, write it for the engine and ParaView");
   auto add = opts.add_options();
@@ -60,7 +59,6 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   add_request_options<Dim>(opts, r);
   add("target-ra", po::value(&target),
       "design mode: a wanted R_a, or 'optimal' (the roughest base at this Phi); replaces --type");
-  add("threads", po::value(&threads), "OpenMP threads (poured; default OMP_NUM_THREADS)");
   add("out", po::value(&out_csv),
       "write the base to FILE: .csv (this project's CSV), .data (LAMMPS data file, atom_style sphere, "
       "type 1, for read_data) or .vtp (VTK, as --vtk)");
@@ -84,7 +82,6 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
   if (!vm.count("out") && !vm["format"].defaulted()) throw InputError("--format needs --out (the file it is the format of)");
   if (vm.count("vtk")) require_extension(out_vtk, ".vtp", "vtk");
   if (vm.count("png")) require_extension(out_png, ".png", "png");
-  if (vm.count("threads")) use_threads(threads);
   const SlipThresholds thresholds = load_slip_thresholds(thresholds_file);
 
   GeneratedBase<Dim> g;

@@ -7,8 +7,10 @@
 # base in the work directory (written atomically; rerun to continue), then
 # scripts/fig14_bases.py collects them into data/results/fig14_bases.
 #
-#   [THREADS=N] bash scripts/fig14_bases.sh [work_dir]   # N OpenMP threads a pour (default 1;
-#   the bases do not depend on it beyond round-off)
+#   bash scripts/fig14_bases.sh [work_dir]
+#
+# Each pour runs on one thread (docs/commands.md): these are the bases the
+# chute pours for the same recipe with the same program.
 #
 # Wall time on the 2-core development machine (2026-12-17, shared with other
 # runs): 1-4 min a base at Phi = 1-2, seconds at Phi <= 0.67.
@@ -21,12 +23,12 @@ hbs=(1.0 1.2 1.4 1.6 1.7 1.8 1.9 2.0)
 one() {  # one PHI HB SEED
   local f="$work/phi$1_hb$2_seed$3.json"
   [ -s "$f" ] && return 0
-  if ! "$build/dem3d" base --type poured --phi "$1" --hb "$2" --base-seed "$3" --threads "${THREADS:-1}" --json \
+  if ! "$build/dem3d" base --type poured --phi "$1" --hb "$2" --base-seed "$3" --json \
     > "$f.tmp" 2> "$f.log"; then
     echo "phi $1, H_b $2 d, seed $3 FAILED: $(tail -1 "$f.log")"
     return 0
   fi
-  echo "base --type poured --phi $1 --hb $2 --base-seed $3 --threads ${THREADS:-1} --json" > "${f%.json}.command.txt"
+  echo "base --type poured --phi $1 --hb $2 --base-seed $3 --json" > "${f%.json}.command.txt"
   mv "$f.tmp" "$f"
   echo "phi $1, H_b $2 d, seed $3 done"
 }

@@ -8,6 +8,7 @@
 #include "core/engine/sampling.hpp"
 #include "core/common/errors.hpp"
 #include "core/engine/simulation.hpp"
+#include "core/engine/threads.hpp"
 
 namespace dem {
 
@@ -20,6 +21,14 @@ PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Latera
     throw InputError("poured base: H_b must be at least d (one layer)");
   for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
     if (!(box[k] >= d)) throw InputError("poured base: the box is smaller than a particle");
+  // The pour runs on one thread whatever the caller's setting: a DEM pouring
+  // is chaotic, so the round-off of another force summation order (another
+  // thread count) gives another realisation (R_a 0.4568 on two threads
+  // against 0.4577 on one, Phi = 2, H_b = d, 2026-12-18). On one thread a
+  // base is a function of its recipe, its seed and the program, and `base`
+  // gives the base the chute pours. Its loops are short: two threads gained
+  // little and lost much on a busy core (13 s on one, 5 min on two there).
+  const ThreadCountScope one_thread(1);
   SimulationConfig config;
   config.dt = 1e-5 * d / 0.005;
   Simulation<Dim> sim(SimulationBox<Dim>::chute(PeriodicBox<Dim>{box}), InteractionTable(1), config);

@@ -47,4 +47,19 @@ void parallel_region(int n_threads, Body&& body) {
  *  "unbound (one thread)", "unbound (3 threads on 2 cores)". */
 std::string set_threads(int n);
 
+/** @brief Holds OpenMP's thread count (what threads_for reads) at `n` for
+ *  its lifetime on the calling thread, then gives back the count it found:
+ *  for a computation whose result must not depend on the caller's thread
+ *  setting (a poured base). */
+class ThreadCountScope {
+ public:
+  explicit ThreadCountScope(int n) : before_(omp_get_max_threads()) { omp_set_num_threads(n); }
+  ~ThreadCountScope() { omp_set_num_threads(before_); }
+  ThreadCountScope(const ThreadCountScope&) = delete;
+  ThreadCountScope& operator=(const ThreadCountScope&) = delete;
+
+ private:
+  int before_;
+};
+
 }  // namespace dem

@@ -15,6 +15,7 @@
 #include "core/bases/base_checks.hpp"
 #include "core/bases/generate.hpp"
 #include "core/common/errors.hpp"
+#include "core/engine/threads.hpp"
 #include "core/io/base_csv.hpp"
 #include "core/io/base_vtk.hpp"
 #include "core/roughness/bounds.hpp"
@@ -122,6 +123,33 @@ TYPED_TEST(BaseGenerators, PouredBaseReportsItsProgressAndIsTheSameWithout) {
   ASSERT_EQ(with.base.n_particles(), without.base.n_particles());
   for (std::size_t k = 0; k < with.base.n_particles(); ++k)
     EXPECT_EQ(with.base.particles[k].centre, without.base.particles[k].centre);
+}
+
+// A pouring is chaotic: on another thread count (another order of the force
+// sums) it gives another realisation. So it runs on one thread whatever the
+// caller set (seen from inside through the progress callback, called at each
+// settling check), and the caller's setting is given back afterwards.
+TYPED_TEST(BaseGenerators, PouredBaseIsPouredOnOneThreadWhateverTheCallerSet) {
+  constexpr int Dim = TypeParam::value;
+  BaseRequest r;
+  r.type = BaseType::poured;
+  r.box_x = 6 * d;
+  r.box_z = 4 * d;
+  r.hb = 1.0;
+  std::vector<int> inside;
+  r.progress = [&](const std::string&) { inside.push_back(omp_get_max_threads()); };
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(3);
+  const auto three = make<Dim>(r);
+  EXPECT_EQ(omp_get_max_threads(), 3) << "the caller's thread count is given back";
+  omp_set_num_threads(before);
+  ASSERT_FALSE(inside.empty());
+  for (int n : inside) EXPECT_EQ(n, 1) << "threads during the pour";
+  r.progress = {};
+  const auto one = make<Dim>(r);
+  ASSERT_EQ(three.base.n_particles(), one.base.n_particles());
+  for (std::size_t k = 0; k < one.base.n_particles(); ++k)
+    EXPECT_EQ(three.base.particles[k].centre, one.base.particles[k].centre);
 }
 
 TYPED_TEST(BaseGenerators, PouredBaseIsTrimmedBelowTheTopWithoutOverlaps) {
