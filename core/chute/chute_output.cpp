@@ -16,6 +16,7 @@
 #include "core/chute/order_parameter.hpp"
 #include "core/engine/laws/linear_spring_dashpot.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/base_csv.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/io/gnuplot.hpp"
 #include "core/io/particles_vtk.hpp"
@@ -284,6 +285,9 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
   }
   fs::create_directories(fs::path(o.dir) / "snapshots", ec);
   if (ec) throw IoError(o.dir + ": cannot create the output directory: " + ec.message());
+  // The base, beside the results (also for a restart of a checkpoint written
+  // before base.csv existed).
+  if (!fs::exists(fs::path(o.dir) / "base.csv", ec)) write_base_csv(e.base(), join(o.dir, "base.csv"));
   // Temporary files of a run killed while writing (one run holds the folder).
   for (const fs::path& sub : {fs::path(o.dir), fs::path(o.dir) / "snapshots"})
     for (const auto& entry : fs::directory_iterator(sub, ec))

@@ -87,10 +87,13 @@ ChuteResult write_chute_results(const ChuteExperiment<Dim>& e, const ChuteOutput
 inline const std::vector<std::string> analyze_output_files = {"summary.json", "profile.csv", "timeseries.csv",
                                                               "velocity_profile.svg", "energy.svg", "rheology.svg", "plots.gp"};
 
-/** @brief What run_chute writes in its directory (a trailing '/': a folder). */
+/** @brief What run_chute writes in its directory (a trailing '/': a folder).
+ *  `base.csv`: the base the run is on (write_base_csv), written when the run
+ *  starts: a generated base (a poured one is a DEM pouring) is then kept
+ *  with its results, and the case folder holds all a rerun needs. */
 inline const std::vector<std::string> chute_output_files = {
-    "summary.json", "profile.csv",        "timeseries.csv", "chute.pvd", "snapshots/",
-    "checkpoint.bin", "velocity_profile.svg", "energy.svg", "rheology.svg", "plots.gp"};
+    "summary.json",   "profile.csv",          "timeseries.csv", "chute.pvd",    "snapshots/", "checkpoint.bin",
+    "base.csv",       "velocity_profile.svg", "energy.svg",     "rheology.svg", "plots.gp"};
 
 /** @brief Path of the checkpoint in an output directory. */
 std::string checkpoint_path(const std::string& dir);

@@ -33,7 +33,7 @@ for dim in 2 3; do
   rc=$?
   if [ $rc -ne 0 ]; then fail "${dim}D tiny run" "exit $rc"; continue; fi
   missing=""
-  for f in summary.json profile.csv timeseries.csv chute.pvd checkpoint.bin; do
+  for f in summary.json profile.csv timeseries.csv chute.pvd checkpoint.bin base.csv; do
     [ -s "$out/$f" ] || missing="$missing $f"
   done
   if command -v gnuplot >/dev/null 2>&1; then
@@ -247,6 +247,28 @@ rm -rf "$WORK/gen"
 "$DEM2D" chute --base-type line --eps 0.4 --height 3 "${TINY[@]}" --out "$WORK/gen" >"$WORK/out" 2>"$WORK/err"
 if [ -s "$WORK/gen/summary.json" ] && grep -q "line" "$WORK/out"; then pass "chute --base-type line"
 else fail "chute --base-type line" "no summary"; fi
+
+# The base a run is on is written into its folder (base.csv), and a poured
+# base there is the very base `base` pours of the same recipe, the run's
+# --threads 2 notwithstanding (that the pour runs on one thread whatever the
+# caller set is BaseGenerators.PouredBaseIsPouredOnOneThreadWhateverTheCallerSet:
+# a base this small would get one thread anyway).
+rm -rf "$WORK/pour"
+"$DEM3D" base --type poured --hb 1.4 --box-x 0.03 --box-z 0.02 --base-seed 3 --out "$WORK/poured.csv" \
+  >"$WORK/out" 2>"$WORK/err"
+"$DEM3D" chute --base-type poured --hb 1.4 --length 6 --width 4 --base-seed 3 --threads 2 --height 3 \
+  "${TINY[@]}" --no-plots --out "$WORK/pour" >"$WORK/out" 2>>"$WORK/err"
+if python3 - "$WORK/poured.csv" "$WORK/pour/base.csv" <<'PY'
+import sys
+def rows(path):
+    lines = [l for l in open(path) if not l.startswith("#")]
+    assert len(lines) > 10, (path, len(lines))
+    return lines
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
+assert a == b, (len(a), len(b), next((x, y) for x, y in zip(a, b) if x != y))
+PY
+then pass "chute writes its poured base (base.csv), the one 'base' pours"
+else fail "chute writes its poured base (base.csv), the one 'base' pours" "base.csv missing or another base"; fi
 
 # A staggered base (section IV.D) is evaluated with its own critical model in
 # the summary, before and after a restart, as the base report gives it.
