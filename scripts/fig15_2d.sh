@@ -33,5 +33,5 @@ for axis in mu-base e-base; do
   copy_default dem2d --set 11 -- "$root/data/results/set11_2d/cases" "" "$work/fig15_2d_$axis" "$axis"
   fig15_sweep dem2d fig15_2d "$axis" --set 11 "$axis"
 done
-"${PYTHON:-python3}" "$root/scripts/fig15_2d_table.py" "$root/data/results/fig15_2d" > /dev/null
+"${PYTHON:-python3}" "$root/scripts/fig15_table.py" "$root/data/results/fig15_2d" > /dev/null
 echo "data/results/fig15_2d updated from $work"

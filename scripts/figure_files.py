@@ -1,5 +1,5 @@
 """What the figure scripts (fig4_3d_table.py, fig13_zones.py, fig14_bases.py,
-fig15_2d_table.py) share: the slip thresholds the programs read, and a
+fig15_table.py) share: the slip thresholds the programs read, and a
 gnuplot script of SVG figures, each written to NAME.tmp and renamed when
 complete, run where gnuplot is installed."""
 import json

@@ -1,5 +1,6 @@
 """The figure scripts' own logic, on made-up sweep results: Fig. 13's zone
-boundaries (scripts/fig13_zones.py) in 2D and 3D."""
+boundaries (scripts/fig13_zones.py) in 2D and 3D, Fig. 15's table of bases
+(scripts/fig15_table.py)."""
 import csv
 import os
 import subprocess
@@ -69,3 +70,49 @@ def test_3d_last_states_and_one_configuration_counted_once(tmp_path):
     # Without --last-states only the steady case is left.
     z = zones(out, "--dim", "3", out, steady, last)
     assert z[30]["cases"] == "1" and z[30]["zone_II"] == "non-slip only"
+
+
+def fig15_sweep(path, axis, rows):
+    """A results.csv of one Fig. 15 sweep (`axis`: mu-base or e-base), with the columns fig15_table.py reads."""
+    columns = ["case", "phi", "hb", axis, "seed", "Phi", "theta_deg", "mu_base", "e_base", "Ra", "flow_state",
+               "ratio", "last_state_ratio", "sigma_mu", "sigma_e"]
+    os.makedirs(path, exist_ok=True)
+    with open(os.path.join(path, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=columns, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: r.get(k, "") for k in columns})
+
+
+def f15(axis, value, phi, hb, ra, state, ratio="", last="", sigma=""):
+    col = "mu_base" if axis == "mu-base" else "e_base"
+    other = "e_base" if col == "mu_base" else "mu_base"
+    return {"case": "c", "phi": phi if hb else "", "hb": hb, axis: value, "seed": 1, "Phi": phi, "theta_deg": 30,
+            col: value, other: 0.5, "Ra": ra, "flow_state": state, "ratio": ratio, "last_state_ratio": last,
+            "sigma_" + axis.split("-")[0]: sigma}
+
+
+def test_fig15_table_joins_the_sweeps_by_base(tmp_path):
+    out = str(tmp_path)
+    flat = [f15("mu-base", v, 1, "", 0.0, "accelerating", last=x, sigma=0.2) for v, x in ((0.1, 1.0), (0.5, 0.5), (1, 0.6))]
+    fig15_sweep(os.path.join(out, "flat_mu-base"), "mu-base", flat)
+    poured_mu = [f15("mu-base", v, 1, "1.8", 0.84, "steady", ratio=x, sigma=0.01) for v, x in ((0.1, 0.04), (0.5, 0.03), (1, 0.03))]
+    poured_mu += [f15("mu-base", v, 2, "1.0", 0.46, "accelerating", last=x, sigma=0.05) for v, x in ((0.1, 0.3), (1, 0.2))]
+    fig15_sweep(os.path.join(out, "mu-base"), "mu-base", poured_mu)
+    # A base whose e = 1 flow arrested: no sigma_e (0/0 is no ratio).
+    poured_e = [f15("e-base", 0.1, 1, "1.8", 0.84, "steady", ratio=0.02), f15("e-base", 1, 1, "1.8", 0.84, "arrested")]
+    fig15_sweep(os.path.join(out, "e-base"), "e-base", poured_e)
+    subprocess.run([sys.executable, os.path.join(SCRIPTS, "fig15_table.py"), "--dim", "3", out], check=True,
+                   capture_output=True, text=True)
+    with open(os.path.join(out, "bases.csv")) as f:
+        bases = {(r["base_type"], r["Phi"], r["hb"]): r for r in csv.DictReader(f)}
+    assert set(bases) == {("flat", "1", "0"), ("poured", "1", "1.8"), ("poured", "2", "1")}
+    p = bases[("poured", "1", "1.8")]
+    assert p["sigma_mu"] == "0.01" and p["sigma_e"] == ""
+    assert p["mu_0.1_ratio"] == "0.04" and p["e_1_state"] == "arrested" and p["e_1_ratio"] == ""
+    assert bases[("flat", "1", "0")]["mu_0.1_ratio"] == "1.0"  # the last state's ratio stands in
+    assert bases[("poured", "2", "1")]["mu_0.5_state"] == ""  # not run yet
+    table = open(os.path.join(out, "table.md")).read().splitlines()
+    assert table[2].startswith("| flat | 0.000 | 0.200 | 1.000 (acc.) / 0.500 (acc.) / 0.600 (acc.) |")
+    assert table[3].startswith("| Phi 2, H_b 1 d | 0.460 | 0.050 | 0.300 (acc.) / - / 0.200 (acc.) |")
+    assert table[4] == "| Phi 1, H_b 1.8 d | 0.840 | 0.010 | 0.040 / 0.030 / 0.030 | - | 0.020 / - / arrested |"
