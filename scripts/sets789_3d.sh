@@ -23,38 +23,20 @@ work="${1:-$build/paper_results}"
 pin_programs "$work"
 opts=(--time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
 
-# keep NAME SWEEP_ARGS...: the sweep's results.csv, figures, and each
-# finished case's summary, command, profile and time series (a Set 7
-# case's base.json too) from $work/NAME into data/results/sets789_3d/DEST,
-# DEST being NAME without its "_3d".
+# keep NAME: the sweep in $work/NAME into data/results/sets789_3d/DEST,
+# DEST being NAME without its "_3d" (keep_sweep: with each case's base.csv
+# and base.json, the eta_s of a Set 7 layer for fig4_3d_table.py).
 keep() {
-  local out="$work/$1" dest="$root/data/results/sets789_3d/${1/_3d/}"
-  shift
-  mkdir -p "$dest"
-  cp "$out"/results.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true
-  "$dem3d" sweep "$@" "${opts[@]}" --list | grep ': ' | while IFS= read -r line; do
-    name=${line%%: *}
-    c="$out/cases/$name"
-    [ -s "$c/summary.json" ] || continue
-    mkdir -p "$dest/cases/$name"
-    cp "$c"/summary.json "$c"/command.txt "$c"/profile.csv "$c"/timeseries.csv "$dest/cases/$name/"
-    if [[ $line == *"--set 7 "* ]] && [ ! -s "$dest/cases/$name/base.json" ]; then
-      type=$(sed -n 's/.*--base-type \([a-z-]*\).*/\1/p' <<<"$line")
-      eta=$(sed -n 's/.*--eta \([0-9.]*\).*/\1/p' <<<"$line")
-      seed=$(sed -n 's/.*--base-seed \([0-9]*\).*/\1/p' <<<"$line")
-      "$dem3d" base --type "$type" --phi 1 --eta "$eta" --base-seed "$seed" --json \
-        >"$dest/cases/$name/base.json.tmp" && mv "$dest/cases/$name/base.json.tmp" "$dest/cases/$name/base.json"
-    fi
-  done
+  keep_sweep "$dem3d" "$work/$1" "$root/data/results/sets789_3d/${1/_3d/}"
 }
 
 for set in 7 8 9; do
   "$dem3d" sweep --set "$set" "${opts[@]}" --jobs "${JOBS:-1}" --out "$work/set${set}_3d" || true
-  keep "set${set}_3d" --set "$set"
+  keep "set${set}_3d"
 done
 # The second seed beside the first.
 seeds=(--set 7 --only base-type-layer_eta-0.4_ --seeds 1,2)
 seed_pair "$dem3d" "$work/set7_seeds_3d" "$work/set7_3d/cases/base-type-layer_eta-0.4_seed1" "${seeds[@]}"
-keep set7_seeds_3d "${seeds[@]}"
+keep set7_seeds_3d
 python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
 echo "data/results/sets789_3d updated from $work"
