@@ -38,40 +38,13 @@ if [ ! -e "$c" ]; then
   cp "$root"/data/results/steady_3d/theta28/{summary.json,profile.csv,timeseries.csv} "$c/"
   echo "dem3d chute --set 10 --phi 1 --hb 1.8 --theta 28 --seed 1 --base-seed 1 --time 14 ${opts[*]}" > "$c/command.txt"
 fi
-# keep OUT DEST: the sweep's results.csv and figures, and each finished
-# case's summary, command, profile and time series, from OUT into DEST,
-# with base.json: `dem3d base --json` of its base (H_b/d and eta_s for
-# fig4_3d_table.py), kept when its R_a is the flow's: a poured base is a
-# DEM pouring, whose realisation a program's round-off may change, and a
-# case run by an older program then takes data/results/fig14_bases'.
-keep() {
-  mkdir -p "$2"
-  cp "$1"/results.csv "$1"/*.svg "$1"/figures.gp "$2/" 2>/dev/null || true
-  for c in "$1"/cases/*/; do
-    [ -s "$c/summary.json" ] || continue
-    local to
-    to="$2/cases/$(basename "$c")"
-    mkdir -p "$to"
-    cp "$c"/summary.json "$c"/command.txt "$c"/profile.csv "$c"/timeseries.csv "$to/"
-    if [ ! -s "$to/base.json" ]; then
-      read -r phi hb seed < <(sed -n 's/.*--phi \([0-9.]*\) --hb \([0-9.]*\) .*--base-seed \([0-9]*\).*/\1 \2 \3/p' "$c/command.txt")
-      "$dem3d" base --type poured --phi "$phi" --hb "$hb" --base-seed "$seed" --json >"$to/base.json.tmp" || true
-      if python3 -c 'import json, sys; sys.exit(abs(json.load(open(sys.argv[1]))["Ra"] - json.load(open(sys.argv[2]))["Ra"]) > 1e-4)' \
-        "$to/base.json.tmp" "$c/summary.json" 2>/dev/null; then
-        mv "$to/base.json.tmp" "$to/base.json"
-      else
-        rm -f "$to/base.json.tmp"
-      fi
-    fi
-  done
-}
 declare -A run_time=([28]=14 [30]=6)
 for angle in ${ANGLES:-28 30}; do
   [ -n "${run_time[$angle]:-}" ] || { echo "fig4_3d.sh: ANGLES: $angle is not one of 28, 30" >&2; exit 2; }
   set -- "$angle" "${run_time[$angle]}"
   out="$work/fig4_3d_theta$1"
   "$dem3d" sweep "${axes[@]}" --vary theta="$1" --time "$2" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
-  keep "$out" "$root/data/results/fig4_3d/theta$1"
+  keep_sweep "$dem3d" "$out" "$root/data/results/fig4_3d/theta$1"
 done
 # The second seed of the paper's base (Phi = 1, H_b = 1.8 d) at 30 deg,
 # beside the first (into data/results/fig4_3d/seeds_theta30: not a theta*
@@ -80,7 +53,7 @@ if [[ " ${ANGLES:-28 30} " == *" 30 "* ]]; then
   seeds=("${axes[@]}" --vary theta=30 --time 6 --only phi-1_hb-1.8_ --seeds 1,2)
   out="$work/fig4_3d_seeds_theta30"
   seed_pair "$dem3d" "$out" "$work/fig4_3d_theta30/cases/phi-1_hb-1.8_theta-30_seed1" "${seeds[@]}"
-  keep "$out" "$root/data/results/fig4_3d/seeds_theta30"
+  keep_sweep "$dem3d" "$out" "$root/data/results/fig4_3d/seeds_theta30"
 fi
 python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
 echo "data/results/fig4_3d updated from $work"

@@ -15,10 +15,15 @@ EOD
 $SL << EOD
 EOD
 $NSL << EOD
-0.684563 30
-0.921324 30
 0.859899 30
+0.684563 30
+0.849351 30
+0.658702 30
+0.921324 30
 0.650078 30
+0.900008 30
+0.703805 30
+0.468794 30
 0.57735 30
 0.793741 30
 0.789061 30
@@ -32,12 +37,13 @@ $NSL << EOD
 EOD
 $SLL << EOD
 0.459213 30
+0.436963 30
 0.57735 30
 1 30
 0 30
 EOD
 $Z << EOD
-0.788675 30 0.57735 1
+0.734397 30 0.468794 1
 EOD
 set output 'phase_zones.svg.tmp'
 set title '3D: measured basal condition and zone II per inclination (Fig. 13)'
