@@ -39,6 +39,16 @@ GeneratedBase<Dim> make(BaseRequest r) {
   return generate_base<Dim>(r);
 }
 
+/** A poured base of one layer in a box of 6 d x 4 d: seconds to pour. */
+BaseRequest small_pour() {
+  BaseRequest r;
+  r.type = BaseType::poured;
+  r.box_x = 6 * d;
+  r.box_z = 4 * d;
+  r.hb = 1.0;
+  return r;
+}
+
 /** Smallest centre distance over d, periodic images included (lateral axes). */
 template <int Dim>
 double nearest_distance(const Base<Dim>& base) {
@@ -107,11 +117,7 @@ TYPED_TEST(BaseGenerators, OptimalLayerHasTheCriticalDensityAndTwoLayersTheirThi
 
 TYPED_TEST(BaseGenerators, PouredBaseReportsItsProgressAndIsTheSameWithout) {
   constexpr int Dim = TypeParam::value;
-  BaseRequest r;
-  r.type = BaseType::poured;
-  r.box_x = 6 * d;
-  r.box_z = 4 * d;
-  r.hb = 1.0;
+  BaseRequest r = small_pour();
   std::vector<std::string> lines;
   r.progress = [&](const std::string& line) { lines.push_back(line); };
   const auto with = make<Dim>(r);
@@ -131,11 +137,7 @@ TYPED_TEST(BaseGenerators, PouredBaseReportsItsProgressAndIsTheSameWithout) {
 // settling check), and the caller's setting is given back afterwards.
 TYPED_TEST(BaseGenerators, PouredBaseIsPouredOnOneThreadWhateverTheCallerSet) {
   constexpr int Dim = TypeParam::value;
-  BaseRequest r;
-  r.type = BaseType::poured;
-  r.box_x = 6 * d;
-  r.box_z = 4 * d;
-  r.hb = 1.0;
+  BaseRequest r = small_pour();
   std::vector<int> inside;
   r.progress = [&](const std::string&) { inside.push_back(omp_get_max_threads()); };
   const int before = omp_get_max_threads();
