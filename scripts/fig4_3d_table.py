@@ -150,6 +150,8 @@ for n, ((kind, theta, phi, steady), rs) in enumerate(sorted(series.items())):
 
 
 def plot(column):
+    """The series against column 1 (H_b/d), 2 (eta_s) or 3 (R_a); a poured series' points joined in order
+    of H_b against H_b only (against eta_s or R_a a line would zigzag)."""
     parts = []
     for name, kind, theta, phi, steady in blocks:
         # Filled: steady, open: last state (gnuplot's open shape is the filled one's
@@ -159,10 +161,10 @@ def plot(column):
         point = filled if steady else filled - 1
         title = "%sΦ = %g, %g°%s" % ("" if kind == "poured" else NAMES[kind].split(" (")[0] + ", ", phi, theta,
                                      "" if steady else " (last state)")
-        style = "linespoints" if kind == "poured" else "points"
+        style = "linespoints" if kind == "poured" and column == 1 else "points"
         parts.append("%s using %d:4 with %s pt %d ps 0.9 lc rgb '%s' title '%s'"
                      % (name, column, style, point, colours.get(phi, "black"), title))
-    parts.append("%g with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~%g'" % (PAPER_PHI2, PAPER_PHI2))
+    parts.append("%g with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: about %g'" % (PAPER_PHI2, PAPER_PHI2))
     return "plot " + ", ".join(parts)
 
 

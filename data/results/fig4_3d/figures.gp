@@ -47,7 +47,7 @@ set title '3D: base velocity against H_b/d (Fig. 4a)'
 set xlabel 'H_b / d'
 set xrange [0.9:2.1]
 set arrow 1 from 1.8, graph 0 to 1.8, graph 1 nohead dt 3 lc rgb 'gray40'
-plot $S0 using 1:4 with points pt 4 ps 0.9 lc rgb '#c0392b' title 'random layer, Φ = 1, 30° (last state)', $S1 using 1:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S2 using 1:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', $S3 using 1:4 with linespoints pt 8 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 30° (last state)', $S4 using 1:4 with linespoints pt 8 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 30° (last state)', $S5 using 1:4 with linespoints pt 8 ps 0.9 lc rgb '#27ae60' title 'Φ = 2, 30° (last state)', $S6 using 1:4 with points pt 12 ps 0.9 lc rgb '#c0392b' title 'two layers, Φ = 1, 30° (last state)', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~0.7'
+plot $S0 using 1:4 with points pt 4 ps 0.9 lc rgb '#c0392b' title 'random layer, Φ = 1, 30° (last state)', $S1 using 1:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S2 using 1:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', $S3 using 1:4 with linespoints pt 8 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 30° (last state)', $S4 using 1:4 with linespoints pt 8 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 30° (last state)', $S5 using 1:4 with linespoints pt 8 ps 0.9 lc rgb '#27ae60' title 'Φ = 2, 30° (last state)', $S6 using 1:4 with points pt 12 ps 0.9 lc rgb '#c0392b' title 'two layers, Φ = 1, 30° (last state)', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: about 0.7'
 unset arrow 1
 set output
 system('mv ratio_vs_hb.svg.tmp ratio_vs_hb.svg')
@@ -58,7 +58,7 @@ set title '3D: base velocity against η_s (Fig. 4b)'
 set xlabel 'η_s'
 set autoscale x
 set arrow 1 from 0.2, graph 0 to 0.2, graph 1 nohead dt 3 lc rgb 'gray40'
-plot $S0 using 2:4 with points pt 4 ps 0.9 lc rgb '#c0392b' title 'random layer, Φ = 1, 30° (last state)', $S1 using 2:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S2 using 2:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', $S3 using 2:4 with linespoints pt 8 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 30° (last state)', $S4 using 2:4 with linespoints pt 8 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 30° (last state)', $S5 using 2:4 with linespoints pt 8 ps 0.9 lc rgb '#27ae60' title 'Φ = 2, 30° (last state)', $S6 using 2:4 with points pt 12 ps 0.9 lc rgb '#c0392b' title 'two layers, Φ = 1, 30° (last state)', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~0.7'
+plot $S0 using 2:4 with points pt 4 ps 0.9 lc rgb '#c0392b' title 'random layer, Φ = 1, 30° (last state)', $S1 using 2:4 with points pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S2 using 2:4 with points pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', $S3 using 2:4 with points pt 8 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 30° (last state)', $S4 using 2:4 with points pt 8 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 30° (last state)', $S5 using 2:4 with points pt 8 ps 0.9 lc rgb '#27ae60' title 'Φ = 2, 30° (last state)', $S6 using 2:4 with points pt 12 ps 0.9 lc rgb '#c0392b' title 'two layers, Φ = 1, 30° (last state)', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: about 0.7'
 unset arrow 1
 set output
 system('mv ratio_vs_eta_s.svg.tmp ratio_vs_eta_s.svg')
@@ -70,6 +70,6 @@ set xlabel 'R_a'
 set xrange [0.3:1.02]
 set arrow 1 from 0.51, graph 0 to 0.51, graph 1 nohead dt 3 lc rgb 'gray40'
 set arrow 2 from 0.62, graph 0 to 0.62, graph 1 nohead dt 2 lc rgb 'gray40'
-plot $S0 using 3:4 with points pt 4 ps 0.9 lc rgb '#c0392b' title 'random layer, Φ = 1, 30° (last state)', $S1 using 3:4 with linespoints pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S2 using 3:4 with linespoints pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', $S3 using 3:4 with linespoints pt 8 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 30° (last state)', $S4 using 3:4 with linespoints pt 8 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 30° (last state)', $S5 using 3:4 with linespoints pt 8 ps 0.9 lc rgb '#27ae60' title 'Φ = 2, 30° (last state)', $S6 using 3:4 with points pt 12 ps 0.9 lc rgb '#c0392b' title 'two layers, Φ = 1, 30° (last state)', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: ~0.7'
+plot $S0 using 3:4 with points pt 4 ps 0.9 lc rgb '#c0392b' title 'random layer, Φ = 1, 30° (last state)', $S1 using 3:4 with points pt 7 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 28°', $S2 using 3:4 with points pt 7 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 28°', $S3 using 3:4 with points pt 8 ps 0.9 lc rgb '#2a5f9f' title 'Φ = 0.5, 30° (last state)', $S4 using 3:4 with points pt 8 ps 0.9 lc rgb '#c0392b' title 'Φ = 1, 30° (last state)', $S5 using 3:4 with points pt 8 ps 0.9 lc rgb '#27ae60' title 'Φ = 2, 30° (last state)', $S6 using 3:4 with points pt 12 ps 0.9 lc rgb '#c0392b' title 'two layers, Φ = 1, 30° (last state)', 0.7 with lines dt 2 lc rgb 'gray40' title 'paper, Φ = 2: about 0.7'
 set output
 system('mv ratio_vs_Ra.svg.tmp ratio_vs_Ra.svg')
