@@ -73,6 +73,8 @@ class ChuteRun:
         profile: ``profile.csv``, one row per height bin.
         timeseries: ``timeseries.csv``, one row per sample in time.
         files: every file of the folder, by name.
+
+    ``base()`` reads the base the run was on (``base.csv``).
     """
 
     path: str
@@ -86,6 +88,17 @@ class ChuteRun:
         """``v_xb / v_xs``: the summary's ``ratio`` (nan when the run has none)."""
         value = self.summary.get("ratio")
         return math.nan if value is None else float(value)
+
+    def base(self):
+        """The base the run was on: its ``base.csv`` (which ``chute`` writes
+        into its folder since 2026-12-18), read by :func:`read_base` in the
+        run's dimension; ``None`` for a folder without it (``analyze``,
+        ``--engine lammps``, older runs)."""
+        path = os.path.join(self.path, "base.csv")
+        if not os.path.isfile(path):
+            return None
+        from . import read_base  # the package imports this module first
+        return read_base(path, "csv", dim=int(self.summary.get("dim", 3)))
 
 
 def load_chute(path: str) -> ChuteRun:

@@ -51,3 +51,15 @@ def test_unfinished_and_malformed_runs_are_refused(tmp_path):
         br.load_chute(str(tmp_path))
     (tmp_path / "summary.json").write_text("{}")
     assert math.isnan(br.load_chute(str(tmp_path)).ratio)
+
+
+def test_the_base_a_run_was_on_reads_from_its_folder(tmp_path):
+    for f in ("summary.json", "profile.csv", "timeseries.csv"):
+        shutil.copy(os.path.join(RUN, f), tmp_path / f)
+    assert br.load_chute(str(tmp_path)).base() is None  # a run from before base.csv
+    made = br.generate_base("hex", 1.0, dim=3)
+    made.write(str(tmp_path / "base.csv"))
+    base = br.load_chute(str(tmp_path)).base()
+    assert base.dim == 3
+    assert np.array_equal(base.centres, made.centres)
+    assert base.roughness(1.0).Ra == pytest.approx(made.roughness(1.0).Ra, abs=1e-12)
