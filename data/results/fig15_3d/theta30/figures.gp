@@ -7,6 +7,7 @@ $MU << EOD
 0 0.23912991
 EOD
 $E << EOD
+0 0.058013339
 EOD
 set output 'sigma_mu_e_vs_Ra.svg.tmp'
 set title '3D, poured bases of Set 10 and the flat plane at 30°: σ_μ and σ_e against R_a (Fig. 15)'
