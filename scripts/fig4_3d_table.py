@@ -9,7 +9,7 @@ table.md (the Markdown table), figures.gp and the SVGs gnuplot makes from it.
 
 Reads DIR/theta*/cases/*/summary.json (the poured bases of Set 10; eta_s
 and H_b/d from the case's base.json, `dem3d base --json` of its base,
-written by scripts/fig4_3d.sh where its R_a is the flow's, or, for a case
+written by keep_sweep (scripts/setup.sh) where its R_a is the flow's, or, for a case
 without one, from data/results/fig14_bases/bases.csv, the same recipe: Phi,
 H_b and base seed; a poured base is a DEM pouring, whose realisation a
 program's round-off may change: where that base's R_a is not the flow's,
@@ -53,8 +53,13 @@ def flow_row(j, base, theta, phi, hb_over_d, eta_s):
         "q6": j["order_parameter"]["mean"], "run_time_h": j["run_time"] / 3600.0}
 
 
+# Two R_a closer than this are of the same base (another pouring of the same
+# recipe differed by 0.0009-0.0022 where seen: data/results/README.md, Fig. 4).
+SAME_RA = 1e-4
+
+
 def same_ra(case, a, b):
-    if abs(a - b) > 1e-4:
+    if abs(a - b) > SAME_RA:
         sys.exit("fig4_3d_table.py: %s: the base's R_a %.6f is not the flow's %.6f" % (case, a, b))
 
 
@@ -87,7 +92,7 @@ for path in sorted(glob.glob(os.path.join(out, "theta*", "cases", "*", "summary.
         if base is None:
             sys.exit("fig4_3d_table.py: %s: no base.json and no base of fig14_bases/bases.csv with Phi %g, "
                      "H_b %g, seed %d" % (case, phi, hb, seed))
-        if abs(float(base["Ra"]) - j["Ra"]) > 1e-4:  # another pouring of the same recipe
+        if abs(float(base["Ra"]) - j["Ra"]) > SAME_RA:  # another pouring of the same recipe
             print("fig4_3d_table.py: %s: H_b/d and eta_s of fig14_bases' base of the same recipe (R_a %.4f; "
                   "the flow's base: %.4f)" % (case, float(base["Ra"]), j["Ra"]), file=sys.stderr)
         report = float(base["Hb_over_d"]), float(base["eta_s"])
