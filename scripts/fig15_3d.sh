@@ -3,7 +3,7 @@
 # mu-base = 0.1, 0.5, 1.0 (one sweep a group of bases) and restitution
 # e-base = 0.1, 0.5, 1.0 (another) on the flat plane (Set 9, R_a = 0) and on
 # four poured bases of Set 10 (Phi = 1, 2 at H_b = 1.0 and 1.8 d: R_a
-# 0.46, 0.65, 0.69, 0.84, on both sides of the paper's 0.6, below which it
+# 0.458, 0.639, 0.684, 0.844, those of the flows, on both sides of the paper's 0.6, below which it
 # finds e to matter; Phi = 0.5, R_a 0.86-0.92, left out for the cost), at
 # the paper's 30 deg for 6 s (last states where the flow accelerates, as it
 # does there: the angles of scripts/fig4_3d.sh) and at 28 deg, the steepest
@@ -64,6 +64,7 @@ for angle in ${ANGLES:-30 28}; do
   for axis in mu-base e-base; do
     fig15_values=0.1,1 fig15_sweep dem3d fig15_3d "$at/$axis" "${poured[@]}" "$axis"
   done
+  restore_sweep "$root/data/results/fig4_3d/$at" "$work/fig4_3d_$at"
   for axis in mu-base e-base; do
     mkdir -p "$work/fig15_3d_$at/$axis/cases"
     copy_default dem3d "${poured[@]}" -- "$work/fig4_3d_$at/cases" "" "$work/fig15_3d_$at/$axis" "$axis"

@@ -43,6 +43,7 @@ for angle in ${ANGLES:-28 30}; do
   [ -n "${run_time[$angle]:-}" ] || { echo "fig4_3d.sh: ANGLES: $angle is not one of 28, 30" >&2; exit 2; }
   set -- "$angle" "${run_time[$angle]}"
   out="$work/fig4_3d_theta$1"
+  restore_sweep "$root/data/results/fig4_3d/theta$1" "$out"
   "$dem3d" sweep "${axes[@]}" --vary theta="$1" --time "$2" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
   keep_sweep "$dem3d" "$out" "$root/data/results/fig4_3d/theta$1"
 done
@@ -52,6 +53,7 @@ done
 if [[ " ${ANGLES:-28 30} " == *" 30 "* ]]; then
   seeds=("${axes[@]}" --vary theta=30 --time 6 --only phi-1_hb-1.8_ --seeds 1,2)
   out="$work/fig4_3d_seeds_theta30"
+  restore_sweep "$root/data/results/fig4_3d/seeds_theta30" "$out"
   seed_pair "$dem3d" "$out" "$work/fig4_3d_theta30/cases/phi-1_hb-1.8_theta-30_seed1" "${seeds[@]}"
   keep_sweep "$dem3d" "$out" "$root/data/results/fig4_3d/seeds_theta30"
 fi

@@ -25,17 +25,24 @@ opts=(--time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
 
 # keep NAME: the sweep in $work/NAME into data/results/sets789_3d/DEST,
 # DEST being NAME without its "_3d" (keep_sweep: with each case's base.csv
-# and base.json, the eta_s of a Set 7 layer for fig4_3d_table.py).
+# and base.json, the eta_s of a Set 7 layer for fig4_3d_table.py);
+# restore NAME: the other way, what DEST holds back into a work directory
+# that lacks it (restore_sweep).
 keep() {
   keep_sweep "$dem3d" "$work/$1" "$root/data/results/sets789_3d/${1/_3d/}"
 }
+restore() {
+  restore_sweep "$root/data/results/sets789_3d/${1/_3d/}" "$work/$1"
+}
 
 for set in 7 8 9; do
+  restore "set${set}_3d"
   "$dem3d" sweep --set "$set" "${opts[@]}" --jobs "${JOBS:-1}" --out "$work/set${set}_3d" || true
   keep "set${set}_3d"
 done
 # The second seed beside the first.
 seeds=(--set 7 --only base-type-layer_eta-0.4_ --seeds 1,2)
+restore set7_seeds_3d
 seed_pair "$dem3d" "$work/set7_seeds_3d" "$work/set7_3d/cases/base-type-layer_eta-0.4_seed1" "${seeds[@]}"
 keep set7_seeds_3d
 python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"

@@ -112,8 +112,26 @@ fig15_sweep() {
   local args=("${@:1:$#-1}")
   local out="$work/${figure}_$name"
   mkdir -p "$out/cases"
+  restore_sweep "$root/data/results/$figure/$name" "$out"
   "${!program}" sweep "${args[@]}" --vary "$axis=${fig15_values:-0.1,0.5,1}" "${opts[@]}" --jobs "${JOBS:-2}" --out "$out" || true
   keep_sweep "${!program}" "$out" "$root/data/results/$figure/$name"
+}
+
+# restore_sweep DEST OUT: keep_sweep's inverse, each finished case that
+# data/results keeps in DEST copied back into the sweep work directory OUT
+# where OUT lacks it, so that a work directory lost (a new machine, a
+# cleaned disk) does not mean running again what is done: `sweep` skips a
+# case whose folder holds its command.txt and summary.json. Nothing is
+# overwritten: a case under way in OUT (a checkpoint, no summary) stays.
+restore_sweep() {
+  local dest=$1 out=$2 c to
+  for c in "$dest"/cases/*/; do
+    [ -s "$c/summary.json" ] && [ -s "$c/command.txt" ] || continue
+    to="$out/cases/$(basename "$c")"
+    [ -e "$to" ] && continue
+    mkdir -p "$to"
+    cp "$c"/* "$to/"
+  done
 }
 
 # keep_sweep PROGRAM OUT DEST: what data/results keeps of a sweep, from its
