@@ -45,7 +45,7 @@ for angle in ${ANGLES:-28 30}; do
   out="$work/fig4_3d_theta$1"
   restore_sweep "$root/data/results/fig4_3d/theta$1" "$out"
   "$dem3d" sweep "${axes[@]}" --vary theta="$1" --time "$2" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
-  keep_sweep "$dem3d" "$out" "$root/data/results/fig4_3d/theta$1"
+  keep_sweep "$out" "$root/data/results/fig4_3d/theta$1"
 done
 # The second seed of the paper's base (Phi = 1, H_b = 1.8 d) at 30 deg,
 # beside the first (into data/results/fig4_3d/seeds_theta30: not a theta*
@@ -55,7 +55,7 @@ if [[ " ${ANGLES:-28 30} " == *" 30 "* ]]; then
   out="$work/fig4_3d_seeds_theta30"
   restore_sweep "$root/data/results/fig4_3d/seeds_theta30" "$out"
   seed_pair "$dem3d" "$out" "$work/fig4_3d_theta30/cases/phi-1_hb-1.8_theta-30_seed1" "${seeds[@]}"
-  keep_sweep "$dem3d" "$out" "$root/data/results/fig4_3d/seeds_theta30"
+  keep_sweep "$out" "$root/data/results/fig4_3d/seeds_theta30"
 fi
 python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
 echo "data/results/fig4_3d updated from $work"

@@ -8,15 +8,16 @@ table.md (the Markdown table), figures.gp and the SVGs gnuplot makes from it.
   python3 scripts/fig4_3d_table.py DIR
 
 Reads DIR/theta*/cases/*/summary.json (the poured bases of Set 10; eta_s
-and H_b/d from the case's base.json, `dem3d base --json` of its base,
-written by keep_sweep (scripts/setup.sh) where its R_a is the flow's, or, for a case
-without one, from data/results/fig14_bases/bases.csv, the same recipe: Phi,
-H_b and base seed; a poured base is a DEM pouring, whose realisation a
-program's round-off may change: where that base's R_a is not the flow's,
-its H_b/d and eta_s stand in, said so on stderr) and, where scripts/sets789_3d.sh has run, the random layers
-of Set 7 (data/results/sets789_3d/set7/cases/*/: summary.json, and base.json
-for H_b/d and the eta_s of the top layer). The R_a of each base is checked
-against its flow's. A flow that did not become steady enters by its last
+and H_b/d from the summary's `base`; for a case run before chute wrote it,
+from its base.json, `dem3d base --json` of its base, made again where its
+R_a was the flow's when the case was kept, or, without one, from
+data/results/fig14_bases/bases.csv, the same recipe: Phi, H_b and base
+seed; a poured base is a DEM pouring, whose realisation a program's
+round-off may change: where that base's R_a is not the flow's, its H_b/d
+and eta_s stand in, said so on stderr) and, where scripts/sets789_3d.sh
+has run, the random layers of Set 7 (data/results/sets789_3d/set7/cases/*/:
+summary.json, H_b/d and the eta_s of the top layer as for the others). The
+R_a of each base.json is checked against its flow's. A flow that did not become steady enters by its last
 state, drawn open and marked in the table.
 """
 import csv
@@ -64,8 +65,11 @@ def same_ra(case, a, b):
 
 
 def base_report(case_dir, j):
-    """H_b/d and the eta of the top particle layer from the case's base.json
-    (its R_a checked against the flow's), or None without one."""
+    """H_b/d and the eta of the top particle layer: from the case's summary
+    (its `base`, which chute writes since 2026-12-21), else from its
+    base.json (its R_a checked against the flow's), else None."""
+    if j.get("base") and j["base"]["eta"]:
+        return j["base"]["Hb_over_d"], j["base"]["eta"][-1]
     path = os.path.join(case_dir, "base.json")
     if not os.path.exists(path):
         return None

@@ -5,9 +5,9 @@
 # layer at eta = 0.2-0.6, two layers at eta_s = 0.2, 0.3: Fig. 4b's other
 # bases, drawn there by scripts/fig4_3d_table.py), Set 8, the ordered bases
 # (the dense hexagonal layer in both orientations, the optimal packings of
-# one and two layers), and Set 9, the flat plane. Beside each Set 7 case,
-# base.json: `dem3d base --json` of its base (H_b/d, eta_s of its top
-# layer). Then the reproducibility check: Set 7's one layer at eta = 0.4
+# one and two layers), and Set 9, the flat plane. Each case's summary
+# describes its base (H_b/d, the eta of its layers: Fig. 4b's eta_s; the
+# cases kept before 2026-12-21 have it in a base.json beside them). Then the reproducibility check: Set 7's one layer at eta = 0.4
 # with a second seed (its insertion and its base), beside the first.
 # Results into data/results/sets789_3d/set7, set8, set9, set7_seeds.
 #
@@ -24,12 +24,12 @@ pin_programs "$work"
 opts=(--time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
 
 # keep NAME: the sweep in $work/NAME into data/results/sets789_3d/DEST,
-# DEST being NAME without its "_3d" (keep_sweep: with each case's base.csv
-# and base.json, the eta_s of a Set 7 layer for fig4_3d_table.py);
+# DEST being NAME without its "_3d" (keep_sweep: each case with its
+# base.csv);
 # restore NAME: the other way, what DEST holds back into a work directory
 # that lacks it (restore_sweep).
 keep() {
-  keep_sweep "$dem3d" "$work/$1" "$root/data/results/sets789_3d/${1/_3d/}"
+  keep_sweep "$work/$1" "$root/data/results/sets789_3d/${1/_3d/}"
 }
 restore() {
   restore_sweep "$root/data/results/sets789_3d/${1/_3d/}" "$work/$1"

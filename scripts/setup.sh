@@ -114,7 +114,7 @@ fig15_sweep() {
   mkdir -p "$out/cases"
   restore_sweep "$root/data/results/$figure/$name" "$out"
   "${!program}" sweep "${args[@]}" --vary "$axis=${fig15_values:-0.1,0.5,1}" "${opts[@]}" --jobs "${JOBS:-2}" --out "$out" || true
-  keep_sweep "${!program}" "$out" "$root/data/results/$figure/$name"
+  keep_sweep "$out" "$root/data/results/$figure/$name"
 }
 
 # restore_sweep DEST OUT: keep_sweep's inverse, each finished case that
@@ -134,14 +134,16 @@ restore_sweep() {
   done
 }
 
-# keep_sweep PROGRAM OUT DEST: what data/results keeps of a sweep, from its
+# keep_sweep OUT DEST: what data/results keeps of a sweep, from its
 # work directory OUT into DEST: results.csv and the figures, and each
-# finished case's summary, command, profile, time series and base.csv (the
-# base it ran on, which chute writes since 2026-12-18), with base.json
-# (base_json: H_b/d and the layers' eta, for the tables). PROGRAM: the path
-# of dem2d or dem3d.
+# finished case's summary (which describes the base since 2026-12-21:
+# H_b/d and the layers' eta, for the tables), command, profile, time series
+# and base.csv (the base it ran on, which chute writes since 2026-12-18).
+# Cases kept before 2026-12-21 have a base.json beside them, `base --json`
+# of their base made again from their recipe, which the tables read where
+# the summary lacks the base's geometry.
 keep_sweep() {
-  local program=$1 out=$2 dest=$3 c to
+  local out=$1 dest=$2 c to
   mkdir -p "$dest"
   cp "$out"/results.csv "$out"/*.svg "$out"/figures.gp "$dest/" 2>/dev/null || true
   for c in "$out"/cases/*/; do
@@ -152,42 +154,7 @@ keep_sweep() {
     for f in profile.csv timeseries.csv base.csv; do
       if [ -s "$c/$f" ]; then cp "$c/$f" "$to/"; fi
     done
-    [ -s "$to/base.json" ] || base_json "$program" "$c" "$to/base.json"
   done
-}
-
-# base_json PROGRAM CASE OUT: `PROGRAM base --json` of the generated base a
-# chute case ran on, made again from the generator options of its command
-# (`chute --print-config`), into OUT where its R_a is the case's to 1e-9 (the
-# same realisation). A poured base is a DEM pouring, a function of its
-# recipe and of the program (docs/commands.md): a case run by an older
-# program may have been on another realisation, and gets no base.json (its
-# base.csv, where it has one, is the base). Nothing for a base read from a
-# file.
-base_json() {
-  local program=$1 case=$2 out=$3 line
-  local -a run base_args=()
-  read -r -a run < "$case/command.txt"
-  local -A config=()
-  while IFS= read -r line; do
-    [[ $line == *" = "* ]] && config[${line%% = *}]=${line#* = }
-  done < <("$program" "${run[@]:1}" --print-config 2>/dev/null)
-  [ -n "${config[base-type]:-}" ] || return 0
-  base_args=(--type "${config[base-type]}")
-  for k in phi hb eps layers eta orientation mc-sweeps delta base-seed; do
-    if [ -n "${config[$k]:-}" ]; then base_args+=("--$k" "${config[$k]}"); fi
-  done
-  local dp=${config[dp]:-0.005}  # chute's d_p, the base's box in units of it
-  if [ -n "${config[phi]:-}" ]; then base_args+=(--d "$(awk -v dp="$dp" -v phi="${config[phi]}" 'BEGIN { printf "%.17g", dp / phi }')"); fi
-  if [ -n "${config[length]:-}" ]; then base_args+=(--box-x "$(awk -v n="${config[length]}" -v dp="$dp" 'BEGIN { printf "%.17g", n * dp }')"); fi
-  if [ -n "${config[width]:-}" ]; then base_args+=(--box-z "$(awk -v n="${config[width]}" -v dp="$dp" 'BEGIN { printf "%.17g", n * dp }')"); fi
-  if "$program" base "${base_args[@]}" --json > "$out.tmp" 2>/dev/null &&
-    python3 -c 'import json, sys; sys.exit(abs(json.load(open(sys.argv[1]))["Ra"] - json.load(open(sys.argv[2]))["Ra"]) > 1e-9)' \
-      "$out.tmp" "$case/summary.json"; then
-    mv "$out.tmp" "$out"
-  else
-    rm -f "$out.tmp"
-  fi
 }
 
 # seed_pair PROGRAM OUT FIRST SWEEP_ARGS...: a figure's reproducibility

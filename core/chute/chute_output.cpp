@@ -191,6 +191,10 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                              : json()},
             {"predicted_class", options.base.has_roughness ? json(options.base.predicted_class) : json()},
             {"Rp_non_slip", options.base.has_roughness ? json(options.base.rp_non_slip) : json()},
+            {"base", options.base.has_roughness ? json{{"d", options.base.d},
+                                                       {"Hb_over_d", options.base.hb_over_d},
+                                                       {"eta", options.base.eta}}
+                                                : json()},
             {"n_flow", r.n_flow},
             {"n_base", r.n_base},
             {"settled", r.settled},

@@ -22,6 +22,10 @@ struct BaseSummary {
   std::string predicted_class;  ///< slip / transition / non-slip
   bool rp_non_slip = false;
   CriticalModel critical;  ///< the critical-void model R_a was computed with
+  /// The base's geometry as `base --json` gives it: d, m; H_b/d
+  /// (Base::thickness); the packing density of each particle layer.
+  double d = 0.0, hb_over_d = 0.0;
+  std::vector<double> eta;
 };
 
 /** @brief Where the snapshots of an analysed run came from (`analyze`). */

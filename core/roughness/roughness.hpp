@@ -89,6 +89,16 @@ struct RoughnessReport {
   std::vector<LayerVoids<Dim>> voids;  ///< per particle layer, when options.keep_voids
   std::vector<std::string> warnings;
   std::string origin;
+
+  /** @brief The packing density eta_j of each particle layer, bottom
+   *  first, the flat plane left out (`base --json`'s `eta`, the chute
+   *  summary's `base.eta`). */
+  std::vector<double> particle_layer_etas() const {
+    std::vector<double> eta;
+    for (const auto& l : layers)
+      if (!l.flat_plane) eta.push_back(l.eta);
+    return eta;
+  }
 };
 
 /** @brief Computes the roughness of a checked base (see check_base).

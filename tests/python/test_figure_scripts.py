@@ -1,7 +1,8 @@
 """The figure scripts' own logic, on made-up sweep results: Fig. 13's zone
 boundaries (scripts/fig13_zones.py) in 2D and 3D, Fig. 15's table of bases
-(scripts/fig15_table.py)."""
+(scripts/fig15_table.py), the bases of Fig. 4 in 3D (scripts/fig4_3d_table.py)."""
 import csv
+import json
 import os
 import subprocess
 import sys
@@ -116,3 +117,41 @@ def test_fig15_table_joins_the_sweeps_by_base(tmp_path):
     assert table[2].startswith("| flat | 0.000 | 0.200 | 1.000 (acc.) / 0.500 (acc.) / 0.600 (acc.) |")
     assert table[3].startswith("| Phi 2, H_b 1 d | 0.460 | 0.050 | 0.300 (acc.) / - / 0.200 (acc.) |")
     assert table[4] == "| Phi 1, H_b 1.8 d | 0.840 | 0.010 | 0.040 / 0.030 / 0.030 | - | 0.020 / - / arrested |"
+
+
+def fig4_case(out, name, base=None, base_json=None, ra=0.84):
+    """A finished 3D chute case of fig4_3d.sh, at its last state, its summary
+    with `base` (the base's geometry) or not, a base.json beside it or not."""
+    d = os.path.join(out, "theta30", "cases", name)
+    os.makedirs(d)
+    summary = {"Ra": ra, "Rp": 0.9, "predicted_class": "non-slip", "flow_state": "accelerating",
+               "steady_time": None, "ratio": None, "last_state": {"ratio": 0.05, "ratio_layer": 0.04, "v_xs": 8.0},
+               "v_xs": None, "order_parameter": {"mean": 0.43}, "run_time": 3600.0, "phi": 1.0}
+    if base is not None:
+        summary["base"] = base
+    with open(os.path.join(d, "summary.json"), "w") as f:
+        json.dump(summary, f)
+    with open(os.path.join(d, "command.txt"), "w") as f:
+        f.write("dem3d chute --set 10 --base-seed 1\n")
+    if base_json is not None:
+        with open(os.path.join(d, "base.json"), "w") as f:
+            json.dump(dict(base_json, Ra=ra), f)
+
+
+def test_fig4_3d_table_takes_the_base_from_the_summary_else_from_base_json(tmp_path):
+    out = str(tmp_path)
+    # The summary's base wins over a base.json that disagrees with it.
+    fig4_case(out, "phi-1_hb-1.8_theta-30_seed1", base={"d": 0.005, "Hb_over_d": 1.777, "eta": [0.3, 0.555]},
+              base_json={"Hb_over_d": 9.0, "roughness": {"layers": [{"kind": "particles", "eta": 0.9}]}})
+    # A case run before the summary had it: its base.json, the top particle layer's eta.
+    fig4_case(out, "phi-2_hb-1.0_theta-30_seed1", ra=0.46,
+              base_json={"Hb_over_d": 1.05, "roughness": {"layers": [{"kind": "flat", "eta": 0.0},
+                                                                     {"kind": "particles", "eta": 0.2},
+                                                                     {"kind": "particles", "eta": 0.44}]}})
+    subprocess.run([sys.executable, os.path.join(SCRIPTS, "fig4_3d_table.py"), out], check=True,
+                   capture_output=True, text=True)
+    with open(os.path.join(out, "bases.csv")) as f:
+        rows = {(r["base"], r["Phi"]): r for r in csv.DictReader(f) if r["base"] == "poured"}
+    assert set(rows) == {("poured", "1"), ("poured", "2")}
+    assert rows[("poured", "1")]["Hb_over_d"] == "1.777" and rows[("poured", "1")]["eta_s"] == "0.555"
+    assert rows[("poured", "2")]["Hb_over_d"] == "1.05" and rows[("poured", "2")]["eta_s"] == "0.44"
