@@ -8,6 +8,7 @@
 #include "apps/resolve_base.hpp"
 #include "core/bases/base_checks.hpp"
 #include "core/common/errors.hpp"
+#include "core/io/base_csv.hpp"
 #include "core/io/output_lock.hpp"
 
 namespace dem::apps {
@@ -103,6 +104,7 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
       break;
     }
   }
+  write_base_csv(base, (std::filesystem::path(out_dir) / "base.csv").string());
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = " << options.base.phi
             << ", R_a = " << options.base.ra << ", predicted " << options.base.predicted_class << "\nsnapshots: "
             << refs.size() << " from t = " << refs.front().time << " to " << refs.back().time << " s, "

@@ -87,9 +87,12 @@ template <int Dim>
 ChuteResult write_chute_results(const ChuteExperiment<Dim>& e, const ChuteOutputOptions& options,
                                 const std::vector<std::string>& files);
 
-/** @brief What analyze writes (chute_output_files less the snapshots and the checkpoint). */
-inline const std::vector<std::string> analyze_output_files = {"summary.json", "profile.csv", "timeseries.csv",
-                                                              "velocity_profile.svg", "energy.svg", "rheology.svg", "plots.gp"};
+/** @brief What analyze writes (chute_output_files less the snapshots and the
+ *  checkpoint); its `base.csv` is the base as analysed, in this project's
+ *  frame (a foreign file's vertical axis turned to y). */
+inline const std::vector<std::string> analyze_output_files = {"summary.json", "profile.csv",  "timeseries.csv",
+                                                              "base.csv",     "velocity_profile.svg", "energy.svg",
+                                                              "rheology.svg", "plots.gp"};
 
 /** @brief What run_chute writes in its directory (a trailing '/': a folder).
  *  `base.csv`: the base the run is on (write_base_csv), written when the run

@@ -35,9 +35,13 @@ import json, math, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert b["steady"] and b["analyzed"]["format"] == "vtk", b["analyzed"]
 assert b["sampled_every"] > 2 * a["sampled_every"], (a["sampled_every"], b["sampled_every"])
-assert b["n_flow"] == a["n_flow"] and b["files"] == ["summary.json", "profile.csv", "timeseries.csv",
+assert b["n_flow"] == a["n_flow"] and b["files"] == ["summary.json", "profile.csv", "timeseries.csv", "base.csv",
                                                      "velocity_profile.svg", "energy.svg", "rheology.svg",
                                                      "plots.gp"], b["files"]
+# The base as analysed, kept beside the results: the run's own.
+rows = lambda p: [l for l in open(p) if not l.startswith("#")]
+ba, bb = (rows(p.replace("summary.json", "base.csv")) for p in sys.argv[1:3])
+assert len(bb) > 5 and ba == bb, (len(ba), len(bb))
 # Snapshots carry no contact forces: the stress is the kinetic part, and the summary says so.
 assert a["rheology"]["stress"] == "kinetic and contact" and b["rheology"]["stress"].startswith("kinetic only"), \
     (a["rheology"]["stress"], b["rheology"]["stress"])

@@ -31,6 +31,9 @@ assert s["engine"].startswith("lammps"), s["engine"]
 assert s["analyzed"]["frames"] >= 10, s["analyzed"]
 assert abs(s["analyzed"]["first_time"] - s["tilt_time"]) < 1e-9, (s["analyzed"], s["tilt_time"])
 assert s["n_flow"] > 0 and "lammps/" in s["files"], s["files"]
+assert "base.csv" in s["files"], s["files"]
+base = [l for l in open(os.path.join(d, "base.csv")) if l.strip() and not l.startswith("#")]
+assert len(base) - 1 == s["n_base"] > 0, (len(base), s["n_base"])  # a header row, then one row a particle
 for f in ("profile.csv", "timeseries.csv", "lammps/in.chute", "lammps/case.data", "lammps/log.lammps"):
     assert os.path.getsize(os.path.join(d, f)) > 0, f
 deck = open(os.path.join(d, "lammps/in.chute")).read()
@@ -43,6 +46,15 @@ assert float(rows[-1][5]) > float(rows[0][5]) + 0.01, (rows[0][5], rows[-1][5])
 PY
 then pass "chute --engine lammps: LAMMPS runs the deck, its dumps analysed"
 else fail "chute --engine lammps" "rc $rc; $(tail -n 5 "$WORK/err")"; fi
+# The base.csv it keeps is the base of the summary: the same R_a.
+if "$DEM2D" roughness --base "$WORK/one/base.csv" --phi 1 --json >"$WORK/one_base.json" 2>>"$WORK/err" &&
+  python3 - "$WORK/one_base.json" "$WORK/one/summary.json" <<'PY'
+import json, sys
+r, s = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert abs(r["Ra"] - s["Ra"]) < 1e-12 and s["Ra"] > 0.1, (r["Ra"], s["Ra"])
+PY
+then pass "chute --engine lammps keeps its base (base.csv, the summary's R_a)"
+else fail "chute --engine lammps keeps its base" "$(tail -n 3 "$WORK/err")"; fi
 
 "$DEM2D" chute "${CASE[@]}" --engine lammps --ranks 2 --out "$WORK/two" >"$WORK/out" 2>"$WORK/err"
 rc=$?
