@@ -23,7 +23,11 @@ and gives no procedure):
   stable void, eps >= Phi (L_ij >= (1 + Phi) d), is left out: every gap
   holds a flow disc whole, so the flow runs over the dense line those discs
   make, which R_a does not describe (data/results/README.md, Fig. 12 in
-  2D); in 3D every base counts (its trapped particles are in its summary);
+  2D); in 3D likewise an optimal packing (base type optimal, one or two
+  layers: its top layer's voids are the most stable void, every one of
+  them holds a flow sphere, `open_fraction` 1 in `base --json`), whose R_a
+  of 1 is of the bare base; every other base counts (its trapped particles,
+  a part of its voids, are in its summary);
 - per inclination, b_nonslip is the smallest R_a of a non-slip case (every
   case below it slips) and b_slip the largest R_a of a slip case (every case
   above it is non-slip). Zone II spans the two: when b_slip < b_nonslip the
@@ -47,6 +51,8 @@ import figure_files
 # summaries' non_slip_measured); the R_a thresholds from the file the
 # programs read.
 NON_SLIP_RATIO = 0.1
+# A 3D case of this base type is left out (above): its every void traps.
+TRAPS_EVERYWHERE = "base-type-optimal"
 LIMITS = figure_files.slip_thresholds()
 args = sys.argv[1:]
 dim, last_states, made_by = 2, False, "python3 scripts/fig13_zones.py " + " ".join(sys.argv[1:])
@@ -78,6 +84,8 @@ for path in files:
                 continue
             key = (float(r["theta_deg"]), phi, eps)
         else:
+            if TRAPS_EVERYWHERE in r["case"]:
+                continue
             # The case name's words but its angle, in any order: Set 4's
             # hb-1.8_phi-1_seed1 is Set 10's phi-1_hb-1.8_theta-28_seed1.
             key = (float(r["theta_deg"]),

@@ -61,6 +61,8 @@ def test_3d_last_states_and_one_configuration_counted_once(tmp_path):
         row("base-type-hex_orientation-streamwise_seed1", 30, 0.577, "accelerating", last=0.15),
         row("base-type-hex_orientation-spanwise_seed1", 30, 0.577, "accelerating", last=0.11),
         row("hb-1.0_phi-1_seed1", 30, 0.685, "accelerating", last=0.04),
+        # an optimal packing: every void holds a flow sphere, left out
+        row("base-type-optimal_layers-2_seed1", 30, 1.0, "accelerating", last=0.11),
     ])
     out = str(tmp_path / "z3")
     z = zones(out, "--dim", "3", "--last-states", "--made-by", "the test", out, steady, last)

@@ -33,17 +33,15 @@ $NSL << EOD
 0.579397 30
 0.857588 30
 0.793385 30
-1 30
 EOD
 $SLL << EOD
 0.459213 30
 0.436963 30
 0.57735 30
-1 30
 0 30
 EOD
 $Z << EOD
-0.734397 30 0.468794 1
+0.523072 30 0.468794 0.57735
 EOD
 set output 'phase_zones.svg.tmp'
 set title '3D: measured basal condition and zone II per inclination (Fig. 13)'
