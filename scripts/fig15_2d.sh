@@ -12,7 +12,8 @@
 #
 #   [JOBS=N] bash scripts/fig15_2d.sh [work_dir]   # resumable: rerun to continue
 #
-# Wall time on the 2-core development machine: 146 cases, 1-20 min each
+# Wall time on the 2-core development machine: 146 cases, 1-20 min each,
+# and 15 for the second seed at the end
 # (flows that accelerate for the whole 15 s, at mu-base = 0.1 and e-base = 1,
 # are the slow ones).
 set -euo pipefail
@@ -34,4 +35,16 @@ for axis in mu-base e-base; do
   fig15_sweep dem2d fig15_2d "$axis" --set 11 "$axis"
 done
 "${PYTHON:-python3}" "$root/scripts/fig15_table.py" "$root/data/results/fig15_2d" > /dev/null
+
+# Reproducibility: three bases of Phi = 1 (eps 0, 0.2, 0.4: R_a 0.5, 0.6,
+# 0.7, a slip base and the two sides of the paper's 0.6) again with a second
+# seed of the insertion, on both axes (15 cases: the e-base sweep's 0.5
+# runs are the mu-base sweep's, copied); fig15_2d/seeds/ holds their table,
+# to be set beside the first seed's rows of fig15_2d/table.md.
+seeds=(--set 11 --vary phi=1 --vary eps=0,0.2,0.4 --seeds 2)
+fig15_sweep dem2d fig15_2d seeds/mu-base "${seeds[@]}" mu-base
+mkdir -p "$work/fig15_2d_seeds/e-base/cases"
+copy_default dem2d "${seeds[@]}" -- "$work/fig15_2d_seeds/mu-base/cases" mu-base "$work/fig15_2d_seeds/e-base" e-base
+fig15_sweep dem2d fig15_2d seeds/e-base "${seeds[@]}" e-base
+"${PYTHON:-python3}" "$root/scripts/fig15_table.py" "$root/data/results/fig15_2d/seeds" > /dev/null
 echo "data/results/fig15_2d updated from $work"
