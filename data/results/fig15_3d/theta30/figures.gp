@@ -5,6 +5,10 @@ set key outside bottom center horizontal
 set grid
 $MU << EOD
 0 0.23912991
+0.457715 0.32589385
+0.639351 0.014017364
+0.684236 0.015885766
+0.843524 0.0071249817
 EOD
 $E << EOD
 0 0.058013339
