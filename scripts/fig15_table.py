@@ -3,8 +3,11 @@
 sigma_mu and sigma_e (the paper's Eq. 12-13, computed by `sweep` into each
 results.csv) per base against R_a, with the flow states at the ends of each
 range. Writes, in DIR (data/results/fig15_2d, data/results/fig15_3d/theta30):
-bases.csv (one row a base), table.md (the Markdown table), figures.gp and
-the SVG gnuplot makes from it (sigma_mu_e_vs_Ra.svg).
+bases.csv (one row a base), table.md (the Markdown table), cases.md (one
+row a flow: its state, ratios, surface velocity, order parameter (q6 in
+3D, psi6 in 2D), time step and wall time, from the case's summary.json
+where the sweep kept it, else from results.csv), figures.gp and the SVG
+gnuplot makes from it (sigma_mu_e_vs_Ra.svg).
 
   python3 scripts/fig15_table.py [--dim 2|3] DIR
 
@@ -17,6 +20,7 @@ accelerated for the whole run enters by its last state, as in the sweeps
 """
 import argparse
 import csv
+import json
 import os
 import sys
 
@@ -47,8 +51,22 @@ def key(r):
     return (btype, float(r["Phi"]), number(r, "eps"), number(r, "hb"))
 
 
+def case_flow(name, r):
+    """The flow of one case: its summary's (figure_files.flow) where kept, else results.csv's columns."""
+    path = os.path.join(out, name, "cases", r["case"], "summary.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            return figure_files.flow(json.load(f))
+    value = lambda c: float(r[c]) if r.get(c) else None
+    steady = r["flow_state"] == "steady"
+    return {"flow_state": r["flow_state"], "ratio": value("ratio" if steady else "last_state_ratio"),
+            "ratio_layer": value("ratio_layer") if steady else None, "v_xs": value("v_xs"), "q6": value("order"),
+            "run_time_h": value("run_time") / 3600.0 if r.get("run_time") else None, "dt": None}
+
+
 bases = {}
 thetas = set()
+cases = []  # (base, axis, value, flow), in the order of the sweeps
 for axis, names, column in (("mu", ("flat_mu-base", "mu-base"), "mu_base"),
                             ("e", ("flat_e-base", "e-base"), "e_base")):
     for name in names:
@@ -56,6 +74,7 @@ for axis, names, column in (("mu", ("flat_mu-base", "mu-base"), "mu_base"),
             k = key(r)
             if name.startswith("flat_"):
                 k = ("flat",) + k[1:]
+            cases.append((k, float(r["Ra"]), axis, float(r[column]), case_flow(name, r)))
             b = bases.setdefault(k, {"Ra": float(r["Ra"])})
             b["sigma_" + axis] = r["sigma_" + axis]
             thetas.add(float(r["theta_deg"]))
@@ -108,6 +127,21 @@ for k, b in rows:
 with open(os.path.join(out, "table.md.tmp"), "w") as f:
     f.write("\n".join(md) + "\n")
 os.replace(os.path.join(out, "table.md.tmp"), os.path.join(out, "table.md"))
+
+ORDER = "q6" if args.dim == 3 else "psi6"  # the summaries' order_parameter.name
+md_cases = ["| base | R_a | varied | state | v_xb/v_xs | ratio_layer | v_xs (m/s) | %s | dt (s) | wall time |" % ORDER,
+            "|---|---|---|---|---|---|---|---|---|---|"]
+cell = lambda x, fmt: fmt % x if x is not None else "-"
+for k, ra, axis, value, c in sorted(cases, key=lambda c: (c[1], c[0], c[2] != "mu", c[3])):
+    state = "steady %.1f s after the tilt" % c["steady_time"] if c.get("steady_time") is not None else c["flow_state"]
+    wall = "-" if c["run_time_h"] is None else ("%.2f h" % c["run_time_h"] if c["run_time_h"] >= 1
+                                                else "%.0f min" % (60 * c["run_time_h"]))
+    md_cases.append("| %s | %.3f | %s-base %g | %s | %s | %s | %s | %s | %s | %s |" % (
+        label(k), ra, axis, value, state, cell(c["ratio"], "%.4f"), cell(c["ratio_layer"], "%.4f"),
+        cell(c["v_xs"], "%.2f"), cell(c["q6"], "%.3f"), cell(c["dt"], "%g"), wall))
+with open(os.path.join(out, "cases.md.tmp"), "w") as f:
+    f.write("\n".join(md_cases) + "\n")
+os.replace(os.path.join(out, "cases.md.tmp"), os.path.join(out, "cases.md"))
 
 what = "Set 11 and the flat plane" if args.dim == 2 else "poured bases of Set 10 and the flat plane"
 angles = "/".join("%g°" % t for t in sorted(thetas))

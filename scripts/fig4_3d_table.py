@@ -42,16 +42,8 @@ with open(os.path.join(figure_files.DATA, "results", "fig14_bases", "bases.csv")
 
 def flow_row(j, base, theta, phi, hb_over_d, eta_s):
     """One row of the table from a case's summary."""
-    steady = j["flow_state"] == "steady"
-    last = j["last_state"]
-    return {
-        "base": base, "theta_deg": theta, "Phi": phi, "Hb_over_d": hb_over_d, "eta_s": eta_s,
-        "Ra": j["Ra"], "Rp": j["Rp"], "predicted_class": j["predicted_class"], "flow_state": j["flow_state"],
-        "steady_time": j["steady_time"] if steady else None, "ratio": j["ratio"] if steady else last["ratio"],
-        "ratio_error": j.get("ratio_error") if steady else None,
-        "ratio_layer": j.get("ratio_layer") if steady else last.get("ratio_layer"),
-        "v_xs": j["v_xs"] if steady else last["v_xs"],
-        "q6": j["order_parameter"]["mean"], "run_time_h": j["run_time"] / 3600.0}
+    return dict({"base": base, "theta_deg": theta, "Phi": phi, "Hb_over_d": hb_over_d, "eta_s": eta_s,
+                 "Ra": j["Ra"], "Rp": j["Rp"], "predicted_class": j["predicted_class"]}, **figure_files.flow(j))
 
 
 # Two R_a closer than this are of the same base (another pouring of the same
@@ -131,14 +123,14 @@ def ratio_cell(r):
 
 
 NAMES = {"poured": "poured (Set 10)", "layer": "random layer (Set 7)", "two-layer": "two layers (Set 7)"}
-md = ["| base | theta | Phi | H_b/d | eta_s | R_a | R_p | state | v_xb/v_xs | ratio_layer | v_xs (m/s) | q6 | wall time |",
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+md = ["| base | theta | Phi | H_b/d | eta_s | R_a | R_p | state | v_xb/v_xs | ratio_layer | v_xs (m/s) | q6 | dt (s) | wall time |",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for r in rows:
     state = "steady %.1f s after the tilt" % r["steady_time"] if r["flow_state"] == "steady" else r["flow_state"]
     layer = "%.4f" % r["ratio_layer"] if r["ratio_layer"] is not None else "-"
-    md.append("| %s | %g | %g | %.2f | %.3f | %.3f | %.3f | %s | %s | %s | %.2f | %.3f | %.2f h |" % (
+    md.append("| %s | %g | %g | %.2f | %.3f | %.3f | %.3f | %s | %s | %s | %.2f | %.3f | %s | %.2f h |" % (
         NAMES[r["base"]], r["theta_deg"], r["Phi"], r["Hb_over_d"], r["eta_s"], r["Ra"], r["Rp"], state, ratio_cell(r),
-        layer, r["v_xs"], r["q6"], r["run_time_h"]))
+        layer, r["v_xs"], r["q6"], "%g" % r["dt"] if r["dt"] else "-", r["run_time_h"]))
 with open(os.path.join(out, "table.md.tmp"), "w") as f:
     f.write("\n".join(md) + "\n")
 os.replace(os.path.join(out, "table.md.tmp"), os.path.join(out, "table.md"))

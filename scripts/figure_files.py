@@ -1,6 +1,6 @@
 """What the figure scripts (fig4_3d_table.py, fig13_zones.py, fig14_bases.py,
-fig15_table.py) share: the slip thresholds the programs read, and a
-gnuplot script of SVG figures, each written to NAME.tmp and renamed when
+fig15_table.py) share: the slip thresholds the programs read, the flow of
+a chute case as its summary gives it, and a gnuplot script of SVG figures, each written to NAME.tmp and renamed when
 complete, run where gnuplot is installed."""
 import json
 import os
@@ -14,6 +14,21 @@ def slip_thresholds():
     """data/slip_thresholds.json (or $DEM_DATA_DIR's): Ra_slip_below, Ra_non_slip_from, Rp_non_slip_above."""
     with open(os.path.join(DATA, "slip_thresholds.json")) as f:
         return json.load(f)
+
+
+def flow(summary):
+    """The flow of one chute case from its summary.json (a dict): the state, the
+    steady state's values where steady, else the last state's (the summary's
+    `last_state`), the order parameter q6, the time step and the wall time."""
+    steady = summary["flow_state"] == "steady"
+    last = summary.get("last_state") or {}
+    return {"flow_state": summary["flow_state"], "steady_time": summary["steady_time"] if steady else None,
+            "ratio": summary["ratio"] if steady else last.get("ratio"),
+            "ratio_error": summary.get("ratio_error") if steady else None,
+            "ratio_layer": summary.get("ratio_layer") if steady else last.get("ratio_layer"),
+            "v_xs": summary["v_xs"] if steady else last.get("v_xs"),
+            "q6": summary["order_parameter"]["mean"], "run_time_h": summary["run_time"] / 3600.0,
+            "dt": summary.get("inputs", {}).get("dt")}
 
 
 def header(script, size="720,560", key="outside bottom center horizontal"):

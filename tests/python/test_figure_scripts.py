@@ -121,6 +121,32 @@ def test_fig15_table_joins_the_sweeps_by_base(tmp_path):
     assert table[4] == "| Phi 1, H_b 1.8 d | 0.840 | 0.010 | 0.040 / 0.030 / 0.030 | - | 0.020 / - / arrested |"
 
 
+def test_fig15_cases_table_reads_each_kept_summary(tmp_path):
+    """cases.md: one row a flow, from the case's summary.json where the sweep kept it (the last state's
+    ratios and v_xs, q6, the time step a blow-up halved), else from results.csv."""
+    out = str(tmp_path)
+    rows = [dict(f15("mu-base", v, 2, "1.0", 0.46, "accelerating", last=x, sigma=0.3), case="c%g" % v,
+                 order=0.45, run_time=1800) for v, x in ((0.1, 0.8), (1, 0.2))]
+    columns = list(rows[0].keys())
+    os.makedirs(os.path.join(out, "mu-base", "cases", "c0.1"))
+    with open(os.path.join(out, "mu-base", "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=columns, lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+    summary = {"flow_state": "accelerating", "steady_time": None, "ratio": None, "v_xs": None,
+               "last_state": {"ratio": 0.8435, "ratio_layer": 0.8465, "v_xs": 14.48},
+               "order_parameter": {"mean": 0.482}, "run_time": 5700.0, "inputs": {"dt": 5e-6}}
+    with open(os.path.join(out, "mu-base", "cases", "c0.1", "summary.json"), "w") as f:
+        json.dump(summary, f)
+    subprocess.run([sys.executable, os.path.join(SCRIPTS, "fig15_table.py"), "--dim", "3", out], check=True,
+                   capture_output=True, text=True)
+    cases = open(os.path.join(out, "cases.md")).read().splitlines()
+    assert len(cases) == 4
+    assert cases[2] == ("| Phi 2, H_b 1 d | 0.460 | mu-base 0.1 | accelerating | 0.8435 | 0.8465 | 14.48 | 0.482 "
+                        "| 5e-06 | 1.58 h |")
+    assert cases[3] == "| Phi 2, H_b 1 d | 0.460 | mu-base 1 | accelerating | 0.2000 | - | - | 0.450 | - | 30 min |"
+
+
 def fig4_case(out, name, base=None, base_json=None, ra=0.84):
     """A finished 3D chute case of fig4_3d.sh, at its last state, its summary
     with `base` (the base's geometry) or not, a base.json beside it or not."""
