@@ -166,7 +166,8 @@ BaseSummary summarize_base(const Base<Dim>& base, double d, double phi, std::vec
   const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
   warnings.insert(warnings.end(), rr.warnings.begin(), rr.warnings.end());
   return {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip, ro.critical,
-          d,    base.thickness() / d, rr.particle_layer_etas()};
+          d,    base.thickness() / d, rr.per_particle_layer(&LayerRoughness::eta),
+          rr.per_particle_layer(&LayerRoughness::open_fraction)};
 }
 
 template BaseSummary summarize_base<2>(const Base<2>&, double, double, std::vector<std::string>&);

@@ -19,15 +19,15 @@ and gives no procedure):
   drawn open and counted apart in the table: the paper's 3D flows at
   30 deg, which here need 13 s to become steady (data/results/steady_3d),
   run for the paper's 6 s;
-- in 2D (--dim 2, the default), a base whose gaps are at least the most
-  stable void, eps >= Phi (L_ij >= (1 + Phi) d), is left out: every gap
-  holds a flow disc whole, so the flow runs over the dense line those discs
-  make, which R_a does not describe (data/results/README.md, Fig. 12 in
-  2D); in 3D likewise an optimal packing (base type optimal, one or two
-  layers: its top layer's voids are the most stable void, every one of
-  them holds a flow sphere, `open_fraction` 1 in `base --json`), whose R_a
-  of 1 is of the bare base; every other base counts (its trapped particles,
-  a part of its voids, are in its summary);
+- a base every void of whose top layer traps a flow particle is left out
+  (results.csv's open_fraction_s = 1: each void at least the most stable
+  one, so the flow runs over the particles trapped there, which R_a does
+  not describe; data/results/README.md, Fig. 12 in 2D): in 2D the lines
+  with eps >= Phi (L_ij >= (1 + Phi) d), in 3D the optimal packings (one or
+  two layers, R_a = 1 of the bare base). For results.csv written before
+  that column (2026-12-22) the same bases by their recipe: eps >= Phi in
+  2D, base type optimal in 3D. Every other base counts (its trapped
+  particles, a part of its voids, are in its summary);
 - per inclination, b_nonslip is the smallest R_a of a non-slip case (every
   case below it slips) and b_slip the largest R_a of a slip case (every case
   above it is non-slip). Zone II spans the two: when b_slip < b_nonslip the
@@ -51,8 +51,17 @@ import figure_files
 # summaries' non_slip_measured); the R_a thresholds from the file the
 # programs read.
 NON_SLIP_RATIO = 0.1
-# A 3D case of this base type is left out (above): its every void traps.
-TRAPS_EVERYWHERE = "base-type-optimal"
+
+
+def traps_everywhere(r, dim):
+    """Every void of the base's top layer traps a flow particle (above): by open_fraction_s, else by recipe."""
+    if r.get("open_fraction_s"):
+        return float(r["open_fraction_s"]) >= 1.0 - 1e-12
+    if dim == 2:
+        return float(r["eps"]) >= float(r["Phi"]) - 1e-12
+    return "base-type-optimal" in r["case"]
+
+
 LIMITS = figure_files.slip_thresholds()
 args = sys.argv[1:]
 dim, last_states, made_by = 2, False, "python3 scripts/fig13_zones.py " + " ".join(sys.argv[1:])
@@ -78,14 +87,11 @@ for path in files:
             ratio, steady = float(r["last_state_ratio"]), False
         else:
             continue
+        if traps_everywhere(r, dim):
+            continue
         if dim == 2:
-            phi, eps = float(r["Phi"]), float(r["eps"])
-            if eps >= phi - 1e-12:
-                continue
-            key = (float(r["theta_deg"]), phi, eps)
+            key = (float(r["theta_deg"]), float(r["Phi"]), float(r["eps"]))
         else:
-            if TRAPS_EVERYWHERE in r["case"]:
-                continue
             # The case name's words but its angle, in any order: Set 4's
             # hb-1.8_phi-1_seed1 is Set 10's phi-1_hb-1.8_theta-28_seed1.
             key = (float(r["theta_deg"]),
@@ -153,7 +159,8 @@ figure_files.write(out, gp)
 fmt = lambda x: "-" if x is None else "%.3f" % x
 defs = ("Written by `%s` (definitions in scripts/fig13_zones.py: non-slip when `v_xb/v_xs < %g`; " %
         (made_by, NON_SLIP_RATIO) +
-        ("bases with `eps >= Phi`, whose gaps each hold a flow disc whole, left out; " if dim == 2 else "") +
+        "bases every void of whose top layer holds a flow particle whole left out (%s); " %
+        ("`eps >= Phi`" if dim == 2 else "the optimal packings") +
         "`b_nonslip` the smallest `R_a` of a non-slip case, `b_slip` the largest of a slip case" +
         ("; flows still accelerating at the end counted with their last state" if last_states else "") + ").")
 md = ["# Fig. 13 in %dD: zone II per inclination" % dim, ""] + textwrap.wrap(defs, 74) + [

@@ -193,7 +193,8 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             {"Rp_non_slip", options.base.has_roughness ? json(options.base.rp_non_slip) : json()},
             {"base", options.base.has_roughness ? json{{"d", options.base.d},
                                                        {"Hb_over_d", options.base.hb_over_d},
-                                                       {"eta", options.base.eta}}
+                                                       {"eta", options.base.eta},
+                                                       {"open_fraction", options.base.open_fraction}}
                                                 : json()},
             {"n_flow", r.n_flow},
             {"n_base", r.n_base},

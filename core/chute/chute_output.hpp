@@ -23,9 +23,10 @@ struct BaseSummary {
   bool rp_non_slip = false;
   CriticalModel critical;  ///< the critical-void model R_a was computed with
   /// The base's geometry as `base --json` gives it: d, m; H_b/d
-  /// (Base::thickness); the packing density of each particle layer.
+  /// (Base::thickness); the packing density of each particle layer and the
+  /// fraction of its voids that trap a flow particle, bottom first.
   double d = 0.0, hb_over_d = 0.0;
-  std::vector<double> eta;
+  std::vector<double> eta, open_fraction;
 };
 
 /** @brief Where the snapshots of an analysed run came from (`analyze`). */

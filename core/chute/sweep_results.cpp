@@ -137,6 +137,18 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c) {
     if (rh.contains("basal_traction") && rh["basal_traction"].is_object())
       r.basal_ratio = number(rh["basal_traction"], "ratio");
   }
+  // Summaries written before 2026-12-21 have no `base`, before 2026-12-22 no open_fraction.
+  if (j.contains("base") && j["base"].is_object()) {
+    const nlohmann::json& b = j["base"];
+    r.hb_over_d = number(b, "Hb_over_d");
+    const auto top = [&](const char* key) {
+      return b.contains(key) && b[key].is_array() && !b[key].empty() && b[key].back().is_number()
+                 ? b[key].back().get<double>()
+                 : nan;
+    };
+    r.eta_s = top("eta");
+    r.open_fraction_s = top("open_fraction");
+  }
   return r;
 }
 
@@ -187,7 +199,7 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
     for (const auto& n : names) out << ',' << n;
     out << ",Phi,theta_deg,mu_base,e_base,Ra,Rp,predicted_class,flow_state,v_xb,v_xs,ratio,"
            "flow_height_dp,flow_rate,order,steady_time,run_time,last_state_ratio,mu_bulk,inertial_number_bulk,"
-           "basal_ratio,v_xb_layer,ratio_layer,sigma_mu,sigma_e,error\n";
+           "basal_ratio,v_xb_layer,ratio_layer,Hb_over_d,eta_s,open_fraction_s,sigma_mu,sigma_e,error\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const SweepRow& r = rows[i];
       out << csv_quoted(r.name);
@@ -199,6 +211,7 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
           << field(r.order) << ',' << field(r.steady_time) << ',' << field(r.run_time) << ','
           << field(r.last_state_ratio) << ',' << field(r.mu_bulk) << ',' << field(r.inertial_number_bulk) << ','
           << field(r.basal_ratio) << ',' << field(r.v_xb_layer) << ',' << field(r.ratio_layer) << ','
+          << field(r.hb_over_d) << ',' << field(r.eta_s) << ',' << field(r.open_fraction_s) << ','
           << field(sigma_mu[i].sigma) << ',' << field(sigma_e[i].sigma) << ','
           << csv_quoted(r.error) << '\n';
     }

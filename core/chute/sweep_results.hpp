@@ -35,6 +35,10 @@ struct SweepRow {
   /// Bulk rheology of the summary (`rheology`): mu and I over the middle
   /// half of the flow, the basal traction's ratio.
   double mu_bulk = none, inertial_number_bulk = none, basal_ratio = none;
+  /// The base (summary `base`): H_b/d, and of its top particle layer (the
+  /// base surface) the packing density eta_s and the fraction of voids
+  /// that trap a flow particle (1: the flow runs on trapped particles).
+  double hb_over_d = none, eta_s = none, open_fraction_s = none;
 };
 
 /** @brief The spread of v_xb/v_xs that one contact parameter causes on one
@@ -67,7 +71,7 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c);
  *  then `Phi, theta_deg, mu_base, e_base, Ra, Rp, predicted_class, flow_state,
  *  v_xb, v_xs, ratio, flow_height_dp, flow_rate, order, steady_time,
  *  run_time, last_state_ratio, mu_bulk, inertial_number_bulk, basal_ratio,
- *  v_xb_layer, ratio_layer,
+ *  v_xb_layer, ratio_layer, Hb_over_d, eta_s, open_fraction_s,
  *  sigma_mu, sigma_e, error` (empty fields for NaN; sigma_mu and sigma_e:
  *  sensitivity() over mu-base and e-base, empty unless the sweep varies them). @throws IoError. */
 void write_sweep_results(const std::string& path, const std::vector<SweepRow>& rows);

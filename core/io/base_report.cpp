@@ -29,7 +29,8 @@ std::string base_json(const GeneratedBase<Dim>& g, const RoughnessReport<Dim>& r
   j["Hb_over_d"] = g.base.thickness() / g.d;
   j["wall"] = g.base.wall_height();
   j["top"] = g.base.top_height();
-  j["eta"] = report.particle_layer_etas();
+  j["eta"] = report.per_particle_layer(&LayerRoughness::eta);
+  j["open_fraction"] = report.per_particle_layer(&LayerRoughness::open_fraction);
   j["psi6"] = g.psi6 ? nlohmann::json(*g.psi6) : nlohmann::json(nullptr);
   j["psi6_local"] = g.psi6_local ? nlohmann::json(*g.psi6_local) : nlohmann::json(nullptr);
   j["seed"] = g.request.seed;
@@ -58,7 +59,7 @@ void write_base_text(std::ostream& out, const GeneratedBase<Dim>& g, const Rough
       << "H_b           " << g.base.thickness() / d << " d   (bounding box of the particles; top at y = "
       << g.base.top_height() << " m, flat plane at y = " << g.base.wall_height() << " m)\n"
       << "eta per layer";
-  for (double e : report.particle_layer_etas()) out << ' ' << e;
+  for (double e : report.per_particle_layer(&LayerRoughness::eta)) out << ' ' << e;
   if (report.layers.size() <= 1) out << " (no particle layer)";
   out << "\n";
   if (g.psi6)

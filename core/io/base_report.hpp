@@ -14,7 +14,8 @@ namespace dem {
 
 /** @brief The report as one JSON object: `type`, `method`, `notes`, `d`,
  *  `phi`, `box`, `particles`, `Hb` (m), `Hb_over_d`, `wall`, `top`, `eta`
- *  (per particle layer, bottom first), `psi6` (random layers, else null),
+ *  and `open_fraction` (per particle layer, bottom first: the packing
+ *  density, the fraction of voids that trap a flow particle), `psi6` (random layers, else null),
  *  `Ra`, `Rp`, `class`, and `roughness`, the full roughness report
  *  (`dem2d|dem3d roughness --json`). `extra`, when not empty, is a JSON
  *  object merged in (the design mode's `design`). */

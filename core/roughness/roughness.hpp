@@ -90,14 +90,16 @@ struct RoughnessReport {
   std::vector<std::string> warnings;
   std::string origin;
 
-  /** @brief The packing density eta_j of each particle layer, bottom
-   *  first, the flat plane left out (`base --json`'s `eta`, the chute
-   *  summary's `base.eta`). */
-  std::vector<double> particle_layer_etas() const {
-    std::vector<double> eta;
+  /** @brief One value of each particle layer, bottom first, the flat
+   *  plane left out: `&LayerRoughness::eta`, the packing density eta_j
+   *  (`base --json`'s `eta`, the chute summary's `base.eta`), or
+   *  `&LayerRoughness::open_fraction`, the fraction of the layer's voids
+   *  that trap a flow particle (their `open_fraction`). */
+  std::vector<double> per_particle_layer(double LayerRoughness::*value) const {
+    std::vector<double> out;
     for (const auto& l : layers)
-      if (!l.flat_plane) eta.push_back(l.eta);
-    return eta;
+      if (!l.flat_plane) out.push_back(l.*value);
+    return out;
   }
 };
 

@@ -270,7 +270,7 @@ PY
 then pass "chute writes its poured base (base.csv), the one 'base' pours"
 else fail "chute writes its poured base (base.csv), the one 'base' pours" "base.csv missing or another base"; fi
 # Its summary describes that base as `base --json` does: d, H_b/d, the
-# layers' eta.
+# layers' eta and open fraction (each a fraction).
 "$DEM3D" base --type poured --hb 1.4 --box-x 0.03 --box-z 0.02 --base-seed 3 --json >"$WORK/poured.json" 2>>"$WORK/err"
 if python3 - "$WORK/poured.json" "$WORK/pour/summary.json" <<'PY'
 import json, sys
@@ -278,9 +278,13 @@ b, s = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))["base"]
 assert abs(s["d"] - b["d"]) < 1e-15, (s, b["d"])
 assert abs(s["Hb_over_d"] - b["Hb_over_d"]) < 1e-12 and s["Hb_over_d"] > 0.5, (s, b["Hb_over_d"])
 assert len(s["eta"]) == len(b["eta"]) >= 1 and all(abs(x - y) < 1e-12 for x, y in zip(s["eta"], b["eta"])), (s, b["eta"])
+assert s["open_fraction"] == b["open_fraction"] and len(s["open_fraction"]) == len(s["eta"]), (s, b)
+assert all(0 <= f <= 1 for f in s["open_fraction"]), s
+tops = [l["open_fraction"] for l in b["roughness"]["layers"] if l["kind"] == "particles"]
+assert b["open_fraction"] == tops, (b["open_fraction"], tops)
 PY
-then pass "chute's summary gives its base's d, H_b/d and layer eta as 'base --json' does"
-else fail "chute's summary gives its base's d, H_b/d and layer eta as 'base --json' does" "summary.json's base differs or is missing"; fi
+then pass "chute's summary gives its base's d, H_b/d, layer eta and open fraction as 'base --json' does"
+else fail "chute's summary gives its base's d, H_b/d, layer eta and open fraction as 'base --json' does" "summary.json's base differs or is missing"; fi
 
 # A staggered base (section IV.D) is evaluated with its own critical model in
 # the summary, before and after a restart, as the base report gives it.

@@ -395,13 +395,19 @@ assert j[\"roughness\"][\"critical\"][\"model\"] == \"staggered\", j[\"roughness
 run "$DEM2D" base --type line --eps 1 --json
 json_check "a base whose voids admit a flow particle: open_fraction 1, warned" "top = j[\"roughness\"][\"layers\"][-1]
 assert top[\"open_fraction\"] == 1, top
+assert j[\"open_fraction\"] == [1], j[\"open_fraction\"]
 assert any(\"trapped\" in w for w in j[\"roughness\"][\"warnings\"]), j[\"roughness\"][\"warnings\"]"
 if grep -q "trapped" "$ERR"; then pass "base: the trapping warning on standard error"
 else fail "base: the trapping warning on standard error" "no warning"; fi
 run "$DEM2D" base --type line --eps 0.4 --json
 json_check "a base whose voids do not admit a flow particle: open_fraction 0, no warning" "top = j[\"roughness\"][\"layers\"][-1]
 assert top[\"open_fraction\"] == 0, top
+assert j[\"open_fraction\"] == [0], j[\"open_fraction\"]
 assert not j[\"roughness\"][\"warnings\"], j[\"roughness\"][\"warnings\"]"
+# The 3D optimal packing (Eq. 10): every void of its top layer is the most
+# stable one and traps a flow sphere, below it the dense layer traps none.
+run "$DEM3D" base --type optimal --layers 2 --json
+json_check "dem3d base --type optimal --layers 2: open_fraction 0 then 1" "assert j[\"open_fraction\"] == [0, 1], j[\"open_fraction\"]"
 
 # A base built for a section IV.D critical model carries it in its file, so
 # that roughness (and chute, and its restart) evaluate it with that model.

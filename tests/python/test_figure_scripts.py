@@ -8,7 +8,8 @@ import subprocess
 import sys
 
 SCRIPTS = os.path.join(os.path.dirname(__file__), "..", "..", "scripts")
-COLUMNS = ["case", "seed", "Phi", "theta_deg", "eps", "Ra", "flow_state", "ratio", "last_state_ratio"]
+COLUMNS = ["case", "seed", "Phi", "theta_deg", "eps", "Ra", "flow_state", "ratio", "last_state_ratio",
+           "open_fraction_s"]
 
 
 def results(path, rows):
@@ -29,10 +30,11 @@ def zones(out, *args):
         return {float(r["theta_deg"]): r for r in csv.DictReader(f)}
 
 
-def row(case, theta, ra, state, ratio=None, last=None, phi=1, eps=0.0, seed=1):
+def row(case, theta, ra, state, ratio=None, last=None, phi=1, eps=0.0, seed=1, open_fraction=None):
     return {"case": case, "seed": seed, "Phi": phi, "theta_deg": theta, "eps": eps, "Ra": ra,
             "flow_state": state, "ratio": "" if ratio is None else ratio,
-            "last_state_ratio": "" if last is None else last}
+            "last_state_ratio": "" if last is None else last,
+            "open_fraction_s": "" if open_fraction is None else open_fraction}
 
 
 def test_2d_brackets_and_mixed_zones(tmp_path):
@@ -50,6 +52,22 @@ def test_2d_brackets_and_mixed_zones(tmp_path):
     assert z[25]["zone_II"] == "bracket"
     assert z[28]["zone_II"] == "mixed"
     assert os.path.exists(tmp_path / "z" / "README.md")
+
+
+def test_bases_that_trap_everywhere_by_their_open_fraction(tmp_path):
+    """open_fraction_s = 1 leaves a base out whatever its recipe (a base file, another generator); where
+    results.csv has the column, it decides over the recipe's rule."""
+    f = results(tmp_path / "r.csv", [
+        row("base-file_seed1", 30, 0.95, "steady", 0.08, open_fraction=1.0),  # left out by its voids
+        row("base-type-optimal_seed1", 30, 0.90, "steady", 0.06, open_fraction=0.5),  # counts: half its voids
+        row("base-type-poured_seed1", 30, 0.60, "steady", 0.30, open_fraction=0.0),
+    ])
+    z = zones(tmp_path / "z", "--dim", "3", str(tmp_path / "z"), f)
+    assert z[30]["cases"] == "2" and float(z[30]["b_nonslip"]) == 0.9 and float(z[30]["b_slip"]) == 0.6
+    f2 = results(tmp_path / "r2.csv", [row("a", 25, 0.95, "steady", 0.05, eps=0.3, open_fraction=1.0),
+                                       row("b", 25, 0.60, "steady", 0.05, eps=0.3, open_fraction=0.0)])
+    z = zones(tmp_path / "z2", str(tmp_path / "z2"), f2)
+    assert z[25]["cases"] == "1" and float(z[25]["b_nonslip"]) == 0.6
 
 
 def test_3d_last_states_and_one_configuration_counted_once(tmp_path):

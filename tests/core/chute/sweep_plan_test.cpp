@@ -99,6 +99,31 @@ TEST(SweepResults, RowsFromSummariesIntoTheTable) {
   EXPECT_TRUE(std::isnan(ra.last_state_ratio)) << "a steady flow has its measured ratio";
 }
 
+TEST(SweepResults, TheBaseColumnsAreOfTheSummarysTopParticleLayer) {
+  // A two-layer base: eta and open_fraction bottom first; the columns take the top layer's.
+  const fs::path dir = fs::path(::testing::TempDir()) / "sweep_base";
+  fs::create_directories(dir / "t");
+  fs::create_directories(dir / "old");
+  std::ofstream(dir / "t" / "summary.json")
+      << R"({"inputs": {"theta_deg": 30}, "phi": 1, "Ra": 1.0, "flow_state": "steady", "ratio": 0.06,
+            "base": {"d": 0.005, "Hb_over_d": 1.8165, "eta": [0.9069, 0.3], "open_fraction": [0.0, 1.0]}})";
+  std::ofstream(dir / "old" / "summary.json") << R"({"inputs": {"theta_deg": 30}, "phi": 1, "flow_state": "steady"})";
+  const SweepRow t = read_sweep_row((dir / "t").string(), SweepCase{"t", {}, {{"seed", "1"}}});
+  const SweepRow old = read_sweep_row((dir / "old").string(), SweepCase{"old", {}, {{"seed", "1"}}});
+  EXPECT_DOUBLE_EQ(t.hb_over_d, 1.8165);
+  EXPECT_DOUBLE_EQ(t.eta_s, 0.3);
+  EXPECT_DOUBLE_EQ(t.open_fraction_s, 1.0);
+  // A summary written before the base was described: empty columns, not zeros.
+  EXPECT_TRUE(std::isnan(old.hb_over_d) && std::isnan(old.eta_s) && std::isnan(old.open_fraction_s));
+  const std::string csv = (dir / "results.csv").string();
+  write_sweep_results(csv, {t, old});
+  std::ifstream in(csv);
+  std::string header, line1, line2;
+  std::getline(in, header), std::getline(in, line1), std::getline(in, line2);
+  EXPECT_NE(line1.find(",1.8165,0.3,1,"), std::string::npos) << line1;
+  EXPECT_NE(line2.find(",,,,"), std::string::npos) << line2;
+}
+
 TEST(SweepResults, UnsteadyFlowsKeepTheirLastStateRatio) {
   const fs::path dir = fs::path(::testing::TempDir()) / "sweep_unsteady";
   fs::create_directories(dir / "c");
@@ -167,7 +192,9 @@ TEST(SweepResults, SensitivityIsThePopulationSpreadOverOneParameter) {
   std::ifstream in(csv);
   std::string header, line;
   std::getline(in, header), std::getline(in, line);
-  EXPECT_NE(header.find(",basal_ratio,v_xb_layer,ratio_layer,sigma_mu,sigma_e,error"), std::string::npos) << header;
+  EXPECT_NE(header.find(",basal_ratio,v_xb_layer,ratio_layer,Hb_over_d,eta_s,open_fraction_s,sigma_mu,sigma_e,error"),
+            std::string::npos)
+      << header;
   std::ostringstream sigma;
   sigma << std::setprecision(8) << s[0].sigma;
   EXPECT_NE(line.find("," + sigma.str() + ",,"), std::string::npos) << line;
