@@ -59,8 +59,9 @@ add_test(NAME cli.chute
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/chute_cli_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
 
-# The sweep functions of the figure scripts (scripts/sweeps.sh).
-add_test(NAME scripts.sweeps
+# The sweep functions of the figure scripts (scripts/sweeps.sh), which run
+# dem2d (a command-line test: not in the sanitizer build, which has no programs).
+add_test(NAME cli.scripts_sweeps
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweeps_test.sh $<TARGET_FILE:dem2d>)
 
 # The Python module (pytest), against the programs.
