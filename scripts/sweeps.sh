@@ -27,7 +27,10 @@ copy_default() {
       to="$out/cases/$name"
       [ -s "$from/summary.json" ] && [ ! -e "$to" ] || continue
       mkdir -p "$to"
-      cp "$from/summary.json" "$from/profile.csv" "$to/"
+      cp "$from/summary.json" "$to/"
+      for f in profile.csv timeseries.csv base.csv; do
+        if [ -s "$from/$f" ]; then cp "$from/$f" "$to/"; fi
+      done
       echo "$program ${line#*: } ${opts[*]}" > "$to/command.txt"
     done
 }

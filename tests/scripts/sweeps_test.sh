@@ -80,4 +80,10 @@ grep -q 0.1 "$case/summary.json" || fail "copy_default overwrote a case"
 # From another axis's sweep (FROM_AXIS): e-base's 0.5 case is mu-base's.
 copy_default dem2d --set 11 --vary phi=1 --vary eps=0.2 -- "$to/cases" mu-base "$tmp/work/e" e-base
 [ -s "$tmp/work/e/cases/phi-1_eps-0.2_e-base-0.5_seed1/summary.json" ] || fail "copy_default from mu-base to e-base"
+cmp -s "$from/profile.csv" "$tmp/work/e/cases/phi-1_eps-0.2_e-base-0.5_seed1/profile.csv" || fail "copy_default: the profile"
+# A source case kept without its profile (data/results keeps what the run wrote): the summary alone.
+rm "$to/cases/phi-1_eps-0.2_mu-base-0.5_seed1/profile.csv"
+copy_default dem2d --set 11 --vary phi=1 --vary eps=0.2 -- "$to/cases" mu-base "$tmp/work/e2" e-base
+[ -s "$tmp/work/e2/cases/phi-1_eps-0.2_e-base-0.5_seed1/summary.json" ] && [ -s "$tmp/work/e2/cases/phi-1_eps-0.2_e-base-0.5_seed1/command.txt" ] ||
+  fail "copy_default of a case without profile.csv"
 echo "sweeps: all checks passed"
