@@ -134,8 +134,8 @@ md_cases = ["| base | R_a | varied | state | v_xb/v_xs | ratio_layer | v_xs (m/s
 cell = lambda x, fmt: fmt % x if x is not None else "-"
 for k, ra, axis, value, c in sorted(cases, key=lambda c: (c[1], c[0], c[2] != "mu", c[3])):
     state = "steady %.1f s after the tilt" % c["steady_time"] if c.get("steady_time") is not None else c["flow_state"]
-    wall = "-" if c["run_time_h"] is None else ("%.2f h" % c["run_time_h"] if c["run_time_h"] >= 1
-                                                else "%.0f min" % (60 * c["run_time_h"]))
+    h = c["run_time_h"]
+    wall = "-" if h is None else "%.2f h" % h if h >= 1 else "%.0f min" % (60 * h) if h >= 1 / 60 else "%.0f s" % (3600 * h)
     md_cases.append("| %s | %.3f | %s-base %g | %s | %s | %s | %s | %s | %s | %s |" % (
         label(k), ra, axis, value, state, cell(c["ratio"], "%.4f"), cell(c["ratio_layer"], "%.4f"),
         cell(c["v_xs"], "%.2f"), cell(c["q6"], "%.3f"), cell(c["dt"], "%g"), wall))
