@@ -12,6 +12,10 @@ $MU << EOD
 EOD
 $E << EOD
 0 0.058013339
+0.457715 0.010283713
+0.639351 0.0019405784
+0.684236 0.0019050612
+0.843524 0.0054222374
 EOD
 set output 'sigma_mu_e_vs_Ra.svg.tmp'
 set title '3D, poured bases of Set 10 and the flat plane at 30°: σ_μ and σ_e against R_a (Fig. 15)'
