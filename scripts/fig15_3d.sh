@@ -72,4 +72,22 @@ for angle in ${ANGLES:-30 28}; do
   done
   "${PYTHON:-python3}" "$root/scripts/fig15_table.py" --dim 3 "$root/data/results/fig15_3d/$at" > /dev/null
 done
+
+# Reproducibility at 30 deg: the paper's base (Phi = 1, H_b = 1.8 d) with a
+# second seed (its insertion and its base) on both axes, the e-base sweep
+# first: 4 new cases of about 11 min, the 0.5 run that of fig4_3d.sh's seed
+# pair (seeds_theta30); into fig15_3d/theta30/seeds/, whose table.md is to
+# be set beside the first seed's row of theta30/table.md.
+if [[ " ${ANGLES:-30 28} " == *" 30 "* ]]; then
+  opts=(--time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
+  seeds=(--set 10 --vary phi=1 --vary hb=1.8 --vary theta=30 --seeds 2)
+  mkdir -p "$work/fig4_3d_seeds_theta30/cases"
+  restore_sweep "$root/data/results/fig4_3d/seeds_theta30" "$work/fig4_3d_seeds_theta30"
+  for axis in e-base mu-base; do
+    mkdir -p "$work/fig15_3d_theta30/seeds/$axis/cases"
+    copy_default dem3d "${seeds[@]}" -- "$work/fig4_3d_seeds_theta30/cases" "" "$work/fig15_3d_theta30/seeds/$axis" "$axis"
+    fig15_sweep dem3d fig15_3d "theta30/seeds/$axis" "${seeds[@]}" "$axis"
+  done
+  "${PYTHON:-python3}" "$root/scripts/fig15_table.py" --dim 3 "$root/data/results/fig15_3d/theta30/seeds" > /dev/null
+fi
 echo "data/results/fig15_3d updated from $work"
