@@ -66,7 +66,7 @@ def case_flow(name, r):
 
 bases = {}
 thetas = set()
-cases = []  # (base, axis, value, flow), in the order of the sweeps
+cases = []  # (base, R_a, axis, value, flow), in the order of the sweeps
 for axis, names, column in (("mu", ("flat_mu-base", "mu-base"), "mu_base"),
                             ("e", ("flat_e-base", "e-base"), "e_base")):
     for name in names:
