@@ -127,13 +127,7 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
   }
   const std::size_t n = static_cast<std::size_t>(std::llround(n_real));
   result_.n_flow = n;
-  // The engine's words, and the options that act on them.
-  for (const auto& w : sim_.time_step_warnings())
-    result_.warnings.push_back(w + "; --dt sets the step, --retry-dt N reruns at dt/2 after a blow-up" +
-                               (config_.law == ContactLaw::hertz_mindlin && config_.dt == 1e-5
-                                    ? " (1e-5 s is the paper's step, which its results used)"
-                                    : ""));
-  if (!insert) return;
+  if (!insert) return;  // a restart's warnings are its checkpoint's; a replay's are not this engine's
   std::mt19937_64 rng(c.seed);
   InsertionSpec spec;
   spec.d = c.dp;
@@ -151,6 +145,13 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
     spec.y_max += slab / 2.0;
   }
   if (placed < n) throw SimulationError("could not insert the flow particles");
+  // The engine's words on the step, of the flow it moves (hence after the
+  // insertion), and the options that act on them.
+  for (const auto& w : sim_.time_step_warnings())
+    result_.warnings.push_back(w + "; --dt sets the step, --retry-dt N reruns at dt/2 after a blow-up" +
+                               (config_.law == ContactLaw::hertz_mindlin && config_.dt == 1e-5
+                                    ? " (1e-5 s is the paper's step, which its results used)"
+                                    : ""));
 }
 
 template <int Dim>
@@ -163,7 +164,6 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::replay(const ChuteConfig& config, con
                                                   double tilt_time) {
   ChuteExperiment e(config, base, false);
   e.replay_ = true;
-  e.result_.warnings.clear();  // the time-step advice is for runs of this engine
   e.phase_ = ChutePhase::flow;
   e.result_.settled = true;
   e.result_.tilt_time = tilt_time;

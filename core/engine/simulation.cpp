@@ -266,19 +266,41 @@ Energy Simulation<Dim>::energy() {
 template <int Dim>
 std::vector<std::string> Simulation<Dim>::time_step_warnings() const {
   std::vector<std::string> out;
-  if (p_.size() == 0) return out;
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < p_.size(); ++i)
-    if (p_.radius[i] < p_.radius[k]) k = i;
-  const Material& m = table_.material(p_.species[k]);
+  // The step resolves the contacts of the particles it moves: those of the
+  // smallest moving particle k with its like (m* = m/2, R* = r/2) and with
+  // the bodies that do not move (m* = m: the largest fixed particle, R* =
+  // r r_f / (r + r_f), the shortest of the fixed ones, and each wall, R* =
+  // r). A fixed particle is not integrated: its own Rayleigh time bounds
+  // nothing (a base of spheres of d_p/2 under a flow of d_p asks no more
+  // than the flow does).
+  std::size_t k = p_.size(), f = p_.size();
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.fixed[i]) {
+      if (f == p_.size() || p_.radius[i] > p_.radius[f]) f = i;
+    } else if (k == p_.size() || p_.radius[i] < p_.radius[k]) {
+      k = i;
+    }
+  }
+  if (k == p_.size()) return out;  // nothing moves
+  const int s = p_.species[k];
+  const Material& m = table_.material(s);
   const double r = p_.radius[k];
   const double nu = m.poisson_ratio;
   const double rayleigh = std::numbers::pi * r * std::sqrt(m.density / m.shear_modulus()) /
                           (0.1631 * nu + 0.8766);
   const std::string law = contact_law_name(table_.law());
-  const LawCoefficients<double> c = make_coefficients(table_.law(), m, m, table_.pair(p_.species[k], p_.species[k]));
   const double mass = particle_mass(2.0 * r, m.density);
-  const double step = stable_step(table_.law(), c, mass / 2.0, r / 2.0);
+  const auto pair_step = [&](int other, double m_eff, double r_eff) {
+    const LawCoefficients<double> c =
+        make_coefficients(table_.law(), m, table_.material(other), table_.pair(s, other));
+    return stable_step(table_.law(), c, m_eff, r_eff);
+  };
+  double step = pair_step(s, mass / 2.0, r / 2.0);
+  if (f != p_.size()) {
+    const double rf = p_.radius[f];
+    step = std::min(step, pair_step(p_.species[f], mass, r * rf / (r + rf)));
+  }
+  for (const PlaneWall& w : walls_) step = std::min(step, pair_step(w.species, mass, r));
   // The Rayleigh time is the elastic solid's: it bounds the Hertz law only.
   const bool hertz = table_.law() == ContactLaw::hertz_mindlin;
   const bool over_rayleigh = hertz && config_.dt > 0.2 * rayleigh;
@@ -290,9 +312,9 @@ std::vector<std::string> Simulation<Dim>::time_step_warnings() const {
   msg << std::setprecision(3) << "time step " << config_.dt << " s is ";
   if (hertz) msg << 100.0 * config_.dt / rayleigh << " % of the Rayleigh time and ";
   msg << 10.0 * config_.dt / step << " % of the " << (hertz ? "Hertz" : law) << " collision time"
-      << (hertz ? " at 1 m/s" : "") << " of the smallest particle (d = " << 2.0 * r << " m), where "
-      << (hertz ? "20 % and 10 % are" : "10 % is") << " safe: a step of " << safe
-      << " s or less is (a larger one trades the accuracy of each collision for speed; a blow-up stops the run)";
+      << (hertz ? " at 1 m/s" : "") << " of the smallest moving particle (d = " << 2.0 * r
+      << " m; its shortest contact), where " << (hertz ? "20 % and 10 % are" : "10 % is") << " safe: a step of "
+      << safe << " s or less is (a larger one trades the accuracy of each collision for speed; a blow-up stops the run)";
   out.push_back(msg.str());
   return out;
 }

@@ -140,9 +140,11 @@ class Simulation {
   }
 
   /** @brief A warning (at most one) when dt exceeds the law's stable step
-   *  (a tenth of its collision time; Hertz's at 1 m/s) or, for Hertz, a
-   *  fifth of the Rayleigh time of the smallest particle: both measures,
-   *  and the largest step that satisfies them. */
+   *  (a tenth of its collision time; Hertz's at 1 m/s) of the smallest
+   *  moving particle's shortest contact (with its like, the largest fixed
+   *  particle, each wall) or, for Hertz, a fifth of that particle's
+   *  Rayleigh time: both measures, and the largest step that satisfies
+   *  them. None while nothing moves. */
   std::vector<std::string> time_step_warnings() const;
 
  private:

@@ -517,5 +517,13 @@ if [ "$n_dt" -eq 1 ] && grep -q -- "--dt" "$WORK/err" && grep -q -- "--retry-dt"
   pass "the paper's dt: one warning naming --dt and --retry-dt"
 else fail "time-step warning" "$n_dt warnings: $(grep "time step" "$WORK/err")"; fi
 
+# The advice is of the moving particles: on the flat plane, which has no
+# base particles, the flow's own (it had none when the base's were counted).
+"$DEM2D" chute "${BARE[@]}" --base-type flat --snapshot-interval 0 --no-plots --out "$WORK/bare_flat" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && [ "$(grep -c "time step" "$WORK/err")" -eq 1 ] && grep -q "smallest moving particle (d = 0.005 m" "$WORK/err"; then
+  pass "the flat plane: the time-step advice of the flow particles"
+else fail "time-step warning on the flat plane" "rc $rc; $(grep "time step" "$WORK/err")"; fi
+
 echo "chute CLI: $n_pass passed, $n_fail failed"
 [ $n_fail -eq 0 ]

@@ -410,6 +410,27 @@ TYPED_TEST(Boundaries, DefaultTimeStepIsMarginalForPaperParticles) {
   EXPECT_TRUE(fine.time_step_warnings().empty());
 }
 
+// The step is the moving particles': a fixed base of half-size spheres
+// (the Phi = 2 bases) leaves the advice as the flow alone has it, and a
+// sample that does not move has none.
+TYPED_TEST(Boundaries, TimeStepAdviceIsOfTheMovingParticles) {
+  constexpr int Dim = TypeParam::value;
+  Simulation<Dim> flow(SimulationBox<Dim>{}, testing::one_species(0.5, 0.5), SimulationConfig{});
+  flow.add_particle(vec<Dim>(0.0, 0.01), vec<Dim>(0.0, 0.0), 0.005, 0);
+  Simulation<Dim> on_base(SimulationBox<Dim>{}, testing::one_species(0.5, 0.5), SimulationConfig{});
+  on_base.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), 0.0025, 0, true);
+  on_base.add_particle(vec<Dim>(0.0, 0.01), vec<Dim>(0.0, 0.0), 0.005, 0);
+  const auto alone = flow.time_step_warnings();
+  const auto with_base = on_base.time_step_warnings();
+  ASSERT_EQ(alone.size(), 1u);
+  ASSERT_EQ(with_base.size(), 1u);
+  EXPECT_EQ(with_base.front(), alone.front());
+  EXPECT_NE(with_base.front().find("d = 0.005 m"), std::string::npos) << with_base.front();
+  Simulation<Dim> still(SimulationBox<Dim>{}, testing::one_species(0.5, 0.5), SimulationConfig{});
+  still.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), 0.0025, 0, true);
+  EXPECT_TRUE(still.time_step_warnings().empty());
+}
+
 TYPED_TEST(Boundaries, BadParametersAreRefused) {
   constexpr int Dim = TypeParam::value;
   EXPECT_THROW(Simulation<Dim>(SimulationBox<Dim>{}, testing::one_species(0.0, 0.5), SimulationConfig{}),

@@ -111,6 +111,35 @@ TYPED_TEST(LinearLaw, TimeStepWarningNamesTheLinearLawsCollisionTime) {
   EXPECT_NE(w[0].find("is 20 % of"), std::string::npos) << w[0];
 }
 
+// The shortest contact of a moving particle may be with a body that does
+// not move: a fixed particle or a wall of a stiffer pair (m* = m there).
+TYPED_TEST(LinearLaw, TimeStepWarningCountsTheContactWithAStifferFixedBody) {
+  constexpr int Dim = TypeParam::value;
+  InteractionTable t = linear_table(0.5, 0.5);
+  InteractionTable two(2, Material{}, t.pair(0, 0));
+  two.set_law(ContactLaw::linear);
+  PairProperties stiff = t.pair(0, 0);
+  stiff.stiffness = 100.0 * k_n;
+  two.set_pair(0, 1, stiff);
+  const double beta = damping_ratio_of(0.5);
+  const double t_stiff = std::numbers::pi / std::sqrt(100.0 * k_n / test_mass() * (1.0 - beta * beta));
+  const SimulationConfig c = testing::config_with_dt(0.2 * t_stiff);  // 2.8 % of the flow's own pair
+  Simulation<Dim> alone(SimulationBox<Dim>{}, two, c);
+  alone.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), dp, 0);
+  EXPECT_TRUE(alone.time_step_warnings().empty());
+  Simulation<Dim> on_particle(SimulationBox<Dim>{}, two, c);
+  on_particle.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), dp, 0);
+  on_particle.add_particle(vec<Dim>(0.0, -2.0 * dp), vec<Dim>(0.0, 0.0), 2.0 * dp, 1, true);
+  Simulation<Dim> on_wall(SimulationBox<Dim>{}, two, c);
+  on_wall.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), dp, 0);
+  on_wall.add_wall(PlaneWall{1, -dp, 1, 1});
+  for (const auto* sim : {&on_particle, &on_wall}) {
+    const auto w = sim->time_step_warnings();
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(w[0].find("is 20 % of the linear collision time"), std::string::npos) << w[0];
+  }
+}
+
 TEST(LinearLaw2D3D, TableRefusesAMissingStiffness) {
   InteractionTable t = testing::one_species(0.5, 0.5);
   t.set_law(ContactLaw::linear);
