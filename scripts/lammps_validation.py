@@ -48,7 +48,9 @@ def profile_at(run, y_dp, key="vx_m_s"):
     return at(list(zip(ys, vs)), y_dp)
 
 
-def compare_transient(a_name, b_name, title):
+def compare_transient(a_name, b_name, title, every=0.1):
+    """Mean velocity and kinetic energy of two runs every `every` s after
+    the tilt, and their last states' velocity profiles."""
     a, b = load(a_name), load(b_name)
     if not a or not b:
         print(f"### {title}\n\nnot run yet ({a_name}, {b_name})\n")
@@ -62,8 +64,8 @@ def compare_transient(a_name, b_name, title):
     ea, eb = series(a, "kinetic_energy_J"), series(b, "kinetic_energy_J")
     worst = 0.0
     t_end = min(va[-1][0], vb[-1][0])
-    for k in range(1, int(t_end * 10 + 1e-3) + 1):
-        t = k / 10
+    for k in range(1, int(t_end / every + 1e-3) + 1):
+        t = k * every
         x, y, p, q = at(va, t), at(vb, t), at(ea, t), at(eb, t)
         dv, de = y / x - 1, q / p - 1
         worst = max(worst, abs(dv), abs(de))
@@ -85,6 +87,29 @@ def compare_transient(a_name, b_name, title):
         if os.path.exists(t):
             print("; LAMMPS: " + "; ".join(l.strip() for l in open(t) if l.startswith("Loop time")), end="")
     print("\n")
+
+
+def compare_steady(a_name, b_name, title):
+    """Where and how each of two runs of one case became steady (the
+    summary's test, the same code for both: analyze's on LAMMPS's dumps)."""
+    runs = [(n, load(n)) for n in (a_name, b_name)]
+    if not all(r for _, r in runs):
+        print(f"### {title}\n\nnot run yet ({a_name}, {b_name})\n")
+        return
+    print(f"### {title}\n")
+    print("| run | engine | state | steady from (s after the tilt) | v_xb/v_xs | ratio_layer | v_xs (m/s) | "
+          "flow height (d_p) | phi_bulk | order |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    num = lambda v, f: format(v, f) if isinstance(v, (int, float)) else "-"
+    for name, r in runs:
+        s = r["s"]
+        start = s.get("steady_time") if s.get("steady") else None
+        err = f" +- {s['ratio_error']:.4f}" if isinstance(s.get("ratio_error"), (int, float)) else ""
+        q = s.get("order_parameter") or {}
+        print(f"| `{name}` | {s['engine']} | {s['flow_state']} | {num(start, '.2f')} | {num(s['ratio'], '.4f')}{err} | "
+              f"{num(s.get('ratio_layer'), '.4f')} | {num(s['v_xs'], '.3f')} | {num(s.get('flow_height_dp'), '.1f')} | "
+              f"{num(s.get('phi_bulk'), '.3f')} | {q.get('name', '')} {num(q.get('mean'), '.3f')} |")
+    print()
 
 
 def compare_seeds(prefix, title, seeds=(1, 2, 3)):
@@ -188,3 +213,7 @@ compare_seeds("2d_quick", "2D quick-start case (line eps = 0.4, Phi = 1, 20 d_p,
 compare_seeds("2d_set11_phi0.5_eps0.4", "2D Set 11, Phi = 0.5, eps = 0.4, three seeds")
 compare_seeds("2d_set11_phi2_eps0", "2D Set 11, Phi = 2, eps = 0 (dt = 5e-6 s), up to twelve seeds", seeds=tuple(range(1, 13)))
 compare_transient("3d_6s_dem", "3d_6s_lammps", "3D, Phi = 1, H_b = 1.8 d poured base (Set 4), 30 deg, 6 s")
+compare_transient("3d_20s_dem", "3d_20s_lammps",
+                  "3D, the same base and angle to 20 s, every second (this engine's flow becomes steady about 13 s after the tilt)",
+                  every=1.0)
+compare_steady("3d_20s_dem", "3d_20s_lammps", "3D, the same case to 20 s: the steady state of each engine")

@@ -17,9 +17,13 @@
 #     Phi = 1, 20 d_p, 25 deg), three seeds;
 #   2d_set11_phi0.5_eps0.4_s*, 2d_set11_phi2_eps0_s* (dt = 5e-6 s): Set 11;
 #   3d_6s_{dem,lammps}: the Phi = 1, H_b = 1.8 d poured base of
-#     data/results/subset_3d, 6 s after the tilt.
+#     data/results/subset_3d, 6 s after the tilt;
+#   3d_20s_{dem,lammps}: the same to 20 s after the tilt, where this engine's
+#     flow becomes steady about 13 s after it (data/results/steady_3d/theta30):
+#     does LAMMPS's, and at the same ratio?
 # Wall time on the 2-core development machine with 2 jobs: about 2.5 h
-# (LAMMPS's 6 s run alone about an hour).
+# (LAMMPS's 6 s run alone about an hour), and about 3.5 h more for the 20 s
+# pair (LAMMPS's alone 2.5-3 h): `bash scripts/lammps_validation.sh WORK 2 3d_20s`.
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
@@ -35,12 +39,14 @@ add() {  # add NAME DIM OPTIONS...
   echo "$name $dim $*" >> "$cases"
 }
 hex3d=(--base-type hex --orientation streamwise --phi 1 --theta 30 --snapshot-interval 0 --checkpoint-interval 0)
-poured=(--set 4 --phi 1 --hb 1.8 --time 6 --snapshot-interval 0 --checkpoint-interval 0)
+poured=(--set 4 --phi 1 --hb 1.8 --snapshot-interval 0 --checkpoint-interval 0)
 # The longest first, so that two jobs finish together.
-add 3d_6s_lammps 3 "${poured[@]}" --engine lammps --dump-interval 0.05
+add 3d_20s_lammps 3 "${poured[@]}" --time 20 --engine lammps --dump-interval 0.05
+add 3d_20s_dem 3 "${poured[@]}" --time 20
+add 3d_6s_lammps 3 "${poured[@]}" --time 6 --engine lammps --dump-interval 0.05
 add 3d_1s_dem 3 "${hex3d[@]}" --time 1
 add 3d_1s_lammps 3 "${hex3d[@]}" --time 1 --engine lammps --dump-interval 0.05
-add 3d_6s_dem 3 "${poured[@]}"
+add 3d_6s_dem 3 "${poured[@]}" --time 6
 # Three more realisations of the 3D first second (another insertion seed,
 # each settled here and handed to both engines): the engines' means
 # against the realisations' scatter.

@@ -1,6 +1,7 @@
 """The figure scripts' own logic, on made-up sweep results: Fig. 13's zone
 boundaries (scripts/fig13_zones.py) in 2D and 3D, Fig. 15's table of bases
-(scripts/fig15_table.py), the bases of Fig. 4 in 3D (scripts/fig4_3d_table.py)."""
+(scripts/fig15_table.py), the bases of Fig. 4 in 3D (scripts/fig4_3d_table.py), the
+engines' comparison (scripts/lammps_validation.py)."""
 import csv
 import json
 import os
@@ -201,3 +202,39 @@ def test_fig4_3d_table_takes_the_base_from_the_summary_else_from_base_json(tmp_p
     assert set(rows) == {("poured", "1"), ("poured", "2")}
     assert rows[("poured", "1")]["Hb_over_d"] == "1.777" and rows[("poured", "1")]["eta_s"] == "0.555"
     assert rows[("poured", "2")]["Hb_over_d"] == "1.05" and rows[("poured", "2")]["eta_s"] == "0.44"
+
+
+def engine_run(path, engine, steady, ratio, vx_per_s):
+    """A case folder of lammps_validation.sh: a flow accelerating at
+    `vx_per_s` for 14 s after a tilt at 0.5 s, steady from 13.2 s or not."""
+    os.makedirs(path)
+    tilt = 0.5
+    s = {"engine": engine, "n_flow": 100, "tilt_time": tilt, "steady": steady,
+         "flow_state": "steady" if steady else "accelerating", "steady_time": 13.2 if steady else None,
+         "ratio": ratio, "ratio_error": 0.0005 if steady else None, "ratio_layer": None, "v_xs": 10.0,
+         "flow_height_dp": 30.0, "phi_bulk": 0.58, "order_parameter": {"name": "q6", "mean": 0.43}}
+    with open(os.path.join(path, "summary.json"), "w") as f:
+        json.dump(s, f)
+    with open(os.path.join(path, "timeseries.csv"), "w") as f:
+        f.write("time_s,mean_vx_m_s,kinetic_energy_J\n")
+        for k in range(0, 141):
+            t = k / 10
+            f.write(f"{tilt + t},{vx_per_s * t + 0.01},{(vx_per_s * t + 0.01) ** 2}\n")
+    with open(os.path.join(path, "profile.csv"), "w") as f:
+        f.write("y_over_dp,vx_m_s\n0,0.1\n40,10\n")
+
+
+def test_lammps_validation_compares_the_steady_states_and_every_second(tmp_path):
+    engine_run(tmp_path / "3d_20s_dem", "dem", True, 0.0319, 1.0)
+    engine_run(tmp_path / "3d_20s_lammps", "lammps: lmp", False, None, 1.02)
+    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "lammps_validation.py"), str(tmp_path)],
+                         check=True, capture_output=True, text=True).stdout
+    steady = out.split("the steady state of each engine")[1]
+    assert "| `3d_20s_dem` | dem | steady | 13.20 | 0.0319 +- 0.0005 |" in steady
+    assert "| `3d_20s_lammps` | lammps: lmp | accelerating | - | - |" in steady
+    every = out.split("to 20 s, every second")[1].split("###")[0]
+    times = [line.split("|")[1].strip() for line in every.splitlines()
+             if line.startswith("| ") and line.split("|")[1].strip()[:1].isdigit()]
+    assert times[:2] == ["1.0", "2.0"] and "14.0" in times and "0.1" not in times, times
+    assert "| 3.0 | 3.0100 | 3.0700 | +1.99 % |" in every
+    assert "not run yet (3d_6s_dem, 3d_6s_lammps)" in out  # the other cases are absent, not an error
