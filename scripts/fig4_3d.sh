@@ -2,11 +2,13 @@
 # Fig. 4 in 3D: v_xb/v_xs against H_b/d (Fig. 4a), eta_s (Fig. 4b) and R_a
 # (Fig. 11a) for the poured bases of Sets 1-6 (Table I's Set 10 is the same
 # generation over Phi, H_b and theta) at Phi = 0.5, 1, 2 and H_b = 1.0, 1.4,
-# 1.8, 2.0 d: first at 28 deg, the steepest angle at which the paper's flow
-# over the Phi = 1, H_b = 1.8 d base became steady here
-# (data/results/steady_3d), to a steady state or 14 s after the tilt; then
-# at the paper's 30 deg for 6 s (last states where the flow accelerates, as
-# it does on that base). Each sweep writes results.csv (with R_a, the flow
+# 1.8, 2.0 d: first at 28 deg, to a steady state or 14 s after the tilt:
+# the paper's flow over the Phi = 1, H_b = 1.8 d base is steady there 11.6 s
+# after it (data/results/steady_3d; at 30 deg it is too, but only 13.2 s
+# after, and a smoother base's flow later still), so 28 deg is the steepest
+# angle whose non-slip flows settle inside the run; then at the paper's
+# 30 deg for 6 s (last states where the flow accelerates, as it does on
+# every base there at 6 s). Each sweep writes results.csv (with R_a, the flow
 # state and both base velocities) and its figures, ratio_vs_hb.svg among
 # them; they are copied to data/results/fig4_3d/, and scripts/fig4_3d_table.py
 # gathers every angle's cases there (table.md, bases.csv, Fig. 4a, 4b, 11a).
