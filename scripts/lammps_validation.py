@@ -48,6 +48,11 @@ def profile_at(run, y_dp, key="vx_m_s"):
     return at(list(zip(ys, vs)), y_dp)
 
 
+def num(v, f):
+    """A number in format `f`, or "-" for a missing one."""
+    return format(v, f) if isinstance(v, (int, float)) else "-"
+
+
 def compare_transient(a_name, b_name, title, every=0.1):
     """Mean velocity and kinetic energy of two runs every `every` s after
     the tilt, and their last states' velocity profiles."""
@@ -100,7 +105,6 @@ def compare_steady(a_name, b_name, title):
     print("| run | engine | state | steady from (s after the tilt) | v_xb/v_xs | ratio_layer | v_xs (m/s) | "
           "flow height (d_p) | phi_bulk | order |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    num = lambda v, f: format(v, f) if isinstance(v, (int, float)) else "-"
     for name, r in runs:
         s = r["s"]
         start = s.get("steady_time") if s.get("steady") else None
@@ -146,7 +150,6 @@ def compare_seeds(prefix, title, seeds=(1, 2, 3)):
                 cells += ["-"] * 4
                 continue
             q = r["s"].get("order_parameter") or {}
-            num = lambda v, f: format(v, f) if isinstance(v, (int, float)) else "-"
             cells += [num(r["s"]["ratio"], ".4f"), num(r["s"]["v_xs"], ".3f"),
                       f"{q.get('name', '')} {num(q.get('mean'), '.2f')}", num(r["s"].get("phi_bulk"), ".3f")]
         print(f"| {s} | " + " | ".join(cells) + " |")

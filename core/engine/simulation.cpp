@@ -269,8 +269,8 @@ std::vector<std::string> Simulation<Dim>::time_step_warnings() const {
   // The step resolves the contacts of the particles it moves: those of the
   // smallest moving particle k with its like (m* = m/2, R* = r/2) and with
   // the bodies that do not move (m* = m: the largest fixed particle, R* =
-  // r r_f / (r + r_f), the shortest of the fixed ones, and each wall, R* =
-  // r). A fixed particle is not integrated: its own Rayleigh time bounds
+  // r r_f / (r + r_f), the shortest of the fixed ones for one material, and
+  // each wall, R* = r). A fixed particle is not integrated: its own Rayleigh time bounds
   // nothing (a base of spheres of d_p/2 under a flow of d_p asks no more
   // than the flow does).
   std::size_t k = p_.size(), f = p_.size();
