@@ -21,9 +21,10 @@
 #   3d_20s_{dem,lammps}: the same to 20 s after the tilt, where this engine's
 #     flow becomes steady about 13 s after it (data/results/steady_3d/theta30):
 #     does LAMMPS's, and at the same ratio?
+#     Each on both cores (2 MPI ranks, 2 threads), one after the other:
+#     `bash scripts/lammps_validation.sh WORK 1 3d_20s`.
 # Wall time on the 2-core development machine with 2 jobs: about 2.5 h
-# (LAMMPS's 6 s run alone about an hour), and about 3.5 h more for the 20 s
-# pair (LAMMPS's alone 2.5-3 h): `bash scripts/lammps_validation.sh WORK 2 3d_20s`.
+# (LAMMPS's 6 s run alone about an hour), and more for the 20 s pair.
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
@@ -41,8 +42,8 @@ add() {  # add NAME DIM OPTIONS...
 hex3d=(--base-type hex --orientation streamwise --phi 1 --theta 30 --snapshot-interval 0 --checkpoint-interval 0)
 poured=(--set 4 --phi 1 --hb 1.8 --snapshot-interval 0 --checkpoint-interval 0)
 # The longest first, so that two jobs finish together.
-add 3d_20s_lammps 3 "${poured[@]}" --time 20 --engine lammps --dump-interval 0.05
-add 3d_20s_dem 3 "${poured[@]}" --time 20
+add 3d_20s_lammps 3 "${poured[@]}" --time 20 --engine lammps --dump-interval 0.05 --ranks 2
+add 3d_20s_dem 3 "${poured[@]}" --time 20 --threads 2
 add 3d_6s_lammps 3 "${poured[@]}" --time 6 --engine lammps --dump-interval 0.05
 add 3d_1s_dem 3 "${hex3d[@]}" --time 1
 add 3d_1s_lammps 3 "${hex3d[@]}" --time 1 --engine lammps --dump-interval 0.05
