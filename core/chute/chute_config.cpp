@@ -71,14 +71,16 @@ std::span<const ChuteConfigField> chute_config_fields() {
       ChuteConfigField{"steady-window", &C::steady_window, "steady-state window, in sqrt(d_p/g)",
                        "steady_window_tu"},
       ChuteConfigField{"steady-tolerance", &C::steady_tolerance,
-                       "relative change of kinetic energy and flow rate allowed over the window", "steady_tolerance"},
+                       "relative change of kinetic energy and flow rate allowed between the window's halves "
+                       "(a change within two standard errors passes too)",
+                       "steady_tolerance"},
       ChuteConfigField{"measure-window", &C::measure_window, "averaging window once steady, in sqrt(d_p/g)",
                        "measure_window_tu"},
       ChuteConfigField{"sample-interval", &C::sample_interval, "between samples, in sqrt(d_p/g)",
                        "sample_interval_tu"},
       ChuteConfigField{"stress-interval", &C::stress_interval,
                        "time steps between samples of the contacts (contact stress, basal traction) in the "
-                       "measurement window",
+                       "measurement window and the final window",
                        "stress_interval_steps"},
       ChuteConfigField{"snapshot-interval", &C::snapshot_interval, "VTK snapshots, s (0: none)", nullptr},
       ChuteConfigField{"checkpoint-interval", &C::checkpoint_interval, "checkpoints, s (0: only at the end)",
