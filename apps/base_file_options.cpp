@@ -109,7 +109,7 @@ std::string base_file_help() {
          "               '# box L W', '# wall Y', '# critical MODEL DELTA'; y up\n"
          "  xyzr         plain text, one particle a line (Yade export.text '#format x_y_z_r', '# x y z r', or --columns)\n"
          "  lammps-data  LAMMPS data file, atom_style sphere/granular or hybrid sphere (write_data)\n"
-         "  lammps-dump  LAMMPS/LIGGGHTS text dump (dump custom/atom), plain or .gz; --frame; scaled or unscaled coordinates\n"
+         "  lammps-dump  LAMMPS/LIGGGHTS text dump (dump custom, with radius or diameter), plain or .gz; --frame; scaled or unscaled coordinates\n"
          "  vtk          .vtp/.vtu/.vtk with a radius, radii or diameter point array (LIGGGHTS custom/vtk, Yade, this project)\n"
          "  mercury      MercuryDPM .data (header N time xmin ymin zmin xmax ymax zmax; x y z vx vy vz r ...)\n"
          "The internal frame is x stream-wise, y up, z span-wise. Without --vertical, a foreign file's vertical is its\n"

@@ -36,8 +36,9 @@ int analyze_command(const std::string& program, const std::vector<std::string>& 
   add("help,h", "this help");
   add("dump", po::value(&dumps), "the snapshots: a glob ('DIR/dump.*', quoted), one dump of several frames, "
                                  "or a .pvd collection of VTK files (chute.pvd)");
-  add("base", po::value(&base_path), "the run's base (any base-file format; the reading options apply to it and "
-                                     "to the snapshots, which must share its axes and units)");
+  add("base", po::value(&base_path), "the run's base (any base-file format, with the reading options; the snapshots "
+                                     "must share its axes, origin and units, the base's selection options do "
+                                     "not apply to them)");
   add("flow-types", po::value(&flow_types_text), "types of the flow particles in the snapshots, e.g. 1 (default: "
                                                  "those not 'fixed', or all when the snapshots hold one type)");
   add("tilt-time", po::value<double>(), "the time of the tilt, s (default: the first snapshot's); earlier "

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -106,6 +107,29 @@ std::string quoted(const std::string& w) {
   return q + "'";
 }
 
+/// Of the options passed through to the cases, those a restart accepts (it
+/// takes the others from the checkpoint): --no-plots and --threads.
+std::vector<std::string> restart_options(const std::vector<std::string>& passthrough) {
+  std::vector<std::string> kept;
+  for (std::size_t k = 0; k < passthrough.size(); ++k) {
+    const std::string& a = passthrough[k];
+    if (a == "--no-plots" || a.starts_with("--threads=")) kept.push_back(a);
+    else if (a == "--threads" && k + 1 < passthrough.size()) kept.insert(kept.end(), {a, passthrough[k + 1]});
+  }
+  return kept;
+}
+
+/// The cases' --threads (either form; 1 when not given): the CPUs a task needs.
+int case_threads(const std::vector<std::string>& passthrough) {
+  int threads = 1;
+  for (std::size_t k = 0; k < passthrough.size(); ++k) {
+    const std::string& a = passthrough[k];
+    if (a.starts_with("--threads=")) threads = std::atoi(a.c_str() + std::strlen("--threads="));
+    else if (a == "--threads" && k + 1 < passthrough.size()) threads = std::atoi(passthrough[k + 1].c_str());
+  }
+  return std::max(1, threads);
+}
+
 /** `sweep --emit`: the cases as commands for elsewhere (a cluster, a pool of
  *  machines), each resumable: done when it has a summary, restarted from its
  *  checkpoint when it has one, else run. */
@@ -151,15 +175,7 @@ int emit_sweep(const std::string& program, int set, const std::vector<SweepCase>
     word(restart, "chute");
     word(restart, "--restart");
     word(restart, dir.string());
-    for (std::size_t k = 0; k < passthrough.size(); ++k) {
-      const std::string& a = passthrough[k];
-      if (a == "--no-plots" || a.starts_with("--threads=")) {
-        word(restart, a);
-      } else if (a == "--threads" && k + 1 < passthrough.size()) {
-        word(restart, a);
-        word(restart, passthrough[k + 1]);
-      }
-    }
+    for (const auto& a : restart_options(passthrough)) word(restart, a);
     const std::string d = quoted(dir.string());
     lines << "if [ -s " << d << "/summary.json ]; then :; elif [ -s " << d << "/checkpoint.bin ]; then " << restart
           << " --quiet > " << d << "/log.txt 2>&1; else " << run << " --out " << d << " --quiet > " << d
@@ -170,9 +186,7 @@ int emit_sweep(const std::string& program, int set, const std::vector<SweepCase>
   std::cout << program << " sweep: " << cases.size() << " cases written to " << cases_file
             << " (one resumable command a line: e.g. xargs -P 4 -I{} sh -c {} < " << cases_file << ")\n";
   if (mode == "slurm") {
-    int cpus = 1;
-    for (std::size_t k = 0; k + 1 < passthrough.size(); ++k)
-      if (passthrough[k] == "--threads") cpus = std::max(1, std::atoi(passthrough[k + 1].c_str()));
+    int cpus = case_threads(passthrough);
     if (vm.count("slurm-cpus")) cpus = vm["slurm-cpus"].as<int>();
     if (cpus < 1) throw InputError("--slurm-cpus must be at least 1");
     const int at_once = vm["slurm-array-max"].as<int>();
@@ -310,12 +324,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
       // A restart takes its settings from the checkpoint; of the options
       // passed through, only those that a restart accepts go with it.
       run_argv = {program, "chute", "--restart", dir};
-      for (std::size_t k = 0; k < passthrough.size(); ++k) {
-        const std::string& a = passthrough[k];
-        if (a == "--no-plots" || a.starts_with("--threads=")) run_argv.push_back(a);
-        else if (a == "--threads" && k + 1 < passthrough.size())
-          run_argv.insert(run_argv.end(), {a, passthrough[k + 1]});
-      }
+      for (const auto& a : restart_options(passthrough)) run_argv.push_back(a);
     } else {
       run_argv.insert(run_argv.end(), {"--out", dir});
     }

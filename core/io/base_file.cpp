@@ -451,7 +451,7 @@ ParticleFormat output_format(const std::string& path, ParticleFormat format, con
     if (ends(".data")) return ParticleFormat::lammps_data;
     if (ends(".vtp")) return ParticleFormat::vtk;
     throw InputError(option + ": the file name must end in .csv, .data (LAMMPS) or .vtp (VTK), got '" + path +
-                     "' (or give --out-format)");
+                     "' (or name the format with --format)");
   }
   if (format == ParticleFormat::csv || format == ParticleFormat::lammps_data) return format;
   if (format == ParticleFormat::vtk) {

@@ -510,7 +510,8 @@ if command -v lmp >/dev/null 2>&1; then
   if (cd "$WORK" && lmp -in in.read -log none >/dev/null 2>&1); then pass "LAMMPS read_data takes base --out F.data"
   else fail "LAMMPS read_data takes base --out F.data" "lmp refused it"; fi
 fi
-expect_input_error "base --out with an unknown extension" "--out|.data" "$DEM3D" base --type hex --out "$WORK/b.txt"
+expect_input_error "base --out with an unknown extension (and the option that names the format)" \
+  "--out|.data|--format" "$DEM3D" base --type hex --out "$WORK/b.txt"
 
 # --- Nothing lost, nothing misleading -------------------------------------------
 

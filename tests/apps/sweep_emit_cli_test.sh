@@ -50,6 +50,15 @@ else fail "xargs + --collect" "results differ"; fi
 if [ $? -eq 0 ] && grep -q "^#SBATCH --array=1-4%2$" "$WORK/slurm/sweep.sbatch" &&
    grep -q "^#SBATCH --time=01:00:00$" "$WORK/slurm/sweep.sbatch"; then pass "--emit slurm: a job array over the cases"
 else fail "--emit slurm" "$(tail -n 3 "$WORK/out")"; fi
+# A task asks for the CPUs of the cases' --threads, in either of its forms.
+for form in "--threads=2" "--threads 3"; do
+  n=${form: -1}
+  # shellcheck disable=SC2086
+  "$DEM2D" "${SWEEP[@]}" $form --out "$WORK/slurm_threads$n" --emit slurm >"$WORK/out" 2>&1
+  if [ $? -eq 0 ] && grep -q "^#SBATCH --cpus-per-task=$n$" "$WORK/slurm_threads$n/sweep.sbatch"; then
+    pass "--emit slurm with $form: --cpus-per-task=$n"
+  else fail "--emit slurm with $form" "$(grep cpus-per-task "$WORK/slurm_threads$n/sweep.sbatch" 2>&1; tail -n 3 "$WORK/out")"; fi
+done
 for task in 1 2 3 4; do SLURM_ARRAY_TASK_ID=$task bash "$WORK/slurm/sweep.sbatch" || fail "sbatch task $task" "failed"; done
 "$DEM2D" "${SWEEP[@]}" --out "$WORK/slurm" --collect >"$WORK/out" 2>&1
 if [ -s "$WORK/slurm/results.csv" ] && same_results "$WORK/inproc/results.csv" "$WORK/slurm/results.csv"; then

@@ -1,6 +1,6 @@
 #pragma once
 /** @file
- * @brief LAMMPS and LIGGGHTS text dumps (`dump custom`, `dump atom`), plain
+ * @brief LAMMPS and LIGGGHTS text dumps (`dump custom`; `dump atom` has no size column), plain
  *  or gzip-compressed: frames of `ITEM: TIMESTEP`, `ITEM: NUMBER OF ATOMS`,
  *  `ITEM: BOX BOUNDS` (with the boundary flags: `pp` periodic, `f`, `s`,
  *  `m` bounded) and `ITEM: ATOMS` with the column names.
