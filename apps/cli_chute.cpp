@@ -120,7 +120,8 @@ struct ChuteCli {
         "dem: this engine | lammps: settle here, run the flow after the tilt on LAMMPS, analyse its dumps");
     add("ranks", po::value<int>()->default_value(1), "--engine lammps: MPI ranks");
     add("lammps-command", po::value<std::string>(),
-        "--engine lammps: the command, {N} the ranks (default: lmp, or mpirun -np {N} lmp; e.g. \"srun lmp\")");
+        "--engine lammps: the command, {N} the ranks (default: lmp, or mpirun --oversubscribe -np {N} lmp; e.g. "
+        "\"srun lmp\")");
     add("lammps-damping", po::value<std::string>()->default_value("tsuji"),
         "--engine lammps: tsuji (any LAMMPS; e mapped so that the damping is this engine's) | coeff_restitution "
         "(LAMMPS from 2024 on)");
@@ -264,7 +265,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   else throw InputError("--lammps-damping: expected tsuji or coeff_restitution, got '" + d + "'");
   if (engine == "lammps" && lammps.damping == LammpsDamping::tsuji)  // before settling: e reachable?
     for (const double e_pair : {c.e_flow, c.e_base})
-      if (e_pair < 1.0) lammps_tsuji_restitution(e_pair);
+      if (e_pair < 1.0) lammps_tsuji_restitution(e_pair, c.law);
   // Sizes before allocation: a mistyped --height, --length or --dt is refused
   // at once instead of filling the memory or running for years.
   {

@@ -80,7 +80,7 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
   deck.theta_deg = c.theta_for(Dim);
   deck.dt = c.dt;
   deck.d_flow = c.dp;
-  deck.skin = c.skin * c.dp;  // 0: LAMMPS's deck default
+  deck.skin = sim.neighbor_list().skin();  // the skin this engine ran with, whichever rule set it
   deck.d_min = sim.d_min();
   deck.wall_y = e.result().base_bottom;
   deck.first_step = sim.n_steps();

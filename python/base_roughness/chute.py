@@ -92,8 +92,8 @@ class ChuteRun:
     def base(self):
         """The base the run was on: its ``base.csv`` (which ``chute`` writes
         into its folder since 2026-12-18), read by :func:`read_base` in the
-        run's dimension; ``None`` for a folder without it (``analyze``,
-        ``--engine lammps``, older runs)."""
+        run's dimension (``analyze`` and ``--engine lammps`` write it too);
+        ``None`` for a folder without it (runs before that date)."""
         path = os.path.join(self.path, "base.csv")
         if not os.path.isfile(path):
             return None

@@ -123,6 +123,17 @@ else fail "--rolling-friction --engine lammps" "$(tail -n 2 "$WORK/err")"; fi
 "$DEM2D" chute "${CASE[@]}" --e-flow 0.1 --engine lammps --dry-run --out "$WORK/low" >/dev/null 2>"$WORK/err"
 if [ $? -eq 2 ] && grep -q "coeff_restitution" "$WORK/err"; then pass "e below tsuji's reach refused before settling"
 else fail "e = 0.1 with damping tsuji" "$(tail -n 2 "$WORK/err")"; fi
+# The linear law's reach is its own (e >= 0.075, against Hertz's 0.114).
+"$DEM2D" chute "${CASE[@]}" --law linear --e-flow 0.1 --engine lammps --dry-run --out "$WORK/low_linear" >/dev/null 2>"$WORK/err"
+if [ $? -eq 0 ] && grep -q "hooke" "$WORK/low_linear/lammps/in.chute"; then pass "--law linear: e = 0.1 is within its tsuji reach"
+else fail "--law linear with e = 0.1" "$(tail -n 2 "$WORK/err")"; fi
+# LAMMPS lists its pairs with this engine's skin: with --skin 0 a tenth of
+# the largest diameter (the base's 2 d_p at Phi = 0.5: 1 mm), not of d_p.
+"$DEM2D" base --type line --eps 0.4 --d 0.01 --out "$WORK/base_big.csv" >/dev/null
+"$DEM2D" chute --base "$WORK/base_big.csv" --phi 0.5 --height 6 --settle-time 0.2 --time 0.06 --skin 0 --quiet --no-plots \
+  --engine lammps --dry-run --out "$WORK/skin0" >/dev/null 2>"$WORK/err"
+if [ $? -eq 0 ] && grep -Eq "^neighbor +0\.001 bin" "$WORK/skin0/lammps/in.chute"; then pass "--skin 0: LAMMPS's skin is this engine's (a tenth of the largest d)"
+else fail "--skin 0 on LAMMPS" "$(grep neighbor "$WORK/skin0/lammps/in.chute" 2>&1; tail -n 2 "$WORK/err")"; fi
 
 "$DEM2D" chute "${CASE[@]}" --engine lammps --lammps-command "lmp -var bad" --out "$WORK/bad" >"$WORK/out" 2>"$WORK/err"
 rc=$?
