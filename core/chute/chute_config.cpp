@@ -34,7 +34,7 @@ std::span<const ChuteConfigField> chute_config_fields() {
       ChuteConfigField{"dt", &C::dt, "time step, s", "dt"},
       ChuteConfigField{"skin", &C::skin,
                        "neighbour-list skin, in d_p (LAMMPS's neighbor skin): the pairs closer than the sum of their "
-                       "radii plus this are listed, the list rebuilt when a particle has moved half of it; "
+                       "radii plus this are listed, the list rebuilt before two of them can have closed in by it; "
                        "numerics, not physics (0: a tenth of the largest diameter, the rule of runs before the option)",
                        "skin_dp"},
       ChuteConfigField{"retry-dt", &C::dt_retries, "on a blow-up, rerun from the start at dt/2, up to N times",
