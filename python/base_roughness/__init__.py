@@ -159,9 +159,11 @@ def roughness(centres: np.ndarray, diameters: Union[np.ndarray, float], box: Box
         dim: 2 or 3; default: from ``centres.shape``.
         convention: 3D reading of the most stable void A_m (Eq. 2b):
             ``"geometric"`` or ``"printed"`` (docs/definitions.md).
-        critical: 2D critical void length L_cr: ``"standard"`` (Eq. 6),
-            ``"arcs"`` (Eq. 14) or ``"staggered"`` (Eq. 15), with ``delta``
-            the arcs' height or the staggered layer's thickness over d.
+        critical: the critical void (2D length L_cr, 3D area A_cr):
+            ``"standard"`` (Eq. 6), ``"arcs"`` (Eq. 14; 3D: spherical caps) or
+            ``"staggered"`` (Eq. 15; 3D: the double layer), with ``delta``
+            the arcs' height or the staggered layer's thickness over d
+            (docs/definitions.md).
         substrate: ``"flat"``, the flat plane under the base (layer 1), or
             ``"repeat"``, the lowest layer continuing below.
         vertical: the column that is up (``"y"``, ``"z"``, ``"-z"``, ...);
@@ -201,7 +203,8 @@ class Base:
         wall: the height y of the flat plane under the base, when given.
         labels: explicit layer labels, when the file had them.
         critical: the critical-void model the base is built for,
-            ``(kind, delta)``, when it has one (2D staggered layers and arcs).
+            ``(kind, delta)``, when it has one (staggered layers and arcs,
+            2D or 3D).
         source: how a file was read (the report's ``source`` object).
         report: for a generated base, its report (``base --json``: ``Hb``,
             ``eta``, ``Ra``, ``Rp``, ``class``, ``roughness``, ...).
@@ -285,7 +288,7 @@ def write_base(path: str, centres: np.ndarray, diameters: Union[np.ndarray, floa
     """Writes a base, atomically: ``.csv`` (this project's CSV, with its box
     line), ``.data`` (LAMMPS data file, atom_style sphere, for read_data) or
     ``.vtp`` (VTK PolyData for ParaView, each particle with its layer and
-    R_a: needs ``phi``). Arrays and ``critical``, ``delta`` (the 2D
+    R_a: needs ``phi``). Arrays and ``critical``, ``delta`` (the
     critical-void model the base is built for, its ``# critical`` line) as
     roughness(); the file is in this library's frame (y up)."""
     d = _dim_of(centres, dim)
