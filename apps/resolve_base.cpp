@@ -165,8 +165,18 @@ BaseSummary summarize_base(const Base<Dim>& base, double d, double phi, std::vec
   const RoughnessOptions ro = roughness_options_for(base, phi);
   const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
   warnings.insert(warnings.end(), rr.warnings.begin(), rr.warnings.end());
-  return {true, ro.phi, rr.ra, rr.rp, to_string(rr.slip_class), rr.rp_non_slip, ro.critical,
-          d,    base.thickness() / d, rr.per_particle_layer(&LayerRoughness::eta),
+  return {true,
+          ro.phi,
+          rr.ra,
+          rr.rp,
+          to_string(rr.slip_class),
+          rr.rp_non_slip,
+          ro.critical,
+          ro.convention,
+          ro.substrate,
+          d,
+          base.thickness() / d,
+          rr.per_particle_layer(&LayerRoughness::eta),
           rr.per_particle_layer(&LayerRoughness::open_fraction)};
 }
 

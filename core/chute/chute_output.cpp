@@ -189,6 +189,8 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                              ? json{{"model", to_string(options.base.critical.kind)},
                                     {"delta", options.base.critical.delta}}
                              : json()},
+            {"Ra_convention", options.base.has_roughness ? json(to_string(options.base.convention)) : json()},
+            {"Ra_substrate", options.base.has_roughness ? json(to_string(options.base.substrate)) : json()},
             {"predicted_class", options.base.has_roughness ? json(options.base.predicted_class) : json()},
             {"Rp_non_slip", options.base.has_roughness ? json(options.base.rp_non_slip) : json()},
             {"base", options.base.has_roughness ? json{{"d", options.base.d},

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/chute/chute_experiment.hpp"
+#include "core/roughness/convention.hpp"
 
 namespace dem {
 
@@ -22,6 +23,8 @@ struct BaseSummary {
   std::string predicted_class;  ///< slip / transition / non-slip
   bool rp_non_slip = false;
   CriticalModel critical;  ///< the critical-void model R_a was computed with
+  Convention convention = Convention::geometric;  ///< the reading of A_m (Eq. 2b) R_a was computed with
+  Substrate substrate = Substrate::flat;          ///< what lies under the lowest layer
   /// The base's geometry as `base --json` gives it: d, m; H_b/d
   /// (Base::thickness); the packing density of each particle layer and the
   /// fraction of its voids that trap a flow particle, bottom first.

@@ -295,14 +295,17 @@ rm -rf "$WORK/stag" "$WORK/stag2"
 "$DEM2D" chute --restart "$WORK/stag" --out "$WORK/stag2" --quiet --no-plots >"$WORK/out" 2>>"$WORK/err"
 if python3 - "$WORK/stag.json" "$WORK/stag/summary.json" "$WORK/stag2/summary.json" <<'PY'
 import json, sys
-ra = json.load(open(sys.argv[1]))["Ra"]
+report = json.load(open(sys.argv[1]))
+ra, how = report["Ra"], report["roughness"]
 for f in sys.argv[2:]:
     j = json.load(open(f))
     got = j["Ra"]
     assert j["critical"]["model"] == "staggered", j["critical"]
     assert abs(got - ra) < 1e-12, (f, got, ra)
+    # The summary says how R_a was read, as the base report does.
+    assert (j["Ra_convention"], j["Ra_substrate"]) == (how["convention"], how["substrate"]) == ("geometric", "flat"), j
 PY
-then pass "chute and its restart: a staggered base's own R_a"
+then pass "chute and its restart: a staggered base's own R_a, its convention and substrate"
 else fail "chute and its restart: a staggered base's own R_a" "R_a differs from the base report"; fi
 
 # A base whose voids trap flow particles is warned about by the run and
