@@ -165,12 +165,16 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                {"acceleration", finite_or_null(r.acceleration)},
                {"shear_expected_from_acceleration", finite_or_null(-r.mass_per_area * r.acceleration / r.weight_tangential)}};
   const FlowMeasures& rm = r.rheology_measures;
+  // mu and I are of the whole stress: without the contacts' part (snapshots)
+  // there are none, rather than the kinetic part's, which would read as them.
+  const bool whole_stress = r.profile.has_contact_stress;
+  auto of_whole_stress = [&](double v) { return whole_stress ? finite_or_null(v) : json(); };
   const json rheology = {
-      {"stress", r.profile.has_contact_stress ? "kinetic and contact" : "kinetic only: the snapshots carry no contact forces"},
+      {"stress", whole_stress ? "kinetic and contact" : "kinetic only: the snapshots carry no contact forces"},
       {"averaged_over", r.rheology_window},
       {"unit", Dim == 3 ? "Pa" : "N/m (2D: force per length)"},
-      {"mu_bulk", finite_or_null(rm.mu_bulk)},
-      {"inertial_number_bulk", finite_or_null(rm.inertial_bulk)},
+      {"mu_bulk", of_whole_stress(rm.mu_bulk)},
+      {"inertial_number_bulk", of_whole_stress(rm.inertial_bulk)},
       {"tan_theta", std::tan(c.theta_for(Dim) * std::numbers::pi / 180.0)},
       {"depth_averaged_velocity", rm.u_mean},
       {"froude", finite_or_null(rm.froude)},

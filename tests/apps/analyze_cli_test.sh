@@ -42,9 +42,12 @@ assert b["n_flow"] == a["n_flow"] and b["files"] == ["summary.json", "profile.cs
 rows = lambda p: [l for l in open(p) if not l.startswith("#")]
 ba, bb = (rows(p.replace("summary.json", "base.csv")) for p in sys.argv[1:3])
 assert len(bb) > 5 and ba == bb, (len(ba), len(bb))
-# Snapshots carry no contact forces: the stress is the kinetic part, and the summary says so.
+# Snapshots carry no contact forces: the stress is the kinetic part, and the summary says so;
+# mu and I, of the whole stress, are not given (the kinetic part's would read as them).
 assert a["rheology"]["stress"] == "kinetic and contact" and b["rheology"]["stress"].startswith("kinetic only"), \
     (a["rheology"]["stress"], b["rheology"]["stress"])
+assert a["rheology"]["mu_bulk"] > 0.1 and a["rheology"]["inertial_number_bulk"] > 0, a["rheology"]
+assert b["rheology"]["mu_bulk"] is None and b["rheology"]["inertial_number_bulk"] is None, b["rheology"]
 for k in ("ratio", "v_xb", "v_xs"):
     ea, eb = a[k + "_error"], b[k + "_error"]
     assert ea > 0 and eb > 0, (k, ea, eb)
