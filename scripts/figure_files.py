@@ -1,4 +1,4 @@
-"""What the figure scripts (fig4_3d_table.py, fig13_zones.py, fig14_bases.py,
+"""What the figure scripts (fig4_3d_table.py, fig13_zones.py, fig14_bases.py, basal_friction.py,
 fig15_table.py) share: the slip thresholds the programs read, the flow of
 a chute case as its summary gives it, and a gnuplot script of SVG figures, each written to NAME.tmp and renamed when
 complete, run where gnuplot is installed."""

@@ -1,7 +1,8 @@
 """The figure scripts' own logic, on made-up sweep results: Fig. 13's zone
 boundaries (scripts/fig13_zones.py) in 2D and 3D, Fig. 15's table of bases
 (scripts/fig15_table.py), the bases of Fig. 4 in 3D (scripts/fig4_3d_table.py), the
-engines' comparison (scripts/lammps_validation.py)."""
+engines' comparison (scripts/lammps_validation.py), the basal friction of a
+flow's momentum balance (scripts/basal_friction.py, also on a kept run)."""
 import csv
 import json
 import os
@@ -238,3 +239,69 @@ def test_lammps_validation_compares_the_steady_states_and_every_second(tmp_path)
     assert times[:2] == ["1.0", "2.0"] and "14.0" in times and "0.1" not in times, times
     assert "| 3.0 | 3.0100 | 3.0700 | +1.99 % |" in every
     assert "not run yet (3d_6s_dem, 3d_6s_lammps)" in out  # the other cases are absent, not an error
+
+
+def chute_run(path, theta, times, vx, tilt=0.5, window=None, basal_ratio=None):
+    """A chute run's folder with the summary keys and time series basal_friction.py reads."""
+    os.makedirs(path)
+    summary = {"tilt_time": tilt, "inputs": {"theta_deg": theta, "g": 9.81}, "steady": window is not None,
+               "measure_window": [tilt + w for w in window] if window else None,
+               "rheology": {"basal_traction": {"ratio": basal_ratio} if basal_ratio else None}}
+    with open(os.path.join(path, "summary.json"), "w") as f:
+        json.dump(summary, f)
+    with open(os.path.join(path, "timeseries.csv"), "w") as f:
+        f.write("time_s,phase,mean_vx_m_s\n0.1,settling,0\n")
+        for t, v in zip(times, vx):
+            f.write("%.6f,flowing,%.12g\n" % (tilt + t, v))
+    return str(path)
+
+
+def basal_friction(out, *runs, window=1.0):
+    """Runs basal_friction.py; (its table, {run: [(t, a, mu_b)]} from basal_friction.csv)."""
+    table = subprocess.run([sys.executable, os.path.join(SCRIPTS, "basal_friction.py"), "--window", str(window),
+                            str(out), *runs], check=True, capture_output=True, text=True).stdout
+    curves = {}
+    with open(os.path.join(out, "basal_friction.csv")) as f:
+        for r in csv.DictReader(f):
+            curves.setdefault(r["run"], []).append(
+                (float(r["t_after_tilt_s"]), float(r["acceleration_m_s2"]), float(r["mu_basal"])))
+    return table, curves
+
+
+def test_basal_friction_is_tan_theta_less_the_acceleration(tmp_path):
+    import math
+    th = math.radians(30.0)
+    times = [0.01 * k for k in range(1, 601)]
+    # Uniform acceleration of 2 m/s^2: mu_b = tan 30 - 2 / (g cos 30) everywhere.
+    uniform = chute_run(tmp_path / "uniform", 30.0, times, [1.0 + 2.0 * t for t in times])
+    # An exponential approach to 5 m/s (tau = 2 s): a(t) = 2.5 exp(-t/2) to the fit's curvature.
+    approach = chute_run(tmp_path / "approach", 30.0, times, [5.0 * (1 - math.exp(-t / 2.0)) for t in times],
+                         window=(4.0, 5.0), basal_ratio=0.5)
+    table, curves = basal_friction(tmp_path / "out", "uniform=" + uniform, "approach=" + approach)
+    assert len(curves["uniform"]) > 15
+    for t, a, mu in curves["uniform"]:
+        # (the CSV carries six digits)
+        assert abs(a - 2.0) < 1e-5 and abs(mu - (math.tan(th) - 2.0 / (9.81 * math.cos(th)))) < 1e-5, (t, a, mu)
+    for t, a, mu in curves["approach"]:
+        assert abs(a - 2.5 * math.exp(-t / 2.0)) < 0.01 * 2.5 * math.exp(-t / 2.0), (t, a)
+    # The window's row: the momentum balance beside the (given) contacts' ratio.
+    mu_w = math.tan(th) - (5.0 * (math.exp(-2.0) - math.exp(-2.5)) / 1.0) / (9.81 * math.cos(th))
+    row = [line for line in table.splitlines() if line.startswith("| approach |")][0]
+    cells = [c.strip() for c in row.split("|")]
+    assert cells[5] == "4.00-5.00" and cells[7] == "0.5000", row
+    assert abs(float(cells[6]) - mu_w) < 3e-4, (row, mu_w)  # the fit's slope against the chord's
+    assert [line for line in table.splitlines() if line.startswith("| uniform |")][0].endswith("| - | - | - |")
+
+
+def test_basal_friction_of_a_kept_run_is_the_basal_traction_it_measured(tmp_path):
+    """The paper's 3D flow at 28 deg (data/results/steady_3d/theta28): over its
+    measurement window the momentum balance of its mean velocity gives the
+    friction that the base's contact forces exerted (summary: basal_traction)."""
+    run = os.path.join(SCRIPTS, "..", "data", "results", "steady_3d", "theta28")
+    with open(os.path.join(run, "summary.json")) as f:
+        measured = json.load(f)["rheology"]["basal_traction"]["ratio"]
+    table, _ = basal_friction(tmp_path / "out", "28=" + run)
+    row = [line for line in table.splitlines() if line.startswith("| 28 |")][0]
+    from_balance = float(row.split("|")[6])
+    assert abs(from_balance - measured) < 0.002, (from_balance, measured)
+    assert abs(from_balance - 0.5317) > 0.005  # the flow still accelerates: not tan 28 itself
