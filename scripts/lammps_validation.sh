@@ -21,8 +21,10 @@
 #   3d_20s_{dem,lammps}: the same to 20 s after the tilt, where this engine's
 #     flow becomes steady about 13 s after it (data/results/steady_3d/theta30):
 #     does LAMMPS's, and at the same ratio?
-#     Each on both cores (2 MPI ranks, 2 threads), one after the other:
-#     `bash scripts/lammps_validation.sh WORK 1 3d_20s`.
+#     LAMMPS on 2 MPI ranks, this engine on one thread (the thread count
+#     of the settling that both start from):
+#     `bash scripts/lammps_validation.sh WORK 1 3d_20s_lammps`, then
+#     `bash scripts/lammps_validation.sh WORK 2 3d_20s_dem` (about 1.2 h and 45 min).
 # Wall time on the 2-core development machine with 2 jobs: about 2.5 h
 # (LAMMPS's 6 s run alone about an hour), and more for the 20 s pair.
 set -uo pipefail
@@ -43,7 +45,7 @@ hex3d=(--base-type hex --orientation streamwise --phi 1 --theta 30 --snapshot-in
 poured=(--set 4 --phi 1 --hb 1.8 --snapshot-interval 0 --checkpoint-interval 0)
 # The longest first, so that two jobs finish together.
 add 3d_20s_lammps 3 "${poured[@]}" --time 20 --engine lammps --dump-interval 0.05 --ranks 2
-add 3d_20s_dem 3 "${poured[@]}" --time 20 --threads 2
+add 3d_20s_dem 3 "${poured[@]}" --time 20
 add 3d_6s_lammps 3 "${poured[@]}" --time 6 --engine lammps --dump-interval 0.05
 add 3d_1s_dem 3 "${hex3d[@]}" --time 1
 add 3d_1s_lammps 3 "${hex3d[@]}" --time 1 --engine lammps --dump-interval 0.05
