@@ -53,9 +53,19 @@ def num(v, f):
     return format(v, f) if isinstance(v, (int, float)) else "-"
 
 
+def profile_kind(r):
+    """What a run's profile.csv is: its measurement window's average where
+    steady, else the instantaneous profile of its last state."""
+    s = r["s"]
+    if s.get("steady") and s.get("measure_window"):
+        w0, w1 = (x - s["tilt_time"] for x in s["measure_window"])
+        return f"averaged over its measurement window, {w0:.2f}-{w1:.2f} s"
+    return f"of its last state (instantaneous) at {float(r['rows'][-1]['time_s']) - s['tilt_time']:.3f} s"
+
+
 def compare_transient(a_name, b_name, title, every=0.1):
     """Mean velocity and kinetic energy of two runs every `every` s after
-    the tilt, and their last states' velocity profiles."""
+    the tilt, and their velocity profiles (profile_kind)."""
     a, b = load(a_name), load(b_name)
     if not a or not b:
         print(f"### {title}\n\nnot run yet ({a_name}, {b_name})\n")
@@ -76,9 +86,7 @@ def compare_transient(a_name, b_name, title, every=0.1):
         worst = max(worst, abs(dv), abs(de))
         print(f"| {t:.1f} | {x:.4f} | {y:.4f} | {100*dv:+.2f} % | {p:.4g} | {q:.4g} | {100*de:+.2f} % |")
     print(f"\nLargest difference {100*worst:.2f} % (target: 3 %).\n")
-    ta = float(a["rows"][-1]["time_s"]) - a["s"]["tilt_time"]
-    tb = float(b["rows"][-1]["time_s"]) - b["s"]["tilt_time"]
-    print(f"Velocity profile of the last state (instantaneous, kernel 0.5 d_p), A at {ta:.3f} s, B at {tb:.3f} s:\n")
+    print(f"Velocity profile (kernel 0.5 d_p), A {profile_kind(a)}, B {profile_kind(b)}:\n")
     print("| y/d_p | u_x A (m/s) | B | B/A - 1 |")
     print("|---|---|---|---|")
     for y in (0.5, 2, 5, 10, 20, 30):
