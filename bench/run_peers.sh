@@ -17,6 +17,10 @@
 # need not run at one speed (on the development machine, 2026-12-18, CPU 1
 # ran bench_engine 30 % slower than CPU 0, run after run), so a ratio of two
 # codes is measured on one CPU, and an unpinned one wanders between levels.
+# RAW=DIR: keep the raw measurements there, for the record of a table:
+# DIR/peers_CASE.csv (each round's five runs, particle-steps/s, with the
+# date, commit, steps, skin and CPU in its first lines) and
+# DIR/threads_CASE.txt (bench_engine's one- and two-thread output).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${1:-$here/../build}"
@@ -79,9 +83,19 @@ for case in chute3d chute2d; do
   echo "$case: per round, bench_engine / LAMMPS and / LIGGGHTS (each against the bench_engine runs around it):"
   awk '{printf "  round %d: %.2f, %.2f\n", NR, $4, $5}' "$work/ratios.$case"
   printf "%s: 1 thread / faster peer = %.2f (median of %d rounds)\n" "$case" "$(col 6)" "$rounds"
+  if [ -n "${RAW:-}" ]; then
+    mkdir -p "$RAW"
+    {
+      echo "# bench/run_peers.sh, $(date -u +%Y-%m-%dT%H:%MZ), commit $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+      echo "# case $case, $n particles, $steps steps a run, skin $skin d, CPU ${CPU:-unpinned}; particle-steps/s"
+      echo "round,bench_engine_before,lammps,bench_engine_between,liggghts,bench_engine_after"
+      awk '{print NR "," $1 "," $2 "," $3 "," $4 "," $5}' "$work/rounds.$case"
+    } > "$RAW/peers_$case.csv"
+  fi
   if [ "$threads" != 1 ] && [ "$n" -ge 2048 ]; then
     OMP_PROC_BIND="${OMP_PROC_BIND:-true}" "$build/bench/bench_engine" --case "$case" --threads "$threads" \
         --steps "$((steps / 4))" --repeat 4 --state "$work/$case.state" --skin "$skin" > "$work/threads.$case"
     grep "^summary" "$work/threads.$case" | sed "s/^summary /$case, interleaved: /"
+    if [ -n "${RAW:-}" ]; then cp "$work/threads.$case" "$RAW/threads_$case.txt"; fi
   fi
 done
