@@ -86,7 +86,7 @@ for case in chute3d chute2d; do
   if [ -n "${RAW:-}" ]; then
     mkdir -p "$RAW"
     {
-      echo "# bench/run_peers.sh, $(date -u +%Y-%m-%dT%H:%MZ), commit $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+      echo "# bench/run_peers.sh, $(date -u +%Y-%m-%dT%H:%MZ), commit $(git -C "$here" describe --always --dirty 2>/dev/null || echo unknown)"
       echo "# case $case, $n particles, $steps steps a run, skin $skin d, CPU ${CPU:-unpinned}; particle-steps/s"
       echo "round,bench_engine_before,lammps,bench_engine_between,liggghts,bench_engine_after"
       awk '{print NR "," $1 "," $2 "," $3 "," $4 "," $5}' "$work/rounds.$case"
