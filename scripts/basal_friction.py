@@ -130,7 +130,7 @@ def main(argv):
         "set datafile separator ','",
         "set xlabel 't after the tilt (s)'", "set ylabel 'mu_b = tan(theta) - a / (g cos(theta))'",
         "plot " + ", ".join(
-            "'basal_friction.csv' using (strcol(1) eq '%s' ? $3 : 1/0):5 with lines lw 2 lc %d title '%s', "
+            "'basal_friction.csv' using (strcol(1) eq '%s' ? $3 : 1/0):5 with lines lw 2 lc %d title '%s' noenhanced, "
             "%.6f with lines dt 2 lc %d notitle" % (name, k + 1, name, math.tan(math.radians(s["inputs"]["theta_deg"])), k + 1)
             for k, (name, s, _, _) in enumerate(runs))])
     figure_files.write(args.out, lines)
