@@ -304,4 +304,5 @@ def test_basal_friction_of_a_kept_run_is_the_basal_traction_it_measured(tmp_path
     row = [line for line in table.splitlines() if line.startswith("| 28 |")][0]
     from_balance = float(row.split("|")[6])
     assert abs(from_balance - measured) < 0.002, (from_balance, measured)
-    assert abs(from_balance - 0.5317) > 0.005  # the flow still accelerates: not tan 28 itself
+    import math
+    assert abs(from_balance - math.tan(math.radians(28.0))) > 0.005  # the flow still accelerates: not tan 28 itself
