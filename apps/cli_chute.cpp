@@ -77,7 +77,9 @@ void print_config(std::ostream& out, const po::variables_map& vm, const ChuteCon
   if (vm.count("base-type")) {
     // The generator's parameters (every one, defaults included).
     out << "base-type = " << vm["base-type"].as<std::string>() << "\nbase-seed = "
-        << vm["base-seed"].as<unsigned>() << "\nhb = " << vm["hb"].as<double>() << "\neps = "
+        << vm["base-seed"].as<unsigned>() << "\nhb = " << vm["hb"].as<double>() << "\npour-mu = "
+        << vm["pour-mu"].as<double>() << "\npour-e = " << vm["pour-e"].as<double>() << "\ntrim = "
+        << vm["trim"].as<std::string>() << "\neps = "
         << vm["eps"].as<double>() << "\nlayers = " << vm["layers"].as<int>() << "\n";
     if (vm.count("eta")) out << "eta = " << vm["eta"].as<double>() << "\n";
     if (vm.count("orientation")) out << "orientation = " << vm["orientation"].as<std::string>() << "\n";
@@ -263,6 +265,12 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   if (const std::string d = vm["lammps-damping"].as<std::string>(); d == "tsuji") lammps.damping = LammpsDamping::tsuji;
   else if (d == "coeff_restitution") lammps.damping = LammpsDamping::coeff_restitution;
   else throw InputError("--lammps-damping: expected tsuji or coeff_restitution, got '" + d + "'");
+  if (c.damping == Damping::paper_literal) {  // the paper's form: LAMMPS's damping mass_velocity
+    if (!vm["lammps-damping"].defaulted())
+      throw InputError("--lammps-damping maps the restitution damping; with --damping paper-literal the deck has "
+                       "damping mass_velocity: leave --lammps-damping out");
+    lammps.damping = LammpsDamping::mass_velocity;
+  }
   if (engine == "lammps" && lammps.damping == LammpsDamping::tsuji)  // before settling: e reachable?
     for (const double e_pair : {c.e_flow, c.e_base})
       if (e_pair < 1.0) lammps_tsuji_restitution(e_pair, c.law);

@@ -76,6 +76,7 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
       p->tangential_stiffness_ratio = c.tangential_stiffness_ratio;
     }
   deck.damping = run.damping;
+  deck.base_turns = c.base_spin == BaseSpin::free;
   deck.g = c.g;
   deck.theta_deg = c.theta_for(Dim);
   deck.dt = c.dt;

@@ -23,6 +23,10 @@ void add_generator_options(po::options_description& opts) {
   const BaseRequest r;
   auto add = opts.add_options();
   add("hb", with_default<double>(r.hb), "poured: base thickness H_b/d, wall at y = -H_b");
+  add("pour-mu", with_default<double>(r.pour.mu), "poured: friction of the pour's contacts (0: a frictionless pour)");
+  add("pour-e", with_default<double>(r.pour.e), "poured: restitution of the pour's contacts, (0, 1] (1: elastic)");
+  add("trim", po::value<std::string>()->default_value(trim_name(r.pour.trim)),
+      "poured: remove the particles whose top (top) or whose centre (centre) lies above y = 0");
   if constexpr (Dim == 3) {
     add("eta", with_default<double>(r.eta),
         "layer: packing density eta; two-layer: eta_s of the upper layer");
@@ -82,6 +86,12 @@ void read_request_options(const po::variables_map& vm, BaseRequest& r) {
 
 void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
   r.hb = vm["hb"].as<double>();
+  r.pour.mu = vm["pour-mu"].as<double>();
+  r.pour.e = vm["pour-e"].as<double>();
+  const std::string trim = vm["trim"].as<std::string>();
+  if (trim == "top") r.pour.trim = Trim::top;
+  else if (trim == "centre") r.pour.trim = Trim::centre;
+  else throw InputError("--trim: expected 'top' or 'centre', got '" + trim + "'");
   if (vm.count("eta")) r.eta = vm["eta"].as<double>();
   if (vm.count("mc-sweeps")) r.mc_sweeps = vm["mc-sweeps"].as<long>();
   r.eps = vm["eps"].as<double>();

@@ -177,6 +177,9 @@ void BaseRequest::validate() const {
       if (!(hb >= 1.0))
         throw InputError("--hb must be at least 1 (H_b >= d: one particle layer), got " + number_text(hb));
       if (!(hb <= 10.0)) throw InputError("--hb above 10 d is not a base, got " + number_text(hb));
+      if (!(pour.mu >= 0.0 && pour.mu <= 10.0))
+        throw InputError("--pour-mu must lie in [0, 10], got " + number_text(pour.mu));
+      if (!(pour.e > 0.0 && pour.e <= 1.0)) throw InputError("--pour-e must lie in (0, 1], got " + number_text(pour.e));
       break;
     case BaseType::layer:
     case BaseType::two_layer: {
@@ -241,7 +244,7 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
       g.method = "flat plane (Set 9): the wall at y = 0, no particle";
       break;
     case BaseType::poured: {
-      PouredBase<Dim> p = poured_base<Dim>(d, r.hb * d, box, r.seed, r.progress);
+      PouredBase<Dim> p = poured_base<Dim>(d, r.hb * d, box, r.seed, r.pour, r.progress);
       base = std::move(p.base);
       g.method = p.method;
       g.notes.insert(g.notes.end(), p.notes.begin(), p.notes.end());

@@ -11,6 +11,7 @@
 
 #include "core/geometry/base.hpp"
 #include "core/bases/lattice.hpp"
+#include "core/bases/poured.hpp"
 #include "core/roughness/roughness.hpp"
 
 namespace dem {
@@ -46,6 +47,7 @@ struct BaseRequest {
   /// Box L (x) and W (z, 3D), m; 0: the paper's 30 d_p and 10 d_p.
   double box_x = 0.0, box_z = 0.0;
   double hb = 1.8;     ///< poured: H_b / d, the wall at y = -H_b
+  PourOptions pour;    ///< poured: the pour's mu and e, the trimming rule
   double eta = 0.3;    ///< layer: eta; two-layer: eta_s of the upper layer
   HexOrientation orientation = HexOrientation::streamwise;  ///< hex, optimal
   double eps = 0.0;    ///< spacing eps = L_ij / d - 1 (hex, line, arcs)

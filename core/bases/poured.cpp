@@ -12,15 +12,20 @@
 
 namespace dem {
 
+const char* trim_name(Trim t) { return t == Trim::centre ? "centre" : "top"; }
+
 template <int Dim>
 PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Lateral box,
-                            unsigned seed, const BaseProgress& progress) {
+                            unsigned seed, const PourOptions& pour, const BaseProgress& progress) {
   constexpr int y = DimTraits<Dim>::vertical_axis;
   if (!(d > 0.0)) throw InputError("poured base: the diameter d must be positive");
   if (!(hb >= d * (1.0 - 1e-12)))
     throw InputError("poured base: H_b must be at least d (one layer)");
   for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
     if (!(box[k] >= d)) throw InputError("poured base: the box is smaller than a particle");
+  if (!(pour.mu >= 0.0 && std::isfinite(pour.mu)))
+    throw InputError("--pour-mu must not be negative, got " + std::to_string(pour.mu));
+  if (!(pour.e > 0.0 && pour.e <= 1.0)) throw InputError("--pour-e must lie in (0, 1], got " + std::to_string(pour.e));
   // The pour runs on one thread whatever the caller's setting: a DEM pouring
   // is chaotic, so the round-off of another force summation order (another
   // thread count) gives another realisation (R_a 0.4568 on two threads
@@ -31,7 +36,11 @@ PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Latera
   const ThreadCountScope one_thread(1);
   SimulationConfig config;
   config.dt = 1e-5 * d / 0.005;
-  Simulation<Dim> sim(SimulationBox<Dim>::chute(PeriodicBox<Dim>{box}), InteractionTable(1), config);
+  PairProperties contact;
+  contact.friction = pour.mu;
+  contact.restitution = pour.e;
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(PeriodicBox<Dim>{box}), InteractionTable(1, Material{}, contact),
+                      config);
   sim.add_wall(PlaneWall{y, -hb, 1, 0});
   sim.set_gravity(9.81, 0.0);
 
@@ -79,8 +88,8 @@ PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Latera
   std::vector<BaseParticle<Dim>> kept(p.size());
   std::vector<char> keep(p.size(), 0);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double top = p.x[i][y] + p.radius[i];
-    if (top > 0.0) continue;  // the trimming rule: tops above y = 0 go
+    const double top = p.x[i][y] + (pour.trim == Trim::top ? p.radius[i] : 0.0);
+    if (top > 0.0) continue;  // the trimming rule: tops (or centres) above y = 0 go
     BaseParticle<Dim> b;
     b.centre = p.x[i];
     for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
@@ -95,7 +104,10 @@ PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Latera
     if (keep[i]) out.base.particles.push_back(kept[i]);
   std::ostringstream m;
   m << "poured (" << placed << " particles onto the wall at y = -" << hb / d
-    << " d, settled in " << rest.time << " s of simulated time) and trimmed (tops above y = 0 removed)";
+    << " d";
+  if (pour.mu != PourOptions{}.mu || pour.e != PourOptions{}.e) m << ", contacts mu = " << pour.mu << ", e = " << pour.e;
+  m << ", settled in " << rest.time << " s of simulated time) and trimmed ("
+    << (pour.trim == Trim::top ? "tops" : "centres") << " above y = 0 removed)";
   out.method = m.str();
   if (!rest.at_rest) {
     std::ostringstream s;
@@ -108,7 +120,9 @@ PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Latera
   return out;
 }
 
-template PouredBase<2> poured_base<2>(double, double, DimTraits<2>::Lateral, unsigned, const BaseProgress&);
-template PouredBase<3> poured_base<3>(double, double, DimTraits<3>::Lateral, unsigned, const BaseProgress&);
+template PouredBase<2> poured_base<2>(double, double, DimTraits<2>::Lateral, unsigned, const PourOptions&,
+                                      const BaseProgress&);
+template PouredBase<3> poured_base<3>(double, double, DimTraits<3>::Lateral, unsigned, const PourOptions&,
+                                      const BaseProgress&);
 
 }  // namespace dem

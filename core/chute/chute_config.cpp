@@ -20,7 +20,32 @@ void require(bool ok, const char* option, double value, const char* what) {
   throw InputError(msg.str());
 }
 
+/// A choice's name on a stream, and back (another name fails the stream).
+template <class E, std::size_t N>
+std::ostream& put_choice(std::ostream& out, E v, const std::array<const char*, N>& names) {
+  return out << names.at(static_cast<std::size_t>(v));
+}
+template <class E, std::size_t N>
+std::istream& get_choice(std::istream& in, E& v, const std::array<const char*, N>& names) {
+  std::string s;
+  in >> s;
+  for (std::size_t k = 0; k < N; ++k)
+    if (s == names[k]) {
+      v = static_cast<E>(k);
+      return in;
+    }
+  in.setstate(std::ios::failbit);
+  return in;
+}
+constexpr std::array<const char*, 2> base_spin_names{"fixed", "free"};
+constexpr std::array<const char*, 2> damping_names{"restitution", "paper-literal"};
+
 }  // namespace
+
+std::ostream& operator<<(std::ostream& out, BaseSpin s) { return put_choice(out, s, base_spin_names); }
+std::istream& operator>>(std::istream& in, BaseSpin& s) { return get_choice(in, s, base_spin_names); }
+std::ostream& operator<<(std::ostream& out, Damping d) { return put_choice(out, d, damping_names); }
+std::istream& operator>>(std::istream& in, Damping& d) { return get_choice(in, d, damping_names); }
 
 std::span<const ChuteConfigField> chute_config_fields() {
   using C = ChuteConfig;
@@ -58,6 +83,15 @@ std::span<const ChuteConfigField> chute_config_fields() {
                        S::linear_law},
       ChuteConfigField{"tangential-stiffness-ratio", &C::tangential_stiffness_ratio, "the linear law's k_t / k_n",
                        "tangential_stiffness_ratio", S::linear_law, "2/7"},
+      ChuteConfigField{"damping", &C::damping,
+                       "normal damping: restitution (the law's own, restitution e at every impact speed) or "
+                       "paper-literal (gamma_n = ln e / dt as the paper prints it, dt the time step: a force "
+                       "-m* |ln e| / dt v_n, LAMMPS's damping mass_velocity; its restitution depends on the speed)",
+                       "damping"},
+      ChuteConfigField{"base-spin", &C::base_spin,
+                       "base particles: fixed (held whole, LAMMPS's fix freeze) or free (held in place, free to "
+                       "turn under the contact torques with their own inertia; setforce 0 0 0 under nve/sphere)",
+                       "base_spin"},
       ChuteConfigField{"rolling-friction", &C::rolling_flow,
                        "rolling resistance mu_r of flow-flow pairs, and of flow-base pairs unless "
                        "--rolling-friction-base (constant directional torque mu_r R* |F_n|; 0: none)",

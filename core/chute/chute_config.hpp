@@ -4,6 +4,8 @@
  *  paper's defaults (section II.A), and its validation.
  */
 #include <cstdint>
+#include <istream>
+#include <ostream>
 #include <span>
 #include <string>
 #include <variant>
@@ -11,6 +13,26 @@
 #include "core/engine/material.hpp"
 
 namespace dem {
+
+/** @brief How the base particles move (`--base-spin`): `fixed`, held whole
+ *  (never move nor turn: LAMMPS's `fix freeze`); `free`, held in place but
+ *  free to turn about their centres under the contact torques, with their
+ *  own moment of inertia (LAMMPS's `setforce 0 0 0` under `nve/sphere`).
+ *  The flat plane under the base is a wall either way. */
+enum class BaseSpin : std::int32_t { fixed = 0, free = 1 };
+/** @brief The normal damping (`--damping`): `restitution`, the law's own,
+ *  which gives the restitution e at every impact speed (Tsuji's for Hertz);
+ *  `paper-literal`, the form the paper prints (section II.A,
+ *  \f$\gamma_n = \ln e/\Delta t\f$) with \f$\Delta t\f$ the time step, read as
+ *  a damping rate per unit effective mass: \f$F_d = -m^*|\ln e|/\Delta t\,v_n\f$
+ *  (LAMMPS's `damping mass_velocity`), whose restitution depends on the
+ *  impact speed and on dt (docs/engine.md measures it). */
+enum class Damping : std::int32_t { restitution = 0, paper_literal = 1 };
+
+std::ostream& operator<<(std::ostream& out, BaseSpin s);
+std::istream& operator>>(std::istream& in, BaseSpin& s);
+std::ostream& operator<<(std::ostream& out, Damping d);
+std::istream& operator>>(std::istream& in, Damping& d);
 
 /** @brief A chute-flow experiment (SI units; lengths of the box and the fill
  *  height in flow-particle diameters). Plain struct; `validate()` checks it.
@@ -77,6 +99,9 @@ struct ChuteConfig {
   /// resumed from a format-5 checkpoint keeps). Last, after the fields of
   /// format 5: a format-5 checkpoint holds this struct's bytes up to it.
   double skin = 0.3;
+  // Checkpoint format 8 on (a format-6 or 7 checkpoint holds the bytes up to base_spin).
+  BaseSpin base_spin = BaseSpin::fixed;  ///< `--base-spin`
+  Damping damping = Damping::restitution;  ///< `--damping`
 
   /** @brief The inclination in degrees for dimension `dim` (default resolved). */
   double theta_for(int dim) const { return theta_deg > 0.0 ? theta_deg : (dim == 3 ? 30.0 : 25.0); }
@@ -97,7 +122,7 @@ struct ChuteConfig {
  *  table chute_config_fields() drives all of them. */
 struct ChuteConfigField {
   using Member = std::variant<double ChuteConfig::*, int ChuteConfig::*, std::uint64_t ChuteConfig::*,
-                              ContactLaw ChuteConfig::*>;
+                              ContactLaw ChuteConfig::*, BaseSpin ChuteConfig::*, Damping ChuteConfig::*>;
   /// Which runs the parameter belongs to (the others neither print nor record it).
   enum class Scope { every_run, linear_law };
   const char* option;    ///< without the leading `--`

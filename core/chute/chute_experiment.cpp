@@ -11,6 +11,7 @@
 
 #include "core/chute/batch_means.hpp"
 #include "core/chute/order_parameter.hpp"
+#include "core/engine/impact.hpp"
 #include "core/engine/sampling.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
@@ -64,6 +65,7 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
     p->tangential_stiffness_ratio = c.tangential_stiffness_ratio;
   }
   table.set_law(c.law);
+  if (c.damping == Damping::paper_literal) table.set_mass_damping_time(c.dt);
   table.set_pair(flow_species, flow_species, flow);
   table.set_pair(flow_species, base_species, with_base);
   table.set_pair(base_species, base_species, with_base);
@@ -88,7 +90,7 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
       }
     }
     x[1] -= base_top;
-    sim.add_particle(x, Vec::Zero(), bp.diameter, base_species, true);
+    sim.add_particle(x, Vec::Zero(), bp.diameter, base_species, true, c.base_spin == BaseSpin::free);
   }
   base_bottom = bottom - base_top;
   // The flat plane under the base (the paper's layer 1), or the whole base.
@@ -127,6 +129,7 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
   }
   const std::size_t n = static_cast<std::size_t>(std::llround(n_real));
   result_.n_flow = n;
+  measure_restitution();
   if (!insert) return;  // a restart's warnings are its checkpoint's; a replay's are not this engine's
   std::mt19937_64 rng(c.seed);
   InsertionSpec spec;
@@ -145,6 +148,18 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
     spec.y_max += slab / 2.0;
   }
   if (placed < n) throw SimulationError("could not insert the flow particles");
+  if (c.damping == Damping::paper_literal) {
+    std::ostringstream msg;
+    msg << std::setprecision(3) << "--damping paper-literal (gamma_n = ln e / dt, dt = " << c.dt
+        << " s): the restitution measured on single impacts at";
+    for (const double v : restitution_speeds) msg << ' ' << v;
+    msg << " m/s is";
+    for (const double e : result_.restitution_flow) msg << ' ' << e;
+    msg << " flow-flow (e-flow " << c.e_flow << ") and";
+    for (const double e : result_.restitution_base) msg << ' ' << e;
+    msg << " flow-base (e-base " << c.e_base << ")";
+    result_.warnings.push_back(msg.str());
+  }
   // The engine's words on the step, of the flow it moves (hence after the
   // insertion), and the options that act on them.
   for (const auto& w : sim_.time_step_warnings())
@@ -152,6 +167,22 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
                                (config_.law == ContactLaw::hertz_mindlin && config_.dt == 1e-5
                                     ? " (1e-5 s is the paper's step, which its results used)"
                                     : ""));
+}
+
+template <int Dim>
+void ChuteExperiment<Dim>::measure_restitution() {
+  const ChuteConfig& c = config_;
+  double d_base = 0.0;
+  for (const auto& bp : base_.particles) d_base += bp.diameter;
+  // The flat plane as a fixed sphere a thousand times larger (R* within 0.1 % of the wall's).
+  d_base = base_.particles.empty() ? 1000.0 * c.dp : d_base / base_.particles.size();
+  const InteractionTable& table = sim_.interactions();
+  for (const double v : restitution_speeds) {
+    result_.restitution_flow.push_back(
+        head_on_impact<Dim>(table, flow_species, c.dp, flow_species, c.dp, false, v, c.dt).restitution);
+    result_.restitution_base.push_back(
+        head_on_impact<Dim>(table, flow_species, c.dp, base_species, d_base, true, v, c.dt).restitution);
+  }
 }
 
 template <int Dim>
@@ -276,12 +307,21 @@ void ChuteExperiment<Dim>::record() {
     if (!p.fixed[i]) sum += order[i], ++count;
   r.order = count ? sum / count : 0.0;
   r.max_overlap = sim_.contact_stats().max_overlap;
-  rows_.push_back(r);
   if (phase_ != ChutePhase::settle && phase_ != ChutePhase::done && in_final_window(sim_.time()))
     tail_accumulator().add(sim_, order);
   if (phase_ == ChutePhase::measure) {
     acc_.add(sim_, order);
     record_instantaneous_measures(order);
+    r.v_xb = window_vxb_.back(), r.v_xs = window_vxs_.back();
+  } else if (phase_ == ChutePhase::flow) {  // the sample's own profile, as the window's samples
+    ProfileAccumulator<Dim> one = profile_grid();
+    one.add(sim_, order);
+    const FlowMeasures m = measure_profile(one.profile(config_.dp), config_.dp);
+    r.v_xb = m.v_xb, r.v_xs = m.v_xs;
+  }
+  if (phase_ == ChutePhase::flow || phase_ == ChutePhase::measure) r.ratio = r.v_xs != 0.0 ? r.v_xb / r.v_xs : 0.0;
+  rows_.push_back(r);
+  if (phase_ == ChutePhase::measure) {
     measure_q_ += r.flow_rate, measure_order_ += r.order, measure_trapped_ += r.n_trapped;
     if (measure_n_ == 0) measure_e_first_ = r.energy_ratio;
     ++measure_n_;
@@ -618,9 +658,19 @@ template <class Self, class Archive>
 void ChuteExperiment<Dim>::serialize_state(Self& e, Archive& ar, std::uint32_t version) {
   ar.template as<int>(e.phase_);
   ar.template as<std::int64_t>(e.n_samples_);
-  const std::size_t n_rows = ar.count(e.rows_.size(), sizeof(TimeseriesRow));
+  // Rows of format 7 and older end before v_xb (their instantaneous velocities unknown: NaN).
+  const std::size_t row_bytes = version >= 8 ? sizeof(TimeseriesRow) : offsetof(TimeseriesRow, v_xb);
+  const std::size_t n_rows = ar.count(e.rows_.size(), row_bytes);
   if constexpr (Archive::reading) e.rows_.resize(n_rows);
-  for (auto& r : e.rows_) ar.pod(r);
+  for (auto& r : e.rows_) {
+    if constexpr (Archive::reading) {
+      if (version < 8) {
+        ar.get_pod_prefix(r, row_bytes);
+        continue;
+      }
+    }
+    ar.pod(r);
+  }
   ar.vector(e.t_);
   ar.vector(e.e_);
   ar.vector(e.q_);
@@ -669,10 +719,12 @@ template <int Dim>
 ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes, std::uint32_t version) {
   ByteReader in(bytes, "checkpoint");
   ChuteConfig config;
-  if (version >= 6) {
+  if (version >= 8) {
     in.get_pod(config);
+  } else if (version >= 6) {  // formats 6 and 7: the struct up to base_spin (the defaults after it)
+    in.get_pod_prefix(config, offsetof(ChuteConfig, base_spin));
   } else {  // format 5: the struct without its last field, the skin (the old rule, 0)
-    static_assert(offsetof(ChuteConfig, skin) + sizeof(double) == sizeof(ChuteConfig));
+    static_assert(offsetof(ChuteConfig, skin) + sizeof(double) == offsetof(ChuteConfig, base_spin));
     in.get_pod_prefix(config, offsetof(ChuteConfig, skin));
     config.skin = 0.0;
   }

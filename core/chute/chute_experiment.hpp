@@ -39,6 +39,12 @@ struct TimeseriesRow {
   double order = 0.0;        ///< mean order parameter of the flow particles
   double n_trapped = 0.0;    ///< flow particles with centre below the base top
   double max_overlap = 0.0;  ///< largest overlap / d of the last force pass
+  /// v_xb, v_xs (FlowMeasures, m/s) and v_xb/v_xs of this sample's
+  /// instantaneous profile, after the tilt (NaN before it, and in rows of
+  /// checkpoints of format 7 and older).
+  double v_xb = std::numeric_limits<double>::quiet_NaN();
+  double v_xs = std::numeric_limits<double>::quiet_NaN();
+  double ratio = std::numeric_limits<double>::quiet_NaN();
 };
 
 /** @brief Everything the summary reports. */
@@ -85,7 +91,15 @@ struct ChuteResult {
   long steps = 0;                ///< time steps taken
   double particle_steps_per_second = 0.0;
   std::vector<std::string> warnings;
+  /// The restitution the run's contact table gives on single head-on
+  /// impacts at the run's dt (head_on_impact), at restitution_speeds:
+  /// flow-flow, and flow-base (a flow particle on a fixed base particle of
+  /// the base's mean diameter; the flat plane's contact where there is none).
+  std::vector<double> restitution_flow, restitution_base;
 };
+
+/** @brief The normal speeds, m/s, of ChuteResult's measured restitutions. */
+inline constexpr double restitution_speeds[] = {0.01, 0.1, 1.0};
 
 template <int Dim>
 class ChuteExperiment {
@@ -183,6 +197,8 @@ class ChuteExperiment {
   static Simulation<Dim> make_simulation(const ChuteConfig& config, const Base<Dim>& base,
                                          double& base_top, double& base_bottom);
   void record();
+  /** Fills the result's restitution_flow and restitution_base. */
+  void measure_restitution();
   /** The phase logic after a sample (shared by advance() and observe()). */
   void after_sample();
   /// The phase handlers of after_sample(): each decides whether its phase

@@ -36,12 +36,12 @@ std::string join(const std::string& dir, const std::string& name) {
 void write_timeseries(const std::string& path, const std::vector<TimeseriesRow>& rows, int dim) {
   write_atomically(path, [&](std::ostream& out) {
     out << "time_s,phase,kinetic_energy_J,kinetic_per_particle_mgd,flow_rate,mean_vx_m_s,"
-        << order_parameter_name(dim) << ",n_trapped,max_overlap_d\n";
+        << order_parameter_name(dim) << ",n_trapped,max_overlap_d,v_xb,v_xs,ratio\n";
     out << std::setprecision(10);
     for (const auto& r : rows)
       out << r.time << ',' << to_string(static_cast<ChutePhase>(r.phase)) << ',' << r.kinetic << ','
           << r.energy_ratio << ',' << r.flow_rate << ',' << r.mean_vx << ',' << r.order << ','
-          << r.n_trapped << ',' << r.max_overlap << '\n';
+          << r.n_trapped << ',' << r.max_overlap << ',' << r.v_xb << ',' << r.v_xs << ',' << r.ratio << '\n';
   });
 }
 
@@ -141,9 +141,13 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
     if (f.json_key && f.applies_to(c))
       std::visit(
           [&](auto member) {
-            if constexpr (std::is_same_v<std::remove_cvref_t<decltype(c.*member)>, ContactLaw>)
-              inputs[f.json_key] = contact_law_name(c.*member);
-            else inputs[f.json_key] = c.*member;
+            if constexpr (std::is_enum_v<std::remove_cvref_t<decltype(c.*member)>>) {
+              std::ostringstream name;  // a choice by its option's name
+              name << c.*member;
+              inputs[f.json_key] = name.str();
+            } else {
+              inputs[f.json_key] = c.*member;
+            }
           },
           f.member);
   if (c.law == ContactLaw::linear) {
@@ -184,6 +188,21 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                                           : json()},
       {"weight_per_area", {{"normal", r.weight_normal}, {"tangential", r.weight_tangential}}},
       {"balance", balance}};
+  // The instantaneous ratio at set times after the tilt (timeseries.csv's
+  // v_xb, v_xs, ratio of the sample nearest each; null once the run had ended).
+  json after_tilt = json::array();
+  for (const double t : ratio_sample_times) {
+    const double want = r.tilt_time + t;
+    const TimeseriesRow* best = nullptr;
+    for (const TimeseriesRow& row : e.timeseries())
+      if (std::isfinite(row.ratio) && (!best || std::abs(row.time - want) < std::abs(best->time - want))) best = &row;
+    const bool found = best && std::abs(best->time - want) <= e.sampled_every();
+    after_tilt.push_back({{"after_tilt_s", t},
+                          {"time_s", found ? json(best->time) : json()},
+                          {"v_xb", found ? json(best->v_xb) : json()},
+                          {"v_xs", found ? json(best->v_xs) : json()},
+                          {"ratio", found ? json(best->ratio) : json()}});
+  }
   json j = {{"dim", Dim},
             {"inputs", inputs},
             {"phi", number_or_null(options.base.has_roughness, options.base.phi)},
@@ -250,6 +269,13 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
               {"ratio_layer", r.state == FlowState::arrested ? json() : json(m.ratio_layer)},
               {"flow_height", m.height},
               {"flow_rate", r.flow_rate}}},
+            {"ratio_after_tilt", after_tilt},
+            {"restitution_measured",
+             {{"speeds_m_s", std::vector<double>(std::begin(restitution_speeds), std::end(restitution_speeds))},
+              {"flow_flow", r.restitution_flow},
+              {"flow_base", r.restitution_base},
+              {"how", "single head-on impacts at the run's dt, no gravity; flow-base: a flow particle on a fixed "
+                      "base particle of the base's mean diameter"}}},
             {"rheology", rheology},
             {"energy_drift_in_window", number_or_null(steady, r.energy_drift)},
             {"order_parameter", {{"name", order_parameter_name(Dim)}, {"mean", r.order_mean}}},

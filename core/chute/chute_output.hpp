@@ -69,6 +69,11 @@ class RunInterrupted : public std::runtime_error {
   int signal_;
 };
 
+/** @brief The times after the tilt, s, at which the summary's
+ *  `ratio_after_tilt` gives the instantaneous v_xb, v_xs and ratio (the
+ *  time series' sample nearest each). */
+inline constexpr double ratio_sample_times[] = {1.0, 2.0, 3.0, 4.0, 6.0};
+
 /** @brief A measured v_xb/v_xs below this counts as non-slip (the Bagnold
  *  fit is then reported as applicable). */
 inline constexpr double non_slip_ratio = 0.1;

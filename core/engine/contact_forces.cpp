@@ -47,10 +47,12 @@ ContactForces<Dim>::ContactForces(const InteractionTable& table, std::size_t pre
   coeff_.resize(n_species_ * n_species_);
   for (int a = 0; a < n_species_; ++a)
     for (int b = 0; b < n_species_; ++b) {
-      coeff_[a * n_species_ + b] = make_coefficients(law_, table.material(a), table.material(b), table.pair(a, b));
+      coeff_[a * n_species_ + b] = make_coefficients(law_, table.material(a), table.material(b), table.pair(a, b),
+                                                     table.mass_damping_time());
       if (table.pair(a, b).rolling_friction > 0.0) features_ |= rolling_resistance;
       if (table.pair(a, b).tangential_damping > 0.0) features_ |= tangential_damping;
     }
+  if (table.mass_damping_time() > 0.0) features_ |= mass_velocity_damping;
   law_pass_ = law_pass<Dim>(isa_, law_, features_);
 }
 
@@ -398,7 +400,7 @@ void ContactForces<Dim>::contacts(const Particles<Dim>& p, const NeighborList<Di
   // The velocities the pass saw (before the last half kick).
   auto v_half = [&](std::size_t i) { return Vec(p.v[i] - (0.5 * dt * p.inv_mass[i]) * p.f[i]); };
   auto w_half = [&](std::size_t i) { return Omega(p.w[i] - (0.5 * dt * p.inv_inertia[i]) * p.torque[i]); };
-  with_law(law_, 0, [&]<class Law, int>() {
+  with_law(law_, features_ & mass_velocity_damping, [&]<class Law, int Features>() {
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
         const int j = list.neighbor(e);
@@ -410,7 +412,7 @@ void ContactForces<Dim>::contacts(const Particles<Dim>& p, const NeighborList<Di
         const Vec v_rel = v_half(i) - v_half(j) - Traits::cross(Omega(ri * w_half(i) + rj * w_half(j)), nrm);
         const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
         const LaneVec<double, Dim> f =
-            spring_force<Law, Dim>(coeff_[p.species[i] * n_species_ + p.species[j]], ri + rj - r, lane<Dim>(nrm),
+            spring_force<Law, Features, Dim>(coeff_[p.species[i] * n_species_ + p.species[j]], ri + rj - r, lane<Dim>(nrm),
                                    lane<Dim>(v_rel), ri * rj / (ri + rj), m_eff, lane<Dim>(list.spring(e)));
         out.push_back({i, j, vec<Dim>(f), dx});
       }
@@ -424,7 +426,7 @@ void ContactForces<Dim>::contacts(const Particles<Dim>& p, const NeighborList<Di
         if (p.fixed[i] || gap >= ri) continue;
         const Vec v_rel = v_half(i) - Traits::cross(Omega(ri * w_half(i)), nrm);
         const LaneVec<double, Dim> f =
-            spring_force<Law, Dim>(coeff_[p.species[i] * n_species_ + wall.species], ri - gap, lane<Dim>(nrm),
+            spring_force<Law, Features, Dim>(coeff_[p.species[i] * n_species_ + wall.species], ri - gap, lane<Dim>(nrm),
                                    lane<Dim>(v_rel), ri, 1.0 / p.inv_mass[i], lane<Dim>(wall_xi_[wi][i]));
         out.push_back({i, -1 - static_cast<int>(wi), vec<Dim>(f), gap * nrm});
       }

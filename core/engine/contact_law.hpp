@@ -64,7 +64,9 @@ inline std::istream& operator>>(std::istream& in, ContactLaw& law) {
 /** @brief What the contact pass adds to Hertz–Mindlin or linear: bits of
  *  the kernels' `Features` parameter, so that a run without them pays
  *  nothing for them. */
-enum ContactFeature : int { rolling_resistance = 1, tangential_damping = 2 };
+enum ContactFeature : int { rolling_resistance = 1, tangential_damping = 2, mass_velocity_damping = 4 };
+/// Every combination of the ContactFeature bits (the kernels' tables have one entry each).
+inline constexpr int n_feature_sets = 8;
 
 /** @brief The coefficients of a species pair, for every law: six numbers
  *  whose meaning the law gives (`k_n`, `k_t`, `damping`), then the three
@@ -115,13 +117,32 @@ struct ContactForce {
  *
  * The arithmetic, in this order, is that of the SSE2 pass this replaced:
  * the trajectories of Hertz–Mindlin are bitwise those of before on SSE2. */
+/** @brief The normal part of `Law` at one overlap, with the law's own
+ *  restitution damping or, under the feature mass_velocity_damping, the
+ *  damping the paper prints (section II.A, \f$\gamma_n = \ln e/\Delta t\f$
+ *  read as a rate per unit effective mass): \f$\gamma_n = \eta\,m^*\f$, with
+ *  \f$\eta\f$ = `c.damping` in 1/s (LAMMPS's `damping mass_velocity`). Its
+ *  restitution then depends on the impact speed under Hertz (docs/engine.md). */
+template <class Law, int Features, class T>
+[[gnu::always_inline]] inline NormalForce<T> normal_force(const LawCoefficients<T>& c, const T& overlap, const T& vn,
+                                                         const T& r_eff, const T& m_eff) {
+  if constexpr ((Features & mass_velocity_damping) != 0) {
+    NormalForce<T> f = Law::normal(c, overlap, T(0.0), r_eff, m_eff);  // the elastic part
+    f.damping = c.damping * m_eff;
+    f.force = f.force - f.damping * vn;
+    return f;
+  } else {
+    return Law::normal(c, overlap, vn, r_eff, m_eff);
+  }
+}
+
 template <class Law, int Features, class T, int Dim>
 [[gnu::always_inline]] inline ContactForce<T, Dim> contact_force(const LawCoefficients<T>& c, const T& overlap,
                                                                  const LaneVec<T, Dim>& n, const LaneVec<T, Dim>& v_rel,
                                                                  const LaneOmega<T, Dim>& w_rel, const T& r_eff,
                                                                  const T& m_eff, const T& dt, LaneVec<T, Dim>& xi) {
   const T vn = dot(v_rel, n);
-  const NormalForce<T> normal = Law::normal(c, overlap, vn, r_eff, m_eff);
+  const NormalForce<T> normal = normal_force<Law, Features>(c, overlap, vn, r_eff, m_eff);
   const T fn = normal.force;
   // Tangential displacement: rotate the stored spring into the current
   // tangent plane keeping its length, then add this step's slip.
@@ -189,12 +210,12 @@ template <class Law, int Features, class T, int Dim>
  *  `v_rel`, the tangential \f$-k_t\xi\f$ (the Coulomb cap is in \f$\xi\f$
  *  already) and, when the pair has it, the viscous part. For sampling: the
  *  stress of the contacts. */
-template <class Law, int Dim>
+template <class Law, int Features, int Dim>
 LaneVec<double, Dim> spring_force(const LawCoefficients<double>& c, double overlap, const LaneVec<double, Dim>& n,
                                   const LaneVec<double, Dim>& v_rel, double r_eff, double m_eff,
                                   const LaneVec<double, Dim>& xi) {
   const double vn = dot(v_rel, n);
-  const NormalForce<double> normal = Law::normal(c, overlap, vn, r_eff, m_eff);
+  const NormalForce<double> normal = normal_force<Law, Features>(c, overlap, vn, r_eff, m_eff);
   LaneVec<double, Dim> f;
   for (int a = 0; a < Dim; ++a) {
     const double vt = v_rel[a] - vn * n[a];

@@ -120,12 +120,15 @@ void run(const LawPassArgs<Dim>& a) {
 /// The kernels of lane type T: [law][features].
 template <class T, int Dim>
 LawPass<Dim> select(ContactLaw law, int features) {
-  static constexpr LawPass<Dim> table[2][4] = {
+  static constexpr LawPass<Dim> table[2][n_feature_sets] = {
       {&run<T, HertzMindlin, 0, Dim>, &run<T, HertzMindlin, 1, Dim>, &run<T, HertzMindlin, 2, Dim>,
-       &run<T, HertzMindlin, 3, Dim>},
+       &run<T, HertzMindlin, 3, Dim>, &run<T, HertzMindlin, 4, Dim>, &run<T, HertzMindlin, 5, Dim>,
+       &run<T, HertzMindlin, 6, Dim>, &run<T, HertzMindlin, 7, Dim>},
       {&run<T, LinearSpringDashpot, 0, Dim>, &run<T, LinearSpringDashpot, 1, Dim>,
-       &run<T, LinearSpringDashpot, 2, Dim>, &run<T, LinearSpringDashpot, 3, Dim>}};
-  return table[law == ContactLaw::linear ? 1 : 0][features & 3];
+       &run<T, LinearSpringDashpot, 2, Dim>, &run<T, LinearSpringDashpot, 3, Dim>,
+       &run<T, LinearSpringDashpot, 4, Dim>, &run<T, LinearSpringDashpot, 5, Dim>,
+       &run<T, LinearSpringDashpot, 6, Dim>, &run<T, LinearSpringDashpot, 7, Dim>}};
+  return table[law == ContactLaw::linear ? 1 : 0][features & (n_feature_sets - 1)];
 }
 
 }  // namespace dem::law_pass_detail

@@ -52,6 +52,12 @@ class InteractionTable {
   /// The contact law of every pair.
   ContactLaw law() const { return law_; }
   void set_law(ContactLaw law) { law_ = law; }
+  /// The normal damping of every pair: 0, the law's own (its restitution
+  /// is e at every impact speed); T > 0, the form the paper prints (section
+  /// II.A, gamma_n = ln e / Delta t, with Delta t = T), a rate -ln(e)/T per
+  /// unit effective mass (contact_law.hpp, normal_force()).
+  double mass_damping_time() const { return mass_damping_time_; }
+  void set_mass_damping_time(double t) { mass_damping_time_ = t; }
   const Material& material(int s) const { return materials_[s]; }
   const PairProperties& pair(int a, int b) const { return pairs_[a * n_species() + b]; }
 
@@ -79,6 +85,9 @@ class InteractionTable {
         fail(who, "Poisson's ratio nu must lie in (-1, 0.5)", m.poisson_ratio);
       if (!(m.density > 0.0)) fail(who, "density rho must be positive", m.density);
     }
+    if (!(mass_damping_time_ >= 0.0 && std::isfinite(mass_damping_time_)))
+      fail("the table", "the damping time Delta t of gamma_n = ln e / Delta t must not be negative",
+           mass_damping_time_);
     for (int a = 0; a < n_species(); ++a)
       for (int b = a; b < n_species(); ++b) {
         const PairProperties& p = pair(a, b);
@@ -111,6 +120,7 @@ class InteractionTable {
   std::vector<Material> materials_;
   std::vector<PairProperties> pairs_;
   ContactLaw law_ = ContactLaw::hertz_mindlin;
+  double mass_damping_time_ = 0.0;
 };
 
 }  // namespace dem

@@ -21,8 +21,12 @@ inline double particle_mass(double d, double rho) { return rho * DimTraits<3>::p
 
 /** @brief Structure of arrays of positions, velocities, angular velocities,
  *  forces, torques and per-particle constants. Fixed particles (the base)
- *  have zero inverse mass and inertia: they never move but take part in
- *  contacts, where the effective mass is the moving particle's. */
+ *  have zero inverse mass: they never move but take part in contacts, where
+ *  the effective mass is the moving particle's. A fixed particle is held
+ *  whole (`fixed` = held: zero inverse inertia, it never turns) or held in
+ *  place but free to turn (`fixed` = turning: its own moment of inertia,
+ *  turned by the contact torques; LAMMPS's `setforce 0 0 0` under
+ *  `nve/sphere`). */
 template <int Dim>
 struct Particles {
   using Vec = typename DimTraits<Dim>::Vec;
@@ -32,7 +36,9 @@ struct Particles {
   std::vector<Omega> w, torque;
   std::vector<double> radius, inv_mass, inv_inertia;
   std::vector<int> species;
+  /// 0 free; held or turning (both do not translate: test it as a bool).
   std::vector<std::uint8_t> fixed;
+  static constexpr std::uint8_t held = 1, turning = 2;
   /// Insertion index of each particle: stable across spatial reordering.
   std::vector<std::size_t> id;
 
@@ -58,7 +64,7 @@ struct Particles {
 
   /** @brief Appends a particle of diameter `d` and density `rho`; returns its index. */
   std::size_t add(const Vec& position, const Vec& velocity, double d, double rho, int s,
-                  bool is_fixed, Inertia inertia) {
+                  bool is_fixed, Inertia inertia, bool turns = false) {
     const double r = d / 2.0;
     const double m = particle_mass(d, rho);
     const double kappa = inertia == Inertia::disc ? 0.5 : 0.4;
@@ -69,9 +75,9 @@ struct Particles {
     torque.push_back(DimTraits<Dim>::zero_omega());
     radius.push_back(r);
     inv_mass.push_back(is_fixed ? 0.0 : 1.0 / m);
-    inv_inertia.push_back(is_fixed ? 0.0 : 1.0 / (kappa * m * r * r));
+    inv_inertia.push_back(is_fixed && !turns ? 0.0 : 1.0 / (kappa * m * r * r));
     species.push_back(s);
-    fixed.push_back(is_fixed ? 1 : 0);
+    fixed.push_back(is_fixed ? (turns ? turning : held) : 0);
     id.push_back(id.size());
     return x.size() - 1;
   }

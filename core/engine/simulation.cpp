@@ -50,7 +50,7 @@ Simulation<Dim>::Simulation(const SimulationBox<Dim>& box, const InteractionTabl
 
 template <int Dim>
 std::size_t Simulation<Dim>::add_particle(const Vec& x, const Vec& v, double d, int species,
-                                          bool fixed) {
+                                          bool fixed, bool turns) {
   if (!(d > 0.0) || !std::isfinite(d)) throw InputError("particle diameter must be positive" + got(d));
   if (species < 0 || species >= table_.n_species())
     throw InputError("unknown species " + std::to_string(species) + " (the table has " +
@@ -62,7 +62,7 @@ std::size_t Simulation<Dim>::add_particle(const Vec& x, const Vec& v, double d, 
   }
   d_max_ = std::max(d_max_, d);
   d_min_ = d_min_ > 0.0 ? std::min(d_min_, d) : d;
-  return p_.add(x, v, d, table_.material(species).density, species, fixed, config_.inertia);
+  return p_.add(x, v, d, table_.material(species).density, species, fixed, config_.inertia, turns);
 }
 
 template <int Dim>

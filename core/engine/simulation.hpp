@@ -82,8 +82,11 @@ class Simulation {
              const SimulationConfig& config);
 
   /** @brief Adds a particle of diameter `d` and the given species;
-   *  `fixed` particles never move. @return its index. */
-  std::size_t add_particle(const Vec& x, const Vec& v, double d, int species, bool fixed = false);
+   *  `fixed` particles never translate, and never turn unless `turns`
+   *  (held in place, turned by the contact torques with their own moment
+   *  of inertia). @return its index. */
+  std::size_t add_particle(const Vec& x, const Vec& v, double d, int species, bool fixed = false,
+                           bool turns = false);
   void add_wall(const PlaneWall& wall);
   /** @brief Gravity of magnitude g tilted by theta in the x-y plane:
    *  \f$g(\sin\theta, -\cos\theta[, 0])\f$. Can change during a run. */
@@ -120,6 +123,8 @@ class Simulation {
   double time() const { return time_; }
   long n_steps() const { return steps_; }
   double dt() const { return config_.dt; }
+  /** @brief The species, their materials and pair properties. */
+  const InteractionTable& interactions() const { return table_; }
   /** @brief Energies now (computes the forces first if they are stale). */
   Energy energy();
   Particles<Dim>& particles() { return p_; }

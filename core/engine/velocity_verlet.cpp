@@ -14,8 +14,8 @@ void VelocityVerlet<Dim>::kick(Particles<Dim>& p, double dt) {
   parallel_region(threads_for(n), [&] {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      if (p.fixed[i]) continue;
-      p.v[i] += (h * p.inv_mass[i]) * p.f[i];
+      if (p.fixed[i] == Particles<Dim>::held) continue;
+      p.v[i] += (h * p.inv_mass[i]) * p.f[i];  // a turning particle's inverse mass is 0
       p.w[i] += (h * p.inv_inertia[i]) * p.torque[i];
     }
   });
@@ -53,6 +53,13 @@ DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double 
     for (std::size_t i = 0; i < n; ++i) {
       Vec x = px[i];
       if (fixed[i]) {
+        if (fixed[i] == Particles<Dim>::turning) {  // held in place, turned by its torque
+          const double b = h * inv_i[i];
+          Omega w = pw[i];
+          if (kicks == 2) w += b * pt[i];
+          w += b * pt[i];
+          pw[i] = w;
+        }
         pf[i] = Vec::Zero();
         pt[i] = DimTraits<Dim>::zero_omega();
       } else {

@@ -24,7 +24,8 @@ double tsuji_alpha(double e) {
 /// The contact model of a pair: Hertz with this engine's damping, Mindlin
 /// with k_t from E and nu (or the linear spring-dashpot: hooke with k_n and
 /// its damping, linear_history with k_t), no tangential damping, Coulomb mu.
-std::string granular_model(const Material& m, const PairProperties& p, LammpsDamping damping, ContactLaw law) {
+std::string granular_model(const Material& m, const PairProperties& p, LammpsDamping damping, ContactLaw law,
+                           double dt) {
   std::ostringstream s;
   s << std::setprecision(17);
   if (law == ContactLaw::linear) s << "hooke " << p.stiffness << ' ';
@@ -33,6 +34,9 @@ std::string granular_model(const Material& m, const PairProperties& p, LammpsDam
   if (p.restitution >= 1.0) {
     s << 0.0;
     kind = "velocity";
+  } else if (damping == LammpsDamping::mass_velocity) {
+    s << -std::log(p.restitution) / dt;
+    kind = "mass_velocity";
   } else if (damping == LammpsDamping::tsuji) {
     s << lammps_tsuji_restitution(p.restitution, law);
     kind = "tsuji";
@@ -81,22 +85,25 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
     out << "pair_style      granular\n"
         << "# The restitution of this engine's damping (core/io/lammps_case.hpp): e = " << k.flow_flow.restitution
         << " flow-flow, " << k.flow_base.restitution << " flow-base\n"
-        << "pair_coeff      1 1 " << granular_model(k.material, k.flow_flow, k.damping, k.law) << "\n"
-        << "pair_coeff      1 2 " << granular_model(k.material, k.flow_base, k.damping, k.law) << "\n"
-        << "pair_coeff      2 2 " << granular_model(k.material, k.flow_base, k.damping, k.law) << "\n"
+        << "pair_coeff      1 1 " << granular_model(k.material, k.flow_flow, k.damping, k.law, k.dt) << "\n"
+        << "pair_coeff      1 2 " << granular_model(k.material, k.flow_base, k.damping, k.law, k.dt) << "\n"
+        << "pair_coeff      2 2 " << granular_model(k.material, k.flow_base, k.damping, k.law, k.dt) << "\n"
         << "neighbor        " << skin << " bin\n"
         << "neigh_modify    delay 0 every 1 check yes exclude type 2 2\n"
         << "group           flow type 1\n"
-        << "group           base type 2\n"
-        // Frozen: pair granular then takes the moving particle's mass as the
-        // effective mass of a contact with the base, as this engine does
-        // (without it, m* = m/2 and the base is more elastic than e).
-        << "fix             frozen base freeze\n"
-        << "fix             integrate flow nve/sphere\n"
+        << "group           base type 2\n";
+    if (k.base_turns)  // held in place, turned by the contacts' torques (m* then m m_b / (m + m_b))
+      out << "fix             hold base setforce 0.0 0.0 0.0\n"
+          << "fix             spin base nve/sphere\n";
+    else  // frozen: pair granular then takes the moving particle's mass as the
+          // effective mass of a contact with the base, as this engine does
+          // (without it, m* = m/2 and the base is more elastic than e)
+      out << "fix             frozen base freeze\n";
+    out << "fix             integrate flow nve/sphere\n"
         << "fix             grav flow gravity " << k.g << " vector " << std::sin(theta) << ' ' << -std::cos(theta)
         << " 0\n";
     if (k.wall_y)
-      out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base, k.damping, k.law) << " yplane "
+      out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base, k.damping, k.law, k.dt) << " yplane "
           << *k.wall_y << " NULL\n";
     if (k.dim == 2) out << "fix             twod all enforce2d\n";
     // A blow-up stops the run as it stops this engine's (blow_up_step: a

@@ -38,8 +38,11 @@ namespace dem {
  *   \f$2|\beta|\sqrt{k_n m^*}\f$): \f$\alpha(e') = 2|\beta(e)|\f$, e >= 0.075.
  * - `coeff_restitution` (LAMMPS from 2024 on): LAMMPS's own form of this
  *   engine's damping, given e itself.
+ * - `mass_velocity`: the damping the paper prints (`chute --damping
+ *   paper-literal`), \f$\gamma_n = \eta\,m^*\f$ with \f$\eta = -\ln e/\Delta t\f$
+ *   (LammpsDeck::dt): this engine's feature mass_velocity_damping.
  * e = 1 is written as `damping velocity` with a zero coefficient (no damping). */
-enum class LammpsDamping { tsuji, coeff_restitution };
+enum class LammpsDamping { tsuji, coeff_restitution, mass_velocity };
 
 /** @brief The argument e' of LAMMPS's `damping tsuji` that gives restitution e
  *  (see LammpsDamping). @throws InputError for e < 0.114 (not reachable). */
@@ -65,6 +68,11 @@ struct LammpsDeck {
   long dump_every = 0;             ///< dumps of the flow particles (0: none)
   std::string dump_pattern = "dumps/dump.*.gz";  ///< with '*' the timestep; .gz compressed
   int replicate = 1;               ///< tile the 3D state K x K in x and z (-var rep, benchmark)
+  /// The base held in place but free to turn (`chute --base-spin free`):
+  /// `setforce 0 0 0` and `nve/sphere` on type 2 instead of `fix freeze`.
+  /// LAMMPS then takes m* = m m_b / (m + m_b) for a contact with the base,
+  /// where this engine keeps the flow particle's m (docs/chute.md).
+  bool base_turns = false;
 };
 
 /** @brief Writes the deck. @throws IoError; written atomically. */

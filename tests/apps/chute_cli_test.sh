@@ -194,14 +194,14 @@ ok = j['flow_state'] == 'steady' and j['v_xb_error'] > 0 and j['v_xb_layer'] > 0
 sys.exit(0 if ok else 1)"; then
   pass "a format-5 checkpoint restarts with its skin rule; v_xb_layer_error null"
 else fail "a format-5 checkpoint restarts" "exit $rc or $(head -c 300 "$WORK/v5/summary.json" 2>/dev/null)"; fi
-# Versions outside 5-7 are refused, with the range read (the version is the
+# Versions outside 5-8 are refused, with the range read (the version is the
 # uint32 after the 8-byte magic).
-for v in 4 8; do
+for v in 4 9; do
   cp "$old_dir/v5_2d_measuring/checkpoint.bin" "$WORK/bad/checkpoint.bin"
   printf "\\x0$v" | dd of="$WORK/bad/checkpoint.bin" bs=1 seek=8 conv=notrunc 2>/dev/null
   "$DEM2D" chute --restart "$WORK/bad" --quiet >"$WORK/out" 2>"$WORK/err"
   rc=$?
-  if [ $rc -eq 2 ] && grep -q "checkpoint format version $v, this program reads versions 5 to 7" "$WORK/err"; then
+  if [ $rc -eq 2 ] && grep -q "checkpoint format version $v, this program reads versions 5 to 8" "$WORK/err"; then
     pass "a checkpoint of format $v refused"
   else fail "a checkpoint of format $v refused" "exit $rc"; fi
 done

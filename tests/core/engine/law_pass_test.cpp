@@ -125,7 +125,7 @@ TYPED_TEST_SUITE(LawPassTest, Dims, DimNames);
 template <int Dim>
 void compare(SimdIsa isa, double tolerance) {
   for (ContactLaw law : {ContactLaw::hertz_mindlin, ContactLaw::linear})
-    for (int features = 0; features < 4; ++features) {
+    for (int features = 0; features < n_feature_sets; ++features) {
       const std::string what = std::string(contact_law_name(law)) + ", features " + std::to_string(features) +
                                ", " + simd_isa_name(isa);
       Contacts<Dim> ref(3001, law, 7), vec(3001, law, 7);

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# Why the paper's 3D flows slip and ours do not: the reduced-size screening.
+# Each candidate cause (an option of chute and base) alone, then the pairs
+# that make sense, on seven bases at 30 deg, 15 x 5 d_p, 30 d_p of flow
+# (about 2,600 spheres), run 6 s after the tilt: Phi = 2 at H_b 1.0 and
+# 1.8 d (Set 6), Phi = 1 at 1.0, 1.8, 2.0 d (Set 4), Phi = 0.5 at 1.8 d
+# (Set 2) and the flat plane (Set 9); then Fig. 15's cells (the base's mu
+# and e at 0.1 and 1) on the Phi = 2, H_b = 1.8 d base and the flat plane's
+# mu = 0.1. Each finished case is copied to data/results/paper_3d/screen/
+# (summary, time series, profile, command) and the table remade
+# (scripts/paper_3d_table.py: table.md). Resumable: a case whose summary is
+# kept is not run again, one with a checkpoint continues from it.
+#
+#   [JOBS=2] [ONLY=REGEX] bash scripts/paper_3d_screen.sh [work_dir]
+#
+# Wall time on the 2-core development machine (2026-12-24): about 2 min a
+# case at dt = 1e-5 s on one core, 10 min at 2e-6 s.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/scripts/setup.sh"
+work="${1:-$build/paper_results}/paper_3d_screen"
+pin_programs "$work"
+keep="$root/data/results/paper_3d/screen"
+mkdir -p "$work/cases" "$keep/cases"
+
+size=(--length 15 --width 5 --height 30 --time 6 --snapshot-interval 0 --checkpoint-interval 0.5 --quiet)
+declare -A bases=(
+  [phi2_hb1.0]="--set 6 --hb 1.0" [phi2_hb1.8]="--set 6 --hb 1.8"
+  [phi1_hb1.0]="--set 4 --hb 1.0" [phi1_hb1.8]="--set 4 --hb 1.8" [phi1_hb2.0]="--set 4 --hb 2.0"
+  [phi0.5_hb1.8]="--set 2 --hb 1.8" [flat]="--set 9"
+)
+base_order=(phi2_hb1.8 phi1_hb1.8 phi2_hb1.0 phi1_hb1.0 phi1_hb2.0 phi0.5_hb1.8 flat)
+# Candidates in the order they run (the cheap single causes first).
+candidates=(
+  "default|"
+  "spin|--base-spin free"
+  "damping|--damping paper-literal"
+  "linear|--law linear"
+  "trim|--trim centre"
+  "pour_mu0|--pour-mu 0"
+  "pour_e1|--pour-e 1"
+  "spin+linear|--base-spin free --law linear"
+  "spin+trim|--base-spin free --trim centre"
+  "spin+pour_mu0|--base-spin free --pour-mu 0"
+  "linear+damping|--law linear --damping paper-literal"
+  "dt2e-6|--dt 2e-6"
+)
+plan=()
+for c in "${candidates[@]}"; do
+  name=${c%%|*} opts=${c#*|}
+  for b in "${base_order[@]}"; do
+    # The pour's options change nothing on the flat plane.
+    if [ "$b" = flat ] && [[ "$opts" == *pour* || "$opts" == *trim* ]]; then continue; fi
+    plan+=("${name}__$b|${bases[$b]} $opts")
+  done
+done
+# Fig. 15's cells: the base's mu and e on the slip base and the flat plane's plug, default and spin.
+for c in "default|" "spin|--base-spin free"; do
+  name=${c%%|*} opts=${c#*|}
+  for cell in "mu0.1|--mu-base 0.1" "mu1|--mu-base 1" "e0.1|--e-base 0.1" "e1|--e-base 1"; do
+    plan+=("${name}_${cell%%|*}__phi2_hb1.8|${bases[phi2_hb1.8]} $opts ${cell#*|}")
+  done
+  plan+=("${name}_mu0.1__flat|${bases[flat]} $opts --mu-base 0.1")
+done
+
+run_case() {  # run_case NAME OPTIONS: one case, resumed where it stopped
+  local name=$1 opts=$2 dir="$work/cases/$1"
+  [ -s "$keep/cases/$name/summary.json" ] && return 0
+  if [ -s "$dir/summary.json" ]; then :
+  elif [ -s "$dir/checkpoint.bin" ]; then
+    "$dem3d" chute --restart "$dir" --quiet >>"$dir/log.txt" 2>&1 || { echo "paper_3d_screen: $name failed (see $dir/log.txt)" >&2; return 0; }
+  else
+    mkdir -p "$dir"
+    # shellcheck disable=SC2086
+    echo "dem3d chute $opts ${size[*]}" >"$dir/command.txt"
+    # shellcheck disable=SC2086
+    "$dem3d" chute $opts "${size[@]}" --out "$dir" >"$dir/log.txt" 2>&1 || { echo "paper_3d_screen: $name failed (see $dir/log.txt)" >&2; return 0; }
+  fi
+  mkdir -p "$keep/cases/$name.tmp"
+  cp "$dir"/summary.json "$dir"/timeseries.csv "$dir"/profile.csv "$dir"/command.txt "$keep/cases/$name.tmp/"
+  rm -rf "$keep/cases/$name" && mv "$keep/cases/$name.tmp" "$keep/cases/$name"
+  python3 "$root/scripts/paper_3d_table.py" "$keep" >/dev/null
+  echo "paper_3d_screen: $name done ($(date -u +%H:%M))"
+}
+export -f run_case
+export work keep dem3d root
+size_text="${size[*]}"
+export size_text
+for p in "${plan[@]}"; do
+  if [ -n "${ONLY:-}" ] && ! [[ "${p%%|*}" =~ $ONLY ]]; then continue; fi
+  printf '%s\0' "$p"
+done | xargs -0 -P "${JOBS:-2}" -I{} bash -c 'size=($size_text); p="$1"; run_case "${p%%|*}" "${p#*|}"' _ {}
+python3 "$root/scripts/paper_3d_table.py" "$keep"
+echo "data/results/paper_3d/screen updated from $work"
