@@ -138,6 +138,7 @@ add_library(dem_io STATIC
   core/io/snapshot_series.cpp
   core/io/lammps_case.cpp
   core/io/output_lock.cpp
+  core/io/output_folder.cpp
   core/io/base_csv.cpp
   core/io/roughness_report.cpp
   core/io/base_vtk.cpp

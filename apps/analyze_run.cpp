@@ -9,6 +9,7 @@
 #include "core/bases/base_checks.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/base_csv.hpp"
+#include "core/io/output_folder.hpp"
 #include "core/io/output_lock.hpp"
 
 namespace dem::apps {
@@ -88,6 +89,7 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
   source.vertical = job.vertical;
   std::optional<OutputLock> lock;
   if (job.lock_output) {
+    claim_output_folder(out_dir, "analyze", job.program);
     lock.emplace(out_dir);
     print_warning(program, lock->warning());
   }
@@ -97,13 +99,13 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw IoError(out_dir + ": cannot create the output directory: " + ec.message());
-  for (const std::string& f : chute_output_files) {
-    if (std::filesystem::exists(std::filesystem::path(out_dir) / f)) {
-      for (const std::string& g : chute_output_files) std::filesystem::remove_all(std::filesystem::path(out_dir) / g, ec);
-      e.add_warning(out_dir + " held the outputs of an earlier run: removed");
-      break;
-    }
-  }
+  // An earlier analysis's files are replaced one by one as this one writes
+  // them (its plots removed before the new ones, which may not come); the
+  // folder's other files, the snapshots read among them, are never touched.
+  bool earlier = false;
+  for (const std::string& f : analyze_output_files)
+    earlier = earlier || std::filesystem::exists(std::filesystem::path(out_dir) / f, ec);
+  if (earlier) e.add_warning(out_dir + " held the outputs of an earlier analysis: replaced");
   write_base_csv(base, (std::filesystem::path(out_dir) / "base.csv").string());
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = " << options.base.phi
             << ", R_a = " << options.base.ra << ", predicted " << options.base.predicted_class << "\nsnapshots: "

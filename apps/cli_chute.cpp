@@ -29,6 +29,7 @@
 #include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/chute/chute_output.hpp"
+#include "core/io/output_folder.hpp"
 #include "core/io/output_lock.hpp"
 #include "core/roughness/roughness.hpp"
 #include "core/roughness/slip_class.hpp"
@@ -194,6 +195,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
                          "settings saved in " + checkpoint_path(restart_dir) +
                          " (only --out, --threads, --quiet and --no-plots may be)");
     options.dir = out_dir.empty() ? restart_dir : out_dir;
+    claim_output_folder(options.dir, "chute", program);
     const OutputLock lock(options.dir);
     std::uint32_t version = 0;
     const std::string payload = read_checkpoint(checkpoint_path(restart_dir), Dim, &version);
@@ -302,6 +304,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   }
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
   options.dir = out_dir;
+  claim_output_folder(out_dir, "chute", program);
   const OutputLock lock(out_dir);
   // Said here, not kept in the summary: a run resumed after a kill ends as the unbroken run.
   print_warning(program + " chute", lock.warning());

@@ -35,6 +35,7 @@
 #include "core/chute/sweep_plan.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/output_folder.hpp"
 #include "core/chute/sweep_results.hpp"
 
 namespace po = boost::program_options;
@@ -139,8 +140,7 @@ int emit_sweep(const std::string& program, int set, const std::vector<SweepCase>
   const std::string mode = vm["emit"].as<std::string>();
   if (mode != "commands" && mode != "slurm") throw InputError("--emit: expected commands or slurm, got '" + mode + "'");
   std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw IoError(out_dir + ": cannot create the sweep directory: " + ec.message());
+  claim_output_folder(out_dir, "sweep", program);
   const fs::path root = fs::canonical(out_dir);
   const std::string exe = fs::canonical("/proc/self/exe").string();
   std::ostringstream lines;
@@ -291,6 +291,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     if (!fs::exists(out_dir)) throw InputError("--collect: " + out_dir + " does not exist");
   }
   if (vm.count("emit")) return emit_sweep(program, set, cases, passthrough, out_dir, vm);
+  if (!vm.count("collect")) claim_output_folder(out_dir, "sweep", program);
   // The command of each case, and what is already there (resume).
   struct Job {
     const SweepCase* c;

@@ -110,7 +110,7 @@ def main(keep):
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, c in sorted(cases.items(), key=lambda kv: (kv[1]["candidate"], BASES.index(kv[1]["base"])
                                                          if kv[1]["base"] in BASES else 99)):
-        lines.append("| %s | %s | %s | %s | %s | %.1f |" % (
+        lines.append("| %s | %s | %s | %s | %s | %s | %.1f |" % (
             name, num(c["Ra"]), c["class"] or "-", " | ".join(num(c["ratios"][t]) for t in TIMES), c["state"],
             num(c["v_xs_last"], 2), c["run_time_min"]))
     lines += ["", "## What each candidate reproduces", "",
@@ -125,7 +125,7 @@ def main(keep):
                          if not any(c["candidate"].endswith(s) for s in ("_mu0.1", "_mu1", "_e0.1", "_e1"))})
     for cand in candidates:
         v, sigma = verdicts(cases, cand)
-        lines.append("| %s | %s | %s | %s | %s | %s | %s, %s | %s | %s | %s |" % (
+        lines.append("| %s | %s | %s | %s | %s, %s | %s | %s | %s |" % (
             cand, " | ".join(v), num(sigma[0]) if sigma else "-", num(sigma[1]) if sigma else "-",
             num(final(cases, cand, "phi2_hb1.0")), num(final(cases, cand, "phi2_hb1.8")),
             ", ".join(num(final(cases, cand, b)) for b in ("phi1_hb1.0", "phi1_hb1.8", "phi1_hb2.0")),

@@ -16,14 +16,23 @@ std::string run_gnuplot(const std::string& dir, const std::string& script,
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     return "gnuplot not found: plots skipped (install gnuplot-nox)";
   write_atomically((fs::path(dir) / script).string(), write);
+  std::error_code ec;
+  // An earlier run's figures go first: a figure not drawn now is not left
+  // standing beside results it does not show.
+  for (const std::string& name : outputs) fs::remove(fs::path(dir) / name, ec);
   const std::string log = script + ".log";
   const std::string cmd = "cd '" + dir + "' && gnuplot '" + script + "' >'" + log + "' 2>&1";
-  if (std::system(cmd.c_str()) != 0) return "gnuplot failed: see " + log + "; plots skipped";
+  const bool ran = std::system(cmd.c_str()) == 0;
+  // Each figure drawn whole is kept, whatever became of the others; no .tmp stays.
+  std::string missing;
   for (const std::string& name : outputs) {
-    std::error_code ec;
-    fs::rename(fs::path(dir) / (name + ".tmp"), fs::path(dir) / name, ec);
-    if (ec) return "gnuplot did not write " + name;
+    const fs::path tmp = fs::path(dir) / (name + ".tmp");
+    if (ran && fs::exists(tmp, ec)) fs::rename(tmp, fs::path(dir) / name, ec);
+    else missing += (missing.empty() ? "" : ", ") + name;
+    fs::remove(tmp, ec);
   }
+  if (!ran) return "gnuplot failed: see " + log + "; not drawn: " + missing;
+  if (!missing.empty()) return "gnuplot did not write " + missing;
   std::remove((fs::path(dir) / log).string().c_str());
   return "";
 }

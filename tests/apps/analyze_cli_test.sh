@@ -87,6 +87,43 @@ expect_error "analyze: dumps without velocities" "vx vy vz" \
 expect_error "analyze: a bad --window" "--window" \
   "$DEM2D" analyze --dump "$WORK/run/chute.pvd" --base "$WORK/base.csv" --window 5 --out "$WORK/bad"
 
+# A command never replaces another's files: a chute run given to analyze as
+# --out (its own snapshots as input) is refused and left whole; an analysis
+# given to chute likewise; analyze into its own earlier folder replaces it.
+if [ -s "$WORK/run/summary.json" ]; then
+  before=$(cd "$WORK/run" && find . -type f ! -name .lock | sort | xargs md5sum)
+  "$DEM2D" analyze --dump "$WORK/run/chute.pvd" --base "$WORK/run/base.csv" --out "$WORK/run" --quiet \
+    >"$WORK/out" 2>"$WORK/err"
+  rc=$?
+  after=$(cd "$WORK/run" && find . -type f ! -name .lock | sort | xargs md5sum)
+  if [ $rc -eq 2 ] && [ "$before" = "$after" ] && grep -q "output folder of 'chute'" "$WORK/err"; then
+    pass "analyze --out a chute run's folder: refused, every file of the run kept"
+  else fail "analyze --out a chute run's folder refused" "rc $rc, files changed: $([ "$before" = "$after" ] && echo no || echo yes); $(tail -n 2 "$WORK/err")"; fi
+  # A run written before manifests is known by its files.
+  cp -r "$WORK/run" "$WORK/run_old" && rm "$WORK/run_old/manifest.json"
+  "$DEM2D" analyze --dump "$WORK/run_old/chute.pvd" --base "$WORK/run_old/base.csv" --out "$WORK/run_old" --quiet \
+    >"$WORK/out" 2>"$WORK/err"
+  rc=$?
+  if [ $rc -eq 2 ] && [ -s "$WORK/run_old/checkpoint.bin" ] && [ -d "$WORK/run_old/snapshots" ] && grep -q "by its files" "$WORK/err"; then
+    pass "a chute folder without a manifest is refused too"
+  else fail "a chute folder without a manifest is refused" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
+  if [ -s "$WORK/an/summary.json" ]; then
+    "$DEM2D" chute --height 5 --time 0.1 --out "$WORK/an" --quiet >"$WORK/out" 2>"$WORK/err"
+    rc=$?
+    if [ $rc -eq 2 ] && grep -q "output folder of 'analyze'" "$WORK/err" && [ ! -e "$WORK/an/checkpoint.bin" ]; then
+      pass "chute --out an analysis folder: refused before writing"
+    else fail "chute --out an analysis folder refused" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
+    # The snapshots analysed from inside the analysis folder itself are not removed by it.
+    cp -r "$WORK/run/snapshots" "$WORK/run/chute.pvd" "$WORK/an/"
+    "$DEM2D" analyze --dump "$WORK/an/chute.pvd" --base "$WORK/an/base.csv" --out "$WORK/an" --quiet --no-plots \
+      >"$WORK/out" 2>"$WORK/err"
+    rc=$?
+    if [ $rc -eq 0 ] && [ -s "$WORK/an/chute.pvd" ] && [ -d "$WORK/an/snapshots" ] && grep -q "earlier analysis: replaced" "$WORK/an/summary.json"; then
+      pass "analyze into its own folder: replaced, its input snapshots there kept"
+    else fail "analyze into its own folder" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
+  fi
+fi
+
 echo
 echo "analyze CLI: $n_pass passed, $n_fail failed"
 [ "$n_fail" -eq 0 ]
