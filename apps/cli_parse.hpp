@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/common/errors.hpp"
+#include "core/io/file_kind.hpp"
 
 namespace dem::apps {
 
@@ -152,6 +153,7 @@ inline std::string option_error_text(const boost::program_options::error& e, boo
 inline void store_config_file(const std::string& file, const boost::program_options::options_description& opts,
                               boost::program_options::variables_map& vm) {
   namespace po = boost::program_options;
+  require_regular_input(file);  // a directory read as empty, a FIFO blocked for ever
   std::ifstream in(file);
   if (!in) throw IoError(file + ": cannot open the configuration file");
   std::vector<std::string> lines;

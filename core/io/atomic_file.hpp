@@ -1,7 +1,9 @@
 #pragma once
 /** @file
  * @brief Atomic file output: write to a temporary file beside the target,
- *  then rename it into place, so that no reader sees a partial file.
+ *  then rename it into place, so that no reader sees a partial file. A
+ *  symbolic link is followed (its target replaced, the link kept); a path
+ *  that is a directory, a FIFO or a device is refused (output_target).
  */
 #include <unistd.h>
 
@@ -12,6 +14,7 @@
 #include <string>
 
 #include "core/common/errors.hpp"
+#include "core/io/file_kind.hpp"
 
 namespace dem {
 
@@ -19,7 +22,7 @@ namespace dem {
  *  writers taking a file name (VTK's) write first; named by the process, so
  *  that two processes writing the same file do not share it. */
 inline std::string temporary_path(const std::string& path) {
-  return path + ".tmp." + std::to_string(::getpid());
+  return output_target(path) + ".tmp." + std::to_string(::getpid());
 }
 
 /** @brief Renames the finished temporary file into place (removes it on
@@ -27,7 +30,7 @@ inline std::string temporary_path(const std::string& path) {
 inline void commit_temporary(const std::string& path) {
   const std::string tmp = temporary_path(path);
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  std::filesystem::rename(tmp, output_target(path), ec);
   if (ec) {
     std::remove(tmp.c_str());
     throw IoError(path + ": cannot rename the temporary file into place: " + ec.message());

@@ -37,6 +37,7 @@ void write_checkpoint(const std::string& path, int dim, const std::string& paylo
 }
 
 std::string read_checkpoint(const std::string& path, int dim, std::uint32_t* version_out) {
+  require_regular_input(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open the checkpoint");
   std::ostringstream all;

@@ -577,6 +577,34 @@ if id nobody >/dev/null 2>&1 && command -v runuser >/dev/null 2>&1; then
   else fail "a read-only folder" "$(head -c 300 "$ERR")"; fi
 fi
 
+# --- Special files ---------------------------------------------------------------
+# A FIFO, a device or a directory is refused at once as an input (a FIFO's
+# open() would block for ever) and as an output (the atomic rename would
+# replace it by a regular file); a symbolic link is followed, its target
+# replaced and the link kept.
+mkdir -p "$WORK/special"
+mkfifo "$WORK/special/fifo.csv"
+expect_input_error "a FIFO as the base to read: refused, not waited on" "fifo.csv|FIFO" \
+  timeout 20 "$DEM2D" roughness --base "$WORK/special/fifo.csv" --phi 1
+expect_input_error "a FIFO as the base to write: refused" "fifo.csv|FIFO|nothing written" \
+  "$DEM2D" base --type line --out "$WORK/special/fifo.csv"
+[ -p "$WORK/special/fifo.csv" ] && pass "the FIFO is still a FIFO" || fail "the FIFO is still a FIFO" "replaced"
+expect_input_error "a directory as --config: refused, not read as empty" "is a directory" \
+  "$DEM2D" chute --config "$WORK/special" --out "$WORK/special/run"
+mkdir -p "$WORK/special/dir.csv"
+expect_input_error "a directory as the output file: refused" "dir.csv|directory" \
+  "$DEM2D" base --type line --out "$WORK/special/dir.csv"
+ln -s target.csv "$WORK/special/link.csv"
+run "$DEM2D" base --type line --out "$WORK/special/link.csv"
+if [ "$RC" -eq 0 ] && [ -L "$WORK/special/link.csv" ] && [ -s "$WORK/special/target.csv" ]; then
+  pass "a symbolic link as the output: its target written, the link kept"
+else fail "a symbolic link as the output" "rc $RC; $(ls -l "$WORK/special" | tr '\n' ' ')"; fi
+if [ -c /dev/full ] && [ "$(id -u)" -eq 0 ]; then
+  expect_input_error "a character device as the output (as root): refused" "character device" \
+    "$DEM2D" base --type line --format csv --out /dev/full
+  [ -c /dev/full ] && pass "/dev/full is still a device" || fail "/dev/full is still a device" "replaced"
+fi
+
 # --- Help ----------------------------------------------------------------------
 
 expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help

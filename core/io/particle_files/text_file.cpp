@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "core/common/errors.hpp"
+#include "core/io/file_kind.hpp"
 
 namespace dem {
 
@@ -58,6 +59,7 @@ std::string inflate_gzip(const std::string& path, std::string_view compressed) {
 }  // namespace
 
 TextFile::TextFile(std::string path) : path_(std::move(path)) {
+  require_regular_input(path_);
   const int fd = ::open(path_.c_str(), O_RDONLY);
   if (fd < 0) throw IoError(path_ + ": cannot open the file: " + std::strerror(errno));
   struct stat st {};

@@ -12,6 +12,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/errors.hpp"
@@ -32,10 +33,48 @@ vtkSmartPointer<vtkDataSet> read_with(const std::string& path, VtkErrors& errors
   return out;
 }
 
-vtkDataArray* find_array(vtkPointData* pd, std::initializer_list<const char*> names, int components) {
-  for (const char* n : names)
-    if (vtkDataArray* a = pd->GetArray(n); a && a->GetNumberOfComponents() == components) return a;
+/// The numeric array of the first of `names` there is with `components`
+/// components and a value for each point; one of those names holding
+/// strings, or too few values, is refused (a value read past its end would
+/// be memory that is not the file's).
+vtkDataArray* find_array(const std::string& path, vtkFieldData* pd, std::initializer_list<const char*> names,
+                         int components, vtkIdType n_tuples) {
+  for (const char* n : names) {
+    vtkAbstractArray* any = pd->GetAbstractArray(n);
+    if (!any) continue;
+    vtkDataArray* a = vtkDataArray::SafeDownCast(any);
+    if (!a)
+      throw InputError(path + ": the array '" + n + "' holds " + (any->GetDataTypeAsString() ? any->GetDataTypeAsString() : "?") +
+                       " values, not numbers");
+    if (a->GetNumberOfComponents() != components) continue;
+    if (a->GetNumberOfTuples() < n_tuples)
+      throw InputError(path + ": the array '" + n + "' has " + std::to_string(a->GetNumberOfTuples()) +
+                       " values for " + std::to_string(n_tuples) + " points");
+    return a;
+  }
   return nullptr;
+}
+
+/// VTK's XML readers crash (SIGSEGV in vtkXMLDataReader::ReadPieceData,
+/// VTK 9.1) on a String DataArray stored binary or appended: such a file is
+/// refused from its XML header before VTK reads it.
+void refuse_binary_strings(const std::string& path, std::string_view text) {
+  const std::size_t end = std::min(text.find("<AppendedData"), text.size());
+  const std::string_view header = text.substr(0, end);
+  for (std::size_t at = header.find("<DataArray"); at != std::string_view::npos;
+       at = header.find("<DataArray", at + 1)) {
+    const std::size_t close = header.find('>', at);
+    const std::string_view tag = header.substr(at, close == std::string_view::npos ? header.size() - at : close - at);
+    if (tag.find("type=\"String\"") == std::string_view::npos) continue;
+    if (tag.find("format=\"ascii\"") != std::string_view::npos) continue;
+    std::string name = "?";
+    if (const std::size_t q = tag.find("Name=\""); q != std::string_view::npos) {
+      const std::size_t e = tag.find('"', q + 6);
+      name = std::string(tag.substr(q + 6, e == std::string_view::npos ? 0 : e - q - 6));
+    }
+    throw InputError(path + ": the array '" + name +
+                     "' holds strings in binary form, which VTK cannot read safely; write it as numbers (or ascii)");
+  }
 }
 
 }  // namespace
@@ -58,7 +97,7 @@ ParticleTable read_vtk_particles(const std::string& path) {
     const std::string_view text = head.text();
     if (text.rfind("# vtk DataFile", 0) == 0 || trim(text.substr(0, 64)).rfind("# vtk DataFile", 0) == 0)
       data = read_with<vtkDataSetReader>(path, errors);
-    else if (text.find("type=\"PolyData\"") != std::string_view::npos)
+    else if (refuse_binary_strings(path, text); text.find("type=\"PolyData\"") != std::string_view::npos)
       data = read_with<vtkXMLPolyDataReader>(path, errors);
     else if (text.find("type=\"UnstructuredGrid\"") != std::string_view::npos)
       data = read_with<vtkXMLUnstructuredGridReader>(path, errors);
@@ -75,8 +114,8 @@ ParticleTable read_vtk_particles(const std::string& path) {
   }
   const vtkIdType n = points->GetNumberOfPoints();
   vtkPointData* pd = points->GetPointData();
-  vtkDataArray* radius = find_array(pd, {"radius", "radii", "Radius"}, 1);
-  vtkDataArray* diameter = radius ? nullptr : find_array(pd, {"diameter", "Diameter"}, 1);
+  vtkDataArray* radius = find_array(path, pd, {"radius", "radii", "Radius"}, 1, n);
+  vtkDataArray* diameter = find_array(path, pd, {"diameter", "Diameter"}, 1, n);
   if (n > 0 && !radius && !diameter) {
     std::string names;
     for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
@@ -84,20 +123,26 @@ ParticleTable read_vtk_particles(const std::string& path) {
     throw InputError(path + ": no point array 'radius', 'radii' or 'diameter' (the file has: " +
                      (names.empty() ? "no point arrays" : names) + ")");
   }
-  vtkDataArray* id = find_array(pd, {"id", "ID"}, 1);
-  vtkDataArray* type = find_array(pd, {"type", "Type"}, 1);
-  vtkDataArray* fixed = find_array(pd, {"fixed", "frozen"}, 1);
-  vtkDataArray* velocity = find_array(pd, {"velocity", "v", "vel", "linVelVec"}, 3);
-  vtkDataArray* omega = find_array(pd, {"angular_velocity", "omega", "angVelVec"}, 3);
-  vtkDataArray* omega_z = omega ? nullptr : find_array(pd, {"angular_velocity", "omega"}, 1);  // 2D
+  vtkDataArray* id = find_array(path, pd, {"id", "ID"}, 1, n);
+  vtkDataArray* type = find_array(path, pd, {"type", "Type"}, 1, n);
+  vtkDataArray* fixed = find_array(path, pd, {"fixed", "frozen"}, 1, n);
+  vtkDataArray* velocity = find_array(path, pd, {"velocity", "v", "vel", "linVelVec"}, 3, n);
+  vtkDataArray* omega = find_array(path, pd, {"angular_velocity", "omega", "angVelVec"}, 3, n);
+  vtkDataArray* omega_z = omega ? nullptr : find_array(path, pd, {"angular_velocity", "omega"}, 1, n);  // 2D
   vtkFieldData* fd = points->GetFieldData();
   vtkDataArray* box = fd ? fd->GetArray("periodic_box") : nullptr;
   t.project_frame = box != nullptr;
-  vtkDataArray* layer = t.project_frame ? find_array(pd, {"layer"}, 1) : nullptr;
+  vtkDataArray* layer = t.project_frame ? find_array(path, pd, {"layer"}, 1, n) : nullptr;
   for (vtkIdType i = 0; i < n; ++i) {
     double p[3];
     points->GetPoint(i, p);
     const double size = radius ? 2.0 * radius->GetTuple1(i) : diameter->GetTuple1(i);
+    if (radius && diameter) {  // both given: they must agree (as the dump reader asks)
+      const double d = diameter->GetTuple1(i);
+      if (!(std::abs(size - d) <= 1e-6 * std::max(std::abs(size), std::abs(d))))
+        throw InputError(path + ": point " + std::to_string(i) + ": the radius " + std::to_string(size / 2.0) +
+                         " and the diameter " + std::to_string(d) + " disagree");
+    }
     for (double c : p)
       if (!std::isfinite(c))
         throw InputError(path + ": point " + std::to_string(i) + ": a coordinate is not finite");

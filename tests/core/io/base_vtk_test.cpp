@@ -12,8 +12,11 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/bases/lattice.hpp"
+#include "core/io/base_file.hpp"
 #include "core/io/base_vtk.hpp"
 #include "core/roughness/roughness.hpp"
 #include "dims.hpp"
@@ -102,6 +105,50 @@ TEST(BaseVtk3D, VoidsReadBackWithRoughnessAndWeight) {
     data->GetPoint(p, a);
     data->GetPoint(p + 1, b);
     EXPECT_LT(std::hypot(a[0] - b[0], a[2] - b[2]), 2.0 * 0.005);
+  }
+}
+
+/// A written base VTP with one array's declaration edited (`from` -> `to`).
+std::string edited_vtp(const std::string& name, const std::string& from, const std::string& to) {
+  const Base<3> base = example_base<3>();
+  const std::string path = ::testing::TempDir() + "/" + name;
+  write_base_vtp(base, report_of(base), path);
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream all;
+  all << in.rdbuf();
+  std::string text = all.str();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+/// A String array where numbers belong: VTK's reader crashes on it in
+/// binary form (SIGSEGV); it is refused first, naming the array.
+TEST(BaseVtkErrors, StringSizeArrayIsRefusedNotACrash) {
+  for (const std::string name : {"diameter", "layer"}) {
+    const std::string path = edited_vtp("string_" + name + ".vtp", "type=\"" + std::string(name == "layer" ? "Int32" : "Float64") +
+                                                                       "\" Name=\"" + name + "\"",
+                                        "type=\"String\" Name=\"" + name + "\"");
+    try {
+      read_base_file<3>(path);
+      ADD_FAILURE() << name << ": read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + name + "' holds strings"), std::string::npos) << e.what();
+    }
+  }
+}
+
+/// A radius beside the diameter that disagrees with it is refused (as the dump reader does).
+TEST(BaseVtkErrors, RadiusAndDiameterMustAgree) {
+  // The layer's ids as a second size column named radius: 2 r = 2 * 2 = 4 m against d = 5 mm.
+  const std::string path = edited_vtp("radius.vtp", "Name=\"layer\"", "Name=\"radius\"");
+  try {
+    read_base_file<3>(path);
+    ADD_FAILURE() << "read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("disagree"), std::string::npos) << e.what();
   }
 }
 
