@@ -72,9 +72,46 @@ assert max(float(r["phi"]) for r in prof) > 0.1
 files = re.findall(r'file="([^"]+)"', open(os.path.join(out, "chute.pvd")).read())
 assert len(files) >= 2 and all(os.path.exists(os.path.join(out, f)) for f in files)
 assert not [f for f in os.listdir(out) if ".tmp" in f], "temporary files left"
+# The instantaneous v_xb, v_xs and ratio of every sample after the tilt (nan before).
+for r in ts:
+    b, v, q = float(r["v_xb"]), float(r["v_xs"]), float(r["ratio"])
+    if r["phase"] == "settling":
+        assert b != b and v != v and q != q, r
+    elif r["phase"] in ("flowing", "measuring"):
+        assert v == v and b == b and abs(q - (b / v if v else 0.0)) <= 1e-9 * max(1.0, abs(q)), r
+assert [e["after_tilt_s"] for e in s["ratio_after_tilt"]] == [1, 2, 3, 4, 6]
+assert all(e["ratio"] is None for e in s["ratio_after_tilt"]), "the run ends 0.15 s after the tilt"
+m = s["restitution_measured"]
+# e at 0.01 and 0.1 m/s; at 1 m/s the paper's dt resolves a collision in 4.5 steps: 0.61 flow-flow (docs/engine.md).
+assert m["speeds_m_s"] == [0.01, 0.1, 1.0], m
+assert all(abs(e[k] - 0.5) < 0.05 for e in (m["flow_flow"], m["flow_base"]) for k in (0, 1)), m
+assert all(abs(e[2] - 0.5) < 0.15 for e in (m["flow_flow"], m["flow_base"])), m
+assert s["inputs"]["damping"] == "restitution" and s["inputs"]["base_spin"] == "fixed", s["inputs"]
 PY
   then pass "${dim}D outputs consistent"; else fail "${dim}D outputs consistent" "see above"; fi
 done
+
+# The ratio after the tilt from the time series, and the candidate causes of
+# docs/paper-discrepancies.md as options: the paper's printed damping (its
+# restitution measured and said), the base free to turn.
+"$DEM2D" chute --height 3 "${TINY[@]/0.15/1.1}" --damping paper-literal --base-spin free \
+  --out "$WORK/candidates" --no-plots >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && grep -q "paper-literal.*restitution measured" "$WORK/err" && python3 - "$WORK/candidates" <<'PY'
+import csv, json, os, sys
+out = sys.argv[1]
+s = json.load(open(os.path.join(out, "summary.json")))
+assert s["inputs"]["damping"] == "paper-literal" and s["inputs"]["base_spin"] == "free", s["inputs"]
+m = s["restitution_measured"]
+assert m["flow_flow"][0] == 0.0 and m["flow_base"][0] == 0.0, m   # overdamped at 0.01 m/s and dt = 1e-5 s
+one = s["ratio_after_tilt"][0]
+assert one["after_tilt_s"] == 1 and one["ratio"] is not None and s["ratio_after_tilt"][1]["ratio"] is None, one
+rows = [r for r in csv.DictReader(open(os.path.join(out, "timeseries.csv"))) if abs(float(r["time_s"]) - one["time_s"]) < 1e-9]
+assert len(rows) == 1 and abs(float(rows[0]["ratio"]) - one["ratio"]) < 1e-9, (rows, one)
+assert abs(one["time_s"] - s["tilt_time"] - 1.0) <= s["sampled_every"], one
+PY
+then pass "--damping paper-literal --base-spin free: recorded, restitution measured; ratio_after_tilt from the time series"
+else fail "--damping paper-literal --base-spin free" "rc $rc"; fi
 
 # --print-config gives a file that --config reads back to the same configuration.
 "$DEM2D" chute --height 3 "${TINY[@]}" --theta 27 --mu-base 0.3 --print-config >"$WORK/cfg" 2>"$WORK/err"

@@ -178,6 +178,46 @@ TYPED_TEST(BaseGenerators, PouredBaseIsTrimmedBelowTheTopWithoutOverlaps) {
   EXPECT_NE(a.base.particles.front().centre, b.base.particles.front().centre) << "seeds give realisations";
 }
 
+/// The pour's options: the centre rule keeps every particle the top rule
+/// keeps and more of the same pour, up to d/2 higher; a frictionless pour
+/// packs denser than the paper's (mu = 0.5).
+TYPED_TEST(BaseGenerators, PourOptionsTrimAndContacts) {
+  constexpr int Dim = TypeParam::value;
+  BaseRequest r;
+  r.type = BaseType::poured;
+  r.box_x = 10 * d;
+  r.box_z = 6 * d;
+  r.hb = 1.8;
+  const auto top = make<Dim>(r);
+  r.pour.trim = Trim::centre;
+  const auto centre = make<Dim>(r);
+  EXPECT_GT(centre.base.n_particles(), top.base.n_particles());
+  // Both are shifted to their top at y = 0: matched by the lateral coordinates.
+  std::size_t found = 0;
+  for (const auto& p : top.base.particles)
+    for (const auto& q : centre.base.particles) {
+      bool same = true;
+      for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
+        same = same && p.centre[DimTraits<Dim>::lateral_axes[k]] == q.centre[DimTraits<Dim>::lateral_axes[k]];
+      found += same ? 1 : 0;
+    }
+  EXPECT_EQ(found, top.base.n_particles()) << "the same pour, trimmed less";
+  EXPECT_GT(centre.base.thickness(), top.base.thickness());
+  EXPECT_LE(centre.base.thickness(), (r.hb + 0.5) * d * (1.0 + 1e-9));
+  EXPECT_NE(centre.method.find("centres above y = 0 removed"), std::string::npos) << centre.method;
+  r.pour.trim = Trim::top;
+  r.pour.mu = 0.0;
+  const auto frictionless = make<Dim>(r);
+  if (Dim == 3)  // a random loose against a random close packing; a 2D strip of ten discs is too few to tell
+    EXPECT_GT(frictionless.base.n_particles(), top.base.n_particles()) << "a frictionless pour packs denser";
+  EXPECT_NE(frictionless.method.find("mu = 0"), std::string::npos) << frictionless.method;
+  r.pour.mu = -0.1;
+  EXPECT_THROW(make<Dim>(r), InputError);
+  r.pour.mu = 0.5;
+  r.pour.e = 1.5;
+  EXPECT_THROW(make<Dim>(r), InputError);
+}
+
 TYPED_TEST(BaseGenerators, FlatBaseIsTheWallOnlyAndReadsBack) {
   constexpr int Dim = TypeParam::value;
   BaseRequest r;
