@@ -231,6 +231,24 @@ ok = j['flow_state'] == 'steady' and j['v_xb_error'] > 0 and j['v_xb_layer'] > 0
 sys.exit(0 if ok else 1)"; then
   pass "a format-5 checkpoint restarts with its skin rule; v_xb_layer_error null"
 else fail "a format-5 checkpoint restarts" "exit $rc or $(head -c 300 "$WORK/v5/summary.json" 2>/dev/null)"; fi
+# Format 7: the configuration without the base's spin and the damping
+# form, time-series rows without their instantaneous velocities.
+mkdir -p "$WORK/v7"
+cp "$old_dir/v7_2d_measuring/checkpoint.bin" "$WORK/v7/"
+"$DEM2D" chute --restart "$WORK/v7" --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && python3 - "$WORK/v7" <<'PY'
+import csv, json, os, sys
+j = json.load(open(os.path.join(sys.argv[1], "summary.json")))
+assert j["flow_state"] == "steady" and abs(j["ratio"] - 0.10945) < 5e-5, j["ratio"]
+assert j["inputs"]["damping"] == "restitution" and j["inputs"]["base_spin"] == "fixed", j["inputs"]
+rows = [r for r in csv.DictReader(open(os.path.join(sys.argv[1], "timeseries.csv"))) if r["phase"] != "settling"]
+saved = [r for r in rows if float(r["time_s"]) <= 3.0118]
+assert saved and all(r["v_xb"] == "nan" for r in saved), saved[-1]
+assert all(r["v_xb"] != "nan" for r in rows if float(r["time_s"]) > 3.0118)
+PY
+then pass "a format-7 checkpoint restarts: the unbroken run's ratio, the defaults of the new settings"
+else fail "a format-7 checkpoint restarts" "exit $rc"; fi
 # Versions outside 5-8 are refused, with the range read (the version is the
 # uint32 after the 8-byte magic).
 for v in 4 9; do
