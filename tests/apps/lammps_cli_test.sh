@@ -112,6 +112,36 @@ check_impacts() {  # check_impacts LABEL: e = 0.5 against a free sphere, 0.7 aga
   else fail "LAMMPS restitution with the deck's law ($1)" "$law_msg"; fi
 }
 check_impacts hertz
+# The damping the paper prints (--damping paper-literal: damping mass_velocity,
+# -ln e / dt with the run's dt = 1e-5 s) on LAMMPS: the restitution this
+# engine's head_on_impact gives at the same fine step (1e-8 s, 2026-12-24),
+# far below e and rising with the speed. Against a free and a frozen sphere
+# (the flow and the base); LAMMPS's wall/gran contact gives more (0.320 and
+# 0.382 for this engine's wall's 0.264 and 0.328, e = 0.7 at 0.5 and 1 m/s;
+# with the restitution damping both give e, so the two differ in the wall
+# contact's stiffness: open, docs/paper-discrepancies.md), printed, not compared.
+"$DEM2D" chute "${CASE[@]}" --damping paper-literal --e-flow 0.5 --e-base 0.7 --engine lammps --dry-run \
+  --out "$WORK/literal" >/dev/null 2>"$WORK/err"
+DECK="$WORK/literal/lammps/in.chute"
+if grep -q "damping mass_velocity" "$DECK" 2>/dev/null; then
+  literal_ok=1 literal_msg=""
+  echo "  LAMMPS impact (paper-literal) on the wall at 0.5 m/s: $(TIMESTEP=1e-8 impact wall 0.5) (this engine: 0.2644)"
+  for want in "free 0.5 0.0280" "free 1.0 0.0849" "frozen 0.5 0.1993" "frozen 1.0 0.2645"; do
+    read -r target v e_engine <<<"$want"
+    measured=$(TIMESTEP=1e-8 impact "$target" "$v")
+    echo "  LAMMPS impact (paper-literal) on $target at $v m/s: $measured (this engine: e = $e_engine)"
+    python3 -c "import sys; m=float(sys.argv[1]); e = 1+2*m if sys.argv[3]=='free' else m; sys.exit(abs(e-float(sys.argv[2]))>0.003)" \
+      "${measured:-nan}" "$e_engine" "$target" || { literal_ok=0; literal_msg+=" $target v=$v: ${measured:-no result}"; }
+  done
+  if [ $literal_ok -eq 1 ]; then pass "LAMMPS with damping mass_velocity: this engine's paper-literal restitution"
+  else fail "LAMMPS with damping mass_velocity" "$literal_msg"; fi
+else fail "the paper-literal deck has damping mass_velocity" "$(tail -n 2 "$WORK/err")"; fi
+# The base free to turn: setforce and nve/sphere on the base instead of freeze.
+"$DEM2D" chute "${CASE[@]}" --base-spin free --engine lammps --dry-run --out "$WORK/spin" >/dev/null 2>"$WORK/err"
+if grep -q "fix             hold base setforce 0.0 0.0 0.0" "$WORK/spin/lammps/in.chute" 2>/dev/null &&
+   grep -q "fix             spin base nve/sphere" "$WORK/spin/lammps/in.chute" && ! grep -q "freeze" "$WORK/spin/lammps/in.chute"; then
+  pass "--base-spin free: the deck holds the base with setforce under nve/sphere"
+else fail "--base-spin free deck" "$(tail -n 2 "$WORK/err")"; fi
 # The linear law as the deck writes it (hooke, its damping mapped): the
 # same restitution, its collision time about 1e-4 s (a step of 1e-7).
 "$DEM2D" chute "${CASE[@]}" --law linear --e-flow 0.5 --e-base 0.7 --engine lammps --dry-run --out "$WORK/linear" >/dev/null 2>"$WORK/err"
