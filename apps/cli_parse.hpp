@@ -100,6 +100,16 @@ inline boost::program_options::parsed_options store_command_line(
   parser.options(opts).style(exact_options_style);
   if (allow_unregistered) parser.allow_unregistered();
   const po::parsed_options parsed = parser.run();
+  // A word that belongs to no option (boost keeps it aside, and it would be
+  // dropped): an unquoted pattern the shell expanded, a value without its
+  // option. Not with `allow_unregistered`: the values of the options passed
+  // on come as such words, and the command they go to checks them.
+  for (const po::option& o : parsed.options)
+    if (!allow_unregistered && (o.position_key >= 0 || (o.string_key.empty() && !o.original_tokens.empty()))) {
+      const std::string word = o.original_tokens.empty() ? (o.value.empty() ? "?" : o.value.front()) : o.original_tokens.front();
+      throw InputError("unexpected argument '" + word + "', which belongs to no option (each option takes one value: "
+                       "quote a pattern, as --dump 'DIR/dump.*', for the program to expand)");
+    }
   po::store(parsed, vm);
   refuse_negative_unsigned(parsed, vm);
   return parsed;

@@ -4,9 +4,9 @@
 # that make sense, on seven bases at 30 deg, 15 x 5 d_p, 30 d_p of flow
 # (about 2,600 spheres), run 6 s after the tilt: Phi = 2 at H_b 1.0 and
 # 1.8 d (Set 6), Phi = 1 at 1.0, 1.8, 2.0 d (Set 4), Phi = 0.5 at 1.8 d
-# (Set 2) and the flat plane (Set 9); then Fig. 15's cells (the base's mu
+# (Set 2) and the flat plane (Set 9); and Fig. 15's cells (the base's mu
 # and e at 0.1 and 1) on the Phi = 2, H_b = 1.8 d base and the flat plane's
-# mu = 0.1. Each finished case is copied to data/results/paper_3d/screen/
+# mu = 0.1, of the default and of the base free to turn. Each finished case is copied to data/results/paper_3d/screen/
 # (summary, time series, profile, command) and the table remade
 # (scripts/paper_3d_table.py: table.md). Resumable: a case whose summary is
 # kept is not run again, one with a checkpoint continues from it.
@@ -23,45 +23,45 @@ pin_programs "$work"
 keep="$root/data/results/paper_3d/screen"
 mkdir -p "$work/cases" "$keep/cases"
 
-size=(--length 15 --width 5 --height 30 --time 6 --snapshot-interval 0 --checkpoint-interval 0.5 --quiet)
+# --retry-dt 1: a flow that runs away on a smooth base can blow up at the
+# paper's dt; it is run again from the start at dt/2 (the summary's
+# inputs.dt says which step ran).
+size=(--length 15 --width 5 --height 30 --time 6 --snapshot-interval 0 --checkpoint-interval 0.5 --retry-dt 1 --quiet)
 declare -A bases=(
   [phi2_hb1.0]="--set 6 --hb 1.0" [phi2_hb1.8]="--set 6 --hb 1.8"
   [phi1_hb1.0]="--set 4 --hb 1.0" [phi1_hb1.8]="--set 4 --hb 1.8" [phi1_hb2.0]="--set 4 --hb 2.0"
   [phi0.5_hb1.8]="--set 2 --hb 1.8" [flat]="--set 9"
 )
 base_order=(phi2_hb1.8 phi1_hb1.8 phi2_hb1.0 phi1_hb1.0 phi1_hb2.0 phi0.5_hb1.8 flat)
-# Candidates in the order they run (the cheap single causes first).
-candidates=(
-  "default|"
-  "spin|--base-spin free"
-  "damping|--damping paper-literal"
-  "linear|--law linear"
-  "trim|--trim centre"
-  "pour_mu0|--pour-mu 0"
-  "pour_e1|--pour-e 1"
-  "spin+linear|--base-spin free --law linear"
-  "spin+trim|--base-spin free --trim centre"
-  "spin+pour_mu0|--base-spin free --pour-mu 0"
-  "linear+damping|--law linear --damping paper-literal"
-  "dt2e-6|--dt 2e-6"
-)
-plan=()
-for c in "${candidates[@]}"; do
-  name=${c%%|*} opts=${c#*|}
-  for b in "${base_order[@]}"; do
-    # The pour's options change nothing on the flat plane.
-    if [ "$b" = flat ] && [[ "$opts" == *pour* || "$opts" == *trim* ]]; then continue; fi
-    plan+=("${name}__$b|${bases[$b]} $opts")
+# Candidates (name|options), each on every base (the pour's options not on the flat plane).
+candidate_cases() {
+  local c name opts b
+  for c in "$@"; do
+    name=${c%%|*} opts=${c#*|}
+    for b in "${base_order[@]}"; do
+      if [ "$b" = flat ] && [[ "$opts" == *pour* || "$opts" == *trim* ]]; then continue; fi
+      plan+=("${name}__$b|${bases[$b]} $opts")
+    done
   done
-done
-# Fig. 15's cells: the base's mu and e on the slip base and the flat plane's plug, default and spin.
-for c in "default|" "spin|--base-spin free"; do
-  name=${c%%|*} opts=${c#*|}
+}
+# Fig. 15's cells of a candidate: the base's mu and e on the Phi = 2, H_b = 1.8 d base, the flat plane's mu = 0.1.
+fig15_cells() {
+  local name=${1%%|*} opts=${1#*|} cell
   for cell in "mu0.1|--mu-base 0.1" "mu1|--mu-base 1" "e0.1|--e-base 0.1" "e1|--e-base 1"; do
     plan+=("${name}_${cell%%|*}__phi2_hb1.8|${bases[phi2_hb1.8]} $opts ${cell#*|}")
   done
   plan+=("${name}_mu0.1__flat|${bases[flat]} $opts --mu-base 0.1")
-done
+}
+# In the order they run: each cause alone (the cheap ones first), Fig. 15's
+# cells of the default and of the base free to turn, the pairs, the time step.
+plan=()
+candidate_cases "default|" "spin|--base-spin free" "damping|--damping paper-literal"
+fig15_cells "spin|--base-spin free"
+fig15_cells "default|"
+candidate_cases "linear|--law linear" "spin+linear|--base-spin free --law linear" "trim|--trim centre" \
+  "spin+trim|--base-spin free --trim centre" "pour_mu0|--pour-mu 0" "spin+pour_mu0|--base-spin free --pour-mu 0" \
+  "pour_e1|--pour-e 1" "linear+damping|--law linear --damping paper-literal" "dt2e-6|--dt 2e-6" \
+  "spin+dt2e-6|--base-spin free --dt 2e-6"
 
 run_case() {  # run_case NAME OPTIONS: one case, resumed where it stopped
   local name=$1 opts=$2 dir="$work/cases/$1"

@@ -399,6 +399,14 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
     BaseParticle<Dim> p;
     p.centre = map.position<Dim>(t.position[i]);
     p.diameter = t.diameter[i] * scale;
+    // Sizes no granular base has: refused (a denormal diameter made R_a NaN).
+    if (!(p.diameter >= 1e-9 && p.diameter <= 1e3)) {
+      std::ostringstream msg;
+      msg << t.path << (i < t.line.size() && t.line[i] > 0 ? ":" + std::to_string(t.line[i]) : std::string()) << ": particle "
+          << i << ": a diameter of " << p.diameter
+          << " m, outside 1e-9 to 1e3 m (the file's units? --length-unit, --scale)";
+      throw InputError(msg.str());
+    }
     if (!t.label.empty()) p.label = t.label[i];
     base.particles.push_back(p);
   }

@@ -605,6 +605,18 @@ if [ -c /dev/full ] && [ "$(id -u)" -eq 0 ]; then
   [ -c /dev/full ] && pass "/dev/full is still a device" || fail "/dev/full is still a device" "replaced"
 fi
 
+# --- Silent wrongs that are refused now -----------------------------------------
+"$DEM2D" base --type line --out "$WORK/special/line.data" >/dev/null 2>&1
+n_atoms=$(sed -n 's/^\([0-9]*\) atoms$/\1/p' "$WORK/special/line.data")
+sed "s/^$n_atoms atoms$/$((n_atoms - 1)) atoms/" "$WORK/special/line.data" >"$WORK/special/fewer.data"
+expect_input_error "a LAMMPS data file declaring fewer atoms than it holds: refused, as LAMMPS does" \
+  "fewer.data:|more rows than the header" "$DEM2D" roughness --base "$WORK/special/fewer.data" --phi 1
+sed "0,/^1 1 [0-9.e-]* /s//1 1 1e-310 /" "$WORK/special/line.data" >"$WORK/special/denormal.data"
+expect_input_error "a diameter of 1e-310 m: refused, not R_a = nan" "denormal.data:|1e-310|outside 1e-9 to 1e3" \
+  "$DEM2D" roughness --base "$WORK/special/denormal.data" --phi 1
+expect_input_error "a stray word (an unquoted pattern expanded by the shell): refused, not dropped" \
+  "unexpected argument 'b.dump'" "$DEM2D" roughness --base "$WORK/special/line.data" b.dump --phi 1
+
 # --- Help ----------------------------------------------------------------------
 
 expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help

@@ -105,11 +105,13 @@ ParticleTable read_lammps_data(TextFile& file) {
   long long n_atoms = -1;
   std::vector<std::string_view> w;
   bool in_atoms = false, atoms_read = false;
+  bool after_atoms = false;  ///< right after the Atoms rows: the next line must start a section
   // Header: counts and box, up to the first section keyword.
   while (file.next_line(line)) {
     const std::string_view body = strip_comment(line);
     if (body.empty()) continue;
     if (std::isalpha(static_cast<unsigned char>(body.front()))) {  // a section keyword
+      after_atoms = false;
       in_atoms = body == "Atoms";
       if (in_atoms) {
         const auto hash = line.find('#');
@@ -118,10 +120,12 @@ ParticleTable read_lammps_data(TextFile& file) {
         // Skip blank lines, then n_atoms lines.
         std::size_t got = 0;
         AtomColumns cols;
-        t.position.reserve(n_atoms);
-        t.diameter.reserve(n_atoms);
-        t.id.reserve(n_atoms);
-        t.type.reserve(n_atoms);
+        // Reserved up to a million: a header's count is a claim, the rows are the file.
+        const auto expected = static_cast<std::size_t>(std::min<long long>(n_atoms, 1 << 20));
+        t.position.reserve(expected);
+        t.diameter.reserve(expected);
+        t.id.reserve(expected);
+        t.type.reserve(expected);
         while (got < static_cast<std::size_t>(n_atoms) && file.next_line(line)) {
           const std::string_view row = strip_comment(line);
           if (row.empty()) continue;
@@ -147,9 +151,13 @@ ParticleTable read_lammps_data(TextFile& file) {
           file.fail("the file ends after " + std::to_string(got) + " atoms of 'Atoms', the header says " +
                     std::to_string(n_atoms) + " (truncated)");
         atoms_read = true;
+        after_atoms = true;
       }
       continue;  // other sections: their numeric lines are skipped below
     }
+    if (after_atoms)  // a row past the header's count: LAMMPS refuses the file, so does this reader
+      file.fail("section 'Atoms' holds more rows than the header's " + std::to_string(n_atoms) +
+                " atoms (the count is wrong, or rows were added)");
     if (atoms_read || in_atoms) continue;
     split_fields(body, ' ', w);
     if (w.size() == 2 && w[1] == "atoms") {
