@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <algorithm>
 #include <sstream>
 
 #include "apps/resolve_base.hpp"
@@ -94,7 +95,19 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
     print_warning(program, lock->warning());
   }
   ChuteExperiment<Dim> e = ChuteExperiment<Dim>::replay(c, base, tilt_time);
-  if (job.window) e.set_replay_window(job.window->first, job.window->second);
+  if (job.window) {
+    // Within the snapshots, or refused: a window past them would be averaged over what is there.
+    // (up to one snapshot's spacing: a window from the tilt starts before the first snapshot after it)
+    const double first = refs.front().time, last = refs.back().time;
+    const double slack = refs.size() > 1 ? (last - first) / static_cast<double>(refs.size() - 1) : 1e-9 * std::max(1.0, last);
+    if (job.window->first < first - slack || job.window->second > last + slack) {
+      std::ostringstream m;
+      m << "--window " << job.window->first << "," << job.window->second << " reaches outside the snapshots after the tilt ("
+        << first << " to " << last << " s): give a window within them";
+      throw InputError(m.str());
+    }
+    e.set_replay_window(job.window->first, job.window->second);
+  }
   for (const auto& w : warnings) e.add_warning(w);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);

@@ -233,8 +233,15 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   // The base, its d, then d_p (from --phi) and the box in d_p.
   // A generated base (--base-type) is made for d_p and Phi, in the box of
   // --length/--width; a file or the example gives d, and d_p = Phi d.
-  Base<Dim> base = resolve_base<Dim>(vm, warnings, c.dp, vm.count("phi") ? phi : 0.0);
+  // What needs no base is checked before a base is generated (a pour takes up to a minute).
+  if (!vm.count("print-config") && out_dir.empty()) throw InputError("--out DIR is required");
   const bool generated = vm.count("base-type") > 0;
+  if (generated && vm.count("print-config")) {  // a generated base does not change d_p: not poured for this
+    c.validate();
+    print_config<Dim>(std::cout, vm, c);
+    return 0;
+  }
+  Base<Dim> base = resolve_base<Dim>(vm, warnings, c.dp, vm.count("phi") ? phi : 0.0);
   std::vector<std::string> repeated;  // check_base below reports them once
   double d = base.particles.empty() ? c.dp / (vm.count("phi") ? phi : 1.0)
                                     : base_diameter(base, true, repeated);
@@ -246,7 +253,6 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     print_config<Dim>(std::cout, vm, c);
     return 0;
   }
-  if (out_dir.empty()) throw InputError("--out DIR is required");
   options.base = summarize_base(base, d, c.dp / d, warnings);
   const std::string engine = vm["engine"].as<std::string>();
   if (engine != "dem" && engine != "lammps")

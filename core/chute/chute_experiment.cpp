@@ -468,8 +468,9 @@ void ChuteExperiment<Dim>::after_measure_sample(double t) {
     std::ostringstream msg;
     msg << "the given window is not steady by the criterion (kinetic energy changed by "
         << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
-        << " % between its halves): averaged as asked";
+        << " % between its halves): averaged as asked, reported as not steady";
     result_.warnings.push_back(msg.str());
+    result_.state = FlowState::forced_unsteady;
   }
   if (check.state == FlowState::steady || window_t0_ >= 0.0) {
     result_.measure_end = t;

@@ -12,6 +12,7 @@ std::string to_string(FlowState s) {
     case FlowState::accelerating: return "accelerating";
     case FlowState::unsteady: return "unsteady";
     case FlowState::arrested: return "arrested";
+    case FlowState::forced_unsteady: return "forced window, not steady";
   }
   return "unknown";
 }

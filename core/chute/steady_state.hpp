@@ -13,7 +13,10 @@ enum class FlowState {
   steady,        ///< steady by the criterion below
   accelerating,  ///< max time reached, kinetic energy still growing beyond the tolerance
   unsteady,      ///< max time reached, not steady, not growing (decaying or fluctuating)
-  arrested       ///< the flow stopped (kinetic energy per particle below 1e-6 m g d_p)
+  arrested,      ///< the flow stopped (kinetic energy per particle below 1e-6 m g d_p)
+  /// `analyze --window`: the window given, averaged as asked, fails the
+  /// steady-state test ("forced window, not steady"; not steady).
+  forced_unsteady
 };
 
 std::string to_string(FlowState s);

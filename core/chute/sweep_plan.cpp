@@ -77,8 +77,17 @@ std::vector<SweepCase> plan_sweep(const SweepDefinition& definition,
                                   const std::vector<unsigned>& seeds) {
   if (seeds.empty()) throw InputError("--seeds: give at least one seed");
   std::vector<SweepAxis> axes = definition.axes;
-  for (const SweepAxis& e : extra_axes) {
+  for (std::size_t k = 0; k < extra_axes.size(); ++k) {
+    const SweepAxis& e = extra_axes[k];
     if (e.values.empty()) throw InputError("--vary " + e.option + ": no values");
+    for (std::size_t j = 0; j < k; ++j)
+      if (extra_axes[j].option == e.option)
+        throw InputError("--vary " + e.option + " given twice (the second would replace the first): give its values "
+                         "once, --vary " + e.option + "=V1,V2,...");
+    for (std::size_t a = 0; a < e.values.size(); ++a)
+      for (std::size_t b = 0; b < a; ++b)
+        if (e.values[a] == e.values[b])
+          throw InputError("--vary " + e.option + ": the value " + e.values[a] + " is given twice");
     auto same = std::find_if(axes.begin(), axes.end(), [&](const SweepAxis& a) { return a.option == e.option; });
     if (same != axes.end()) *same = e;
     else axes.push_back(e);

@@ -87,6 +87,27 @@ expect_error "analyze: dumps without velocities" "vx vy vz" \
 expect_error "analyze: a bad --window" "--window" \
   "$DEM2D" analyze --dump "$WORK/run/chute.pvd" --base "$WORK/base.csv" --window 5 --out "$WORK/bad"
 
+# A given window must lie within the snapshots; one that fails the steady
+# test is averaged as asked but not called steady.
+if [ -s "$WORK/run/summary.json" ]; then
+  read -r tilt last < <(python3 -c "
+import json; s = json.load(open('$WORK/run/summary.json')); print(repr(s['tilt_time']), repr(s['simulated_time']))")
+  "$DEM2D" analyze --dump "$WORK/run/chute.pvd" --base "$WORK/base.csv" --tilt-time "$tilt" \
+    --window "$tilt,$(python3 -c "print($last + 1.0)")" --out "$WORK/win_out" --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+  rc=$?
+  if [ $rc -eq 2 ] && grep -q "reaches outside the snapshots" "$WORK/err" && [ ! -e "$WORK/win_out/summary.json" ]; then
+    pass "analyze --window past the last snapshot: refused, not averaged over what is there"
+  else fail "analyze --window past the last snapshot" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
+  "$DEM2D" analyze --dump "$WORK/run/chute.pvd" --base "$WORK/base.csv" --tilt-time "$tilt" \
+    --window "$tilt,$(python3 -c "print($tilt + 0.6)")" --out "$WORK/win_forced" --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+  rc=$?
+  if [ $rc -eq 0 ] && python3 -c "
+import json, sys; s = json.load(open('$WORK/win_forced/summary.json'))
+sys.exit(0 if s['flow_state'] == 'forced window, not steady' and s['steady'] is False and s['ratio'] is None else 1)"; then
+    pass "analyze --window over the transient: 'forced window, not steady', steady false"
+  else fail "analyze --window over the transient" "rc $rc; $(head -c 300 "$WORK/win_forced/summary.json" 2>/dev/null)"; fi
+fi
+
 # A command never replaces another's files: a chute run given to analyze as
 # --out (its own snapshots as input) is refused and left whole; an analysis
 # given to chute likewise; analyze into its own earlier folder replaces it.

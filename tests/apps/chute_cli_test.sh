@@ -133,6 +133,16 @@ if [ $rc -eq 0 ] && grep -q "R_a = 0.7," "$WORK/out" && grep -q "read as lammps-
    [ -s "$WORK/lmp2d/summary.json" ]; then pass "dem2d chute over a LAMMPS 2D data file"
 else fail "dem2d chute over a LAMMPS 2D data file" "rc $rc; $(head -c 400 "$WORK/err") $(head -c 300 "$WORK/out")"; fi
 
+# What needs no base is said before a base is poured: --out missing, --print-config.
+timeout 10 "$DEM3D" chute --set 4 --hb 1.4 >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q -- "--out DIR is required" "$WORK/err"; then pass "chute --set 4 without --out: said at once, nothing poured"
+else fail "chute --set 4 without --out" "rc $rc"; fi
+timeout 10 "$DEM3D" chute --set 4 --hb 1.4 --pour-mu 0 --print-config >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && grep -q "^hb = 1.4$" "$WORK/out" && grep -q "^pour-mu = 0$" "$WORK/out"; then pass "chute --print-config of a generated base: at once, the pour's options in it"
+else fail "chute --print-config of a generated base" "rc $rc"; fi
+
 # Sizes checked before anything is allocated or run.
 for bad in "--height 1e9|--max-particles" "--dt 1e-12|--max-steps" "--base-type hex --length 1e9|check the values"; do
   IFS='|' read -r args word <<<"$bad"

@@ -47,6 +47,14 @@ TEST(SweepPlan, ExtraAxisReplacesOrAdds) {
   EXPECT_EQ(added[1].parameters[1], (std::pair<std::string, std::string>{"mu-base", "0.2"}));
 }
 
+/// A key given twice would drop the first --vary's values: refused, as a value repeated.
+TEST(SweepPlan, RepeatedAxisOrValueIsRefused) {
+  const auto def = read_sweep_definition(write_file("p2b.cfg", "#@ axis hb = 1.0 1.8\n"));
+  EXPECT_THROW(plan_sweep(def, {parse_sweep_axis("phi=1"), parse_sweep_axis("phi=2")}, {1}), InputError);
+  EXPECT_THROW(plan_sweep(def, {parse_sweep_axis("phi=1,2,1")}, {1}), InputError);
+  EXPECT_EQ(plan_sweep(def, {parse_sweep_axis("phi=1,2")}, {1}).size(), 4u);
+}
+
 TEST(SweepPlan, ExplicitCasesNameThemselves) {
   const auto def = read_sweep_definition(
       write_file("p3.cfg", "#@ case = --base-type layer --eta 0.2\n#@ case = --base-type two-layer --eta 0.2\n"));
