@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 #include <algorithm>
+#include <array>
+#include <iomanip>
 #include <sstream>
 
 #include "apps/resolve_base.hpp"
@@ -45,6 +47,63 @@ typename ChuteExperiment<Dim>::Snapshot flow_snapshot(const ParticleTable& t, do
 }
 
 
+/** The base given and the flow of the first snapshot must be of one run:
+ *  the same dimension (a 3D run's snapshots span z), the same periodic box
+ *  (where the snapshot file states its box), and the flow on the base: its
+ *  lowest particle not more than 2 d_p above the base top, half of it not
+ *  below it. A base of another run, or shifted, would give another R_a or
+ *  a ratio of 0 (no flow where v_xb is read). @throws InputError. */
+template <int Dim>
+void check_base_against_flow(const Base<Dim>& base, const typename ChuteExperiment<Dim>::Snapshot& flow,
+                             const std::array<AxisBounds, 3>& box, const FileFrame& frame, double dp,
+                             const std::string& path, std::vector<std::string>& warnings) {
+  std::ostringstream m;
+  m << std::setprecision(4);
+  if constexpr (Dim == 3) {
+    double z_lo = flow.x.front()[2], z_hi = z_lo;
+    for (const auto& x : flow.x) z_lo = std::min(z_lo, x[2]), z_hi = std::max(z_hi, x[2]);
+    if (flow.x.size() > 1 && z_hi - z_lo < 1e-3 * dp) {
+      m << path << ": every flow particle lies at one span-wise coordinate: 2D snapshots; analyse them with dem2d";
+      throw InputError(m.str());
+    }
+  }
+  const int lateral_file_axes[2] = {frame.streamwise, frame.spanwise};
+  for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
+    const AxisBounds& b = box[lateral_file_axes[k]];
+    const double L = base.box.length[k];
+    if (!b.known || !(L > 0.0)) continue;
+    const double snap = (b.hi - b.lo) * frame.scale;
+    if (std::abs(snap - L) > 1e-6 * L) {
+      m << path << ": the snapshots' box along " << "xz"[k] << " is " << snap << " m, the base's " << L
+        << " m: the base is not this run's (give its own, or the base file written with the run)";
+      throw InputError(m.str());
+    }
+  }
+  if (base.particles.empty() && !base.wall) return;
+  const double top = base.top_height();
+  std::vector<double> y;
+  y.reserve(flow.x.size());
+  for (const auto& x : flow.x) y.push_back(x[1]);
+  std::sort(y.begin(), y.end());
+  const double lowest = y.front(), median = y[y.size() / 2];
+  if (median < top) {
+    m << path << ": half of the flow lies below the base top (y = " << top << " m; the flow's median centre at "
+      << median << " m): the base is not under this flow (another run's, or shifted)";
+    throw InputError(m.str());
+  }
+  if (lowest > top + 2.0 * dp) {
+    m << path << ": the lowest flow particle lies " << (lowest - top) / dp << " d_p above the base top (y = " << top
+      << " m): the base is not under this flow (another run's, or shifted), and v_xb at d_p/2 above it would read "
+         "no flow";
+    throw InputError(m.str());
+  }
+  if (lowest > top + dp) {
+    m << "the lowest flow particle of the first snapshot lies " << (lowest - top) / dp
+      << " d_p above the base top: is the base this run's?";
+    warnings.push_back(m.str());
+  }
+}
+
 template <int Dim>
 ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
   ChuteConfig& c = job.config;
@@ -66,13 +125,16 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
   c.max_time = refs.back().time - tilt_time;
   // d_p from the flow particles of the first snapshot.
   std::optional<typename ChuteExperiment<Dim>::Snapshot> first;
+  std::array<AxisBounds, 3> snapshot_box;
   for_each_snapshot({refs.front()}, [&](ParticleTable& t, double time) {
     first = flow_snapshot<Dim>(t, time, job.frame, flow_types);
+    snapshot_box = t.box;
   });
   if (first->x.empty()) throw InputError(refs.front().path + ": no flow particle in the first snapshot");
   double sum = 0.0, lo = first->d.front(), hi = lo;
   for (double x : first->d) sum += x, lo = std::min(lo, x), hi = std::max(hi, x);
   c.dp = sum / static_cast<double>(first->d.size());
+  check_base_against_flow<Dim>(base, *first, snapshot_box, job.frame, c.dp, refs.front().path, warnings);
   if (hi - lo > 1e-6 * c.dp) {
     std::ostringstream msg;
     msg << "the flow particles are polydisperse (" << lo << " to " << hi << " m): d_p is their mean, " << c.dp << " m";

@@ -108,6 +108,21 @@ sys.exit(0 if s['flow_state'] == 'forced window, not steady' and s['steady'] is 
   else fail "analyze --window over the transient" "rc $rc; $(head -c 300 "$WORK/win_forced/summary.json" 2>/dev/null)"; fi
 fi
 
+# The base must be this run's: shifted 5 cm down, it is refused (it gave a
+# ratio of 0; another box: tests/apps/lammps_cli_test.sh, with dumps that
+# state their box).
+if [ -s "$WORK/run/summary.json" ]; then
+  awk -F, 'BEGIN { OFS = "," } /^# wall / { print "# wall", $0 ~ /wall/ ? substr($0, 8) - 0.05 : ""; next }
+            /^#/ || $1 == "x" { print; next } { $2 = $2 - 0.05; print }' "$WORK/run/base.csv" \
+    >"$WORK/shifted.csv"
+  "$DEM2D" analyze --dump "$WORK/run/chute.pvd" --base "$WORK/shifted.csv" --out "$WORK/shifted" --quiet --no-plots \
+    >"$WORK/out" 2>"$WORK/err"
+  rc=$?
+  if [ $rc -eq 2 ] && grep -q "is not under this flow" "$WORK/err" && [ ! -e "$WORK/shifted/summary.json" ]; then
+    pass "analyze with the base shifted 5 cm down: refused"
+  else fail "analyze with a shifted base" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
+fi
+
 # A command never replaces another's files: a chute run given to analyze as
 # --out (its own snapshots as input) is refused and left whole; an analysis
 # given to chute likewise; analyze into its own earlier folder replaces it.

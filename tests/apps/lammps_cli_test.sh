@@ -46,6 +46,13 @@ assert float(rows[-1][5]) > float(rows[0][5]) + 0.01, (rows[0][5], rows[-1][5])
 PY
 then pass "chute --engine lammps: LAMMPS runs the deck, its dumps analysed"
 else fail "chute --engine lammps" "rc $rc; $(tail -n 5 "$WORK/err")"; fi
+# Another run's base (another box) beside these dumps, which state theirs: refused.
+"$DEM2D" base --type line --eps 0.4 --box-x 0.2 --out "$WORK/other_box.csv" >/dev/null 2>&1
+"$DEM2D" analyze --dump "$WORK/one/lammps/dumps/dump.*.gz" --base "$WORK/other_box.csv" --out "$WORK/other" --quiet \
+  --no-plots >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "box along x" "$WORK/err"; then pass "analyze of LAMMPS dumps with a base of another box: refused"
+else fail "analyze with a base of another box" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
 # The base.csv it keeps is the base of the summary: the same R_a.
 if "$DEM2D" roughness --base "$WORK/one/base.csv" --phi 1 --json >"$WORK/one_base.json" 2>>"$WORK/err" &&
   python3 - "$WORK/one_base.json" "$WORK/one/summary.json" <<'PY'
