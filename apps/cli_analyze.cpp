@@ -7,6 +7,7 @@
  */
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <set>
 #include <string>
@@ -18,6 +19,7 @@
 #include "apps/cli_parse.hpp"
 #include "apps/run.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/number_text.hpp"
 #include "core/io/base_file.hpp"
 #include "core/io/particle_files/text_file.hpp"
 #include "core/io/snapshot_series.hpp"
@@ -83,6 +85,13 @@ int analyze_command(const std::string& program, const std::vector<std::string>& 
   Base<Dim> base = file.base;
 
   std::vector<SnapshotRef> refs = list_snapshots(dumps, c.dt);
+  if (std::any_of(refs.begin(), refs.end(), [](const SnapshotRef& r) { return r.time_from_dt; })) {
+    // A run's times from its step count: with the default step they are the paper's, maybe not the run's.
+    const std::string how = "the dumps carry no ITEM: TIME: their times are the timestep times --dt = " +
+                            number_text(c.dt) + " s";
+    if (vm["dt"].defaulted())
+      warnings.push_back(how + " (the default, the paper's step: give the run's own with --dt, or dumps with time)");
+  }
   std::optional<double> tilt_time;
   if (vm.count("tilt-time")) tilt_time = vm["tilt-time"].as<double>();
   AnalyzeJob<Dim> job;

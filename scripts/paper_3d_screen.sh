@@ -52,20 +52,37 @@ fig15_cells() {
   done
   plan+=("${name}_mu0.1__flat|${bases[flat]} $opts --mu-base 0.1")
 }
-# In the order they run: each cause alone (the cheap ones first), Fig. 15's
-# cells of the default and of the base free to turn, the pairs, the time step.
+# A few cases of a candidate: NAME|OPTIONS then the bases.
+some_cases() {
+  local name=${1%%|*} opts=${1#*|} b
+  shift
+  for b in "$@"; do plan+=("${name}__$b|${bases[$b]} $opts"); done
+}
+# In the order they run: each cause alone (the cheap ones first); Fig. 15's
+# cells of the base free to turn; the decisive cells at dt = 2e-6 s (does
+# the slip stay at a finer step?) and with a second seed; Fig. 15's cells of
+# the default; the other causes and the pairs; the rest at 2e-6 s.
 plan=()
 candidate_cases "default|" "spin|--base-spin free" "damping|--damping paper-literal"
 fig15_cells "spin|--base-spin free"
+some_cases "spin+dt2e-6|--base-spin free --dt 2e-6" phi2_hb1.8 phi1_hb1.0
+some_cases "dt2e-6|--dt 2e-6" phi2_hb1.0 phi2_hb1.8
+some_cases "spin_seed2|--base-spin free --seed 2 --base-seed 2" phi2_hb1.8 phi1_hb1.0 phi1_hb1.8 phi2_hb1.0
 fig15_cells "default|"
 candidate_cases "linear|--law linear" "spin+linear|--base-spin free --law linear" "trim|--trim centre" \
   "spin+trim|--base-spin free --trim centre" "pour_mu0|--pour-mu 0" "spin+pour_mu0|--base-spin free --pour-mu 0" \
-  "pour_e1|--pour-e 1" "linear+damping|--law linear --damping paper-literal" "dt2e-6|--dt 2e-6" \
-  "spin+dt2e-6|--base-spin free --dt 2e-6"
+  "pour_e1|--pour-e 1" "linear+damping|--law linear --damping paper-literal"
+some_cases "spin+dt2e-6|--base-spin free --dt 2e-6" phi2_hb1.0 phi1_hb1.8 phi1_hb2.0 phi0.5_hb1.8 flat
+some_cases "dt2e-6|--dt 2e-6" phi1_hb1.0 phi1_hb1.8 phi1_hb2.0 phi0.5_hb1.8 flat
 
 run_case() {  # run_case NAME OPTIONS: one case, resumed where it stopped
   local name=$1 opts=$2 dir="$work/cases/$1"
   [ -s "$keep/cases/$name/summary.json" ] && return 0
+  # A case begun without --retry-dt that blew up: begun again with it.
+  if [ ! -s "$dir/summary.json" ] && [ -s "$dir/log.txt" ] && grep -q "error: blow-up" "$dir/log.txt" &&
+     ! grep -q -- "--retry-dt" "$dir/command.txt"; then
+    rm -rf "$dir"
+  fi
   if [ -s "$dir/summary.json" ]; then :
   elif [ -s "$dir/checkpoint.bin" ]; then
     "$dem3d" chute --restart "$dir" --quiet >>"$dir/log.txt" 2>&1 || { echo "paper_3d_screen: $name failed (see $dir/log.txt)" >&2; return 0; }

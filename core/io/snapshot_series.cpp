@@ -72,7 +72,8 @@ std::vector<SnapshotRef> list_snapshots(const std::string& pattern, double dt) {
       if (format == ParticleFormat::lammps_dump) {
         const auto frames = scan_dump_frames(f);
         for (std::size_t k = 0; k < frames.size(); ++k)
-          refs.push_back({path, k, frames[k].time ? *frames[k].time : frames[k].timestep * dt, format});
+          refs.push_back({path, k, frames[k].time ? *frames[k].time : frames[k].timestep * dt, format,
+                          !frames[k].time.has_value()});
       } else if (format == ParticleFormat::mercury) {
         // Frame times from the headers: read the frames one by one.
         for (std::size_t k = 0;; ++k) {

@@ -20,6 +20,8 @@ struct SnapshotRef {
   std::size_t frame = 0;   ///< frame within the file
   double time = 0.0;       ///< s
   ParticleFormat format = ParticleFormat::automatic;
+  /// The time is the frame's timestep times the `dt` given (a dump without `ITEM: TIME`).
+  bool time_from_dt = false;
 };
 
 /** @brief The snapshots named by `pattern`: a glob (`DIR/dump.*`), one

@@ -53,6 +53,21 @@ else fail "chute --engine lammps" "rc $rc; $(tail -n 5 "$WORK/err")"; fi
 rc=$?
 if [ $rc -eq 2 ] && grep -q "box along x" "$WORK/err"; then pass "analyze of LAMMPS dumps with a base of another box: refused"
 else fail "analyze with a base of another box" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
+# Dumps without ITEM: TIME: their times from the timestep and --dt, which,
+# left at its default, is said (a run at another step had its times wrong).
+if ! zcat "$WORK"/one/lammps/dumps/dump.*.gz 2>/dev/null | grep -qx "ITEM: TIME"; then
+  "$DEM2D" analyze --dump "$WORK/one/lammps/dumps/dump.*.gz" --base "$WORK/one/base.csv" --out "$WORK/an_nodt" --quiet \
+    --no-plots >"$WORK/out" 2>"$WORK/err"
+  rc1=$?
+  w1=$(grep -c "carry no ITEM: TIME" "$WORK/err")
+  "$DEM2D" analyze --dump "$WORK/one/lammps/dumps/dump.*.gz" --base "$WORK/one/base.csv" --dt 1e-5 --out "$WORK/an_dt" \
+    --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+  rc2=$?
+  w2=$(grep -c "carry no ITEM: TIME" "$WORK/err")
+  if [ $rc1 -eq 0 ] && [ "$w1" -ge 1 ] && [ $rc2 -eq 0 ] && [ "$w2" -eq 0 ]; then
+    pass "analyze of dumps without ITEM: TIME: the assumed --dt said, not when given"
+  else fail "analyze of dumps without ITEM: TIME" "rc $rc1/$rc2, warnings $w1/$w2"; fi
+fi
 # The base.csv it keeps is the base of the summary: the same R_a.
 if "$DEM2D" roughness --base "$WORK/one/base.csv" --phi 1 --json >"$WORK/one_base.json" 2>>"$WORK/err" &&
   python3 - "$WORK/one_base.json" "$WORK/one/summary.json" <<'PY'
