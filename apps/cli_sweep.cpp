@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <limits>
 #include <sstream>
 #include <thread>
@@ -36,6 +37,7 @@
 #include "core/common/errors.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/output_folder.hpp"
+#include "core/io/output_lock.hpp"
 #include "core/chute/sweep_results.hpp"
 
 namespace po = boost::program_options;
@@ -182,6 +184,14 @@ int emit_sweep(const std::string& program, int set, const std::vector<SweepCase>
           << "/log.txt 2>&1; fi\n";
   }
   const std::string cases_file = (root / "cases.txt").string();
+  if (fs::exists(cases_file)) {  // another sweep's list is not replaced (the same one is: written again)
+    std::ifstream in(cases_file);
+    std::stringstream before;
+    before << in.rdbuf();
+    if (before.str() != lines.str())
+      throw InputError(cases_file + " lists another sweep's cases (or this one's with other cases): use another "
+                       "--out, or remove it to replace it");
+  }
   write_atomically(cases_file, [&](std::ostream& out) { out << lines.str(); });
   std::cout << program << " sweep: " << cases.size() << " cases written to " << cases_file
             << " (one resumable command a line: e.g. xargs -P 4 -I{} sh -c {} < " << cases_file << ")\n";
@@ -291,7 +301,12 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     if (!fs::exists(out_dir)) throw InputError("--collect: " + out_dir + " does not exist");
   }
   if (vm.count("emit")) return emit_sweep(program, set, cases, passthrough, out_dir, vm);
-  if (!vm.count("collect")) claim_output_folder(out_dir, "sweep", program);
+  std::optional<OutputLock> lock;  // one sweep at a time in a folder (its cases have their own locks)
+  if (!vm.count("collect")) {
+    claim_output_folder(out_dir, "sweep", program);
+    lock.emplace(out_dir);
+    if (!lock->warning().empty()) std::cerr << program << " sweep: warning: " << lock->warning() << "\n";
+  }
   // The command of each case, and what is already there (resume).
   struct Job {
     const SweepCase* c;
@@ -314,7 +329,8 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
       if (before != command)
         throw InputError(out_dir + " holds another sweep: case " + c.name + " was run as '" + before +
                          "', now '" + command + "'; use another --out");
-      if (fs::exists(fs::path(dir) / "summary.json")) {
+      // Done when its summary reads whole (a cut or foreign one: the case runs again, from its checkpoint if any).
+      if (fs::exists(fs::path(dir) / "summary.json") && read_sweep_row(dir, c, Dim).finished) {
         ++done_before;
         continue;
       }
@@ -379,7 +395,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     failed += ok ? 0 : 1;
     const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
     const double eta = elapsed / finished * (pending.size() - finished);
-    const SweepRow row = read_sweep_row(j.dir, *j.c);
+    const SweepRow row = read_sweep_row(j.dir, *j.c, Dim);
     std::cout << "[" << finished << "/" << pending.size() << "] " << j.c->name << ": ";
     if (!ok) std::cout << "FAILED (exit " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1) << ", see "
                        << (fs::path(j.dir) / "log.txt").string() << ")";
@@ -388,7 +404,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   }
 
   std::vector<SweepRow> rows;
-  for (const auto& c : cases) rows.push_back(read_sweep_row((fs::path(out_dir) / "cases" / c.name).string(), c));
+  for (const auto& c : cases) rows.push_back(read_sweep_row((fs::path(out_dir) / "cases" / c.name).string(), c, Dim));
   write_sweep_results((fs::path(out_dir) / "results.csv").string(), rows);
   const std::string warning = write_sweep_figures(out_dir, rows, load_slip_thresholds(), Dim);
   print_warning(program + " sweep", warning);

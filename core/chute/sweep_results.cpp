@@ -90,7 +90,7 @@ void write_plot(std::ostream& out, const Plot& p, int& block) {
 
 }  // namespace
 
-SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c) {
+SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c, int dim) {
   SweepRow r;
   r.name = c.name;
   r.parameters = c.parameters;
@@ -107,6 +107,22 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c) {
     r.error = std::string("unreadable summary.json: ") + e.what();
     return r;
   }
+  // A summary of this program's, whole, of this dimension, with numbers where numbers belong.
+  if (!j.is_object() || !j.contains("flow_state") || !j["flow_state"].is_string() || !j.contains("inputs")) {
+    r.error = "summary.json is not a chute summary (no flow_state or inputs)";
+    return r;
+  }
+  if (dim != 0 && (!j.contains("dim") || !j["dim"].is_number_integer() || j["dim"].get<int>() != dim)) {
+    r.error = "summary.json is of a " + (j.contains("dim") ? j["dim"].dump() : std::string("?")) + "D run, the sweep " +
+              std::to_string(dim) + "D";
+    return r;
+  }
+  for (const char* key : {"phi", "Ra", "Rp", "v_xb", "v_xs", "ratio", "v_xb_layer", "ratio_layer", "flow_height_dp",
+                          "flow_rate", "steady_time", "run_time"})
+    if (j.contains(key) && !j[key].is_number() && !j[key].is_null()) {
+      r.error = std::string("summary.json: '") + key + "' is " + j[key].dump() + ", not a number";
+      return r;
+    }
   r.finished = true;
   const nlohmann::json inputs = j.value("inputs", nlohmann::json::object());
   r.flow_state = text(j, "flow_state");

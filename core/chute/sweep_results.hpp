@@ -64,8 +64,10 @@ struct Sensitivity {
 std::vector<Sensitivity> sensitivity(const std::vector<SweepRow>& rows, const std::string& axis);
 
 /** @brief Reads `case_dir/summary.json` into a row (finished = false with
- *  the reason when it is missing or unreadable). */
-SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c);
+ *  the reason when it is missing, unreadable or cut, not a chute summary,
+ *  of another dimension than `dim` (0: any), or holds a value that is not
+ *  a number where a number belongs). */
+SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c, int dim = 0);
 
 /** @brief Writes `results.csv` atomically: `case`, the varied parameters,
  *  then `Phi, theta_deg, mu_base, e_base, Ra, Rp, predicted_class, flow_state,

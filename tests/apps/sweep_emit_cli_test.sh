@@ -104,6 +104,23 @@ if [ $left -eq 0 ] && [ -s "$WORK/killed/cases/phi-1_eps-0.4_seed1/checkpoint.bi
   pass "SIGKILL to a sweep stops its cases as well (checkpoints kept); the same command resumes them"
 else fail "SIGKILL to a sweep" "left running: $left; $(pgrep -af "$WORK/killed" | head -n 2)"; pkill -f "$WORK/killed"; fi
 
+# Two sweeps into one folder: the second is refused while the first runs
+# (the folder's lock), naming it; --emit does not replace another sweep's list.
+"$DEM2D" "${SWEEP[@]/0.3/3}" --jobs 1 --out "$WORK/locked" >/dev/null 2>&1 &
+first=$!
+for _ in $(seq 50); do [ -e "$WORK/locked/.lock" ] && break; sleep 0.1; done
+"$DEM2D" "${SWEEP[@]/0.3/3}" --jobs 1 --out "$WORK/locked" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+kill -TERM "$first" 2>/dev/null; wait "$first" 2>/dev/null
+if [ $rc -eq 2 ] && grep -q "in use by another run (process $first)" "$WORK/err"; then pass "a second sweep into a running sweep's folder: refused, the first named"
+else fail "a second sweep into one folder" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
+"$DEM2D" sweep --set 11 --vary phi=1 --vary eps=0.4 --emit commands --out "$WORK/emitted" >/dev/null 2>&1
+"$DEM2D" sweep --set 11 --vary phi=2 --vary eps=0.4 --emit commands --out "$WORK/emitted" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "another sweep's cases" "$WORK/err" && grep -q "phi-1_" "$WORK/emitted/cases.txt"; then
+  pass "sweep --emit into another sweep's folder: refused, its cases.txt kept"
+else fail "sweep --emit into another sweep's folder" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
+
 echo
 echo "sweep --emit: $n_pass passed, $n_fail failed"
 [ "$n_fail" -eq 0 ]

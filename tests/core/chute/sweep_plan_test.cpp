@@ -107,6 +107,29 @@ TEST(SweepResults, RowsFromSummariesIntoTheTable) {
   EXPECT_TRUE(std::isnan(ra.last_state_ratio)) << "a steady flow has its measured ratio";
 }
 
+/// A summary that is cut, of the other dimension, or holds text where a
+/// number belongs is no finished case (it was counted done, or its cell left empty).
+TEST(SweepResults, DamagedOrForeignSummariesAreNotFinished) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "sweep_damaged";
+  const std::string whole = R"({"dim": 2, "inputs": {"theta_deg": 25}, "phi": 1, "Ra": 0.7, "flow_state": "steady", "ratio": 0.05})";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"cut", whole.substr(0, whole.size() / 2)},
+      {"three_d", R"({"dim": 3, "inputs": {}, "flow_state": "steady", "ratio": 0.05})"},
+      {"text", R"({"dim": 2, "inputs": {}, "flow_state": "steady", "Ra": "high"})"},
+      {"foreign", R"({"name": "not ours"})"},
+      {"whole", whole}};
+  for (const auto& [name, text] : cases) {
+    fs::create_directories(dir / name);
+    std::ofstream(dir / name / "summary.json") << text;
+    const SweepRow r = read_sweep_row((dir / name).string(), SweepCase{name, {}, {}}, 2);
+    EXPECT_EQ(r.finished, name == "whole") << name << ": " << r.error;
+    if (name != "whole") EXPECT_FALSE(r.error.empty()) << name;
+  }
+  EXPECT_NE(read_sweep_row((dir / "three_d").string(), SweepCase{"three_d", {}, {}}, 2).error.find("3D"),
+            std::string::npos);
+  EXPECT_NE(read_sweep_row((dir / "text").string(), SweepCase{"text", {}, {}}, 2).error.find("'Ra'"), std::string::npos);
+}
+
 TEST(SweepResults, TheBaseColumnsAreOfTheSummarysTopParticleLayer) {
   // A two-layer base: eta and open_fraction bottom first; the columns take the top layer's.
   const fs::path dir = fs::path(::testing::TempDir()) / "sweep_base";
