@@ -120,10 +120,43 @@ def load_chute(path: str) -> ChuteRun:
             summary = json.load(f)
         except json.JSONDecodeError as e:
             raise ValueError(f"{summary_path}:{e.lineno}: not valid JSON: {e.msg}") from None
-    return ChuteRun(
+    if not isinstance(summary, dict) or "flow_state" not in summary or "inputs" not in summary:
+        raise ValueError(f"{summary_path}: not the summary of a chute or analyze run (no flow_state or inputs)")
+    run = ChuteRun(
         path=path,
         summary=summary,
         profile=read_csv_table(os.path.join(path, "profile.csv")),
         timeseries=read_csv_table(os.path.join(path, "timeseries.csv")),
         files=sorted(os.listdir(path)),
     )
+    _check_whole(run)
+    return run
+
+
+def _check_whole(run: ChuteRun) -> None:
+    """ValueError naming the file when profile.csv or timeseries.csv is cut:
+    the files are written whole (atomically), so a cut one was damaged after.
+    The profile runs from the flat plane to 2 d_p above the highest flow
+    particle, on a uniform grid: it ends where there is no material; the time
+    series ends at the summary's simulated time."""
+    profile_path = os.path.join(run.path, "profile.csv")
+    p = run.profile
+    names = p.dtype.names or ()
+    if len(p) < 2 or "y_m" not in names or "phi" not in names:
+        raise ValueError(f"{profile_path}: {len(p)} rows, not a whole profile (no y_m and phi over the depth)")
+    y = p["y_m"].astype(float)
+    steps = np.diff(y)
+    if not np.all(steps > 0) or np.max(steps) - np.min(steps) > 1e-6 * max(abs(np.max(steps)), 1e-300):
+        raise ValueError(f"{profile_path}: the heights y_m are not one uniform grid (rows lost or out of order)")
+    phi = p["phi"].astype(float)
+    if np.nanmax(phi) > 0 and phi[-1] > 1e-3 * np.nanmax(phi):
+        raise ValueError(f"{profile_path}:{len(p) + 1}: the profile ends inside the flow (packing fraction "
+                         f"{phi[-1]:.3g} at its last row, y = {y[-1]:.6g} m): the file is cut")
+    series_path = os.path.join(run.path, "timeseries.csv")
+    t = run.timeseries
+    end = run.summary.get("simulated_time")
+    if len(t) == 0 or "time_s" not in (t.dtype.names or ()):
+        raise ValueError(f"{series_path}: no rows")
+    if isinstance(end, (int, float)) and abs(float(t["time_s"][-1]) - end) > 1e-6 * max(1.0, abs(end)):
+        raise ValueError(f"{series_path}:{len(t) + 1}: the time series ends at {float(t['time_s'][-1]):.6g} s, "
+                         f"the summary at {end:.6g} s: the file is cut")

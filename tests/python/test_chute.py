@@ -50,7 +50,26 @@ def test_unfinished_and_malformed_runs_are_refused(tmp_path):
     with pytest.raises(ValueError, match="summary.json:1: not valid JSON"):
         br.load_chute(str(tmp_path))
     (tmp_path / "summary.json").write_text("{}")
-    assert math.isnan(br.load_chute(str(tmp_path)).ratio)
+    with pytest.raises(ValueError, match="not the summary of a chute"):
+        br.load_chute(str(tmp_path))
+
+
+def test_cut_files_are_refused_naming_the_file(tmp_path):
+    for f in ("summary.json", "profile.csv", "timeseries.csv"):
+        shutil.copy(os.path.join(RUN, f), tmp_path / f)
+    assert br.load_chute(str(tmp_path)).ratio > 0
+    for name, keep, match in (("profile.csv", 0.5, "profile.csv:.*ends inside the flow"),
+                              ("timeseries.csv", 0.5, "timeseries.csv:.*the file is cut")):
+        lines = open(os.path.join(RUN, name)).read().splitlines(keepends=True)
+        (tmp_path / name).write_text("".join(lines[:int(len(lines) * keep)]))  # cut at a row's end
+        with pytest.raises(ValueError, match=match):
+            br.load_chute(str(tmp_path))
+        shutil.copy(os.path.join(RUN, name), tmp_path / name)
+    # A row lost from the middle of the profile: no longer one grid.
+    lines = open(os.path.join(RUN, "profile.csv")).read().splitlines(keepends=True)
+    (tmp_path / "profile.csv").write_text("".join(lines[:10] + lines[11:]))
+    with pytest.raises(ValueError, match="profile.csv: the heights y_m are not one uniform grid"):
+        br.load_chute(str(tmp_path))
 
 
 def test_the_base_a_run_was_on_reads_from_its_folder(tmp_path):
