@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <iomanip>
 #include <sstream>
 
 #include "core/bases/poured.hpp"
@@ -223,6 +224,21 @@ void BaseRequest::validate() const {
     throw InputError("--layers must be 1 (on the flat plane) or 2 (on a dense layer), got " +
                      std::to_string(layers));
   if (mc_sweeps < 0) throw InputError("--mc-sweeps must not be negative");
+  // The size before anything is made (a 10 m box of 5 mm spheres ran for hours).
+  {
+    const double L = box_x > 0.0 ? box_x : 30.0 * flow_diameter();
+    const double W = Dim == 3 ? (box_z > 0.0 ? box_z : 10.0 * flow_diameter()) : dd;
+    const double per_layer = L * W / (dd * dd);
+    const double layers = type == BaseType::poured ? hb + 1.5 : (type == BaseType::flat ? 0.0 : 2.0);
+    const double n = per_layer * layers;
+    if (n > max_base_particles) {
+      std::ostringstream m;
+      m << "the base would hold about " << std::setprecision(3) << n << " particles (box " << L << (Dim == 3 ? " x " : "")
+        << (Dim == 3 ? number_text(W) : std::string()) << " m of particles of d = " << dd << " m), more than "
+        << max_base_particles << ": check --box-x" << (Dim == 3 ? ", --box-z" : "") << ", --d, --phi";
+      throw InputError(m.str());
+    }
+  }
 }
 
 template <int Dim>

@@ -38,6 +38,10 @@ std::string base_type_names(int dim);
 template <int Dim>
 BaseType parse_base_type(const std::string& name);
 
+/** @brief The most particles a generated base may hold (Table I's bases
+ *  hold 10^2 to 10^4): a larger request is refused before anything is made. */
+inline constexpr double max_base_particles = 2e6;
+
 /** @brief What to generate (SI units; the paper's names). */
 struct BaseRequest {
   BaseType type = BaseType::optimal;

@@ -617,6 +617,9 @@ expect_input_error "a diameter of 1e-310 m: refused, not R_a = nan" "denormal.da
 expect_input_error "a stray word (an unquoted pattern expanded by the shell): refused, not dropped" \
   "unexpected argument 'b.dump'" "$DEM2D" roughness --base "$WORK/special/line.data" b.dump --phi 1
 
+expect_input_error "base --type layer in a 10 m box: refused at once (it ran for hours)" "would hold about|particles" \
+  timeout 20 "$DEM3D" base --type layer --box-x 10 --box-z 10 --out "$WORK/special/huge.csv"
+
 # --- Help ----------------------------------------------------------------------
 
 expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help

@@ -245,3 +245,9 @@ def test_profile_base_errors_are_the_programs():
         br.profile_base("line", 1.0)
     with pytest.raises(ValueError, match="not a periodic base of particles"):
         br.generate_base("triangles", 1.0, dim=2)
+
+
+def test_a_huge_generated_base_is_refused_at_once():
+    # 100 m x 100 m of 5 mm spheres: refused before anything is made (it ran for minutes).
+    with pytest.raises(ValueError, match="would hold about"):
+        br.generate_base("hex", box_x=100, box_z=100)
