@@ -50,6 +50,7 @@ include(GNUInstallDirs)
 set(DEM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(DEM_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/${PROJECT_NAME}")
 file(RELATIVE_PATH DEM_DATA_RELATIVE "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${DEM_INSTALL_DATADIR}")
+file(RELATIVE_PATH DEM_DATA_RELATIVE_TO_LIB "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${DEM_INSTALL_DATADIR}")
 # Every library is position-independent: the shared library that is
 # installed and the Python module are made of the same objects.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
@@ -66,7 +67,9 @@ add_library(dem_common STATIC
   core/common/data_directory.cpp
 )
 target_compile_definitions(dem_common PRIVATE DEM_SOURCE_DATA_DIR="${DEM_DATA_DIR}"
-                                              DEM_DATA_RELATIVE="${DEM_DATA_RELATIVE}")
+                                              DEM_DATA_RELATIVE="${DEM_DATA_RELATIVE}"
+                                              DEM_DATA_RELATIVE_TO_LIB="${DEM_DATA_RELATIVE_TO_LIB}")
+target_link_libraries(dem_common PRIVATE ${CMAKE_DL_LIBS})
 add_library(dem_geometry INTERFACE)
 target_link_libraries(dem_geometry INTERFACE dem_common Eigen3::Eigen)
 

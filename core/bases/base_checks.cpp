@@ -190,6 +190,31 @@ double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& wa
       throw InputError(msg.str());
     }
   }
+  // Particles standing proud of the base top: the top (Base::top_height,
+  // the highest particle's) is then theirs, and v_xb is read above them,
+  // with flow particles below counted as trapped. Warned, naming the
+  // highest: more than a quarter of d above the top of the highest 2 %.
+  if (base.n_particles() >= 10) {
+    constexpr int y = DimTraits<Dim>::vertical_axis;
+    std::vector<std::pair<double, int>> tops;
+    tops.reserve(base.n_particles());
+    for (std::size_t i = 0; i < base.n_particles(); ++i)
+      tops.emplace_back(base.particles[i].centre[y] + base.particles[i].diameter / 2.0, static_cast<int>(i));
+    std::sort(tops.begin(), tops.end());
+    const std::size_t k = std::max<std::size_t>(1, tops.size() / 50);
+    const double reference = tops[tops.size() - 1 - k].first;
+    std::size_t proud = 0;
+    for (const auto& t : tops) proud += t.first > reference + 0.25 * d ? 1 : 0;
+    if (proud > 0 && proud <= k) {
+      const auto& [top, i] = tops.back();
+      std::ostringstream msg;
+      msg << base.origin << ": " << proud << " particle(s) stand proud of the base top, the highest (particle " << i + 1
+          << " in input order) " << (top - reference) / d << " d above the rest, its top at y = " << top
+          << " m: the base top (where v_xb is read, below which flow particles count as trapped) is theirs; "
+             "remove them if they do not belong to the base";
+      warnings.push_back(msg.str());
+    }
+  }
   // Copies of a particle (the same centre): the first pair by input order.
   {
     std::vector<int> order(base.n_particles());

@@ -620,6 +620,13 @@ expect_input_error "a stray word (an unquoted pattern expanded by the shell): re
 expect_input_error "base --type layer in a 10 m box: refused at once (it ran for hours)" "would hold about|particles" \
   timeout 20 "$DEM3D" base --type layer --box-x 10 --box-z 10 --out "$WORK/special/huge.csv"
 
+# One base particle lifted 0.37 d: the base top becomes its, said in a warning naming it.
+"$DEM2D" base --type line --eps 0.4 --out "$WORK/special/line04.csv" >/dev/null 2>&1
+awk -F, 'BEGIN { OFS = "," } /^[0-9]/ && !done { $2 = $2 + 0.37 * 0.005; done = 1 } { print }' \
+  "$WORK/special/line04.csv" >"$WORK/special/proud.csv"
+expect_warning "a base particle standing 0.37 d proud: named in a warning, with its height" \
+  "particle 1 in input order) 0.37 d above" "$DEM2D" roughness --base "$WORK/special/proud.csv" --phi 1
+
 # --- Help ----------------------------------------------------------------------
 
 expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help

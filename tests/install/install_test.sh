@@ -38,6 +38,8 @@ cmake -S "$work/consumer" -B "$work/consumer/build" -DCMAKE_PREFIX_PATH="$P" >"$
 cmake --build "$work/consumer/build" >>"$work/consumer.log" 2>&1 || { cat "$work/consumer.log"; fail "the consumer did not build"; }
 got=$(LD_LIBRARY_PATH="$P/lib" "$work/consumer/build/consumer")
 ra=$(echo "$got" | cut -d' ' -f1)
+# Its data from the prefix, found beside the installed library (not the source tree, which may be gone).
+case "$got" in *" $P/share/base_roughness_dem/slip_thresholds.json") ;; *) fail "the consumer read its data elsewhere: $got";; esac
 "$python" -c "import sys; a,b=float(sys.argv[1]),float(sys.argv[2]); sys.exit(0 if abs(a-b) <= 1e-12*abs(b) else 1)" \
   "$ra" "$(echo "$want" | cut -d' ' -f1)" || fail "consumer R_a $got differs from dem3d's $want"
 
