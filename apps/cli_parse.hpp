@@ -168,6 +168,15 @@ inline void store_config_file(const std::string& file, const boost::program_opti
   if (!in) throw IoError(file + ": cannot open the configuration file");
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
+  // Encodings (as TextFile): a UTF-8 byte-order mark skipped, UTF-16 and CR-only line ends named.
+  if (!lines.empty() && lines.front().rfind("\xEF\xBB\xBF", 0) == 0) lines.front().erase(0, 3);
+  if (!lines.empty() && lines.front().size() >= 2 &&
+      ((lines.front()[0] == '\xFF' && lines.front()[1] == '\xFE') || (lines.front()[0] == '\xFE' && lines.front()[1] == '\xFF')))
+    throw InputError(file + ": UTF-16 text (its byte-order mark): save the file as UTF-8 or ASCII");
+  if (lines.size() == 1 && lines.front().find('\r') != std::string::npos &&
+      lines.front().find('\r') + 1 < lines.front().size())
+    throw InputError(file + ": its lines end in CR alone (classic Mac OS line ends), which read as one line: "
+                     "convert them to LF (or CR LF)");
   auto trimmed = [](std::string t) {
     const auto b = t.find_first_not_of(" \t\r"), e = t.find_last_not_of(" \t\r");
     return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);

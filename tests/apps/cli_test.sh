@@ -627,6 +627,22 @@ awk -F, 'BEGIN { OFS = "," } /^[0-9]/ && !done { $2 = $2 + 0.37 * 0.005; done = 
 expect_warning "a base particle standing 0.37 d proud: named in a warning, with its height" \
   "particle 1 in input order) 0.37 d above" "$DEM2D" roughness --base "$WORK/special/proud.csv" --phi 1
 
+# --- Encodings -------------------------------------------------------------------
+# A UTF-8 byte-order mark is skipped (it was quoted back as part of the first
+# name); UTF-16 and line ends of CR alone are named.
+{ printf '\xef\xbb\xbf'; cat "$WORK/special/line04.csv"; } >"$WORK/special/bom.csv"
+expect_ok_stdout "a base CSV with a UTF-8 byte-order mark reads as without" "R_a = 0.7" \
+  "$DEM2D" roughness --base "$WORK/special/bom.csv" --phi 1
+python3 -c "import sys; open(sys.argv[2], 'wb').write(open(sys.argv[1]).read().encode('utf-16'))" \
+  "$WORK/special/line04.csv" "$WORK/special/utf16.csv"
+expect_input_error "a UTF-16 base file: named as such" "UTF-16" "$DEM2D" roughness --base "$WORK/special/utf16.csv" --phi 1
+tr '\n' '\r' <"$WORK/special/line04.csv" >"$WORK/special/cr.csv"
+expect_input_error "a base file with CR-only line ends: named as such" "CR alone" \
+  "$DEM2D" roughness --base "$WORK/special/cr.csv" --phi 1
+printf '\xef\xbb\xbftheta = 27\n' >"$WORK/special/bom.cfg"
+expect_ok_stdout "a --config file with a byte-order mark: its first key read" "theta = 27" \
+  "$DEM2D" chute --config "$WORK/special/bom.cfg" --print-config
+
 # --- Help ----------------------------------------------------------------------
 
 expect_ok_stdout "dem3d roughness --help" "--phi" "$DEM3D" roughness --help

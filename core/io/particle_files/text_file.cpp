@@ -85,6 +85,29 @@ TextFile::TextFile(std::string path) : path_(std::move(path)) {
   } else {
     text_ = raw;
   }
+  check_encoding();
+}
+
+void TextFile::check_encoding() {
+  auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text_[i]); };
+  if (text_.size() >= 2 && ((byte(0) == 0xff && byte(1) == 0xfe) || (byte(0) == 0xfe && byte(1) == 0xff)))
+    throw InputError(path_ + ": UTF-16 text (its byte-order mark): save the file as UTF-8 or ASCII");
+  // UTF-16 without a mark: every other byte of ASCII text is 0.
+  if (text_.size() >= 8) {
+    std::size_t zeros_odd = 0, zeros_even = 0;
+    const std::size_t n = std::min<std::size_t>(text_.size(), 256) & ~std::size_t{1};
+    for (std::size_t i = 0; i < n; i += 2) zeros_even += byte(i) == 0, zeros_odd += byte(i + 1) == 0;
+    if (std::max(zeros_odd, zeros_even) * 4 >= n * 3 / 2 && std::min(zeros_odd, zeros_even) == 0)
+      throw InputError(path_ + ": UTF-16 text (every other byte 0): save the file as UTF-8 or ASCII");
+  }
+  // The UTF-8 byte-order mark is no part of the first name or number.
+  if (text_.size() >= 3 && byte(0) == 0xef && byte(1) == 0xbb && byte(2) == 0xbf) text_.remove_prefix(3);
+  // Line ends of CR alone (classic Mac OS) would make the whole file one line.
+  const std::string_view head = text_.substr(0, 1 << 16);
+  if (head.find('\n') == std::string_view::npos && head.find('\r') != std::string_view::npos &&
+      head.find('\r') + 1 < head.size())
+    throw InputError(path_ + ": its lines end in CR alone (classic Mac OS line ends), which read as one line: "
+                     "convert them to LF (or CR LF)");
 }
 
 TextFile::~TextFile() {

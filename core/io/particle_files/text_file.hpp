@@ -47,6 +47,9 @@ class TextFile {
   [[noreturn]] void fail_at(std::size_t line, const std::string& what) const;
 
  private:
+  /** Refuses UTF-16 text and line ends of CR alone (InputError naming
+   *  them); skips a UTF-8 byte-order mark. */
+  void check_encoding();
   std::string path_;
   std::string inflated_;          ///< the text of a gzip file
   void* map_ = nullptr;           ///< a plain file, mapped (read-only)
