@@ -5,6 +5,7 @@
 #include <boost/program_options/errors.hpp>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "core/common/errors.hpp"
 #include "core/chute/chute_output.hpp"
@@ -80,6 +81,10 @@ int run(int argc, char** argv) {
     return 1;
   } catch (const IoError& e) {
     std::cerr << where << ": error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << where << ": error: out of memory: the run asked for more than this machine has (check the sizes: "
+              << "the box, --height, --phi, a file's declared counts)\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << where << ": internal error: " << e.what() << "\n";

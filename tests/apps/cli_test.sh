@@ -627,6 +627,12 @@ awk -F, 'BEGIN { OFS = "," } /^[0-9]/ && !done { $2 = $2 + 0.37 * 0.005; done = 
 expect_warning "a base particle standing 0.37 d proud: named in a warning, with its height" \
   "particle 1 in input order) 0.37 d above" "$DEM2D" roughness --base "$WORK/special/proud.csv" --phi 1
 
+# A dump declaring 10^12 atoms: the truncation named, no bare bad_alloc.
+printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n999999999999\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.5 0.5 0.5 0.01\n' \
+  >"$WORK/special/huge.dump"
+expect_input_error "a dump declaring 10^12 atoms: the truncation named, not an allocation failure" \
+  "huge.dump:|999999999999|truncated" "$DEM3D" roughness --base "$WORK/special/huge.dump" --phi 1
+
 # --- Encodings -------------------------------------------------------------------
 # A UTF-8 byte-order mark is skipped (it was quoted back as part of the first
 # name); UTF-16 and line ends of CR alone are named.

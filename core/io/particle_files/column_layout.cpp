@@ -1,5 +1,6 @@
 #include "core/io/particle_files/column_layout.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "core/common/errors.hpp"
@@ -74,7 +75,10 @@ ColumnLayout make_layout(const std::vector<std::string_view>& names, ColumnNames
   return layout;
 }
 
-void start_table(const ColumnLayout& layout, std::size_t n, ParticleTable& table) {
+void start_table(const ColumnLayout& layout, std::size_t n_declared, ParticleTable& table) {
+  // Reserved up to a million rows: a declared count is a claim (a huge one
+  // failed as a bare bad_alloc), the rows read are the file.
+  const std::size_t n = std::min<std::size_t>(n_declared, std::size_t{1} << 20);
   table.n_coords = layout.has(Column::z) || layout.has(Column::zs) ? 3 : 2;
   table.position.reserve(n);
   table.diameter.reserve(n);

@@ -1,5 +1,6 @@
 #include "core/io/particle_files/mercury_data.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "core/common/errors.hpp"
@@ -95,9 +96,10 @@ ParticleTable read_mercury_data(TextFile& file, const FrameChoice& choice) {
   }
   const std::size_t min_fields = dim == 3 ? 7 : 5;
   const int radius_col = dim == 3 ? 6 : 4;
-  t.position.reserve(fr.n);
-  t.diameter.reserve(fr.n);
-  t.velocity.reserve(fr.n);
+  const std::size_t expected = std::min<std::size_t>(fr.n, std::size_t{1} << 20);  // a declared count is a claim
+  t.position.reserve(expected);
+  t.diameter.reserve(expected);
+  t.velocity.reserve(expected);
   for (std::size_t i = 0; i < fr.n; ++i) {
     file.next_line(line);
     split_fields(line, ' ', f);
