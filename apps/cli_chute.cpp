@@ -129,6 +129,9 @@ struct ChuteCli {
         "--engine lammps: tsuji (any LAMMPS; e mapped so that the damping is this engine's) | coeff_restitution "
         "(LAMMPS from 2024 on)");
     add("dump-interval", po::value<double>(), "--engine lammps: s between LAMMPS dumps (default 0.05 in 3D, 0.02 in 2D)");
+    add("lammps-stall", po::value<double>(),
+        "--engine lammps: wall s without a thermo line before LAMMPS's first after which it is stopped as stalled "
+        "(default 600; after the first, 20 times its usual interval, at least 60 s)");
     add("dry-run", "--engine lammps: only write the LAMMPS data file and deck (DIR/lammps/)");
     run_opts.add(config_opts);
   }
@@ -257,7 +260,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   const std::string engine = vm["engine"].as<std::string>();
   if (engine != "dem" && engine != "lammps")
     throw InputError("--engine: expected dem or lammps, got '" + engine + "'");
-  for (const char* o : {"lammps-command", "dump-interval", "dry-run"})
+  for (const char* o : {"lammps-command", "dump-interval", "dry-run", "lammps-stall"})
     if (vm.count(o) && engine != "lammps") throw InputError(std::string("--") + o + " is for --engine lammps");
   for (const char* o : {"ranks", "lammps-damping"})
     if (!vm[o].defaulted() && engine != "lammps") throw InputError(std::string("--") + o + " is for --engine lammps");
@@ -265,6 +268,10 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   lammps.ranks = vm["ranks"].as<int>();
   if (lammps.ranks < 1) throw InputError("--ranks must be at least 1");
   if (vm.count("lammps-command")) lammps.command = vm["lammps-command"].as<std::string>();
+  if (vm.count("lammps-stall")) {
+    lammps.stall_seconds = vm["lammps-stall"].as<double>();
+    if (!(lammps.stall_seconds > 0.0)) throw InputError("--lammps-stall must be positive (seconds)");
+  }
   if (vm.count("dump-interval")) {
     lammps.dump_interval = vm["dump-interval"].as<double>();
     if (!(lammps.dump_interval > 0.0)) throw InputError("--dump-interval must be positive");

@@ -1,8 +1,12 @@
 #include "apps/lammps_engine.hpp"
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -11,6 +15,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "apps/analyze_run.hpp"
 #include "core/common/errors.hpp"
@@ -55,8 +60,20 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
   if (c.rolling_flow > 0.0 || c.rolling_base > 0.0)
     throw InputError("--rolling-friction: LAMMPS's pair granular has no constant directional torque model "
                      "(its rolling sds is a spring-dashpot-slider); run it on this engine (--engine dem)");
+  // More ranks than cores: each rank then waits for a core (slower, not wrong): said.
+  if (const unsigned cores = std::thread::hardware_concurrency(); cores > 0 && run.ranks > static_cast<int>(cores)) {
+    const std::string w = "--ranks " + std::to_string(run.ranks) + " on " + std::to_string(cores) +
+                          " cores: the ranks share them, and LAMMPS runs slower than on " + std::to_string(cores);
+    std::cerr << program << ": warning: " << w << "\n";
+    e.add_warning(w);
+  }
   // Settling here: the state at the tilt is what LAMMPS starts from.
-  while (e.phase() == ChutePhase::settle) e.advance();
+  while (e.phase() == ChutePhase::settle) {
+    e.advance();
+    if (const int sig = output.stop_signal ? output.stop_signal() : 0; sig != 0)
+      throw RunInterrupted(sig, "stopped by signal " + std::to_string(sig) +
+                                    " while settling for LAMMPS: run the same command again");
+  }
   const Simulation<Dim>& sim = e.simulation();
   const fs::path dir = fs::path(output.dir) / "lammps";
   std::error_code ec;
@@ -96,18 +113,77 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
             << dir.string() << " && " << cmd << " -in in.chute -log log.lammps\n";
   if (run.dry_run) return;
 
-  // Run it, following its thermo output: step time atoms ke.
-  const std::string shell = "cd '" + dir.string() + "' && " + cmd + " -in in.chute -log log.lammps 2>&1";
-  std::FILE* pipe = ::popen(shell.c_str(), "r");
-  if (!pipe) throw IoError("cannot start '" + cmd + "'");
+  // Run it in a process group of its own (stopped as a whole by a signal to
+  // chute, by a stall, or when chute dies), following its thermo output:
+  // step time atoms ke.
+  const std::string shell = "cd '" + dir.string() + "' && exec " + cmd + " -in in.chute -log log.lammps 2>&1";
+  int fds[2];
+  if (::pipe(fds) != 0) throw IoError("cannot start '" + cmd + "': no pipe");
+  const pid_t pid = ::fork();
+  if (pid < 0) throw IoError("cannot start '" + cmd + "': fork failed");
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    ::dup2(fds[1], 1);
+    ::dup2(fds[1], 2);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    ::execl("/bin/sh", "sh", "-c", shell.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  ::close(fds[1]);
+  std::FILE* pipe = ::fdopen(fds[0], "r");
+  if (!pipe) throw IoError("cannot read what '" + cmd + "' prints");
   const auto t0 = std::chrono::steady_clock::now();
-  auto t_report = t0;
+  auto t_report = t0, t_line = t0;
+  std::vector<double> gaps;  // wall seconds between thermo lines
   char buf[4096];
   std::vector<std::string_view> f;
   std::deque<std::string> tail;  // what LAMMPS printed last
   bool error = false, finished = false;
   const double t_tilt = sim.time(), t_end = t_tilt + c.max_time;
-  while (std::fgets(buf, sizeof buf, pipe)) {
+  auto stop_lammps = [&] {
+    ::kill(-pid, SIGTERM);
+    for (int k = 0; k < 50 && ::waitpid(pid, nullptr, WNOHANG) == 0; ++k) ::usleep(100000);
+    ::kill(-pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    std::fclose(pipe);
+  };
+  auto printed_last = [&] {
+    std::string printed;
+    for (const auto& l : tail) printed += "\n    " + l;
+    return printed;
+  };
+  for (;;) {
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, 1000);
+    const auto now = std::chrono::steady_clock::now();
+    if (const int sig = output.stop_signal ? output.stop_signal() : 0; sig != 0) {
+      stop_lammps();
+      throw RunInterrupted(sig, "stopped by signal " + std::to_string(sig) + " during the LAMMPS phase: LAMMPS is "
+                                "stopped; run the same command again (LAMMPS starts again from the settled state)");
+    }
+    if (ready == 0) {
+      // A stall: no thermo line for twenty times the usual interval (at least a minute; --lammps-stall before the first).
+      double usual = 0.0;
+      if (!gaps.empty()) {
+        std::vector<double> g = gaps;
+        std::nth_element(g.begin(), g.begin() + g.size() / 2, g.end());
+        usual = g[g.size() / 2];
+      }
+      const double limit = gaps.empty() ? run.stall_seconds : std::max(60.0, 20.0 * usual);
+      const double silent = std::chrono::duration<double>(now - t_line).count();
+      if (silent > limit) {
+        stop_lammps();
+        std::ostringstream m;
+        m << std::setprecision(3) << "LAMMPS printed no thermo line for " << silent << " s (" << (gaps.empty() ? "none yet" : "20 times its usual interval")
+          << "): stopped as stalled ('" << cmd << "'); what it printed last:" << printed_last();
+        throw SimulationError(m.str());
+      }
+      continue;
+    }
+    if (ready < 0 || !std::fgets(buf, sizeof buf, pipe)) break;  // the end of its output
     const std::string_view line = trim(buf);
     error |= line.rfind("ERROR", 0) == 0;
     finished |= line.rfind("Total wall time", 0) == 0;
@@ -115,9 +191,10 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
     if (tail.size() > 12) tail.pop_front();
     split_fields(line, ' ', f);
     double step = 0.0, time = 0.0;
-    if (f.size() == 4 && parse_double(f[0], step) && parse_double(f[1], time) && progress) {
-      const auto now = std::chrono::steady_clock::now();
-      if (std::chrono::duration<double>(now - t_report).count() >= 1.0) {
+    if (f.size() == 4 && parse_double(f[0], step) && parse_double(f[1], time)) {
+      gaps.push_back(std::chrono::duration<double>(now - t_line).count());
+      t_line = now;
+      if (progress && std::chrono::duration<double>(now - t_report).count() >= 1.0) {
         const double done = (time - t_tilt) / (t_end - t_tilt), spent = std::chrono::duration<double>(now - t0).count();
         std::ostringstream line;
         line << std::fixed << std::setprecision(3) << "LAMMPS: t = " << time << " s of " << t_end << " s";
@@ -127,7 +204,9 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
       }
     }
   }
-  const int status = ::pclose(pipe);
+  std::fclose(pipe);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
   if (progress) std::cerr << "\n";
   const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   const std::string log = (dir / "log.lammps").string();
@@ -136,8 +215,7 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
                           "--lammps-command");
   const bool dumped = !fs::is_empty(dir / "dumps", ec);
   if (rc != 0 || error || !finished || !dumped) {
-    std::string printed;
-    for (const auto& l : tail) printed += "\n    " + l;
+    const std::string printed = printed_last();
     const std::string logged = fs::exists(log) ? last_lines(log, 12) : "";
     throw SimulationError("LAMMPS failed (exit " + std::to_string(rc) + (error ? ", an ERROR" : "") +
                           (finished ? "" : ", the run did not finish") + (dumped ? "" : ", no dumps") + ", '" + cmd +

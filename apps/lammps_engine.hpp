@@ -21,6 +21,10 @@ struct LammpsRun {
   bool dry_run = false;        ///< only write the data file and deck
   LammpsDamping damping = LammpsDamping::tsuji;  ///< how the deck writes the normal damping
   double dump_interval = 0.0;  ///< s between dumps (0: the default of the dimension)
+  /// Wall seconds without a thermo line before the first after which LAMMPS
+  /// is stopped as stalled; after the first, 20 times the usual interval
+  /// between them (at least a minute).
+  double stall_seconds = 600.0;
 };
 
 /** @brief The command that runs the deck. */

@@ -68,6 +68,36 @@ if ! zcat "$WORK"/one/lammps/dumps/dump.*.gz 2>/dev/null | grep -qx "ITEM: TIME"
     pass "analyze of dumps without ITEM: TIME: the assumed --dt said, not when given"
   else fail "analyze of dumps without ITEM: TIME" "rc $rc1/$rc2, warnings $w1/$w2"; fi
 fi
+# A LAMMPS that stalls is stopped, with what it printed last; a signal to
+# chute during the LAMMPS phase stops LAMMPS and exits 128 + signal saying
+# what to do; more ranks than cores are said.
+printf '#!/bin/sh\necho "LAMMPS (fake) starting"\nsleep 300\n' >"$WORK/stalls.sh"
+printf '#!/bin/sh\nt=0\nwhile true; do echo "1 0.5 100 0.1"; sleep 0.2; done\n' >"$WORK/runs.sh"
+chmod +x "$WORK/stalls.sh" "$WORK/runs.sh"
+SECONDS=0
+timeout 120 "$DEM2D" chute "${CASE[@]}" --engine lammps --lammps-command "$WORK/stalls.sh" --lammps-stall 3 \
+  --out "$WORK/stalled" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 1 ] && grep -q "no thermo line for" "$WORK/err" && grep -q "LAMMPS (fake) starting" "$WORK/err" &&
+   [ $SECONDS -lt 100 ] && ! pgrep -f "$WORK/stalls.sh" >/dev/null; then
+  pass "a LAMMPS that prints nothing: stopped as stalled, its last words shown, nothing left running"
+else fail "a stalled LAMMPS" "rc $rc after $SECONDS s; $(tail -n 2 "$WORK/err")"; pkill -f "$WORK/stalls.sh"; fi
+"$DEM2D" chute "${CASE[@]}" --engine lammps --lammps-command "$WORK/runs.sh" --out "$WORK/signalled" \
+  >"$WORK/out" 2>"$WORK/err" &
+chute_pid=$!
+for _ in $(seq 300); do pgrep -f "$WORK/runs.sh" >/dev/null && break; sleep 0.1; done
+sleep 1
+kill -TERM "$chute_pid"
+wait "$chute_pid"
+rc=$?
+sleep 0.5
+if [ $rc -eq 143 ] && grep -q "during the LAMMPS phase" "$WORK/err" && ! pgrep -f "$WORK/runs.sh" >/dev/null; then
+  pass "SIGTERM during the LAMMPS phase: LAMMPS stopped, exit 143 with what to do"
+else fail "SIGTERM during the LAMMPS phase" "rc $rc; $(tail -n 2 "$WORK/err")"; pkill -f "$WORK/runs.sh"; fi
+"$DEM2D" chute "${CASE[@]}" --engine lammps --ranks 64 --dry-run --out "$WORK/ranks" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && grep -q -- "--ranks 64 on .* cores" "$WORK/err"; then pass "--ranks above the cores: warned"
+else fail "--ranks above the cores" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
 # The base.csv it keeps is the base of the summary: the same R_a.
 if "$DEM2D" roughness --base "$WORK/one/base.csv" --phi 1 --json >"$WORK/one_base.json" 2>>"$WORK/err" &&
   python3 - "$WORK/one_base.json" "$WORK/one/summary.json" <<'PY'
