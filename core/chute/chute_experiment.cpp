@@ -177,11 +177,18 @@ void ChuteExperiment<Dim>::measure_restitution() {
   // The flat plane as a fixed sphere a thousand times larger (R* within 0.1 % of the wall's).
   d_base = base_.particles.empty() ? 1000.0 * c.dp : d_base / base_.particles.size();
   const InteractionTable& table = sim_.interactions();
+  // A diagnostic: an impact that neither parts nor comes to rest within its
+  // step limit is NaN (null in the summary), not the end of the run.
+  auto measured = [&](int b, double d_b, bool fixed, double v) {
+    try {
+      return head_on_impact<Dim>(table, flow_species, c.dp, b, d_b, fixed, v, c.dt).restitution;
+    } catch (const SimulationError&) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+  };
   for (const double v : restitution_speeds) {
-    result_.restitution_flow.push_back(
-        head_on_impact<Dim>(table, flow_species, c.dp, flow_species, c.dp, false, v, c.dt).restitution);
-    result_.restitution_base.push_back(
-        head_on_impact<Dim>(table, flow_species, c.dp, base_species, d_base, true, v, c.dt).restitution);
+    result_.restitution_flow.push_back(measured(flow_species, c.dp, false, v));
+    result_.restitution_base.push_back(measured(base_species, d_base, true, v));
   }
 }
 

@@ -160,6 +160,11 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
   const bool steady = r.state == FlowState::steady;
   const FlowMeasures& m = r.measures;
   auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };
+  auto finite_or_null_all = [&](const std::vector<double>& v) {
+    json a = json::array();
+    for (const double x : v) a.push_back(finite_or_null(x));
+    return a;
+  };
   // The momentum balance of the whole flow: the base carries the weight
   // (normal) and, less what accelerates the flow, its stream-wise part.
   json balance;
@@ -272,8 +277,8 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             {"ratio_after_tilt", after_tilt},
             {"restitution_measured",
              {{"speeds_m_s", std::vector<double>(std::begin(restitution_speeds), std::end(restitution_speeds))},
-              {"flow_flow", r.restitution_flow},
-              {"flow_base", r.restitution_base},
+              {"flow_flow", finite_or_null_all(r.restitution_flow)},
+              {"flow_base", finite_or_null_all(r.restitution_base)},
               {"how", "single head-on impacts at the run's dt, no gravity; flow-base: a flow particle on a fixed "
                       "base particle of the base's mean diameter"}}},
             {"rheology", rheology},
