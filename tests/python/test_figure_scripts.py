@@ -2,7 +2,8 @@
 boundaries (scripts/fig13_zones.py) in 2D and 3D, Fig. 15's table of bases
 (scripts/fig15_table.py), the bases of Fig. 4 in 3D (scripts/fig4_3d_table.py), the
 engines' comparison (scripts/lammps_validation.py), the basal friction of a
-flow's momentum balance (scripts/basal_friction.py, also on a kept run)."""
+flow's momentum balance (scripts/basal_friction.py, also on a kept run), the
+screening table of the paper's 3D discrepancies (scripts/paper_3d_table.py)."""
 import csv
 import json
 import os
@@ -306,3 +307,52 @@ def test_basal_friction_of_a_kept_run_is_the_basal_traction_it_measured(tmp_path
     assert abs(from_balance - measured) < 0.002, (from_balance, measured)
     import math
     assert abs(from_balance - math.tan(math.radians(28.0))) > 0.005  # the flow still accelerates: not tan 28 itself
+
+
+def screen_case(root, name, tilt, ratio_of_t, ra=0.5):
+    """A screening case (scripts/paper_3d_table.py's input): a summary and a
+    time series whose instantaneous ratio after the tilt is ratio_of_t(t - tilt)."""
+    d = os.path.join(root, "cases", name)
+    os.makedirs(d)
+    with open(os.path.join(d, "summary.json"), "w") as f:
+        json.dump({"tilt_time": tilt, "Ra": ra, "predicted_class": "slip", "flow_state": "accelerating",
+                   "last_state": {"v_xs": 5.0}, "n_flow": 100, "run_time": 60.0, "warnings": []}, f)
+    with open(os.path.join(d, "timeseries.csv"), "w") as f:
+        f.write("time_s,phase,v_xb,v_xs,ratio\n")
+        f.write("%.4f,settling,nan,nan,nan\n" % (tilt / 2))
+        for k in range(1, 700):
+            t = tilt + 0.01 * k
+            r = ratio_of_t(t - tilt)
+            f.write("%.4f,flowing,%.6f,2.0,%.6f\n" % (t, 2.0 * r, r))
+
+
+def test_paper_3d_table_reads_the_ratio_at_each_time_and_the_verdicts(tmp_path):
+    root = str(tmp_path)
+    # A candidate that reproduces (a)-(e), and one that reproduces none.
+    for cand, p2, p05, p1 in (("good", 0.7, 0.05, (0.4, 0.05, 0.3)), ("bad", 0.1, 0.3, (0.05, 0.05, 0.05))):
+        screen_case(root, cand + "__phi2_hb1.0", 0.4, lambda t, p=p2: p * min(1.0, t / 6.0))
+        screen_case(root, cand + "__phi2_hb1.8", 0.3, lambda t, p=p2: p)
+        screen_case(root, cand + "__phi0.5_hb1.8", 0.3, lambda t, p=p05: p)
+        for hb, r in zip(("1.0", "1.8", "2.0"), p1):
+            screen_case(root, cand + "__phi1_hb" + hb, 0.3, lambda t, r=r: r)
+        # (d): mu immaterial and e decisive around the base's 0.7 (good), the reverse (bad); (e): the plug.
+        mu = (0.69, 0.71) if cand == "good" else (0.01, 0.5)
+        e = (0.3, 0.9) if cand == "good" else (0.09, 0.11)
+        plug = 0.95 if cand == "good" else 0.5
+        screen_case(root, cand + "_mu0.1__phi2_hb1.8", 0.3, lambda t, v=mu[0]: v)
+        screen_case(root, cand + "_mu1__phi2_hb1.8", 0.3, lambda t, v=mu[1]: v)
+        screen_case(root, cand + "_e0.1__phi2_hb1.8", 0.3, lambda t, v=e[0]: v)
+        screen_case(root, cand + "_e1__phi2_hb1.8", 0.3, lambda t, v=e[1]: v)
+        screen_case(root, cand + "_mu0.1__flat", 0.3, lambda t, v=plug: v)
+    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_3d_table.py"), root], check=True,
+                         capture_output=True, text=True).stdout
+    table = open(os.path.join(root, "table.md")).read()
+    assert out.strip() == table.strip()
+    # A ratio rising as 0.7 t/6 to 6 s, then 0.7: over +-0.1 s, 0.7/6 at 1 s, 0.7 (1 - 0.1/24) at 6 s.
+    line = next(l for l in table.splitlines() if l.startswith("| good__phi2_hb1.0 |"))
+    cells = [c.strip() for c in line.strip("|").split("|")]
+    assert abs(float(cells[3]) - 0.7 / 6) < 0.002 and abs(float(cells[7]) - 0.7 * (1 - 0.1 / 24)) < 0.002, cells
+    verdicts = {l.split("|")[1].strip(): [c.strip() for c in l.strip("|").split("|")[1:6]]
+                for l in table.splitlines() if l.startswith("| good |") or l.startswith("| bad |")}
+    assert verdicts["good"] == ["yes"] * 5, verdicts
+    assert verdicts["bad"] == ["no"] * 5, verdicts
