@@ -45,7 +45,10 @@ std::string output_folder_maker(const std::string& dir) {
     if (!j.is_object() || !j.contains("inputs") || !j.contains("flow_state"))
       throw InputError((d / "summary.json").string() + ": not a summary of this program: move it away or use "
                        "another --out");
-    return j.contains("analyzed") && !j["analyzed"].is_null() ? "analyze" : "chute";
+    // chute --engine lammps analyses LAMMPS's dumps into its own folder: its summary says the engine.
+    const bool on_lammps = j.contains("engine") && j["engine"].is_string() &&
+                           j["engine"].get<std::string>().rfind("lammps", 0) == 0;
+    return j.contains("analyzed") && !j["analyzed"].is_null() && !on_lammps ? "analyze" : "chute";
   }
   if (fs::exists(d / "checkpoint.bin", ec) || fs::exists(d / "chute.pvd", ec)) return "chute";
   return "";

@@ -18,8 +18,8 @@ inline constexpr const char* output_manifest = "manifest.json";
 /** @brief The command that made `dir` ("chute", "analyze", "sweep"): its
  *  manifest's `made_by`, or, without a manifest, what its files show (a
  *  sweep's `cases/`, `cases.txt` or `results.csv`; a summary.json with an
- *  `analyzed` source: analyze; a summary.json, `checkpoint.bin` or
- *  `chute.pvd`: chute). Empty when `dir` is absent or holds none of this
+ *  `analyzed` source and no LAMMPS engine: analyze; a summary.json,
+ *  `checkpoint.bin` or `chute.pvd`: chute). Empty when `dir` is absent or holds none of this
  *  program's outputs.
  *  @throws InputError for a manifest.json or summary.json that this
  *  program did not write (not JSON, or without its keys). */

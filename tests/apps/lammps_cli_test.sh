@@ -46,6 +46,13 @@ assert float(rows[-1][5]) > float(rows[0][5]) + 0.01, (rows[0][5], rows[-1][5])
 PY
 then pass "chute --engine lammps: LAMMPS runs the deck, its dumps analysed"
 else fail "chute --engine lammps" "rc $rc; $(tail -n 5 "$WORK/err")"; fi
+# A LAMMPS run's folder written before manifests (its summary has an analysed
+# source, and says the engine): chute's own, taken again by chute.
+cp -r "$WORK/one" "$WORK/one_old" && rm -f "$WORK/one_old/manifest.json"
+"$DEM2D" chute "${CASE[@]}" --engine lammps --dry-run --out "$WORK/one_old" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && grep -q '"made_by": "chute"' "$WORK/one_old/manifest.json"; then pass "chute into its own LAMMPS run's folder of before manifests: taken"
+else fail "chute into its own LAMMPS run's folder" "rc $rc; $(tail -n 2 "$WORK/err")"; fi
 # Another run's base (another box) beside these dumps, which state theirs: refused.
 "$DEM2D" base --type line --eps 0.4 --box-x 0.2 --out "$WORK/other_box.csv" >/dev/null 2>&1
 "$DEM2D" analyze --dump "$WORK/one/lammps/dumps/dump.*.gz" --base "$WORK/other_box.csv" --out "$WORK/other" --quiet \
