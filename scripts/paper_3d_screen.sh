@@ -59,16 +59,17 @@ some_cases() {
   for b in "$@"; do plan+=("${name}__$b|${bases[$b]} $opts"); done
 }
 # In the order they run: each cause alone (the cheap ones first); Fig. 15's
-# cells of the base free to turn; the decisive cells at dt = 2e-6 s (does
+# cells of the base free to turn; its decisive cells at dt = 2e-6 s (does
 # the slip stay at a finer step?) and with a second seed; Fig. 15's cells of
-# the default; the other causes and the pairs; the rest at 2e-6 s.
+# the default; the default's slip cases at 2e-6 s; the other causes and the
+# pairs; the rest at 2e-6 s.
 plan=()
 candidate_cases "default|" "spin|--base-spin free" "damping|--damping paper-literal"
 fig15_cells "spin|--base-spin free"
 some_cases "spin+dt2e-6|--base-spin free --dt 2e-6" phi2_hb1.8 phi1_hb1.0
-some_cases "dt2e-6|--dt 2e-6" phi2_hb1.0 phi2_hb1.8
 some_cases "spin_seed2|--base-spin free --seed 2 --base-seed 2" phi2_hb1.8 phi1_hb1.0 phi1_hb1.8 phi2_hb1.0
 fig15_cells "default|"
+some_cases "dt2e-6|--dt 2e-6" phi2_hb1.0 phi2_hb1.8
 candidate_cases "linear|--law linear" "spin+linear|--base-spin free --law linear" "trim|--trim centre" \
   "spin+trim|--base-spin free --trim centre" "pour_mu0|--pour-mu 0" "spin+pour_mu0|--base-spin free --pour-mu 0" \
   "pour_e1|--pour-e 1" "linear+damping|--law linear --damping paper-literal"

@@ -9,6 +9,7 @@ add_executable(dem_tests
   core/roughness/layers_test.cpp
   core/io/base_csv_test.cpp
   core/io/base_vtk_test.cpp
+  core/io/gnuplot_test.cpp
   core/io/base_formats_test.cpp
   core/io/lammps_case_test.cpp
   core/engine/contact_law_test.cpp

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <algorithm>
 #include <filesystem>
 
 #include "core/io/atomic_file.hpp"
@@ -23,15 +25,28 @@ std::string run_gnuplot(const std::string& dir, const std::string& script,
   const std::string log = script + ".log";
   const std::string cmd = "cd '" + dir + "' && gnuplot '" + script + "' >'" + log + "' 2>&1";
   const bool ran = std::system(cmd.c_str()) == 0;
-  // Each figure drawn whole is kept, whatever became of the others; no .tmp stays.
+  // Each figure drawn whole is kept, whatever became of the others (a
+  // script that fails at one figure has closed those before it: an SVG
+  // whole ends in </svg>); no .tmp stays.
+  auto whole = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary | std::ios::ate);
+    if (!in) return false;
+    const std::streamoff size = in.tellg();
+    const std::streamoff tail = std::min<std::streamoff>(size, 64);
+    std::string end(static_cast<std::size_t>(tail), '\0');
+    in.seekg(size - tail);
+    in.read(end.data(), tail);
+    return end.find("</svg>") != std::string::npos;
+  };
   std::string missing;
   for (const std::string& name : outputs) {
     const fs::path tmp = fs::path(dir) / (name + ".tmp");
-    if (ran && fs::exists(tmp, ec)) fs::rename(tmp, fs::path(dir) / name, ec);
+    const bool svg = fs::path(name).extension() == ".svg";
+    if (fs::exists(tmp, ec) && (ran ? !svg || whole(tmp) : svg && whole(tmp))) fs::rename(tmp, fs::path(dir) / name, ec);
     else missing += (missing.empty() ? "" : ", ") + name;
     fs::remove(tmp, ec);
   }
-  if (!ran) return "gnuplot failed: see " + log + "; not drawn: " + missing;
+  if (!ran) return "gnuplot failed: see " + log + "; not drawn: " + (missing.empty() ? std::string("none") : missing);
   if (!missing.empty()) return "gnuplot did not write " + missing;
   std::remove((fs::path(dir) / log).string().c_str());
   return "";
