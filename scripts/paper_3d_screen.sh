@@ -69,6 +69,12 @@ fig15_cells "spin|--base-spin free"
 some_cases "spin+dt2e-6|--base-spin free --dt 2e-6" phi2_hb1.8 phi1_hb1.0
 some_cases "spin_seed2|--base-spin free --seed 2 --base-seed 2" phi2_hb1.8 phi1_hb1.0 phi1_hb1.8 phi2_hb1.0
 fig15_cells "default|"
+# The other causes on the three bases that tell most first (the turning base's slip ones), then the rest.
+for c in "linear|--law linear" "trim|--trim centre" "pour_mu0|--pour-mu 0" "pour_e1|--pour-e 1" \
+         "spin+trim|--base-spin free --trim centre" "spin+pour_mu0|--base-spin free --pour-mu 0" \
+         "spin+linear|--base-spin free --law linear"; do
+  some_cases "$c" phi2_hb1.8 phi1_hb1.0 phi2_hb1.0
+done
 some_cases "dt2e-6|--dt 2e-6" phi2_hb1.0 phi2_hb1.8
 candidate_cases "linear|--law linear" "spin+linear|--base-spin free --law linear" "trim|--trim centre" \
   "spin+trim|--base-spin free --trim centre" "pour_mu0|--pour-mu 0" "spin+pour_mu0|--base-spin free --pour-mu 0" \
