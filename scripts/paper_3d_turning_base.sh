@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# The paper's 3D figures at its size under the protocol that reproduced
+# most of its findings in the screening (docs/paper-discrepancies.md,
+# data/results/paper_3d/screen): base particles held in place but free to
+# turn (--base-spin free), everything else the default's. Beside the
+# default protocol's runs (data/results/fig4_3d/theta30, fig15_3d/theta30),
+# both kept, into data/results/paper_3d/turning_base/:
+#
+#   fig4/     Fig. 4 and 11a: the poured bases of Sets 1-6 (Phi = 0.4, 0.5,
+#             0.67, 1, 1.25, 2) at H_b = 1.0, 1.4, 1.8, 2.0 d (Set 10's
+#             generation, Set 1's Phi added), 30 deg, 6 s after the tilt;
+#   seeds/    the second seed of Sets 3-5 (Phi = 0.67, 1, 1.25), for Fig.
+#             11a's error bars;
+#   fig15_*/  Fig. 15: mu-base and e-base at 0.1, 0.5, 1 on the poured
+#             bases Phi = 1, 2 at H_b = 1.0 d and Phi = 2 at 1.8 d (the flat
+#             plane has no particle to turn: fig15_3d's runs are its).
+#
+#   [JOBS=N] [PARTS="fig4 seeds fig15"] bash scripts/paper_3d_turning_base.sh [work_dir]   # resumable
+#
+# Wall time on the 2-core development machine: 30-60 min a case on one
+# core at 30 deg (a flow that slides whole runs faster than one that
+# shears: fewer contacts); 24 cases for fig4, 6 for seeds, 15 for fig15.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/scripts/setup.sh"
+work="${1:-$build/paper_results}/turning_base"
+pin_programs "$work"
+keep="$root/data/results/paper_3d/turning_base"
+opts=(--base-spin free --time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
+sweep_into() {  # sweep_into NAME SWEEP_ARGS...: one sweep, resumed from what data/results keeps
+  local name=$1
+  shift
+  restore_sweep "$keep/$name" "$work/$name"
+  "$dem3d" sweep "$@" "${opts[@]}" --jobs "${JOBS:-2}" --out "$work/$name" || true
+  keep_sweep "$work/$name" "$keep/$name"
+}
+for part in ${PARTS:-fig4 seeds fig15}; do
+  case "$part" in
+    fig4) sweep_into fig4 --set 10 --vary phi=0.4,0.5,0.67,1,1.25,2 --vary hb=1.0,1.4,1.8,2.0 --vary theta=30 ;;
+    seeds) sweep_into seeds --set 10 --vary phi=0.67,1,1.25 --vary hb=1.0,1.4,1.8,2.0 --vary theta=30 --seeds 2 ;;
+    fig15)
+      for axis in mu-base e-base; do
+        sweep_into "fig15_phi1_hb1.0_$axis" --set 10 --vary phi=1 --vary hb=1.0 --vary theta=30 --vary "$axis=0.1,0.5,1"
+        sweep_into "fig15_phi2_$axis" --set 10 --vary phi=2 --vary hb=1.0,1.8 --vary theta=30 --vary "$axis=0.1,0.5,1"
+      done ;;
+    *) echo "paper_3d_turning_base.sh: PARTS: '$part' is not one of fig4, seeds, fig15" >&2; exit 2 ;;
+  esac
+done
+echo "data/results/paper_3d/turning_base updated from $work"
