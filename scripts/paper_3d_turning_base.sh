@@ -15,7 +15,10 @@
 #             bases Phi = 1, 2 at H_b = 1.0 d and Phi = 2 at 1.8 d (the flat
 #             plane has no particle to turn: fig15_3d's runs are its).
 #
-#   [JOBS=N] [PARTS="fig4 seeds fig15"] bash scripts/paper_3d_turning_base.sh [work_dir]   # resumable
+#   key/      not a folder: the Phi = 2 and Phi = 1 cases of fig4 first
+#             (the screening's decisive bases), into fig4/;
+#
+#   [JOBS=N] [PARTS="key fig4 seeds fig15"] bash scripts/paper_3d_turning_base.sh [work_dir]   # resumable
 #
 # Wall time on the 2-core development machine: 30-60 min a case on one
 # core at 30 deg (a flow that slides whole runs faster than one that
@@ -27,15 +30,17 @@ work="${1:-$build/paper_results}/turning_base"
 pin_programs "$work"
 keep="$root/data/results/paper_3d/turning_base"
 opts=(--base-spin free --time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
-sweep_into() {  # sweep_into NAME SWEEP_ARGS...: one sweep, resumed from what data/results keeps
-  local name=$1
+sweep_into() {  # sweep_into NAME [cases] SWEEP_ARGS...: one sweep, resumed from what data/results keeps
+  local name=$1 what=
   shift
+  if [ "$1" = cases ]; then what=cases; shift; fi
   restore_sweep "$keep/$name" "$work/$name"
   "$dem3d" sweep "$@" "${opts[@]}" --jobs "${JOBS:-2}" --out "$work/$name" || true
-  keep_sweep "$work/$name" "$keep/$name"
+  keep_sweep "$work/$name" "$keep/$name" $what
 }
-for part in ${PARTS:-fig4 seeds fig15}; do
+for part in ${PARTS:-key fig4 seeds fig15}; do
   case "$part" in
+    key) sweep_into fig4 cases --set 10 --vary phi=2,1 --vary hb=1.0,1.8,1.4,2.0 --vary theta=30 ;;
     fig4) sweep_into fig4 --set 10 --vary phi=0.4,0.5,0.67,1,1.25,2 --vary hb=1.0,1.4,1.8,2.0 --vary theta=30 ;;
     seeds) sweep_into seeds --set 10 --vary phi=0.67,1,1.25 --vary hb=1.0,1.4,1.8,2.0 --vary theta=30 --seeds 2 ;;
     fig15)
@@ -43,7 +48,7 @@ for part in ${PARTS:-fig4 seeds fig15}; do
         sweep_into "fig15_phi1_hb1.0_$axis" --set 10 --vary phi=1 --vary hb=1.0 --vary theta=30 --vary "$axis=0.1,0.5,1"
         sweep_into "fig15_phi2_$axis" --set 10 --vary phi=2 --vary hb=1.0,1.8 --vary theta=30 --vary "$axis=0.1,0.5,1"
       done ;;
-    *) echo "paper_3d_turning_base.sh: PARTS: '$part' is not one of fig4, seeds, fig15" >&2; exit 2 ;;
+    *) echo "paper_3d_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15" >&2; exit 2 ;;
   esac
 done
 echo "data/results/paper_3d/turning_base updated from $work"
