@@ -26,6 +26,7 @@
 #include "apps/run.hpp"
 #include "core/bases/base_checks.hpp"
 #include "core/chute/chute_experiment.hpp"
+#include "core/common/allocation.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/chute/chute_output.hpp"
@@ -331,7 +332,10 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     run_on_lammps(e, lammps, options, program + " chute", progress);
     return 0;
   }
-  report(run_chute(e, options));
+  const double n_all = static_cast<double>(e.result().n_flow + base.n_particles());
+  report(allocating("the run's particles, neighbour lists and contacts", n_all, 600.0,
+                    Dim == 3 ? "--height, --length, --width, --phi" : "--height, --length, --phi",
+                    [&] { return run_chute(e, options); }));
   return 0;
 }
 

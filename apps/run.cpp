@@ -82,6 +82,9 @@ int run(int argc, char** argv) {
   } catch (const IoError& e) {
     std::cerr << where << ": error: " << e.what() << "\n";
     return 1;
+  } catch (const OutOfMemoryError& e) {
+    std::cerr << where << ": error: " << e.what() << "\n";
+    return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << where << ": error: out of memory: the run asked for more than this machine has (check the sizes: "
               << "the box, --height, --phi, a file's declared counts)\n";

@@ -369,6 +369,8 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetString(PyExc_OSError, e.what());
     } catch (const SimulationError& e) {
       PyErr_SetString(PyExc_RuntimeError, e.what());
+    } catch (const OutOfMemoryError& e) {
+      PyErr_SetString(PyExc_MemoryError, e.what());
     }
   });
   m.def(

@@ -7,6 +7,7 @@ add_executable(dem_tests
   core/roughness/roughness_invariance_test.cpp
   core/roughness/closed_forms_test.cpp
   core/roughness/layers_test.cpp
+  core/common/allocation_test.cpp
   core/io/base_csv_test.cpp
   core/io/base_vtk_test.cpp
   core/io/gnuplot_test.cpp

@@ -8,6 +8,7 @@
 
 #include "core/bases/poured.hpp"
 #include "core/bases/random_layer.hpp"
+#include "core/common/allocation.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/number_text.hpp"
 #include "core/roughness/bounds.hpp"
@@ -228,9 +229,7 @@ void BaseRequest::validate() const {
   {
     const double L = box_x > 0.0 ? box_x : 30.0 * flow_diameter();
     const double W = Dim == 3 ? (box_z > 0.0 ? box_z : 10.0 * flow_diameter()) : dd;
-    const double per_layer = L * W / (dd * dd);
-    const double layers = type == BaseType::poured ? hb + 1.5 : (type == BaseType::flat ? 0.0 : 2.0);
-    const double n = per_layer * layers;
+    const double n = estimated_particles<Dim>();
     if (n > max_base_particles) {
       std::ostringstream m;
       m << "the base would hold about " << std::setprecision(3) << n << " particles (box " << L << (Dim == 3 ? " x " : "")
@@ -242,8 +241,18 @@ void BaseRequest::validate() const {
 }
 
 template <int Dim>
-GeneratedBase<Dim> generate_base(const BaseRequest& r) {
-  r.validate<Dim>();
+double BaseRequest::estimated_particles() const {
+  const double dd = base_diameter();
+  const double L = box_x > 0.0 ? box_x : 30.0 * flow_diameter();
+  const double W = Dim == 3 ? (box_z > 0.0 ? box_z : 10.0 * flow_diameter()) : dd;
+  const double layers = type == BaseType::poured ? hb + 1.5 : (type == BaseType::flat ? 0.0 : 2.0);
+  return L * W / (dd * dd) * layers;
+}
+
+namespace {
+
+template <int Dim>
+GeneratedBase<Dim> generate_validated(const BaseRequest& r) {
   GeneratedBase<Dim> g;
   g.request = r;
   const double d = g.d = r.base_diameter();
@@ -364,6 +373,17 @@ GeneratedBase<Dim> generate_base(const BaseRequest& r) {
   return g;
 }
 
+}  // namespace
+
+template <int Dim>
+GeneratedBase<Dim> generate_base(const BaseRequest& r) {
+  r.validate<Dim>();
+  // A pour holds its flow of base particles too: a few hundred bytes each.
+  return allocating("the " + base_type_name(r.type) + " base", r.estimated_particles<Dim>(), 400.0,
+                    Dim == 3 ? "--box-x, --box-z, --d, --phi, --hb" : "--box-x, --d, --phi, --hb",
+                    [&] { return generate_validated<Dim>(r); });
+}
+
 template <int Dim>
 RoughnessReport<Dim> measure_base(const GeneratedBase<Dim>& g, const SlipThresholds& thresholds,
                                   bool keep_voids) {
@@ -378,6 +398,8 @@ template BaseType parse_base_type<2>(const std::string&);
 template BaseType parse_base_type<3>(const std::string&);
 template void BaseRequest::validate<2>() const;
 template void BaseRequest::validate<3>() const;
+template double BaseRequest::estimated_particles<2>() const;
+template double BaseRequest::estimated_particles<3>() const;
 template GeneratedBase<2> generate_base<2>(const BaseRequest&);
 template GeneratedBase<3> generate_base<3>(const BaseRequest&);
 

@@ -71,6 +71,10 @@ struct BaseRequest {
    *  packing, H_b < d, a box smaller than a particle, ...). */
   template <int Dim>
   void validate() const;
+  /// About how many particles the base will hold (its box over the layers
+  /// it has: H_b/d + 1.5 for a pour), for the size checks.
+  template <int Dim>
+  double estimated_particles() const;
 };
 
 /** @brief A generated base with what the generator knows about it. */
@@ -102,6 +106,8 @@ extern template BaseType parse_base_type<2>(const std::string&);
 extern template BaseType parse_base_type<3>(const std::string&);
 extern template void BaseRequest::validate<2>() const;
 extern template void BaseRequest::validate<3>() const;
+extern template double BaseRequest::estimated_particles<2>() const;
+extern template double BaseRequest::estimated_particles<3>() const;
 extern template GeneratedBase<2> generate_base<2>(const BaseRequest&);
 extern template GeneratedBase<3> generate_base<3>(const BaseRequest&);
 

@@ -39,6 +39,13 @@ class BlowUpError : public SimulationError {
   using SimulationError::SimulationError;
 };
 
+/** @brief Memory ran out while making something of a stated size (the
+ *  message names it, its size and what sets it: core/common/allocation.hpp). */
+class OutOfMemoryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace dem
 
 /** Programming-error check, active in debug builds only. */

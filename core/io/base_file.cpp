@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/bases/base_checks.hpp"
+#include "core/common/allocation.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/particle_files/column_text.hpp"
 #include "core/io/particle_files/lammps_data.hpp"
@@ -43,7 +44,7 @@ std::string first_line(std::string_view text) {
   return "1: (empty)";
 }
 
-ParticleTable read_table(const std::string& path, const BaseReadOptions& o, int dim) {
+ParticleTable read_table_as(const std::string& path, const BaseReadOptions& o, int dim) {
   ParticleFormat format = o.format;
   if (format == ParticleFormat::vtk) return read_vtk_particles(path);
   TextFile file(path);
@@ -66,6 +67,11 @@ ParticleTable read_table(const std::string& path, const BaseReadOptions& o, int 
     default: break;
   }
   throw InputError(path + ": no reader for the format " + to_string(format));
+}
+
+ParticleTable read_table(const std::string& path, const BaseReadOptions& o, int dim) {
+  return allocating("the particles of '" + path + "'", -1.0, 0.0, "the file: its rows and its declared counts",
+                    [&] { return read_table_as(path, o, dim); });
 }
 
 /// Where particle `i` is in the file, for messages.

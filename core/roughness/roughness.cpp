@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/common/allocation.hpp"
 #include "core/common/errors.hpp"
 #include "core/roughness/fold.hpp"
 #include "core/roughness/layers.hpp"
@@ -109,7 +110,9 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
     }
     VoidSet<Dim> voids;
     try {
-      voids = find_voids<Dim>(centres, base.box, options.triangulation);
+      voids = allocating("the triangulation of base layer " + std::to_string(j + 2), static_cast<double>(centres.size()),
+                         300.0, "the base: its file, or the box of a generated one",
+                         [&] { return find_voids<Dim>(centres, base.box, options.triangulation); });
     } catch (const InputError& e) {
       throw InputError(base.origin + ": layer " + std::to_string(j + 2) + " (paper numbering) at y = " +
                        std::to_string(height / members[j].size()) + " m: " + e.what());

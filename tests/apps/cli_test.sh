@@ -633,6 +633,20 @@ printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n999999999999\nITEM: BOX BOUNDS
 expect_input_error "a dump declaring 10^12 atoms: the truncation named, not an allocation failure" \
   "huge.dump:|999999999999|truncated" "$DEM3D" roughness --base "$WORK/special/huge.dump" --phi 1
 
+# Memory running out: the failure names what was being made, its size and
+# what sets it (it was "out of memory: ... check the sizes"), exit 1, no output.
+run bash -c 'ulimit -v 200000 && exec "$@"' sh "$DEM3D" base --type hex --box-x 0.45 --box-z 0.45 --d 0.0005 --phi 1 \
+  --out "$WORK/special/oom.csv"
+if [ "$RC" -ne 1 ]; then
+  fail "out of memory: exit 1" "exit code $RC"
+elif ! grep -q "out of memory making the triangulation of base layer 2 (936000 particles, about 0.281 GB): its size is set by the base" "$ERR"; then
+  fail "out of memory: what, its size and what sets it" "$(head -c 300 "$ERR")"
+elif [ -e "$WORK/special/oom.csv" ]; then
+  fail "out of memory: no output" "oom.csv written"
+else
+  pass "out of memory: what was being made, its size and what sets it named, exit 1, no output"
+fi
+
 # --- Encodings -------------------------------------------------------------------
 # A UTF-8 byte-order mark is skipped (it was quoted back as part of the first
 # name); UTF-16 and line ends of CR alone are named.
