@@ -79,12 +79,14 @@ std::string make_plots(const std::string& dir, const ChuteResult& r, double dp, 
   const double h = r.measures.height / dp;
   const double u = std::sqrt(g * dp);
   const std::string when = r.profile_averaged ? "averaged over the steady window" : "last state, not steady";
-  return run_gnuplot(dir, "plots.gp", [&](std::ostream& out) {
+  auto preamble = [&](std::ostream& out) {
     out << "# gnuplot script written by dem chute; rerun with: gnuplot plots.gp\n"
         << "# (for a PNG: set terminal pngcairo size 1200,520 and an output ending in .png)\n"
         << "set encoding utf8\nset datafile separator ','\nset datafile missing 'nan'\nset grid\n"
-        << "u = " << u << "  # sqrt(g d_p), m/s\ngdp = " << g * dp << "  # g d_p, m^2/s^2\n"
-        << "set terminal svg size 1200,520 dynamic\nset output 'velocity_profile.svg.tmp'\n"
+        << "u = " << u << "  # sqrt(g d_p), m/s\ngdp = " << g * dp << "  # g d_p, m^2/s^2\n";
+  };
+  auto velocity = [&](std::ostream& out) {
+    out << "set terminal svg size 1200,520 dynamic\nset output 'velocity_profile.svg.tmp'\n"
         << "set multiplot layout 1,3 title 'Profiles across the depth (" << when << ")'\n"
         << "set ylabel 'y / d_p (base top at 0)'\nset key top left\n"
         << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'red' lw 2\n";
@@ -100,15 +102,19 @@ std::string make_plots(const std::string& dir, const ChuteResult& r, double dp, 
         << "'' using 'phi_base':'y_over_dp' with lines lw 2 lc rgb 'gray' title 'base'\nset autoscale x\n"
         << "set title 'granular temperature'\nset xlabel 'T / (g d_p)'\nset key top left\n"
         << "plot 'profile.csv' using (column('temperature_m2_s2') / gdp):'y_over_dp' with lines lw 2 title 'T'\n"
-        << "unset multiplot\nset output\nunset arrow\nunset label\n"
-        << "set terminal svg size 640,480 dynamic\nset output 'energy.svg.tmp'\nset title 'Kinetic energy'\n"
+        << "unset multiplot\nset output\nunset arrow\nunset label\n";
+  };
+  auto energy = [&](std::ostream& out) {
+    out << "set terminal svg size 640,480 dynamic\nset output 'energy.svg.tmp'\nset title 'Kinetic energy'\n"
         << "set xlabel 'time (s)'\nset ylabel 'kinetic energy per particle / (m g d_p)'\nset key top right\n"
         << "set logscale y\nset format y '%g'\n"
         << "plot 'timeseries.csv' using 'time_s':(column('kinetic_per_particle_mgd') > 0 ? "
            "column('kinetic_per_particle_mgd') : 1/0) with lines lw 2 title 'E_k'\n"
-        << "set output\nunset logscale\nset format y '% h'\n"
-        // Rheology: mu and I across the depth; mu against I in the bulk (h/4 to 3h/4).
-        << "set terminal svg size 960,480 dynamic\nset output 'rheology.svg.tmp'\n"
+        << "set output\nunset logscale\nset format y '% h'\n";
+  };
+  // Rheology: mu and I across the depth; mu against I in the bulk (h/4 to 3h/4).
+  auto rheology = [&](std::ostream& out) {
+    out << "set terminal svg size 960,480 dynamic\nset output 'rheology.svg.tmp'\n"
         << "set multiplot layout 1,2 title 'Rheology (" << when << ")'\n"
         << "set title 'μ = -s_{xy}/s_{yy} and I across the depth'\nset xlabel 'μ, I'\n"
         << "set ylabel 'y / d_p'\nset yrange [0:" << (h > 0 ? h : 1.0) << "]\nset xrange [0:*<1.5]\n"
@@ -118,7 +124,9 @@ std::string make_plots(const std::string& dir, const ChuteResult& r, double dp, 
         << "plot 'profile.csv' using ((column('y_over_dp') >= " << 0.25 * h << " && column('y_over_dp') <= "
         << 0.75 * h << ") ? column('inertial_number') : 1/0):'mu' with points pt 7 notitle\n"
         << "unset multiplot\nset output\n";
-  }, {"velocity_profile.svg", "energy.svg", "rheology.svg"});
+  };
+  return run_gnuplot(dir, "plots.gp", preamble,
+                     {{"velocity_profile.svg", velocity}, {"energy.svg", energy}, {"rheology.svg", rheology}});
 }
 
 nlohmann::json number_or_null(bool ok, double v) { return ok ? nlohmann::json(v) : nlohmann::json(); }

@@ -356,15 +356,21 @@ std::string write_sweep_figures(const std::string& dir, const std::vector<SweepR
       plots.push_back(q);
     }
   }
-  std::vector<std::string> files;
-  for (const auto& p : plots) files.push_back(p.file);
-  return run_gnuplot(dir, "figures.gp", [&](std::ostream& out) {
+  std::vector<GnuplotFigure> figures;
+  int block = 0;  // the data blocks' numbers, distinct across the script
+  for (const auto& p : plots) {
+    const int first = block;
+    for (std::size_t k = 0; k < p.series.size(); ++k) ++block;
+    figures.push_back({p.file, [&p, first](std::ostream& out) {
+                         int b = first;
+                         write_plot(out, p, b);
+                       }});
+  }
+  return run_gnuplot(dir, "figures.gp", [](std::ostream& out) {
     out << "# gnuplot script written by dem sweep; rerun with: gnuplot figures.gp\n"
         << "# (for a PNG: set terminal pngcairo size 720,560 and outputs ending in .png)\n"
         << "set encoding utf8\nset terminal svg size 720,560 dynamic\nset key outside bottom center horizontal maxcols 3\nset grid\n";
-    int block = 0;
-    for (const auto& p : plots) write_plot(out, p, block);
-  }, files);
+  }, figures);
 }
 
 }  // namespace dem

@@ -41,7 +41,7 @@ std::string write_base_png(const Base<Dim>& base, const RoughnessReport<Dim>& re
   constexpr int up = DimTraits<Dim>::vertical_axis;
   const int across = 0, depth = Dim == 3 ? 2 : up;  // the picture's axes: x and z (3D), x and y (2D)
   const int top = report.voids.empty() ? -1 : static_cast<int>(report.voids.size()) - 1;
-  return run_gnuplot(dir, script, [&](std::ostream& out) {
+  return run_gnuplot(dir, script, {}, {{name, [&](std::ostream& out) {
     out << std::setprecision(9);
     out << "# gnuplot script written by dem: a picture of a base; redraw with: gnuplot " << script << "\n"
         << "set encoding utf8\nset terminal pngcairo size "
@@ -115,7 +115,7 @@ std::string write_base_png(const Base<Dim>& base, const RoughnessReport<Dim>& re
            "$top using 1:2:(0) with points ps 0 lc palette"  // the colour bar's scale
         << (Dim == 2 ? ", $gaps using 1:2:3:4:5 with vectors nohead lw 5 lc palette\n" : "\n")
         << "set output\n";
-  }, {name});
+  }}});
 }
 
 template std::string write_base_png<2>(const Base<2>&, const RoughnessReport<2>&, const std::string&);
