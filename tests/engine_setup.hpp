@@ -39,27 +39,6 @@ inline double fine_dt(double v, double fraction = 1.0 / 200.0) {
   return fraction * hertz_collision_time(mass / 2.0, dp / 4.0, e_star, v);
 }
 
-/** Head-on collision of two free particles of diameter dp approaching at
- *  relative speed v along x from a gap `gap` (sim holds no particle yet):
- *  the measured restitution and the contact's duration. */
-template <int Dim>
-std::pair<double, double> head_on(Simulation<Dim>& sim, double v, double gap, long max_steps) {
-  sim.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.5 * v, 0.0), dp, 0);
-  sim.add_particle(vec<Dim>(dp + gap, 0.0), vec<Dim>(-0.5 * v, 0.0), dp, 0);
-  long in_contact = 0;
-  bool touched = false;
-  for (long s = 0; s < max_steps; ++s) {
-    sim.step();
-    const auto& p = sim.particles();
-    const bool contact = (p.x[1] - p.x[0]).norm() < dp;
-    in_contact += contact ? 1 : 0;
-    touched = touched || contact;
-    if (touched && !contact) break;
-  }
-  const auto& p = sim.particles();
-  return {(p.v[1][0] - p.v[0][0]) / v, in_contact * sim.dt()};
-}
-
 inline SimulationConfig config_with_dt(double dt) {
   SimulationConfig c;
   c.dt = dt;

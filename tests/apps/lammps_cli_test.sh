@@ -173,7 +173,8 @@ check_impacts() {  # check_impacts LABEL: e = 0.5 against a free sphere, 0.7 aga
 check_impacts hertz
 # The damping the paper prints (--damping paper-literal: damping mass_velocity,
 # -ln e / dt with the run's dt = 1e-5 s) on LAMMPS: the restitution this
-# engine's head_on_impact gives at the same fine step (1e-8 s, 2026-12-24),
+# engine's head_on_impact gives at the same fine step (1e-8 s; held there by
+# MassVelocityDampingLammps in tests/core/engine/mass_velocity_damping_test.cpp),
 # far below e and rising with the speed. Against a free and a frozen sphere
 # (the flow and the base); LAMMPS's wall/gran contact gives more (0.320 and
 # 0.382 for this engine's wall's 0.264 and 0.328, e = 0.7 at 0.5 and 1 m/s;

@@ -12,6 +12,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/engine/impact.hpp"
 #include "dims.hpp"
 #include "engine_setup.hpp"
 
@@ -32,8 +33,8 @@ TYPED_TEST_SUITE(ContactLaw, Dims, DimNames);
 template <int Dim>
 std::pair<double, double> head_on(double e, double v) {
   const double dt = testing::fine_dt(v);
-  Simulation<Dim> sim(SimulationBox<Dim>{}, testing::one_species(e, 0.5), testing::config_with_dt(dt));
-  return testing::head_on(sim, v, 0.02 * dp, 100000);
+  const ImpactResult r = head_on_impact<Dim>(testing::one_species(e, 0.5), 0, dp, 0, dp, false, v, dt);
+  return {r.restitution, r.duration};
 }
 
 TYPED_TEST(ContactLaw, HeadOnRestitutionIsTheOneAskedFor) {

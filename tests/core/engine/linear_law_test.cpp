@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/engine/impact.hpp"
 #include "core/engine/laws/linear_spring_dashpot.hpp"
 #include "dims.hpp"
 #include "engine_setup.hpp"
@@ -46,8 +47,8 @@ double closed_form_time(double e, double m_eff) {
 template <int Dim>
 std::pair<double, double> head_on(double e, double v) {
   const double dt = closed_form_time(e, test_mass() / 2.0) / 1000.0;
-  Simulation<Dim> sim(SimulationBox<Dim>{}, linear_table(e, 0.5), testing::config_with_dt(dt));
-  return testing::head_on(sim, v, 1e-4 * dp, 1000000);
+  const ImpactResult r = head_on_impact<Dim>(linear_table(e, 0.5), 0, dp, 0, dp, false, v, dt);
+  return {r.restitution, r.duration};
 }
 
 template <class D>

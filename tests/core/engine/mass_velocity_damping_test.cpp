@@ -109,6 +109,20 @@ TYPED_TEST(MassVelocityDamping, ElasticStaysElastic) {
   EXPECT_NEAR(r.restitution, 1.0, 1e-3);
 }
 
+// The numbers tests/apps/lammps_cli_test.sh holds LAMMPS's `damping
+// mass_velocity` to (its impacts at dt = 1e-8 s, the damping of the
+// paper's dt = 1e-5 s): this engine's, so that a change on either side fails
+// one of the two tests. Flow-flow at e = 0.5, on a fixed sphere at e = 0.7.
+TEST(MassVelocityDampingLammps, TheRestitutionsLammpsIsHeldTo) {
+  struct Case { double e; bool fixed; double v, want; };
+  for (const Case& c : {Case{0.5, false, 0.5, 0.0280}, Case{0.5, false, 1.0, 0.0849}, Case{0.7, true, 0.5, 0.1993},
+                        Case{0.7, true, 1.0, 0.2645}}) {
+    const ImpactResult r = head_on_impact<3>(paper_literal(c.e, 1e-5), 0, dp, 0, dp, c.fixed, c.v, 1e-8);
+    EXPECT_NEAR(r.restitution, c.want, 5e-4) << "e " << c.e << (c.fixed ? " on a fixed sphere" : " flow-flow") << " at "
+                                             << c.v << " m/s";
+  }
+}
+
 TEST(MassVelocityDampingTable, NegativeTimeIsRefused) {
   InteractionTable t = testing::one_species(0.5, 0.5);
   t.set_mass_damping_time(-1.0);
