@@ -1,6 +1,6 @@
 /** @file
  * @brief `chute`: a chute flow over a base, to a steady state and a
- *  measured slip ratio v_xb/v_xs (issue 5).
+ *  measured slip ratio v_xb/v_xs.
  */
 #include <omp.h>
 #include <signal.h>

@@ -33,7 +33,7 @@ int roughness_command(const std::string& program, const std::vector<std::string>
   auto add = opts.add_options();
   add("help,h", "this help");
   add("base", po::value(&input), "base file in any format below (default: the built-in example)");
-  add("input", po::value(&input), "old name of --base (kept for now)");
+  add("input", po::value(&input), "old name of --base, the same option");
   add("phi", po::value(&phi), "size ratio Phi = d_p/d of flow to base particles");
   add("dp", po::value(&dp), "flow-particle diameter d_p in m (instead of --phi)");
   add("box-x", po::value(&box_x), "periodic length L along x (stream-wise), m (else the file's box)");

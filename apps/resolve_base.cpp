@@ -61,7 +61,7 @@ void add_request_options(po::options_description& opts, BaseRequest& r) {
     add("drum-radius", po::value(&r.drum_radius),
         "drum: radius of the drum wall, m (beads of diameter d touching it inside)");
   add("base-seed", with_default(&r.seed), "seed of a random base (poured, random types), as chute's --base-seed");
-  add("seed", po::value(&r.seed), "old name of --base-seed (kept for now)");
+  add("seed", po::value(&r.seed), "old name of --base-seed, the same option");
 }
 
 std::string preset_path(int dim, int set) {

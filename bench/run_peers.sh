@@ -14,8 +14,8 @@
 # rounds are printed (default 3 rounds). SKIN=D: the neighbour skin of all
 # three codes, D diameters (default 0.1, the case's). CPU=N: the one-thread
 # runs of all three codes on logical CPU N (taskset): a shared host's CPUs
-# need not run at one speed (on the development machine, 2026-12-18, CPU 1
-# ran bench_engine 30 % slower than CPU 0, run after run), so a ratio of two
+# need not run at one speed (docs/engine-speed.md: one CPU of the development
+# machine ran bench_engine 30 % slower than the other), so a ratio of two
 # codes is measured on one CPU, and an unpinned one wanders between levels.
 # RAW=DIR: keep the raw measurements there, for the record of a table:
 # DIR/peers_CASE.csv (each round's five runs, particle-steps/s, with the

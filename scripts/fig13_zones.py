@@ -24,8 +24,8 @@ and gives no procedure):
   one, so the flow runs over the particles trapped there, which R_a does
   not describe; data/results/README.md, Fig. 12 in 2D): in 2D the lines
   with eps >= Phi (L_ij >= (1 + Phi) d), in 3D the optimal packings (one or
-  two layers, R_a = 1 of the bare base). For results.csv written before
-  that column (2026-12-22) the same bases by their recipe: eps >= Phi in
+  two layers, R_a = 1 of the bare base). For a results.csv of format 1
+  (without that column) the same bases by their recipe: eps >= Phi in
   2D, base type optimal in 3D. Every other base counts (its trapped
   particles, a part of its voids, are in its summary);
 - per inclination, b_nonslip is the smallest R_a of a non-slip case (every

@@ -12,8 +12,8 @@
 # Each pour runs on one thread (docs/commands.md): these are the bases the
 # chute pours for the same recipe with the same program.
 #
-# Wall time on the 2-core development machine (2026-12-17, shared with other
-# runs): 1-4 min a base at Phi = 1-2, seconds at Phi <= 0.67.
+# Wall time on the 2-core development machine, shared with other runs:
+# 1-4 min a base at Phi = 1-2, seconds at Phi <= 0.67.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"

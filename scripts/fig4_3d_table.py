@@ -58,7 +58,7 @@ def same_ra(case, a, b):
 
 def base_report(case_dir, j):
     """H_b/d and the eta of the top particle layer: from the case's summary
-    (its `base`, which chute writes since 2026-12-21), else from its
+    (its `base`, summary format 2), else from its
     base.json (its R_a checked against the flow's), else None."""
     if j.get("base") and j["base"]["eta"]:
         return j["base"]["Hb_over_d"], j["base"]["eta"][-1]

@@ -24,7 +24,7 @@
 #     LAMMPS on 2 MPI ranks, this engine on one thread (the thread count
 #     of the settling that both start from):
 #     `bash scripts/lammps_validation.sh WORK 1 3d_20s_lammps`, then
-#     `bash scripts/lammps_validation.sh WORK 1 3d_20s_dem` (1.2 h and 24 min, 2026-12-22;
+#     `bash scripts/lammps_validation.sh WORK 1 3d_20s_dem` (1.2 h and 24 min;
 #     this engine stops once its window is measured, LAMMPS runs the whole 20 s).
 # Wall time on the 2-core development machine with 2 jobs: about 2.5 h
 # (LAMMPS's 6 s run alone about an hour), and more for the 20 s pair.

@@ -13,8 +13,8 @@
 #
 #   [JOBS=2] [ONLY=REGEX] bash scripts/paper_3d_screen.sh [work_dir]
 #
-# Wall time on the 2-core development machine (2026-12-24): about 2 min a
-# case at dt = 1e-5 s on one core, 10 min at 2e-6 s.
+# Wall time on the 2-core development machine: about 2 min a case at
+# dt = 1e-5 s on one core, 10 min at 2e-6 s.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"

@@ -7,7 +7,7 @@
 # (the dense hexagonal layer in both orientations, the optimal packings of
 # one and two layers), and Set 9, the flat plane. Each case's summary
 # describes its base (H_b/d, the eta of its layers: Fig. 4b's eta_s; the
-# cases kept before 2026-12-21 have it in a base.json beside them). Then the reproducibility check: Set 7's one layer at eta = 0.4
+# cases whose summary, of format 1, lacks it have it in a base.json beside them). Then the reproducibility check: Set 7's one layer at eta = 0.4
 # with a second seed (its insertion and its base), beside the first.
 # Results into data/results/sets789_3d/set7, set8, set9, set7_seeds.
 #

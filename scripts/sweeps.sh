@@ -71,10 +71,10 @@ restore_sweep() {
 # work directory OUT into DEST: results.csv and the figures (not with
 # `cases`: a sweep over part of the values, whose results.csv would stand
 # over the whole sweep's), and each
-# finished case's summary (which describes the base since 2026-12-21:
+# finished case's summary (which describes the base from its format 2:
 # H_b/d and the layers' eta, for the tables), command, profile, time series
-# and base.csv (the base it ran on, which chute writes since 2026-12-18).
-# Cases kept before 2026-12-21 have a base.json beside them, `base --json`
+# and base.csv (the base it ran on, where the run wrote it).
+# Cases whose summary (format 1) lacks it have a base.json beside them, `base --json`
 # of their base made again from their recipe, which the tables read where
 # the summary lacks the base's geometry.
 keep_sweep() {

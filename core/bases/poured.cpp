@@ -28,11 +28,9 @@ PouredBase<Dim> poured_base(double d, double hb, typename DimTraits<Dim>::Latera
   if (!(pour.e > 0.0 && pour.e <= 1.0)) throw InputError("--pour-e must lie in (0, 1], got " + std::to_string(pour.e));
   // The pour runs on one thread whatever the caller's setting: a DEM pouring
   // is chaotic, so the round-off of another force summation order (another
-  // thread count) gives another realisation (R_a 0.4568 on two threads
-  // against 0.4577 on one, Phi = 2, H_b = d, 2026-12-18). On one thread a
-  // base is a function of its recipe, its seed and the program, and `base`
-  // gives the base the chute pours. Its loops are short: two threads gained
-  // little and lost much on a busy core (13 s on one, 5 min on two there).
+  // thread count) gives another realisation (docs/commands.md, `base`). On one thread a base is a function of its recipe, its seed
+  // and the program, and `base` gives the base the chute pours. Its loops
+  // are short: two threads gain little and lose much on a busy core.
   const ThreadCountScope one_thread(1);
   SimulationConfig config;
   config.dt = 1e-5 * d / 0.005;

@@ -60,7 +60,7 @@ std::span<const ChuteConfigField> chute_config_fields() {
       ChuteConfigField{"skin", &C::skin,
                        "neighbour-list skin, in d_p (LAMMPS's neighbor skin): the pairs closer than the sum of their "
                        "radii plus this are listed, the list rebuilt before two of them can have closed in by it; "
-                       "numerics, not physics (0: a tenth of the largest diameter, the rule of runs before the option)",
+                       "numerics, not physics (0: a tenth of the largest diameter)",
                        "skin_dp"},
       ChuteConfigField{"retry-dt", &C::dt_retries, "on a blow-up, rerun from the start at dt/2, up to N times",
                        nullptr},

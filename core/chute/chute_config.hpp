@@ -71,9 +71,9 @@ struct ChuteConfig {
   double sample_interval = 0.25;    ///< between samples (time series, profiles), in sqrt(d_p/g)
   /// Time steps between two samples of the contacts (contact stress, basal
   /// traction) in the measurement window and the final window. A collision
-  /// lasts about 4.5 steps at the paper's dt: every 3 steps sees each one.
-  /// Measured on a 2D flow accelerating at 34 deg (2026-12-17): the basal
-  /// normal traction 1.2 % under the weight with 1 or 3, 3.1 % with 10.
+  /// lasts about 4.5 steps at the paper's dt: every 3 steps sees each one
+  /// (the basal traction against the weight at 1, 3 and 10:
+  /// docs/rheology.md).
   int stress_interval = 3;
   double snapshot_interval = 0.25;  ///< VTK snapshots, s of simulated time (0: none)
   double checkpoint_interval = 0.5; ///< s of simulated time (0: only at the end)
@@ -95,7 +95,7 @@ struct ChuteConfig {
   /// Rolling resistance mu_r of flow-flow and flow-base pairs (0: none, the paper's).
   double rolling_flow = 0.0, rolling_base = 0.0;
   /// Neighbour-list skin, in d_p (`--skin`; 0: a tenth of the largest
-  /// diameter, the rule of the runs before checkpoint format 6, which a run
+  /// diameter, which a run
   /// resumed from a format-5 checkpoint keeps). Last, after the fields of
   /// format 5: a format-5 checkpoint holds this struct's bytes up to it.
   double skin = 0.3;

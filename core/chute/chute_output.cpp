@@ -216,7 +216,8 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
                           {"v_xs", found ? json(best->v_xs) : json()},
                           {"ratio", found ? json(best->ratio) : json()}});
   }
-  json j = {{"dim", Dim},
+  json j = {{"format_version", summary_format_version},
+            {"dim", Dim},
             {"inputs", inputs},
             {"phi", number_or_null(options.base.has_roughness, options.base.phi)},
             {"Ra", number_or_null(options.base.has_roughness, options.base.ra)},

@@ -114,6 +114,12 @@ inline const std::vector<std::string> chute_output_files = {
 /** @brief Path of the checkpoint in an output directory. */
 std::string checkpoint_path(const std::string& dir);
 
+/** @brief The version of summary.json's layout, its key `format_version`.
+ *  1 (no such key): may lack `base` (the base's H_b/d and layers), its
+ *  `open_fraction`, `ratio_after_tilt` and `restitution_measured`; 2: all of
+ *  them. Readers take what a version has; docs/chute.md lists the keys. */
+inline constexpr int summary_format_version = 2;
+
 /** @brief The summary as a JSON string (also written by run_chute). */
 template <int Dim>
 std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult& r,

@@ -153,7 +153,7 @@ SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c, int dim
     if (rh.contains("basal_traction") && rh["basal_traction"].is_object())
       r.basal_ratio = number(rh["basal_traction"], "ratio");
   }
-  // Summaries written before 2026-12-21 have no `base`, before 2026-12-22 no open_fraction.
+  // A summary of format 1 may have no `base`, or a base without open_fraction.
   if (j.contains("base") && j["base"].is_object()) {
     const nlohmann::json& b = j["base"];
     r.hb_over_d = number(b, "Hb_over_d");
@@ -215,7 +215,7 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
     for (const auto& n : names) out << ',' << n;
     out << ",Phi,theta_deg,mu_base,e_base,Ra,Rp,predicted_class,flow_state,v_xb,v_xs,ratio,"
            "flow_height_dp,flow_rate,order,steady_time,run_time,last_state_ratio,mu_bulk,inertial_number_bulk,"
-           "basal_ratio,v_xb_layer,ratio_layer,Hb_over_d,eta_s,open_fraction_s,sigma_mu,sigma_e,error\n";
+           "basal_ratio,v_xb_layer,ratio_layer,Hb_over_d,eta_s,open_fraction_s,sigma_mu,sigma_e,error,format_version\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const SweepRow& r = rows[i];
       out << csv_quoted(r.name);
@@ -229,7 +229,7 @@ void write_sweep_results(const std::string& path, const std::vector<SweepRow>& r
           << field(r.basal_ratio) << ',' << field(r.v_xb_layer) << ',' << field(r.ratio_layer) << ','
           << field(r.hb_over_d) << ',' << field(r.eta_s) << ',' << field(r.open_fraction_s) << ','
           << field(sigma_mu[i].sigma) << ',' << field(sigma_e[i].sigma) << ','
-          << csv_quoted(r.error) << '\n';
+          << csv_quoted(r.error) << ',' << results_format_version << '\n';
     }
   });
 }

@@ -69,12 +69,17 @@ std::vector<Sensitivity> sensitivity(const std::vector<SweepRow>& rows, const st
  *  a number where a number belongs). */
 SweepRow read_sweep_row(const std::string& case_dir, const SweepCase& c, int dim = 0);
 
+/** @brief The version of results.csv's layout, its last column
+ *  `format_version`. 1 (no such column): may lack `Hb_over_d`, `eta_s`,
+ *  `open_fraction_s`, `sigma_mu` and `sigma_e`; 2: all of them. */
+inline constexpr int results_format_version = 2;
+
 /** @brief Writes `results.csv` atomically: `case`, the varied parameters,
  *  then `Phi, theta_deg, mu_base, e_base, Ra, Rp, predicted_class, flow_state,
  *  v_xb, v_xs, ratio, flow_height_dp, flow_rate, order, steady_time,
  *  run_time, last_state_ratio, mu_bulk, inertial_number_bulk, basal_ratio,
  *  v_xb_layer, ratio_layer, Hb_over_d, eta_s, open_fraction_s,
- *  sigma_mu, sigma_e, error` (empty fields for NaN; sigma_mu and sigma_e:
+ *  sigma_mu, sigma_e, error, format_version` (empty fields for NaN; sigma_mu and sigma_e:
  *  sensitivity() over mu-base and e-base, empty unless the sweep varies them). @throws IoError. */
 void write_sweep_results(const std::string& path, const std::vector<SweepRow>& rows);
 

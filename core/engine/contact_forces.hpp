@@ -19,13 +19,10 @@ namespace dem {
 /// Working set (bytes of the particle arrays and of the neighbour list, its
 /// history included) from which the contact pass prefetches the neighbours'
 /// data. Below, the working set stays in the last-level cache and the
-/// prefetch instructions only cost; above, it runs from memory and they pay.
-/// Measured on chute3d and its tilings (bench_engine --tiles, one thread,
-/// medians of three alternating pairs, the measurement of e29da50 (2026-12-16); docs/engine-speed.md, "Box size"):
-/// without it 14,060 particles (5 MB) run 12 % faster, 28,120 (10 MB) 8 %,
-/// 56,240 (17 MB) 6 %; with it 84,360 (26 MB) 18 % faster, 112,480 14 %,
-/// 126,540 (39 MB) 15 %, 1.1 million 23 % (recorded in 94e17d8, 2026-12-16). Where the step lies
-/// depends on the last-level cache (32 MiB here, shared with other tenants).
+/// prefetch instructions only cost; above, it runs from memory and they pay
+/// (measured on chute3d and its tilings, bench_engine --tiles:
+/// docs/engine-speed.md, "Box size"). Where the step lies depends on the
+/// last-level cache.
 inline constexpr std::size_t default_prefetch_from_bytes = 20u << 20;
 
 /** @brief What a force pass saw: the deepest overlap (relative to the

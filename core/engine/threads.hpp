@@ -22,8 +22,8 @@ inline int threads_for(std::size_t n) {
 /** @brief Runs `body()` as an OpenMP parallel region of `n_threads`
  *  threads (each thread calls it once), or straight on the calling thread
  *  when `n_threads` is 1: libgomp allocates and frees a team for each
- *  one-thread region (about 4 % of a step of the 1,000-disc chute,
- *  measured 2026-12-18). The worksharing loops inside (`#pragma omp for`,
+ *  one-thread region (a few per cent of a step of a small chute:
+ *  docs/engine-speed.md, "one-thread regions"). The worksharing loops inside (`#pragma omp for`,
  *  with their reductions) then run on that one thread, in the same order. */
 template <class Body>
 void parallel_region(int n_threads, Body&& body) {

@@ -90,10 +90,10 @@ class ChuteRun:
         return math.nan if value is None else float(value)
 
     def base(self):
-        """The base the run was on: its ``base.csv`` (which ``chute`` writes
-        into its folder since 2026-12-18), read by :func:`read_base` in the
-        run's dimension (``analyze`` and ``--engine lammps`` write it too);
-        ``None`` for a folder without it (runs before that date)."""
+        """The base the run was on: its ``base.csv`` (which ``chute``,
+        ``analyze`` and ``--engine lammps`` write into the run's folder),
+        read by :func:`read_base` in the run's dimension; ``None`` for a
+        folder without it (a run of an earlier version)."""
         path = os.path.join(self.path, "base.csv")
         if not os.path.isfile(path):
             return None

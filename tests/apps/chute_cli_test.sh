@@ -87,6 +87,7 @@ assert m["speeds_m_s"] == [0.01, 0.1, 1.0], m
 assert all(abs(e[k] - 0.5) < 0.05 for e in (m["flow_flow"], m["flow_base"]) for k in (0, 1)), m
 assert all(abs(e[2] - 0.5) < 0.15 for e in (m["flow_flow"], m["flow_base"])), m
 assert s["inputs"]["damping"] == "restitution" and s["inputs"]["base_spin"] == "fixed", s["inputs"]
+assert s["format_version"] == 2, s.get("format_version")
 PY
   then pass "${dim}D outputs consistent"; else fail "${dim}D outputs consistent" "see above"; fi
 done

@@ -11,9 +11,8 @@ DEM2D=$1
 export DEM_DATA_DIR="$(cd "$3" && pwd)"
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/dem_kill_test.XXXXXX") || exit 1
 trap 'rm -rf "$WORK"' EXIT
-# The run must outlast 20 kills: 16 d_p of flow take about 3.6 s here
-# (2026-12-17; 8 d_p took 2.0 s, and 20 kills at up to 0.26 s apart then
-# sometimes outlasted the run), the kills come 0.02-0.16 s apart.
+# The run must outlast 20 kills, which come 0.02-0.16 s apart: 16 d_p of
+# flow take a few seconds (8 d_p were sometimes outlasted by the kills).
 RUN=(--height 16 --settle-time 0.3 --settle-tolerance 1e-3 --time 2.0 --steady-window 4 --measure-window 4
      --sample-interval 0.5 --snapshot-interval 0.02 --checkpoint-interval 0.02 --no-plots --quiet)
 "$DEM2D" chute "${RUN[@]}" --out "$WORK/whole" >/dev/null 2>&1 || { echo "FAIL: the unbroken run"; exit 1; }

@@ -127,7 +127,7 @@ TYPED_TEST(ChuteExperimentTest, SkinIsInFlowParticleDiameters) {
   c.skin = 0.5;
   EXPECT_DOUBLE_EQ(ChuteExperiment<Dim>(c, flat_base<Dim>(c.dp, 8, 5)).simulation().neighbor_list().skin(),
                    0.5 * c.dp);
-  // 0: the rule before the option, a tenth of the largest diameter (a base
+  // 0: a tenth of the largest diameter (a base
   // particle twice d_p here), which a run resumed from a format-5
   // checkpoint keeps.
   c.skin = 0.0;

@@ -223,9 +223,10 @@ TEST(SweepResults, SensitivityIsThePopulationSpreadOverOneParameter) {
   std::ifstream in(csv);
   std::string header, line;
   std::getline(in, header), std::getline(in, line);
-  EXPECT_NE(header.find(",basal_ratio,v_xb_layer,ratio_layer,Hb_over_d,eta_s,open_fraction_s,sigma_mu,sigma_e,error"),
-            std::string::npos)
+  EXPECT_TRUE(header.ends_with(
+      ",basal_ratio,v_xb_layer,ratio_layer,Hb_over_d,eta_s,open_fraction_s,sigma_mu,sigma_e,error,format_version"))
       << header;
+  EXPECT_TRUE(line.ends_with("," + std::to_string(results_format_version))) << line;
   std::ostringstream sigma;
   sigma << std::setprecision(8) << s[0].sigma;
   EXPECT_NE(line.find("," + sigma.str() + ",,"), std::string::npos) << line;
