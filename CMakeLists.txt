@@ -97,6 +97,7 @@ add_library(dem_engine STATIC
   core/engine/simulation.cpp
   core/engine/sampling.cpp
   core/engine/impact.cpp
+  core/engine/material.cpp
 )
 # The contact law's vector pass, four lanes: this one file is compiled for
 # AVX2 + FMA (called only where the CPU has both, core/engine/law_pass.cpp);

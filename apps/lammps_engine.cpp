@@ -19,6 +19,7 @@
 
 #include "apps/analyze_run.hpp"
 #include "core/common/errors.hpp"
+#include "core/engine/laws/laws.hpp"
 #include "core/io/lammps_case.hpp"
 #include "core/io/particle_files/text_file.hpp"
 
@@ -87,7 +88,7 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
   deck.law = c.law;
   deck.flow_flow = {c.e_flow, c.mu_flow};
   deck.flow_base = {c.e_base, c.mu_base};
-  if (c.law == ContactLaw::linear)
+  if (law_takes_stiffness(c.law))
     for (PairProperties* p : {&deck.flow_flow, &deck.flow_base}) {
       p->stiffness = c.linear_stiffness();
       p->tangential_stiffness_ratio = c.tangential_stiffness_ratio;

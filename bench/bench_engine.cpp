@@ -125,8 +125,8 @@ Options parse(int argc, char** argv) {
       }
       if (!(bench::case_skin_d() > 0.0)) usage("--skin must be positive");
     } else if (a == "--law") {
-      if (v != "hertz" && v != "linear") usage("--law is hertz or linear");
-      bench::case_law() = v == "linear" ? ContactLaw::linear : ContactLaw::hertz_mindlin;
+      std::istringstream in(v);
+      if (!(in >> bench::case_law())) usage(("--law is " + contact_law_names()).c_str());
     }
     else usage(("unknown option " + a).c_str());
   }

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/engine/laws/laws.hpp"
 #include "core/engine/simulation.hpp"
 
 namespace dem::bench {
@@ -40,13 +41,13 @@ inline ContactLaw& case_law() {
 /** Species 0: flow, 1: base; paper parameters for both and their pair. */
 inline InteractionTable paper_table() {
   InteractionTable t(2);
-  if (case_law() == ContactLaw::linear) {
+  if (law_takes_stiffness(case_law())) {
     PairProperties p;
     p.stiffness = 2e5 * particle_mass(d, Material{}.density) * 9.81 / d;
     for (int a = 0; a < 2; ++a)
       for (int b = a; b < 2; ++b) t.set_pair(a, b, p);
-    t.set_law(ContactLaw::linear);
   }
+  t.set_law(case_law());
   return t;
 }
 

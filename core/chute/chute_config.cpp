@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "core/common/errors.hpp"
-#include "core/engine/laws/linear_spring_dashpot.hpp"
+#include "core/engine/laws/laws.hpp"
 #include "core/engine/particles.hpp"
 
 namespace dem {
@@ -47,6 +47,10 @@ std::istream& operator>>(std::istream& in, BaseSpin& s) { return get_choice(in, 
 std::ostream& operator<<(std::ostream& out, Damping d) { return put_choice(out, d, damping_names); }
 std::istream& operator>>(std::istream& in, Damping& d) { return get_choice(in, d, damping_names); }
 
+bool ChuteConfigField::applies_to(const ChuteConfig& c) const {
+  return scope == Scope::every_run || law_takes_stiffness(c.law);
+}
+
 std::span<const ChuteConfigField> chute_config_fields() {
   using C = ChuteConfig;
   using S = ChuteConfigField::Scope;
@@ -77,12 +81,12 @@ std::span<const ChuteConfigField> chute_config_fields() {
       // (stiffness_N_m, collision_time_s), whichever of the two was given.
       ChuteConfigField{"stiffness", &C::stiffness,
                        "the linear law's normal stiffness k_n, N/m (0: from --collision-time, else 2e5 m g / d_p)",
-                       nullptr, S::linear_law},
+                       nullptr, S::stiffness_law},
       ChuteConfigField{"collision-time", &C::collision_time,
                        "the linear law's collision time of two flow particles, s (sets k_n; 0: unset)", nullptr,
-                       S::linear_law},
+                       S::stiffness_law},
       ChuteConfigField{"tangential-stiffness-ratio", &C::tangential_stiffness_ratio, "the linear law's k_t / k_n",
-                       "tangential_stiffness_ratio", S::linear_law, "2/7"},
+                       "tangential_stiffness_ratio", S::stiffness_law, "2/7"},
       ChuteConfigField{"damping", &C::damping,
                        "normal damping: restitution (the law's own, restitution e at every impact speed) or "
                        "paper-literal (gamma_n = ln e / dt as the paper prints it, dt the time step: a force "
@@ -159,8 +163,9 @@ void ChuteConfig::validate() const {
   require(collision_time >= 0.0, "collision-time", collision_time, "(s) must not be negative");
   if (stiffness > 0.0 && collision_time > 0.0)
     throw InputError("--stiffness and --collision-time both set the linear law's stiffness: give one");
-  if (law != ContactLaw::linear && (stiffness > 0.0 || collision_time > 0.0))
-    throw InputError("--stiffness and --collision-time are the linear law's: add --law linear");
+  if (!law_takes_stiffness(law) && (stiffness > 0.0 || collision_time > 0.0))
+    throw InputError("--stiffness and --collision-time are the " + laws_taking_stiffness() + " law's: add --law " +
+                     laws_taking_stiffness());
   require(tangential_stiffness_ratio > 0.0 && tangential_stiffness_ratio <= 10.0, "tangential-stiffness-ratio",
           tangential_stiffness_ratio, "must lie in (0, 10]");
   require(rolling_flow >= 0.0, "rolling-friction", rolling_flow, "must not be negative");

@@ -124,7 +124,8 @@ struct ChuteConfigField {
   using Member = std::variant<double ChuteConfig::*, int ChuteConfig::*, std::uint64_t ChuteConfig::*,
                               ContactLaw ChuteConfig::*, BaseSpin ChuteConfig::*, Damping ChuteConfig::*>;
   /// Which runs the parameter belongs to (the others neither print nor record it).
-  enum class Scope { every_run, linear_law };
+  /// (stiffness_law: the runs of a law that takes its stiffness from the pair, the linear law).
+  enum class Scope { every_run, stiffness_law };
   const char* option;    ///< without the leading `--`
   Member member;
   const char* help;      ///< --help text, the unit included
@@ -137,7 +138,7 @@ struct ChuteConfigField {
   bool no_default = false;
   /** @brief Whether the parameter belongs to run `c` (the linear law's only
    *  to runs of that law). */
-  bool applies_to(const ChuteConfig& c) const { return scope == Scope::every_run || c.law == ContactLaw::linear; }
+  bool applies_to(const ChuteConfig& c) const;
 };
 
 /** @brief Every parameter of ChuteConfig that a user sets, in the order of

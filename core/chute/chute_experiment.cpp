@@ -12,6 +12,7 @@
 #include "core/chute/batch_means.hpp"
 #include "core/chute/order_parameter.hpp"
 #include "core/engine/impact.hpp"
+#include "core/engine/laws/laws.hpp"
 #include "core/engine/sampling.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
@@ -61,7 +62,7 @@ Simulation<Dim> ChuteExperiment<Dim>::make_simulation(const ChuteConfig& c, cons
   flow.friction = c.mu_flow, flow.restitution = c.e_flow, flow.rolling_friction = c.rolling_flow;
   with_base.friction = c.mu_base, with_base.restitution = c.e_base, with_base.rolling_friction = c.rolling_base;
   for (PairProperties* p : {&flow, &with_base}) {
-    p->stiffness = c.law == ContactLaw::linear ? c.linear_stiffness() : 0.0;
+    p->stiffness = law_takes_stiffness(c.law) ? c.linear_stiffness() : 0.0;
     p->tangential_stiffness_ratio = c.tangential_stiffness_ratio;
   }
   table.set_law(c.law);
@@ -164,7 +165,7 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
   // insertion), and the options that act on them.
   for (const auto& w : sim_.time_step_warnings())
     result_.warnings.push_back(w + "; --dt sets the step, --retry-dt N reruns at dt/2 after a blow-up" +
-                               (config_.law == ContactLaw::hertz_mindlin && config_.dt == 1e-5
+                               (config_.law == ChuteConfig{}.law && config_.dt == 1e-5
                                     ? " (1e-5 s is the paper's step, which its results used)"
                                     : ""));
 }

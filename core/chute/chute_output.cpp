@@ -14,7 +14,7 @@
 #include <variant>
 
 #include "core/chute/order_parameter.hpp"
-#include "core/engine/laws/linear_spring_dashpot.hpp"
+#include "core/engine/laws/laws.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/base_csv.hpp"
 #include "core/io/checkpoint.hpp"
@@ -158,13 +158,12 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
             }
           },
           f.member);
-  if (c.law == ContactLaw::linear) {
-    // The stiffness the run used, and its collision time for two flow particles.
-    const auto& cf = e.simulation().contact_forces();
-    const double m = particle_mass(c.dp, Material{}.density);
-    inputs["stiffness_N_m"] = cf.coefficients(0, 0).k_n;
-    inputs["collision_time_s"] = LinearSpringDashpot::collision_time(cf.coefficients(0, 0), m / 2.0, 0.0, 1.0);
-  }
+  // What the law adds (the linear law: the stiffness the run used, its collision time for two flow particles).
+  const double flow_mass = particle_mass(c.dp, Material{}.density);
+  for (const auto& [key, value] : visit_law(c.law, [&]<class Law>() {
+         return Law::summary_inputs(e.simulation().contact_forces().coefficients(0, 0), flow_mass);
+       }))
+    inputs[key] = value;
   const bool steady = r.state == FlowState::steady;
   const FlowMeasures& m = r.measures;
   auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };

@@ -10,7 +10,12 @@
  * A law (laws/hertz_mindlin.hpp, laws/linear_spring_dashpot.hpp) is a small
  * type, in the manner of LAMMPS's granular sub-models:
  *
- *  - `static constexpr const char* name`: its `--law` name;
+ *  - `static constexpr const char* name`: its `--law` name, and
+ *    `static constexpr ContactLaw id`: its place in the registry `Laws`
+ *    (laws/laws.hpp), from which every choice of a law is generated;
+ *  - `static constexpr bool takes_stiffness`: its stiffness is the pair's
+ *    (PairProperties::stiffness) rather than the materials' E and nu, and
+ *    `static void check(pair, fail)`: what it needs of a pair;
  *  - `static LawCoefficients<double> make(a, b, pair)`: the coefficients of
  *    a species pair from the two materials and the pair's properties;
  *  - `template <class T> static NormalForce<T> normal(c, overlap, vn,
@@ -20,7 +25,10 @@
  *    the normal spring;
  *  - `static double collision_time(c, m_eff, r_eff, v)`: the duration of an
  *    impact at normal speed `v`, and `static double stable_step(c, m_eff,
- *    r_eff)`, the largest time step it is integrated safely with.
+ *    r_eff)`, the largest time step it is integrated safely with;
+ *  - `lammps_normal(out, material, pair)`, `lammps_tangential(...)` and
+ *    `lammps_tsuji_factor`: its model in LAMMPS's `pair_style granular`;
+ *  - `summary_inputs(coefficients, m)`: what the run's summary records of it.
  *
  * The tangential part (contact_force()) is the history spring of
  * Cundall–Strack / Mindlin: the displacement `xi` accumulated while in
@@ -45,21 +53,6 @@
 #include "core/engine/material.hpp"
 
 namespace dem {
-
-/** @brief `hertz` or `linear` (the `--law` names). */
-inline const char* contact_law_name(ContactLaw law) { return law == ContactLaw::linear ? "linear" : "hertz"; }
-
-/// `--law` on streams (the options parser, config files): the names of
-/// contact_law_name(); another name fails the stream.
-inline std::ostream& operator<<(std::ostream& out, ContactLaw law) { return out << contact_law_name(law); }
-inline std::istream& operator>>(std::istream& in, ContactLaw& law) {
-  std::string s;
-  in >> s;
-  if (s == "hertz") law = ContactLaw::hertz_mindlin;
-  else if (s == "linear") law = ContactLaw::linear;
-  else in.setstate(std::ios::failbit);
-  return in;
-}
 
 /** @brief What the contact pass adds to Hertz–Mindlin or linear: bits of
  *  the kernels' `Features` parameter, so that a run without them pays

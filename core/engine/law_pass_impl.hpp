@@ -3,14 +3,14 @@
  * @brief The body of the law pass (law_pass.hpp), a template on the lane
  *  type `T`; included only by the per-ISA translation units.
  */
+#include <array>
 #include <cstddef>
 #include <type_traits>
 #include <utility>
 
 #include "core/engine/contact_law.hpp"
 #include "core/engine/law_pass.hpp"
-#include "core/engine/laws/hertz_mindlin.hpp"
-#include "core/engine/laws/linear_spring_dashpot.hpp"
+#include "core/engine/laws/laws.hpp"
 
 namespace dem::law_pass_detail {
 
@@ -117,18 +117,22 @@ void run(const LawPassArgs<Dim>& a) {
   }
 }
 
-/// The kernels of lane type T: [law][features].
+/// The kernels of lane type T for one law: [features].
+template <class T, class Law, int Dim, int... F>
+constexpr std::array<LawPass<Dim>, n_feature_sets> kernels_of(std::integer_sequence<int, F...>) {
+  return {&run<T, Law, F, Dim>...};
+}
+
+/// The kernels of lane type T: [law][features], over every law of Laws.
+template <class T, int Dim, class... L>
+constexpr std::array<std::array<LawPass<Dim>, n_feature_sets>, sizeof...(L)> kernel_table(LawList<L...>) {
+  return {kernels_of<T, L, Dim>(std::make_integer_sequence<int, n_feature_sets>{})...};
+}
+
 template <class T, int Dim>
 LawPass<Dim> select(ContactLaw law, int features) {
-  static constexpr LawPass<Dim> table[2][n_feature_sets] = {
-      {&run<T, HertzMindlin, 0, Dim>, &run<T, HertzMindlin, 1, Dim>, &run<T, HertzMindlin, 2, Dim>,
-       &run<T, HertzMindlin, 3, Dim>, &run<T, HertzMindlin, 4, Dim>, &run<T, HertzMindlin, 5, Dim>,
-       &run<T, HertzMindlin, 6, Dim>, &run<T, HertzMindlin, 7, Dim>},
-      {&run<T, LinearSpringDashpot, 0, Dim>, &run<T, LinearSpringDashpot, 1, Dim>,
-       &run<T, LinearSpringDashpot, 2, Dim>, &run<T, LinearSpringDashpot, 3, Dim>,
-       &run<T, LinearSpringDashpot, 4, Dim>, &run<T, LinearSpringDashpot, 5, Dim>,
-       &run<T, LinearSpringDashpot, 6, Dim>, &run<T, LinearSpringDashpot, 7, Dim>}};
-  return table[law == ContactLaw::linear ? 1 : 0][features & (n_feature_sets - 1)];
+  static constexpr auto table = kernel_table<T, Dim>(Laws{});
+  return table[static_cast<std::size_t>(law)][features & (n_feature_sets - 1)];
 }
 
 }  // namespace dem::law_pass_detail

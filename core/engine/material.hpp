@@ -3,6 +3,8 @@
  * @brief Materials (species) and the contact properties of each species pair.
  */
 #include <cmath>
+#include <istream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +16,13 @@ namespace dem {
 /** @brief The contact laws (`--law`; laws/ and contact_law.hpp): Hertz–Mindlin
  *  (the paper's, the default) or the linear spring–dashpot. */
 enum class ContactLaw { hertz_mindlin, linear };
+
+/** @brief The `--law` name of `law` (its type's `name` in laws/laws.hpp). */
+const char* contact_law_name(ContactLaw law);
+/// `--law` on streams (the options parser, config files): the names of
+/// contact_law_name(); another name fails the stream.
+std::ostream& operator<<(std::ostream& out, ContactLaw law);
+std::istream& operator>>(std::istream& in, ContactLaw& law);
 
 /** @brief Elastic properties and density of a species (paper II.A defaults). */
 struct Material {
@@ -70,44 +79,9 @@ class InteractionTable {
     pairs_[b * n_species() + a] = p;
   }
 
-  /** @throws InputError naming the species or pair and the bad value. */
-  void validate() const {
-    auto fail = [](const std::string& who, const std::string& rule, double got) {
-      std::ostringstream msg;
-      msg << who << ": " << rule << ", got " << got;
-      throw InputError(msg.str());
-    };
-    for (int s = 0; s < n_species(); ++s) {
-      const Material& m = materials_[s];
-      const std::string who = "species " + std::to_string(s);
-      if (!(m.youngs_modulus > 0.0)) fail(who, "Young's modulus E must be positive", m.youngs_modulus);
-      if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5))
-        fail(who, "Poisson's ratio nu must lie in (-1, 0.5)", m.poisson_ratio);
-      if (!(m.density > 0.0)) fail(who, "density rho must be positive", m.density);
-    }
-    if (!(mass_damping_time_ >= 0.0 && std::isfinite(mass_damping_time_)))
-      fail("the table", "the damping time Delta t of gamma_n = ln e / Delta t must not be negative",
-           mass_damping_time_);
-    for (int a = 0; a < n_species(); ++a)
-      for (int b = a; b < n_species(); ++b) {
-        const PairProperties& p = pair(a, b);
-        const std::string who = "pair of species " + std::to_string(a) + " and " + std::to_string(b);
-        if (!(p.restitution > 0.0 && p.restitution <= 1.0))
-          fail(who, "restitution e must lie in (0, 1]", p.restitution);
-        if (!(p.friction >= 0.0)) fail(who, "friction mu must not be negative", p.friction);
-        if (!(p.tangential_damping >= 0.0))
-          fail(who, "tangential damping must not be negative", p.tangential_damping);
-        if (!(p.rolling_friction >= 0.0))
-          fail(who, "rolling friction mu_r must not be negative", p.rolling_friction);
-        if (law_ == ContactLaw::linear) {
-          if (!(p.stiffness > 0.0 && std::isfinite(p.stiffness)))
-            fail(who, "the linear law's stiffness k_n must be positive", p.stiffness);
-          if (!(p.tangential_stiffness_ratio > 0.0 && p.tangential_stiffness_ratio <= 10.0))
-            fail(who, "the linear law's tangential stiffness ratio k_t/k_n must lie in (0, 10]",
-                 p.tangential_stiffness_ratio);
-        }
-      }
-  }
+  /** @throws InputError naming the species or pair and the bad value
+   *  (the law's own checks included: laws/). */
+  void validate() const;
 
  private:
   int checked(int s) const {

@@ -302,7 +302,7 @@ std::vector<std::string> Simulation<Dim>::time_step_warnings() const {
   }
   for (const PlaneWall& w : walls_) step = std::min(step, pair_step(w.species, mass, r));
   // The Rayleigh time is the elastic solid's: it bounds the Hertz law only.
-  const bool hertz = table_.law() == ContactLaw::hertz_mindlin;
+  const bool hertz = law_is_elastic_solid(table_.law());
   const bool over_rayleigh = hertz && config_.dt > 0.2 * rayleigh;
   const bool over_collision = config_.dt > step;
   if (!over_rayleigh && !over_collision) return out;

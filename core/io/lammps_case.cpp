@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/common/errors.hpp"
-#include "core/engine/laws/hertz_mindlin.hpp"
+#include "core/engine/laws/laws.hpp"
 #include "core/engine/simulation.hpp"
 #include "core/io/atomic_file.hpp"
 
@@ -28,8 +28,7 @@ std::string granular_model(const Material& m, const PairProperties& p, LammpsDam
                            double dt) {
   std::ostringstream s;
   s << std::setprecision(17);
-  if (law == ContactLaw::linear) s << "hooke " << p.stiffness << ' ';
-  else s << "hertz/material " << m.youngs_modulus << ' ';
+  visit_law(law, [&]<class Law>() { Law::lammps_normal(s, m, p); });
   std::string kind;
   if (p.restitution >= 1.0) {
     s << 0.0;
@@ -44,10 +43,7 @@ std::string granular_model(const Material& m, const PairProperties& p, LammpsDam
     s << p.restitution;
     kind = "coeff_restitution";
   }
-  if (law == ContactLaw::linear)
-    s << " tangential linear_history " << p.tangential_stiffness_ratio * p.stiffness << " 0.0 " << p.friction;
-  else
-    s << ' ' << m.poisson_ratio << " tangential mindlin NULL 0.0 " << p.friction;
+  visit_law(law, [&]<class Law>() { Law::lammps_tangential(s, m, p); });
   s << " damping " << kind;
   return s.str();
 }
@@ -55,11 +51,17 @@ std::string granular_model(const Material& m, const PairProperties& p, LammpsDam
 }  // namespace
 
 double lammps_tsuji_restitution(double e, ContactLaw law) {
-  const double target = -(law == ContactLaw::linear ? 2.0 : std::sqrt(5.0)) * damping_ratio_of(e);
-  if (!(target <= tsuji_alpha(0.0)))
-    throw InputError("e = " + std::to_string(e) + " is not reachable with LAMMPS's damping tsuji (e >= " +
-                     (law == ContactLaw::linear ? "0.075" : "0.114") +
+  const double factor = visit_law(law, []<class Law>() { return Law::lammps_tsuji_factor; });
+  const double target = -factor * damping_ratio_of(e);
+  if (!(target <= tsuji_alpha(0.0))) {
+    // The least e reached: |ln e| / sqrt(pi^2 + ln^2 e) = alpha(0) / factor, rounded up to 1e-3.
+    const double q = tsuji_alpha(0.0) / factor;
+    const double e_min = std::ceil(1000.0 * std::exp(-q * std::numbers::pi / std::sqrt(1.0 - q * q))) / 1000.0;
+    std::ostringstream least;
+    least << e_min;
+    throw InputError("e = " + std::to_string(e) + " is not reachable with LAMMPS's damping tsuji (e >= " + least.str() +
                      "); a LAMMPS from 2024 on gives it with --lammps-damping coeff_restitution");
+  }
   // alpha decreases from 1.2728 at 0 to 0.0003 at 1: bisection.
   double lo = 0.0, hi = 1.0;
   for (int i = 0; i < 60; ++i) {

@@ -5,6 +5,9 @@
  *  model): the paper's law and the default (`--law hertz`).
  */
 #include <cmath>
+#include <ostream>
+#include <utility>
+#include <vector>
 
 #include "core/engine/contact_law.hpp"
 #include "core/engine/material.hpp"
@@ -22,6 +25,30 @@ namespace dem {
  * \f$\sqrt{\sqrt{R^*\delta}\,m^*}\f$). */
 struct HertzMindlin {
   static constexpr const char* name = "hertz";
+  static constexpr ContactLaw id = ContactLaw::hertz_mindlin;
+  /// Its stiffness is the materials' (E, nu), not the pair's.
+  static constexpr bool takes_stiffness = false;
+
+  /// Nothing of a pair beyond what every law checks.
+  template <class Fail>
+  static void check(const PairProperties&, Fail&&) {}
+
+  /// LAMMPS's `pair_style granular` model of the pair: its normal part up
+  /// to the damping (which follows), and its tangential part.
+  static void lammps_normal(std::ostream& s, const Material& m, const PairProperties&) {
+    s << "hertz/material " << m.youngs_modulus << ' ';
+  }
+  static void lammps_tangential(std::ostream& s, const Material& m, const PairProperties& p) {
+    s << ' ' << m.poisson_ratio << " tangential mindlin NULL 0.0 " << p.friction;
+  }
+  /// LAMMPS's `damping tsuji` reaches this law's damping at alpha(e) =
+  /// -sqrt(5) beta(e) (lammps_tsuji_restitution).
+  static constexpr double lammps_tsuji_factor = 2.23606797749979;
+
+  /// What the summary's `inputs` add for this law: nothing.
+  static std::vector<std::pair<const char*, double>> summary_inputs(const LawCoefficients<double>&, double) {
+    return {};
+  }
 
   /// E* of two materials.
   static double effective_youngs(const Material& a, const Material& b) {

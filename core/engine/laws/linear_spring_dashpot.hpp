@@ -6,6 +6,9 @@
  */
 #include <cmath>
 #include <numbers>
+#include <ostream>
+#include <utility>
+#include <vector>
 
 #include "core/engine/contact_law.hpp"
 #include "core/engine/material.hpp"
@@ -24,6 +27,36 @@ namespace dem {
  * constants are not used. */
 struct LinearSpringDashpot {
   static constexpr const char* name = "linear";
+  static constexpr ContactLaw id = ContactLaw::linear;
+  /// Its stiffness is the pair's (`--stiffness`, `--collision-time`).
+  static constexpr bool takes_stiffness = true;
+
+  /// `fail(what, value)` for a stiffness or stiffness ratio it cannot run with.
+  template <class Fail>
+  static void check(const PairProperties& p, Fail&& fail) {
+    if (!(p.stiffness > 0.0 && std::isfinite(p.stiffness)))
+      fail("the linear law's stiffness k_n must be positive", p.stiffness);
+    if (!(p.tangential_stiffness_ratio > 0.0 && p.tangential_stiffness_ratio <= 10.0))
+      fail("the linear law's tangential stiffness ratio k_t/k_n must lie in (0, 10]", p.tangential_stiffness_ratio);
+  }
+
+  /// LAMMPS's `pair_style granular` model of the pair: `hooke` with k_n,
+  /// `linear_history` with k_t.
+  static void lammps_normal(std::ostream& s, const Material&, const PairProperties& p) {
+    s << "hooke " << p.stiffness << ' ';
+  }
+  static void lammps_tangential(std::ostream& s, const Material&, const PairProperties& p) {
+    s << " tangential linear_history " << p.tangential_stiffness_ratio * p.stiffness << " 0.0 " << p.friction;
+  }
+  /// LAMMPS's `damping tsuji` reaches this law's damping at alpha(e) =
+  /// -2 beta(e) (lammps_tsuji_restitution).
+  static constexpr double lammps_tsuji_factor = 2.0;
+
+  /// What the summary's `inputs` add for this law: the stiffness the run
+  /// used, N/m, and its collision time for two particles of mass `m`.
+  static std::vector<std::pair<const char*, double>> summary_inputs(const LawCoefficients<double>& c, double m) {
+    return {{"stiffness_N_m", c.k_n}, {"collision_time_s", collision_time(c, m / 2.0, 0.0, 1.0)}};
+  }
 
   static LawCoefficients<double> make(const Material&, const Material&, const PairProperties& p) {
     LawCoefficients<double> c{};
