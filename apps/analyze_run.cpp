@@ -181,7 +181,7 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
   for (const std::string& f : analyze_output_files)
     earlier = earlier || std::filesystem::exists(std::filesystem::path(out_dir) / f, ec);
   if (earlier) e.add_warning(out_dir + " held the outputs of an earlier analysis: replaced");
-  write_base_csv(base, (std::filesystem::path(out_dir) / "base.csv").string());
+  write_run_base(base, options.base, out_dir);
   std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = " << options.base.phi
             << ", R_a = " << options.base.ra << ", predicted " << options.base.predicted_class << "\nsnapshots: "
             << refs.size() << " from t = " << refs.front().time << " to " << refs.back().time << " s, "

@@ -173,6 +173,12 @@ class ChuteExperiment {
   /** @brief The time between samples, s: the sample interval of a run, the
    *  mean spacing of the snapshots of a replay. */
   double sampled_every() const;
+  /** @brief The simulated time between two snapshots, s: the requested
+   *  `snapshot_interval` rounded to a whole number of samples (0: no
+   *  snapshots). */
+  double snapshot_spacing() const {
+    return static_cast<double>(samples_per_snapshot_) * static_cast<double>(steps_per_sample_) * config_.dt;
+  }
   bool replayed() const { return replay_; }
   /** @brief Simulated time left at most, s, for an ETA: the rest of the
    *  phase's longest duration (settling --settle-time, the search for a

@@ -17,9 +17,12 @@
 #include "core/engine/laws/laws.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/base_csv.hpp"
+#include "core/io/base_vtk.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/io/gnuplot.hpp"
 #include "core/io/particles_vtk.hpp"
+#include "core/roughness/roughness.hpp"
+#include "core/roughness/slip_class.hpp"
 
 namespace dem {
 
@@ -132,6 +135,19 @@ std::string make_plots(const std::string& dir, const ChuteResult& r, double dp, 
 nlohmann::json number_or_null(bool ok, double v) { return ok ? nlohmann::json(v) : nlohmann::json(); }
 
 }  // namespace
+
+template <int Dim>
+void write_run_base(const Base<Dim>& base, const BaseSummary& summary, const std::string& dir) {
+  write_base_csv(base, join(dir, "base.csv"));
+  if (!summary.has_roughness || base.particles.empty()) return;  // the flat plane: no particle, no void
+  RoughnessOptions ro = roughness_options_for(base, summary.phi);  // the summary's R_a's, voids kept
+  ro.critical = summary.critical, ro.convention = summary.convention, ro.substrate = summary.substrate;
+  ro.keep_voids = true;
+  write_base_vtk_files(base, compute_roughness(base, summary.d, ro, load_slip_thresholds()), join(dir, "base.vtp"));
+}
+
+template void write_run_base<2>(const Base<2>&, const BaseSummary&, const std::string&);
+template void write_run_base<3>(const Base<3>&, const BaseSummary&, const std::string&);
 
 template <int Dim>
 std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult& r,
@@ -260,6 +276,7 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
               {"v_xb_layer", "phi-weighted mean u_x over 0 < y <= d_p above the base top: the flow material "
                              "whose centres lie within d_p of it"}}},
             {"sampled_every", e.sampled_every()},
+            {"snapshot_spacing", e.snapshot_spacing() > 0.0 ? json(e.snapshot_spacing()) : json()},
             {"flow_height", number_or_null(steady, m.height)},
             {"flow_height_dp", number_or_null(steady, m.height / c.dp)},
             {"phi_bulk", number_or_null(steady, m.phi_bulk)},
@@ -337,7 +354,7 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
   if (ec) throw IoError(o.dir + ": cannot create the output directory: " + ec.message());
   // The base, beside the results (also for a restart of a checkpoint written
   // before base.csv existed).
-  if (!fs::exists(fs::path(o.dir) / "base.csv", ec)) write_base_csv(e.base(), join(o.dir, "base.csv"));
+  if (!fs::exists(fs::path(o.dir) / "base.csv", ec)) write_run_base(e.base(), o.base, o.dir);
   // Temporary files of a run killed while writing (one run holds the folder).
   for (const fs::path& sub : {fs::path(o.dir), fs::path(o.dir) / "snapshots"})
     for (const auto& entry : fs::directory_iterator(sub, ec))
@@ -345,9 +362,11 @@ ChuteResult run_chute_once(ChuteExperiment<Dim>& e, const ChuteOutputOptions& o)
   auto snapshot = [&]() {
     std::ostringstream name;
     name << "snapshots/chute_" << std::setw(6) << std::setfill('0') << e.snapshots().size() << ".vtp";
-    write_particles_vtp(e.simulation(), join(o.dir, name.str()));
+    const bool tilted = e.phase() != ChutePhase::settle;
+    const double tilt = tilted ? e.result().tilt_time : std::numeric_limits<double>::quiet_NaN();
+    write_particles_vtp(e.simulation(), join(o.dir, name.str()), SnapshotInfo{e.simulation().time() - tilt});
     e.snapshots().emplace_back(e.simulation().time(), name.str());
-    write_pvd(join(o.dir, "chute.pvd"), e.snapshots());
+    write_pvd(join(o.dir, "chute.pvd"), e.snapshots(), tilt);
   };
   if (e.snapshots().empty() && e.config().snapshot_interval > 0.0) snapshot();
   auto t_last = clock::now(), t_report = t_last;
@@ -412,8 +431,14 @@ ChuteResult write_chute_results(const ChuteExperiment<Dim>& e, const ChuteOutput
     const std::string w = make_plots(o.dir, r, dp, e.config().g);
     if (!w.empty()) r.warnings.push_back(w);
   }
+  // The files the folder holds of those the command writes (no plots
+  // with --no-plots, no voids of a 2D base).
+  std::vector<std::string> present;
+  std::error_code ec;
+  for (const std::string& f : files)
+    if (f == "summary.json" || fs::exists(fs::path(o.dir) / f, ec)) present.push_back(f);
   write_atomically(join(o.dir, "summary.json"),
-                   [&](std::ostream& out) { out << chute_summary_json(e, r, o, files) << "\n"; });
+                   [&](std::ostream& out) { out << chute_summary_json(e, r, o, present) << "\n"; });
   return r;
 }
 

@@ -99,17 +99,29 @@ ChuteResult write_chute_results(const ChuteExperiment<Dim>& e, const ChuteOutput
 /** @brief What analyze writes (chute_output_files less the snapshots and the
  *  checkpoint); its `base.csv` is the base as analysed, in this project's
  *  frame (a foreign file's vertical axis turned to y). */
-inline const std::vector<std::string> analyze_output_files = {"summary.json", "profile.csv",  "timeseries.csv",
-                                                              "base.csv",     "velocity_profile.svg", "energy.svg",
-                                                              "rheology.svg", "plots.gp"};
+inline const std::vector<std::string> analyze_output_files = {
+    "summary.json", "profile.csv",          "timeseries.csv", "base.csv",    "base.vtp",
+    "base_voids.vtp", "velocity_profile.svg", "energy.svg",     "rheology.svg", "plots.gp"};
 
 /** @brief What run_chute writes in its directory (a trailing '/': a folder).
  *  `base.csv`: the base the run is on (write_base_csv), written when the run
  *  starts: a generated base (a poured one is a DEM pouring) is then kept
- *  with its results, and the case folder holds all a rerun needs. */
+ *  with its results, and the case folder holds all a rerun needs; beside it
+ *  `base.vtp` and (3D) `base_voids.vtp` for ParaView (write_run_base). */
 inline const std::vector<std::string> chute_output_files = {
-    "summary.json",   "profile.csv",          "timeseries.csv", "chute.pvd",    "snapshots/", "checkpoint.bin",
-    "base.csv",       "velocity_profile.svg", "energy.svg",     "rheology.svg", "plots.gp"};
+    "summary.json", "profile.csv",    "timeseries.csv",       "chute.pvd",  "snapshots/",   "checkpoint.bin",
+    "base.csv",     "base.vtp",       "base_voids.vtp",       "energy.svg", "rheology.svg", "velocity_profile.svg",
+    "plots.gp"};
+
+/** @brief The base of a run into its folder `dir`: `base.csv`
+ *  (write_base_csv) and, for a base of particles whose roughness `summary`
+ *  describes, `base.vtp` and (3D) `base_voids.vtp` with every void's
+ *  R_aij, w_ij, area and layer (write_base_vtk_files), atomically.
+ *  @throws IoError */
+template <int Dim>
+void write_run_base(const Base<Dim>& base, const BaseSummary& summary, const std::string& dir);
+extern template void write_run_base<2>(const Base<2>&, const BaseSummary&, const std::string&);
+extern template void write_run_base<3>(const Base<3>&, const BaseSummary&, const std::string&);
 
 /** @brief Path of the checkpoint in an output directory. */
 std::string checkpoint_path(const std::string& dir);

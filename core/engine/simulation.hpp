@@ -130,6 +130,7 @@ class Simulation {
   Particles<Dim>& particles() { return p_; }
   const Particles<Dim>& particles() const { return p_; }
   const SimulationBox<Dim>& box() const { return box_; }
+  const std::vector<PlaneWall>& walls() const { return walls_; }
   const ContactStats& contact_stats() const { return stats_; }
   const NeighborList<Dim>& neighbor_list() const { return list_; }
   /** @brief The smallest diameter of the particles added so far, m (0: none). */

@@ -36,8 +36,7 @@ a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert b["steady"] and b["analyzed"]["format"] == "vtk", b["analyzed"]
 assert b["sampled_every"] > 2 * a["sampled_every"], (a["sampled_every"], b["sampled_every"])
 assert b["n_flow"] == a["n_flow"] and b["files"] == ["summary.json", "profile.csv", "timeseries.csv", "base.csv",
-                                                     "velocity_profile.svg", "energy.svg", "rheology.svg",
-                                                     "plots.gp"], b["files"]
+                                                     "base.vtp"], b["files"]  # 2D: no voids; --no-plots
 # The base as analysed, kept beside the results: the run's own.
 rows = lambda p: [l for l in open(p) if not l.startswith("#")]
 ba, bb = (rows(p.replace("summary.json", "base.csv")) for p in sys.argv[1:3])

@@ -6,18 +6,22 @@
 #include "core/io/atomic_file.hpp"
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 
 #include "core/bases/lattice.hpp"
 #include "core/io/base_file.hpp"
 #include "core/io/base_vtk.hpp"
+#include "core/io/particles_vtk.hpp"
 #include "core/roughness/roughness.hpp"
 #include "dims.hpp"
 
@@ -126,6 +130,53 @@ std::string edited_vtp(const std::string& name, const std::string& from, const s
 
 /// A String array where numbers belong: VTK's reader crashes on it in
 /// binary form (SIGSEGV); it is refused first, naming the array.
+// A snapshot opened alone in ParaView knows its time, its time after the
+// tilt, its periodic box and its wall (field data), and the .pvd says when
+// the chute tilted.
+TYPED_TEST(BaseVtk, SnapshotCarriesTimeBoxAndWall) {
+  constexpr int Dim = TypeParam::value;
+  using Vec = typename DimTraits<Dim>::Vec;
+  Vec lengths = Vec::Ones();
+  lengths[0] = 0.05;
+  if constexpr (Dim == 3) lengths[2] = 0.03;
+  PairProperties pair;
+  Simulation<Dim> sim(SimulationBox<Dim>::chute(lengths), InteractionTable(1, Material{}, pair), SimulationConfig{});
+  sim.add_wall(PlaneWall{1, -0.002, 1, 0});
+  Vec x = Vec::Zero();
+  x[1] = 0.01;
+  sim.add_particle(x, Vec::Zero(), 0.005, 0);
+  for (int k = 0; k < 3; ++k) sim.step();
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "snapshot_field_data.vtp").string();
+  write_particles_vtp(sim, path, SnapshotInfo{0.25});
+  const auto data = read(path);
+  vtkFieldData* fd = data->GetFieldData();
+  ASSERT_NE(fd->GetArray("TimeValue"), nullptr);
+  EXPECT_DOUBLE_EQ(fd->GetArray("TimeValue")->GetTuple1(0), sim.time());
+  EXPECT_DOUBLE_EQ(fd->GetArray("time_after_tilt")->GetTuple1(0), 0.25);
+  vtkDataArray* box = fd->GetArray("box_length");
+  ASSERT_NE(box, nullptr);
+  ASSERT_EQ(box->GetNumberOfTuples() * box->GetNumberOfComponents(), 3);
+  EXPECT_DOUBLE_EQ(box->GetComponent(0, 0), 0.05);
+  EXPECT_DOUBLE_EQ(box->GetComponent(1, 0), 0.0) << "the vertical axis is open";
+  EXPECT_DOUBLE_EQ(box->GetComponent(2, 0), Dim == 3 ? 0.03 : 0.0);
+  vtkDataArray* periodic = fd->GetArray("periodic");
+  ASSERT_NE(periodic, nullptr);
+  EXPECT_EQ(periodic->GetComponent(0, 0), 1.0);
+  EXPECT_EQ(periodic->GetComponent(1, 0), 0.0);
+  EXPECT_EQ(periodic->GetComponent(2, 0), Dim == 3 ? 1.0 : 0.0);
+  ASSERT_NE(fd->GetArray("wall_y"), nullptr);
+  EXPECT_DOUBLE_EQ(fd->GetArray("wall_y")->GetTuple1(0), -0.002);
+  // Before the tilt: NaN.
+  write_particles_vtp(sim, path);
+  EXPECT_TRUE(std::isnan(read(path)->GetFieldData()->GetArray("time_after_tilt")->GetTuple1(0)));
+  const std::string pvd = (std::filesystem::path(::testing::TempDir()) / "snapshot_series.pvd").string();
+  write_pvd(pvd, {{0.0, "a.vtp"}, {0.5, "b.vtp"}}, 0.25);
+  std::ifstream in(pvd);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("the chute tilts at 0.25 s"), std::string::npos) << text;
+  EXPECT_NE(text.find("timestep=\"0.5\""), std::string::npos) << text;
+}
+
 TEST(BaseVtkErrors, StringSizeArrayIsRefusedNotACrash) {
   for (const std::string name : {"diameter", "layer"}) {
     const std::string path = edited_vtp("string_" + name + ".vtp", "type=\"" + std::string(name == "layer" ? "Int32" : "Float64") +
