@@ -51,4 +51,5 @@ for part in ${PARTS:-key fig4 seeds fig15}; do
     *) echo "paper_3d_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15" >&2; exit 2 ;;
   esac
 done
-echo "data/results/paper_3d/turning_base updated from $work"
+python3 "$root/scripts/paper_3d_turning_table.py" "$keep/fig4" "$root/data/results/fig4_3d/theta30" >/dev/null
+echo "data/results/paper_3d/turning_base updated from $work (fig4/table.md)"

@@ -356,3 +356,28 @@ def test_paper_3d_table_reads_the_ratio_at_each_time_and_the_verdicts(tmp_path):
                 for l in table.splitlines() if l.startswith("| good |") or l.startswith("| bad |")}
     assert verdicts["good"] == ["yes"] * 5, verdicts
     assert verdicts["bad"] == ["no"] * 5, verdicts
+
+
+def test_paper_3d_turning_table_sets_each_base_beside_the_held_one(tmp_path):
+    turning, held = str(tmp_path / "turning"), str(tmp_path / "held")
+    screen_case(turning, "phi-2_hb-1.0_theta-30_seed1", 0.4, lambda t: 0.2 + 0.1 * t)
+    screen_case(turning, "phi-1_hb-1.8_theta-30_seed1", 0.3, lambda t: 0.05)
+    screen_case(held, "phi-2_hb-1.0_theta-30_seed1", 0.4, lambda t: 0.1)
+    for root, name, last in ((turning, "phi-2_hb-1.0_theta-30_seed1", 0.8), (turning, "phi-1_hb-1.8_theta-30_seed1", 0.05),
+                             (held, "phi-2_hb-1.0_theta-30_seed1", 0.29)):
+        path = os.path.join(root, "cases", name, "summary.json")
+        s = json.load(open(path))
+        s["last_state"]["ratio"], s["ratio"] = last, None
+        json.dump(s, open(path, "w"))
+    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_3d_turning_table.py"), turning, held],
+                         check=True, capture_output=True, text=True).stdout
+    table = open(os.path.join(turning, "table.md")).read()
+    assert out.strip() == table.strip()
+    rows = [[c.strip() for c in l.strip("|").split("|")] for l in table.splitlines() if l.startswith("| 2 ") or l.startswith("| 1 ")]
+    assert [r[0] for r in rows] == ["2", "1"], rows  # Phi = 2 first
+    p2 = rows[0]
+    # 0.2 + 0.1 t, its means over +-0.1 s: 0.3 at 1 s, 0.8 at 6 s (the series ends at 6.99 s).
+    assert abs(float(p2[3]) - 0.3) < 0.002 and abs(float(p2[7]) - 0.8) < 0.002, p2
+    assert p2[8] == "0.800" and p2[9] == "0.290", p2
+    assert rows[1][9] == "-", rows[1]  # no held run of that base
+    assert p2[10] == "accelerating", p2
