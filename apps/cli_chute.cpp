@@ -312,9 +312,15 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
       throw InputError(limit.str());
     }
     // A rough run time at 10^7 particle-steps per second and thread, measured here (README, Engine speed; docs/engine-speed.md).
-    if (!vm.count("quiet"))
-      std::cerr << program << " chute: " << size.str() << ": at most about "
-                << n_all * steps / (1e7 * threads) / 3600.0 << " h here\n";
+    if (!vm.count("quiet")) {
+      const double seconds = n_all * steps / (1e7 * threads);
+      std::ostringstream bound;
+      bound << std::setprecision(2);
+      if (seconds < 120.0) bound << seconds << " s";
+      else if (seconds < 7200.0) bound << seconds / 60.0 << " min";
+      else bound << seconds / 3600.0 << " h";
+      std::cerr << program << " chute: " << size.str() << ": at most about " << bound.str() << " here\n";
+    }
   }
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
   options.dir = out_dir;

@@ -312,9 +312,8 @@ std::vector<std::string> Simulation<Dim>::time_step_warnings() const {
   msg << std::setprecision(3) << "time step " << config_.dt << " s is ";
   if (hertz) msg << 100.0 * config_.dt / rayleigh << " % of the Rayleigh time and ";
   msg << 10.0 * config_.dt / step << " % of the " << (hertz ? "Hertz" : law) << " collision time"
-      << (hertz ? " at 1 m/s" : "") << " of the smallest moving particle (d = " << 2.0 * r
-      << " m; its shortest contact), where " << (hertz ? "20 % and 10 % are" : "10 % is") << " safe: a step of "
-      << safe << " s or less is (a larger one trades the accuracy of each collision for speed; a blow-up stops the run)";
+      << (hertz ? " at 1 m/s" : "") << " of the smallest moving particle (d = " << 2.0 * r << " m), where "
+      << (hertz ? "20 % and 10 % are" : "10 % is") << " safe: --dt " << safe << " or less";
   out.push_back(msg.str());
   return out;
 }
