@@ -19,3 +19,10 @@ struct DimNames {
 };
 
 }  // namespace dem::testing
+
+/// A typed test suite `Name` over Dims (2D and 3D, named so): its
+/// TYPED_TESTs read the dimension as `TypeParam::value`.
+#define DEM_TYPED_SUITE(Name)                        \
+  template <class D>                                 \
+  class Name : public ::testing::Test {};            \
+  TYPED_TEST_SUITE(Name, ::dem::testing::Dims, ::dem::testing::DimNames)

@@ -9,9 +9,7 @@
 namespace dem {
 namespace {
 
-template <class D>
-class BenchCase : public ::testing::Test {};
-TYPED_TEST_SUITE(BenchCase, testing::Dims, testing::DimNames);
+DEM_TYPED_SUITE(BenchCase);
 
 TYPED_TEST(BenchCase, BaseIsCloseHexagonalOrTouchingWithoutASeam) {
   constexpr int Dim = TypeParam::value;

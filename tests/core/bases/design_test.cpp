@@ -12,12 +12,8 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 
-template <class D>
-class BaseDesign : public ::testing::Test {};
-TYPED_TEST_SUITE(BaseDesign, Dims, DimNames);
+DEM_TYPED_SUITE(BaseDesign);
 
 TYPED_TEST(BaseDesign, ReachesTargetsWithinTheBounds) {
   constexpr int Dim = TypeParam::value;

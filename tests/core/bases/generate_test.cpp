@@ -25,8 +25,6 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 
 constexpr double d = 0.005;
 const double dense_eta = std::numbers::pi / (3.0 * std::numbers::sqrt3);
@@ -65,9 +63,7 @@ double nearest_distance(const Base<Dim>& base) {
   return best / d;
 }
 
-template <class D>
-class BaseGenerators : public ::testing::Test {};
-TYPED_TEST_SUITE(BaseGenerators, Dims, DimNames);
+DEM_TYPED_SUITE(BaseGenerators);
 
 TYPED_TEST(BaseGenerators, DenseRegularLayerHasItsClosedForms) {
   constexpr int Dim = TypeParam::value;

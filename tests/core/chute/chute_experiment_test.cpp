@@ -40,9 +40,7 @@ inline ChuteConfig tiny_config() {
   return c;
 }
 
-template <class D>
-class ChuteExperimentTest : public ::testing::Test {};
-TYPED_TEST_SUITE(ChuteExperimentTest, Dims, DimNames);
+DEM_TYPED_SUITE(ChuteExperimentTest);
 
 /// Positions, velocities and spins of two runs, bitwise.
 template <int Dim>

@@ -18,14 +18,10 @@
 namespace dem {
 namespace {
 
-using testing::Dims;
-using testing::DimNames;
 using testing::dp;
 using testing::vec;
 
-template <class D>
-class Rheology : public ::testing::Test {};
-TYPED_TEST_SUITE(Rheology, Dims, DimNames);
+DEM_TYPED_SUITE(Rheology);
 
 /// A bed on the plane y = 0: a row of fixed particles on it, moving ones
 /// dropped above, gravity down (tilted by theta_deg).

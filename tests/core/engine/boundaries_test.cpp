@@ -18,14 +18,10 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 using testing::vec;
 
-template <class D>
-class Boundaries : public ::testing::Test {};
-TYPED_TEST_SUITE(Boundaries, Dims, DimNames);
+DEM_TYPED_SUITE(Boundaries);
 
 template <int Dim>
 SimulationBox<Dim> chute_box(double length) {

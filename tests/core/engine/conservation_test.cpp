@@ -23,8 +23,6 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 using testing::vec;
 
@@ -53,9 +51,7 @@ std::string first_difference(const Particles<Dim>& a, const Particles<Dim>& b) {
   return "";
 }
 
-template <class D>
-class Conservation : public ::testing::Test {};
-TYPED_TEST_SUITE(Conservation, Dims, DimNames);
+DEM_TYPED_SUITE(Conservation);
 
 /// A dense, fully periodic box of particles on a jittered lattice with random
 /// velocities (no gravity).

@@ -19,14 +19,10 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 using testing::vec;
 
-template <class D>
-class ContactLaw : public ::testing::Test {};
-TYPED_TEST_SUITE(ContactLaw, Dims, DimNames);
+DEM_TYPED_SUITE(ContactLaw);
 
 /// Head-on collision of two free particles at relative speed v: measured
 /// restitution and contact duration.

@@ -21,13 +21,9 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 
-template <class D>
-class EveryLaw : public ::testing::Test {};
-TYPED_TEST_SUITE(EveryLaw, Dims, DimNames);
+DEM_TYPED_SUITE(EveryLaw);
 
 /// One species of restitution `e` under `Law` (a stiffness of Silbert et
 /// al.'s 2e5 m g / d where the law takes the pair's).

@@ -15,8 +15,6 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 using testing::vec;
 
@@ -52,9 +50,7 @@ TEST(InputChecks, TableNamesTheSpeciesOrPairAndTheValue) {
   expect_refused([&] { u.set_material(-1, Material{}); }, {"unknown species -1"});
 }
 
-template <class D>
-class InputChecksDim : public ::testing::Test {};
-TYPED_TEST_SUITE(InputChecksDim, Dims, DimNames);
+DEM_TYPED_SUITE(InputChecksDim);
 
 TYPED_TEST(InputChecksDim, SimulationNamesTheOptionAndTheValue) {
   constexpr int Dim = TypeParam::value;

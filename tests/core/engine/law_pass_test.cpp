@@ -20,8 +20,6 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 
 /// Random particles and touching pairs, and the arrays the pass writes.
 template <int Dim>
@@ -118,9 +116,7 @@ double relative_difference(const std::vector<double>& a, const std::vector<doubl
   return scale > 0.0 ? diff / scale : diff;
 }
 
-template <class D>
-class LawPassTest : public ::testing::Test {};
-TYPED_TEST_SUITE(LawPassTest, Dims, DimNames);
+DEM_TYPED_SUITE(LawPassTest);
 
 template <int Dim>
 void compare(SimdIsa isa, double tolerance) {

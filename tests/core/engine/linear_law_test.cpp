@@ -19,8 +19,6 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 using testing::vec;
 
@@ -51,9 +49,7 @@ std::pair<double, double> head_on(double e, double v) {
   return {r.restitution, r.duration};
 }
 
-template <class D>
-class LinearLaw : public ::testing::Test {};
-TYPED_TEST_SUITE(LinearLaw, Dims, DimNames);
+DEM_TYPED_SUITE(LinearLaw);
 
 TYPED_TEST(LinearLaw, CollisionTimeAndRestitutionAreTheClosedFormsAtEverySpeed) {
   constexpr int Dim = TypeParam::value;

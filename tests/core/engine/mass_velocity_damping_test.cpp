@@ -19,13 +19,9 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 
-template <class D>
-class MassVelocityDamping : public ::testing::Test {};
-TYPED_TEST_SUITE(MassVelocityDamping, Dims, DimNames);
+DEM_TYPED_SUITE(MassVelocityDamping);
 
 InteractionTable paper_literal(double e, double damping_time, ContactLaw law = ContactLaw::hertz_mindlin,
                                double k_n = 0.0) {

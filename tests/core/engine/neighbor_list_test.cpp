@@ -22,13 +22,9 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 
-template <class D>
-class NeighborLists : public ::testing::Test {};
-TYPED_TEST_SUITE(NeighborLists, Dims, DimNames);
+DEM_TYPED_SUITE(NeighborLists);
 
 /// Every pair (i < j, not both fixed) with an image of j closer than
 /// r_i + r_j + skin, with that image's shift; none may have two.

@@ -17,8 +17,6 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 using testing::vec;
 
@@ -59,9 +57,7 @@ std::pair<double, double> roll(double theta_deg, double mu_r, double v0, double 
   return {v1, sim.particles().v[0][0]};
 }
 
-template <class D>
-class RollingResistance : public ::testing::Test {};
-TYPED_TEST_SUITE(RollingResistance, Dims, DimNames);
+DEM_TYPED_SUITE(RollingResistance);
 
 TYPED_TEST(RollingResistance, AboveItsAngleASphereRollsAtThePredictedAcceleration) {
   constexpr int Dim = TypeParam::value;

@@ -22,9 +22,7 @@ Simulation<Dim> small_box() {
   return sim;
 }
 
-template <class D>
-class SampleTest : public ::testing::Test {};
-TYPED_TEST_SUITE(SampleTest, Dims, DimNames);
+DEM_TYPED_SUITE(SampleTest);
 
 TYPED_TEST(SampleTest, InsertsWithoutOverlapAndReproducibly) {
   constexpr int Dim = TypeParam::value;

@@ -14,14 +14,10 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 using testing::dp;
 using testing::vec;
 
-template <class D>
-class TurningBase : public ::testing::Test {};
-TYPED_TEST_SUITE(TurningBase, Dims, DimNames);
+DEM_TYPED_SUITE(TurningBase);
 
 /// The z component of an angular velocity (2D: the scalar itself).
 template <int Dim>

@@ -28,8 +28,6 @@
 namespace dem {
 namespace {
 
-using testing::DimNames;
-using testing::Dims;
 
 template <int Dim>
 RoughnessReport<Dim> report_of(const Base<Dim>& base) {
@@ -46,9 +44,7 @@ vtkSmartPointer<vtkPolyData> read(const std::string& path) {
   return reader->GetOutput();
 }
 
-template <class D>
-class BaseVtk : public ::testing::Test {};
-TYPED_TEST_SUITE(BaseVtk, Dims, DimNames);
+DEM_TYPED_SUITE(BaseVtk);
 
 TYPED_TEST(BaseVtk, ParticlesReadBackWithTheirArrays) {
   constexpr int Dim = TypeParam::value;

@@ -16,12 +16,8 @@
 namespace dem {
 namespace {
 
-using testing::Dims;
-using testing::DimNames;
 
-template <class D>
-class LayerAssignment : public ::testing::Test {};
-TYPED_TEST_SUITE(LayerAssignment, Dims, DimNames);
+DEM_TYPED_SUITE(LayerAssignment);
 
 TYPED_TEST(LayerAssignment, ExampleBaseHasTwoLayersOfTheRightSizes) {
   constexpr int Dim = TypeParam::value;

@@ -17,8 +17,6 @@
 namespace dem {
 namespace {
 
-using testing::Dims;
-using testing::DimNames;
 
 constexpr double d = 0.005;
 
@@ -65,9 +63,7 @@ void expect_same_report(const RoughnessReport<Dim>& a, const RoughnessReport<Dim
   }
 }
 
-template <class D>
-class RoughnessInvariance : public ::testing::Test {};
-TYPED_TEST_SUITE(RoughnessInvariance, Dims, DimNames);
+DEM_TYPED_SUITE(RoughnessInvariance);
 
 TYPED_TEST(RoughnessInvariance, TranslationLeavesRoughnessUnchanged) {
   constexpr int Dim = TypeParam::value;
