@@ -393,9 +393,9 @@ TYPED_TEST(Boundaries, DefaultTimeStepIsMarginalForPaperParticles) {
   EXPECT_NE(warnings.front().find("collision time"), std::string::npos);
   // It names the step that is safe, and that step is.
   const std::string& w = warnings.front();
-  const std::size_t at = w.find("a step of ");
+  const std::size_t at = w.find("safe: --dt ");
   ASSERT_NE(at, std::string::npos) << w;
-  const double safe = std::stod(w.substr(at + 10));
+  const double safe = std::stod(w.substr(at + 11));
   EXPECT_GT(safe, 0.0);
   Simulation<Dim> at_safe(SimulationBox<Dim>{}, testing::one_species(0.5, 0.5), testing::config_with_dt(0.999 * safe));
   at_safe.add_particle(vec<Dim>(0.0, 0.0), vec<Dim>(0.0, 0.0), 0.0025, 0);
