@@ -20,8 +20,10 @@ OSError. Warnings of the programs are ``RoughnessWarning``\\ s.
 """
 from __future__ import annotations
 
+import contextvars
 import json
 import os
+import sys
 import warnings
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
@@ -50,9 +52,25 @@ class RoughnessWarning(UserWarning):
     """A warning the programs print (trapping voids, a box replaced, ...)."""
 
 
+_HERE = os.path.dirname(os.path.abspath(__file__))
+# The warnings a base has raised already (Base.roughness sets it for its call).
+_RAISED: contextvars.ContextVar[Optional[set]] = contextvars.ContextVar("raised", default=None)
+
+
 def _warn(messages: Sequence[str]) -> None:
+    """Each message as a RoughnessWarning at the caller's line (the first
+    frame outside this package), once per base: a message the base raised
+    already (when it was generated or read) is not raised again."""
+    level, frame = 1, sys._getframe(0)
+    while frame is not None and os.path.dirname(os.path.abspath(frame.f_code.co_filename)) == _HERE:
+        frame, level = frame.f_back, level + 1
+    raised = _RAISED.get()
     for m in messages:
-        warnings.warn(m, RoughnessWarning, stacklevel=3)
+        if raised is not None and m in raised:
+            continue
+        warnings.warn(m, RoughnessWarning, stacklevel=level)
+        if raised is not None:
+            raised.add(m)
 
 
 def _dim_of(centres: Any, dim: Optional[int]) -> int:
@@ -218,6 +236,7 @@ class Base:
     critical: Optional[Tuple[str, float]] = None
     source: Optional[Dict[str, Any]] = None
     report: Optional[Dict[str, Any]] = None
+    _raised: set = field(default_factory=set, repr=False, compare=False)
 
     @property
     def dim(self) -> int:
@@ -232,7 +251,11 @@ class Base:
         options.setdefault("wall", self.wall)
         options.setdefault("labels", None if self.labels is None else self.labels.tolist())
         box = options.pop("box", self.box)
-        return roughness(self.centres, self.diameters, box, phi, vertical="y", **options)
+        token = _RAISED.set(self._raised)
+        try:
+            return roughness(self.centres, self.diameters, box, phi, vertical="y", **options)
+        finally:
+            _RAISED.reset(token)
 
     def write(self, path: str, *, format: str = "auto", phi: Optional[float] = None) -> None:
         """Writes the base (write_base())."""
@@ -275,8 +298,12 @@ def read_base(path: str, format: str = "auto", *, dim: int = 3, **options: Any) 
     if dim not in (2, 3):
         raise ValueError(f"dim: expected 2 or 3, got {dim}")
     out = _core.read_base(dim, os.fspath(path), _words({"format": format, **options}))
-    _warn(out["warnings"])
     base = _base_of(out)
+    token = _RAISED.set(base._raised)
+    try:
+        _warn(out["warnings"])
+    finally:
+        _RAISED.reset(token)
     base.source = json.loads(out["source"])
     return base
 
@@ -323,8 +350,12 @@ def generate_base(type: str, phi: float = 1.0, *, dim: int = 3, thresholds: Opti
     if dim not in (2, 3):
         raise ValueError(f"dim: expected 2 or 3, got {dim}")
     out = _core.generate_base(dim, str(type), _words({"phi": phi, **options}), thresholds or "")
-    _warn(out["warnings"])
     base = _base_of(out)
+    token = _RAISED.set(base._raised)
+    try:
+        _warn(out["warnings"])
+    finally:
+        _RAISED.reset(token)
     base.report = json.loads(out["report"])
     return base
 

@@ -85,7 +85,9 @@ class ChuteRun:
 
     @property
     def ratio(self) -> float:
-        """``v_xb / v_xs``: the summary's ``ratio`` (nan when the run has none)."""
+        """``v_xb / v_xs``: the summary's ``ratio``; nan when the run has
+        none (a flow not steady: its last state's is
+        ``summary["last_state"]["ratio"]``)."""
         value = self.summary.get("ratio")
         return math.nan if value is None else float(value)
 

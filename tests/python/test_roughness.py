@@ -197,9 +197,9 @@ def test_input_is_read_in_place_and_outputs_are_not_copied():
 
 
 def test_warnings_of_the_program_are_python_warnings():
-    base = br.generate_base("hex", 1.0, eps=1.2)  # voids a flow particle falls into
     with pytest.warns(br.RoughnessWarning, match="trapped"):
-        r = base.roughness(1.0)
+        base = br.generate_base("hex", 1.0, eps=1.2)  # voids a flow particle falls into
+    r = base.roughness(1.0)  # raised once, by the generation; still in the report
     assert any("trapped" in w for w in r.warnings)
 
 
@@ -251,3 +251,20 @@ def test_a_huge_generated_base_is_refused_at_once():
     # 100 m x 100 m of 5 mm spheres: refused before anything is made (it ran for minutes).
     with pytest.raises(ValueError, match="would hold about"):
         br.generate_base("hex", box_x=100, box_z=100)
+
+
+def test_a_base_raises_each_warning_once_at_the_callers_line():
+    import warnings
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        base = br.generate_base("hex", 1.0, eps=1.2)  # every void traps a flow particle: warned
+        base.roughness(1.0)
+        base.roughness(1.0)
+    ours = [w for w in caught if issubclass(w.category, br.RoughnessWarning)]
+    assert len(ours) == 1 and "voids of the top layer" in str(ours[0].message), [str(w.message) for w in ours]
+    assert ours[0].filename == __file__, ours[0].filename
+    # A plain roughness() call of the same particles warns, at its own line.
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        br.roughness(base.centres, base.diameters, base.box, 1.0, vertical="y")
+    assert [w.filename for w in caught if issubclass(w.category, br.RoughnessWarning)] == [__file__]
