@@ -229,8 +229,8 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   }
 
   if (!vm.count("rolling-friction-base")) c.rolling_base = c.rolling_flow;
-  if (!(c.theta_deg > 0.0 && c.theta_deg < 90.0))
-    throw InputError("--theta must lie in (0, 90) degrees, got " + std::to_string(c.theta_deg));
+  // The range is the table's (ChuteConfig::validate); 0 there is "unset", not an angle a user gives.
+  if (vm.count("theta") && c.theta_deg == 0.0) throw InputError("--theta must lie in (0, 90) degrees, got 0");
   if (vm.count("phi") && !(phi > 0.0 && std::isfinite(phi)))
     throw InputError("--phi must be positive, got " + std::to_string(phi));
   std::vector<std::string> warnings;

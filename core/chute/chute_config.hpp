@@ -3,7 +3,9 @@
  * @brief ChuteConfig: every parameter of a chute-flow experiment, with the
  *  paper's defaults (section II.A), and its validation.
  */
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <istream>
 #include <ostream>
 #include <span>
@@ -116,8 +118,29 @@ struct ChuteConfig {
   void validate() const;
 };
 
+/** @brief The values a number option takes: from `lo` to `hi`, each end
+ *  open or closed (an infinite end: none). */
+struct OptionRange {
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  bool lo_open = true, hi_open = true;
+  /// Finite and within the range.
+  bool contains(double v) const {
+    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  /// "must be positive", "must not be negative", "must lie in (0, 1]", ...
+  std::string rule() const;
+};
+/// The ranges most options take.
+inline constexpr OptionRange any_number{}, positive{0.0, std::numeric_limits<double>::infinity(), true, true},
+    non_negative{0.0, std::numeric_limits<double>::infinity(), false, true};
+/// [lo, hi], (lo, hi], (lo, hi).
+constexpr OptionRange closed(double lo, double hi) { return {lo, hi, false, false}; }
+constexpr OptionRange open_closed(double lo, double hi) { return {lo, hi, true, false}; }
+constexpr OptionRange open(double lo, double hi) { return {lo, hi, true, true}; }
+
 /** @brief One parameter of ChuteConfig, described once: its option (command
- *  line, `--config` file, `--print-config`), its help, its key in the
+ *  line, `--config` file, `--print-config`), the values it takes (checked
+ *  by ChuteConfig::validate()), its help, its key in the
  *  summary's `inputs` (the sweep's columns are read by those keys). The
  *  table chute_config_fields() drives all of them. */
 struct ChuteConfigField {
@@ -127,6 +150,7 @@ struct ChuteConfigField {
   /// (stiffness_law: the runs of a law that takes its stiffness from the pair, the linear law).
   enum class Scope { every_run, stiffness_law };
   const char* option;    ///< without the leading `--`
+  OptionRange range;     ///< the values it takes (a number option; others: any_number)
   Member member;
   const char* help;      ///< --help text, the unit included
   const char* json_key;  ///< in summary.json `inputs`; nullptr: not recorded there

@@ -164,10 +164,11 @@ ChuteExperiment<Dim>::ChuteExperiment(const ChuteConfig& config, const Base<Dim>
   // The engine's words on the step, of the flow it moves (hence after the
   // insertion), and the options that act on them.
   for (const auto& w : sim_.time_step_warnings())
-    result_.warnings.push_back(w +
+    result_.warnings.push_back(w + " (" +
                                (config_.law == ChuteConfig{}.law && config_.dt == 1e-5
-                                    ? " (1e-5 s is the paper's step, which its results used; README, Quick start)"
-                                    : " (--retry-dt N reruns at dt/2 after a blow-up)"));
+                                    ? "1e-5 s is the paper's step, which its results used; "
+                                    : "") +
+                               "--retry-dt N reruns at dt/2 after a blow-up)");
 }
 
 template <int Dim>

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <variant>
 
 #include "core/chute/chute_config.hpp"
@@ -37,6 +40,49 @@ TEST(ChuteConfigFields, TheLinearLawsParametersBelongToItsRunsOnly) {
   EXPECT_FALSE(k.applies_to(hertz));
   EXPECT_TRUE(k.applies_to(linear));
   EXPECT_TRUE(chute_config_field("dt").applies_to(hertz));
+}
+
+}  // namespace
+}  // namespace dem
+
+namespace dem {
+namespace {
+
+// Each number option's range is its row of the table: a value just outside
+// either end is refused, naming the option and the rule; the ends themselves
+// as the range says.
+TEST(ChuteConfigFields, EachRangeIsChecked) {
+  int checked = 0;
+  for (const ChuteConfigField& f : chute_config_fields())
+    std::visit(
+        [&](auto member) {
+          using T = std::remove_cvref_t<decltype(ChuteConfig{}.*member)>;
+          if constexpr (std::is_floating_point_v<T>) {
+            const OptionRange& r = f.range;
+            for (const double bad : {r.lo_open ? r.lo : r.lo - 1e-3, r.hi_open ? r.hi : r.hi + 1e-3,
+                                     std::numeric_limits<double>::quiet_NaN()}) {
+              if (std::isinf(bad)) continue;
+              ChuteConfig c;
+              c.theta_deg = 30.0;
+              c.*member = bad;
+              try {
+                c.validate();
+                ADD_FAILURE() << "--" << f.option << " " << bad << " accepted";
+              } catch (const InputError& e) {
+                EXPECT_NE(std::string(e.what()).find(std::string("--") + f.option + " " + r.rule()), std::string::npos)
+                    << e.what();
+              }
+              ++checked;
+            }
+          }
+        },
+        f.member);
+  EXPECT_GT(checked, 50);
+  EXPECT_EQ(positive.rule(), "must be positive");
+  EXPECT_EQ(non_negative.rule(), "must not be negative");
+  EXPECT_EQ(open_closed(0.0, 1.0).rule(), "must lie in (0, 1]");
+  EXPECT_TRUE(open_closed(0.0, 1.0).contains(1.0));
+  EXPECT_FALSE(open_closed(0.0, 1.0).contains(0.0));
 }
 
 }  // namespace
