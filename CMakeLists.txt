@@ -179,12 +179,18 @@ endforeach()
 add_library(dem_core INTERFACE)
 target_link_libraries(dem_core INTERFACE dem_chute)
 
+# --- The option layer: the options' tables shared by the commands and the ----
+# Python module (options/; the module includes nothing of apps/) ------------
+add_library(dem_options STATIC options/base_file_options.cpp options/base_request_options.cpp)
+target_link_libraries(dem_options PUBLIC dem_core Boost::program_options)
+target_compile_options(dem_options PRIVATE ${DEM_WARNINGS})
+
 # --- Applications: one core, instantiated twice --------------------------------
 add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp
                      apps/cli_base.cpp apps/cli_chute.cpp apps/cli_sweep.cpp apps/resolve_base.cpp
-                     apps/base_file_options.cpp apps/cli_analyze.cpp apps/analyze_run.cpp
+                     apps/cli_analyze.cpp apps/analyze_run.cpp
                      apps/lammps_engine.cpp apps/config_options.cpp)
-target_link_libraries(dem_apps PUBLIC dem_core PRIVATE Boost::program_options)
+target_link_libraries(dem_apps PUBLIC dem_core dem_options PRIVATE Boost::program_options)
 target_compile_options(dem_apps PRIVATE ${DEM_WARNINGS})
 foreach(dim 2 3)
   add_executable(dem${dim}d apps/dem${dim}d.cpp)

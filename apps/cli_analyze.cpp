@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "apps/analyze_run.hpp"
-#include "apps/base_file_options.hpp"
+#include "options/base_file_options.hpp"
 #include "apps/config_options.hpp"
-#include "apps/cli_parse.hpp"
+#include "options/parse.hpp"
 #include "apps/run.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/number_text.hpp"

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "apps/cli_output.hpp"
-#include "apps/cli_parse.hpp"
+#include "options/parse.hpp"
 #include "apps/resolve_base.hpp"
 #include "apps/run.hpp"
 #include "core/bases/design.hpp"

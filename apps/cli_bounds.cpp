@@ -4,7 +4,7 @@
 #include <boost/program_options.hpp>
 #include <iostream>
 
-#include "apps/cli_parse.hpp"
+#include "options/parse.hpp"
 #include "apps/run.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/roughness_report.hpp"

@@ -16,9 +16,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "apps/base_file_options.hpp"
+#include "options/base_file_options.hpp"
 #include "apps/cli_output.hpp"
-#include "apps/cli_parse.hpp"
+#include "options/parse.hpp"
 #include "apps/config_options.hpp"
 #include "apps/lammps_engine.hpp"
 #include "core/engine/threads.hpp"

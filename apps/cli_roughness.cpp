@@ -9,12 +9,12 @@
 #include <sstream>
 
 #include "apps/cli_output.hpp"
-#include "apps/cli_parse.hpp"
+#include "options/parse.hpp"
 #include "apps/run.hpp"
 #include "core/bases/base_checks.hpp"
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
-#include "apps/base_file_options.hpp"
+#include "options/base_file_options.hpp"
 #include "core/io/base_file.hpp"
 #include "core/io/base_vtk.hpp"
 #include "core/io/roughness_report.hpp"

@@ -30,7 +30,7 @@
 #include <thread>
 
 #include "apps/cli_output.hpp"
-#include "apps/cli_parse.hpp"
+#include "options/parse.hpp"
 #include "apps/resolve_base.hpp"
 #include "apps/run.hpp"
 #include "core/chute/sweep_plan.hpp"

@@ -4,7 +4,7 @@
 #include <ostream>
 #include <variant>
 
-#include "apps/cli_parse.hpp"
+#include "options/parse.hpp"
 #include "core/engine/contact_law.hpp"
 
 namespace po = boost::program_options;

@@ -14,6 +14,7 @@
 #include "core/geometry/base.hpp"
 #include "core/bases/generate.hpp"
 #include "core/chute/chute_output.hpp"
+#include "options/base_request_options.hpp"
 
 namespace dem::apps {
 
@@ -27,27 +28,6 @@ void add_base_options(boost::program_options::options_description& opts);
  *  (`data/presets/2d|3d/setN.cfg`). @throws InputError naming the
  *  dimension that has the set, or that Table I has none such. */
 std::string preset_path(int dim, int set);
-
-/** @brief Declares the parameters of the generators (`--hb`, `--eta`,
- *  `--orientation`, `--mc-sweeps`, `--eps`, `--delta`, `--layers`), shared by
- *  `base` and `chute`, with the defaults of BaseRequest. */
-template <int Dim>
-void add_generator_options(boost::program_options::options_description& opts);
-
-/** @brief Declares what a generated base is made of, bound to `r`: `--phi`,
- *  `--d`, `--box-x` (and `--box-z`), the generator options and `--base-seed`
- *  (`base`, and the Python module's generate_base). The type is the caller's. */
-template <int Dim>
-void add_request_options(boost::program_options::options_description& opts, BaseRequest& r);
-
-/** @brief The generator parameters of `vm` in `r` (type, Phi, d, box and
- *  seed are the caller's). @throws InputError for a bad orientation. */
-void read_generator_options(const boost::program_options::variables_map& vm, BaseRequest& r);
-
-/** @brief The options of add_request_options in `r`: read_generator_options,
- *  and `--base-seed` or its old name `--seed` (not both).
- *  @throws InputError. */
-void read_request_options(const boost::program_options::variables_map& vm, BaseRequest& r);
 
 /** @brief The base of a run, as its options name it: `--base FILE` (any
  *  format of core/io/base_file.hpp, read with the reading options; how it
@@ -79,8 +59,6 @@ extern template BaseSummary summarize_base<2>(const Base<2>&, double, double, st
 extern template BaseSummary summarize_base<3>(const Base<3>&, double, double, std::vector<std::string>&);
 extern template void add_base_options<2>(boost::program_options::options_description&);
 extern template void add_base_options<3>(boost::program_options::options_description&);
-extern template void add_generator_options<2>(boost::program_options::options_description&);
-extern template void add_generator_options<3>(boost::program_options::options_description&);
 extern template Base<2> resolve_base<2>(const boost::program_options::variables_map&,
                                         std::vector<std::string>&, double, double);
 extern template Base<3> resolve_base<3>(const boost::program_options::variables_map&,

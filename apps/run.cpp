@@ -1,6 +1,6 @@
 #include "apps/run.hpp"
 
-#include "apps/cli_parse.hpp"
+#include "options/parse.hpp"
 
 #include <boost/program_options/errors.hpp>
 #include <exception>

@@ -4,7 +4,7 @@
 # ${CMAKE_BINARY_DIR}/python (PYTHONPATH=build/python); `cmake --install`
 # puts it under <prefix>/${DEM_PYTHON_INSTALL_DIR}.
 pybind11_add_module(_core MODULE NO_EXTRAS bindings.cpp)
-target_link_libraries(_core PRIVATE dem_apps dem_core Boost::program_options)
+target_link_libraries(_core PRIVATE dem_options dem_core Boost::program_options)
 target_compile_definitions(_core PRIVATE DEM_VERSION="${PROJECT_VERSION}")
 target_compile_options(_core PRIVATE ${DEM_WARNINGS})
 set(DEM_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python)

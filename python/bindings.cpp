@@ -10,7 +10,7 @@
  * C++ vectors they were computed in (no copy). The library's InputError,
  * IoError and SimulationError become ValueError, OSError and RuntimeError
  * with the message the command line prints; options that the command line
- * has are parsed by its own option tables (apps/), so names, defaults and
+ * has are parsed by its own option tables (options/), so names, defaults and
  * messages are the same.
  */
 #include <pybind11/numpy.h>
@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "apps/base_file_options.hpp"
-#include "apps/cli_parse.hpp"
-#include "apps/resolve_base.hpp"
+#include "options/base_file_options.hpp"
+#include "options/base_request_options.hpp"
+#include "options/parse.hpp"
 #include "core/bases/base_checks.hpp"
 #include "core/bases/generate.hpp"
 #include "core/common/data_directory.hpp"
@@ -162,9 +162,9 @@ po::variables_map parse_words(const po::options_description& opts, const std::ve
   bool risky = false;
   for (const auto& a : args) risky = risky || a.find('%') != std::string::npos;
   try {
-    apps::parse_options(opts, args, vm);
+    options::parse_options(opts, args, vm);
   } catch (const po::error& e) {
-    throw InputError(apps::option_error_text(e, risky));
+    throw InputError(options::option_error_text(e, risky));
   }
   return vm;
 }
@@ -270,9 +270,9 @@ py::dict roughness_of(const py::handle& centres, const py::handle& diameters, co
 template <int Dim>
 py::dict read_base_of(const std::string& path, const std::vector<std::string>& words) {
   po::options_description opts;
-  apps::add_base_file_options(opts);
+  options::add_base_file_options(opts);
   const po::variables_map vm = parse_words(opts, words);
-  const BaseReadOptions reading = apps::base_read_options(vm);
+  const BaseReadOptions reading = options::base_read_options(vm);
   BaseFile<Dim> file;
   {
     py::gil_scoped_release unlocked;
@@ -312,8 +312,8 @@ template <int Dim>
 py::dict generate_base_of(const std::string& type, const std::vector<std::string>& words, const std::string& thresholds) {
   BaseRequest request;
   po::options_description opts;
-  apps::add_request_options<Dim>(opts, request);
-  apps::read_request_options(parse_words(opts, words), request);
+  options::add_request_options<Dim>(opts, request);
+  options::read_request_options(parse_words(opts, words), request);
   request.type = parse_base_type<Dim>(type);
   GeneratedBase<Dim> g;
   RoughnessReport<Dim> report;
@@ -332,8 +332,8 @@ std::string profile_base_of(const std::string& type, const std::vector<std::stri
                             const std::string& thresholds) {
   BaseRequest request;
   po::options_description opts;
-  apps::add_request_options<2>(opts, request);
-  apps::read_request_options(parse_words(opts, words), request);
+  options::add_request_options<2>(opts, request);
+  options::read_request_options(parse_words(opts, words), request);
   request.type = parse_base_type<2>(type);
   return profile_base_report(request, load_slip_thresholds(thresholds)).json;
 }

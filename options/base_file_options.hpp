@@ -12,7 +12,7 @@
 
 #include "core/io/base_file.hpp"
 
-namespace dem::apps {
+namespace dem::options {
 
 /** @brief Declares the reading options (docs/base-files.md). */
 void add_base_file_options(boost::program_options::options_description& opts);
@@ -32,4 +32,4 @@ void print_base_file_options(std::ostream& out, const boost::program_options::va
 /** @brief The formats and the axis rule, for the end of `--help`. */
 std::string base_file_help();
 
-}  // namespace dem::apps
+}  // namespace dem::options

@@ -22,7 +22,7 @@
 #include "core/common/errors.hpp"
 #include "core/io/file_kind.hpp"
 
-namespace dem::apps {
+namespace dem::options {
 
 /** @brief Progress lines of a long step on standard error when it is a
  *  terminal (and `quiet` is false), each replacing the last, at most five a
@@ -218,4 +218,9 @@ inline void store_config_file(const std::string& file, const boost::program_opti
   }
 }
 
+}  // namespace dem::options
+
+namespace dem::apps {
+/// The commands use the option layer (options/) by its names.
+using namespace dem::options;
 }  // namespace dem::apps

@@ -1,4 +1,4 @@
-#include "apps/base_file_options.hpp"
+#include "options/base_file_options.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -8,7 +8,7 @@
 
 namespace po = boost::program_options;
 
-namespace dem::apps {
+namespace dem::options {
 
 namespace {
 
@@ -117,4 +117,4 @@ std::string base_file_help() {
          "than 5 d along the others (its flat side down); otherwise the command asks for --vertical.\n";
 }
 
-}  // namespace dem::apps
+}  // namespace dem::options

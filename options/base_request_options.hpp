@@ -1,0 +1,39 @@
+#pragma once
+/** @file
+ * @brief The options of a generated base (`--phi`, `--d`, the box, the
+ *  generators' parameters, `--base-seed`), declared and read once for
+ *  `base`, `chute` and the Python module's generate_base.
+ */
+#include <boost/program_options.hpp>
+
+#include "core/bases/generate.hpp"
+
+namespace dem::options {
+
+/** @brief Declares the parameters of the generators (`--hb`, `--eta`,
+ *  `--orientation`, `--mc-sweeps`, `--eps`, `--delta`, `--layers`), shared by
+ *  `base` and `chute`, with the defaults of BaseRequest. */
+template <int Dim>
+void add_generator_options(boost::program_options::options_description& opts);
+
+/** @brief Declares what a generated base is made of, bound to `r`: `--phi`,
+ *  `--d`, `--box-x` (and `--box-z`), the generator options and `--base-seed`
+ *  (`base`, and the Python module's generate_base). The type is the caller's. */
+template <int Dim>
+void add_request_options(boost::program_options::options_description& opts, BaseRequest& r);
+
+/** @brief The generator parameters of `vm` in `r` (type, Phi, d, box and
+ *  seed are the caller's). @throws InputError for a bad orientation. */
+void read_generator_options(const boost::program_options::variables_map& vm, BaseRequest& r);
+
+/** @brief The options of add_request_options in `r`: read_generator_options,
+ *  and `--base-seed` or its old name `--seed` (not both).
+ *  @throws InputError. */
+void read_request_options(const boost::program_options::variables_map& vm, BaseRequest& r);
+
+extern template void add_generator_options<2>(boost::program_options::options_description&);
+extern template void add_generator_options<3>(boost::program_options::options_description&);
+extern template void add_request_options<2>(boost::program_options::options_description&, BaseRequest&);
+extern template void add_request_options<3>(boost::program_options::options_description&, BaseRequest&);
+
+}  // namespace dem::options
