@@ -207,6 +207,21 @@ void BM_DumpToRoughness3D(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
 }
 
+/// The base checks alone (check_base: outliers, proud particles, copies,
+/// overlaps) of the dump's base, as roughness makes them between the read
+/// and R_a.
+void BM_CheckBase3D(benchmark::State& state) {
+  const dem::BaseFile<3> file = dem::read_base_file<3>(dump3(static_cast<std::size_t>(state.range(0))));
+  for (auto _ : state) {
+    state.PauseTiming();
+    dem::Base<3> base = file.base;
+    state.ResumeTiming();
+    std::vector<std::string> warnings;
+    benchmark::DoNotOptimize(dem::check_base(base, false, warnings));
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+
 void BM_BaseFileRoughness3D(benchmark::State& state, const std::string& path) {
   const dem::BaseFile<3> file = dem::read_base_file<3>(path);
   state.SetLabel(path);
@@ -244,6 +259,7 @@ BENCHMARK(BM_FindVoids3D<dem::Triangulation::periodic>)
 BENCHMARK(BM_Roughness2D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_ReadDump3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_DumpToRoughness3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
+BENCHMARK(BM_CheckBase3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 
 
 int main(int argc, char** argv) {

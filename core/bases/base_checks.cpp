@@ -112,6 +112,7 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d) {
   const std::size_t max_checks = 64 * n + 1000000;  // degenerate input: stop counting
   std::size_t checks = 0;
   std::vector<long> neighbours;
+  const bool distinct = nc[0] >= 3 && (nl == 1 || nc[1] >= 3);
   for (std::size_t home_col = 0; home_col < n_cols && report.complete; ++home_col) {
     if (start[home_col] == start[home_col + 1]) continue;
     const std::array<long, 2> home{static_cast<long>(home_col) % nc[0], static_cast<long>(home_col) / nc[0]};
@@ -121,13 +122,19 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d) {
         const long cx = ((home[0] + dx) % nc[0] + nc[0]) % nc[0];
         const long cz = ((home[1] + dz) % nc[1] + nc[1]) % nc[1];
         const long c = cx + nc[0] * cz;
-        if (std::find(neighbours.begin(), neighbours.end(), c) == neighbours.end()) neighbours.push_back(c);
+        // Three or more columns a side: the 3 (x 3) around are distinct.
+        if (distinct || std::find(neighbours.begin(), neighbours.end(), c) == neighbours.end()) neighbours.push_back(c);
       }
     for (std::size_t a = start[home_col]; a < start[home_col + 1] && report.complete; ++a) {
       const Entry& ei = sorted[a];
       for (const long c : neighbours) {
         auto first = sorted.begin() + start[c], last = sorted.begin() + start[c + 1];
-        auto it = std::lower_bound(first, last, ei.c[y] - d, [](const Entry& e, double v) { return e.c[y] < v; });
+        // The first within d below: a walk in a short column, a binary search in a long one.
+        const double from = ei.c[y] - d;
+        auto it = first;
+        if (last - first > 16) it = std::lower_bound(first, last, from, [](const Entry& e, double v) { return e.c[y] < v; });
+        else
+          while (it != last && it->c[y] < from) ++it;
         for (; it != last && it->c[y] <= ei.c[y] + d; ++it) {
           if (it->index <= ei.index) continue;
           if (++checks > max_checks) {
@@ -200,13 +207,14 @@ double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& wa
     tops.reserve(base.n_particles());
     for (std::size_t i = 0; i < base.n_particles(); ++i)
       tops.emplace_back(base.particles[i].centre[y] + base.particles[i].diameter / 2.0, static_cast<int>(i));
-    std::sort(tops.begin(), tops.end());
+    // The (k+1)-th highest top, and the highest: selections, not a sort.
     const std::size_t k = std::max<std::size_t>(1, tops.size() / 50);
+    std::nth_element(tops.begin(), tops.end() - 1 - static_cast<std::ptrdiff_t>(k), tops.end());
     const double reference = tops[tops.size() - 1 - k].first;
     std::size_t proud = 0;
     for (const auto& t : tops) proud += t.first > reference + 0.25 * d ? 1 : 0;
     if (proud > 0 && proud <= k) {
-      const auto& [top, i] = tops.back();
+      const auto& [top, i] = *std::max_element(tops.begin(), tops.end());
       std::ostringstream msg;
       msg << base.origin << ": " << proud << " particle(s) stand proud of the base top, the highest (particle " << i + 1
           << " in input order) " << (top - reference) / d << " d above the rest, its top at y = " << top
@@ -217,23 +225,29 @@ double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& wa
   }
   // Copies of a particle (the same centre): the first pair by input order.
   {
-    std::vector<int> order(base.n_particles());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-    auto key = [&](int i) {
-      const auto& c = base.particles[i].centre;
-      return std::array<double, 3>{c[0], c[1], Dim == 3 ? c[Dim - 1] : 0.0};
+    // The centres with their input index, sorted by centre then index (one
+    // compact record each: the sort reads no particle).
+    struct Keyed {
+      std::array<double, 3> c;
+      int i;
+      bool operator<(const Keyed& o) const { return c != o.c ? c < o.c : i < o.i; }
     };
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) != key(b) ? key(a) < key(b) : a < b; });
+    std::vector<Keyed> order(base.n_particles());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const auto& c = base.particles[i].centre;
+      order[i] = {{c[0], c[1], Dim == 3 ? c[Dim - 1] : 0.0}, static_cast<int>(i)};
+    }
+    std::sort(order.begin(), order.end());
     int best_i = -1, best_j = -1;
     std::size_t copies = 0, group = 0;  // group: where the run of equal centres starts
     for (std::size_t k = 1; k < order.size(); ++k) {
-      if (key(order[k]) != key(order[k - 1])) {
+      if (order[k].c != order[k - 1].c) {
         group = k;
         continue;
       }
       ++copies;
       if (k != group + 1) continue;  // the group's two lowest indices come first in it
-      const int i = order[group], j = order[k];
+      const int i = order[group].i, j = order[k].i;
       if (best_i < 0 || i < best_i || (i == best_i && j < best_j)) best_i = i, best_j = j;
     }
     if (best_i >= 0) {
