@@ -109,9 +109,8 @@ inline const std::vector<std::string> analyze_output_files = {
  *  with its results, and the case folder holds all a rerun needs; beside it
  *  `base.vtp` and (3D) `base_voids.vtp` for ParaView (write_run_base). */
 inline const std::vector<std::string> chute_output_files = {
-    "summary.json", "profile.csv",    "timeseries.csv",       "chute.pvd",  "snapshots/",   "checkpoint.bin",
-    "base.csv",     "base.vtp",       "base_voids.vtp",       "energy.svg", "rheology.svg", "velocity_profile.svg",
-    "plots.gp"};
+    "summary.json", "profile.csv", "timeseries.csv",       "chute.pvd",  "snapshots/",   "checkpoint.bin", "base.csv",
+    "base.vtp",     "base_voids.vtp", "velocity_profile.svg", "energy.svg", "rheology.svg", "plots.gp"};
 
 /** @brief The base of a run into its folder `dir`: `base.csv`
  *  (write_base_csv) and, for a base of particles whose roughness `summary`
