@@ -38,7 +38,7 @@ void add_base_options(po::options_description& opts) {
   auto add = opts.add_options();
   add("base", po::value<std::string>(),
       "base file, in any format of 'roughness --help' (default: the built-in example)");
-  static const std::string type_help = "generate the base: " + base_type_names(Dim) + " (options as '" +
+  static const std::string type_help = "generate the base: " + base_type_names(Dim, true) + " (options as '" +
                                        (Dim == 2 ? "dem2d" : "dem3d") + " base')";
   add("base-type", po::value<std::string>(), type_help.c_str());
   add("base-seed", po::value<unsigned>()->default_value(1), "seed of a generated random base");

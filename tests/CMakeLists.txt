@@ -71,7 +71,7 @@ add_test(NAME cli.scripts_sweeps
 
 # The Python module (pytest), against the programs.
 if(DEM_WITH_PYTHON)
-  foreach(suite roughness files chute figure_scripts)
+  foreach(suite roughness files chute figure_scripts docs)
     add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)

@@ -138,10 +138,10 @@ std::string base_type_name(BaseType t) {
   return "?";
 }
 
-std::string base_type_names(int dim) {
+std::string base_type_names(int dim, bool particles_only) {
   std::string names;
   for (const auto& n : type_names) {
-    if (!valid_in(n, dim)) continue;
+    if (!valid_in(n, dim) || (particles_only && is_profile_base(n.type))) continue;
     if (!names.empty()) names += '|';
     names += n.name;
   }

@@ -31,8 +31,10 @@ inline bool is_profile_base(BaseType t) { return t == BaseType::triangles || t =
 /** @brief The name of a type as the command line spells it ("two-layer"). */
 std::string base_type_name(BaseType t);
 
-/** @brief The base types of dimension `dim`, '|'-separated, as `--type` takes them. */
-std::string base_type_names(int dim);
+/** @brief The base types of dimension `dim`, '|'-separated, as `--type`
+ *  takes them; `particles_only`: without the profiles (is_profile_base),
+ *  which the engine does not take (`chute --base-type`). */
+std::string base_type_names(int dim, bool particles_only = false);
 /** @brief Parses a type valid in dimension `Dim`.
  *  @throws InputError naming the types of that dimension. */
 template <int Dim>
