@@ -144,7 +144,7 @@ ProfileBaseReport profile_base_report(const BaseRequest& r, const SlipThresholds
   j["Ra"] = ra;
   j["class"] = to_string(out.cls);
   out.json = j.dump(2);
-  text << "\n  R_a = " << ra << "  ->  " << to_string(out.cls) << "\n";
+  text << "\n  R_a = " << ra_text(ra, thresholds) << "  ->  " << to_string(out.cls) << "\n";
   out.text = text.str();
   return out;
 }

@@ -146,7 +146,7 @@ void write_roughness_text(std::ostream& out, const RoughnessReport<Dim>& r, cons
     }
     out << buf;
   }
-  out << "\n  R_a = " << std::setprecision(4) << r.ra << "  ->  " << to_string(r.slip_class)
+  out << "\n  R_a = " << ra_text(r.ra, r.thresholds) << std::setprecision(4) << "  ->  " << to_string(r.slip_class)
       << "  (slip below " << r.thresholds.slip_below << ", non-slip from "
       << r.thresholds.non_slip_from << ")\n";
   out << "  R_p = " << r.rp << "  ->  "

@@ -1,5 +1,9 @@
 #include "core/roughness/slip_class.hpp"
 
+#include <cstdlib>
+#include <iomanip>
+#include <sstream>
+
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -8,6 +12,18 @@
 #include "core/common/errors.hpp"
 
 namespace dem {
+
+std::string ra_text(double ra, const SlipThresholds& t) {
+  std::string text;
+  for (int digits = 4; digits <= 17; ++digits) {
+    std::ostringstream s;
+    s << std::setprecision(digits) << ra;
+    text = s.str();
+    const double shown = std::strtod(text.c_str(), nullptr);
+    if ((shown < t.slip_below) == (ra < t.slip_below) && (shown < t.non_slip_from) == (ra < t.non_slip_from)) break;
+  }
+  return text;
+}
 
 std::string to_string(SlipClass c) {
   switch (c) {

@@ -17,6 +17,11 @@ struct SlipThresholds {
 
 enum class SlipClass { slip, transition, non_slip };
 
+/** @brief R_a in words for a report: 4 significant digits, more where
+ *  those would put it on the other side of a threshold than it is
+ *  (0.619976 is "0.61998", not "0.62", below non-slip from 0.62). */
+std::string ra_text(double ra, const SlipThresholds& t);
+
 std::string to_string(SlipClass c);
 
 /** @brief Reads thresholds from a JSON file (default:

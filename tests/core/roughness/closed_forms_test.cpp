@@ -168,3 +168,20 @@ TEST(SlipClasses, BadThresholdFilesAreRefused) {
 
 }  // namespace
 }  // namespace dem
+
+namespace dem {
+namespace {
+
+// The report's R_a never reads as the other side of a threshold.
+TEST(RaText, MoreDigitsWhereFourWouldCrossAThreshold) {
+  SlipThresholds t;
+  t.slip_below = 0.51, t.non_slip_from = 0.62;
+  EXPECT_EQ(ra_text(0.619976, t), "0.61998");
+  EXPECT_EQ(ra_text(0.62, t), "0.62");
+  EXPECT_EQ(ra_text(0.57735, t), "0.5774");
+  EXPECT_EQ(ra_text(0.5099999, t), "0.5099999");
+  EXPECT_EQ(ra_text(1.0, t), "1");
+}
+
+}  // namespace
+}  // namespace dem
