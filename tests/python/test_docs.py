@@ -46,3 +46,46 @@ def test_chute_offers_only_the_bases_it_takes():
     assert {"triangles", "drum"} <= offered("base", "--type")
     chute = offered("chute", "--base-type")
     assert "line" in chute and not chute & {"triangles", "drum"}, chute
+
+
+def doc_signature(params):
+    """The parameters of inspect.signature as python.md may write them, one
+    set of spellings each: the name; `*` before the keyword-only ones;
+    `**name`; `name=default` where a positional one has a default (required)
+    or a keyword-only one (optional)."""
+    import inspect
+    out, star = [], False
+    for p in params.values():
+        if p.kind == p.KEYWORD_ONLY and not star:
+            out.append({"*"})
+            star = True
+        default = f"{p.name}={p.default!r}".replace("'", '"')
+        if p.kind == p.VAR_KEYWORD:
+            out.append({"**" + p.name})
+        elif p.default is inspect.Parameter.empty:
+            out.append({p.name})
+        elif p.kind == p.KEYWORD_ONLY:
+            out.append({p.name, default})
+        else:
+            out.append({default})
+    return out
+
+
+def test_python_md_signatures_are_the_functions():
+    import inspect
+    import base_roughness as br
+    text = open(os.path.join(DOCS, "python.md")).read()
+    table = text[text.index("## Functions"):]
+    table = table[:table.index("\n\n", table.index("|---|"))]
+    checked = 0
+    for row in table.splitlines():
+        if not row.startswith("| `"):
+            continue
+        first = row.split("|")[1]
+        for name, args in re.findall(r"`([a-z_0-9]+)\(([^`]*)\)`", first):
+            written = [a.strip() for a in args.split(",") if a.strip()]
+            actual = doc_signature(inspect.signature(getattr(br, name)).parameters)
+            ok = len(written) == len(actual) and all(w in a for w, a in zip(written, actual))
+            assert ok, f"python.md: {name}({', '.join(written)}), the function: {name}{inspect.signature(getattr(br, name))}"
+            checked += 1
+    assert checked >= 10, checked
