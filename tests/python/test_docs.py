@@ -89,3 +89,23 @@ def test_python_md_signatures_are_the_functions():
             assert ok, f"python.md: {name}({', '.join(written)}), the function: {name}{inspect.signature(getattr(br, name))}"
             checked += 1
     assert checked >= 10, checked
+
+
+def test_python_md_quotes_the_numbers_its_example_gives():
+    """The first example of python.md run as written; the values its comment quotes."""
+    import warnings
+    text = open(os.path.join(DOCS, "python.md")).read()
+    block = text[text.index("```python") + len("```python"):]
+    block = block[:block.index("```")]
+    lines = block.strip().splitlines()
+    at = next(i for i, l in enumerate(lines) if l.startswith("r.Ra, r.Rp, r.cls"))
+    quoted = lines[at].split("#", 1)[1].strip()
+    scope = {}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        exec("\n".join(l.split("#", 1)[0] for l in lines[:at]), scope)
+    r = scope["r"]
+    # A pour is chaotic: the round-off of another instruction set (AVX2's
+    # FMA against SSE2) gives another realisation, within 0.01 here.
+    ra, rp, cls = [q.strip().strip("'") for q in quoted.split("(")[0].split(",")]
+    assert abs(r.Ra - float(ra)) <= 0.01 and abs(r.Rp - float(rp)) <= 0.01 and r.cls == cls, (r.Ra, r.Rp, r.cls, quoted)
