@@ -150,6 +150,7 @@ int emit_sweep(const std::string& program, int set, const std::vector<SweepCase>
     const fs::path dir = root / "cases" / c.name;
     std::vector<std::string> argv{program, "chute", "--set", std::to_string(set)};
     argv.insert(argv.end(), c.args.begin(), c.args.end());
+    const std::string case_command = joined(argv);  // the case, without the options passed through
     argv.insert(argv.end(), passthrough.begin(), passthrough.end());
     const std::string command = joined(argv);
     const fs::path args_file = dir / "command.txt";
@@ -157,7 +158,10 @@ int emit_sweep(const std::string& program, int set, const std::vector<SweepCase>
       std::ifstream in(args_file);
       std::string before;
       std::getline(in, before);
-      if (before != command)
+      // --collect reads a case run with any options passed through (the
+      // summary records them); running it again takes the same ones.
+      const bool same_case = before == case_command || before.starts_with(case_command + " ");
+      if (before != command && !(vm.count("collect") && same_case))
         throw InputError(out_dir + " holds another sweep: case " + c.name + " was run as '" + before + "', now '" +
                          command + "'; use another --out");
     }
@@ -179,9 +183,11 @@ int emit_sweep(const std::string& program, int set, const std::vector<SweepCase>
     word(restart, dir.string());
     for (const auto& a : restart_options(passthrough)) word(restart, a);
     const std::string d = quoted(dir.string());
+    const bool quiet = std::find(passthrough.begin(), passthrough.end(), "--quiet") != passthrough.end();
+    const std::string q = quiet ? "" : " --quiet";
     lines << "if [ -s " << d << "/summary.json ]; then :; elif [ -s " << d << "/checkpoint.bin ]; then " << restart
-          << " --quiet > " << d << "/log.txt 2>&1; else " << run << " --out " << d << " --quiet > " << d
-          << "/log.txt 2>&1; fi\n";
+          << (std::ranges::count(restart_options(passthrough), std::string("--quiet")) ? "" : " --quiet") << " > " << d
+          << "/log.txt 2>&1; else " << run << " --out " << d << q << " > " << d << "/log.txt 2>&1; fi\n";
   }
   const std::string cases_file = (root / "cases.txt").string();
   if (fs::exists(cases_file)) {  // another sweep's list is not replaced (the same one is: written again)
@@ -319,6 +325,7 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     const std::string dir = (fs::path(out_dir) / "cases" / c.name).string();
     std::vector<std::string> argv{program, "chute", "--set", std::to_string(set)};
     argv.insert(argv.end(), c.args.begin(), c.args.end());
+    const std::string case_command = joined(argv);  // the case, without the options passed through
     argv.insert(argv.end(), passthrough.begin(), passthrough.end());
     const std::string command = joined(argv);
     const fs::path args_file = fs::path(dir) / "command.txt";
@@ -326,7 +333,10 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
       std::ifstream in(args_file);
       std::string before;
       std::getline(in, before);
-      if (before != command)
+      // --collect reads a case run with any options passed through (the
+      // summary records them); running it again takes the same ones.
+      const bool same_case = before == case_command || before.starts_with(case_command + " ");
+      if (before != command && !(vm.count("collect") && same_case))
         throw InputError(out_dir + " holds another sweep: case " + c.name + " was run as '" + before +
                          "', now '" + command + "'; use another --out");
       // Done when its summary reads whole (a cut or foreign one: the case runs again, from its checkpoint if any).
@@ -345,7 +355,8 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     } else {
       run_argv.insert(run_argv.end(), {"--out", dir});
     }
-    run_argv.push_back("--quiet");
+    // Cases run quietly (their output goes to log.txt): once, whether or not it was passed through.
+    if (std::find(run_argv.begin(), run_argv.end(), "--quiet") == run_argv.end()) run_argv.push_back("--quiet");
     pending.push_back({&c, dir, run_argv});
     fs::create_directories(dir);
     std::ofstream(args_file) << command << "\n";

@@ -482,6 +482,19 @@ rm "$WORK/sweep/results.csv"
 if cmp -s "$WORK/sweep/results.csv" "$WORK/results_before.csv" && grep -q "0 to run" "$WORK/out"; then
   pass "sweep --collect: the same results.csv, nothing run"
 else fail "sweep --collect" "$(head -1 "$WORK/out")"; fi
+# --quiet passed through: each case gets it once (it was given twice: every case failed).
+"$DEM2D" sweep --set 11 --vary phi=1 --vary eps=0.2 --height 3 --settle-time 0.1 --settle-tolerance 1e-3 --time 0.1 \
+  --steady-window 2 --measure-window 1 --sample-interval 0.5 --snapshot-interval 0 --no-plots --quiet \
+  --out "$WORK/sweep_quiet" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && [ -s "$WORK/sweep_quiet/cases/phi-1_eps-0.2_seed1/summary.json" ]; then pass "sweep --quiet: the cases run"
+else fail "sweep --quiet" "rc $rc; $(tail -n 1 "$WORK/sweep_quiet/cases/phi-1_eps-0.2_seed1/log.txt" 2>/dev/null)"; fi
+# --collect as docs/chute.md writes it: the set, the values and --out alone, not the options passed through.
+rm "$WORK/sweep/results.csv"
+"$DEM2D" sweep --set 11 --vary phi=1 --vary eps=0.2,0.6 --out "$WORK/sweep" --collect >"$WORK/out" 2>"$WORK/err"
+if cmp -s "$WORK/sweep/results.csv" "$WORK/results_before.csv"; then
+  pass "sweep --collect without the options passed through: the same results.csv"
+else fail "sweep --collect without the options passed through" "$(head -1 "$WORK/err")"; fi
 "$DEM2D" sweep "${SWEEP[@]}" --theta 27 >"$WORK/out" 2>"$WORK/err"
 rc=$?
 if [ $rc -eq 2 ] && grep -q "another sweep" "$WORK/err"; then pass "sweep: another sweep in the same directory is refused"
