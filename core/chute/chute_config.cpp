@@ -1,5 +1,6 @@
 #include "core/chute/chute_config.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -7,7 +8,9 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <variant>
+#include <vector>
 
 #include "core/common/errors.hpp"
 #include "core/engine/laws/laws.hpp"
@@ -149,6 +152,58 @@ const ChuteConfigField& chute_config_field(const std::string& option) {
   for (const ChuteConfigField& f : chute_config_fields())
     if (option == f.option) return f;
   throw std::logic_error("chute_config_field: no option '" + option + "'");
+}
+
+namespace {
+
+/// The box's two members, which are not options of the table (the box comes from the base).
+constexpr std::array<std::pair<const char*, double ChuteConfig::*>, 2> box_members{
+    {{"length", &ChuteConfig::length_dp}, {"width", &ChuteConfig::width_dp}}};
+
+}  // namespace
+
+std::string chute_config_text(const ChuteConfig& c) {
+  std::ostringstream out;
+  out.precision(std::numeric_limits<double>::max_digits10);
+  for (const ChuteConfigField& f : chute_config_fields())
+    std::visit([&](auto member) { out << f.option << " = " << c.*member << "\n"; }, f.member);
+  for (const auto& [key, member] : box_members) out << key << " = " << c.*member << "\n";
+  return out.str();
+}
+
+ChuteConfig parse_chute_config_text(const std::string& text, const std::string& what) {
+  ChuteConfig c;
+  std::istringstream in(text);
+  std::vector<std::string> seen;
+  int line_number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_number;
+    const std::string where = what + ", line " + std::to_string(line_number);
+    const auto eq = line.find(" = ");
+    if (eq == std::string::npos) throw InputError(where + ": expected 'key = value', got '" + line + "'");
+    const std::string key = line.substr(0, eq), value = line.substr(eq + 3);
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) throw InputError(where + ": '" + key + "' given twice");
+    seen.push_back(key);
+    auto read = [&](auto& target) {
+      std::istringstream v(value);
+      v >> target;
+      if (v.fail() || !(v >> std::ws).eof())
+        throw InputError(where + ": '" + value + "' is not a value of " + key);
+    };
+    bool known = false;
+    for (const ChuteConfigField& f : chute_config_fields())
+      if (key == f.option) {
+        std::visit([&](auto member) { read(c.*member); }, f.member);
+        known = true;
+      }
+    for (const auto& [box_key, member] : box_members)
+      if (key == box_key) {
+        read(c.*member);
+        known = true;
+      }
+    if (!known) throw InputError(where + ": unknown parameter '" + key + "' (written by a newer program?)");
+  }
+  return c;
 }
 
 double ChuteConfig::time_unit() const { return std::sqrt(dp / g); }

@@ -172,4 +172,15 @@ std::span<const ChuteConfigField> chute_config_fields();
 /** @brief The field of an option. @throws std::logic_error for an unknown name. */
 const ChuteConfigField& chute_config_field(const std::string& option);
 
+/** @brief The configuration as text, one `key = value` a line: every field
+ *  of chute_config_fields() under its option's name, then the box (`length`,
+ *  `width`, in d_p); numbers to round-trip precision. What a checkpoint
+ *  stores (so that the file does not depend on the struct's layout). */
+std::string chute_config_text(const ChuteConfig& c);
+/** @brief The configuration chute_config_text() wrote. A key the text does
+ *  not hold keeps its default (a field added later reads from older text).
+ *  @throws InputError naming `what` and the line: an unknown key, a value
+ *  that does not read, a key given twice. */
+ChuteConfig parse_chute_config_text(const std::string& text, const std::string& what);
+
 }  // namespace dem

@@ -658,6 +658,59 @@ Base<Dim> get_base(ByteReader& in) {
   return b;
 }
 
+/// ChuteConfig's bytes as formats 5 to 8 stored them, frozen: the struct's
+/// layout of format 8 (each older format a prefix of it).
+struct ConfigBytes8 {
+  double dp, length_dp, width_dp, height_dp, packing, theta_deg, g, dt;
+  int dt_retries;
+  double mu_flow, e_flow, mu_base, e_base;
+  std::uint64_t seed;
+  double settle_tolerance, settle_max_time, max_time, steady_window, steady_tolerance, measure_window,
+      sample_interval;
+  int stress_interval;
+  double snapshot_interval, checkpoint_interval, profile_spacing, kernel_width;
+  ContactLaw law;
+  double stiffness, collision_time, tangential_stiffness_ratio, rolling_flow, rolling_base, skin;
+  BaseSpin base_spin;
+  Damping damping;
+};
+
+/// Calls f(stored, member) on each member of ConfigBytes8 and its ChuteConfig member.
+template <class F>
+void each_stored_member(ConfigBytes8& b, ChuteConfig& c, F f) {
+  f(b.dp, c.dp); f(b.length_dp, c.length_dp); f(b.width_dp, c.width_dp); f(b.height_dp, c.height_dp);
+  f(b.packing, c.packing); f(b.theta_deg, c.theta_deg); f(b.g, c.g); f(b.dt, c.dt); f(b.dt_retries, c.dt_retries);
+  f(b.mu_flow, c.mu_flow); f(b.e_flow, c.e_flow); f(b.mu_base, c.mu_base); f(b.e_base, c.e_base); f(b.seed, c.seed);
+  f(b.settle_tolerance, c.settle_tolerance); f(b.settle_max_time, c.settle_max_time); f(b.max_time, c.max_time);
+  f(b.steady_window, c.steady_window); f(b.steady_tolerance, c.steady_tolerance);
+  f(b.measure_window, c.measure_window); f(b.sample_interval, c.sample_interval);
+  f(b.stress_interval, c.stress_interval); f(b.snapshot_interval, c.snapshot_interval);
+  f(b.checkpoint_interval, c.checkpoint_interval); f(b.profile_spacing, c.profile_spacing);
+  f(b.kernel_width, c.kernel_width); f(b.law, c.law); f(b.stiffness, c.stiffness);
+  f(b.collision_time, c.collision_time); f(b.tangential_stiffness_ratio, c.tangential_stiffness_ratio);
+  f(b.rolling_flow, c.rolling_flow); f(b.rolling_base, c.rolling_base); f(b.skin, c.skin);
+  f(b.base_spin, c.base_spin); f(b.damping, c.damping);
+}
+
+ChuteConfig read_config_bytes(ByteReader& in, std::uint32_t version) {
+  ChuteConfig c;  // what an older format lacks keeps its default
+  ConfigBytes8 b;
+  each_stored_member(b, c, [](auto& stored, const auto& member) { stored = member; });
+  if (version >= 8) {
+    in.get_pod(b);
+  } else if (version >= 6) {  // formats 6 and 7: up to base_spin
+    in.get_pod_prefix(b, offsetof(ConfigBytes8, base_spin));
+  } else {  // format 5: without the skin (the old rule, 0)
+    in.get_pod_prefix(b, offsetof(ConfigBytes8, skin));
+    b.skin = 0.0;
+  }
+  if (static_cast<unsigned>(b.law) > static_cast<unsigned>(ContactLaw::linear) ||
+      static_cast<unsigned>(b.base_spin) > 1u || static_cast<unsigned>(b.damping) > 1u)
+    throw InputError("checkpoint: unknown contact law, base spin or damping (corrupt)");
+  each_stored_member(b, c, [](const auto& stored, auto& member) { member = stored; });
+  return c;
+}
+
 }  // namespace
 
 /// The state after the configuration, the base and the engine, in one list
@@ -718,7 +771,7 @@ void ChuteExperiment<Dim>::serialize_state(Self& e, Archive& ar, std::uint32_t v
 template <int Dim>
 std::string ChuteExperiment<Dim>::save() const {
   ByteWriter out;
-  out.put_pod(config_);
+  out.put_string(chute_config_text(config_));
   put_base(out, base_);
   save_simulation(out, sim_);
   serialize_state(*this, out, checkpoint_version);
@@ -728,16 +781,8 @@ std::string ChuteExperiment<Dim>::save() const {
 template <int Dim>
 ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes, std::uint32_t version) {
   ByteReader in(bytes, "checkpoint");
-  ChuteConfig config;
-  if (version >= 8) {
-    in.get_pod(config);
-  } else if (version >= 6) {  // formats 6 and 7: the struct up to base_spin (the defaults after it)
-    in.get_pod_prefix(config, offsetof(ChuteConfig, base_spin));
-  } else {  // format 5: the struct without its last field, the skin (the old rule, 0)
-    static_assert(offsetof(ChuteConfig, skin) + sizeof(double) == offsetof(ChuteConfig, base_spin));
-    in.get_pod_prefix(config, offsetof(ChuteConfig, skin));
-    config.skin = 0.0;
-  }
+  const ChuteConfig config = version >= 9 ? parse_chute_config_text(in.get_string(), "checkpoint: the configuration")
+                                          : read_config_bytes(in, version);
   const Base<Dim> base = get_base<Dim>(in);
   ChuteExperiment e(config, base, false);
   load_simulation(in, e.sim_, version);

@@ -15,7 +15,7 @@
 
 namespace dem {
 
-inline constexpr std::uint32_t checkpoint_version = 8;  // 2: the base's wall and critical model; 3: the window's instantaneous v_xb, v_xs; 4: the stress sums; 5: the contact law and rolling resistance; 6: the window's instantaneous v_xb_layer and the neighbour skin; 7: the neighbour list's state; 8: the base's spin, the damping form, the time series' v_xb, v_xs and ratio
+inline constexpr std::uint32_t checkpoint_version = 9;  // 2: the base's wall and critical model; 3: the window's instantaneous v_xb, v_xs; 4: the stress sums; 5: the contact law and rolling resistance; 6: the window's instantaneous v_xb_layer and the neighbour skin; 7: the neighbour list's state; 8: the base's spin, the damping form, the time series' v_xb, v_xs and ratio; 9: the configuration as key = value text
 /// The oldest version read_checkpoint() accepts (what a newer version added
 /// is then absent: the reader of the payload is given the version).
 inline constexpr std::uint32_t oldest_checkpoint_version = 5;

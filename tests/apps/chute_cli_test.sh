@@ -260,14 +260,28 @@ assert all(r["v_xb"] != "nan" for r in rows if float(r["time_s"]) > 3.0118)
 PY
 then pass "a format-7 checkpoint restarts: the unbroken run's ratio, the defaults of the new settings"
 else fail "a format-7 checkpoint restarts" "exit $rc"; fi
-# Versions outside 5-8 are refused, with the range read (the version is the
+# Format 8: the configuration as the struct's bytes (format 9 writes it as
+# key = value text).
+mkdir -p "$WORK/v8"
+cp "$old_dir/v8_2d_measuring/checkpoint.bin" "$WORK/v8/"
+"$DEM2D" chute --restart "$WORK/v8" --quiet --no-plots >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && python3 - "$WORK/v8" <<'PY'
+import json, os, sys
+j = json.load(open(os.path.join(sys.argv[1], "summary.json")))
+assert j["flow_state"] == "steady" and abs(j["ratio"] - 0.10945) < 5e-5, j["ratio"]
+assert j["inputs"]["dt"] == 1e-5 and j["inputs"]["base_spin"] == "fixed" and j["inputs"]["law"] == "hertz", j["inputs"]
+PY
+then pass "a format-8 checkpoint restarts: the unbroken run's ratio"
+else fail "a format-8 checkpoint restarts" "exit $rc"; fi
+# Versions outside 5-9 are refused, with the range read (the version is the
 # uint32 after the 8-byte magic).
-for v in 4 9; do
+for v in 4 10; do
   cp "$old_dir/v5_2d_measuring/checkpoint.bin" "$WORK/bad/checkpoint.bin"
-  printf "\\x0$v" | dd of="$WORK/bad/checkpoint.bin" bs=1 seek=8 conv=notrunc 2>/dev/null
+  printf "$(printf '\\x%02x' "$v")" | dd of="$WORK/bad/checkpoint.bin" bs=1 seek=8 conv=notrunc 2>/dev/null
   "$DEM2D" chute --restart "$WORK/bad" --quiet >"$WORK/out" 2>"$WORK/err"
   rc=$?
-  if [ $rc -eq 2 ] && grep -q "checkpoint format version $v, this program reads versions 5 to 8" "$WORK/err"; then
+  if [ $rc -eq 2 ] && grep -q "checkpoint format version $v, this program reads versions 5 to 9" "$WORK/err"; then
     pass "a checkpoint of format $v refused"
   else fail "a checkpoint of format $v refused" "exit $rc"; fi
 done
