@@ -164,6 +164,7 @@ add_library(dem_chute STATIC
   core/chute/steady_state.cpp
   core/chute/chute_experiment.cpp
   core/chute/sweep_plan.cpp
+  core/chute/sweep_runner.cpp
   core/chute/chute_output.cpp
 )
 target_link_libraries(dem_chute PUBLIC dem_io PRIVATE nlohmann_json::nlohmann_json)

@@ -34,6 +34,7 @@ add_executable(dem_tests
   core/chute/steady_state_test.cpp
   core/chute/measures_test.cpp
   core/chute/sweep_plan_test.cpp
+  core/chute/sweep_runner_test.cpp
   core/chute/bagnold_test.cpp
   core/chute/rheology_test.cpp
   core/chute/order_parameter_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/common/errors.hpp"
@@ -56,6 +57,26 @@ SweepDefinition read_sweep_definition(const std::string& path) {
   }
   if (in.bad()) throw IoError(path + ": read error");
   return d;
+}
+
+std::vector<unsigned> parse_sweep_seeds(const std::string& text) {
+  std::vector<unsigned> seeds;
+  std::stringstream in(text);
+  for (std::string s; std::getline(in, s, ',');) {
+    std::size_t used = 0;
+    unsigned long v = 0;
+    try {
+      v = std::stoul(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    // std::stoul reads "-1" as 2^64 - 1: a sign is refused, as a seed past 32 bits is.
+    if (s.empty() || used != s.size() || s.find_first_of("+-") != std::string::npos ||
+        v > std::numeric_limits<unsigned>::max())
+      throw InputError("--seeds: '" + s + "' is not a seed (non-negative integers below 2^32, e.g. 1,2,3)");
+    seeds.push_back(static_cast<unsigned>(v));
+  }
+  return seeds;
 }
 
 SweepAxis parse_sweep_axis(const std::string& text) {

@@ -36,6 +36,10 @@ SweepDefinition read_sweep_definition(const std::string& preset_path);
 /** @brief Parses `NAME=V1,V2,...` (a `--vary` value). @throws InputError. */
 SweepAxis parse_sweep_axis(const std::string& text);
 
+/** @brief Parses `1,2,3` (a `--seeds` value): non-negative integers below
+ *  2^32. @throws InputError naming the bad one. */
+std::vector<unsigned> parse_sweep_seeds(const std::string& text);
+
 /** @brief The cases: explicit cases x the axes (an extra axis replaces the
  *  definition's axis of the same option) x seeds, in a fixed order.
  *  @throws InputError for no seeds or an axis without values. */

@@ -123,7 +123,9 @@ TEST(SweepResults, DamagedOrForeignSummariesAreNotFinished) {
     std::ofstream(dir / name / "summary.json") << text;
     const SweepRow r = read_sweep_row((dir / name).string(), SweepCase{name, {}, {}}, 2);
     EXPECT_EQ(r.finished, name == "whole") << name << ": " << r.error;
-    if (name != "whole") EXPECT_FALSE(r.error.empty()) << name;
+    if (name != "whole") {
+      EXPECT_FALSE(r.error.empty()) << name;
+    }
   }
   EXPECT_NE(read_sweep_row((dir / "three_d").string(), SweepCase{"three_d", {}, {}}, 2).error.find("3D"),
             std::string::npos);
@@ -230,6 +232,25 @@ TEST(SweepResults, SensitivityIsThePopulationSpreadOverOneParameter) {
   std::ostringstream sigma;
   sigma << std::setprecision(8) << s[0].sigma;
   EXPECT_NE(line.find("," + sigma.str() + ",,"), std::string::npos) << line;
+}
+
+}  // namespace
+}  // namespace dem
+
+namespace dem {
+namespace {
+
+TEST(SweepSeeds, ListsReadSignsAndWideSeedsRefused) {
+  EXPECT_EQ(parse_sweep_seeds("1,2,30"), (std::vector<unsigned>{1, 2, 30}));
+  EXPECT_EQ(parse_sweep_seeds("4294967295"), (std::vector<unsigned>{4294967295u}));
+  EXPECT_TRUE(parse_sweep_seeds("").empty());  // plan_sweep refuses no seeds
+  for (const char* bad : {"-1", "+1", "1,,2", "4294967296", "1.5", "x"})
+    try {
+      parse_sweep_seeds(bad);
+      ADD_FAILURE() << "accepted: '" << bad << "'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--seeds: "), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace
