@@ -165,6 +165,7 @@ add_library(dem_chute STATIC
   core/chute/chute_experiment.cpp
   core/chute/sweep_plan.cpp
   core/chute/sweep_runner.cpp
+  core/chute/run_size.cpp
   core/chute/chute_output.cpp
 )
 target_link_libraries(dem_chute PUBLIC dem_io PRIVATE nlohmann_json::nlohmann_json)

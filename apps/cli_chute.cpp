@@ -30,6 +30,7 @@
 #include "core/common/errors.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/chute/chute_output.hpp"
+#include "core/chute/run_size.hpp"
 #include "core/io/output_folder.hpp"
 #include "core/io/output_lock.hpp"
 #include "core/roughness/roughness.hpp"
@@ -147,120 +148,80 @@ void check_chute_options(const std::string& program, const std::vector<std::stri
   store_command_line(o.run_opts, args, vm);
 }
 
+namespace {
+
+/// What each run of chute_command prints at its end.
+void report_run(const ChuteResult& r, const ChuteConfig& c, const ChuteOutputOptions& options, bool progress,
+                const std::string& who) {
+  if (progress) std::cerr << "\n";
+  print_warnings(who, r.warnings);
+  std::cout << "flow: " << to_string(r.state);
+  if (r.state == FlowState::steady)
+    std::cout << " after " << r.steady_time << " s; v_xb = " << r.measures.v_xb << " m/s, v_xs = " << r.measures.v_xs
+              << " m/s, v_xb/v_xs = " << r.measures.ratio << ", flow height " << r.measures.height / c.dp << " d_p";
+  std::cout << "\nrun time " << r.wall_seconds << " s, " << r.particle_steps_per_second
+            << " particle-steps/s\noutputs in " << options.dir << " (summary.json, profile.csv, timeseries.csv"
+            << (c.snapshot_interval > 0.0 ? ", chute.pvd for ParaView" : "") << (options.plots ? ", plots *.svg" : "")
+            << ")\n";
+}
+
+/** A new run's options that the table does not check, checked before a base
+ *  is generated (a pour takes up to a minute); the defaults that depend on
+ *  another option. */
 template <int Dim>
-int chute_command(const std::string& program, const std::vector<std::string>& args) {
-  ChuteCli<Dim> cli(program);
+void complete_new_run_options(const po::variables_map& vm, ChuteCli<Dim>& cli) {
   ChuteConfig& c = cli.c;
-  double& phi = cli.phi;
-  int& threads = cli.threads;
-  std::string &out_dir = cli.out_dir, &restart_dir = cli.restart_dir;
-  po::options_description &config_opts = cli.config_opts, &run_opts = cli.run_opts;
-
-  po::variables_map vm;
-  const auto config_files = [&] {
-    if (vm.count("config")) store_config_file(vm["config"].as<std::string>(), config_opts, vm);
-    // A preset is a config file stored last: what the command line or
-    // --config gave wins (Boost keeps the first value stored).
-    if (vm.count("set")) store_config_file(preset_path(Dim, vm["set"].as<int>()), config_opts, vm);
-  };
-  if (!parse_options(run_opts, args, vm, "", config_files)) return 0;
-  const std::string placement = use_threads(threads);
-  const bool progress = !vm.count("quiet") && isatty(fileno(stderr));
-  ChuteOutputOptions options;
-  options.threads = threads;
-  options.thread_placement = placement;
-  options.plots = !vm.count("no-plots");
-  if (progress)
-    options.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
-  catch_stop_signals();
-  options.stop_signal = [] { return static_cast<int>(stop_signal); };
-
-  auto report = [&](const ChuteResult& r) {
-    if (progress) std::cerr << "\n";
-    print_warnings(program + " chute", r.warnings);
-    std::cout << "flow: " << to_string(r.state);
-    if (r.state == FlowState::steady)
-      std::cout << " after " << r.steady_time << " s; v_xb = " << r.measures.v_xb
-                << " m/s, v_xs = " << r.measures.v_xs << " m/s, v_xb/v_xs = " << r.measures.ratio
-                << ", flow height " << r.measures.height / c.dp << " d_p";
-    std::cout << "\nrun time " << r.wall_seconds << " s, " << r.particle_steps_per_second
-              << " particle-steps/s\noutputs in " << options.dir << " (summary.json, profile.csv, timeseries.csv"
-              << (c.snapshot_interval > 0.0 ? ", chute.pvd for ParaView" : "") << (options.plots ? ", plots *.svg" : "")
-              << ")\n";
-  };
-
-  if (vm.count("restart")) {
-    // The run continues with the settings saved in its checkpoint: any other
-    // setting given would be ignored, so it is refused.
-    for (const auto& [name, value] : vm)
-      if (!value.defaulted() && name != "restart" && name != "out" && name != "threads" &&
-          name != "quiet" && name != "no-plots")
-        throw InputError("--" + name + " cannot be given with --restart: the run continues with the "
-                         "settings saved in " + checkpoint_path(restart_dir) +
-                         " (only --out, --threads, --quiet and --no-plots may be)");
-    options.dir = out_dir.empty() ? restart_dir : out_dir;
-    claim_output_folder(options.dir, "chute", program);
-    const OutputLock lock(options.dir);
-    std::uint32_t version = 0;
-    const std::string payload = read_checkpoint(checkpoint_path(restart_dir), Dim, &version);
-    ChuteExperiment<Dim> e = ChuteExperiment<Dim>::load(payload, version);
-    c = e.config();
-    // The roughness of the saved base, for the summary, and the base's
-    // warnings again (trapping voids, ...), as the first run printed them.
-    std::vector<std::string> warnings;
-    Base<Dim> base = e.base();
-    const double d = base.particles.empty() ? c.dp : check_base(base, true, warnings);
-    options.base = summarize_base(base, d, c.dp / d, warnings);
-    print_warnings(program + " chute", warnings);
-    if (out_dir != "" && out_dir != restart_dir) {
-      std::error_code ec;
-      std::filesystem::create_directories(out_dir, ec);
-      std::filesystem::copy(std::filesystem::path(restart_dir) / "snapshots",
-                            std::filesystem::path(out_dir) / "snapshots",
-                            std::filesystem::copy_options::recursive |
-                                std::filesystem::copy_options::skip_existing, ec);
-      // The collection of those snapshots too (a finished run writes no new one).
-      std::filesystem::copy(std::filesystem::path(restart_dir) / "chute.pvd", std::filesystem::path(out_dir) / "chute.pvd",
-                            std::filesystem::copy_options::skip_existing, ec);
-    }
-    print_warning(program + " chute", lock.warning());
-    report(run_chute(e, options));
-    return 0;
-  }
-
   if (!vm.count("rolling-friction-base")) c.rolling_base = c.rolling_flow;
   // The range is the table's (ChuteConfig::validate); 0 there is "unset", not an angle a user gives.
   if (vm.count("theta") && c.theta_deg == 0.0) throw InputError("--theta must lie in (0, 90) degrees, got 0");
-  if (vm.count("phi") && !(phi > 0.0 && std::isfinite(phi)))
-    throw InputError("--phi must be positive, got " + std::to_string(phi));
+  if (vm.count("phi") && !(cli.phi > 0.0 && std::isfinite(cli.phi)))
+    throw InputError("--phi must be positive, got " + std::to_string(cli.phi));
+  if (!vm.count("print-config") && cli.out_dir.empty()) throw InputError("--out DIR is required");
+}
+
+/// What a new run prints before it starts: its base, its flow, the warnings so far.
+template <int Dim>
+void announce_run(const std::string& program, const ChuteExperiment<Dim>& e, const BaseSummary& base,
+                  const std::vector<std::string>& warnings) {
+  std::cout << "base: " << e.base().origin << ", " << e.base().n_particles() << " particles, Phi = " << base.phi
+            << ", R_a = " << base.ra << ", R_p = " << base.rp << ", predicted " << base.predicted_class
+            << "\nflow: " << e.result().n_flow << " particles of d_p = " << e.config().dp
+            << " m, theta = " << e.config().theta_deg << " deg\n";
+  print_warnings(program + " chute", warnings);
+}
+
+/** `--restart DIR`: the run continues with the settings saved in its
+ *  checkpoint (any other setting given would be ignored, so it is refused),
+ *  into DIR or --out. */
+template <int Dim>
+void restart_run(const std::string& program, const ChuteCli<Dim>& cli, const po::variables_map& vm,
+                 ChuteOutputOptions options, bool progress) {
+  for (const auto& [name, value] : vm)
+    if (!value.defaulted() && name != "restart" && name != "out" && name != "threads" && name != "quiet" &&
+        name != "no-plots")
+      throw InputError("--" + name + " cannot be given with --restart: the run continues with the settings saved in " +
+                       checkpoint_path(cli.restart_dir) + " (only --out, --threads, --quiet and --no-plots may be)");
+  options.dir = cli.out_dir.empty() ? cli.restart_dir : cli.out_dir;
+  claim_output_folder(options.dir, "chute", program);
+  const OutputLock lock(options.dir);
+  std::uint32_t version = 0;
+  const std::string payload = read_checkpoint(checkpoint_path(cli.restart_dir), Dim, &version);
+  ChuteExperiment<Dim> e = ChuteExperiment<Dim>::load(payload, version);
+  // The roughness of the saved base, for the summary, and the base's
+  // warnings again (trapping voids, ...), as the first run printed them.
   std::vector<std::string> warnings;
-  // The base, its d, then d_p (from --phi) and the box in d_p.
-  // A generated base (--base-type) is made for d_p and Phi, in the box of
-  // --length/--width; a file or the example gives d, and d_p = Phi d.
-  // What needs no base is checked before a base is generated (a pour takes up to a minute).
-  if (!vm.count("print-config") && out_dir.empty()) throw InputError("--out DIR is required");
-  const bool generated = vm.count("base-type") > 0;
-  if (generated && vm.count("print-config")) {  // a generated base does not change d_p: not poured for this
-    c.validate();
-    print_config<Dim>(std::cout, vm, c);
-    return 0;
-  }
-  Base<Dim> base = resolve_base<Dim>(vm, warnings, c.dp, vm.count("phi") ? phi : 0.0);
-  std::vector<std::string> repeated;  // check_base below reports them once
-  double d = base.particles.empty() ? c.dp / (vm.count("phi") ? phi : 1.0)
-                                    : base_diameter(base, true, repeated);
-  if (vm.count("phi") && !generated) c.dp = phi * d;
-  if (!generated) fit_base_to_box<Dim>(base, vm, c.dp, warnings);
-  if (!base.particles.empty()) d = check_base(base, true, warnings);
-  c.validate();
-  if (vm.count("print-config")) {
-    print_config<Dim>(std::cout, vm, c);
-    return 0;
-  }
-  options.base = summarize_base(base, d, c.dp / d, warnings);
-  const std::string engine = vm["engine"].as<std::string>();
-  if (engine != "dem" && engine != "lammps")
-    throw InputError("--engine: expected dem or lammps, got '" + engine + "'");
+  Base<Dim> base = e.base();
+  const double d = base.particles.empty() ? e.config().dp : check_base(base, true, warnings);
+  options.base = summarize_base(base, d, e.config().dp / d, warnings);
+  print_warnings(program + " chute", warnings);
+  if (options.dir != cli.restart_dir) copy_restart_outputs(cli.restart_dir, options.dir);
+  print_warning(program + " chute", lock.warning());
+  report_run(run_chute(e, options), e.config(), options, progress, program + " chute");
+}
+
+/// --engine and the LAMMPS engine's options, checked (those of LAMMPS refused for this engine).
+LammpsRun lammps_options(const po::variables_map& vm, const ChuteConfig& c, const std::string& engine) {
+  if (engine != "dem" && engine != "lammps") throw InputError("--engine: expected dem or lammps, got '" + engine + "'");
   for (const char* o : {"lammps-command", "dump-interval", "dry-run", "lammps-stall"})
     if (vm.count(o) && engine != "lammps") throw InputError(std::string("--") + o + " is for --engine lammps");
   for (const char* o : {"ranks", "lammps-damping"})
@@ -290,58 +251,88 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   if (engine == "lammps" && lammps.damping == LammpsDamping::tsuji)  // before settling: e reachable?
     for (const double e_pair : {c.e_flow, c.e_base})
       if (e_pair < 1.0) lammps_tsuji_restitution(e_pair, c.law);
-  // Sizes before allocation: a mistyped --height, --length or --dt is refused
-  // at once instead of filling the memory or running for years.
-  {
-    const double n_flow = ChuteExperiment<Dim>::flow_particle_count(c, base);
-    const double n_all = n_flow + static_cast<double>(base.n_particles());
-    const double steps = (c.settle_max_time + c.max_time) / c.dt;
-    const double max_n = vm["max-particles"].as<double>(), max_steps = vm["max-steps"].as<double>();
-    std::ostringstream size, limit;
-    size << std::setprecision(3) << n_all << " particles (" << n_flow << " flow, " << base.n_particles()
-         << " base; about " << n_all * 600.0 / 1e9 << " GB) for up to " << steps << " steps";
-    limit << std::setprecision(3);
-    if (!(n_all <= max_n)) {
-      limit << "the run: " << size.str() << ": more particles than --max-particles " << max_n
-            << " (check --height, --length, --width, --phi; raise --max-particles to run it)";
-      throw InputError(limit.str());
-    }
-    if (!(steps <= max_steps)) {
-      limit << "the run: " << size.str() << ": more steps than --max-steps " << max_steps
-            << " (check --time, --settle-time, --dt; raise --max-steps to run it)";
-      throw InputError(limit.str());
-    }
-    // A rough run time at 10^7 particle-steps per second and thread, measured here (README, Engine speed; docs/engine-speed.md).
-    if (!vm.count("quiet")) {
-      const double seconds = n_all * steps / (1e7 * threads);
-      std::ostringstream bound;
-      bound << std::setprecision(2);
-      if (seconds < 120.0) bound << seconds << " s";
-      else if (seconds < 7200.0) bound << seconds / 60.0 << " min";
-      else bound << seconds / 3600.0 << " h";
-      std::cerr << program << " chute: " << size.str() << ": at most about " << bound.str() << " here\n";
-    }
+  return lammps;
+}
+
+/** The base of a new run, its d, then d_p (from --phi) and the box in d_p:
+ *  a generated base (--base-type) is made for d_p and Phi, in the box of
+ *  --length/--width; a file or the example gives d, and d_p = Phi d.
+ *  @return d, the base particles' diameter. */
+template <int Dim>
+double run_base(const po::variables_map& vm, ChuteCli<Dim>& cli, Base<Dim>& base, std::vector<std::string>& warnings) {
+  ChuteConfig& c = cli.c;
+  const bool generated = vm.count("base-type") > 0, by_phi = vm.count("phi") > 0;
+  base = resolve_base<Dim>(vm, warnings, c.dp, by_phi ? cli.phi : 0.0);
+  std::vector<std::string> repeated;  // check_base below reports them once
+  double d = base.particles.empty() ? c.dp / (by_phi ? cli.phi : 1.0) : base_diameter(base, true, repeated);
+  if (by_phi && !generated) c.dp = cli.phi * d;
+  if (!generated) fit_base_to_box<Dim>(base, vm, c.dp, warnings);
+  if (!base.particles.empty()) d = check_base(base, true, warnings);
+  return d;
+}
+
+}  // namespace
+
+template <int Dim>
+int chute_command(const std::string& program, const std::vector<std::string>& args) {
+  ChuteCli<Dim> cli(program);
+  ChuteConfig& c = cli.c;
+  po::variables_map vm;
+  const auto config_files = [&] {
+    if (vm.count("config")) store_config_file(vm["config"].as<std::string>(), cli.config_opts, vm);
+    // A preset is a config file stored last: what the command line or
+    // --config gave wins (Boost keeps the first value stored).
+    if (vm.count("set")) store_config_file(preset_path(Dim, vm["set"].as<int>()), cli.config_opts, vm);
+  };
+  if (!parse_options(cli.run_opts, args, vm, "", config_files)) return 0;
+  ChuteOutputOptions options;
+  options.threads = cli.threads;
+  options.thread_placement = use_threads(cli.threads);
+  options.plots = !vm.count("no-plots");
+  const bool progress = !vm.count("quiet") && isatty(fileno(stderr));
+  if (progress) options.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
+  catch_stop_signals();
+  options.stop_signal = [] { return static_cast<int>(stop_signal); };
+  if (vm.count("restart")) {
+    restart_run<Dim>(program, cli, vm, options, progress);
+    return 0;
   }
+
+  complete_new_run_options(vm, cli);
+  std::vector<std::string> warnings;
+  Base<Dim> base;
+  // A generated base does not change d_p: not poured for --print-config.
+  const double d = vm.count("base-type") && vm.count("print-config") ? 0.0 : run_base<Dim>(vm, cli, base, warnings);
+  c.validate();
+  if (vm.count("print-config")) {
+    print_config<Dim>(std::cout, vm, c);
+    return 0;
+  }
+  options.base = summarize_base(base, d, c.dp / d, warnings);
+  const std::string engine = vm["engine"].as<std::string>();
+  const LammpsRun lammps = lammps_options(vm, c, engine);
+  const RunSize size = chute_run_size(c, base);
+  check_run_size(size, vm["max-particles"].as<double>(), vm["max-steps"].as<double>());
+  if (!vm.count("quiet"))
+    std::cerr << program << " chute: " << size.text() << ": at most about " << run_time_bound(size, cli.threads)
+              << " here\n";
   ChuteExperiment<Dim> e(c, base);  // validates everything before anything is written
-  options.dir = out_dir;
-  claim_output_folder(out_dir, "chute", program);
-  const OutputLock lock(out_dir);
+  options.dir = cli.out_dir;
+  claim_output_folder(cli.out_dir, "chute", program);
+  const OutputLock lock(cli.out_dir);
   // Said here, not kept in the summary: a run resumed after a kill ends as the unbroken run.
   print_warning(program + " chute", lock.warning());
-  std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = "
-            << options.base.phi << ", R_a = " << options.base.ra << ", R_p = " << options.base.rp << ", predicted "
-            << options.base.predicted_class << "\nflow: " << e.result().n_flow << " particles of d_p = "
-            << c.dp << " m, theta = " << c.theta_deg << " deg\n";
-  print_warnings(program + " chute", warnings);
+  announce_run(program, e, options.base, warnings);
   if (engine == "lammps") {
     for (const auto& w : warnings) e.add_warning(w);
     run_on_lammps(e, lammps, options, program + " chute", progress);
     return 0;
   }
-  const double n_all = static_cast<double>(e.result().n_flow + base.n_particles());
-  report(allocating("the run's particles, neighbour lists and contacts", n_all, 600.0,
-                    Dim == 3 ? "--height, --length, --width, --phi" : "--height, --length, --phi",
-                    [&] { return run_chute(e, options); }));
+  report_run(allocating("the run's particles, neighbour lists and contacts",
+                        static_cast<double>(e.result().n_flow + base.n_particles()), RunSize::bytes_per_particle,
+                        Dim == 3 ? "--height, --length, --width, --phi" : "--height, --length, --phi",
+                        [&] { return run_chute(e, options); }),
+             c, options, progress, program + " chute");
   return 0;
 }
 

@@ -35,6 +35,7 @@ add_executable(dem_tests
   core/chute/measures_test.cpp
   core/chute/sweep_plan_test.cpp
   core/chute/sweep_runner_test.cpp
+  core/chute/run_size_test.cpp
   core/chute/bagnold_test.cpp
   core/chute/rheology_test.cpp
   core/chute/order_parameter_test.cpp

@@ -30,6 +30,18 @@ namespace fs = std::filesystem;
 
 std::string checkpoint_path(const std::string& dir) { return (fs::path(dir) / "checkpoint.bin").string(); }
 
+void copy_restart_outputs(const std::string& from, const std::string& to) {
+  std::error_code ec;
+  fs::create_directories(to, ec);
+  if (ec) throw IoError("cannot create " + to + ": " + ec.message());
+  for (const char* name : {"snapshots", "chute.pvd"}) {
+    const fs::path source = fs::path(from) / name;
+    if (!fs::exists(source)) continue;
+    fs::copy(source, fs::path(to) / name, fs::copy_options::recursive | fs::copy_options::skip_existing, ec);
+    if (ec) throw IoError("cannot copy " + source.string() + " to " + to + ": " + ec.message());
+  }
+}
+
 namespace {
 
 std::string join(const std::string& dir, const std::string& name) {

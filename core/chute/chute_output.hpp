@@ -125,6 +125,12 @@ extern template void write_run_base<3>(const Base<3>&, const BaseSummary&, const
 /** @brief Path of the checkpoint in an output directory. */
 std::string checkpoint_path(const std::string& dir);
 
+/** @brief A restart written into another folder `to` than its run's `from`:
+ *  the run's snapshots and their collection (`chute.pvd`) copied there (a
+ *  file already in `to` is kept), so that the series stays whole.
+ *  @throws IoError naming what could not be copied. */
+void copy_restart_outputs(const std::string& from, const std::string& to);
+
 /** @brief The version of summary.json's layout, its key `format_version`.
  *  1 (no such key): may lack `base` (the base's H_b/d and layers), its
  *  `open_fraction`, `ratio_after_tilt` and `restitution_measured`; 2: all of
