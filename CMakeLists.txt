@@ -21,7 +21,7 @@ if(DEM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# libFuzzer targets of the readers (fuzz/; clang, with the sanitizers; scripts/fuzz.sh).
+# libFuzzer targets of the readers (fuzz/; clang, with the sanitizers; dev/fuzz.sh).
 option(DEM_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(DEM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)

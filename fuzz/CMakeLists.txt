@@ -1,4 +1,4 @@
-# libFuzzer targets (clang only; scripts/fuzz.sh builds and runs them).
+# libFuzzer targets (clang only; dev/fuzz.sh builds and runs them).
 foreach(target fuzz_base_file fuzz_checkpoint fuzz_snapshots)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE dem_core)

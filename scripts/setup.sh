@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages the project needs (only those missing),
 # then configures and builds it in build/. Sourced by example.sh, test.sh
 # and the figure scripts, to which it gives pin_programs and the sweep
-# functions of scripts/sweeps.sh.
+# functions of paper/lib/sweeps.sh.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -64,16 +64,3 @@ took=$((SECONDS - started))
 if grep -q "Building CXX" "$log"; then
   echo "setup: built in $((took / 60)) min $((took % 60)) s ($build)" >&2
 fi
-
-# pin_programs DIR: copies dem2d and dem3d into DIR/bin and points $dem2d and
-# $dem3d at the copies, so that a run of hours (resumed across days) is not
-# broken by a rebuild of $build meanwhile: the linker rewrites the programs
-# in place, and a sweep starts each case from its own program file.
-pin_programs() {
-  mkdir -p "$1/bin"
-  cp --remove-destination "$build/dem2d" "$build/dem3d" "$1/bin/"
-  dem2d="$1/bin/dem2d"
-  dem3d="$1/bin/dem3d"
-}
-
-source "$root/scripts/sweeps.sh"

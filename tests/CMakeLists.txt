@@ -66,10 +66,10 @@ add_test(NAME cli.chute
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/chute_cli_test.sh
                  $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
 
-# The sweep functions of the figure scripts (scripts/sweeps.sh), which run
+# The sweep functions of the figure scripts (paper/lib/sweeps.sh), which run
 # dem2d (a command-line test: not in the sanitizer build, which has no programs).
-add_test(NAME cli.scripts_sweeps
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweeps_test.sh $<TARGET_FILE:dem2d>)
+add_test(NAME cli.paper_sweeps
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper/sweeps_test.sh $<TARGET_FILE:dem2d>)
 
 # The Python module (pytest), against the programs.
 if(DEM_WITH_PYTHON)

@@ -1,22 +1,22 @@
 """The figure scripts' own logic, on made-up sweep results: Fig. 13's zone
-boundaries (scripts/fig13_zones.py) in 2D and 3D, Fig. 15's table of bases
-(scripts/fig15_table.py), the bases of Fig. 4 in 3D (scripts/fig4_3d_table.py), the
-engines' comparison (scripts/lammps_validation.py), the basal friction of a
-flow's momentum balance (scripts/basal_friction.py, also on a kept run), the
-screening table of the paper's 3D discrepancies (scripts/paper_3d_table.py)."""
+boundaries (paper/fig13/table.py) in 2D and 3D, Fig. 15's table of bases
+(paper/fig15/table.py), the bases of Fig. 4 in 3D (paper/fig4_3d/table.py), the
+engines' comparison (validation/lammps/compare.py), the basal friction of a
+flow's momentum balance (paper/rheology/basal_friction.py, also on a kept run), the
+screening table of the paper's 3D discrepancies (paper/discrepancies_3d/table_screen.py)."""
 import csv
 import json
 import os
 import subprocess
 import sys
 
-SCRIPTS = os.path.join(os.path.dirname(__file__), "..", "..", "scripts")
+ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 COLUMNS = ["case", "seed", "Phi", "theta_deg", "eps", "Ra", "flow_state", "ratio", "last_state_ratio",
            "open_fraction_s"]
 
 
 def results(path, rows):
-    """A results.csv of `sweep` with the columns fig13_zones.py reads."""
+    """A results.csv of `sweep` with the columns paper/fig13/table.py reads."""
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
         w.writeheader()
@@ -26,8 +26,8 @@ def results(path, rows):
 
 
 def zones(out, *args):
-    """Runs fig13_zones.py; its zones.csv as {theta: row}."""
-    subprocess.run([sys.executable, os.path.join(SCRIPTS, "fig13_zones.py"), *args], check=True,
+    """Runs paper/fig13/table.py; its zones.csv as {theta: row}."""
+    subprocess.run([sys.executable, os.path.join(ROOT, "paper/fig13/table.py"), *args], check=True,
                    capture_output=True, text=True)
     with open(os.path.join(out, "zones.csv")) as f:
         return {float(r["theta_deg"]): r for r in csv.DictReader(f)}
@@ -97,7 +97,7 @@ def test_3d_last_states_and_one_configuration_counted_once(tmp_path):
 
 
 def fig15_sweep(path, axis, rows):
-    """A results.csv of one Fig. 15 sweep (`axis`: mu-base or e-base), with the columns fig15_table.py reads."""
+    """A results.csv of one Fig. 15 sweep (`axis`: mu-base or e-base), with the columns paper/fig15/table.py reads."""
     columns = ["case", "phi", "hb", axis, "seed", "Phi", "theta_deg", "mu_base", "e_base", "Ra", "flow_state",
                "ratio", "last_state_ratio", "sigma_mu", "sigma_e"]
     os.makedirs(path, exist_ok=True)
@@ -126,7 +126,7 @@ def test_fig15_table_joins_the_sweeps_by_base(tmp_path):
     # A base whose e = 1 flow arrested: no sigma_e (0/0 is no ratio).
     poured_e = [f15("e-base", 0.1, 1, "1.8", 0.84, "steady", ratio=0.02), f15("e-base", 1, 1, "1.8", 0.84, "arrested")]
     fig15_sweep(os.path.join(out, "e-base"), "e-base", poured_e)
-    subprocess.run([sys.executable, os.path.join(SCRIPTS, "fig15_table.py"), "--dim", "3", out], check=True,
+    subprocess.run([sys.executable, os.path.join(ROOT, "paper/fig15/table.py"), "--dim", "3", out], check=True,
                    capture_output=True, text=True)
     with open(os.path.join(out, "bases.csv")) as f:
         bases = {(r["base_type"], r["Phi"], r["hb"]): r for r in csv.DictReader(f)}
@@ -159,7 +159,7 @@ def test_fig15_cases_table_reads_each_kept_summary(tmp_path):
                "order_parameter": {"mean": 0.482}, "run_time": 5700.0, "inputs": {"dt": 5e-6}}
     with open(os.path.join(out, "mu-base", "cases", "c0.1", "summary.json"), "w") as f:
         json.dump(summary, f)
-    subprocess.run([sys.executable, os.path.join(SCRIPTS, "fig15_table.py"), "--dim", "3", out], check=True,
+    subprocess.run([sys.executable, os.path.join(ROOT, "paper/fig15/table.py"), "--dim", "3", out], check=True,
                    capture_output=True, text=True)
     cases = open(os.path.join(out, "cases.md")).read().splitlines()
     assert len(cases) == 4
@@ -169,7 +169,7 @@ def test_fig15_cases_table_reads_each_kept_summary(tmp_path):
 
 
 def fig4_case(out, name, base=None, base_json=None, ra=0.84):
-    """A finished 3D chute case of fig4_3d.sh, at its last state, its summary
+    """A finished 3D chute case of paper/fig4_3d/run.sh, at its last state, its summary
     with `base` (the base's geometry) or not, a base.json beside it or not."""
     d = os.path.join(out, "theta30", "cases", name)
     os.makedirs(d)
@@ -197,7 +197,7 @@ def test_fig4_3d_table_takes_the_base_from_the_summary_else_from_base_json(tmp_p
               base_json={"Hb_over_d": 1.05, "roughness": {"layers": [{"kind": "flat", "eta": 0.0},
                                                                      {"kind": "particles", "eta": 0.2},
                                                                      {"kind": "particles", "eta": 0.44}]}})
-    subprocess.run([sys.executable, os.path.join(SCRIPTS, "fig4_3d_table.py"), out], check=True,
+    subprocess.run([sys.executable, os.path.join(ROOT, "paper/fig4_3d/table.py"), out], check=True,
                    capture_output=True, text=True)
     with open(os.path.join(out, "bases.csv")) as f:
         rows = {(r["base"], r["Phi"]): r for r in csv.DictReader(f) if r["base"] == "poured"}
@@ -207,7 +207,7 @@ def test_fig4_3d_table_takes_the_base_from_the_summary_else_from_base_json(tmp_p
 
 
 def engine_run(path, engine, steady, ratio, vx_per_s):
-    """A case folder of lammps_validation.sh: a flow accelerating at
+    """A case folder of validation/lammps/run.sh: a flow accelerating at
     `vx_per_s` for 14 s after a tilt at 0.5 s, steady from 13.2 s or not."""
     os.makedirs(path)
     tilt = 0.5
@@ -229,7 +229,7 @@ def engine_run(path, engine, steady, ratio, vx_per_s):
 def test_lammps_validation_compares_the_steady_states_and_every_second(tmp_path):
     engine_run(tmp_path / "3d_20s_dem", "dem", True, 0.0319, 1.0)
     engine_run(tmp_path / "3d_20s_lammps", "lammps: lmp", False, None, 1.02)
-    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "lammps_validation.py"), str(tmp_path)],
+    out = subprocess.run([sys.executable, os.path.join(ROOT, "validation/lammps/compare.py"), str(tmp_path)],
                          check=True, capture_output=True, text=True).stdout
     steady = out.split("the steady state of each engine")[1]
     assert "| `3d_20s_dem` | dem | steady | 13.20 | 0.0319 +- 0.0005 |" in steady
@@ -243,7 +243,7 @@ def test_lammps_validation_compares_the_steady_states_and_every_second(tmp_path)
 
 
 def chute_run(path, theta, times, vx, tilt=0.5, window=None, basal_ratio=None):
-    """A chute run's folder with the summary keys and time series basal_friction.py reads."""
+    """A chute run's folder with the summary keys and time series paper/rheology/basal_friction.py reads."""
     os.makedirs(path)
     summary = {"tilt_time": tilt, "inputs": {"theta_deg": theta, "g": 9.81}, "steady": window is not None,
                "measure_window": [tilt + w for w in window] if window else None,
@@ -258,8 +258,8 @@ def chute_run(path, theta, times, vx, tilt=0.5, window=None, basal_ratio=None):
 
 
 def basal_friction(out, *runs, window=1.0):
-    """Runs basal_friction.py; (its table, {run: [(t, a, mu_b)]} from basal_friction.csv)."""
-    table = subprocess.run([sys.executable, os.path.join(SCRIPTS, "basal_friction.py"), "--window", str(window),
+    """Runs paper/rheology/basal_friction.py; (its table, {run: [(t, a, mu_b)]} from basal_friction.csv)."""
+    table = subprocess.run([sys.executable, os.path.join(ROOT, "paper/rheology/basal_friction.py"), "--window", str(window),
                             str(out), *runs], check=True, capture_output=True, text=True).stdout
     curves = {}
     with open(os.path.join(out, "basal_friction.csv")) as f:
@@ -298,7 +298,7 @@ def test_basal_friction_of_a_kept_run_is_the_basal_traction_it_measured(tmp_path
     """The paper's 3D flow at 28 deg (data/results/steady_3d/theta28): over its
     measurement window the momentum balance of its mean velocity gives the
     friction that the base's contact forces exerted (summary: basal_traction)."""
-    run = os.path.join(SCRIPTS, "..", "data", "results", "steady_3d", "theta28")
+    run = os.path.join(ROOT, "data", "results", "steady_3d", "theta28")
     with open(os.path.join(run, "summary.json")) as f:
         measured = json.load(f)["rheology"]["basal_traction"]["ratio"]
     table, _ = basal_friction(tmp_path / "out", "28=" + run)
@@ -310,7 +310,7 @@ def test_basal_friction_of_a_kept_run_is_the_basal_traction_it_measured(tmp_path
 
 
 def screen_case(root, name, tilt, ratio_of_t, ra=0.5):
-    """A screening case (scripts/paper_3d_table.py's input): a summary and a
+    """A screening case (paper/discrepancies_3d/table_screen.py's input): a summary and a
     time series whose instantaneous ratio after the tilt is ratio_of_t(t - tilt)."""
     d = os.path.join(root, "cases", name)
     os.makedirs(d)
@@ -344,7 +344,7 @@ def test_paper_3d_table_reads_the_ratio_at_each_time_and_the_verdicts(tmp_path):
         screen_case(root, cand + "_e0.1__phi2_hb1.8", 0.3, lambda t, v=e[0]: v)
         screen_case(root, cand + "_e1__phi2_hb1.8", 0.3, lambda t, v=e[1]: v)
         screen_case(root, cand + "_mu0.1__flat", 0.3, lambda t, v=plug: v)
-    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_3d_table.py"), root], check=True,
+    out = subprocess.run([sys.executable, os.path.join(ROOT, "paper/discrepancies_3d/table_screen.py"), root], check=True,
                          capture_output=True, text=True).stdout
     table = open(os.path.join(root, "table.md")).read()
     assert out.strip() == table.strip()
@@ -369,7 +369,7 @@ def test_paper_3d_turning_table_sets_each_base_beside_the_held_one(tmp_path):
         s = json.load(open(path))
         s["last_state"]["ratio"], s["ratio"] = last, None
         json.dump(s, open(path, "w"))
-    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_3d_turning_table.py"), turning, held],
+    out = subprocess.run([sys.executable, os.path.join(ROOT, "paper/discrepancies_3d/table_turning_base.py"), turning, held],
                          check=True, capture_output=True, text=True).stdout
     table = open(os.path.join(turning, "table.md")).read()
     assert out.strip() == table.strip()

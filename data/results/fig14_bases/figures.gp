@@ -1,4 +1,4 @@
-# gnuplot script written by scripts/fig14_bases.py; rerun with: gnuplot figures.gp
+# gnuplot script written by paper/fig14/table.py; rerun with: gnuplot figures.gp
 set encoding utf8
 set terminal svg size 720,560 dynamic
 set key outside bottom center horizontal maxcols 3

@@ -1,4 +1,4 @@
-# gnuplot script written by scripts/fig4_3d_table.py; rerun with: gnuplot figures.gp
+# gnuplot script written by paper/fig4_3d/table.py; rerun with: gnuplot figures.gp
 set encoding utf8
 set terminal svg size 720,540 dynamic
 set key outside bottom center horizontal

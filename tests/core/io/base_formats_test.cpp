@@ -394,7 +394,7 @@ TEST(BaseFormatsErrors, HeaderlessTextWithDiametersIsCaught) {
   EXPECT_NEAR(ra_of(g), 1.0 / std::sqrt(3.0), 1e-12);
 }
 
-// --- Inputs the fuzzers found (tests/data/fuzz; scripts/fuzz.sh) --------------
+// --- Inputs the fuzzers found (tests/data/fuzz; dev/fuzz.sh) --------------
 
 TEST(FuzzRegressions, DamagedCheckpointsAreRefused) {
   // Each file: a selector byte (bit 0: 2D) and a checkpoint payload. They

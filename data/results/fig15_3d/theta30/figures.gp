@@ -1,4 +1,4 @@
-# gnuplot script written by scripts/fig15_table.py; rerun with: gnuplot figures.gp
+# gnuplot script written by paper/fig15/table.py; rerun with: gnuplot figures.gp
 set encoding utf8
 set terminal svg size 720,520 dynamic
 set key outside bottom center horizontal

@@ -7,7 +7,7 @@
 # for SECONDS (default 60), starting from the committed seeds
 # (fuzz/corpus/*). A crash or hang is written to fuzz/crashes/ and the
 # script fails; keep each as a regression test (tests/data/fuzz).
-#   bash scripts/fuzz.sh [SECONDS] [TARGET...]
+#   bash dev/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"

@@ -4,9 +4,9 @@
 # Markdown table of the measured H_b, eta per layer, R_a and class: the
 # table in docs/table1-bases.md. A few minutes on 2 cores.
 #
-#   bash scripts/table1_bases.sh [build_dir]
+#   bash paper/table1/run.sh [build_dir]
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$root/build}"
 
 row() {  # row SET DIM ARGS...: one table row from the JSON report

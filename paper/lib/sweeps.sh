@@ -1,10 +1,10 @@
 # The functions the figure scripts share to run their sweeps and keep them
-# in data/results: copy_default, fig15_sweep, restore_sweep, keep_sweep,
-# seed_pair. Sourced by scripts/setup.sh (which builds the programs they
-# run); functions only, so that tests/scripts/sweeps_test.sh can source it
-# alone.
+# in data/results: pin_programs, copy_default, fig15_sweep, restore_sweep,
+# keep_sweep, seed_pair. Sourced by the scripts of paper/ and validation/
+# after scripts/setup.sh (which builds the programs they run, in $build);
+# functions only, so that tests/paper/sweeps_test.sh can source it alone.
 
-# The Fig. 15 sweeps (scripts/fig15_2d.sh, fig15_3d.sh), with the caller's
+# The Fig. 15 sweeps (paper/fig15/run_2d.sh, run_3d.sh), with the caller's
 # `opts` (the options of every case) and `work` (the work directory).
 #
 # copy_default PROGRAM SWEEP_ARGS... -- FROM_DIR FROM_AXIS OUT AXIS: the 0.5
@@ -110,4 +110,15 @@ seed_pair() {
     cp "$first"/summary.json "$first"/command.txt "$first"/profile.csv "$first"/timeseries.csv "$to/"
   fi
   "$program" sweep "$@" "${opts[@]}" --jobs "${JOBS:-1}" --out "$out" || true
+}
+
+# pin_programs DIR: copies dem2d and dem3d into DIR/bin and points $dem2d and
+# $dem3d at the copies, so that a run of hours (resumed across days) is not
+# broken by a rebuild of $build meanwhile: the linker rewrites the programs
+# in place, and a sweep starts each case from its own program file.
+pin_programs() {
+  mkdir -p "$1/bin"
+  cp --remove-destination "$build/dem2d" "$build/dem3d" "$1/bin/"
+  dem2d="$1/bin/dem2d"
+  dem3d="$1/bin/dem3d"
 }

@@ -3,15 +3,15 @@
 # steady flows (steady_3d: Phi = 1, H_b = 1.8 d at 22-30 deg; fig4_3d at
 # 28 deg) and the last states of the paper's 30 deg runs of 3-6 s
 # (subset_3d, subset_3d_phi2, hex_3d, sets789_3d), through
-# scripts/fig13_zones.py --dim 3 --last-states into
+# paper/fig13/table.py --dim 3 --last-states into
 # data/results/fig13_zones_3d/. The case directories that have no
 # results.csv of their own (steady_3d/thetaNN, fig4_3d/thetaNN/cases) get
 # one from `dem3d sweep --collect` over a copy in a temporary directory
 # (without their command.txt, which names the options they ran with).
 #
-#   bash scripts/fig13_zones_3d.sh    # seconds
+#   bash paper/fig13/run_3d.sh    # seconds
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root/scripts/setup.sh"
 results="$root/data/results"
 tmp="$(mktemp -d)"
@@ -32,7 +32,7 @@ done
   --collect --out "$tmp/steady_3d" >/dev/null
 csvs+=("$tmp/steady_3d/results.csv")
 
-# fig4_3d: each angle's cases, collected (the sweep of scripts/fig4_3d.sh).
+# fig4_3d: each angle's cases, collected (the sweep of paper/fig4_3d/run.sh).
 for d in "$results"/fig4_3d/theta*/; do
   t=$(basename "$d")
   t=${t#theta}
@@ -50,5 +50,5 @@ for f in subset_3d subset_3d_phi2 hex_3d sets789_3d/set7 sets789_3d/set8 sets789
   [ -s "$results/$f/results.csv" ] && csvs+=("$results/$f/results.csv")
 done
 
-python3 "$root/scripts/fig13_zones.py" --dim 3 --last-states --made-by "bash scripts/fig13_zones_3d.sh" \
+python3 "$root/paper/fig13/table.py" --dim 3 --last-states --made-by "bash paper/fig13/run_3d.sh" \
   "$results/fig13_zones_3d" "${csvs[@]}"

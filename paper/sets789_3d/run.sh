@@ -3,7 +3,7 @@
 # 30 deg for its 6 s after the tilt (last states where the flow
 # accelerates, said so in each results.csv): Set 7, the random layers (one
 # layer at eta = 0.2-0.6, two layers at eta_s = 0.2, 0.3: Fig. 4b's other
-# bases, drawn there by scripts/fig4_3d_table.py), Set 8, the ordered bases
+# bases, drawn there by paper/fig4_3d/table.py), Set 8, the ordered bases
 # (the dense hexagonal layer in both orientations, the optimal packings of
 # one and two layers), and Set 9, the flat plane. Each case's summary
 # describes its base (H_b/d, the eta of its layers: Fig. 4b's eta_s; the
@@ -11,14 +11,15 @@
 # with a second seed (its insertion and its base), beside the first.
 # Results into data/results/sets789_3d/set7, set8, set9, set7_seeds.
 #
-#   [JOBS=N] bash scripts/sets789_3d.sh [work_dir]   # resumable: rerun to continue
+#   [JOBS=N] bash paper/sets789_3d/run.sh [work_dir]   # resumable: rerun to continue
 #
 # Wall time on the 2-core development machine: 30-60 min a case on one
 # core (34 min for the first Set 7 cases, two at once), 14 cases;
 # checkpoints every 0.25 s of simulated time.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root/scripts/setup.sh"
+source "$root/paper/lib/sweeps.sh"
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 opts=(--time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
@@ -45,5 +46,5 @@ seeds=(--set 7 --only base-type-layer_eta-0.4_ --seeds 1,2)
 restore set7_seeds_3d
 seed_pair "$dem3d" "$work/set7_seeds_3d" "$work/set7_3d/cases/base-type-layer_eta-0.4_seed1" "${seeds[@]}"
 keep set7_seeds_3d
-python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
+python3 "$root/paper/fig4_3d/table.py" "$root/data/results/fig4_3d"
 echo "data/results/sets789_3d updated from $work"

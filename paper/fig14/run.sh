@@ -5,9 +5,9 @@
 # paper's Table I (1.0, 1.2, 1.4, 1.6, 1.7, 1.8, 1.9, 2.0 d), base seeds 1-3,
 # and seeds 4-5 more for Phi = 2 (Set 6 over five seeds). One JSON report per
 # base in the work directory (written atomically; rerun to continue), then
-# scripts/fig14_bases.py collects them into data/results/fig14_bases.
+# paper/fig14/table.py collects them into data/results/fig14_bases.
 #
-#   bash scripts/fig14_bases.sh [work_dir]
+#   bash paper/fig14/run.sh [work_dir]
 #
 # Each pour runs on one thread (docs/commands.md): these are the bases the
 # chute pours for the same recipe with the same program.
@@ -15,7 +15,7 @@
 # Wall time on the 2-core development machine, shared with other runs:
 # 1-4 min a base at Phi = 1-2, seconds at Phi <= 0.67.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root/scripts/setup.sh"
 work="${1:-$build/fig14_bases}"
 mkdir -p "$work"
@@ -40,4 +40,4 @@ done
 for seed in 4 5; do
   for hb in "${hbs[@]}"; do one 2 "$hb" "$seed"; done
 done
-"${PYTHON:-python3}" "$root/scripts/fig14_bases.py" "$work" "$root/data/results/fig14_bases"
+"${PYTHON:-python3}" "$root/paper/fig14/table.py" "$work" "$root/data/results/fig14_bases"

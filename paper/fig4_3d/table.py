@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Fig. 4 in 3D from the cases of scripts/fig4_3d.sh: v_xb/v_xs against
+"""Fig. 4 in 3D from the cases of paper/fig4_3d/run.sh: v_xb/v_xs against
 H_b/d (Fig. 4a), against the packing density of the base surface eta_s
 (Fig. 4b) and against R_a (Fig. 11a), every angle run in one figure each.
 Writes, in DIR (data/results/fig4_3d): bases.csv (one row a flow),
 table.md (the Markdown table), figures.gp and the SVGs gnuplot makes from it.
 
-  python3 scripts/fig4_3d_table.py DIR
+  python3 paper/fig4_3d/table.py DIR
 
 Reads DIR/theta*/cases/*/summary.json (the poured bases of Set 10; eta_s
 and H_b/d from the summary's `base`; for a case run before chute wrote it,
@@ -14,7 +14,7 @@ R_a was the flow's when the case was kept, or, without one, from
 data/results/fig14_bases/bases.csv, the same recipe: Phi, H_b and base
 seed; a poured base is a DEM pouring, whose realisation a program's
 round-off may change: where that base's R_a is not the flow's, its H_b/d
-and eta_s stand in, said so on stderr) and, where scripts/sets789_3d.sh
+and eta_s stand in, said so on stderr) and, where paper/sets789_3d/run.sh
 has run, the random layers of Set 7 (data/results/sets789_3d/set7/cases/*/:
 summary.json, H_b/d and the eta_s of the top layer as for the others). The
 R_a of each base.json is checked against its flow's. A flow that did not become steady enters by its last
@@ -27,7 +27,8 @@ import os
 import re
 import sys
 
-import figure_files
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))  # figure_files
+import figure_files  # noqa: E402
 
 out = sys.argv[1]
 LIMITS = figure_files.slip_thresholds()
@@ -53,7 +54,7 @@ SAME_RA = 1e-4
 
 def same_ra(case, a, b):
     if abs(a - b) > SAME_RA:
-        sys.exit("fig4_3d_table.py: %s: the base's R_a %.6f is not the flow's %.6f" % (case, a, b))
+        sys.exit("paper/fig4_3d/table.py: %s: the base's R_a %.6f is not the flow's %.6f" % (case, a, b))
 
 
 def base_report(case_dir, j):
@@ -86,10 +87,10 @@ for path in sorted(glob.glob(os.path.join(out, "theta*", "cases", "*", "summary.
     if report is None:
         base = bases.get((phi, hb, seed))
         if base is None:
-            sys.exit("fig4_3d_table.py: %s: no base.json and no base of fig14_bases/bases.csv with Phi %g, "
+            sys.exit("paper/fig4_3d/table.py: %s: no base.json and no base of fig14_bases/bases.csv with Phi %g, "
                      "H_b %g, seed %d" % (case, phi, hb, seed))
         if abs(float(base["Ra"]) - j["Ra"]) > SAME_RA:  # another pouring of the same recipe
-            print("fig4_3d_table.py: %s: H_b/d and eta_s of fig14_bases' base of the same recipe (R_a %.4f; "
+            print("paper/fig4_3d/table.py: %s: H_b/d and eta_s of fig14_bases' base of the same recipe (R_a %.4f; "
                   "the flow's base: %.4f)" % (case, float(base["Ra"]), j["Ra"]), file=sys.stderr)
         report = float(base["Hb_over_d"]), float(base["eta_s"])
     rows.append(flow_row(j, "poured", theta, phi, *report))
@@ -103,7 +104,7 @@ for path in sorted(glob.glob(os.path.join(set7, "*", "summary.json"))):
     kind = "two-layer" if case.startswith("base-type-two-layer") else "layer"
     rows.append(flow_row(j, kind, j["inputs"]["theta_deg"], j["phi"], *report))
 if not rows:
-    sys.exit("fig4_3d_table.py: no finished case under " + out)
+    sys.exit("paper/fig4_3d/table.py: no finished case under " + out)
 rows.sort(key=lambda r: (r["base"] != "poured", r["base"], r["theta_deg"], r["Phi"], r["Hb_over_d"], r["eta_s"]))
 
 fields = list(rows[0].keys())
@@ -136,7 +137,7 @@ with open(os.path.join(out, "table.md.tmp"), "w") as f:
 os.replace(os.path.join(out, "table.md.tmp"), os.path.join(out, "table.md"))
 
 # One data block per (angle, Phi, steady or not): columns H_b/d, eta_s, R_a, ratio.
-gp = figure_files.header("fig4_3d_table.py", size="720,540")
+gp = figure_files.header("paper/fig4_3d/table.py", size="720,540")
 series = {}
 for r in rows:
     series.setdefault((r["base"], r["theta_deg"], r["Phi"], r["flow_state"] == "steady"), []).append(r)

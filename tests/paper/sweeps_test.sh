@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# The sweep functions of scripts/sweeps.sh, which the figure scripts use to
+# The sweep functions of paper/lib/sweeps.sh, which the figure scripts use to
 # keep their runs in data/results and to take them back: keep_sweep (all,
 # or the cases only), restore_sweep (never over a case under way) and
 # copy_default (the 0.5 case of an axis from another sweep's run).
 #
-#   bash tests/scripts/sweeps_test.sh DEM2D
+#   bash tests/paper/sweeps_test.sh DEM2D
 set -euo pipefail
 dem2d=$1
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-source "$root/scripts/sweeps.sh"
+source "$root/paper/lib/sweeps.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }

@@ -1,14 +1,14 @@
 """Fig. 4 in 3D at the paper's size under the turning base (--base-spin
-free, data/results/paper_3d/turning_base/fig4, scripts/paper_3d_turning_base.sh)
+free, data/results/paper_3d/turning_base/fig4, paper/discrepancies_3d/run_turning_base.sh)
 beside the default protocol's runs of the same bases (the base held whole,
 data/results/fig4_3d/theta30): one row a base, R_a, then v_xb/v_xs at 1, 2,
 3, 4 and 6 s after the tilt under the turning base (the means of v_xb and
-v_xs within 0.1 s of each time, as scripts/paper_3d_table.py reads them)
+v_xs within 0.1 s of each time, as paper/discrepancies_3d/table_screen.py reads them)
 and the last state's ratio under each protocol, with the paper's reading
 of the base (Phi = 2: about 0.7 whatever H_b; Phi = 1: least slip at 1.8 d,
 considerable elsewhere).
 
-    python3 scripts/paper_3d_turning_table.py TURNING_DIR DEFAULT_DIR   # writes TURNING_DIR/table.md
+    python3 paper/discrepancies_3d/table_turning_base.py TURNING_DIR DEFAULT_DIR   # writes TURNING_DIR/table.md
 """
 import json
 import os
@@ -16,7 +16,7 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from paper_3d_table import TIMES, num, ratios_at  # noqa: E402
+from table_screen import TIMES, num, ratios_at  # noqa: E402
 
 NAME = re.compile(r"phi-([0-9.]+)_hb-([0-9.]+)_theta-30_seed1$")
 
@@ -44,7 +44,7 @@ def last_ratio(summary):
 def main(turning_dir, default_dir):
     turning, default = cases(turning_dir), cases(default_dir)
     lines = ["# Fig. 4 in 3D at the paper's size: the turning base beside the held one", "",
-             "Written by `python3 scripts/paper_3d_turning_table.py %s %s` (30 x 10 d_p, 40 d_p of flow, 30 deg, 6 s "
+             "Written by `python3 paper/discrepancies_3d/table_turning_base.py %s %s` (30 x 10 d_p, 40 d_p of flow, 30 deg, 6 s "
              "after the tilt). `turning, t s`: v_xb/v_xs under `--base-spin free` at t s after the tilt; `last`: the "
              "steady ratio, else the last state's, under each protocol; `state`: the turning-base run's flow state." % (turning_dir, default_dir),
              "",

@@ -1,4 +1,4 @@
-"""The screening of data/results/paper_3d/screen (scripts/paper_3d_screen.sh)
+"""The screening of data/results/paper_3d/screen (paper/discrepancies_3d/run_screen.sh)
 as one table: every case's R_a and its v_xb/v_xs at 1, 2, 3, 4 and 6 s after
 the tilt, then, per candidate, which of the paper's 3D findings it
 reproduces:
@@ -16,7 +16,7 @@ of timeseries.csv within 0.1 s of it (about 36 samples), so that one noisy
 sample does not decide; the summary's `ratio_after_tilt` gives the sample
 nearest each time itself.
 
-    python3 scripts/paper_3d_table.py data/results/paper_3d/screen   # writes table.md there
+    python3 paper/discrepancies_3d/table_screen.py data/results/paper_3d/screen   # writes table.md there
 """
 import csv
 import json
@@ -103,7 +103,7 @@ def verdicts(cases, candidate):
 def main(keep):
     cases = load(keep)
     lines = ["# The reduced-size screening (15 x 5 d_p, 30 d_p of flow, 30 deg)", "",
-             "Written by `scripts/paper_3d_table.py` from `cases/` (`scripts/paper_3d_screen.sh`). "
+             "Written by `paper/discrepancies_3d/table_screen.py` from `cases/` (`paper/discrepancies_3d/run_screen.sh`). "
              "v_xb/v_xs at each time after the tilt: the ratio of the means of v_xb and v_xs over the "
              "samples within 0.1 s of it. R_a: the case's base (geometric convention, flat substrate).", "",
              "| case | R_a | class | 1 s | 2 s | 3 s | 4 s | 6 s | state at 6 s | v_xs at 6 s, m/s | min |",
@@ -139,5 +139,5 @@ def main(keep):
 
 if __name__ == "__main__":
     if len(sys.argv) != 2:
-        sys.exit("usage: paper_3d_table.py DIR (data/results/paper_3d/screen)")
+        sys.exit("usage: paper/discrepancies_3d/table_screen.py DIR (data/results/paper_3d/screen)")
     main(sys.argv[1])

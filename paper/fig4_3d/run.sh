@@ -10,12 +10,12 @@
 # 30 deg for 6 s (last states where the flow accelerates, as it does on
 # every base there at 6 s). Each sweep writes results.csv (with R_a, the flow
 # state and both base velocities) and its figures, ratio_vs_hb.svg among
-# them; they are copied to data/results/fig4_3d/, and scripts/fig4_3d_table.py
+# them; they are copied to data/results/fig4_3d/, and paper/fig4_3d/table.py
 # gathers every angle's cases there (table.md, bases.csv, Fig. 4a, 4b, 11a).
 # Last, the reproducibility check: the paper's base (Phi = 1, H_b = 1.8 d)
 # at 30 deg with a second seed (seeds_theta30/).
 #
-#   [JOBS=N] [ANGLES="28 30"] bash scripts/fig4_3d.sh [work_dir]   # resumable: rerun to continue
+#   [JOBS=N] [ANGLES="28 30"] bash paper/fig4_3d/run.sh [work_dir]   # resumable: rerun to continue
 #
 # ANGLES: the angles to run, of 28 (to 14 s) and 30 (to 6 s); both by
 # default, in that order; ANGLES=30 runs the cheaper sweep alone.
@@ -25,8 +25,9 @@
 # 30-60 min at 30 deg: 24 cases, several days of one core; checkpoints
 # every 0.25 s of simulated time.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root/scripts/setup.sh"
+source "$root/paper/lib/sweeps.sh"
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 axes=(--set 10 --vary phi=0.5,1,2 --vary hb=1.0,1.4,1.8,2.0)
@@ -42,7 +43,7 @@ if [ ! -e "$c" ]; then
 fi
 declare -A run_time=([28]=14 [30]=6)
 for angle in ${ANGLES:-28 30}; do
-  [ -n "${run_time[$angle]:-}" ] || { echo "fig4_3d.sh: ANGLES: $angle is not one of 28, 30" >&2; exit 2; }
+  [ -n "${run_time[$angle]:-}" ] || { echo "paper/fig4_3d/run.sh: ANGLES: $angle is not one of 28, 30" >&2; exit 2; }
   set -- "$angle" "${run_time[$angle]}"
   out="$work/fig4_3d_theta$1"
   restore_sweep "$root/data/results/fig4_3d/theta$1" "$out"
@@ -51,7 +52,7 @@ for angle in ${ANGLES:-28 30}; do
 done
 # The second seed of the paper's base (Phi = 1, H_b = 1.8 d) at 30 deg,
 # beside the first (into data/results/fig4_3d/seeds_theta30: not a theta*
-# folder, so that fig4_3d_table.py does not count the first seed twice).
+# folder, so that paper/fig4_3d/table.py does not count the first seed twice).
 if [[ " ${ANGLES:-28 30} " == *" 30 "* ]]; then
   seeds=("${axes[@]}" --vary theta=30 --time 6 --only phi-1_hb-1.8_ --seeds 1,2)
   out="$work/fig4_3d_seeds_theta30"
@@ -59,5 +60,5 @@ if [[ " ${ANGLES:-28 30} " == *" 30 "* ]]; then
   seed_pair "$dem3d" "$out" "$work/fig4_3d_theta30/cases/phi-1_hb-1.8_theta-30_seed1" "${seeds[@]}"
   keep_sweep "$out" "$root/data/results/fig4_3d/seeds_theta30"
 fi
-python3 "$root/scripts/fig4_3d_table.py" "$root/data/results/fig4_3d"
+python3 "$root/paper/fig4_3d/table.py" "$root/data/results/fig4_3d"
 echo "data/results/fig4_3d updated from $work"

@@ -6,7 +6,7 @@
 # the results, figures and each case's summary, profile and plots (not the
 # snapshots and checkpoints) into data/results/.
 #
-#   bash scripts/paper_results.sh [work_dir]     # resumable: rerun to continue
+#   bash paper/all.sh [work_dir]     # resumable: rerun to continue
 #
 # Wall time on the 2-core development machine: Set 11, 35 cases, about 45
 # min with one job; each 3D case about 40 min on one core (see
@@ -14,6 +14,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
+source "$root/paper/lib/sweeps.sh"
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 mkdir -p "$work"
@@ -57,5 +58,5 @@ copy "$work/subset_3d_phi2" "$root/data/results/subset_3d_phi2"
 copy "$work/theta_2d" "$root/data/results/theta_2d"
 copy "$work/hex_3d" "$root/data/results/hex_3d"
 # Fig. 15 in 2D: Set 11 at three mu-base and three e-base (its own script; copies into data/results/fig15_2d).
-bash "$root/scripts/fig15_2d.sh" "$work"
+bash "$root/paper/fig15/run_2d.sh" "$work"
 echo "data/results updated from $work"

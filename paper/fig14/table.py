@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Collects the `dem3d base --json` reports of scripts/fig14_bases.sh into
+"""Collects the `dem3d base --json` reports of paper/fig14/run.sh into
 the paper's Fig. 14 (R_p against R_a, horizontal bars: the standard
 deviation of the local roughness R_aij of the top particle layer, Eq. 8a)
 and the geometric check of Set 6 (R_a of the Phi = 2 poured bases at every
@@ -7,7 +7,7 @@ H_b over five seeds). Writes, in OUT_DIR: bases.csv (one row a base),
 by_hb.csv (mean and standard deviation over the seeds), figures.gp and the
 SVGs gnuplot makes from it, and README.md (the Markdown tables).
 
-  python3 scripts/fig14_bases.py WORK_DIR OUT_DIR
+  python3 paper/fig14/table.py WORK_DIR OUT_DIR
 """
 import csv
 import glob
@@ -17,7 +17,8 @@ import re
 import statistics
 import sys
 
-import figure_files
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))  # figure_files
+import figure_files  # noqa: E402
 
 work, out = sys.argv[1], sys.argv[2]
 LIMITS = figure_files.slip_thresholds()
@@ -42,7 +43,7 @@ for path in sorted(glob.glob(os.path.join(work, "phi*_hb*_seed*.json"))):
         "class": j["class"], "particles": j["particles"],
     })
 if not rows:
-    sys.exit("fig14_bases.py: no base reports in " + work)
+    sys.exit("paper/fig14/table.py: no base reports in " + work)
 failed = sorted(os.path.basename(p)[:-len(".json.log")]
                 for p in glob.glob(os.path.join(work, "*.json.log"))
                 if not os.path.exists(p[:-len(".log")]) and os.path.getsize(p) > 0)
@@ -87,7 +88,7 @@ write_csv("by_hb.csv", by_hb)
 
 # Figures (gnuplot, as the sweeps' figures.gp).
 phis = sorted({r["phi"] for r in rows})
-gp = figure_files.header("fig14_bases.py", key="outside bottom center horizontal maxcols 3")
+gp = figure_files.header("paper/fig14/table.py", key="outside bottom center horizontal maxcols 3")
 for i, phi in enumerate(phis):
     gp.append("$B%d << EOD" % i)
     gp += ["%.6g %.6g %.6g" % (r["Ra"], r["Rp"], r["top_Raij_std"]) for r in rows if r["phi"] == phi]
@@ -118,8 +119,8 @@ figure_files.write(out, gp)
 # Markdown tables.
 md = ["# Fig. 14 and the Set 6 check: poured bases from `dem3d base` alone",
       "",
-      "Written by `python3 scripts/fig14_bases.py` from the reports of",
-      "`bash scripts/fig14_bases.sh`: one `dem3d base --type poured --phi PHI --hb HB",
+      "Written by `python3 paper/fig14/table.py` from the reports of",
+      "`bash paper/fig14/run.sh`: one `dem3d base --type poured --phi PHI --hb HB",
       "--base-seed SEED --json` a base, poured on one thread (older ones with",
       "`--threads 1`, the same thing).",
       "`bases.csv`: one row a base; `by_hb.csv`: mean and standard deviation",

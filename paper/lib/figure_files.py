@@ -1,7 +1,8 @@
-"""What the figure scripts (fig4_3d_table.py, fig13_zones.py, fig14_bases.py, basal_friction.py,
-fig15_table.py) share: the slip thresholds the programs read, the flow of
-a chute case as its summary gives it, and a gnuplot script of SVG figures, each written to NAME.tmp and renamed when
-complete, run where gnuplot is installed."""
+"""What the figure scripts of paper/ (fig4_3d/table.py, fig13/table.py,
+fig14/table.py, fig15/table.py, rheology/basal_friction.py) share: the slip
+thresholds the programs read, the flow of a chute case as its summary gives
+it, and a gnuplot script of SVG figures, each written to NAME.tmp and
+renamed when complete, run where gnuplot is installed."""
 import json
 import os
 import shutil
@@ -33,7 +34,7 @@ def flow(summary):
 
 def header(script, size="720,560", key="outside bottom center horizontal"):
     """The opening lines of a figures.gp written by `script`."""
-    return ["# gnuplot script written by scripts/%s; rerun with: gnuplot figures.gp" % script,
+    return ["# gnuplot script written by %s; rerun with: gnuplot figures.gp" % script,
             "set encoding utf8", "set terminal svg size %s dynamic" % size, "set key " + key, "set grid"]
 
 

@@ -3,7 +3,7 @@
 above (rho phi g cos theta integrated from y to the top) and -sxy against
 its stream-wise part, every d_p of height (docs/rheology.md).
 
-    python3 scripts/stress_balance.py RUN_DIR THETA_DEG
+    python3 paper/rheology/stress_balance.py RUN_DIR THETA_DEG
 """
 import csv, math, sys, json
 d=sys.argv[1]; th=math.radians(float(sys.argv[2]))

@@ -6,36 +6,37 @@
 # 0.458, 0.639, 0.684, 0.844, those of the flows, on both sides of the paper's 0.6, below which it
 # finds e to matter; Phi = 0.5, R_a 0.86-0.92, left out for the cost), at
 # the paper's 30 deg for 6 s (last states where the flow accelerates, as it
-# does there: the angles of scripts/fig4_3d.sh) and at 28 deg, the steepest
+# does there: the angles of paper/fig4_3d/run.sh) and at 28 deg, the steepest
 # angle at which the paper's flow became steady here well inside 14 s
 # (data/results/steady_3d), to a steady state or 14 s after the tilt. Each
 # sweep computes sigma_mu or sigma_e per base (results.csv,
 # sigma_vs_Ra.svg); they are copied to data/results/fig15_3d/theta<angle>/,
-# where scripts/fig15_table.py joins them (table.md, bases.csv,
+# where paper/fig15/table.py joins them (table.md, bases.csv,
 # sigma_mu_e_vs_Ra.svg).
 # Runs of the same configuration elsewhere are copied in, not rerun: the
-# poured bases' 0.5 runs are scripts/fig4_3d.sh's of the same angle (taken
+# poured bases' 0.5 runs are paper/fig4_3d/run.sh's of the same angle (taken
 # from its work directory where they are done), the flat plane's 0.5 run at
 # 30 deg is Set 9's (data/results/sets789_3d/set9), and the flat plane's
 # e-base 0.5 run is its mu-base sweep's.
 #
-#   [JOBS=N] [ANGLES="30 28"] bash scripts/fig15_3d.sh [work_dir]   # resumable: rerun to continue
+#   [JOBS=N] [ANGLES="30 28"] bash paper/fig15/run_3d.sh [work_dir]   # resumable: rerun to continue
 #
 # ANGLES: the angles to run, of 30 (to 6 s) and 28 (to 14 s); both by
-# default, in that order. The same work_dir as scripts/fig4_3d.sh lets this
+# default, in that order. The same work_dir as paper/fig4_3d/run.sh lets this
 # one take its runs.
 # Wall time on the 2-core development machine, one case on each core: at
 # 30 deg about 20-25 min a poured base and 45 min the flat plane; at 28 deg
 # 1-4 h a case. 20 cases to run an angle (the flat plane's first, the 0.5
 # runs of the poured bases last); checkpoints every 0.25 s of simulated time.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root/scripts/setup.sh"
+source "$root/paper/lib/sweeps.sh"
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 declare -A run_time=([28]=14 [30]=6)
 for angle in ${ANGLES:-30 28}; do
-  [ -n "${run_time[$angle]:-}" ] || { echo "fig15_3d.sh: ANGLES: $angle is not one of 28, 30" >&2; exit 2; }
+  [ -n "${run_time[$angle]:-}" ] || { echo "paper/fig15/run_3d.sh: ANGLES: $angle is not one of 28, 30" >&2; exit 2; }
   opts=(--time "${run_time[$angle]}" --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
   flat=(--set 9 --vary theta="$angle")
   poured=(--set 10 --vary phi=1,2 --vary hb=1.0,1.8 --vary theta="$angle")
@@ -70,12 +71,12 @@ for angle in ${ANGLES:-30 28}; do
     copy_default dem3d "${poured[@]}" -- "$work/fig4_3d_$at/cases" "" "$work/fig15_3d_$at/$axis" "$axis"
     fig15_sweep dem3d fig15_3d "$at/$axis" "${poured[@]}" "$axis"
   done
-  "${PYTHON:-python3}" "$root/scripts/fig15_table.py" --dim 3 "$root/data/results/fig15_3d/$at" > /dev/null
+  "${PYTHON:-python3}" "$root/paper/fig15/table.py" --dim 3 "$root/data/results/fig15_3d/$at" > /dev/null
 done
 
 # Reproducibility at 30 deg: the paper's base (Phi = 1, H_b = 1.8 d) with a
 # second seed (its insertion and its base) on both axes, the e-base sweep
-# first: 4 new cases of about 11 min, the 0.5 run that of fig4_3d.sh's seed
+# first: 4 new cases of about 11 min, the 0.5 run that of paper/fig4_3d/run.sh's seed
 # pair (seeds_theta30); into fig15_3d/theta30/seeds/, whose table.md is to
 # be set beside the first seed's row of theta30/table.md.
 if [[ " ${ANGLES:-30 28} " == *" 30 "* ]]; then
@@ -88,6 +89,6 @@ if [[ " ${ANGLES:-30 28} " == *" 30 "* ]]; then
     copy_default dem3d "${seeds[@]}" -- "$work/fig4_3d_seeds_theta30/cases" "" "$work/fig15_3d_theta30/seeds/$axis" "$axis"
     fig15_sweep dem3d fig15_3d "theta30/seeds/$axis" "${seeds[@]}" "$axis"
   done
-  "${PYTHON:-python3}" "$root/scripts/fig15_table.py" --dim 3 "$root/data/results/fig15_3d/theta30/seeds" > /dev/null
+  "${PYTHON:-python3}" "$root/paper/fig15/table.py" --dim 3 "$root/data/results/fig15_3d/theta30/seeds" > /dev/null
 fi
 echo "data/results/fig15_3d updated from $work"

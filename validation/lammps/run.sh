@@ -3,9 +3,9 @@
 # each other"): each case settled by this engine, then run after the tilt by
 # this engine and by LAMMPS (chute --engine lammps) from the same state, same
 # law, same dt; the results collected into data/results/lammps_validation/
-# and compared by scripts/lammps_validation.py.
+# and compared by validation/lammps/compare.py.
 #
-#   bash scripts/lammps_validation.sh [work_dir] [jobs] [regex]   # resumable: rerun to continue
+#   bash validation/lammps/run.sh [work_dir] [jobs] [regex]   # resumable: rerun to continue
 # (regex: run only the cases whose name matches it)
 #
 # Cases (name: options):
@@ -23,13 +23,13 @@
 #     does LAMMPS's, and at the same ratio?
 #     LAMMPS on 2 MPI ranks, this engine on one thread (the thread count
 #     of the settling that both start from):
-#     `bash scripts/lammps_validation.sh WORK 1 3d_20s_lammps`, then
-#     `bash scripts/lammps_validation.sh WORK 1 3d_20s_dem` (1.2 h and 24 min;
+#     `bash validation/lammps/run.sh WORK 1 3d_20s_lammps`, then
+#     `bash validation/lammps/run.sh WORK 1 3d_20s_dem` (1.2 h and 24 min;
 #     this engine stops once its window is measured, LAMMPS runs the whole 20 s).
 # Wall time on the 2-core development machine with 2 jobs: about 2.5 h
 # (LAMMPS's 6 s run alone about an hour), and more for the 20 s pair.
 set -uo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root/scripts/setup.sh"
 work="${1:-$build/lammps_validation}"
 jobs="${2:-2}"
@@ -103,5 +103,5 @@ while read -r name _; do
   [ -s "$work/$name.wall" ] && cp "$work/$name.wall" "$dest/$name/wall_seconds"
   [ -s "$work/$name/lammps/log.lammps" ] && grep -E "^Loop time|MPI processor grid|^Total wall" "$work/$name/lammps/log.lammps" > "$dest/$name/lammps_timing.txt"
 done < "$cases"
-python3 "$root/scripts/lammps_validation.py" "$dest" > "$dest/comparison.md"
+python3 "$root/validation/lammps/compare.py" "$dest" > "$dest/comparison.md"
 cat "$dest/comparison.md"

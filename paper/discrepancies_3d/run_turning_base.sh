@@ -18,14 +18,15 @@
 #   key/      not a folder: the Phi = 2 and Phi = 1 cases of fig4 first
 #             (the screening's decisive bases), into fig4/;
 #
-#   [JOBS=N] [PARTS="key fig4 seeds fig15"] bash scripts/paper_3d_turning_base.sh [work_dir]   # resumable
+#   [JOBS=N] [PARTS="key fig4 seeds fig15"] bash paper/discrepancies_3d/run_turning_base.sh [work_dir]   # resumable
 #
 # Wall time on the 2-core development machine: 30-60 min a case on one
 # core at 30 deg (a flow that slides whole runs faster than one that
 # shears: fewer contacts); 24 cases for fig4, 6 for seeds, 15 for fig15.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root/scripts/setup.sh"
+source "$root/paper/lib/sweeps.sh"
 work="${1:-$build/paper_results}/turning_base"
 pin_programs "$work"
 keep="$root/data/results/paper_3d/turning_base"
@@ -48,8 +49,8 @@ for part in ${PARTS:-key fig4 seeds fig15}; do
         sweep_into "fig15_phi1_hb1.0_$axis" --set 10 --vary phi=1 --vary hb=1.0 --vary theta=30 --vary "$axis=0.1,0.5,1"
         sweep_into "fig15_phi2_$axis" --set 10 --vary phi=2 --vary hb=1.0,1.8 --vary theta=30 --vary "$axis=0.1,0.5,1"
       done ;;
-    *) echo "paper_3d_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15" >&2; exit 2 ;;
+    *) echo "paper/discrepancies_3d/run_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15" >&2; exit 2 ;;
   esac
 done
-python3 "$root/scripts/paper_3d_turning_table.py" "$keep/fig4" "$root/data/results/fig4_3d/theta30" >/dev/null
+python3 "$root/paper/discrepancies_3d/table_turning_base.py" "$keep/fig4" "$root/data/results/fig4_3d/theta30" >/dev/null
 echo "data/results/paper_3d/turning_base updated from $work (fig4/table.md)"

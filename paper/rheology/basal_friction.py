@@ -16,7 +16,7 @@ measurement window the engine's own basal traction (contact forces,
 `rheology.basal_traction.ratio`) is the same quantity measured directly:
 the table prints both where the summary has it.
 
-    python3 scripts/basal_friction.py [--window S] [--every S] OUT_DIR NAME=RUN_DIR ...
+    python3 paper/rheology/basal_friction.py [--window S] [--every S] OUT_DIR NAME=RUN_DIR ...
 
 writes OUT_DIR/basal_friction.csv (run, t after the tilt, a, mu_b) and
 OUT_DIR/basal_friction.svg (mu_b against time, tan(theta) dashed), and
@@ -29,7 +29,7 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))  # figure_files
 import figure_files  # noqa: E402
 
 
@@ -125,7 +125,7 @@ def main(argv):
         print("| %s | %g | %.4f | %s | %s | %s | %s |" % (name, theta, math.tan(math.radians(theta)), ", ".join(at),
                                                           window, mu_w, basal))
 
-    lines = figure_files.header("basal_friction.py")
+    lines = figure_files.header("paper/rheology/basal_friction.py")
     lines += figure_files.svg("basal_friction.svg", [
         "set datafile separator ','",
         "set xlabel 't after the tilt (s)'", "set ylabel 'mu_b = tan(theta) - a / (g cos(theta))'",

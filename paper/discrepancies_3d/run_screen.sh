@@ -8,16 +8,17 @@
 # and e at 0.1 and 1) on the Phi = 2, H_b = 1.8 d base and the flat plane's
 # mu = 0.1, of the default and of the base free to turn. Each finished case is copied to data/results/paper_3d/screen/
 # (summary, time series, profile, command) and the table remade
-# (scripts/paper_3d_table.py: table.md). Resumable: a case whose summary is
+# (paper/discrepancies_3d/table_screen.py: table.md). Resumable: a case whose summary is
 # kept is not run again, one with a checkpoint continues from it.
 #
-#   [JOBS=2] [ONLY=REGEX] bash scripts/paper_3d_screen.sh [work_dir]
+#   [JOBS=2] [ONLY=REGEX] bash paper/discrepancies_3d/run_screen.sh [work_dir]
 #
 # Wall time on the 2-core development machine: about 2 min a case at
 # dt = 1e-5 s on one core, 10 min at 2e-6 s.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root/scripts/setup.sh"
+source "$root/paper/lib/sweeps.sh"
 work="${1:-$build/paper_results}/paper_3d_screen"
 pin_programs "$work"
 keep="$root/data/results/paper_3d/screen"
@@ -103,7 +104,7 @@ run_case() {  # run_case NAME OPTIONS: one case, resumed where it stopped
   mkdir -p "$keep/cases/$name.tmp"
   cp "$dir"/summary.json "$dir"/timeseries.csv "$dir"/profile.csv "$dir"/command.txt "$keep/cases/$name.tmp/"
   rm -rf "$keep/cases/$name" && mv "$keep/cases/$name.tmp" "$keep/cases/$name"
-  python3 "$root/scripts/paper_3d_table.py" "$keep" >/dev/null
+  python3 "$root/paper/discrepancies_3d/table_screen.py" "$keep" >/dev/null
   echo "paper_3d_screen: $name done ($(date -u +%H:%M))"
 }
 export -f run_case
@@ -114,5 +115,5 @@ for p in "${plan[@]}"; do
   if [ -n "${ONLY:-}" ] && ! [[ "${p%%|*}" =~ $ONLY ]]; then continue; fi
   printf '%s\0' "$p"
 done | xargs -0 -P "${JOBS:-2}" -I{} bash -c 'size=($size_text); p="$1"; run_case "${p%%|*}" "${p#*|}"' _ {}
-python3 "$root/scripts/paper_3d_table.py" "$keep"
+python3 "$root/paper/discrepancies_3d/table_screen.py" "$keep"
 echo "data/results/paper_3d/screen updated from $work"

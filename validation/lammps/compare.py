@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Compares the runs of scripts/lammps_validation.sh: this engine against
+"""Compares the runs of validation/lammps/run.sh: this engine against
 LAMMPS on the same flows from the same settled state. Prints Markdown.
 
-  python3 scripts/lammps_validation.py data/results/lammps_validation
+  python3 validation/lammps/compare.py data/results/lammps_validation
 """
 import csv
 import json

@@ -6,7 +6,7 @@ flow_state, ratio, last_state_ratio; eps for the 2D lines of Set 11) and
 writes, in OUT_DIR, zones.csv, README.md (the table), figures.gp and
 phase_zones.svg.
 
-  python3 scripts/fig13_zones.py [--dim 3] [--last-states] [--made-by COMMAND] OUT_DIR RESULTS.csv [...]
+  python3 paper/fig13/table.py [--dim 3] [--last-states] [--made-by COMMAND] OUT_DIR RESULTS.csv [...]
 
 --made-by: the command README.md names as its maker (default: this one).
 
@@ -45,7 +45,8 @@ import os
 import sys
 import textwrap
 
-import figure_files
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))  # figure_files
+import figure_files  # noqa: E402
 
 # Measured class: core/chute/chute_output.hpp's non_slip_ratio (the
 # summaries' non_slip_measured); the R_a thresholds from the file the
@@ -64,7 +65,7 @@ def traps_everywhere(r, dim):
 
 LIMITS = figure_files.slip_thresholds()
 args = sys.argv[1:]
-dim, last_states, made_by = 2, False, "python3 scripts/fig13_zones.py " + " ".join(sys.argv[1:])
+dim, last_states, made_by = 2, False, "python3 paper/fig13/table.py " + " ".join(sys.argv[1:])
 while args and args[0].startswith("--"):
     opt = args.pop(0)
     if opt == "--last-states":
@@ -74,7 +75,7 @@ while args and args[0].startswith("--"):
     elif opt == "--dim" and args and args[0] in ("2", "3"):
         dim = int(args.pop(0))
     else:
-        sys.exit("fig13_zones.py: unknown option %s (--dim 2|3, --last-states, --made-by COMMAND)" % opt)
+        sys.exit("paper/fig13/table.py: unknown option %s (--dim 2|3, --last-states, --made-by COMMAND)" % opt)
 if len(args) < 2:
     sys.exit(__doc__)
 out, files = args[0], args[1:]
@@ -100,7 +101,7 @@ for path in files:
             continue  # a steady state outranks a last state of the same flow
         cases[key] = (float(r["Ra"]), ratio, steady)
 if not cases:
-    sys.exit("fig13_zones.py: no %scase in %s" % ("" if last_states else "steady ", ", ".join(files)))
+    sys.exit("paper/fig13/table.py: no %scase in %s" % ("" if last_states else "steady ", ", ".join(files)))
 
 rows = []
 for theta in sorted({k[0] for k in cases}):
@@ -133,7 +134,7 @@ def points(non_slip, steady):
             if (v[1] < NON_SLIP_RATIO) == non_slip and v[2] == steady]
 
 
-gp = figure_files.header("fig13_zones.py", key="outside bottom center horizontal maxcols 2") + (
+gp = figure_files.header("paper/fig13/table.py", key="outside bottom center horizontal maxcols 2") + (
       ["$NS << EOD"] + points(True, True) + ["EOD", "$SL << EOD"] + points(False, True) + ["EOD"] +
       ["$NSL << EOD"] + points(True, False) + ["EOD", "$SLL << EOD"] + points(False, False) + ["EOD"] +
       ["$Z << EOD"])
@@ -157,7 +158,7 @@ gp += ["EOD"] + figure_files.svg("phase_zones.svg", [
 figure_files.write(out, gp)
 
 fmt = lambda x: "-" if x is None else "%.3f" % x
-defs = ("Written by `%s` (definitions in scripts/fig13_zones.py: non-slip when `v_xb/v_xs < %g`; " %
+defs = ("Written by `%s` (definitions in paper/fig13/table.py: non-slip when `v_xb/v_xs < %g`; " %
         (made_by, NON_SLIP_RATIO) +
         "bases every void of whose top layer holds a flow particle whole left out (%s); " %
         ("`eps >= Phi`" if dim == 2 else "the optimal packings") +

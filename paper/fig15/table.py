@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Fig. 15 from the four sweeps of scripts/fig15_2d.sh or fig15_3d.sh:
+"""Fig. 15 from the four sweeps of paper/fig15/run_2d.sh or paper/fig15/run_3d.sh:
 sigma_mu and sigma_e (the paper's Eq. 12-13, computed by `sweep` into each
 results.csv) per base against R_a, with the flow states at the ends of each
 range. Writes, in DIR (data/results/fig15_2d, data/results/fig15_3d/theta30):
@@ -9,7 +9,7 @@ row a flow: its state, ratios, surface velocity, order parameter (q6 in
 where the sweep kept it, else from results.csv), figures.gp and the SVG
 gnuplot makes from it (sigma_mu_e_vs_Ra.svg).
 
-  python3 scripts/fig15_table.py [--dim 2|3] DIR
+  python3 paper/fig15/table.py [--dim 2|3] DIR
 
 Reads DIR/{flat_mu-base,flat_e-base,mu-base,e-base}/results.csv (those
 there). A base is the sweep's configuration less the axis: its type, Phi,
@@ -24,7 +24,8 @@ import json
 import os
 import sys
 
-import figure_files
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))  # figure_files
+import figure_files  # noqa: E402
 
 parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 parser.add_argument("--dim", type=int, choices=(2, 3), default=2, help="the bases' dimension (the figure's title)")
@@ -82,7 +83,7 @@ for axis, names, column in (("mu", ("flat_mu-base", "mu-base"), "mu_base"),
             ratio = r["ratio"] or (r["last_state_ratio"] if state != "arrested" else "")
             b["%s%s" % (axis, "%g" % float(r[column]))] = (state, ratio)
 if not bases:
-    sys.exit("fig15_table.py: no results.csv under " + out)
+    sys.exit("paper/fig15/table.py: no results.csv under " + out)
 
 
 def short(cell):
@@ -145,7 +146,7 @@ os.replace(os.path.join(out, "cases.md.tmp"), os.path.join(out, "cases.md"))
 
 what = "Set 11 and the flat plane" if args.dim == 2 else "poured bases of Set 10 and the flat plane"
 angles = "/".join("%g°" % t for t in sorted(thetas))
-gp = figure_files.header("fig15_table.py", size="720,520")
+gp = figure_files.header("paper/fig15/table.py", size="720,520")
 for axis in ("mu", "e"):
     gp.append("$%s << EOD" % axis.upper())
     gp += ["%.6g %s" % (b["Ra"], b["sigma_" + axis]) for _, b in rows if b.get("sigma_" + axis)]

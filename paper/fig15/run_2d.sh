@@ -10,15 +10,16 @@
 # rerun, under the names and commands of these sweeps; a case missing there
 # runs here.
 #
-#   [JOBS=N] bash scripts/fig15_2d.sh [work_dir]   # resumable: rerun to continue
+#   [JOBS=N] bash paper/fig15/run_2d.sh [work_dir]   # resumable: rerun to continue
 #
 # Wall time on the 2-core development machine: 146 cases, 1-20 min each,
 # and 15 for the second seed at the end
 # (flows that accelerate for the whole 15 s, at mu-base = 0.1 and e-base = 1,
 # are the slow ones).
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root/scripts/setup.sh"
+source "$root/paper/lib/sweeps.sh"
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 opts=(--time 15 --snapshot-interval 0 --retry-dt 1)
@@ -34,7 +35,7 @@ for axis in mu-base e-base; do
   copy_default dem2d --set 11 -- "$root/data/results/set11_2d/cases" "" "$work/fig15_2d_$axis" "$axis"
   fig15_sweep dem2d fig15_2d "$axis" --set 11 "$axis"
 done
-"${PYTHON:-python3}" "$root/scripts/fig15_table.py" "$root/data/results/fig15_2d" > /dev/null
+"${PYTHON:-python3}" "$root/paper/fig15/table.py" "$root/data/results/fig15_2d" > /dev/null
 
 # Reproducibility: three bases of Phi = 1 (eps 0, 0.2, 0.4: R_a 0.5, 0.6,
 # 0.7, a slip base and the two sides of the paper's 0.6) again with a second
@@ -46,5 +47,5 @@ fig15_sweep dem2d fig15_2d seeds/mu-base "${seeds[@]}" mu-base
 mkdir -p "$work/fig15_2d_seeds/e-base/cases"
 copy_default dem2d "${seeds[@]}" -- "$work/fig15_2d_seeds/mu-base/cases" mu-base "$work/fig15_2d_seeds/e-base" e-base
 fig15_sweep dem2d fig15_2d seeds/e-base "${seeds[@]}" e-base
-"${PYTHON:-python3}" "$root/scripts/fig15_table.py" "$root/data/results/fig15_2d/seeds" > /dev/null
+"${PYTHON:-python3}" "$root/paper/fig15/table.py" "$root/data/results/fig15_2d/seeds" > /dev/null
 echo "data/results/fig15_2d updated from $work"
