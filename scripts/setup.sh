@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libbenchmark-dev libvtk9-dev libxsimd-dev gnuplot-nox zlib1g-dev
   lammps openmpi-bin
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  python3-venv python3-pip python3-setuptools python3-wheel
 )
 
 missing=()

@@ -73,7 +73,7 @@ add_test(NAME cli.paper_sweeps
 
 # The Python module (pytest), against the programs.
 if(DEM_WITH_PYTHON)
-  foreach(suite roughness files chute figure_scripts docs)
+  foreach(suite roughness files chute figure_scripts docs pip_install)
     add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
