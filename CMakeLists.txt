@@ -133,6 +133,7 @@ add_library(dem_io STATIC
   core/io/particle_files/text_file.cpp
   core/io/particle_files/column_layout.cpp
   core/io/particle_files/column_text.cpp
+  core/io/particle_files/lammps_contacts.cpp
   core/io/particle_files/lammps_dump.cpp
   core/io/particle_files/lammps_data.cpp
   core/io/particle_files/mercury_data.cpp

@@ -7,6 +7,7 @@
 #include <array>
 #include <iomanip>
 #include <sstream>
+#include <unordered_map>
 
 #include "apps/resolve_base.hpp"
 #include "core/bases/base_checks.hpp"
@@ -14,12 +15,13 @@
 #include "core/io/base_csv.hpp"
 #include "core/io/output_folder.hpp"
 #include "core/io/output_lock.hpp"
+#include "core/io/particle_files/lammps_contacts.hpp"
 
 namespace dem::apps {
 
 template <int Dim>
 typename ChuteExperiment<Dim>::Snapshot flow_snapshot(const ParticleTable& t, double time, const FileFrame& frame,
-                                                     const std::set<int>& flow_types) {
+                                                     const std::set<int>& flow_types, std::vector<std::size_t>* rows) {
   typename ChuteExperiment<Dim>::Snapshot s;
   s.time = time;
   if (t.velocity.empty())
@@ -34,6 +36,7 @@ typename ChuteExperiment<Dim>::Snapshot flow_snapshot(const ParticleTable& t, do
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (!t.fixed.empty() && t.fixed[i]) continue;
     if (!flow_types.empty() && !flow_types.count(t.type[i])) continue;
+    if (rows) rows->push_back(i);
     s.x.push_back(frame.position<Dim>(t.position[i]));
     s.v.push_back(frame.vector<Dim>(t.velocity[i]));
     s.d.push_back(t.diameter[i] * frame.scale);
@@ -46,6 +49,53 @@ typename ChuteExperiment<Dim>::Snapshot flow_snapshot(const ParticleTable& t, do
   return s;
 }
 
+template <int Dim>
+std::vector<ContactSample<Dim>> snapshot_contacts(const ParticleTable& t, const std::vector<std::size_t>& rows,
+                                                  const FileFrame& frame, const std::string& pairs,
+                                                  const std::string& walls) {
+  if (frame.scale != 1.0)
+    throw InputError(pairs + ": contact forces are read in SI units only (the snapshots' frame scales lengths by " +
+                     std::to_string(frame.scale) + ")");
+  if (t.id.empty()) throw InputError(t.path + ": no id column: the contacts cannot be matched to the particles");
+  std::unordered_map<long long, std::size_t> flow;  // atom id -> flow index
+  for (std::size_t f = 0; f < rows.size(); ++f) flow[t.id[rows[f]]] = f;
+  const LammpsContactFrame frame_pairs = read_lammps_pair_contacts(pairs);
+  auto same_step = [&](long long step, const std::string& path) {
+    if (t.timestep && step != *t.timestep)
+      throw InputError(path + ": timestep " + std::to_string(step) + ", the snapshot's " + std::to_string(*t.timestep));
+  };
+  same_step(frame_pairs.timestep, pairs);
+  std::vector<ContactSample<Dim>> out;
+  out.reserve(frame_pairs.pairs.size());
+  for (const LammpsPairContact& p : frame_pairs.pairs) {
+    const auto i = flow.find(p.id_i), j = flow.find(p.id_j);
+    if (i == flow.end() && j == flow.end()) continue;  // within the base
+    ContactSample<Dim> c;
+    const bool i_flows = i != flow.end();
+    c.i = i_flows ? i->second : j->second;
+    c.j = i_flows ? (j != flow.end() ? static_cast<int>(j->second) : -1) : -1;
+    const double sign = i_flows ? 1.0 : -1.0;  // the force on the flow particle, the branch to it
+    c.force = frame.vector<Dim>(p.force) * sign;
+    c.branch = frame.vector<Dim>(p.branch) * sign;
+    out.push_back(c);
+  }
+  if (walls.empty()) return out;
+  long long step = 0;
+  const std::vector<LammpsWallContact> wall = read_lammps_wall_contacts(walls, &step);
+  same_step(step, walls);
+  for (const LammpsWallContact& w : wall) {
+    const auto i = flow.find(w.id);
+    if (i == flow.end()) throw InputError(walls + ": atom " + std::to_string(w.id) + " is not a flow particle of " + t.path);
+    const auto& x = t.position[rows[i->second]];
+    ContactSample<Dim> c;
+    c.i = i->second;
+    c.j = -1;
+    c.force = frame.vector<Dim>(w.force);
+    c.branch = frame.vector<Dim>({x[0] - w.point[0], x[1] - w.point[1], x[2] - w.point[2]});
+    out.push_back(c);
+  }
+  return out;
+}
 
 /** The base given and the flow of the first snapshot must be of one run:
  *  the same dimension (a 3D run's snapshots span z), the same periodic box
@@ -188,9 +238,26 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
             << first->x.size() << " flow particles of d_p = " << c.dp << " m\n";
   const bool progress = job.progress;
   std::size_t k = 0;
+  const std::map<long long, std::string> pair_files =
+      job.contacts.empty() ? std::map<long long, std::string>{} : files_by_timestep(job.contacts);
+  const std::map<long long, std::string> wall_files =
+      job.wall_contacts.empty() ? std::map<long long, std::string>{} : files_by_timestep(job.wall_contacts);
+  std::size_t with_contacts = 0;
   for_each_snapshot(refs, [&](ParticleTable& t, double time) {
     if (e.done()) return;
-    e.observe(flow_snapshot<Dim>(t, time, job.frame, flow_types));
+    std::vector<std::size_t> rows;
+    typename ChuteExperiment<Dim>::Snapshot s = flow_snapshot<Dim>(t, time, job.frame, flow_types, &rows);
+    const auto pairs = t.timestep ? pair_files.find(*t.timestep) : pair_files.end();
+    if (pairs != pair_files.end()) {
+      const auto walls = wall_files.find(*t.timestep);
+      if (!job.wall_contacts.empty() && walls == wall_files.end())
+        throw InputError(job.wall_contacts + ": no file of timestep " + std::to_string(*t.timestep) + " beside " +
+                         pairs->second);
+      s.contacts = snapshot_contacts<Dim>(t, rows, job.frame, pairs->second,
+                                          walls == wall_files.end() ? std::string() : walls->second);
+      ++with_contacts;
+    }
+    e.observe(s);
     ++k;
     source.frames = k;
     if (progress)
@@ -207,14 +274,22 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
     std::cout << " after " << r.steady_time << " s; v_xb = " << r.measures.v_xb << " m/s, v_xs = " << r.measures.v_xs
               << " m/s, v_xb/v_xs = " << r.measures.ratio << " +- " << r.ratio_error << ", flow height "
               << r.measures.height / c.dp << " d_p";
-  std::cout << "\n" << k << " snapshots analysed, every " << e.sampled_every() << " s\noutputs in " << out_dir
+  std::cout << "\n" << k << " snapshots analysed, every " << e.sampled_every() << " s";
+  if (!job.contacts.empty()) std::cout << ", " << with_contacts << " with their contact forces";
+  std::cout << "\noutputs in " << out_dir
             << " (summary.json, profile.csv, timeseries.csv, plots *.svg)\n";
   return r;
 }
 
 template ChuteResult analyze_snapshots<2>(AnalyzeJob<2>);
 template ChuteResult analyze_snapshots<3>(AnalyzeJob<3>);
-template ChuteExperiment<2>::Snapshot flow_snapshot<2>(const ParticleTable&, double, const FileFrame&, const std::set<int>&);
-template ChuteExperiment<3>::Snapshot flow_snapshot<3>(const ParticleTable&, double, const FileFrame&, const std::set<int>&);
+template ChuteExperiment<2>::Snapshot flow_snapshot<2>(const ParticleTable&, double, const FileFrame&, const std::set<int>&,
+                                                       std::vector<std::size_t>*);
+template ChuteExperiment<3>::Snapshot flow_snapshot<3>(const ParticleTable&, double, const FileFrame&, const std::set<int>&,
+                                                       std::vector<std::size_t>*);
+template std::vector<ContactSample<2>> snapshot_contacts<2>(const ParticleTable&, const std::vector<std::size_t>&,
+                                                            const FileFrame&, const std::string&, const std::string&);
+template std::vector<ContactSample<3>> snapshot_contacts<3>(const ParticleTable&, const std::vector<std::size_t>&,
+                                                            const FileFrame&, const std::string&, const std::string&);
 
 }  // namespace dem::apps

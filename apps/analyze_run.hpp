@@ -31,6 +31,10 @@ struct AnalyzeJob {
   std::vector<std::string> warnings;
   std::vector<std::string> files = analyze_output_files;  ///< the summary's list of written files
   std::string dumps;                 ///< the pattern, for the summary
+  /// The contact forces beside the snapshots (lammps_contacts.hpp), by the
+  /// dumps' timesteps: the pairs and the wall's; empty: none (the stress is
+  /// then the kinetic part alone).
+  std::string contacts, wall_contacts;
   std::string vertical;              ///< the files' vertical and why, for the summary
   bool progress = false;
   bool lock_output = true;           ///< false: the caller holds the folder's OutputLock
@@ -47,7 +51,19 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job);
  *  way to tell the flow (`flow_types`). */
 template <int Dim>
 typename ChuteExperiment<Dim>::Snapshot flow_snapshot(const ParticleTable& t, double time, const FileFrame& frame,
-                                                     const std::set<int>& flow_types);
+                                                     const std::set<int>& flow_types,
+                                                     std::vector<std::size_t>* rows = nullptr);
+
+/** @brief The contacts of a snapshot read from the deck's contact files
+ *  (`pairs`, and `walls` when not empty), in the snapshot's flow indices
+ *  (`rows`: the table row of each flow particle) and the base's frame: a
+ *  contact with an atom that is not a flow particle is one with the base.
+ *  @throws InputError for files of another timestep, ids the table lacks,
+ *  or a frame in other units than SI (scale 1). */
+template <int Dim>
+std::vector<ContactSample<Dim>> snapshot_contacts(const ParticleTable& t, const std::vector<std::size_t>& rows,
+                                                  const FileFrame& frame, const std::string& pairs,
+                                                  const std::string& walls);
 
 extern template ChuteResult analyze_snapshots<2>(AnalyzeJob<2>);
 extern template ChuteResult analyze_snapshots<3>(AnalyzeJob<3>);

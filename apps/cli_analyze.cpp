@@ -43,6 +43,10 @@ int analyze_command(const std::string& program, const std::vector<std::string>& 
                                      "not apply to them)");
   add("flow-types", po::value(&flow_types_text), "types of the flow particles in the snapshots, e.g. 1 (default: "
                                                  "those not 'fixed', or all when the snapshots hold one type)");
+  add("contacts", po::value<std::string>(),
+      "the run's pair contact forces beside the dumps, one file a dump, '*' its timestep (the columns of this "
+      "project's LAMMPS deck: docs/chute.md, 'analyze'): the contact stress, mu and the basal traction");
+  add("wall-contacts", po::value<std::string>(), "with --contacts: the flat wall's contact forces, '*' the timestep");
   add("tilt-time", po::value<double>(), "the time of the tilt, s (default: the first snapshot's); earlier "
                                           "snapshots are skipped");
   add("window", po::value<std::string>(), "T0,T1: average the snapshots from T0 to T1 (simulated s) instead of "
@@ -114,6 +118,9 @@ int analyze_command(const std::string& program, const std::vector<std::string>& 
   job.output.plots = !vm.count("no-plots");
   job.warnings = std::move(warnings);
   job.dumps = dumps;
+  if (vm.count("wall-contacts") && !vm.count("contacts")) throw InputError("--wall-contacts needs --contacts");
+  if (vm.count("contacts")) job.contacts = vm["contacts"].as<std::string>();
+  if (vm.count("wall-contacts")) job.wall_contacts = vm["wall-contacts"].as<std::string>();
   job.vertical = file.source.vertical + " (" + file.source.vertical_reason + ")";
   job.progress = !vm.count("quiet") && isatty(fileno(stderr));
   job.program = program + " analyze";

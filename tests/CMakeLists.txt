@@ -13,6 +13,7 @@ add_executable(dem_tests
   core/io/gnuplot_test.cpp
   core/io/base_formats_test.cpp
   core/io/lammps_case_test.cpp
+  core/io/lammps_contacts_test.cpp
   core/engine/contact_law_test.cpp
   core/engine/law_pass_test.cpp
   core/engine/linear_law_test.cpp

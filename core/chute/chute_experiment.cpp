@@ -251,6 +251,20 @@ void ChuteExperiment<Dim>::observe(const Snapshot& s) {
   for (std::size_t i = 0; i < n; ++i)
     p.w[n_base + i] = s.w.empty() ? DimTraits<Dim>::zero_omega() : s.w[i];
   sim_.restore(s.time, 0, ContactHistory<Dim>{});
+  if (s.contacts) {
+    // As advance() samples them: in the measurement window and the final window.
+    last_contacts_ = *s.contacts;
+    for (auto& c : last_contacts_) {
+      if (c.i >= n || c.j >= static_cast<int>(n)) throw InputError("analyze: a contact names a particle the snapshot lacks");
+      c.i += n_base;
+      if (c.j >= 0) c.j += static_cast<int>(n_base);
+    }
+    if (phase_ == ChutePhase::measure) acc_.add_contacts(sim_, last_contacts_);
+    if (in_final_window()) tail_accumulator().add_contacts(sim_, last_contacts_);
+  } else {
+    last_contacts_.clear();
+  }
+  replay_contacts_ = s.contacts.has_value();
   ++n_samples_;
   after_sample();
 }
@@ -517,7 +531,8 @@ void ChuteExperiment<Dim>::finish_profile() {
   if (acc_.empty()) {  // not steady: the instantaneous profile of the last state
     acc_ = profile_grid();
     acc_.add(sim_, local_order(sim_, flow_species, order_cutoff * c.dp));
-    if (!replay_) acc_.add_contacts(sim_, sim_.contacts());  // snapshots carry no contact forces
+    if (!replay_) acc_.add_contacts(sim_, sim_.contacts());
+    else if (replay_contacts_) acc_.add_contacts(sim_, last_contacts_);  // the last snapshot's, when it has them
     result_.profile_averaged = false;
     result_.flow_rate = rows_.back().flow_rate;
     result_.order_mean = rows_.back().order;

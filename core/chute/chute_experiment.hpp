@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -129,6 +130,12 @@ class ChuteExperiment {
     std::vector<typename DimTraits<Dim>::Vec> x, v;
     std::vector<typename DimTraits<Dim>::Omega> w;
     std::vector<double> d;
+    /// The contact forces at this time, when the run wrote them: i and j
+    /// index x, j = -1 the base (one of its particles, or the flat wall);
+    /// force on i, branch from j (its periodic image, or the wall's contact
+    /// point) to i, in the base's frame. They give the contact stress and
+    /// the basal traction as this engine's contacts do.
+    std::optional<std::vector<ContactSample<Dim>>> contacts;
   };
   /** @brief Takes the next snapshot of a replayed run as the next sample.
    *  @throws InputError when its particle count differs from the first
@@ -241,6 +248,9 @@ class ChuteExperiment {
   /// accumulated in case the flow never becomes steady: its rheology.
   ProfileAccumulator<Dim> tail_acc_;
   std::vector<ContactSample<Dim>> contacts_;  ///< scratch of the contact samples (not state)
+  /// A replay's last snapshot's contacts (simulation indices), and whether it had them (not state: a replay has no checkpoint).
+  std::vector<ContactSample<Dim>> last_contacts_;
+  bool replay_contacts_ = false;
   double measure_q_ = 0.0, measure_order_ = 0.0, measure_trapped_ = 0.0;
   long measure_n_ = 0;
   double measure_e_first_ = 0.0;

@@ -214,7 +214,7 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
   const bool whole_stress = r.profile.has_contact_stress;
   auto of_whole_stress = [&](double v) { return whole_stress ? finite_or_null(v) : json(); };
   const json rheology = {
-      {"stress", whole_stress ? "kinetic and contact" : "kinetic only: the snapshots carry no contact forces"},
+      {"stress", whole_stress ? "kinetic and contact" : "kinetic only: the snapshots carry no contact forces (analyze --contacts)"},
       {"averaged_over", r.rheology_window},
       {"unit", Dim == 3 ? "Pa" : "N/m (2D: force per length)"},
       {"mu_bulk", of_whole_stress(rm.mu_bulk)},

@@ -1,4 +1,5 @@
 #include "core/io/lammps_case.hpp"
+#include "core/io/particle_files/lammps_contacts.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -71,6 +72,25 @@ double lammps_tsuji_restitution(double e, ContactLaw law) {
   return 0.5 * (lo + hi);
 }
 
+namespace {
+
+/** The contact forces with each dump (lammps_contacts.hpp's columns): pair
+ *  granular's normal force (fx fy fz), tangential force (p1-p3) and the
+ *  separation (p10-p12) of every pair in contact, and the wall's force. */
+void write_contact_dumps(std::ostream& out, const LammpsDeck& k) {
+  out << "compute         pairf all pair/local fx fy fz p1 p2 p3 p10 p11 p12 cutoff radius\n"
+      << "compute         pairid all property/local patom1 patom2 cutoff radius\n"
+      << "dump            contacts all local " << k.dump_every << ' ' << k.contacts_pattern;
+  for (const char* c : lammps_pair_columns) out << ' ' << c;
+  out << "\ndump_modify     contacts first yes format float %.10g\n";
+  if (!k.wall_y) return;
+  out << "dump            walls flow custom " << k.dump_every << ' ' << k.wall_contacts_pattern;
+  for (const char* c : lammps_wall_columns) out << ' ' << c;
+  out << "\ndump_modify     walls first yes format float %.10g\n";
+}
+
+}  // namespace
+
 void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
   write_atomically(path, [&](std::ostream& out) {
     out << std::setprecision(17);
@@ -106,7 +126,7 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
         << " 0\n";
     if (k.wall_y)
       out << "fix             wall flow wall/gran granular " << granular_model(k.material, k.flow_base, k.damping, k.law, k.dt) << " yplane "
-          << *k.wall_y << " NULL\n";
+          << *k.wall_y << " NULL contacts\n";
     if (k.dim == 2) out << "fix             twod all enforce2d\n";
     // A blow-up stops the run as it stops this engine's (blow_up_step: a
     // particle moving more than half the overlap limit of the smallest
@@ -127,12 +147,12 @@ void write_lammps_deck(const LammpsDeck& k, const std::string& path) {
       out << "dump            snap flow custom " << k.dump_every << ' ' << k.dump_pattern
           << " id type x y z vx vy vz omegax omegay omegaz radius\n"
           << "dump_modify     snap first yes format float %.10g\n";
+    if (k.dump_every > 0) write_contact_dumps(out, k);
     if (k.steps < 0) out << "run             ${steps}\n";  // -var steps N
     else out << "run             " << k.steps << "\n";
-    // The last step too, when it is not a multiple of the dump interval.
-    if (k.dump_every > 0)
-      out << "write_dump      flow custom " << k.dump_pattern
-          << " id type x y z vx vy vz omegax omegay omegaz radius modify format float %.10g\n";
+    // The last step too, when it is not a multiple of the dump interval: a
+    // run of no step writes every dump (`first yes`), the contacts' computes current.
+    if (k.dump_every > 0) out << "run             0 post no\n";
   });
 }
 

@@ -67,6 +67,8 @@ struct LammpsDeck {
   long thermo_every = 1000;        ///< thermo lines (step, time, atoms, kinetic energy)
   long dump_every = 0;             ///< dumps of the flow particles (0: none)
   std::string dump_pattern = "dumps/dump.*.gz";  ///< with '*' the timestep; .gz compressed
+  /// With each dump, the contact forces (lammps_contacts.hpp): the pairs and, with a wall, the wall's.
+  std::string contacts_pattern = "dumps/contacts.*.gz", wall_contacts_pattern = "dumps/wall.*.gz";
   int replicate = 1;               ///< tile the 3D state K x K in x and z (-var rep, benchmark)
   /// The base held in place but free to turn (`chute --base-spin free`):
   /// `setforce 0 0 0` and `nve/sphere` on type 2 instead of `fix freeze`.

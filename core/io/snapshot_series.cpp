@@ -57,6 +57,24 @@ std::vector<std::pair<std::string, double>> read_pvd(const std::string& path) {
 
 }  // namespace
 
+std::map<long long, std::string> files_by_timestep(const std::string& pattern) {
+  const std::string name = std::filesystem::path(pattern).filename().string();
+  const std::size_t star = pattern.rfind('*');
+  if (std::count(name.begin(), name.end(), '*') != 1 || pattern.find('*') != star)
+    throw InputError("'" + pattern + "': expected one '*' in the file name, for the timestep (e.g. DIR/contacts.*.gz)");
+  const std::string prefix = pattern.substr(0, star), suffix = pattern.substr(star + 1);
+  std::map<long long, std::string> out;
+  for (const std::string& path : expand(pattern)) {
+    const std::string_view middle =
+        std::string_view(path).substr(prefix.size(), path.size() - prefix.size() - suffix.size());
+    long long step = 0;
+    if (!parse_integer(middle, step) || step < 0)
+      throw InputError(path + ": its name gives no timestep where '" + pattern + "' has its '*'");
+    out[step] = path;
+  }
+  return out;
+}
+
 std::vector<SnapshotRef> list_snapshots(const std::string& pattern, double dt) {
   std::vector<SnapshotRef> refs;
   if (pattern.size() > 4 && pattern.ends_with(".pvd")) {

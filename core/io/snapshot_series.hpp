@@ -6,6 +6,7 @@
  *  `.data` frames), in time order: what `analyze` reads.
  */
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,12 @@ struct SnapshotRef {
  *  no snapshot format, VTK files without a `.pvd` to time them, or two
  *  snapshots at the same time. */
 std::vector<SnapshotRef> list_snapshots(const std::string& pattern, double dt);
+
+/** @brief The files of `pattern` (one '*', which each file name fills with
+ *  its timestep: `DIR/contacts.*.gz`) by their timestep; empty when none
+ *  matches. @throws InputError for a pattern without exactly one '*' in its
+ *  file name, or a match whose '*' is not a timestep. */
+std::map<long long, std::string> files_by_timestep(const std::string& pattern);
 
 /** @brief Reads every snapshot of `refs` in order, calling `visit` with its
  *  particles (file frame) and time; each file is opened once.

@@ -115,6 +115,71 @@ PY
 then pass "chute --engine lammps keeps its base (base.csv, the summary's R_a)"
 else fail "chute --engine lammps keeps its base" "$(tail -n 3 "$WORK/err")"; fi
 
+# The contact forces LAMMPS dumps are the forces it integrates: on every
+# flow particle, the dumped force less the dumped pair and wall contacts is
+# its weight m g along (sin theta, -cos theta) (pair granular's single()
+# takes the velocities of the step's end, half a step after the force: a few
+# per cent per particle at the paper's step); a sign or a missing part
+# would leave a friction force (about mu m g) over.
+"$DEM2D" chute "${CASE[@]}" --engine lammps --dry-run --out "$WORK/fb" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 0 ] && python3 - "$WORK/fb/lammps" <<'PY'
+import re, sys
+d = sys.argv[1]
+s = open(d + "/in.chute").read()
+assert "compute         pairf all pair/local fx fy fz p1 p2 p3 p10 p11 p12 cutoff radius" in s, s
+assert " contacts\n" in s and "dump            walls flow custom" in s, s
+s = re.sub(r"run\s+\d+\n", "run             400\n", s, count=1)
+s = s.replace(" omegax omegay omegaz radius\n", " omegax omegay omegaz radius fx fy fz\n", 1)
+for dump in ("snap flow custom", "contacts all local", "walls flow custom"):
+    s = re.sub("dump            %s \\d+" % dump, "dump            %s 200" % dump, s)
+open(d + "/in.balance", "w").write(s)
+PY
+then (cd "$WORK/fb/lammps" && lmp -in in.balance -log log.balance >out.balance 2>&1)
+  rc=$?
+fi
+if [ $rc -eq 0 ] && python3 - "$WORK/fb/lammps" <<'PY'
+import collections, glob, gzip, math, re, sys
+d = sys.argv[1]
+g, gx, gy = map(float, re.search(r"gravity (\S+) vector (\S+) (\S+) 0", open(d + "/in.balance").read()).groups())
+def table(path):
+    lines = gzip.open(path, "rt").read().split("\n")
+    at = next(k for k, l in enumerate(lines) if l.startswith(("ITEM: ATOMS", "ITEM: ENTRIES")))
+    return lines[at].split()[2:], [list(map(float, l.split())) for l in lines[at + 1:] if l.strip()]
+step = sorted(int(p.split(".")[-2]) for p in glob.glob(d + "/dumps/contacts.*.gz"))[1]
+cols, rows = table(d + "/dumps/dump.%d.gz" % step)
+c = {n: k for k, n in enumerate(cols)}
+got = collections.defaultdict(lambda: [0.0, 0.0])
+names, pairs = table(d + "/dumps/contacts.%d.gz" % step)
+assert names[:2] == ["c_pairid[1]", "c_pairid[2]"] and len(pairs) > 10, (names, len(pairs))
+for r in pairs:
+    for a in range(2):
+        got[int(r[0])][a] += r[2 + a] + r[5 + a]
+        got[int(r[1])][a] -= r[2 + a] + r[5 + a]
+for r in table(d + "/dumps/wall.%d.gz" % step)[1]:
+    if r[1]:
+        for a in range(2): got[int(r[0])][a] += r[2 + a]
+rho = 2500.0
+for r in rows:
+    m = rho * 4.0 / 3.0 * math.pi * r[c["radius"]] ** 3
+    rest = [r[c["fx"]] - got[int(r[c["id"]])][0], r[c["fy"]] - got[int(r[c["id"]])][1]]
+    w = [m * g * gx, m * g * gy]
+    off = math.hypot(rest[0] - w[0], rest[1] - w[1]) / (m * g)
+    assert off < 0.2, (r[c["id"]], rest, w, off)
+PY
+then pass "LAMMPS's dumped contact forces balance what it integrates (each flow particle: its weight left)"
+else fail "LAMMPS's contact forces balance" "rc $rc; $(tail -n 3 "$WORK/fb/lammps/out.balance" 2>/dev/null)"; fi
+# The first run's contacts: its stress has a contact part, and the basal traction is measured.
+if python3 - "$WORK/one" <<'PY'
+import json, os, sys
+s = json.load(open(os.path.join(sys.argv[1], "summary.json")))
+r = s["rheology"]
+assert r["stress"] == "kinetic and contact", r
+assert r["basal_traction"]["normal"] > 0 and r["mu_bulk"] is not None, r
+PY
+then pass "chute --engine lammps: the contact stress and the basal traction from LAMMPS's contact dumps"
+else fail "chute --engine lammps: contact stress" "$(python3 -c "import json; print(json.load(open('$WORK/one/summary.json'))['rheology'])" 2>&1 | tail -c 400)"; fi
+
 "$DEM2D" chute "${CASE[@]}" --engine lammps --ranks 2 --out "$WORK/two" >"$WORK/out" 2>"$WORK/err"
 rc=$?
 if [ $rc -eq 0 ] && grep -q "2 MPI\|1 by 2\|2 by 1" "$WORK/two/lammps/log.lammps" && [ -s "$WORK/two/summary.json" ]; then
