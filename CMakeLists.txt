@@ -83,7 +83,7 @@ add_library(dem_dim3 STATIC
   dim3/void_model_3d.cpp
   dim3/delaunay_voids.cpp
 )
-target_link_libraries(dem_dim3 PRIVATE CGAL::CGAL)
+target_link_libraries(dem_dim3 PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX)
 
 add_library(dem_engine STATIC
   core/engine/neighbor_list.cpp

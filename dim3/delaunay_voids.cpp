@@ -29,11 +29,16 @@
 #include <CGAL/spatial_sort.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/common/errors.hpp"
 #include "core/roughness/void_model.hpp"
@@ -91,6 +96,64 @@ double jitter(std::uint64_t i) {
 
 enum class Check { ok, margin_too_small, inconsistent };
 
+/// The triangles of one strip [x0, x1) of [0, lx): the Delaunay
+/// triangulation of the points within the margin of it, each triangle kept
+/// when its lexicographically smallest vertex is an original centre in the
+/// strip. Each periodic triangle is kept by exactly one strip: the one its
+/// smallest vertex lies in; its circumdisk must lie where the strip's points
+/// cover (then it is empty of every periodic copy, a Delaunay triangle of
+/// the whole set). The whole box is one strip, [0, lx).
+Check strip_triangles(const std::vector<Indexed>& all, std::vector<Indexed>* whole, double x0, double x1, double lx,
+                      double lz, double margin, VoidSet<3>& out, double& area_sum) {
+  // The box's edges have the images' margin; a strip's inner edges twice
+  // that (a triangle whose smallest vertex lies just inside the strip
+  // reaches up to its circumdiameter beyond it).
+  const double lo = x0 <= 0.0 ? -margin : x0 - 2.0 * margin, hi = x1 >= lx ? lx + margin : x1 + 2.0 * margin;
+  std::vector<Indexed> part;
+  if (!whole)
+    for (const auto& q : all)
+      if (q.first.x() >= lo && q.first.x() <= hi) part.push_back(q);
+  std::vector<Indexed>& strip = whole ? *whole : part;  // the whole box: all of them, sorted in place
+  hilbert_sort(strip);
+  Delaunay dt;
+  Delaunay::Face_handle hint;
+  for (const auto& [p, i] : strip) {
+    const auto v = dt.insert(p, hint);
+    v->info() = i;
+    hint = v->face();
+  }
+  area_sum = 0.0;
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+    const Point& p0 = f->vertex(0)->point();
+    const Point& p1 = f->vertex(1)->point();
+    const Point& p2 = f->vertex(2)->point();
+    const Point* low = &p0;
+    if (lex_less(p1, *low)) low = &p1;
+    if (lex_less(p2, *low)) low = &p2;
+    if (!(low->x() >= x0 && low->x() < x1 && low->y() >= 0.0 && low->y() < lz)) continue;
+    const Point c = CGAL::circumcenter(p0, p1, p2);
+    const double r = std::sqrt(CGAL::squared_distance(c, p0));
+    if (c.x() - r < lo || c.x() + r > hi || c.y() - r < -margin || c.y() + r > lz + margin)
+      return Check::margin_too_small;
+    add_triangle(out, p0, p1, p2, f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info());
+    area_sum += out.size.back();
+  }
+  return Check::ok;
+}
+
+/** The strips the box is triangulated in: on one thread, or for a layer of
+ *  fewer than 50,000 centres, one (the whole box: the triangulation of one
+ *  thread is the same whatever the machine); else at least one a thread,
+ *  and more for a large layer (about 125,000 centres a strip: a smaller
+ *  triangulation is faster per point, its working set nearer the caches;
+ *  docs/roughness-speed.md), none narrower than ten margins. */
+int strip_count(std::size_t n, double lx, double margin) {
+  const int threads = omp_get_max_threads();
+  if (threads < 2 || n < 50'000) return 1;
+  const int want = std::max(threads, static_cast<int>(n / 125'000));
+  return std::max(1, std::min(want, static_cast<int>(lx / (10.0 * margin))));
+}
+
 /// One attempt of the image method with a given margin.
 Check images_attempt(const std::vector<Point>& pts, double lx, double lz, double margin,
                      VoidSet<3>& out) {
@@ -110,37 +173,35 @@ Check images_attempt(const std::vector<Point>& pts, double lx, double lz, double
           all.emplace_back(Point(x, z), i);
       }
     }
-  hilbert_sort(all);
-  Delaunay dt;
-  Delaunay::Face_handle hint;
-  for (const auto& [p, i] : all) {
-    const auto v = dt.insert(p, hint);
-    v->info() = i;
-    hint = v->face();
+  // Strips along x triangulated in parallel, merged in strip order (the
+  // same voids for any number of strips; their order, and so the last bit
+  // of R_a's sums, depend on it).
+  const int strips = strip_count(pts.size(), lx, margin);
+  std::vector<VoidSet<3>> part(strips);
+  std::vector<double> area(strips, 0.0);
+  std::vector<Check> check(strips, Check::ok);
+  std::vector<std::exception_ptr> failed(strips);  // out of memory, say: rethrown outside the parallel region
+#pragma omp parallel for schedule(dynamic, 1) if (strips > 1)
+  for (int s = 0; s < strips; ++s) {
+    try {
+      const double x0 = lx * s / strips, x1 = s + 1 == strips ? lx : lx * (s + 1) / strips;
+      part[s].size.reserve(2 * pts.size() / strips + 64);
+      part[s].vertices.reserve(2 * pts.size() / strips + 64);
+      check[s] = strip_triangles(all, strips == 1 ? &all : nullptr, x0, x1, lx, lz, margin, part[s], area[s]);
+    } catch (...) {
+      failed[s] = std::current_exception();
+    }
   }
-
-  out.size.clear();
-  out.vertices.clear();
-  out.size.reserve(2 * pts.size());
-  out.vertices.reserve(2 * pts.size());
-  double area_sum = 0.0;
-  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
-    const Point& p0 = f->vertex(0)->point();
-    const Point& p1 = f->vertex(1)->point();
-    const Point& p2 = f->vertex(2)->point();
-    const Point* lo = &p0;
-    if (lex_less(p1, *lo)) lo = &p1;
-    if (lex_less(p2, *lo)) lo = &p2;
-    if (!(lo->x() >= 0.0 && lo->x() < lx && lo->y() >= 0.0 && lo->y() < lz)) continue;
-    // The circumdisk must lie where every periodic copy is present.
-    const Point c = CGAL::circumcenter(p0, p1, p2);
-    const double r = std::sqrt(CGAL::squared_distance(c, p0));
-    if (c.x() - r < -margin || c.x() + r > lx + margin || c.y() - r < -margin ||
-        c.y() + r > lz + margin)
-      return Check::margin_too_small;
-    add_triangle(out, p0, p1, p2, f->vertex(0)->info(), f->vertex(1)->info(),
-                 f->vertex(2)->info());
-    area_sum += out.size.back();
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+  for (const Check c : check)
+    if (c != Check::ok) return c;
+  out = std::move(part[0]);
+  double area_sum = area[0];
+  for (int s = 1; s < strips; ++s) {
+    out.size.insert(out.size.end(), part[s].size.begin(), part[s].size.end());
+    out.vertices.insert(out.vertices.end(), part[s].vertices.begin(), part[s].vertices.end());
+    area_sum += area[s];
   }
   if (out.n_voids() != 2 * pts.size() || std::abs(area_sum - lx * lz) > 1e-9 * lx * lz)
     return Check::inconsistent;

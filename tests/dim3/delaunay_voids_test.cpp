@@ -11,6 +11,8 @@
 #include <random>
 #include <tuple>
 
+#include <omp.h>
+
 #include "core/bases/lattice.hpp"
 #include "core/common/errors.hpp"
 #include "core/roughness/roughness.hpp"
@@ -170,6 +172,84 @@ TEST(Roughness3D, TwoLayerOptimalExample) {
   // Caps of full height (delta = 1) are whole spheres: Eq. (5) again.
   opt.critical = {CriticalModel::Kind::arcs, 1.0};
   EXPECT_NEAR(compute_roughness(base, d, opt, thresholds()).ra, r.ra, 1e-12);
+}
+
+}  // namespace
+}  // namespace dem
+
+namespace dem {
+namespace {
+
+/// The voids of `pts` with the triangulation on `threads` threads (strips of the box).
+std::vector<std::tuple<int, int, int, double>> voids_on(int threads, const std::vector<Lateral>& pts, double lx,
+                                                        double lz) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  const VoidSet<3> v = find_voids<3>(pts, box(lx, lz), Triangulation::images);
+  omp_set_num_threads(before);
+  EXPECT_EQ(v.n_voids(), 2 * pts.size()) << threads;
+  return canonical(v);
+}
+
+// A layer of 50,000 centres and more is triangulated in strips, one a
+// thread, merged: the same voids (vertices and areas) as the whole box in
+// one, on random centres, a hexagonal lattice with vacancies and the
+// cocircular square lattice (perturbed, as in one strip).
+TEST(DelaunayVoids3D, StripsOnSeveralThreadsGiveTheOneThreadVoids) {
+  const double lx = 0.3, lz = 0.1;
+  std::vector<std::pair<const char*, std::vector<Lateral>>> layers;
+  layers.emplace_back("random", random_points(60'000, lx, lz, 77));
+  {
+    std::vector<Lateral> hex;
+    const double s = 0.75e-3, h = s * std::sqrt(3.0) / 2.0;
+    std::mt19937_64 rng(5);
+    std::bernoulli_distribution vacancy(0.1);
+    for (int row = 0; row * h < lz - 1e-12; ++row)
+      for (int i = 0; (i + 0.5) * s < lx - 1e-12; ++i)
+        if (!vacancy(rng)) hex.push_back({(i + 0.5 * (row % 2)) * s, row * h});
+    layers.emplace_back("hexagonal with vacancies", hex);
+  }
+  {
+    std::vector<Lateral> square;
+    const int nx = 600, nz = 100;
+    for (int i = 0; i < nx; ++i)
+      for (int k = 0; k < nz; ++k) square.push_back({i * lx / nx, k * lz / nz});
+    layers.emplace_back("square lattice", square);
+  }
+  for (const auto& [name, pts] : layers) {
+    ASSERT_GE(pts.size(), 50'000u) << name;
+    const auto one = voids_on(1, pts, lx, lz);
+    for (int threads : {2, 3}) {
+      const auto many = voids_on(threads, pts, lx, lz);
+      ASSERT_EQ(many.size(), one.size()) << name << ", " << threads << " threads";
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < one.size(); ++i)
+        if (std::get<0>(one[i]) != std::get<0>(many[i]) || std::get<1>(one[i]) != std::get<1>(many[i]) ||
+            std::get<2>(one[i]) != std::get<2>(many[i]) ||
+            std::abs(std::get<3>(one[i]) - std::get<3>(many[i])) > 1e-12 * std::get<3>(one[i]))
+          ++differ;
+      EXPECT_EQ(differ, 0u) << name << ", " << threads << " threads";
+    }
+  }
+}
+
+// R_a of such a layer on two threads: one thread's to round-off.
+TEST(Roughness3D, TwoThreadsGiveOneThreadsRoughness) {
+  Base<3> base;
+  const double lx = 0.3, lz = 0.12;
+  base.box.length = {lx, lz};
+  for (const auto& c : random_points(60'000, lx, lz, 91)) base.particles.push_back({{c[0], d / 2.0, c[1]}, d});
+  base.origin = "random layer";
+  RoughnessOptions options;
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = compute_roughness<3>(base, d, options, thresholds());
+  omp_set_num_threads(2);
+  const auto two = compute_roughness<3>(base, d, options, thresholds());
+  omp_set_num_threads(before);
+  EXPECT_NEAR(two.ra, one.ra, 1e-12 * one.ra);
+  EXPECT_NEAR(two.rp, one.rp, 1e-12 * one.rp);
+  EXPECT_EQ(two.layers.size(), one.layers.size());
 }
 
 }  // namespace
