@@ -167,6 +167,8 @@ add_library(dem_chute STATIC
   core/chute/sweep_plan.cpp
   core/chute/sweep_runner.cpp
   core/chute/run_size.cpp
+  core/chute/analyze.cpp
+  core/chute/lammps_engine.cpp
   core/chute/chute_output.cpp
 )
 target_link_libraries(dem_chute PUBLIC dem_io PRIVATE nlohmann_json::nlohmann_json)
@@ -191,8 +193,7 @@ target_compile_options(dem_options PRIVATE ${DEM_WARNINGS})
 # --- Applications: one core, instantiated twice --------------------------------
 add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.cpp
                      apps/cli_base.cpp apps/cli_chute.cpp apps/cli_sweep.cpp apps/resolve_base.cpp
-                     apps/cli_analyze.cpp apps/analyze_run.cpp
-                     apps/lammps_engine.cpp apps/config_options.cpp)
+                     apps/cli_analyze.cpp apps/config_options.cpp)
 target_link_libraries(dem_apps PUBLIC dem_core dem_options PRIVATE Boost::program_options)
 target_compile_options(dem_apps PRIVATE ${DEM_WARNINGS})
 foreach(dim 2 3)

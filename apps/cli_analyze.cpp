@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/analyze_run.hpp"
+#include "core/chute/analyze.hpp"
 #include "options/base_file_options.hpp"
 #include "apps/config_options.hpp"
 #include "options/parse.hpp"

@@ -20,7 +20,7 @@
 #include "apps/cli_output.hpp"
 #include "options/parse.hpp"
 #include "apps/config_options.hpp"
-#include "apps/lammps_engine.hpp"
+#include "core/chute/lammps_engine.hpp"
 #include "core/engine/threads.hpp"
 #include "apps/resolve_base.hpp"
 #include "apps/run.hpp"

@@ -8,18 +8,12 @@
 #include <vector>
 
 #include "core/common/errors.hpp"
+#include "core/common/warnings.hpp"
 #include "core/engine/threads.hpp"
 #include "core/io/base_picture.hpp"
 
 namespace dem::apps {
 
-/** @brief `WHO: warning: TEXT` on stderr (WHO: "dem3d chute", ...). */
-inline void print_warning(const std::string& who, const std::string& text) {
-  if (!text.empty()) std::cerr << who << ": warning: " << text << "\n";
-}
-inline void print_warnings(const std::string& who, const std::vector<std::string>& warnings) {
-  for (const auto& w : warnings) print_warning(who, w);
-}
 
 /** @brief The help of `--vtk` (roughness, base). */
 inline const char* vtk_option_help(int dim) {

@@ -98,28 +98,6 @@ void fit_base_to_box(Base<Dim>& base, const po::variables_map& vm, double dp,
   dem::fit_base_to_box(base, want, warnings);
 }
 
-template <int Dim>
-BaseSummary summarize_base(const Base<Dim>& base, double d, double phi, std::vector<std::string>& warnings) {
-  const RoughnessOptions ro = roughness_options_for(base, phi);
-  const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
-  warnings.insert(warnings.end(), rr.warnings.begin(), rr.warnings.end());
-  return {true,
-          ro.phi,
-          rr.ra,
-          rr.rp,
-          to_string(rr.slip_class),
-          rr.rp_non_slip,
-          ro.critical,
-          ro.convention,
-          ro.substrate,
-          d,
-          base.thickness() / d,
-          rr.per_particle_layer(&LayerRoughness::eta),
-          rr.per_particle_layer(&LayerRoughness::open_fraction)};
-}
-
-template BaseSummary summarize_base<2>(const Base<2>&, double, double, std::vector<std::string>&);
-template BaseSummary summarize_base<3>(const Base<3>&, double, double, std::vector<std::string>&);
 template void add_base_options<2>(po::options_description&);
 template void add_base_options<3>(po::options_description&);
 template Base<2> resolve_base<2>(const po::variables_map&, std::vector<std::string>&, double, double);

@@ -49,14 +49,7 @@ template <int Dim>
 void fit_base_to_box(Base<Dim>& base, const boost::program_options::variables_map& vm, double dp,
                      std::vector<std::string>& warnings);
 
-/** @brief The roughness of a run's base at its Phi, for the summary (the
- *  flat plane alone: R_a = 0); its warnings (trapping voids, ...) are
- *  appended to `warnings`. */
-template <int Dim>
-BaseSummary summarize_base(const Base<Dim>& base, double d, double phi, std::vector<std::string>& warnings);
 
-extern template BaseSummary summarize_base<2>(const Base<2>&, double, double, std::vector<std::string>&);
-extern template BaseSummary summarize_base<3>(const Base<3>&, double, double, std::vector<std::string>&);
 extern template void add_base_options<2>(boost::program_options::options_description&);
 extern template void add_base_options<3>(boost::program_options::options_description&);
 extern template Base<2> resolve_base<2>(const boost::program_options::variables_map&,

@@ -28,6 +28,29 @@ namespace dem {
 
 namespace fs = std::filesystem;
 
+template <int Dim>
+BaseSummary summarize_base(const Base<Dim>& base, double d, double phi, std::vector<std::string>& warnings) {
+  const RoughnessOptions ro = roughness_options_for(base, phi);
+  const RoughnessReport<Dim> rr = compute_roughness(base, d, ro, load_slip_thresholds());
+  warnings.insert(warnings.end(), rr.warnings.begin(), rr.warnings.end());
+  return {true,
+          ro.phi,
+          rr.ra,
+          rr.rp,
+          to_string(rr.slip_class),
+          rr.rp_non_slip,
+          ro.critical,
+          ro.convention,
+          ro.substrate,
+          d,
+          base.thickness() / d,
+          rr.per_particle_layer(&LayerRoughness::eta),
+          rr.per_particle_layer(&LayerRoughness::open_fraction)};
+}
+
+template BaseSummary summarize_base<2>(const Base<2>&, double, double, std::vector<std::string>&);
+template BaseSummary summarize_base<3>(const Base<3>&, double, double, std::vector<std::string>&);
+
 std::string checkpoint_path(const std::string& dir) { return (fs::path(dir) / "checkpoint.bin").string(); }
 
 void copy_restart_outputs(const std::string& from, const std::string& to) {

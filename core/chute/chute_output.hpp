@@ -32,6 +32,14 @@ struct BaseSummary {
   std::vector<double> eta, open_fraction;
 };
 
+/** @brief The roughness of a run's base at its Phi, for the summary (the
+ *  flat plane alone: R_a = 0); its warnings (trapping voids, ...) are
+ *  appended to `warnings`. */
+template <int Dim>
+BaseSummary summarize_base(const Base<Dim>& base, double d, double phi, std::vector<std::string>& warnings);
+extern template BaseSummary summarize_base<2>(const Base<2>&, double, double, std::vector<std::string>&);
+extern template BaseSummary summarize_base<3>(const Base<3>&, double, double, std::vector<std::string>&);
+
 /** @brief Where the snapshots of an analysed run came from (`analyze`). */
 struct ReplaySource {
   std::string dumps;          ///< the pattern or file given

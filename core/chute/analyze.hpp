@@ -15,7 +15,7 @@
 #include "core/chute/chute_output.hpp"
 #include "core/io/snapshot_series.hpp"
 
-namespace dem::apps {
+namespace dem {
 
 /** @brief What to analyse and how. */
 template <int Dim>
@@ -68,4 +68,4 @@ std::vector<ContactSample<Dim>> snapshot_contacts(const ParticleTable& t, const 
 extern template ChuteResult analyze_snapshots<2>(AnalyzeJob<2>);
 extern template ChuteResult analyze_snapshots<3>(AnalyzeJob<3>);
 
-}  // namespace dem::apps
+}  // namespace dem

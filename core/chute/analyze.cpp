@@ -1,5 +1,4 @@
-#include "apps/cli_output.hpp"
-#include "apps/analyze_run.hpp"
+#include "core/chute/analyze.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -9,15 +8,15 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "apps/resolve_base.hpp"
 #include "core/bases/base_checks.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/warnings.hpp"
 #include "core/io/base_csv.hpp"
 #include "core/io/output_folder.hpp"
 #include "core/io/output_lock.hpp"
 #include "core/io/particle_files/lammps_contacts.hpp"
 
-namespace dem::apps {
+namespace dem {
 
 template <int Dim>
 typename ChuteExperiment<Dim>::Snapshot flow_snapshot(const ParticleTable& t, double time, const FileFrame& frame,
@@ -292,4 +291,4 @@ template std::vector<ContactSample<2>> snapshot_contacts<2>(const ParticleTable&
 template std::vector<ContactSample<3>> snapshot_contacts<3>(const ParticleTable&, const std::vector<std::size_t>&,
                                                             const FileFrame&, const std::string&, const std::string&);
 
-}  // namespace dem::apps
+}  // namespace dem

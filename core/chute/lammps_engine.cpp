@@ -1,4 +1,4 @@
-#include "apps/lammps_engine.hpp"
+#include "core/chute/lammps_engine.hpp"
 
 #include <poll.h>
 #include <signal.h>
@@ -17,7 +17,7 @@
 #include <sstream>
 #include <thread>
 
-#include "apps/analyze_run.hpp"
+#include "core/chute/analyze.hpp"
 #include "core/common/errors.hpp"
 #include "core/engine/laws/laws.hpp"
 #include "core/io/lammps_case.hpp"
@@ -25,7 +25,7 @@
 
 namespace fs = std::filesystem;
 
-namespace dem::apps {
+namespace dem {
 
 namespace {
 
@@ -254,4 +254,4 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
 template void run_on_lammps<2>(ChuteExperiment<2>&, const LammpsRun&, ChuteOutputOptions, const std::string&, bool);
 template void run_on_lammps<3>(ChuteExperiment<3>&, const LammpsRun&, ChuteOutputOptions, const std::string&, bool);
 
-}  // namespace dem::apps
+}  // namespace dem

@@ -10,7 +10,7 @@
 #include "core/chute/chute_output.hpp"
 #include "core/io/lammps_case.hpp"
 
-namespace dem::apps {
+namespace dem {
 
 /** @brief How LAMMPS is run. */
 struct LammpsRun {
@@ -44,4 +44,4 @@ extern template void run_on_lammps<2>(ChuteExperiment<2>&, const LammpsRun&, Chu
 extern template void run_on_lammps<3>(ChuteExperiment<3>&, const LammpsRun&, ChuteOutputOptions,
                                       const std::string&, bool);
 
-}  // namespace dem::apps
+}  // namespace dem
