@@ -1,7 +1,7 @@
 """`pip install .`: the package base_roughness (python/base_roughness) with
 its compiled module _core, built by the project's own CMake build (target
 _core, tests and benchmarks off) in setuptools' build folder, and the data
-the library reads (slip thresholds, Table I presets, example bases) inside
+the library reads (slip thresholds, Table I presets, protocols, example bases) inside
 the package, where base_roughness/_location.py points it.
 
 The version is the CMake project's (pyproject.toml repeats it; a test keeps
@@ -17,7 +17,7 @@ from setuptools.command.build_ext import build_ext
 from setuptools.command.build_py import build_py
 
 ROOT = os.path.dirname(os.path.abspath(__file__))
-DATA = ["slip_thresholds.json", "presets", "examples"]
+DATA = ["slip_thresholds.json", "presets", "protocols", "examples"]
 
 
 class CMakeBuild(build_ext):

@@ -116,6 +116,10 @@ struct ChuteCli {
     add("restart", po::value(&restart_dir), "continue the run whose checkpoint is in DIR (writes there unless --out)");
     add("threads", with_default(&threads), "OpenMP threads (restart bitwise at the same count)");
     add("set", po::value<int>(), "preset of the paper's Table I set N (data/presets/); options given win");
+    add("protocol", po::value<std::string>(),
+        "default | paper: a named set of options (data/protocols/NAME.cfg; options given win): paper, the base "
+        "particles free to turn (--base-spin free), under which the 3D flows show the paper's findings "
+        "(docs/paper-discrepancies.md)");
     add("quiet", "no progress line");
     add("no-plots", "do not run gnuplot");
     add("max-particles", with_default<double>(2e7),
@@ -282,6 +286,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     if (vm.count("config")) store_config_file(vm["config"].as<std::string>(), cli.config_opts, vm);
     // A preset is a config file stored last: what the command line or
     // --config gave wins (Boost keeps the first value stored).
+    if (vm.count("protocol")) store_config_file(protocol_path(vm["protocol"].as<std::string>()), cli.config_opts, vm);
     if (vm.count("set")) store_config_file(preset_path(Dim, vm["set"].as<int>()), cli.config_opts, vm);
   };
   if (!parse_options(cli.run_opts, args, vm, "", config_files)) return 0;

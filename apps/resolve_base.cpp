@@ -1,6 +1,7 @@
 #include "apps/resolve_base.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -18,6 +19,22 @@
 namespace po = boost::program_options;
 
 namespace dem::apps {
+
+std::string protocol_path(const std::string& name) {
+  const std::string dir = data_directory() + "/protocols/";
+  if (!std::filesystem::is_directory(dir))
+    throw IoError(dir + ": no protocols there (the data directory, from " + data_directory_reason() + ")");
+  std::vector<std::string> known;
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    if (f.path().extension() == ".cfg") known.push_back(f.path().stem().string());
+  std::sort(known.begin(), known.end());
+  if (std::find(known.begin(), known.end(), name) == known.end()) {
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw InputError("--protocol: expected one of " + list + " (data/protocols), got '" + name + "'");
+  }
+  return dir + name + ".cfg";
+}
 
 std::string preset_path(int dim, int set) {
   const std::string dir = data_directory() + "/presets/";

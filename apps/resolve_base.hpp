@@ -29,6 +29,11 @@ void add_base_options(boost::program_options::options_description& opts);
  *  dimension that has the set, or that Table I has none such. */
 std::string preset_path(int dim, int set);
 
+/** @brief The file of `--protocol NAME` (data/protocols/NAME.cfg: a named
+ *  set of options, docs/paper-discrepancies.md). @throws InputError naming
+ *  the protocols there are; IoError without the folder. */
+std::string protocol_path(const std::string& name);
+
 /** @brief The base of a run, as its options name it: `--base FILE` (any
  *  format of core/io/base_file.hpp, read with the reading options; how it
  *  was read and its warnings are appended to `warnings`), `--base-type T` (generated, core/bases/generate.hpp,

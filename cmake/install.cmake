@@ -4,7 +4,7 @@
 #                                             made of the layers' libraries (DEM_LAYERS)
 #   P/include/base_roughness_dem/core/...     its headers, included as in the
 #                                             source tree ("core/roughness/roughness.hpp")
-#   P/share/base_roughness_dem/               slip_thresholds.json, presets/, examples/
+#   P/share/base_roughness_dem/               slip_thresholds.json, presets/, protocols/, examples/
 #                                             (the example bases, and cpp/: the C++ example)
 #   P/lib/cmake/base_roughness_dem/           find_package(base_roughness_dem CONFIG):
 #                                             target base_roughness_dem::dem
@@ -35,7 +35,7 @@ install(TARGETS base_roughness_dem EXPORT base_roughness_dem_targets
 install(DIRECTORY core dim2 dim3 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${PROJECT_NAME}
         FILES_MATCHING PATTERN "*.hpp" PATTERN "law_pass_impl.hpp" EXCLUDE PATTERN "vtk_errors.hpp" EXCLUDE)
 install(FILES data/slip_thresholds.json DESTINATION ${DEM_INSTALL_DATADIR})
-install(DIRECTORY data/presets data/examples DESTINATION ${DEM_INSTALL_DATADIR})
+install(DIRECTORY data/presets data/protocols data/examples DESTINATION ${DEM_INSTALL_DATADIR})
 # The C++ example a consumer builds against the installed package (docs/api.md).
 install(FILES examples/cpp/base_roughness_example.cpp examples/cpp/CMakeLists.txt
         DESTINATION ${DEM_INSTALL_DATADIR}/examples/cpp)

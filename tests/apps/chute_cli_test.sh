@@ -114,6 +114,22 @@ PY
 then pass "--damping paper-literal --base-spin free: recorded, restitution measured; ratio_after_tilt from the time series"
 else fail "--damping paper-literal --base-spin free" "rc $rc"; fi
 
+# --protocol paper: the base free to turn, unless an option says otherwise;
+# an unknown protocol names those there are.
+"$DEM2D" chute --height 3 "${TINY[@]}" --protocol paper --print-config >"$WORK/proto" 2>"$WORK/err"
+"$DEM2D" chute --height 3 "${TINY[@]}" --protocol paper --base-spin fixed --print-config >"$WORK/proto_fixed" 2>>"$WORK/err"
+"$DEM2D" chute --height 3 "${TINY[@]}" --print-config >"$WORK/proto_none" 2>>"$WORK/err"
+if grep -qx "base-spin = free" "$WORK/proto" && grep -qx "base-spin = fixed" "$WORK/proto_fixed" &&
+   grep -qx "base-spin = fixed" "$WORK/proto_none" &&
+   [ "$(grep -v '^base-spin' "$WORK/proto")" = "$(grep -v '^base-spin' "$WORK/proto_none")" ]; then
+  pass "--protocol paper: the base free to turn, nothing else changed; an option given wins"
+else fail "--protocol paper" "$(grep base-spin "$WORK/proto" "$WORK/proto_fixed" "$WORK/proto_none" | tr '\n' ' ')"; fi
+"$DEM2D" chute --height 3 "${TINY[@]}" --protocol nope --out "$WORK/proto_bad" >"$WORK/out" 2>"$WORK/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "expected one of default, paper" "$WORK/err" && [ ! -e "$WORK/proto_bad" ]; then
+  pass "--protocol nope: refused, the protocols named, nothing written"
+else fail "--protocol nope refused" "rc $rc; $(cat "$WORK/err")"; fi
+
 # --print-config gives a file that --config reads back to the same configuration.
 "$DEM2D" chute --height 3 "${TINY[@]}" --theta 27 --mu-base 0.3 --print-config >"$WORK/cfg" 2>"$WORK/err"
 "$DEM2D" chute --config "$WORK/cfg" --print-config >"$WORK/cfg2" 2>>"$WORK/err"
