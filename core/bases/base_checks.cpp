@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 #include "core/common/errors.hpp"
 
@@ -105,9 +107,10 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d) {
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {parts[i].centre, static_cast<int>(i)};
   }
+  // By height, then input order: copies of one particle come in input order (the first pair is found first).
   for (std::size_t c = 0; c < n_cols; ++c)
     std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
-              [](const Entry& a, const Entry& b) { return a.c[y] < b.c[y]; });
+              [](const Entry& a, const Entry& b) { return a.c[y] < b.c[y] || (a.c[y] == b.c[y] && a.index < b.index); });
   const double limit = d * (1.0 - 1e-6);
   const std::size_t max_checks = 64 * n + 1000000;  // degenerate input: stop counting
   std::size_t checks = 0;
@@ -149,9 +152,12 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d) {
           const double r = diff.norm();
           if (r >= limit) continue;
           const int i = ei.index, j = it->index;
-          if (r < 1e-9 * d && report.coincident_i < 0) {
-            report.coincident_i = std::min(i, j);
-            report.coincident_j = std::max(i, j);
+          if (r < 1e-9 * d) {
+            ++report.n_coincident;
+            const int lo = std::min(i, j), hi = std::max(i, j);
+            if (report.coincident_i < 0 || lo < report.coincident_i ||
+                (lo == report.coincident_i && hi < report.coincident_j))
+              report.coincident_i = lo, report.coincident_j = hi;
           }
           if (report.n_pairs == 0 || i < report.first_i || (i == report.first_i && j < report.first_j)) {
             report.first_i = i;
@@ -167,6 +173,72 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d) {
   return report;
 }
 
+namespace {
+
+/** @throws InputError for particles cut off from the base by a vertical gap
+ *  of more than 2 d (the smaller side the outlier), naming the lowest gap's
+ *  particle next to it. The heights binned by d: a gap of more than 2 d
+ *  spans an empty bin, and lies between the highest of one occupied bin and
+ *  the lowest of the next (gaps within a bin or between neighbours are
+ *  shorter); a sort where the range is too wide for bins. */
+template <int Dim>
+void check_vertical_gaps(const Base<Dim>& base, double d) {
+  constexpr int y = DimTraits<Dim>::vertical_axis;
+  const std::size_t n = base.n_particles();
+  if (n < 2) return;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : base.particles) lo = std::min(lo, p.centre[y]), hi = std::max(hi, p.centre[y]);
+  if (hi - lo <= 2.0 * d) return;
+  // (height, index) at either side of each gap over 2 d, lowest gap first; the count below it.
+  struct Side {
+    double h;
+    int i;
+  };
+  std::vector<std::tuple<Side, Side, std::size_t>> gaps;
+  const double n_bins = std::floor((hi - lo) / d) + 1.0;
+  if (n_bins <= 4.0 * static_cast<double>(n) + 1024.0) {
+    const std::size_t nb = static_cast<std::size_t>(n_bins);
+    std::vector<std::size_t> count(nb, 0);
+    std::vector<Side> low(nb, {std::numeric_limits<double>::infinity(), 0}), high(nb, {-std::numeric_limits<double>::infinity(), 0});
+    for (std::size_t k = 0; k < n; ++k) {
+      const double h = base.particles[k].centre[y];
+      const std::size_t b = std::min(nb - 1, static_cast<std::size_t>((h - lo) / d));
+      ++count[b];
+      const int i = static_cast<int>(k);
+      if (h < low[b].h || (h == low[b].h && i < low[b].i)) low[b] = {h, i};
+      if (h > high[b].h || (h == high[b].h && i > high[b].i)) high[b] = {h, i};
+    }
+    std::size_t below = 0, prev = nb;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (count[b] == 0) continue;
+      if (prev != nb && high[prev].h + 2.0 * d < low[b].h) gaps.emplace_back(high[prev], low[b], below);
+      below += count[b];
+      prev = b;
+    }
+  } else {
+    std::vector<std::pair<double, int>> h;
+    h.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) h.emplace_back(base.particles[i].centre[y], static_cast<int>(i));
+    std::sort(h.begin(), h.end());
+    for (std::size_t k = 1; k < n; ++k)
+      if (h[k].first - h[k - 1].first > 2.0 * d) gaps.emplace_back(Side{h[k - 1].first, h[k - 1].second}, Side{h[k].first, h[k].second}, k);
+  }
+  if (gaps.empty()) return;
+  const auto& [under, over, k] = gaps.front();
+  const double gap = over.h - under.h;
+  const bool above = k >= n - k;  // the smaller side is the outlier
+  const std::size_t n_out = above ? n - k : k;
+  const Side& first = above ? over : under;
+  std::ostringstream msg;
+  msg << base.origin << ": " << n_out << " particle(s) lie " << gap / d << " d " << (above ? "above" : "below")
+      << " the rest of the base (the " << (above ? "lowest" : "highest") << " of them: particle " << first.i + 1
+      << " in input order, at y = " << first.h << " m): not part of a base; remove " << (n_out == 1 ? "it" : "them")
+      << ", or keep the base with --below or --types";
+  throw InputError(msg.str());
+}
+
+}  // namespace
+
 template <int Dim>
 double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& warnings) {
   const double d = base_diameter(base, allow_mean, warnings);
@@ -177,26 +249,7 @@ double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& wa
     if (base.box.length[k] < d)
       throw InputError(base.origin + ": the periodic box is smaller than one particle");
   // Particles cut off from the base by a vertical gap of more than 2 d.
-  {
-    constexpr int y = DimTraits<Dim>::vertical_axis;
-    std::vector<std::pair<double, int>> h;
-    h.reserve(base.n_particles());
-    for (std::size_t i = 0; i < base.n_particles(); ++i) h.emplace_back(base.particles[i].centre[y], static_cast<int>(i));
-    std::sort(h.begin(), h.end());
-    for (std::size_t k = 1; k < h.size(); ++k) {
-      const double gap = h[k].first - h[k - 1].first;
-      if (gap <= 2.0 * d) continue;
-      const bool above = k >= h.size() - k;  // the smaller side is the outlier
-      const std::size_t n_out = above ? h.size() - k : k;
-      const auto& first = above ? h[k] : h[k - 1];
-      std::ostringstream msg;
-      msg << base.origin << ": " << n_out << " particle(s) lie " << gap / d << " d " << (above ? "above" : "below")
-          << " the rest of the base (the " << (above ? "lowest" : "highest") << " of them: particle " << first.second + 1
-          << " in input order, at y = " << first.first << " m): not part of a base; remove "
-          << (n_out == 1 ? "it" : "them") << ", or keep the base with --below or --types";
-      throw InputError(msg.str());
-    }
-  }
+  check_vertical_gaps(base, d);
   // Particles standing proud of the base top: the top (Base::top_height,
   // the highest particle's) is then theirs, and v_xb is read above them,
   // with flow particles below counted as trapped. Warned, naming the
@@ -223,47 +276,16 @@ double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& wa
       warnings.push_back(msg.str());
     }
   }
-  // Copies of a particle (the same centre): the first pair by input order.
-  {
-    // The centres with their input index, sorted by centre then index (one
-    // compact record each: the sort reads no particle).
-    struct Keyed {
-      std::array<double, 3> c;
-      int i;
-      bool operator<(const Keyed& o) const { return c != o.c ? c < o.c : i < o.i; }
-    };
-    std::vector<Keyed> order(base.n_particles());
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const auto& c = base.particles[i].centre;
-      order[i] = {{c[0], c[1], Dim == 3 ? c[Dim - 1] : 0.0}, static_cast<int>(i)};
-    }
-    std::sort(order.begin(), order.end());
-    int best_i = -1, best_j = -1;
-    std::size_t copies = 0, group = 0;  // group: where the run of equal centres starts
-    for (std::size_t k = 1; k < order.size(); ++k) {
-      if (order[k].c != order[k - 1].c) {
-        group = k;
-        continue;
-      }
-      ++copies;
-      if (k != group + 1) continue;  // the group's two lowest indices come first in it
-      const int i = order[group].i, j = order[k].i;
-      if (best_i < 0 || i < best_i || (i == best_i && j < best_j)) best_i = i, best_j = j;
-    }
-    if (best_i >= 0) {
-      std::ostringstream msg;
-      msg << base.origin << ": particles " << best_i + 1 << " and " << best_j + 1 << " (in input order) are at the same place"
-          << (copies > 1 ? " (" + std::to_string(copies) + " copies in all)" : "") << ": a base has one particle at a point";
-      throw InputError(msg.str());
-    }
-  }
   // A poured base keeps the elastic overlaps of its contacts (~1e-5 d):
   // those are not worth a warning.
+  // Copies of a particle (the same centre) among them: the first pair by input order.
   const OverlapReport o = find_overlaps(base, d);
   if (o.coincident_i >= 0) {
     std::ostringstream msg;
     msg << base.origin << ": particles " << o.coincident_i + 1 << " and " << o.coincident_j + 1
-        << " (in input order) are at the same place" << (o.complete ? "" : " (and many more)")
+        << " (in input order) are at the same place"
+        << (!o.complete ? " (and many more)"
+                        : o.n_coincident > 1 ? " (" + std::to_string(o.n_coincident) + " pairs at one place in all)" : "")
         << ": a base has one particle at a point";
     throw InputError(msg.str());
   }

@@ -30,8 +30,10 @@ struct OverlapReport {
   std::size_t n_pairs = 0;
   double max_overlap = 0.0;  ///< largest overlap, in units of d
   int first_i = -1, first_j = -1;
-  /// The first pair at the same place (centres closer than 1e-9 d), -1 if none.
+  /// The first pair by input order at the same place (centres closer than
+  /// 1e-9 d), -1 if none; how many pairs are.
   int coincident_i = -1, coincident_j = -1;
+  std::size_t n_coincident = 0;
   /// false when counting stopped early (degenerate input, thousands of
   /// coincident particles): n_pairs is then a lower bound.
   bool complete = true;
