@@ -26,6 +26,7 @@ add_executable(dem_tests
   core/engine/input_checks_test.cpp
   core/engine/turning_base_test.cpp
   core/engine/every_law_test.cpp
+  core/engine/reference_forces_test.cpp
   core/engine/mass_velocity_damping_test.cpp
   core/bases/generate_test.cpp
   core/bases/base_checks_test.cpp
