@@ -153,99 +153,85 @@ void check_base_against_flow(const Base<Dim>& base, const typename ChuteExperime
   }
 }
 
+namespace {
+
+/** The snapshots at and after the tilt (at least two), d_p from the first
+ *  one's flow particles, its checks against the base; the run's length.
+ *  @return the number of flow particles. */
 template <int Dim>
-ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
+std::size_t prepare_replay(AnalyzeJob<Dim>& job, double tilt_time) {
   ChuteConfig& c = job.config;
   std::vector<SnapshotRef>& refs = job.snapshots;
-  std::vector<std::string>& warnings = job.warnings;
-  const std::string& program = job.program;
-  Base<Dim>& base = job.base;
-  const std::set<int>& flow_types = job.flow_types;
-  const std::string& dumps = job.dumps;
-  const std::string& out_dir = job.output.dir;
-  const double d = base.particles.empty() ? 0.0 : check_base(base, true, warnings);
-  // The snapshots after the tilt.
-  if (refs.empty()) throw InputError("--dump '" + dumps + "': no snapshot");
-  const double tilt_time = job.tilt_time ? *job.tilt_time : refs.front().time;
   std::erase_if(refs, [&](const SnapshotRef& r) { return r.time < tilt_time * (1.0 - 1e-12) - 1e-15; });
   if (refs.size() < 2)
-    throw InputError("--dump '" + dumps + "': " + std::to_string(refs.size()) + " snapshot(s) at or after the tilt (t = " +
-                     std::to_string(tilt_time) + " s): a steady state needs a series");
+    throw InputError("--dump '" + job.dumps + "': " + std::to_string(refs.size()) +
+                     " snapshot(s) at or after the tilt (t = " + std::to_string(tilt_time) +
+                     " s): a steady state needs a series");
   c.max_time = refs.back().time - tilt_time;
-  // d_p from the flow particles of the first snapshot.
   std::optional<typename ChuteExperiment<Dim>::Snapshot> first;
   std::array<AxisBounds, 3> snapshot_box;
   for_each_snapshot({refs.front()}, [&](ParticleTable& t, double time) {
-    first = flow_snapshot<Dim>(t, time, job.frame, flow_types);
+    first = flow_snapshot<Dim>(t, time, job.frame, job.flow_types);
     snapshot_box = t.box;
   });
   if (first->x.empty()) throw InputError(refs.front().path + ": no flow particle in the first snapshot");
   double sum = 0.0, lo = first->d.front(), hi = lo;
   for (double x : first->d) sum += x, lo = std::min(lo, x), hi = std::max(hi, x);
   c.dp = sum / static_cast<double>(first->d.size());
-  check_base_against_flow<Dim>(base, *first, snapshot_box, job.frame, c.dp, refs.front().path, warnings);
+  check_base_against_flow<Dim>(job.base, *first, snapshot_box, job.frame, c.dp, refs.front().path, job.warnings);
   if (hi - lo > 1e-6 * c.dp) {
     std::ostringstream msg;
     msg << "the flow particles are polydisperse (" << lo << " to " << hi << " m): d_p is their mean, " << c.dp << " m";
-    warnings.push_back(msg.str());
+    job.warnings.push_back(msg.str());
   }
   c.validate();
+  return first->x.size();
+}
 
-  ChuteOutputOptions options = job.output;
-  options.base = summarize_base(base, base.particles.empty() ? c.dp : d, base.particles.empty() ? 1.0 : c.dp / d, warnings);
-  ReplaySource source;
-  source.dumps = dumps;
-  source.format = to_string(refs.front().format);
-  source.first_time = refs.front().time;
-  source.last_time = refs.back().time;
-  source.vertical = job.vertical;
-  std::optional<OutputLock> lock;
-  if (job.lock_output) {
-    claim_output_folder(out_dir, "analyze", job.program);
-    lock.emplace(out_dir);
-    print_warning(program, lock->warning());
+/// `--window T0,T1` within the snapshots (to one snapshot's spacing), or refused.
+template <int Dim>
+void set_window(ChuteExperiment<Dim>& e, const AnalyzeJob<Dim>& job) {
+  if (!job.window) return;
+  const std::vector<SnapshotRef>& refs = job.snapshots;
+  const double first = refs.front().time, last = refs.back().time;
+  const double slack = (last - first) / static_cast<double>(refs.size() - 1);
+  if (job.window->first < first - slack || job.window->second > last + slack) {
+    std::ostringstream m;
+    m << "--window " << job.window->first << "," << job.window->second << " reaches outside the snapshots after the tilt ("
+      << first << " to " << last << " s): give a window within them";
+    throw InputError(m.str());
   }
-  ChuteExperiment<Dim> e = ChuteExperiment<Dim>::replay(c, base, tilt_time);
-  if (job.window) {
-    // Within the snapshots, or refused: a window past them would be averaged over what is there.
-    // (up to one snapshot's spacing: a window from the tilt starts before the first snapshot after it)
-    const double first = refs.front().time, last = refs.back().time;
-    const double slack = refs.size() > 1 ? (last - first) / static_cast<double>(refs.size() - 1) : 1e-9 * std::max(1.0, last);
-    if (job.window->first < first - slack || job.window->second > last + slack) {
-      std::ostringstream m;
-      m << "--window " << job.window->first << "," << job.window->second << " reaches outside the snapshots after the tilt ("
-        << first << " to " << last << " s): give a window within them";
-      throw InputError(m.str());
-    }
-    e.set_replay_window(job.window->first, job.window->second);
-  }
-  for (const auto& w : warnings) e.add_warning(w);
+  e.set_replay_window(job.window->first, job.window->second);
+}
+
+/** The output folder made; an earlier analysis's files are replaced one by
+ *  one as this one writes them (its plots removed before the new ones,
+ *  which may not come), warned; the folder's other files, the snapshots
+ *  read among them, are never touched. */
+template <int Dim>
+void prepare_output(ChuteExperiment<Dim>& e, const std::string& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw IoError(out_dir + ": cannot create the output directory: " + ec.message());
-  // An earlier analysis's files are replaced one by one as this one writes
-  // them (its plots removed before the new ones, which may not come); the
-  // folder's other files, the snapshots read among them, are never touched.
   bool earlier = false;
   for (const std::string& f : analyze_output_files)
     earlier = earlier || std::filesystem::exists(std::filesystem::path(out_dir) / f, ec);
   if (earlier) e.add_warning(out_dir + " held the outputs of an earlier analysis: replaced");
-  write_run_base(base, options.base, out_dir);
-  std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = " << options.base.phi
-            << ", R_a = " << options.base.ra << ", predicted " << options.base.predicted_class << "\nsnapshots: "
-            << refs.size() << " from t = " << refs.front().time << " to " << refs.back().time << " s, "
-            << first->x.size() << " flow particles of d_p = " << c.dp << " m\n";
-  const bool progress = job.progress;
-  std::size_t k = 0;
-  const std::map<long long, std::string> pair_files =
-      job.contacts.empty() ? std::map<long long, std::string>{} : files_by_timestep(job.contacts);
-  const std::map<long long, std::string> wall_files =
-      job.wall_contacts.empty() ? std::map<long long, std::string>{} : files_by_timestep(job.wall_contacts);
-  std::size_t with_contacts = 0;
-  for_each_snapshot(refs, [&](ParticleTable& t, double time) {
+}
+
+/** Every snapshot, with its contact forces where the job names them, to
+ *  the replayed experiment until it is decided. @return the snapshots fed
+ *  and those with contacts. */
+template <int Dim>
+std::pair<std::size_t, std::size_t> feed_snapshots(ChuteExperiment<Dim>& e, const AnalyzeJob<Dim>& job) {
+  using Files = std::map<long long, std::string>;
+  const Files pair_files = job.contacts.empty() ? Files{} : files_by_timestep(job.contacts);
+  const Files wall_files = job.wall_contacts.empty() ? Files{} : files_by_timestep(job.wall_contacts);
+  std::size_t k = 0, with_contacts = 0;
+  for_each_snapshot(job.snapshots, [&](ParticleTable& t, double time) {
     if (e.done()) return;
     std::vector<std::size_t> rows;
-    typename ChuteExperiment<Dim>::Snapshot s = flow_snapshot<Dim>(t, time, job.frame, flow_types, &rows);
+    typename ChuteExperiment<Dim>::Snapshot s = flow_snapshot<Dim>(t, time, job.frame, job.flow_types, &rows);
     const auto pairs = t.timestep ? pair_files.find(*t.timestep) : pair_files.end();
     if (pairs != pair_files.end()) {
       const auto walls = wall_files.find(*t.timestep);
@@ -258,25 +244,58 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
     }
     e.observe(s);
     ++k;
-    source.frames = k;
-    if (progress)
-      std::cerr << "\r\033[Ksnapshot " << k << " of " << refs.size() << ", t = " << time << " s, " << to_string(e.phase())
-                << std::flush;
+    if (job.progress)
+      std::cerr << "\r\033[Ksnapshot " << k << " of " << job.snapshots.size() << ", t = " << time << " s, "
+                << to_string(e.phase()) << std::flush;
   });
-  if (progress) std::cerr << "\n";
+  if (job.progress) std::cerr << "\n";
+  return {k, with_contacts};
+}
+
+}  // namespace
+
+template <int Dim>
+ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
+  const ChuteConfig& c = job.config;
+  const std::string& out_dir = job.output.dir;
+  Base<Dim>& base = job.base;
+  const double d = base.particles.empty() ? 0.0 : check_base(base, true, job.warnings);
+  if (job.snapshots.empty()) throw InputError("--dump '" + job.dumps + "': no snapshot");
+  const double tilt_time = job.tilt_time ? *job.tilt_time : job.snapshots.front().time;
+  const std::size_t n_flow = prepare_replay(job, tilt_time);
+  const std::vector<SnapshotRef>& refs = job.snapshots;
+  ChuteOutputOptions options = job.output;
+  options.base = summarize_base(base, base.particles.empty() ? c.dp : d, base.particles.empty() ? 1.0 : c.dp / d,
+                                job.warnings);
+  std::optional<OutputLock> lock;
+  if (job.lock_output) {
+    claim_output_folder(out_dir, "analyze", job.program);
+    lock.emplace(out_dir);
+    print_warning(job.program, lock->warning());
+  }
+  ChuteExperiment<Dim> e = ChuteExperiment<Dim>::replay(c, base, tilt_time);
+  set_window(e, job);
+  for (const auto& w : job.warnings) e.add_warning(w);
+  prepare_output(e, out_dir);
+  write_run_base(base, options.base, out_dir);
+  std::cout << "base: " << base.origin << ", " << base.n_particles() << " particles, Phi = " << options.base.phi
+            << ", R_a = " << options.base.ra << ", predicted " << options.base.predicted_class << "\nsnapshots: "
+            << refs.size() << " from t = " << refs.front().time << " to " << refs.back().time << " s, " << n_flow
+            << " flow particles of d_p = " << c.dp << " m\n";
+  const auto [frames, with_contacts] = feed_snapshots(e, job);
   e.finish_replay();
-  options.replay = source;
+  options.replay = ReplaySource{job.dumps, frames, to_string(refs.front().format), refs.front().time, refs.back().time,
+                                job.vertical};
   const ChuteResult r = write_chute_results(e, options, job.files);
-  print_warnings(program, r.warnings);
+  print_warnings(job.program, r.warnings);
   std::cout << "flow: " << to_string(r.state);
   if (r.state == FlowState::steady)
     std::cout << " after " << r.steady_time << " s; v_xb = " << r.measures.v_xb << " m/s, v_xs = " << r.measures.v_xs
               << " m/s, v_xb/v_xs = " << r.measures.ratio << " +- " << r.ratio_error << ", flow height "
               << r.measures.height / c.dp << " d_p";
-  std::cout << "\n" << k << " snapshots analysed, every " << e.sampled_every() << " s";
+  std::cout << "\n" << frames << " snapshots analysed, every " << e.sampled_every() << " s";
   if (!job.contacts.empty()) std::cout << ", " << with_contacts << " with their contact forces";
-  std::cout << "\noutputs in " << out_dir
-            << " (summary.json, profile.csv, timeseries.csv, plots *.svg)\n";
+  std::cout << "\noutputs in " << out_dir << " (summary.json, profile.csv, timeseries.csv, plots *.svg)\n";
   return r;
 }
 
