@@ -301,24 +301,22 @@ std::string AxisChoice::name() const {
   return s;
 }
 
-template <int Dim>
-BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
-  BaseFile<Dim> out;
-  BaseSource& src = out.source;
-  src.path = t.path;
-  src.format = t.format;
-  src.notes = t.notes;
-  src.n_in_file = t.size();
-  if (t.timestep)
-    src.frame = "timestep " + std::to_string(*t.timestep) + " (" + (t.n_frames > 1 ? o.frame.describe() + " of " : "") +
-                std::to_string(t.n_frames) + " frame" + (t.n_frames > 1 ? "s" : "") + ")";
-  else if (t.n_frames > 1 || t.time)
-    src.frame = t.time ? "time " + fmt(*t.time, 6) + " (" + o.frame.describe() + " of " + std::to_string(t.n_frames) + ")" : "";
-  if (t.size() == 0 && !t.wall) throw InputError(t.path + ": the file holds no particle");
+namespace {
 
-  std::vector<std::string> taken;
-  select_by_columns(t, o, taken);
-  const Frame f = choose_frame(t, o, Dim, src);
+/// Where the file's frame came from: its timestep or time among its frames.
+std::string frame_text(const ParticleTable& t, const BaseReadOptions& o) {
+  if (t.timestep)
+    return "timestep " + std::to_string(*t.timestep) + " (" + (t.n_frames > 1 ? o.frame.describe() + " of " : "") +
+           std::to_string(t.n_frames) + " frame" + (t.n_frames > 1 ? "s" : "") + ")";
+  if (t.time)
+    return "time " + fmt(*t.time, 6) + " (" + o.frame.describe() + " of " + std::to_string(t.n_frames) + ")";
+  return "";
+}
+
+/** After the selection by columns (`taken`: what it took) and the frame,
+ *  the rows below --below; what was taken said in `src.selection`. */
+void select_below(ParticleTable& t, const BaseReadOptions& o, const Frame& f, std::vector<std::string>& taken,
+                  BaseSource& src) {
   const int v = f.vertical.axis, sv = f.vertical.sign;
   if (o.below) {
     keep_rows(t, [&](std::size_t i) { return sv * t.position[i][v] < *o.below; });
@@ -331,8 +329,10 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
   std::string sel;
   for (const auto& s : taken) sel += (sel.empty() ? "" : ", ") + s;
   src.selection = sel.empty() ? "all" : sel;
+}
 
-  // Units.
+/// Metres per file unit: the option's, else the file's own, else 1.
+double unit_scale(const ParticleTable& t, const BaseReadOptions& o, BaseSource& src) {
   double scale = 1.0;
   if (o.scale) {
     scale = *o.scale;
@@ -342,13 +342,21 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
     scale = *t.unit_scale;
   }
   src.scale = scale;
+  return scale;
+}
 
-  // The lateral axes: file axis, box, periodicity.
+/** The lateral axes (file axes `file_axis`): each one's box length and
+ *  origin, its periodicity said in `src.periodic`; a bounded axis given a
+ *  box that holds the particles with a gap of d across its edge (no
+ *  particle touches another's image), warned. @throws InputError for a
+ *  particle more than one box length outside a periodic box. */
+template <int Dim>
+std::array<double, 2> lateral_box(const ParticleTable& t, const std::array<int, 2>& file_axis, const Shape& s,
+                                  double scale, BaseFile<Dim>& out) {
   constexpr int nl = DimTraits<Dim>::n_lateral;
-  const std::array<int, 2> file_axis{f.streamwise, f.spanwise};
+  BaseSource& src = out.source;
   std::array<double, 2> origin{0.0, 0.0};
   out.has_box = true;
-  const Shape s = shape_of(t);
   std::vector<int> lateral_sorted(file_axis.begin(), file_axis.begin() + nl);
   std::sort(lateral_sorted.begin(), lateral_sorted.end());
   for (int k = 0; k < nl; ++k) {
@@ -367,8 +375,6 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
     std::string periodic = b.periodic_known ? (b.periodic ? "periodic (the file says)" : "bounded (the file says)")
                                             : (b.known ? "periodic (assumed)" : (L > 0.0 ? "periodic" : "no box in the file"));
     if (b.periodic_known && !b.periodic && t.size() > 0) {
-      // A bounded axis: the box holds the particles with a gap of at least d
-      // across its edge, so that no particle touches another's image.
       const double lo = std::min(b.lo, s.lo[a] - 0.5 * s.d);
       const double hi = std::max(b.hi, s.hi[a] + 0.5 * s.d) + s.d;
       origin[k] = lo;
@@ -379,7 +385,6 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
     }
     out.base.box.length[k] = L * scale;
     src.periodic.push_back(std::string(1, "xz"[k]) + " (file " + axis_names[a] + "): " + periodic);
-    // Particles more than one box length outside a periodic box are refused.
     if (b.known && !(b.periodic_known && !b.periodic))
       for (std::size_t i = 0; i < t.size(); ++i) {
         const double x = t.position[i][a];
@@ -389,22 +394,20 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
                            "] by more than one box length");
       }
   }
+  return origin;
+}
 
-  // The particles in the internal frame.
-  FileFrame& map = out.frame;
-  map.streamwise = f.streamwise;
-  map.vertical = v;
-  map.spanwise = Dim == 3 ? f.spanwise : f.normal;
-  map.sign = sv;
-  map.origin = origin;
-  map.scale = scale;
-  Base<Dim>& base = out.base;
+/** The particles, the wall and the critical model in this project's frame
+ *  (`map`). @throws InputError for a diameter no granular base has, or a
+ *  wall above the particles. */
+template <int Dim>
+void to_particles(const ParticleTable& t, const FileFrame& map, const Shape& s, Base<Dim>& base, BaseSource& src) {
   base.origin = t.path;
   base.particles.reserve(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     BaseParticle<Dim> p;
     p.centre = map.position<Dim>(t.position[i]);
-    p.diameter = t.diameter[i] * scale;
+    p.diameter = t.diameter[i] * map.scale;
     // Sizes no granular base has: refused (a denormal diameter made R_a NaN).
     if (!(p.diameter >= 1e-9 && p.diameter <= 1e3)) {
       std::ostringstream msg;
@@ -417,7 +420,7 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
     base.particles.push_back(p);
   }
   if (t.wall) {
-    base.wall = sv * *t.wall * scale;
+    base.wall = map.sign * *t.wall * map.scale;
     if (!base.particles.empty() && *base.wall > base.top_height()) {
       std::ostringstream msg;
       msg << "'# wall " << *t.wall << "' lies above the top of the base (y = " << base.top_height()
@@ -427,25 +430,65 @@ BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
   }
   base.critical = t.critical;
   if (!base.particles.empty()) {
-    const double d = s.d * scale;
+    const double d = s.d * map.scale;
     if (d < 1e-6 || d > 1.0)
       src.warnings.push_back(t.path + ": the particles' mean diameter is " + fmt(d) +
                              " m, outside 1 um to 1 m: is the file in other units? (--length-unit mm|um|cm|m or --scale X)");
   }
-  if (t.assumed_columns && base.n_particles() > 1) {
-    Base<Dim> probe = base;
-    if (!out.has_box)  // no periodic images: a box wider than the particles
-      for (int k = 0; k < nl; ++k) {
-        const int a = file_axis[k];
-        probe.box.length[k] = (s.hi[a] - s.lo[a] + 2.0 * s.d) * scale;
-        for (auto& p : probe.particles) p.centre[DimTraits<Dim>::lateral_axes[k]] -= (s.lo[a] - origin[k] - s.d) * scale;
-      }
-    const OverlapReport overlap = find_overlaps(probe, s.d * scale);
-    if (overlap.max_overlap > 0.3 && overlap.n_pairs * 10 >= base.n_particles())
-      throw InputError(t.path + ": with the columns taken as x y z r (no header), " + std::to_string(overlap.n_pairs) +
-                       " pairs of particles overlap by up to " + fmt(overlap.max_overlap, 3) +
-                       " d: the size column looks like a diameter: give --columns x,y,z,d");
-  }
+}
+
+/** Columns taken as x y z r for want of a header: refused when the particles
+ *  then overlap as if the size were a diameter. */
+template <int Dim>
+void check_assumed_columns(const ParticleTable& t, const std::array<int, 2>& file_axis, const Shape& s,
+                           const BaseFile<Dim>& out) {
+  const Base<Dim>& base = out.base;
+  if (!t.assumed_columns || base.n_particles() < 2) return;
+  const double scale = out.frame.scale;
+  Base<Dim> probe = base;
+  if (!out.has_box)  // no periodic images: a box wider than the particles
+    for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k) {
+      const int a = file_axis[k];
+      probe.box.length[k] = (s.hi[a] - s.lo[a] + 2.0 * s.d) * scale;
+      for (auto& p : probe.particles) p.centre[DimTraits<Dim>::lateral_axes[k]] -= (s.lo[a] - out.frame.origin[k] - s.d) * scale;
+    }
+  const OverlapReport overlap = find_overlaps(probe, s.d * scale);
+  if (overlap.max_overlap > 0.3 && overlap.n_pairs * 10 >= base.n_particles())
+    throw InputError(t.path + ": with the columns taken as x y z r (no header), " + std::to_string(overlap.n_pairs) +
+                     " pairs of particles overlap by up to " + fmt(overlap.max_overlap, 3) +
+                     " d: the size column looks like a diameter: give --columns x,y,z,d");
+}
+
+}  // namespace
+
+template <int Dim>
+BaseFile<Dim> base_from_table(ParticleTable t, const BaseReadOptions& o) {
+  BaseFile<Dim> out;
+  BaseSource& src = out.source;
+  src.path = t.path;
+  src.format = t.format;
+  src.notes = t.notes;
+  src.n_in_file = t.size();
+  src.frame = frame_text(t, o);
+  if (t.size() == 0 && !t.wall) throw InputError(t.path + ": the file holds no particle");
+  // The frame is chosen on the rows the columns select (--types, ...), before --below.
+  std::vector<std::string> taken;
+  select_by_columns(t, o, taken);
+  const Frame f = choose_frame(t, o, Dim, src);
+  select_below(t, o, f, taken, src);
+  const double scale = unit_scale(t, o, src);
+  const std::array<int, 2> file_axis{f.streamwise, f.spanwise};
+  const Shape s = shape_of(t);
+  const std::array<double, 2> origin = lateral_box(t, file_axis, s, scale, out);
+  FileFrame& map = out.frame;
+  map.streamwise = f.streamwise;
+  map.vertical = f.vertical.axis;
+  map.spanwise = Dim == 3 ? f.spanwise : f.normal;
+  map.sign = f.vertical.sign;
+  map.origin = origin;
+  map.scale = scale;
+  to_particles(t, map, s, out.base, src);
+  check_assumed_columns(t, file_axis, s, out);
   return out;
 }
 
