@@ -251,6 +251,104 @@ double BaseRequest::estimated_particles() const {
 
 namespace {
 
+/// A regular layer (hex in 3D, a line of discs in 2D) or the optimal one (Eq. 10), alone or on a dense layer.
+template <int Dim>
+Base<Dim> lattice_base(const BaseRequest& r, double d, const typename DimTraits<Dim>::Lateral& box, GeneratedBase<Dim>& g) {
+  Base<Dim> base;
+  const bool optimal = r.type == BaseType::optimal;
+  const double side = optimal ? optimal_side<Dim>(r.phi, d) : (1.0 + r.eps) * d;
+  if (optimal && side <= d * (1.0 + 1e-12))
+    g.notes.push_back("Phi <= Phi_0: the critical void is smaller than a dense layer's; the optimal layer is dense");
+  const std::string what = (optimal ? "optimal layer (Eq. 10), spacing " : "regular layer, spacing ") +
+                           number_text(side / d) + " d";
+  if (r.layers == 2) {
+    base = optimal_on_dense(d, side, box, g);
+    g.method = what + ", resting on a dense layer (Fig. 10" + (Dim == 3 ? "b" : "d") + ")";
+  } else {
+    if constexpr (Dim == 3) {
+      base = hex_in_box(d, side, box, r.orientation);
+      g.method = what + (r.orientation == HexOrientation::streamwise ? ", stream-wise (Fig. 2g)"
+                                                                     : ", span-wise (Fig. 2h)");
+    } else {
+      base = disc_line(d, side, std::max(1, static_cast<int>(std::lround(box[0] / side))), 0.0, -d / 2.0);
+      g.method = what + ", a line of discs (Set 11)";
+    }
+    g.method += ", on the flat plane";
+    base.wall = -d;
+  }
+  return base;
+}
+
+/// The other 3D bases: section IV.D's caps and staggered planes, Set 7's random and two-layer bases.
+Base<3> other_base_3d(const BaseRequest& r, double d, const DimTraits<3>::Lateral& box, GeneratedBase<3>& g) {
+  Base<3> base;
+  if (r.type == BaseType::arcs) {
+    base = hex_in_box(d, (1.0 + r.eps) * d, box, r.orientation);
+    base.wall = -r.delta * d;
+    base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
+    g.method = "spherical caps of height " + number_text(r.delta) +
+               " d (Fig. 17a in 3D; hemispheres at 0.5): a hexagonal layer cut by the plane, spacing " +
+               number_text(1.0 + r.eps) + " d";
+  } else if (r.type == BaseType::staggered) {
+    const double side = dim3::staggered_spacing(r.delta, d);
+    const int across = r.orientation == HexOrientation::streamwise ? 0 : 1;
+    const int rows = std::max(2, 2 * static_cast<int>(std::lround(box[across] / (std::numbers::sqrt3 * side))));
+    const int per = std::max(1, static_cast<int>(std::lround(box[1 - across] / side)));
+    base = staggered_planes(d, r.delta, rows, per, r.orientation);
+    base.wall = base.wall_height();
+    base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
+    g.method = "staggered double layer of thickness " + number_text(r.delta) +
+               " d (Fig. 18c in 3D: the upper plane in the lower one's holes), spacing " +
+               number_text(side / d) + " d";
+  } else if (r.type == BaseType::layer) {
+    const RandomLayer layer = random_layer(d, r.eta, box, r.seed, r.mc_sweeps);
+    base.box.length = layer.box;
+    for (const auto& c : layer.centres) {
+      BaseParticle<3> p;
+      p.centre = {c[0], -d / 2.0, c[1]};
+      p.diameter = d;
+      base.particles.push_back(p);
+    }
+    base.wall = -d;
+    g.psi6 = layer.psi6;
+    g.psi6_local = layer.psi6_local;
+    g.method = "random layer (Set 7) at eta = " + number_text(r.eta) + ": " + layer.method + ", then " +
+               std::to_string(layer.mc_sweeps) + " hard-disc Monte Carlo sweeps";
+  } else {  // two-layer
+    base = hex_in_box(d, d, box, HexOrientation::streamwise);
+    for (auto& p : base.particles) p.label = 0;
+    const double area = base.box.length.prod();
+    const auto n = static_cast<std::size_t>(std::llround(r.eta * 6.0 * area / (std::numbers::pi * d * d)));
+    if (n == 0) throw InputError("--eta " + number_text(r.eta) + " gives no particle in this box");
+    add_resting(base, random_pockets(base, d, n, r.seed), d, -d, 1);
+    g.method = "two layers (Set 7): a random layer of eta_s = " + number_text(r.eta) +
+               " in the pockets of a dense layer";
+  }
+  return base;
+}
+
+/// The other 2D bases: section IV.D's staggered rows and arcs.
+Base<2> other_base_2d(const BaseRequest& r, double d, const DimTraits<2>::Lateral& box, GeneratedBase<2>& g) {
+  Base<2> base;
+  const double spacing = r.type == BaseType::staggered ? dim2::staggered_spacing(r.delta, d)
+                                                       : (1.0 + r.eps) * d;
+  const int n = std::max(1, static_cast<int>(std::lround(box[0] / spacing)));
+  if (r.type == BaseType::staggered) {
+    base = staggered_rows(d, r.delta, n);
+    base.wall = base.wall_height();
+    base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
+    g.method = "staggered layer of thickness " + number_text(r.delta) + " d (Fig. 18c), spacing " +
+               number_text(spacing / d) + " d (Eq. 16)";
+  } else {  // arcs
+    base = disc_line(d, spacing, n, 0.0, -d / 2.0);
+    base.wall = -r.delta * d;
+    base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
+    g.method = "arcs of height " + number_text(r.delta) + " d (Fig. 17a): discs cut by the plane, spacing " +
+               number_text(1.0 + r.eps) + " d";
+  }
+  return base;
+}
+
 template <int Dim>
 GeneratedBase<Dim> generate_validated(const BaseRequest& r) {
   GeneratedBase<Dim> g;
@@ -277,92 +375,10 @@ GeneratedBase<Dim> generate_validated(const BaseRequest& r) {
     }
     case BaseType::optimal:
     case BaseType::hex:
-    case BaseType::line: {
-      const bool optimal = r.type == BaseType::optimal;
-      const double side = optimal ? optimal_side<Dim>(r.phi, d) : (1.0 + r.eps) * d;
-      if (optimal && side <= d * (1.0 + 1e-12))
-        g.notes.push_back("Phi <= Phi_0: the critical void is smaller than a dense layer's; the optimal layer is dense");
-      const std::string what = (optimal ? "optimal layer (Eq. 10), spacing " : "regular layer, spacing ") +
-                               number_text(side / d) + " d";
-      if (r.layers == 2) {
-        base = optimal_on_dense(d, side, box, g);
-        g.method = what + ", resting on a dense layer (Fig. 10" + (Dim == 3 ? "b" : "d") + ")";
-      } else {
-        if constexpr (Dim == 3) {
-          base = hex_in_box(d, side, box, r.orientation);
-          g.method = what + (r.orientation == HexOrientation::streamwise ? ", stream-wise (Fig. 2g)"
-                                                                         : ", span-wise (Fig. 2h)");
-        } else {
-          base = disc_line(d, side, std::max(1, static_cast<int>(std::lround(box[0] / side))), 0.0, -d / 2.0);
-          g.method = what + ", a line of discs (Set 11)";
-        }
-        g.method += ", on the flat plane";
-        base.wall = -d;
-      }
-      break;
-    }
+    case BaseType::line: base = lattice_base<Dim>(r, d, box, g); break;
     default:
-      if constexpr (Dim == 3) {
-        if (r.type == BaseType::arcs) {
-          base = hex_in_box(d, (1.0 + r.eps) * d, box, r.orientation);
-          base.wall = -r.delta * d;
-          base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
-          g.method = "spherical caps of height " + number_text(r.delta) +
-                     " d (Fig. 17a in 3D; hemispheres at 0.5): a hexagonal layer cut by the plane, spacing " +
-                     number_text(1.0 + r.eps) + " d";
-        } else if (r.type == BaseType::staggered) {
-          const double side = dim3::staggered_spacing(r.delta, d);
-          const int across = r.orientation == HexOrientation::streamwise ? 0 : 1;
-          const int rows = std::max(2, 2 * static_cast<int>(std::lround(box[across] / (std::numbers::sqrt3 * side))));
-          const int per = std::max(1, static_cast<int>(std::lround(box[1 - across] / side)));
-          base = staggered_planes(d, r.delta, rows, per, r.orientation);
-          base.wall = base.wall_height();
-          base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
-          g.method = "staggered double layer of thickness " + number_text(r.delta) +
-                     " d (Fig. 18c in 3D: the upper plane in the lower one's holes), spacing " +
-                     number_text(side / d) + " d";
-        } else if (r.type == BaseType::layer) {
-          const RandomLayer layer = random_layer(d, r.eta, box, r.seed, r.mc_sweeps);
-          base.box.length = layer.box;
-          for (const auto& c : layer.centres) {
-            BaseParticle<3> p;
-            p.centre = {c[0], -d / 2.0, c[1]};
-            p.diameter = d;
-            base.particles.push_back(p);
-          }
-          base.wall = -d;
-          g.psi6 = layer.psi6;
-          g.psi6_local = layer.psi6_local;
-          g.method = "random layer (Set 7) at eta = " + number_text(r.eta) + ": " + layer.method + ", then " +
-                     std::to_string(layer.mc_sweeps) + " hard-disc Monte Carlo sweeps";
-        } else {  // two-layer
-          base = hex_in_box(d, d, box, HexOrientation::streamwise);
-          for (auto& p : base.particles) p.label = 0;
-          const double area = base.box.length.prod();
-          const auto n = static_cast<std::size_t>(std::llround(r.eta * 6.0 * area / (std::numbers::pi * d * d)));
-          if (n == 0) throw InputError("--eta " + number_text(r.eta) + " gives no particle in this box");
-          add_resting(base, random_pockets(base, d, n, r.seed), d, -d, 1);
-          g.method = "two layers (Set 7): a random layer of eta_s = " + number_text(r.eta) +
-                     " in the pockets of a dense layer";
-        }
-      } else {
-        const double spacing = r.type == BaseType::staggered ? dim2::staggered_spacing(r.delta, d)
-                                                             : (1.0 + r.eps) * d;
-        const int n = std::max(1, static_cast<int>(std::lround(box[0] / spacing)));
-        if (r.type == BaseType::staggered) {
-          base = staggered_rows(d, r.delta, n);
-          base.wall = base.wall_height();
-          base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
-          g.method = "staggered layer of thickness " + number_text(r.delta) + " d (Fig. 18c), spacing " +
-                     number_text(spacing / d) + " d (Eq. 16)";
-        } else {  // arcs
-          base = disc_line(d, spacing, n, 0.0, -d / 2.0);
-          base.wall = -r.delta * d;
-          base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
-          g.method = "arcs of height " + number_text(r.delta) + " d (Fig. 17a): discs cut by the plane, spacing " +
-                     number_text(1.0 + r.eps) + " d";
-        }
-      }
+      if constexpr (Dim == 3) base = other_base_3d(r, d, box, g);
+      else base = other_base_2d(r, d, box, g);
       break;
   }
   if (!base.particles.empty()) set_top(base, 0.0);
