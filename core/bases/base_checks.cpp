@@ -54,80 +54,119 @@ std::size_t wrap_into_box(Base<Dim>& base) {
   return n_out;
 }
 
+namespace {
+
+/** The particles in the columns of a lateral grid (cells at least d wide, at
+ *  most about 4 per particle), each column sorted by height, then input
+ *  order, as compact records: a scan walks memory nearly in order. */
 template <int Dim>
-OverlapReport find_overlaps(const Base<Dim>& base, double d) {
-  // Columns of the lateral grid (cells at least d wide, at most about 4 per
-  // particle), each holding its particles sorted by height: a particle's
-  // candidates are those of the 3 (2D) or 3 x 3 (3D) columns around it
-  // within d in height, found by binary search, so a particle far above
-  // the others costs nothing. O(n log n); the pair count is capped for
-  // degenerate input (thousands of coincident particles).
+struct ColumnGrid {
   using Vec = typename DimTraits<Dim>::Vec;
-  constexpr int nl = DimTraits<Dim>::n_lateral;
-  constexpr int y = DimTraits<Dim>::vertical_axis;
-  OverlapReport report;
-  const auto& parts = base.particles;
-  const std::size_t n = parts.size();
-  if (n < 2) return report;
-  std::array<long, 2> nc{1, 1};
-  double n_columns = 1.0;
-  for (int k = 0; k < nl; ++k) {
-    nc[k] = std::max(1L, static_cast<long>(std::floor(base.box.length[k] / d)));
-    n_columns *= static_cast<double>(nc[k]);
-  }
-  const double limit_columns = 4.0 * static_cast<double>(n) + 1024.0;
-  if (n_columns > limit_columns) {  // a sparse base: wider columns
-    const double shrink = std::pow(n_columns / limit_columns, 1.0 / nl);
-    for (int k = 0; k < nl; ++k) nc[k] = std::max(1L, static_cast<long>(std::floor(static_cast<double>(nc[k]) / shrink)));
-  }
-  auto column_of = [&](const Vec& c) {
-    long col = 0;
-    for (int k = nl - 1; k >= 0; --k) {
-      const double L = base.box.length[k];
-      long i = static_cast<long>(std::floor(PeriodicBox<Dim>::wrap(c[DimTraits<Dim>::lateral_axes[k]], L) / L *
-                                            static_cast<double>(nc[k])));
-      i = std::clamp(i, 0L, nc[k] - 1);
-      col = col * nc[k] + i;
-    }
-    return col;
-  };
-  const std::size_t n_cols = static_cast<std::size_t>(nc[0] * nc[1]);
-  std::vector<std::size_t> start(n_cols + 1, 0);
-  std::vector<long> col(n);
-  for (std::size_t i = 0; i < n; ++i) ++start[(col[i] = column_of(parts[i].centre)) + 1];
-  for (std::size_t c = 0; c < n_cols; ++c) start[c + 1] += start[c];
-  // The particles in column order, by height within a column, as compact
-  // records: the scan below then walks memory nearly in order.
   struct Entry {
     Vec c;
     int index;
   };
-  std::vector<Entry> sorted(n);
-  {
+  std::array<long, 2> nc{1, 1};
+  std::vector<std::size_t> start;  ///< column c holds sorted[start[c], start[c + 1])
+  std::vector<Entry> sorted;
+
+  ColumnGrid(const Base<Dim>& base, double d) {
+    constexpr int nl = DimTraits<Dim>::n_lateral;
+    constexpr int y = DimTraits<Dim>::vertical_axis;
+    const auto& parts = base.particles;
+    const std::size_t n = parts.size();
+    double n_columns = 1.0;
+    for (int k = 0; k < nl; ++k) {
+      nc[k] = std::max(1L, static_cast<long>(std::floor(base.box.length[k] / d)));
+      n_columns *= static_cast<double>(nc[k]);
+    }
+    const double limit_columns = 4.0 * static_cast<double>(n) + 1024.0;
+    if (n_columns > limit_columns) {  // a sparse base: wider columns
+      const double shrink = std::pow(n_columns / limit_columns, 1.0 / nl);
+      for (int k = 0; k < nl; ++k)
+        nc[k] = std::max(1L, static_cast<long>(std::floor(static_cast<double>(nc[k]) / shrink)));
+    }
+    auto column_of = [&](const Vec& c) {
+      long col = 0;
+      for (int k = nl - 1; k >= 0; --k) {
+        const double L = base.box.length[k];
+        long i = static_cast<long>(std::floor(PeriodicBox<Dim>::wrap(c[DimTraits<Dim>::lateral_axes[k]], L) / L *
+                                              static_cast<double>(nc[k])));
+        i = std::clamp(i, 0L, nc[k] - 1);
+        col = col * nc[k] + i;
+      }
+      return col;
+    };
+    const std::size_t n_cols = columns();
+    start.assign(n_cols + 1, 0);
+    std::vector<long> col(n);
+    for (std::size_t i = 0; i < n; ++i) ++start[(col[i] = column_of(parts[i].centre)) + 1];
+    for (std::size_t c = 0; c < n_cols; ++c) start[c + 1] += start[c];
+    sorted.resize(n);
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {parts[i].centre, static_cast<int>(i)};
+    for (std::size_t c = 0; c < n_cols; ++c)
+      std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
+                [](const Entry& a, const Entry& b) { return a.c[y] < b.c[y] || (a.c[y] == b.c[y] && a.index < b.index); });
   }
-  // By height, then input order: copies of one particle come in input order (the first pair is found first).
-  for (std::size_t c = 0; c < n_cols; ++c)
-    std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
-              [](const Entry& a, const Entry& b) { return a.c[y] < b.c[y] || (a.c[y] == b.c[y] && a.index < b.index); });
-  const double limit = d * (1.0 - 1e-6);
-  const std::size_t max_checks = 64 * n + 1000000;  // degenerate input: stop counting
-  std::size_t checks = 0;
-  std::vector<long> neighbours;
-  const bool distinct = nc[0] >= 3 && (nl == 1 || nc[1] >= 3);
-  for (std::size_t home_col = 0; home_col < n_cols && report.complete; ++home_col) {
-    if (start[home_col] == start[home_col + 1]) continue;
+  std::size_t columns() const { return static_cast<std::size_t>(nc[0] * nc[1]); }
+  /// The 3 (2D) or 3 x 3 (3D) columns around column `home`, each once.
+  void around(std::size_t home_col, std::vector<long>& out) const {
+    constexpr int nl = DimTraits<Dim>::n_lateral;
     const std::array<long, 2> home{static_cast<long>(home_col) % nc[0], static_cast<long>(home_col) / nc[0]};
-    neighbours.clear();
+    const bool distinct = nc[0] >= 3 && (nl == 1 || nc[1] >= 3);  // three or more a side: all distinct
+    out.clear();
     for (int dz = (nl == 2 ? -1 : 0); dz <= (nl == 2 ? 1 : 0); ++dz)
       for (int dx = -1; dx <= 1; ++dx) {
         const long cx = ((home[0] + dx) % nc[0] + nc[0]) % nc[0];
         const long cz = ((home[1] + dz) % nc[1] + nc[1]) % nc[1];
         const long c = cx + nc[0] * cz;
-        // Three or more columns a side: the 3 (x 3) around are distinct.
-        if (distinct || std::find(neighbours.begin(), neighbours.end(), c) == neighbours.end()) neighbours.push_back(c);
+        if (distinct || std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
       }
+  }
+};
+
+/// A pair closer than `limit` into the report: its overlap, the first by input order, a pair at one place.
+void count_overlap(OverlapReport& report, int i, int j, double r, double d) {
+  if (r < 1e-9 * d) {
+    ++report.n_coincident;
+    const int lo = std::min(i, j), hi = std::max(i, j);
+    if (report.coincident_i < 0 || lo < report.coincident_i || (lo == report.coincident_i && hi < report.coincident_j))
+      report.coincident_i = lo, report.coincident_j = hi;
+  }
+  if (report.n_pairs == 0 || i < report.first_i || (i == report.first_i && j < report.first_j)) {
+    report.first_i = i;
+    report.first_j = j;
+  }
+  ++report.n_pairs;
+  report.max_overlap = std::max(report.max_overlap, (d - r) / d);
+}
+
+}  // namespace
+
+template <int Dim>
+OverlapReport find_overlaps(const Base<Dim>& base, double d) {
+  // A particle's candidates are those of the columns around it within d in
+  // height, found by binary search, so a particle far above the others
+  // costs nothing. O(n log n); the pair count is capped for degenerate
+  // input (thousands of coincident particles).
+  using Vec = typename DimTraits<Dim>::Vec;
+  constexpr int nl = DimTraits<Dim>::n_lateral;
+  constexpr int y = DimTraits<Dim>::vertical_axis;
+  OverlapReport report;
+  const std::size_t n = base.particles.size();
+  if (n < 2) return report;
+  const ColumnGrid<Dim> grid(base, d);
+  using Entry = typename ColumnGrid<Dim>::Entry;
+  const auto& sorted = grid.sorted;
+  const auto& start = grid.start;
+  const double limit = d * (1.0 - 1e-6);
+  const std::size_t max_checks = 64 * n + 1000000;  // degenerate input: stop counting
+  std::size_t checks = 0;
+  std::vector<long> neighbours;
+  for (std::size_t home_col = 0; home_col < grid.columns() && report.complete; ++home_col) {
+    if (start[home_col] == start[home_col + 1]) continue;
+    grid.around(home_col, neighbours);
     for (std::size_t a = start[home_col]; a < start[home_col + 1] && report.complete; ++a) {
       const Entry& ei = sorted[a];
       for (const long c : neighbours) {
@@ -150,21 +189,7 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d) {
             diff[ax] = base.box.minimum_image(diff[ax], k);
           }
           const double r = diff.norm();
-          if (r >= limit) continue;
-          const int i = ei.index, j = it->index;
-          if (r < 1e-9 * d) {
-            ++report.n_coincident;
-            const int lo = std::min(i, j), hi = std::max(i, j);
-            if (report.coincident_i < 0 || lo < report.coincident_i ||
-                (lo == report.coincident_i && hi < report.coincident_j))
-              report.coincident_i = lo, report.coincident_j = hi;
-          }
-          if (report.n_pairs == 0 || i < report.first_i || (i == report.first_i && j < report.first_j)) {
-            report.first_i = i;
-            report.first_j = j;
-          }
-          ++report.n_pairs;
-          report.max_overlap = std::max(report.max_overlap, (d - r) / d);
+          if (r < limit) count_overlap(report, ei.index, it->index, r, d);
         }
         if (!report.complete) break;
       }
