@@ -84,10 +84,10 @@ bool looks_like_vtk(std::string_view head) {
   return h.rfind("# vtk DataFile", 0) == 0 || h.rfind("<?xml", 0) == 0 || h.rfind("<VTKFile", 0) == 0;
 }
 
-ParticleTable read_vtk_particles(const std::string& path) {
-  ParticleTable t;
-  t.path = path;
-  t.format = "vtk";
+namespace {
+
+/// The data set of a VTK file, legacy or XML PolyData/UnstructuredGrid, as points; VTK's error said.
+vtkSmartPointer<vtkDataSet> read_points(const std::string& path, vtkPointSet*& points) {
   VtkErrors errors;
   vtkSmartPointer<vtkDataSet> data;
   {
@@ -104,7 +104,7 @@ ParticleTable read_vtk_particles(const std::string& path) {
     else
       throw InputError(path + ": a VTK file of a kind that holds no particles (expected PolyData or UnstructuredGrid)");
   }
-  auto* points = vtkPointSet::SafeDownCast(data);
+  points = vtkPointSet::SafeDownCast(data);
   if (!errors.first.empty() || !points || !points->GetPoints()) {
     std::string why = errors.first;
     if (const auto nl = why.find_last_not_of("\n "); nl != std::string::npos) why.resize(nl + 1);
@@ -112,80 +112,103 @@ ParticleTable read_vtk_particles(const std::string& path) {
       why = why.substr(colon + 2);
     throw InputError(path + ": VTK could not read the file" + (why.empty() ? "" : ": " + why));
   }
-  const vtkIdType n = points->GetNumberOfPoints();
-  vtkPointData* pd = points->GetPointData();
-  vtkDataArray* radius = find_array(path, pd, {"radius", "radii", "Radius"}, 1, n);
-  vtkDataArray* diameter = find_array(path, pd, {"diameter", "Diameter"}, 1, n);
-  if (n > 0 && !radius && !diameter) {
+  return data;
+}
+
+/// The point arrays a particle table takes (any may be missing, but a size).
+struct VtkColumns {
+  vtkDataArray *radius, *diameter, *id, *type, *fixed, *velocity, *omega, *omega_z, *layer;
+};
+
+VtkColumns find_columns(const std::string& path, vtkPointData* pd, vtkIdType n, bool project_frame) {
+  VtkColumns c{};
+  c.radius = find_array(path, pd, {"radius", "radii", "Radius"}, 1, n);
+  c.diameter = find_array(path, pd, {"diameter", "Diameter"}, 1, n);
+  if (n > 0 && !c.radius && !c.diameter) {
     std::string names;
     for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
       names += std::string(i ? ", " : "") + (pd->GetArrayName(i) ? pd->GetArrayName(i) : "?");
     throw InputError(path + ": no point array 'radius', 'radii' or 'diameter' (the file has: " +
                      (names.empty() ? "no point arrays" : names) + ")");
   }
-  vtkDataArray* id = find_array(path, pd, {"id", "ID"}, 1, n);
-  vtkDataArray* type = find_array(path, pd, {"type", "Type"}, 1, n);
-  vtkDataArray* fixed = find_array(path, pd, {"fixed", "frozen"}, 1, n);
-  vtkDataArray* velocity = find_array(path, pd, {"velocity", "v", "vel", "linVelVec"}, 3, n);
-  vtkDataArray* omega = find_array(path, pd, {"angular_velocity", "omega", "angVelVec"}, 3, n);
-  vtkDataArray* omega_z = omega ? nullptr : find_array(path, pd, {"angular_velocity", "omega"}, 1, n);  // 2D
+  c.id = find_array(path, pd, {"id", "ID"}, 1, n);
+  c.type = find_array(path, pd, {"type", "Type"}, 1, n);
+  c.fixed = find_array(path, pd, {"fixed", "frozen"}, 1, n);
+  c.velocity = find_array(path, pd, {"velocity", "v", "vel", "linVelVec"}, 3, n);
+  c.omega = find_array(path, pd, {"angular_velocity", "omega", "angVelVec"}, 3, n);
+  c.omega_z = c.omega ? nullptr : find_array(path, pd, {"angular_velocity", "omega"}, 1, n);  // 2D
+  c.layer = project_frame ? find_array(path, pd, {"layer"}, 1, n) : nullptr;
+  return c;
+}
+
+/// Point i into the table. @throws InputError for a bad size or coordinate, or a radius and diameter that disagree.
+void add_point(ParticleTable& t, vtkPointSet* points, const VtkColumns& c, vtkIdType i) {
+  const std::string& path = t.path;
+  double p[3];
+  points->GetPoint(i, p);
+  const double size = c.radius ? 2.0 * c.radius->GetTuple1(i) : c.diameter->GetTuple1(i);
+  if (c.radius && c.diameter) {  // both given: they must agree (as the dump reader asks)
+    const double d = c.diameter->GetTuple1(i);
+    if (!(std::abs(size - d) <= 1e-6 * std::max(std::abs(size), std::abs(d))))
+      throw InputError(path + ": point " + std::to_string(i) + ": the radius " + std::to_string(size / 2.0) +
+                       " and the diameter " + std::to_string(d) + " disagree");
+  }
+  for (double x : p)
+    if (!std::isfinite(x)) throw InputError(path + ": point " + std::to_string(i) + ": a coordinate is not finite");
+  if (!(size > 0.0) || !std::isfinite(size))
+    throw InputError(path + ": point " + std::to_string(i) + ": the " + (c.radius ? "radius" : "diameter") + " " +
+                     std::to_string(c.radius ? size / 2.0 : size) + " must be positive and finite");
+  t.position.push_back({p[0], p[1], p[2]});
+  t.diameter.push_back(size);
+  if (c.id) t.id.push_back(static_cast<long long>(std::llround(c.id->GetTuple1(i))));
+  if (c.type) t.type.push_back(static_cast<int>(std::lround(c.type->GetTuple1(i))));
+  if (c.fixed) t.fixed.push_back(c.fixed->GetTuple1(i) != 0.0 ? 1 : 0);
+  if (c.velocity) {
+    const double* v = c.velocity->GetTuple3(i);
+    t.velocity.push_back({v[0], v[1], v[2]});
+  }
+  if (c.omega) {
+    const double* w = c.omega->GetTuple3(i);
+    t.omega.push_back({w[0], w[1], w[2]});
+  } else if (c.omega_z) {
+    t.omega.push_back({0.0, 0.0, c.omega_z->GetTuple1(i)});
+  }
+  if (c.layer) t.label.push_back(static_cast<int>(std::lround(c.layer->GetTuple1(i))) - 2);
+}
+
+/// This project's field data (a base written by it): the box, the wall, the critical model.
+void read_project_fields(ParticleTable& t, vtkFieldData* fd, vtkDataArray* box) {
+  for (vtkIdType k = 0; k < box->GetNumberOfTuples(); ++k) t.lateral_lengths.push_back(box->GetTuple1(k));
+  if (vtkDataArray* wall = fd->GetArray("wall")) t.wall = wall->GetTuple1(0);
+  auto* model = vtkStringArray::SafeDownCast(fd->GetAbstractArray("critical_model"));
+  vtkDataArray* delta = fd->GetArray("critical_delta");
+  if (model && delta && model->GetNumberOfValues() > 0) {
+    CriticalModel m;
+    m.kind = parse_critical_kind(model->GetValue(0), t.path + ": field data 'critical_model'");
+    m.delta = delta->GetTuple1(0);
+    t.critical = m;
+  }
+  // 2D bases are written with z = 0.
+  t.n_coords = box->GetNumberOfTuples() == 1 ? 2 : 3;
+}
+
+}  // namespace
+
+ParticleTable read_vtk_particles(const std::string& path) {
+  ParticleTable t;
+  t.path = path;
+  t.format = "vtk";
+  vtkPointSet* points = nullptr;
+  const vtkSmartPointer<vtkDataSet> data = read_points(path, points);
+  const vtkIdType n = points->GetNumberOfPoints();
   vtkFieldData* fd = points->GetFieldData();
   vtkDataArray* box = fd ? fd->GetArray("periodic_box") : nullptr;
   t.project_frame = box != nullptr;
-  vtkDataArray* layer = t.project_frame ? find_array(path, pd, {"layer"}, 1, n) : nullptr;
-  for (vtkIdType i = 0; i < n; ++i) {
-    double p[3];
-    points->GetPoint(i, p);
-    const double size = radius ? 2.0 * radius->GetTuple1(i) : diameter->GetTuple1(i);
-    if (radius && diameter) {  // both given: they must agree (as the dump reader asks)
-      const double d = diameter->GetTuple1(i);
-      if (!(std::abs(size - d) <= 1e-6 * std::max(std::abs(size), std::abs(d))))
-        throw InputError(path + ": point " + std::to_string(i) + ": the radius " + std::to_string(size / 2.0) +
-                         " and the diameter " + std::to_string(d) + " disagree");
-    }
-    for (double c : p)
-      if (!std::isfinite(c))
-        throw InputError(path + ": point " + std::to_string(i) + ": a coordinate is not finite");
-    if (!(size > 0.0) || !std::isfinite(size))
-      throw InputError(path + ": point " + std::to_string(i) + ": the " + (radius ? "radius" : "diameter") +
-                       " " + std::to_string(radius ? size / 2.0 : size) + " must be positive and finite");
-    t.position.push_back({p[0], p[1], p[2]});
-    t.diameter.push_back(size);
-    if (id) t.id.push_back(static_cast<long long>(std::llround(id->GetTuple1(i))));
-    if (type) t.type.push_back(static_cast<int>(std::lround(type->GetTuple1(i))));
-    if (fixed) t.fixed.push_back(fixed->GetTuple1(i) != 0.0 ? 1 : 0);
-    if (velocity) {
-      const double* v = velocity->GetTuple3(i);
-      t.velocity.push_back({v[0], v[1], v[2]});
-    }
-    if (omega) {
-      const double* w = omega->GetTuple3(i);
-      t.omega.push_back({w[0], w[1], w[2]});
-    } else if (omega_z) {
-      t.omega.push_back({0.0, 0.0, omega_z->GetTuple1(i)});
-    }
-    if (layer) t.label.push_back(static_cast<int>(std::lround(layer->GetTuple1(i))) - 2);
-  }
-  if (!t.label.empty())
-    for (const int l : t.label)
-      if (l < 0) {
-        t.label.clear();  // a base written without its layers
-        break;
-      }
-  if (box) {
-    for (vtkIdType k = 0; k < box->GetNumberOfTuples(); ++k) t.lateral_lengths.push_back(box->GetTuple1(k));
-    if (vtkDataArray* wall = fd->GetArray("wall")) t.wall = wall->GetTuple1(0);
-    auto* model = vtkStringArray::SafeDownCast(fd->GetAbstractArray("critical_model"));
-    vtkDataArray* delta = fd->GetArray("critical_delta");
-    if (model && delta && model->GetNumberOfValues() > 0) {
-      CriticalModel m;
-      m.kind = parse_critical_kind(model->GetValue(0), path + ": field data 'critical_model'");
-      m.delta = delta->GetTuple1(0);
-      t.critical = m;
-    }
-    // 2D bases are written with z = 0.
-    t.n_coords = box->GetNumberOfTuples() == 1 ? 2 : 3;
-  }
+  const VtkColumns columns = find_columns(path, points->GetPointData(), n, t.project_frame);
+  for (vtkIdType i = 0; i < n; ++i) add_point(t, points, columns, i);
+  if (std::any_of(t.label.begin(), t.label.end(), [](int l) { return l < 0; }))
+    t.label.clear();  // a base written without its layers
+  if (box) read_project_fields(t, fd, box);
   return t;
 }
 
