@@ -1,10 +1,14 @@
 """Docs that the programs keep true: every option of every command's
-`--help`, in both dimensions, is documented where that command is."""
+`--help`, in both dimensions, is documented where that command is; the
+Python page's signatures and numbers; every shell example run, or
+accounted for."""
 import os
 import re
 import subprocess
 
 import pytest
+
+from conftest import program
 
 ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 DOCS = os.path.join(ROOT, "docs")
@@ -109,3 +113,56 @@ def test_python_md_quotes_the_numbers_its_example_gives():
     # FMA against SSE2) gives another realisation, within 0.01 here.
     ra, rp, cls = [q.strip().strip("'") for q in quoted.split("(")[0].split(",")]
     assert abs(r.Ra - float(ra)) <= 0.01 and abs(r.Rp - float(rp)) <= 0.01 and r.cls == cls, (r.Ra, r.Rp, r.cls, quoted)
+
+
+# --- Every shell example of README.md and docs/ -------------------------------
+# Each ```sh block is run here (in a fresh folder, build/dem2d and build/dem3d
+# the programs under test, data/ the source tree's) and every number it quotes
+# in a `# R_a = X` comment compared with what its command prints, or it is
+# named below with what runs it elsewhere or why it is too long for the suite.
+# A new example fails this test until it is one or the other.
+
+RUN = "run"
+SHELL_EXAMPLES = {
+    ("README.md", "bash scripts/example.sh"): "the quick start itself (CI runs the test command beside it)",
+    ("docs/api.md", "cmake -S P/share/base_roughness_dem/examples/cpp"): "tests/install/install_test.sh builds and runs it",
+    ("docs/chute.md", "bash scripts/example.sh"): "the quick start itself",
+    ("docs/chute.md", "build/dem3d analyze --dump 'run/dump.*.gz'"): "needs a run's dumps: tests/python/test_cli_analyze.py",
+    ("docs/chute.md", "build/dem2d sweep --set 11 --out sweep11"): "sweeps of hours: paper/all.sh; tests/python/test_cli_sweep.py",
+    ("docs/cluster.md", "# 1. packages"): "a Slurm cluster in a container: not in the suite",
+    ("docs/commands.md", "build/dem3d base --type poured"): RUN,
+    ("docs/definitions.md", "build/dem2d roughness --base data/examples/staggered_delta1.2.csv --phi 1 \\"): RUN,
+    ("docs/install.md", "bash scripts/setup.sh"): "tests/install/install_test.sh installs into a prefix",
+    ("docs/python.md", "/usr/bin/python3 -m venv --system-site-packages ~/venv"): "tests/python/test_pip_install.py",
+}
+
+
+def shell_blocks():
+    for name in ["README.md"] + sorted("docs/" + f for f in os.listdir(DOCS) if f.endswith(".md")):
+        text = open(os.path.join(ROOT, name)).read()
+        for m in re.finditer(r"```(?:sh|bash)\n(.*?)```", text, re.S):
+            yield name, m.group(1)
+
+
+def test_every_shell_example_is_run_or_accounted_for():
+    found = {(name, block.splitlines()[0].strip()[:len(first)]) for name, block in shell_blocks()
+             for (doc, first) in SHELL_EXAMPLES if doc == name and block.startswith(first)}
+    missing = [(name, block.splitlines()[0]) for name, block in shell_blocks()
+               if not any(doc == name and block.startswith(first) for doc, first in SHELL_EXAMPLES)]
+    assert not missing, "examples neither run nor accounted for in SHELL_EXAMPLES: %r" % missing
+    assert len(found) == len(SHELL_EXAMPLES), "SHELL_EXAMPLES names examples the docs no longer have"
+
+
+@pytest.mark.parametrize("doc,first", [k for k, v in SHELL_EXAMPLES.items() if v == RUN])
+def test_a_shell_example_runs_and_prints_what_it_quotes(tmp_path, doc, first):
+    block = next(b for name, b in shell_blocks() if name == doc and b.startswith(first))
+    commands = [c.strip() for c in block.replace("\\\n", " ").splitlines() if c.strip()]
+    for command in commands:
+        line, _, comment = command.partition("#")
+        quoted = re.search(r"R_a = ([0-9.]+)", comment)
+        line = line.replace("build/dem2d", program(2)).replace("build/dem3d", program(3))
+        line = re.sub(r"(?<![\w/])data/", os.path.join(os.path.abspath(ROOT), "data") + "/", line)
+        p = subprocess.run(line, shell=True, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+        assert p.returncode == 0, (command, p.stderr[-1000:])
+        if quoted:
+            assert "R_a = " + quoted.group(1) + " " in p.stdout, (command, p.stdout[-600:])
