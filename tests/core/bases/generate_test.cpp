@@ -204,8 +204,9 @@ TYPED_TEST(BaseGenerators, PourOptionsTrimAndContacts) {
   r.pour.trim = Trim::top;
   r.pour.mu = 0.0;
   const auto frictionless = make<Dim>(r);
-  if (Dim == 3)  // a random loose against a random close packing; a 2D strip of ten discs is too few to tell
+  if (Dim == 3) {  // a random loose against a random close packing; a 2D strip of ten discs is too few to tell
     EXPECT_GT(frictionless.base.n_particles(), top.base.n_particles()) << "a frictionless pour packs denser";
+  }
   EXPECT_NE(frictionless.method.find("mu = 0"), std::string::npos) << frictionless.method;
   r.pour.mu = -0.1;
   EXPECT_THROW(make<Dim>(r), InputError);
