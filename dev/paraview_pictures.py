@@ -49,6 +49,29 @@ def spheres(polydata, resolution=16):
     return g
 
 
+def grey_spheres(polydata, grey, opacity=1.0):
+    """The base's particles as grey spheres (no colour map)."""
+    m = vtk.vtkPolyDataMapper()
+    m.SetInputConnection(spheres(polydata).GetOutputPort())
+    m.ScalarVisibilityOff()
+    a = vtk.vtkActor()
+    a.SetMapper(m)
+    a.GetProperty().SetColor(grey, grey, grey)
+    a.GetProperty().SetOpacity(opacity)
+    KEEP.extend([m, a])
+    return a
+
+
+def text(renderer, words, y):
+    """A line of black text at height y (pixels) of the picture."""
+    t = vtk.vtkTextActor()
+    t.SetInput(words)
+    t.GetTextProperty().SetColor(0, 0, 0)
+    t.GetTextProperty().SetFontSize(16)
+    t.SetPosition(10, y)
+    renderer.AddActor2D(t)
+
+
 def lut(lo, hi, title):
     t = vtk.vtkLookupTable()
     t.SetRange(lo, hi)
@@ -118,21 +141,10 @@ m.SelectColorArray("velocity_x")
 a = vtk.vtkActor()
 a.SetMapper(m)
 ren.AddActor(a)
-bm = vtk.vtkPolyDataMapper()
-bm.SetInputConnection(spheres(base).GetOutputPort())
-bm.ScalarVisibilityOff()
-ba = vtk.vtkActor()
-ba.SetMapper(bm)
-ba.GetProperty().SetColor(0.6, 0.6, 0.6)
-ren.AddActor(ba)
+ren.AddActor(grey_spheres(base, 0.6))
 ren.AddActor2D(bar)
-label = vtk.vtkTextActor()
-label.SetInput("%s: %.2f s after the tilt (TimeValue %.3f s)" % (last, t_after,
-               flow.GetFieldData().GetArray("TimeValue").GetValue(0)))
-label.GetTextProperty().SetColor(0, 0, 0)
-label.GetTextProperty().SetFontSize(16)
-label.SetPosition(10, 530)
-ren.AddActor2D(label)
+time_value = flow.GetFieldData().GetArray("TimeValue").GetValue(0)
+text(ren, "%s: %.2f s after the tilt (TimeValue %.3f s)" % (last, t_after, time_value), 530)
 cam = ren.GetActiveCamera()
 cam.SetViewUp(0, 1, 0)
 cam.SetPosition(-0.6, 0.35, 0.9)
@@ -166,21 +178,9 @@ vm.SetScalarModeToUseCellData()
 va = vtk.vtkActor()
 va.SetMapper(vm)
 ren.AddActor(va)
-bm = vtk.vtkPolyDataMapper()
-bm.SetInputConnection(spheres(base).GetOutputPort())
-bm.ScalarVisibilityOff()
-ba = vtk.vtkActor()
-ba.SetMapper(bm)
-ba.GetProperty().SetColor(0.75, 0.75, 0.75)
-ba.GetProperty().SetOpacity(0.35)
-ren.AddActor(ba)
+ren.AddActor(grey_spheres(base, 0.75, 0.35))
 ren.AddActor2D(bar)
-note = vtk.vtkTextActor()
-note.SetInput("base_voids.vtp, top layer (layer %d): R_aij of each void; base.vtp's particles" % top)
-note.GetTextProperty().SetColor(0, 0, 0)
-note.GetTextProperty().SetFontSize(16)
-note.SetPosition(10, 530)
-ren.AddActor2D(note)
+text(ren, "base_voids.vtp, top layer (layer %d): R_aij of each void; base.vtp's particles" % top, 530)
 cam = ren.GetActiveCamera()
 cam.SetFocalPoint(0, 0, 0)
 cam.SetPosition(0, 1, 0)  # from above: x to the right, z down the picture
