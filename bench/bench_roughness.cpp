@@ -26,6 +26,7 @@
  */
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -196,14 +197,30 @@ void BM_ReadDump3D(benchmark::State& state) {
 }
 
 void BM_DumpToRoughness3D(benchmark::State& state) {
+  // Each stage timed within the same iterations: `ratio`, (read + checks +
+  // R_a) / (read + R_a), is what the checks add (the target is 1.2).
+  using clock = std::chrono::steady_clock;
   const std::string& path = dump3(static_cast<std::size_t>(state.range(0)));
+  double read_s = 0.0, checks_s = 0.0, roughness_s = 0.0;
   for (auto _ : state) {
+    const auto t0 = clock::now();
     auto file = dem::read_base_file<3>(path);
+    const auto t1 = clock::now();
     std::vector<std::string> warnings;
     const double dd = dem::check_base(file.base, false, warnings);
+    const auto t2 = clock::now();
     auto report = dem::compute_roughness<3>(file.base, dd, dem::roughness_options_for(file.base, 1.0), thresholds());
     benchmark::DoNotOptimize(report.ra);
+    const auto t3 = clock::now();
+    read_s += std::chrono::duration<double>(t1 - t0).count();
+    checks_s += std::chrono::duration<double>(t2 - t1).count();
+    roughness_s += std::chrono::duration<double>(t3 - t2).count();
   }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["read_ms"] = 1e3 * read_s / n;
+  state.counters["checks_ms"] = 1e3 * checks_s / n;
+  state.counters["roughness_ms"] = 1e3 * roughness_s / n;
+  state.counters["ratio"] = (read_s + checks_s + roughness_s) / (read_s + roughness_s);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
 }
 
