@@ -12,9 +12,7 @@
 # min with one job; each 3D case about 40 min on one core (see
 # data/results/README.md for the measured times).
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-source "$root/scripts/setup.sh"
-source "$root/paper/lib/sweeps.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/lib/runs.sh"  # $root, $build, pin_programs, the sweep helpers
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 mkdir -p "$work"

@@ -16,9 +16,7 @@
 # Wall time on the 2-core development machine: about 2 min a case at
 # dt = 1e-5 s on one core, 10 min at 2e-6 s.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-source "$root/scripts/setup.sh"
-source "$root/paper/lib/sweeps.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/runs.sh"  # $root, $build, pin_programs, the sweep helpers
 work="${1:-$build/paper_results}/paper_3d_screen"
 pin_programs "$work"
 keep="$root/data/results/paper_3d/screen"

@@ -24,9 +24,7 @@
 # core at 30 deg (a flow that slides whole runs faster than one that
 # shears: fewer contacts); 24 cases for fig4, 6 for seeds, 15 for fig15.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-source "$root/scripts/setup.sh"
-source "$root/paper/lib/sweeps.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/runs.sh"  # $root, $build, pin_programs, the sweep helpers
 work="${1:-$build/paper_results}/turning_base"
 pin_programs "$work"
 keep="$root/data/results/paper_3d/turning_base"

@@ -17,9 +17,7 @@
 # (flows that accelerate for the whole 15 s, at mu-base = 0.1 and e-base = 1,
 # are the slow ones).
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-source "$root/scripts/setup.sh"
-source "$root/paper/lib/sweeps.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/runs.sh"  # $root, $build, pin_programs, the sweep helpers
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 opts=(--time 15 --snapshot-interval 0 --retry-dt 1)

@@ -29,9 +29,7 @@
 # 1-4 h a case. 20 cases to run an angle (the flat plane's first, the 0.5
 # runs of the poured bases last); checkpoints every 0.25 s of simulated time.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-source "$root/scripts/setup.sh"
-source "$root/paper/lib/sweeps.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/runs.sh"  # $root, $build, pin_programs, the sweep helpers
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 declare -A run_time=([28]=14 [30]=6)

@@ -25,9 +25,7 @@
 # 30-60 min at 30 deg: 24 cases, several days of one core; checkpoints
 # every 0.25 s of simulated time.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-source "$root/scripts/setup.sh"
-source "$root/paper/lib/sweeps.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/runs.sh"  # $root, $build, pin_programs, the sweep helpers
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 axes=(--set 10 --vary phi=0.5,1,2 --vary hb=1.0,1.4,1.8,2.0)

@@ -1,7 +1,7 @@
 # The functions the figure scripts share to run their sweeps and keep them
 # in data/results: pin_programs, copy_default, fig15_sweep, restore_sweep,
-# keep_sweep, seed_pair. Sourced by the scripts of paper/ and validation/
-# after scripts/setup.sh (which builds the programs they run, in $build);
+# keep_sweep, seed_pair. Sourced by paper/lib/runs.sh after
+# scripts/setup.sh (which builds the programs they run, in $build);
 # functions only, so that tests/paper/sweeps_test.sh can source it alone.
 
 # The Fig. 15 sweeps (paper/fig15/run_2d.sh, run_3d.sh), with the caller's

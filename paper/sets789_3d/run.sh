@@ -17,9 +17,7 @@
 # core (34 min for the first Set 7 cases, two at once), 14 cases;
 # checkpoints every 0.25 s of simulated time.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-source "$root/scripts/setup.sh"
-source "$root/paper/lib/sweeps.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/runs.sh"  # $root, $build, pin_programs, the sweep helpers
 work="${1:-$build/paper_results}"
 pin_programs "$work"
 opts=(--time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)

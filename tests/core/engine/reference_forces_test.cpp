@@ -140,5 +140,31 @@ TEST(ReferenceForces, TheStaticHertzRowsAreTheClosedForm) {
   }
 }
 
+// The linear law's static rows are k_n delta with Silbert's k_n = 2e5 m g / d.
+TEST(ReferenceForces, TheStaticLinearRowsAreHookesLaw) {
+  const auto ref = read_reference(reference_path);
+  const double k = 2e5 * particle_mass(dp, Material{}.density) * 9.81 / dp;
+  const double f = k * 1e-3 * dp;
+  for (int dim : {2, 3}) {
+    const auto it = ref.find({"linear", dim, "static"});
+    ASSERT_NE(it, ref.end());
+    EXPECT_NEAR(it->second[0], -f, 2e-3 * f) << dim;
+    EXPECT_EQ(it->second[1], 0.0);
+  }
+}
+
+// Every row's tangential force obeys Coulomb, |F_t| <= mu |F_n| (mu = 0.5),
+// and opposes the relative sliding (particle 0 moves in +y relative to 1);
+// the Hertz sliding rows are at the cap: a contact sliding at 3 m/s.
+TEST(ReferenceForces, TangentialForcesObeyCoulomb) {
+  for (const auto& [key, f] : read_reference(reference_path)) {
+    const double fn = std::abs(f[0]), ft = std::hypot(f[1], f[2]);
+    EXPECT_LE(ft, 0.5 * fn * (1.0 + 1e-9)) << std::get<0>(key) << " " << std::get<2>(key);
+    EXPECT_LE(f[1], 0.0) << std::get<0>(key) << " " << std::get<2>(key);
+    if (std::get<0>(key) == "hertz" && std::get<2>(key) == "sliding")
+      EXPECT_GT(ft, 0.99 * 0.5 * fn) << std::get<1>(key) << "D";
+  }
+}
+
 }  // namespace
 }  // namespace dem
