@@ -9,7 +9,6 @@
 #include <random>
 #include <sstream>
 
-#include "core/chute/batch_means.hpp"
 #include "core/chute/order_parameter.hpp"
 #include "core/engine/impact.hpp"
 #include "core/engine/laws/laws.hpp"
@@ -259,8 +258,8 @@ void ChuteExperiment<Dim>::observe(const Snapshot& s) {
       c.i += n_base;
       if (c.j >= 0) c.j += static_cast<int>(n_base);
     }
-    if (phase_ == ChutePhase::measure) acc_.add_contacts(sim_, last_contacts_);
-    if (in_final_window()) tail_accumulator().add_contacts(sim_, last_contacts_);
+    if (phase_ == ChutePhase::measure) measurement_.add_contacts(sim_, last_contacts_);
+    if (in_final_window()) final_accumulator().add_contacts(sim_, last_contacts_);
   } else {
     last_contacts_.clear();
   }
@@ -282,7 +281,7 @@ void ChuteExperiment<Dim>::set_replay_window(double t0, double t1) {
 template <int Dim>
 void ChuteExperiment<Dim>::finish_replay() {
   if (done()) return;
-  if (window_t0_ >= 0.0 && phase_ == ChutePhase::measure && measure_n_ > 0) {
+  if (window_t0_ >= 0.0 && phase_ == ChutePhase::measure && measurement_.samples() > 0) {
     // A given window that the snapshots end in (or at): averaged to its last one.
     result_.measure_end = sim_.time();
     finish_profile();
@@ -294,13 +293,9 @@ void ChuteExperiment<Dim>::finish_replay() {
     msg << "the snapshots end " << sim_.time() - result_.measure_start << " s into the measurement window of "
         << config_.measure_window * config_.time_unit() << " s: not averaged";
     result_.warnings.push_back(msg.str());
-    acc_ = ProfileAccumulator<Dim>();
-    measure_n_ = 0;
-    window_vxb_.clear();
-    window_vxs_.clear();
-    window_vxb_layer_.clear();
+    measurement_.discard();
   }
-  result_.state = verdict_.energy_change > config_.steady_tolerance ? FlowState::accelerating : FlowState::unsteady;
+  result_.state = search_.verdict.energy_change > config_.steady_tolerance ? FlowState::accelerating : FlowState::unsteady;
   if (rows_.empty()) throw InputError("analyze: no snapshot after the tilt");
   finish_profile();
   phase_ = ChutePhase::done;
@@ -331,11 +326,9 @@ void ChuteExperiment<Dim>::record() {
   r.order = count ? sum / count : 0.0;
   r.max_overlap = sim_.contact_stats().max_overlap;
   if (phase_ != ChutePhase::settle && phase_ != ChutePhase::done && in_final_window(sim_.time()))
-    tail_accumulator().add(sim_, order);
+    final_accumulator().add(sim_, order);
   if (phase_ == ChutePhase::measure) {
-    acc_.add(sim_, order);
-    record_instantaneous_measures(order);
-    r.v_xb = window_vxb_.back(), r.v_xs = window_vxs_.back();
+    measurement_.add(sim_, order, config_.dp, r);
   } else if (phase_ == ChutePhase::flow) {  // the sample's own profile, as the window's samples
     ProfileAccumulator<Dim> one = profile_grid();
     one.add(sim_, order);
@@ -344,23 +337,7 @@ void ChuteExperiment<Dim>::record() {
   }
   if (phase_ == ChutePhase::flow || phase_ == ChutePhase::measure) r.ratio = r.v_xs != 0.0 ? r.v_xb / r.v_xs : 0.0;
   rows_.push_back(r);
-  if (phase_ == ChutePhase::measure) {
-    measure_q_ += r.flow_rate, measure_order_ += r.order, measure_trapped_ += r.n_trapped;
-    if (measure_n_ == 0) measure_e_first_ = r.energy_ratio;
-    ++measure_n_;
-  }
 }
-
-template <int Dim>
-void ChuteExperiment<Dim>::record_instantaneous_measures(const std::vector<double>& order) {
-  ProfileAccumulator<Dim> one = acc_.same_grid();
-  one.add(sim_, order);
-  const FlowMeasures m = measure_profile(one.profile(config_.dp), config_.dp);
-  window_vxb_.push_back(m.v_xb);
-  window_vxs_.push_back(m.v_xs);
-  window_vxb_layer_.push_back(m.v_xb_layer);
-}
-
 
 template <int Dim>
 bool ChuteExperiment<Dim>::in_final_window(double t) const {
@@ -370,9 +347,8 @@ bool ChuteExperiment<Dim>::in_final_window(double t) const {
 }
 
 template <int Dim>
-ProfileAccumulator<Dim>& ChuteExperiment<Dim>::tail_accumulator() {
-  if (tail_acc_.grid_points() == 0) tail_acc_ = profile_grid();
-  return tail_acc_;
+ProfileAccumulator<Dim>& ChuteExperiment<Dim>::final_accumulator() {
+  return final_.accumulator([this] { return profile_grid(); });
 }
 
 template <int Dim>
@@ -384,13 +360,6 @@ ProfileAccumulator<Dim> ChuteExperiment<Dim>::profile_grid() const {
   const ChuteConfig& c = config_;
   return ProfileAccumulator<Dim>(result_.base_bottom, y_hi + 2.0 * c.dp, c.profile_spacing * c.dp,
                                  c.kernel_width * c.dp, base_.box.lateral_measure());
-}
-
-template <int Dim>
-void ChuteExperiment<Dim>::push_sample() {
-  t_.push_back(rows_.back().time);
-  e_.push_back(rows_.back().energy_ratio);
-  q_.push_back(rows_.back().flow_rate);
 }
 
 template <int Dim>
@@ -406,8 +375,8 @@ void ChuteExperiment<Dim>::advance() {
       sim_.run(k);
       left -= k;
       sim_.contacts(contacts_);  // a buffer kept between samples
-      if (phase_ == ChutePhase::measure) acc_.add_contacts(sim_, contacts_);
-      if (tail) tail_accumulator().add_contacts(sim_, contacts_);
+      if (phase_ == ChutePhase::measure) measurement_.add_contacts(sim_, contacts_);
+      if (tail) final_accumulator().add_contacts(sim_, contacts_);
     }
   } else {
     sim_.run(steps_per_sample_);
@@ -457,19 +426,19 @@ void ChuteExperiment<Dim>::after_flow_sample(double t) {
   // Steady: start the measurement window; arrested, or out of time: done.
   const ChuteConfig& c = config_;
   const double tu = c.time_unit();
-  push_sample();
+  search_.push(rows_.back());
   const bool last = t - result_.tilt_time >= c.max_time;
-  verdict_ = steady_state(t_, e_, q_, result_.tilt_time, c.steady_window * tu,
-                          c.steady_tolerance, arrest_level, last);
-  if (window_t0_ >= 0.0) verdict_.state = t >= window_t0_ ? FlowState::steady : FlowState::running;
-  if (verdict_.state == FlowState::steady) {
+  SteadyVerdict& verdict = search_.verdict;
+  search_.judge(result_.tilt_time, c.steady_window * tu, c.steady_tolerance, arrest_level, last);
+  if (window_t0_ >= 0.0) verdict.state = t >= window_t0_ ? FlowState::steady : FlowState::running;
+  if (verdict.state == FlowState::steady) {
     result_.state = FlowState::steady;
     result_.steady_time = t - result_.tilt_time;
     result_.measure_start = t;
-    acc_ = profile_grid();
+    measurement_.start(profile_grid());
     phase_ = ChutePhase::measure;
-  } else if (verdict_.state != FlowState::running) {
-    result_.state = verdict_.state;
+  } else if (verdict.state != FlowState::running) {
+    result_.state = verdict.state;
     finish_profile();
     phase_ = ChutePhase::done;
   }
@@ -480,12 +449,12 @@ void ChuteExperiment<Dim>::after_measure_sample(double t) {
   // The window full: average it if steady, else discard it and search on.
   const ChuteConfig& c = config_;
   const double tu = c.time_unit();
-  push_sample();
+  search_.push(rows_.back());
   const double window = c.measure_window * tu;
   if (t - result_.measure_start < window * (1.0 - 1e-9)) return;
   // The averaged window must itself pass the steady-state test: a flow
   // that still drifts is not averaged, the search goes on.
-  const SteadyVerdict check = steady_state(t_, e_, q_, result_.measure_start, window,
+  const SteadyVerdict check = steady_state(search_.t, search_.e, search_.q, result_.measure_start, window,
                                            c.steady_tolerance, arrest_level, false);
   if (window_t0_ >= 0.0 && check.state != FlowState::steady) {
     std::ostringstream msg;
@@ -506,12 +475,7 @@ void ChuteExperiment<Dim>::after_measure_sample(double t) {
       << t - result_.tilt_time << " s after the tilt was not steady (kinetic energy changed by "
       << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
       << " % between its halves): discarded";
-  acc_ = ProfileAccumulator<Dim>();
-  measure_q_ = measure_order_ = measure_trapped_ = 0.0;
-  measure_n_ = 0;
-  window_vxb_.clear();
-  window_vxs_.clear();
-  window_vxb_layer_.clear();
+  measurement_.discard();
   if (t - result_.tilt_time >= c.max_time) {
     result_.state = check.energy_change > c.steady_tolerance ? FlowState::accelerating
                                                               : FlowState::unsteady;
@@ -528,72 +492,57 @@ void ChuteExperiment<Dim>::after_measure_sample(double t) {
 template <int Dim>
 void ChuteExperiment<Dim>::finish_profile() {
   const ChuteConfig& c = config_;
-  if (acc_.empty()) {  // not steady: the instantaneous profile of the last state
-    acc_ = profile_grid();
-    acc_.add(sim_, local_order(sim_, flow_species, order_cutoff * c.dp));
-    if (!replay_) acc_.add_contacts(sim_, sim_.contacts());
-    else if (replay_contacts_) acc_.add_contacts(sim_, last_contacts_);  // the last snapshot's, when it has them
+  ProfileAccumulator<Dim>& acc = measurement_.accumulator();
+  if (acc.empty()) {  // not steady: the instantaneous profile of the last state
+    acc = profile_grid();
+    acc.add(sim_, local_order(sim_, flow_species, order_cutoff * c.dp));
+    if (!replay_) acc.add_contacts(sim_, sim_.contacts());
+    else if (replay_contacts_) acc.add_contacts(sim_, last_contacts_);  // the last snapshot's, when it has them
     result_.profile_averaged = false;
     result_.flow_rate = rows_.back().flow_rate;
     result_.order_mean = rows_.back().order;
     result_.n_trapped = rows_.back().n_trapped;
   } else {
     result_.profile_averaged = true;
-    result_.flow_rate = measure_q_ / measure_n_;
-    result_.order_mean = measure_order_ / measure_n_;
-    result_.n_trapped = measure_trapped_ / measure_n_;
-    result_.energy_drift =
-        measure_e_first_ > 0.0 ? rows_.back().energy_ratio / measure_e_first_ - 1.0 : 0.0;
+    result_.flow_rate = measurement_.flow_rate();
+    result_.order_mean = measurement_.order();
+    result_.n_trapped = measurement_.n_trapped();
+    result_.energy_drift = measurement_.energy_drift(rows_.back().energy_ratio);
   }
-  result_.profile = acc_.profile(c.dp);
+  result_.profile = acc.profile(c.dp);
   const double theta = c.theta_for(Dim) * std::numbers::pi / 180.0;
   result_.measures = measure_profile(result_.profile, c.dp, c.g * std::cos(theta));
   // The rheology: of the measurement window; for a flow that did not become
   // steady, of the run's final window (measure_window long), if it has one.
-  const bool final_window = !result_.profile_averaged && !tail_acc_.empty();
-  const ProfileAccumulator<Dim>& rheology = final_window ? tail_acc_ : acc_;
+  const bool final_window = !result_.profile_averaged && !final_.empty();
+  const ProfileAccumulator<Dim>& rheology = final_window ? final_.accumulator() : acc;
   result_.rheology_window = result_.profile_averaged ? "measurement window" : final_window ? "final window" : "last state";
   result_.rheology_measures =
-      final_window ? measure_profile(tail_acc_.profile(c.dp), c.dp, c.g * std::cos(theta)) : result_.measures;
+      final_window ? measure_profile(rheology.profile(c.dp), c.dp, c.g * std::cos(theta)) : result_.measures;
   result_.basal = rheology.basal_traction();
   // The weight of the flow per base area (trapped particles included: the
   // base carries them too), and its stream-wise acceleration over the window.
-  {
-    const Particles<Dim>& p = sim_.particles();
-    double mass = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (!p.fixed[i] && p.species[i] == flow_species) mass += 1.0 / p.inv_mass[i];
-    const double area = base_.box.lateral_measure();
-    result_.weight_normal = mass * c.g * std::cos(theta) / area;
-    result_.weight_tangential = mass * c.g * std::sin(theta) / area;
-    result_.mass_per_area = mass / area;
-    result_.acceleration = std::numeric_limits<double>::quiet_NaN();
-    const double t0 = result_.profile_averaged ? result_.measure_start
-                                               : result_.tilt_time + c.max_time - c.measure_window * c.time_unit();
-    const double t1 = result_.profile_averaged ? result_.measure_end : sim_.time();
-    if (result_.profile_averaged || final_window) {
-      double st = 0.0, sv = 0.0, stt = 0.0, stv = 0.0, n = 0.0;
-      for (const auto& r : rows_)
-        if (r.time >= t0 - 1e-12 && r.time <= t1 + 1e-12)
-          st += r.time, sv += r.mean_vx, stt += r.time * r.time, stv += r.time * r.mean_vx, n += 1.0;
-      if (n >= 3.0 && n * stt - st * st > 0.0) result_.acceleration = (n * stv - st * sv) / (n * stt - st * st);
-    }
-  }
+  const Particles<Dim>& p = sim_.particles();
+  double mass = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i] && p.species[i] == flow_species) mass += 1.0 / p.inv_mass[i];
+  const double area = base_.box.lateral_measure();
+  result_.weight_normal = mass * c.g * std::cos(theta) / area;
+  result_.weight_tangential = mass * c.g * std::sin(theta) / area;
+  result_.mass_per_area = mass / area;
+  result_.acceleration = std::numeric_limits<double>::quiet_NaN();
+  if (result_.profile_averaged)
+    result_.acceleration = streamwise_acceleration(rows_, result_.measure_start, result_.measure_end);
+  else if (final_window)
+    result_.acceleration =
+        streamwise_acceleration(rows_, result_.tilt_time + c.max_time - c.measure_window * c.time_unit(), sim_.time());
   if (result_.profile_averaged) {
-    // The ratio's error by propagation (v_xb = 0: the error of v_xb over v_xs).
-    auto ratio_error = [](double ratio, double vb, double vb_error, double vs, double vs_error) {
-      if (vs == 0.0) return std::numeric_limits<double>::quiet_NaN();
-      if (vb == 0.0) return vb_error / std::abs(vs);
-      return std::abs(ratio) * std::hypot(vb_error / vb, vs_error / vs);
-    };
-    const MeanAndError b = batch_mean_error(window_vxb_), s = batch_mean_error(window_vxs_);
-    const MeanAndError l = batch_mean_error(window_vxb_layer_);
-    const FlowMeasures& m = result_.measures;
-    result_.v_xb_error = b.error;
-    result_.v_xs_error = s.error;
-    result_.v_xb_layer_error = l.error;
-    result_.ratio_error = ratio_error(m.ratio, m.v_xb, b.error, m.v_xs, s.error);
-    result_.ratio_layer_error = ratio_error(m.ratio_layer, m.v_xb_layer, l.error, m.v_xs, s.error);
+    const WindowErrors e = measurement_.errors(result_.measures);
+    result_.v_xb_error = e.v_xb;
+    result_.v_xs_error = e.v_xs;
+    result_.v_xb_layer_error = e.v_xb_layer;
+    result_.ratio_error = e.ratio;
+    result_.ratio_layer_error = e.ratio_layer;
   }
 }
 
@@ -749,20 +698,12 @@ void ChuteExperiment<Dim>::serialize_state(Self& e, Archive& ar, std::uint32_t v
     }
     ar.pod(r);
   }
-  ar.vector(e.t_);
-  ar.vector(e.e_);
-  ar.vector(e.q_);
-  ar.pod(e.verdict_);
-  ProfileAccumulator<Dim>::serialize(e.acc_, ar);
-  ProfileAccumulator<Dim>::serialize(e.tail_acc_, ar);
-  ar.value(e.measure_q_), ar.value(e.measure_order_), ar.value(e.measure_trapped_);
-  ar.template as<std::int64_t>(e.measure_n_);
-  ar.value(e.measure_e_first_);
-  ar.vector(e.window_vxb_);
-  ar.vector(e.window_vxs_);
-  if (version >= 6) ar.vector(e.window_vxb_layer_);
-  else if constexpr (Archive::reading)  // not saved: unknown (its error NaN)
-    e.window_vxb_layer_.assign(e.window_vxb_.size(), std::numeric_limits<double>::quiet_NaN());
+  // The measurements in the file's order: the search, the two windows'
+  // profiles, the measurement window's samples.
+  SteadyStateSearch::serialize(e.search_, ar);
+  MeasurementWindow<Dim>::serialize_profile(e.measurement_, ar);
+  FinalWindow<Dim>::serialize(e.final_, ar);
+  MeasurementWindow<Dim>::serialize_samples(e.measurement_, ar, version);
   auto& r = e.result_;
   ar.value(r.settled), ar.value(r.settle_time), ar.value(r.tilt_time), ar.template as<int>(r.state);
   ar.value(r.steady_time), ar.value(r.measure_start), ar.value(r.measure_end), ar.value(r.wall_seconds);
@@ -804,7 +745,7 @@ ChuteExperiment<Dim> ChuteExperiment<Dim>::load(const std::string& bytes, std::u
   serialize_state(e, in, version);
   if (!in.at_end()) throw InputError("checkpoint: unexpected data after the state (corrupt)");
   if (e.phase_ == ChutePhase::done) {  // the result again, from the same state
-    if (e.measure_n_ == 0) e.acc_ = ProfileAccumulator<Dim>();
+    if (e.measurement_.samples() == 0) e.measurement_.discard();
     e.finish_profile();
   }
   return e;

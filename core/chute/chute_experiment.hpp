@@ -4,7 +4,11 @@
  *  settled, the tilt, the run to a steady state and the measurement window.
  *
  * A scenario composed of the engine and core/chute's pieces, stepped by a
- * driver (core/chute/chute_output.hpp) that writes the outputs. Its whole state
+ * driver (core/chute/chute_output.hpp) that writes the outputs. Its phases
+ * (settle, flow, measure) hand over at a sample; the flow phase's state is
+ * a SteadyStateSearch, the measure phase's a MeasurementWindow, and the
+ * final window's a FinalWindow (core/chute/chute_measurements.hpp): a new
+ * measurement is a type there and one entry of the state list here. Its whole state
  * can be saved and restored (save()/load()): a restarted experiment
  * continues bitwise like an unbroken one at the same thread count.
  */
@@ -17,9 +21,9 @@
 
 #include "core/geometry/base.hpp"
 #include "core/chute/chute_config.hpp"
+#include "core/chute/chute_measurements.hpp"
 #include "core/chute/measures.hpp"
 #include "core/chute/profiles.hpp"
-#include "core/chute/steady_state.hpp"
 #include "core/engine/simulation.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/io/binary_stream.hpp"
@@ -28,25 +32,6 @@ namespace dem {
 
 enum class ChutePhase : int { settle = 0, flow = 1, measure = 2, done = 3 };
 std::string to_string(ChutePhase p);
-
-/** @brief One row of the time series (one sample). */
-struct TimeseriesRow {
-  double time = 0.0;         ///< simulated time, s
-  int phase = 0;             ///< ChutePhase
-  double kinetic = 0.0;      ///< kinetic energy of the flow particles, J
-  double energy_ratio = 0.0; ///< kinetic energy per particle / (m g d_p)
-  double flow_rate = 0.0;    ///< mass_flow_rate()
-  double mean_vx = 0.0;      ///< mean x velocity of the flow particles, m/s
-  double order = 0.0;        ///< mean order parameter of the flow particles
-  double n_trapped = 0.0;    ///< flow particles with centre below the base top
-  double max_overlap = 0.0;  ///< largest overlap / d of the last force pass
-  /// v_xb, v_xs (FlowMeasures, m/s) and v_xb/v_xs of this sample's
-  /// instantaneous profile, after the tilt (NaN before it, and in rows of
-  /// checkpoints of format 7 and older).
-  double v_xb = std::numeric_limits<double>::quiet_NaN();
-  double v_xs = std::numeric_limits<double>::quiet_NaN();
-  double ratio = std::numeric_limits<double>::quiet_NaN();
-};
 
 /** @brief Everything the summary reports. */
 struct ChuteResult {
@@ -193,7 +178,7 @@ class ChuteExperiment {
    *  it; the measuring phase's own end once steady. */
   double time_left() const;
   /** @brief Latest steady-state verdict. */
-  const SteadyVerdict& verdict() const { return verdict_; }
+  const SteadyVerdict& verdict() const { return search_.verdict; }
   /** @brief Adds wall-clock seconds to the run's total (the driver times). */
   void add_wall_seconds(double s) { result_.wall_seconds += s; }
   /** @brief Adds a warning to the result (kept in checkpoints). */
@@ -219,17 +204,13 @@ class ChuteExperiment {
   void after_settle_sample(double t);
   void after_flow_sample(double t);
   void after_measure_sample(double t);
-  /** The instantaneous v_xb, v_xs of the current state, for the error bars. */
-  void record_instantaneous_measures(const std::vector<double>& order);
   /** Whether time `t` (default: now) lies in the run's final window. */
   bool in_final_window(double t = -1.0) const;
   /** An empty profile accumulator on the grid of the current state: from
    *  the flat plane to 2 d_p above the highest moving particle. */
   ProfileAccumulator<Dim> profile_grid() const;
-  /** tail_acc_, made on first use on the grid of the current state. */
-  ProfileAccumulator<Dim>& tail_accumulator();
-  /** Appends the last sample to the steady-state series (t_, e_, q_). */
-  void push_sample();
+  /** The final window's accumulator, made on first use on the grid of the current state. */
+  ProfileAccumulator<Dim>& final_accumulator();
   void finish_profile();
 
   ChuteConfig config_;
@@ -241,20 +222,13 @@ class ChuteExperiment {
   long n_samples_ = 0;
   bool checkpoint_due_ = false, snapshot_due_ = false;
   std::vector<TimeseriesRow> rows_;
-  std::vector<double> t_, e_, q_;  ///< samples after the tilt
-  SteadyVerdict verdict_;
-  ProfileAccumulator<Dim> acc_;
-  /// The run's final window (the last measure_window before max_time),
-  /// accumulated in case the flow never becomes steady: its rheology.
-  ProfileAccumulator<Dim> tail_acc_;
+  SteadyStateSearch search_;       ///< the flow phase's: the samples after the tilt, the verdict
+  MeasurementWindow<Dim> measurement_;///< the measure phase's: the averaged window
+  FinalWindow<Dim> final_;         ///< the run's last measure_window, for a flow never steady
   std::vector<ContactSample<Dim>> contacts_;  ///< scratch of the contact samples (not state)
   /// A replay's last snapshot's contacts (simulation indices), and whether it had them (not state: a replay has no checkpoint).
   std::vector<ContactSample<Dim>> last_contacts_;
   bool replay_contacts_ = false;
-  double measure_q_ = 0.0, measure_order_ = 0.0, measure_trapped_ = 0.0;
-  long measure_n_ = 0;
-  double measure_e_first_ = 0.0;
-  std::vector<double> window_vxb_, window_vxs_, window_vxb_layer_;  ///< per sample of the window
   bool replay_ = false;
   double window_t0_ = -1.0;  ///< set_replay_window (replays only; negative: search)
   std::vector<std::pair<double, std::string>> snapshots_;
