@@ -164,6 +164,7 @@ add_library(dem_chute STATIC
   core/chute/measures.cpp
   core/chute/steady_state.cpp
   core/chute/chute_experiment.cpp
+  core/chute/chute_experiment_checkpoint.cpp
   core/chute/chute_measurements.cpp
   core/chute/sweep_plan.cpp
   core/chute/sweep_runner.cpp
