@@ -140,51 +140,45 @@ void ContactForces<Dim>::scatter(Particles<Dim>& p, NeighborList<Dim>& list, std
   Omega* const torque = p.torque.data();
   const double* const radius = p.radius.data();
   const int* const ci = scratch.contact_i.data();
-  // The contacts of one particle i are consecutive (the list is sorted by
-  // owner) and their j are all above i: its force and torque are held in
-  // registers over its run and stored once, with the same additions in
-  // the same order as adding into the particle's own (bitwise the same).
-  for (std::size_t k = 0; k < n_c;) {
+  // One flat loop over the contacts, in pair order: a particle has one or
+  // two contacts on average, so a loop per particle (its force held in
+  // registers over its run) costs a mispredicted exit per particle, more
+  // than the reloads it saves (docs/engine-speed.md).
+  for (std::size_t k = 0; k < n_c; ++k) {
     const std::size_t i = static_cast<std::size_t>(ci[k]);
     const double ri = radius[i];
-    Vec fi = f[i];
-    Omega ti = torque[i];
-    for (; k < n_c && static_cast<std::size_t>(ci[k]) == i; ++k) {
-      const int j = scratch.contact_j[k];
-      list.held(scratch.contact_e[k]) = 1;
-      Vec force;
-      for (int a = 0; a < Dim; ++a) force[a] = scratch.force[a][k];
-      Omega tn, tr;
-      if constexpr (Dim == 3) {
-        for (int a = 0; a < 3; ++a) {
-          tn[a] = scratch.normal_torque[a][k];
-          tr[a] = rolling ? scratch.rolling[a][k] : 0.0;
-        }
-      } else {
-        tn = scratch.normal_torque[0][k];
-        tr = rolling ? scratch.rolling[0][k] : 0.0;
+    const int j = scratch.contact_j[k];
+    list.held(scratch.contact_e[k]) = 1;
+    Vec force;
+    for (int a = 0; a < Dim; ++a) force[a] = scratch.force[a][k];
+    Omega tn, tr;
+    if constexpr (Dim == 3) {
+      for (int a = 0; a < 3; ++a) {
+        tn[a] = scratch.normal_torque[a][k];
+        tr[a] = rolling ? scratch.rolling[a][k] : 0.0;
       }
-      const double rj = radius[j];
-      fi += force;
-      if (rolling) ti += Omega(tr - ri * tn);
-      else ti -= ri * tn;
-      if (static_cast<std::size_t>(j) < i_end) [[likely]] {  // j > i: in this range unless beyond its end
-        f[j] -= force;
-        if (rolling) torque[j] -= Omega(tr + rj * tn);
-        else torque[j] -= rj * tn;
-      } else {
-        scratch.remote.push_back({j, Vec(-force), rolling ? Omega(-(tr + rj * tn)) : Omega(-rj * tn)});
-      }
-      const double overlap = scratch.overlap[k];
-      const double d_min = 2.0 * std::min(ri, rj);
-      if (overlap > st.max_overlap * d_min) [[unlikely]] {
-        st.max_overlap = overlap / d_min;
-        st.i = static_cast<int>(i);
-        st.j = j;
-      }
+    } else {
+      tn = scratch.normal_torque[0][k];
+      tr = rolling ? scratch.rolling[0][k] : 0.0;
     }
-    f[i] = fi;
-    torque[i] = ti;
+    const double rj = radius[j];
+    f[i] += force;
+    if (rolling) torque[i] += Omega(tr - ri * tn);
+    else torque[i] -= ri * tn;
+    if (static_cast<std::size_t>(j) < i_end) [[likely]] {  // j > i: in this range unless beyond its end
+      f[j] -= force;
+      if (rolling) torque[j] -= Omega(tr + rj * tn);
+      else torque[j] -= rj * tn;
+    } else {
+      scratch.remote.push_back({j, Vec(-force), rolling ? Omega(-(tr + rj * tn)) : Omega(-rj * tn)});
+    }
+    const double overlap = scratch.overlap[k];
+    const double d_min = 2.0 * std::min(ri, rj);
+    if (overlap > st.max_overlap * d_min) [[unlikely]] {
+      st.max_overlap = overlap / d_min;
+      st.i = static_cast<int>(i);
+      st.j = j;
+    }
   }
 }
 
