@@ -66,9 +66,10 @@ TYPED_TEST(EveryLaw, HeadOnImpactGivesTheRestitutionAskedFor) {
         const double dt = collision_time(Law::id, c, m / 2.0, dp / 4.0, v) / 400.0;
         const ImpactResult r = head_on_impact<Dim>(t, 0, dp, 0, dp, false, v, dt);
         EXPECT_NEAR(r.restitution, e, 0.01) << Law::name << ", e " << e << ", v " << v;
-        if (e == 1.0)  // the collision time of every law holds for the elastic impact (Hertz's for that only)
+        if (e == 1.0) {  // the collision time of every law holds for the elastic impact (Hertz's for that only)
           EXPECT_NEAR(r.duration, collision_time(Law::id, c, m / 2.0, dp / 4.0, v), 0.01 * r.duration)
               << Law::name << ", v " << v;
+        }
       }
     }
   });

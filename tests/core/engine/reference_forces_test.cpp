@@ -161,8 +161,9 @@ TEST(ReferenceForces, TangentialForcesObeyCoulomb) {
     const double fn = std::abs(f[0]), ft = std::hypot(f[1], f[2]);
     EXPECT_LE(ft, 0.5 * fn * (1.0 + 1e-9)) << std::get<0>(key) << " " << std::get<2>(key);
     EXPECT_LE(f[1], 0.0) << std::get<0>(key) << " " << std::get<2>(key);
-    if (std::get<0>(key) == "hertz" && std::get<2>(key) == "sliding")
+    if (std::get<0>(key) == "hertz" && std::get<2>(key) == "sliding") {
       EXPECT_GT(ft, 0.99 * 0.5 * fn) << std::get<1>(key) << "D";
+    }
   }
 }
 
