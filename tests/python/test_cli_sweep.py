@@ -139,3 +139,62 @@ def test_emit_does_not_replace_another_sweeps_list(tmp_path):
     expect_error(2, "another sweep's cases", "sweep", "--set", 11, "--vary", "phi=2", "--vary", "eps=0.4", "--emit",
                  "commands", "--out", emitted)
     assert "phi-1_" in (emitted / "cases.txt").read_text()
+
+
+# --- In process: two cases, results.csv, resume, collect ------------------------
+
+TWO = ["sweep", "--set", "11", "--vary", "phi=1", "--vary", "eps=0.2,0.6", "--height", "3", "--settle-time", "0.1",
+       "--settle-tolerance", "1e-3", "--time", "0.15", "--steady-window", "2", "--measure-window", "1",
+       "--sample-interval", "0.5", "--snapshot-interval", "0", "--checkpoint-interval", "0.05", "--no-plots",
+       "--jobs", "2"]
+
+
+def test_a_sweep_resumes_what_is_unfinished_and_collects_what_is_done(tmp_path):
+    out = tmp_path / "sweep"
+    expect_ok(2, *TWO, "--out", out)
+    results = (out / "results.csv").read_text()
+    assert len(results.splitlines()) == 3 and "\nphi-1_eps-0.2_seed1,1,0.2,1," in results, results
+    case = out / "cases" / "phi-1_eps-0.6_seed1"
+    assert (case / "summary.json").stat().st_size > 0
+    assert "2 done before, 0 to run" in expect_ok(2, *TWO, "--out", out).stdout
+    (case / "summary.json").unlink()
+    # The resumed case keeps the sweep's --no-plots: no plot of its own.
+    assert "1 done before, 1 to run" in expect_ok(2, *TWO, "--out", out).stdout
+    assert (case / "summary.json").exists() and not (case / "velocity_profile.svg").exists()
+    assert (out / "results.csv").read_text() == results
+    (out / "results.csv").unlink()
+    assert "0 to run" in expect_ok(2, *TWO, "--out", out, "--collect").stdout
+    assert (out / "results.csv").read_text() == results
+    # --collect as docs/chute.md writes it: the set, the values and --out alone.
+    (out / "results.csv").unlink()
+    expect_ok(2, "sweep", "--set", 11, "--vary", "phi=1", "--vary", "eps=0.2,0.6", "--out", out, "--collect")
+    assert (out / "results.csv").read_text() == results
+    expect_error(2, "another sweep", *TWO, "--theta", 27, "--out", out)
+
+
+def test_quiet_is_passed_to_each_case_once(tmp_path):
+    out = tmp_path / "quiet"
+    expect_ok(2, "sweep", "--set", 11, "--vary", "phi=1", "--vary", "eps=0.2", "--height", 3, "--settle-time", 0.1,
+              "--settle-tolerance", "1e-3", "--time", 0.1, "--steady-window", 2, "--measure-window", 1,
+              "--sample-interval", 0.5, "--snapshot-interval", 0, "--no-plots", "--quiet", "--out", out)
+    assert (out / "cases" / "phi-1_eps-0.2_seed1" / "summary.json").stat().st_size > 0
+
+
+@pytest.mark.parametrize("dim,words,args", [
+    (2, "3D set", ["--set", 4]),
+    (2, "set by the sweep", ["--set", 11, "--seed", 3]),
+    (2, "'-1' is not a seed", ["--set", 11, "--seeds", "1,-1", "--list"]),
+    (2, "--thetta", ["--set", 11, "--thetta", 22]),
+    (2, "theta", ["--set", 11, "--theta", "abc", "--emit", "commands"]),
+], ids=["3D set in 2D", "seed", "negative seed", "unknown chute option", "bad chute value"])
+def test_bad_sweeps_are_refused_before_a_folder_is_made(tmp_path, dim, words, args):
+    out = tmp_path / "never"
+    p = subprocess.run([program(dim), "sweep", *map(str, args), "--out", str(out)], capture_output=True, text=True)
+    assert p.returncode == 2 and words in p.stderr, described(p)
+    assert not out.exists()
+
+
+def test_list_shows_set_7s_eight_cases():
+    p = expect_ok(3, "sweep", "--set", 7, "--list")
+    assert p.stdout.startswith("8 cases") or "\n8 cases" in p.stdout, p.stdout
+    assert "two-layer" in p.stdout
