@@ -55,14 +55,6 @@ target_compile_definitions(dem_tests PRIVATE DEM_TEST_DATA_DIR="${DEM_DATA_DIR}"
                                             DEM_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
 
-# Command-line tests: the executables on good and bad input (exit codes,
-# messages, JSON keys); the others in pytest (python.cli_*).
-foreach(script lammps)
-  add_test(NAME cli.${script}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/${script}_cli_test.sh
-                   $<TARGET_FILE:dem2d> $<TARGET_FILE:dem3d> ${DEM_DATA_DIR})
-endforeach()
-
 # The sweep functions of the figure scripts (paper/lib/sweeps.sh), which run
 # dem2d (a command-line test: not in the sanitizer build, which has no programs).
 add_test(NAME cli.paper_sweeps
@@ -70,8 +62,10 @@ add_test(NAME cli.paper_sweeps
 
 # The Python module (pytest), against the programs.
 if(DEM_WITH_PYTHON)
+  # The command-line tests (cli_*): the executables on good and bad input
+  # (exit codes, messages, outputs), each check its own test.
   foreach(suite roughness files chute figure_scripts docs pip_install cli_roughness cli_chute cli_sweep cli_analyze
-                cli_kill_anywhere)
+                cli_kill_anywhere cli_lammps)
     add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)

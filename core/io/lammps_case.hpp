@@ -30,7 +30,7 @@ namespace dem {
  * - `tsuji` (every LAMMPS since 2019, Debian 12's 2022 one among them):
  *   LAMMPS's \f$\eta_n = \alpha(e')\sqrt{\tfrac43E^*a\,m^*}\f$, alpha the
  *   polynomial fit of Tsuji et al. (1992). Given e' = e it gives a more elastic
- *   contact (e = 0.616 for e' = 0.5: measured, tests/apps/lammps_cli_test.sh);
+ *   contact (e = 0.616 for e' = 0.5: measured, tests/python/test_cli_lammps.py);
  *   the deck passes the e' of lammps_tsuji_restitution(), for which the two
  *   damping forces are equal: \f$\alpha(e') = \sqrt5\,|\beta(e)|\f$.
  *   Reachable for e >= 0.114 (alpha(0) = 1.2728). The linear law

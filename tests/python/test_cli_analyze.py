@@ -110,7 +110,7 @@ def test_a_window_over_the_transient_is_averaged_but_not_called_steady(run, tmp_
 
 
 def test_a_base_shifted_down_is_refused(run, tmp_path):
-    # It gave a ratio of 0; another box: tests/apps/lammps_cli_test.sh, with dumps that state their box.
+    # It gave a ratio of 0; another box: tests/python/test_cli_lammps.py, with dumps that state their box.
     folder, _, _ = run
     lines = []
     for line in open(folder / "base.csv").read().splitlines():

@@ -105,7 +105,7 @@ TYPED_TEST(MassVelocityDamping, ElasticStaysElastic) {
   EXPECT_NEAR(r.restitution, 1.0, 1e-3);
 }
 
-// The numbers tests/apps/lammps_cli_test.sh holds LAMMPS's `damping
+// The numbers tests/python/test_cli_lammps.py holds LAMMPS's `damping
 // mass_velocity` to (its impacts at dt = 1e-8 s, the damping of the
 // paper's dt = 1e-5 s): this engine's, so that a change on either side fails
 // one of the two tests. Flow-flow at e = 0.5, on a fixed sphere at e = 0.7.

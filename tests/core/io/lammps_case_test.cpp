@@ -3,7 +3,7 @@
  *  tsuji` given the mapped e' exerts this engine's damping force (LAMMPS's
  *  formula, from its pair_granular documentation, against
  *  HertzMindlin); unreachable e refused; e = 1 undamped. The impact on
- *  LAMMPS itself: tests/apps/lammps_cli_test.sh.
+ *  LAMMPS itself: tests/python/test_cli_lammps.py.
  */
 #include <gtest/gtest.h>
 
