@@ -4,6 +4,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -149,15 +151,113 @@ void NeighborList<Dim>::bin(const Particles<Dim>& p, const Grid& g) {
 
 }
 
+namespace {
+
+/// The half stencil of the pair search: the offsets in {-1, 0, 1}^Dim
+/// whose last non-zero component is positive (13 in 3D, 4 in 2D), so that
+/// each pair of neighbouring cells is met once.
+template <int Dim>
+std::vector<std::array<int, Dim>> half_stencil() {
+  std::vector<std::array<int, Dim>> stencil;
+  std::array<int, Dim> off{};
+  off.fill(-1);
+  while (true) {
+    int first = 0;
+    for (int a = Dim - 1; a >= 0 && first == 0; --a) first = off[a];
+    if (first > 0) stencil.push_back(off);
+    int a = 0;
+    while (a < Dim && off[a] == 1) off[a++] = -1;
+    if (a == Dim) break;
+    ++off[a];
+  }
+  return stencil;
+}
+
+/// The image code of shift s (sum_a (s_a + 1) 3^a), the index of its vector
+/// in the list's shifts.
+template <int Dim>
+std::uint8_t image_code(const std::array<int, Dim>& s) {
+  int code = 0, pow3 = 1;
+  for (int a = 0; a < Dim; ++a, pow3 *= 3) code += (s[a] + 1) * pow3;
+  return static_cast<std::uint8_t>(code);
+}
+
+/// The cell `nb` at offset `off` of cell `cc`, wrapped across the periodic
+/// axes (`s`: the wrap, -1, 0 or 1 a box length per axis); false when it
+/// lies beyond an open axis.
+template <int Dim>
+bool neighbour_cell(const std::array<int, Dim>& cc, const std::array<int, Dim>& off,
+                    const std::array<bool, Dim>& periodic, const std::array<int, Dim>& n_cells,
+                    std::array<int, Dim>& nb, std::array<int, Dim>& s) {
+  for (int a = 0; a < Dim; ++a) {
+    nb[a] = cc[a] + off[a];
+    s[a] = 0;
+    if (periodic[a]) {
+      s[a] = nb[a] < 0 ? -1 : (nb[a] >= n_cells[a] ? 1 : 0);
+      nb[a] -= s[a] * n_cells[a];
+    } else if (nb[a] < 0 || nb[a] >= n_cells[a]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// What the pair search reads of the particles and the cells.
+template <class Vec>
+struct PairSearchInput {
+  const Vec* x;
+  const double* radius;
+  const std::uint8_t* fixed;
+  const int* cells;  ///< particle indices, cell by cell
+  double skin;
+};
+
+/// The pairs within reach of the particles of cells[a0, a1) with those of
+/// cells[b0, b1) (qb > qa when the ranges are one cell's), `s_ab` the image
+/// of b seen from a, appended to `out` from `n_out` (returned: the new
+/// count). Candidates are written unconditionally and kept by the distance
+/// test (no branch on it); pairs of two fixed particles are skipped.
+/// (Inlined: called as a separate function, the search ran 1 % slower.)
+template <class Vec, class Found>
+[[gnu::always_inline]] inline std::size_t collect_pairs(const PairSearchInput<Vec>& in, int a0, int a1, int b0,
+                                                        int b1, bool same, const Vec& s_ab, const Vec& s_ba,
+                                                        std::uint8_t code_ab, std::uint8_t code_ba,
+                                                        std::vector<Found>& out, std::size_t n_out) {
+  const std::size_t most = static_cast<std::size_t>(a1 - a0) * static_cast<std::size_t>(b1 - b0);
+  if (out.size() < n_out + most) out.resize(std::max(2 * out.size(), n_out + most));
+  Found* const o = out.data();
+  // The inputs in registers: the stores through `o` could alias `in` for all the compiler knows.
+  const Vec* const x = in.x;
+  const double* const radius = in.radius;
+  const std::uint8_t* const fixed = in.fixed;
+  const int* const cells = in.cells;
+  const double skin = in.skin;
+  const Vec sa = s_ab, sb = s_ba;
+  for (int qa = a0; qa < a1; ++qa) {
+    const int a = cells[qa];
+    const bool fixed_a = fixed[a];
+    for (int qb = same ? qa + 1 : b0; qb < b1; ++qb) {
+      const int b = cells[qb];
+      if (fixed_a && fixed[b]) continue;
+      const bool a_low = a < b;
+      const int i = a_low ? a : b, j = a_low ? b : a;
+      const Vec dx = x[i] - x[j] - (a_low ? sa : sb);
+      const double reach = radius[i] + radius[j] + skin;
+      o[n_out] = {i, j, a_low ? code_ab : code_ba};
+      n_out += dx.squaredNorm() < reach * reach ? 1 : 0;
+    }
+  }
+  return n_out;
+}
+
+}  // namespace
+
 template <int Dim>
 void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBox<Dim>& box, const Grid& g) {
-  const std::size_t n = p.size();
-  const std::size_t total = g.total;
-  const std::array<int, Dim>& n_cells = g.n_cells;
   // Pairs from a half stencil of cells: each cell with itself (pairs in
-  // list order) and with the 13 cells "after" it (a neighbour offset whose
-  // first non-zero component is positive); each pair is stored under its
-  // lower index, with the periodic image of the other particle.
+  // list order) and with the cells "after" it (half_stencil()); each pair
+  // is stored under its lower index, with the periodic image of the other
+  // particle.
   //
   // The image is the cell offset's: an offset that wraps around a periodic
   // axis puts the neighbour cell's particles one box length away along it.
@@ -166,95 +266,37 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
   // axis any other image puts it at least L - reach >= reach apart. So a
   // periodic axis of two cells, where two offsets meet the same cell, finds
   // each pair within reach once, through the offset of its image.
-  std::vector<std::array<int, Dim>> stencil;
-  {
-    std::array<int, Dim> off{};
-    off.fill(-1);
-    while (true) {
-      int first = 0;
-      for (int a = Dim - 1; a >= 0 && first == 0; --a) first = off[a];
-      if (first > 0) stencil.push_back(off);
-      int a = 0;
-      while (a < Dim && off[a] == 1) off[a++] = -1;
-      if (a == Dim) break;
-      ++off[a];
-    }
-  }
-  const int n_threads = threads_for(n);
+  const std::vector<std::array<int, Dim>> stencil = half_stencil<Dim>();
+  const int n_threads = threads_for(p.size());
   auto& found = found_;  // per thread, capacity kept between builds
   found.resize(n_threads);
-  const Vec* const x = p.x.data();
-  const double* const radius = p.radius.data();
-  const auto& fixed = p.fixed;
-  const int* const cells = cell_particles_.data();
+  const PairSearchInput<Vec> in{p.x.data(), p.radius.data(), p.fixed.data(), cell_particles_.data(), skin_};
   const int* const start = cell_start_.data();
-  const double skin = skin_;
-  // The image code of shift s (sum_a (s_a + 1) 3^a), the index of its
-  // vector in shifts_.
-  auto image_code = [](const std::array<int, Dim>& s) {
-    int code = 0, pow3 = 1;
-    for (int a = 0; a < Dim; ++a, pow3 *= 3) code += (s[a] + 1) * pow3;
-    return static_cast<std::uint8_t>(code);
-  };
   parallel_region(n_threads, [&] {
     auto& out = found[omp_get_thread_num()];
     std::size_t n_out = 0;
-    // The pairs of particles qa of [a0, a1) with qb of [b0, b1) (qb > qa
-    // when the ranges are one cell's), `s_ab` the image of b seen from a:
-    // candidates are written unconditionally and kept by the distance test
-    // (no branch on it).
-    auto test_cells = [&](int a0, int a1, int b0, int b1, bool same, const Vec& s_ab, const Vec& s_ba,
-                          std::uint8_t code_ab, std::uint8_t code_ba) {
-      const std::size_t most = static_cast<std::size_t>(a1 - a0) * static_cast<std::size_t>(b1 - b0);
-      if (out.size() < n_out + most) out.resize(std::max(2 * out.size(), n_out + most));
-      Found* const o = out.data();
-      for (int qa = a0; qa < a1; ++qa) {
-        const int a = cells[qa];
-        const bool fixed_a = fixed[a];
-        for (int qb = same ? qa + 1 : b0; qb < b1; ++qb) {
-          const int b = cells[qb];
-          if (fixed_a && fixed[b]) continue;
-          const bool a_low = a < b;
-          const int i = a_low ? a : b, j = a_low ? b : a;
-          const Vec dx = x[i] - x[j] - (a_low ? s_ab : s_ba);
-          const double reach = radius[i] + radius[j] + skin;
-          o[n_out] = {i, j, a_low ? code_ab : code_ba};
-          n_out += dx.squaredNorm() < reach * reach ? 1 : 0;
-        }
-      }
-    };
     const Vec zero = Vec::Zero();
-    std::array<int, Dim> none{};
-    const std::uint8_t centre = image_code(none);
+    const std::uint8_t centre = image_code<Dim>(std::array<int, Dim>{});
 #pragma omp for schedule(static)
-    for (std::size_t c = 0; c < total; ++c) {
+    for (std::size_t c = 0; c < g.total; ++c) {
       const int b0 = start[c], b1 = start[c + 1];
       if (b0 == b1) continue;
-      test_cells(b0, b1, b0, b1, true, zero, zero, centre, centre);
+      n_out = collect_pairs(in, b0, b1, b0, b1, true, zero, zero, centre, centre, out, n_out);
       std::array<int, Dim> cc{};
       int rest = static_cast<int>(c);
       for (int a = 0; a < Dim; ++a) {
-        cc[a] = rest % n_cells[a];
-        rest /= n_cells[a];
+        cc[a] = rest % g.n_cells[a];
+        rest /= g.n_cells[a];
       }
       for (const auto& off : stencil) {
-        std::array<int, Dim> nb = cc, s{}, minus_s{};
-        bool inside = true;
-        for (int a = 0; a < Dim; ++a) {
-          nb[a] += off[a];
-          if (box.periodic[a]) {
-            s[a] = nb[a] < 0 ? -1 : (nb[a] >= n_cells[a] ? 1 : 0);
-            nb[a] -= s[a] * n_cells[a];
-          } else if (nb[a] < 0 || nb[a] >= n_cells[a]) {
-            inside = false;
-          }
-          minus_s[a] = -s[a];
-        }
-        if (!inside) continue;
+        std::array<int, Dim> nb{}, s{}, minus_s{};
+        if (!neighbour_cell<Dim>(cc, off, box.periodic, g.n_cells, nb, s)) continue;
         const int k = g.index(nb);
         if (start[k] == start[k + 1]) continue;
-        const std::uint8_t code_ab = image_code(s), code_ba = image_code(minus_s);
-        test_cells(b0, b1, start[k], start[k + 1], false, shifts_[code_ab], shifts_[code_ba], code_ab, code_ba);
+        for (int a = 0; a < Dim; ++a) minus_s[a] = -s[a];
+        const std::uint8_t code_ab = image_code<Dim>(s), code_ba = image_code<Dim>(minus_s);
+        n_out = collect_pairs(in, b0, b1, start[k], start[k + 1], false, shifts_[code_ab], shifts_[code_ba], code_ab,
+                              code_ba, out, n_out);
       }
     }
     out.resize(n_out);
