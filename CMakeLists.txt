@@ -65,6 +65,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # VTK and zlib, only dem_engine xsimd. dem_core is all of them.
 add_library(dem_common STATIC
   core/common/data_directory.cpp
+  core/common/option_range.cpp
 )
 target_compile_definitions(dem_common PRIVATE DEM_SOURCE_DATA_DIR="${DEM_DATA_DIR}"
                                               DEM_DATA_RELATIVE="${DEM_DATA_RELATIVE}"
@@ -124,6 +125,7 @@ add_library(dem_bases STATIC
   core/bases/base_checks.cpp
   core/bases/random_layer.cpp
   core/bases/poured.cpp
+  core/bases/base_parameters.cpp
   core/bases/generate.cpp
   core/bases/design.cpp
 )

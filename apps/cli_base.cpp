@@ -112,7 +112,7 @@ int base_command(const std::string& program, const std::vector<std::string>& arg
     throw InputError("give --type or --target-ra (the design mode chooses the type), not both");
   if (!vm.count("target-ra") && !vm.count("type"))
     throw InputError("give --type (" + base_type_names(Dim) + ") or --target-ra");
-  read_request_options(vm, r);
+  read_request_options<Dim>(vm, r);
   const ParticleFormat out_format =
       vm.count("out") ? output_format(cli.out_csv, parse_particle_format(vm["format"].as<std::string>()), "--out")
                       : ParticleFormat::automatic;

@@ -80,14 +80,8 @@ void print_config(std::ostream& out, const po::variables_map& vm, const ChuteCon
   if (vm.count("base-type")) {
     // The generator's parameters (every one, defaults included).
     out << "base-type = " << vm["base-type"].as<std::string>() << "\nbase-seed = "
-        << vm["base-seed"].as<unsigned>() << "\nhb = " << vm["hb"].as<double>() << "\npour-mu = "
-        << vm["pour-mu"].as<double>() << "\npour-e = " << vm["pour-e"].as<double>() << "\ntrim = "
-        << vm["trim"].as<std::string>() << "\neps = "
-        << vm["eps"].as<double>() << "\nlayers = " << vm["layers"].as<int>() << "\n";
-    if (vm.count("eta")) out << "eta = " << vm["eta"].as<double>() << "\n";
-    if (vm.count("orientation")) out << "orientation = " << vm["orientation"].as<std::string>() << "\n";
-    if (vm.count("mc-sweeps")) out << "mc-sweeps = " << vm["mc-sweeps"].as<long>() << "\n";
-    if (vm.count("delta")) out << "delta = " << vm["delta"].as<double>() << "\n";
+        << vm["base-seed"].as<unsigned>() << "\n";
+    options::print_generator_options<Dim>(out, vm);
   }
   print_chute_config(out, c);
 }

@@ -77,7 +77,7 @@ Base<Dim> resolve_base(const po::variables_map& vm, std::vector<std::string>& wa
     r.box_x = (vm.count("length") ? vm["length"].as<double>() : 30.0) * dp;
     if (Dim == 3) r.box_z = (vm.count("width") ? vm["width"].as<double>() : 10.0) * dp;
     r.seed = vm["base-seed"].as<unsigned>();
-    read_generator_options(vm, r);
+    read_generator_options<Dim>(vm, r);
     // Sizes before generating: a base of more than 5e7 particles is a typo.
     const double cells = r.box_x / r.d * (Dim == 3 ? r.box_z / r.d : 1.0);
     if (!(cells <= 5e7)) {

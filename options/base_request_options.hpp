@@ -6,6 +6,8 @@
  */
 #include <boost/program_options.hpp>
 
+#include <ostream>
+
 #include "core/bases/generate.hpp"
 
 namespace dem::options {
@@ -23,13 +25,21 @@ template <int Dim>
 void add_request_options(boost::program_options::options_description& opts, BaseRequest& r);
 
 /** @brief The generator parameters of `vm` in `r` (type, Phi, d, box and
- *  seed are the caller's). @throws InputError for a bad orientation. */
+ *  seed are the caller's): every row of base_parameters<Dim>().
+ *  @throws InputError for a choice the parameter does not have. */
+template <int Dim>
 void read_generator_options(const boost::program_options::variables_map& vm, BaseRequest& r);
 
 /** @brief The options of add_request_options in `r`: read_generator_options,
  *  and `--base-seed` or its old name `--seed` (not both).
  *  @throws InputError. */
+template <int Dim>
 void read_request_options(const boost::program_options::variables_map& vm, BaseRequest& r);
+
+/** @brief The generator parameters of `vm` as `name = value` lines (a
+ *  `--config` file's), in the table's order. */
+template <int Dim>
+void print_generator_options(std::ostream& out, const boost::program_options::variables_map& vm);
 
 extern template void add_generator_options<2>(boost::program_options::options_description&);
 extern template void add_generator_options<3>(boost::program_options::options_description&);

@@ -313,7 +313,7 @@ py::dict generate_base_of(const std::string& type, const std::vector<std::string
   BaseRequest request;
   po::options_description opts;
   options::add_request_options<Dim>(opts, request);
-  options::read_request_options(parse_words(opts, words), request);
+  options::read_request_options<Dim>(parse_words(opts, words), request);
   request.type = parse_base_type<Dim>(type);
   GeneratedBase<Dim> g;
   RoughnessReport<Dim> report;
@@ -333,7 +333,7 @@ std::string profile_base_of(const std::string& type, const std::vector<std::stri
   BaseRequest request;
   po::options_description opts;
   options::add_request_options<2>(opts, request);
-  options::read_request_options(parse_words(opts, words), request);
+  options::read_request_options<2>(parse_words(opts, words), request);
   request.type = parse_base_type<2>(type);
   return profile_base_report(request, load_slip_thresholds(thresholds)).json;
 }

@@ -29,6 +29,7 @@ add_executable(dem_tests
   core/engine/reference_forces_test.cpp
   core/engine/mass_velocity_damping_test.cpp
   core/bases/generate_test.cpp
+  core/bases/base_parameters_test.cpp
   core/bases/base_checks_test.cpp
   core/bases/design_test.cpp
   core/chute/chute_config_test.cpp

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/bases/base_parameters.hpp"
 #include "core/bases/poured.hpp"
 #include "core/bases/random_layer.hpp"
 #include "core/common/allocation.hpp"
@@ -174,57 +175,11 @@ void BaseRequest::validate() const {
       throw InputError(std::string(option) + " " + number_text(value) +
                        " m is smaller than a base particle (d = " + number_text(dd) + " m)");
   }
-  switch (type) {
-    case BaseType::poured:
-      if (!(hb >= 1.0))
-        throw InputError("--hb must be at least 1 (H_b >= d: one particle layer), got " + number_text(hb));
-      if (!(hb <= 10.0)) throw InputError("--hb above 10 d is not a base, got " + number_text(hb));
-      if (!(pour.mu >= 0.0 && pour.mu <= 10.0))
-        throw InputError("--pour-mu must lie in [0, 10], got " + number_text(pour.mu));
-      if (!(pour.e > 0.0 && pour.e <= 1.0)) throw InputError("--pour-e must lie in (0, 1], got " + number_text(pour.e));
-      break;
-    case BaseType::layer:
-    case BaseType::two_layer: {
-      const double close = std::numbers::pi / (3.0 * std::numbers::sqrt3);
-      if (!(eta > 0.0)) throw InputError("--eta must be positive, got " + number_text(eta));
-      if (!(eta <= close))
-        throw InputError("--eta " + number_text(eta) +
-                         " is above the close packing of a layer, pi/(3 sqrt 3) = 0.6046");
-      break;
-    }
-    case BaseType::hex:
-    case BaseType::line:
-      if (!(eps >= 0.0) || !std::isfinite(eps))
-        throw InputError("--eps must be >= 0 (spacing L_ij = (1 + eps) d), got " + number_text(eps));
-      break;
-    case BaseType::arcs:
-      if (!(eps >= 0.0) || !std::isfinite(eps)) throw InputError("--eps must be >= 0, got " + number_text(eps));
-      if (!(delta > 0.0 && delta <= 1.0))
-        throw InputError("--delta of arcs must lie in (0, 1] (height delta*d), got " + number_text(delta));
-      break;
-    case BaseType::staggered: {
-      const double most = Dim == 2 ? dim2::staggered_delta_max : dim3::staggered_delta_max;
-      if (!(delta >= 1.0 && delta <= most + 1e-12))
-        throw InputError("--delta of a staggered layer must lie in [1, " + number_text(most) +
-                         "] (" + (Dim == 2 ? "Eq. 16" : "its 3D form") + ": up to close packing), got " +
-                         number_text(delta));
-      break;
-    }
-    case BaseType::optimal:
-      break;
-    case BaseType::flat:
-      break;
-    case BaseType::triangles:
-    case BaseType::drum:
-      throw InputError("--type " + base_type_name(type) +
-                       ": not a periodic base of particles on a plane (section IV.D); 'dem2d base --type " +
-                       base_type_name(type) + "' reports its R_a, the engine and 'roughness' do not take it");
-  }
-  if ((type == BaseType::optimal || type == BaseType::hex || type == BaseType::line) && layers != 1 &&
-      layers != 2)
-    throw InputError("--layers must be 1 (on the flat plane) or 2 (on a dense layer), got " +
-                     std::to_string(layers));
-  if (mc_sweeps < 0) throw InputError("--mc-sweeps must not be negative");
+  if (type == BaseType::triangles || type == BaseType::drum)
+    throw InputError("--type " + base_type_name(type) +
+                     ": not a periodic base of particles on a plane (section IV.D); 'dem2d base --type " +
+                     base_type_name(type) + "' reports its R_a, the engine and 'roughness' do not take it");
+  check_base_parameters<Dim>(*this);  // the generators' parameters: their table's ranges
   // The size before anything is made (a 10 m box of 5 mm spheres ran for hours).
   {
     const double L = box_x > 0.0 ? box_x : 30.0 * flow_diameter();

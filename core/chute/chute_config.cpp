@@ -54,15 +54,6 @@ std::istream& operator>>(std::istream& in, BaseSpin& s) { return get_choice(in, 
 std::ostream& operator<<(std::ostream& out, Damping d) { return put_choice(out, d, damping_names); }
 std::istream& operator>>(std::istream& in, Damping& d) { return get_choice(in, d, damping_names); }
 
-std::string OptionRange::rule() const {
-  const double inf = std::numeric_limits<double>::infinity();
-  std::ostringstream m;
-  if (lo == 0.0 && hi == inf) return lo_open ? "must be positive" : "must not be negative";
-  if (lo == -inf && hi == inf) return "must be a number";
-  m << "must lie in " << (lo_open ? '(' : '[') << lo << ", " << hi << (hi_open ? ')' : ']');
-  return m.str();
-}
-
 bool ChuteConfigField::applies_to(const ChuteConfig& c) const {
   return scope == Scope::every_run || law_takes_stiffness(c.law);
 }

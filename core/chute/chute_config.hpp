@@ -12,6 +12,7 @@
 #include <string>
 #include <variant>
 
+#include "core/common/option_range.hpp"
 #include "core/engine/material.hpp"
 
 namespace dem {
@@ -117,26 +118,6 @@ struct ChuteConfig {
   /** @throws InputError naming the option and the bad value. */
   void validate() const;
 };
-
-/** @brief The values a number option takes: from `lo` to `hi`, each end
- *  open or closed (an infinite end: none). */
-struct OptionRange {
-  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
-  bool lo_open = true, hi_open = true;
-  /// Finite and within the range.
-  bool contains(double v) const {
-    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-  /// "must be positive", "must not be negative", "must lie in (0, 1]", ...
-  std::string rule() const;
-};
-/// The ranges most options take.
-inline constexpr OptionRange any_number{}, positive{0.0, std::numeric_limits<double>::infinity(), true, true},
-    non_negative{0.0, std::numeric_limits<double>::infinity(), false, true};
-/// [lo, hi], (lo, hi], (lo, hi).
-constexpr OptionRange closed(double lo, double hi) { return {lo, hi, false, false}; }
-constexpr OptionRange open_closed(double lo, double hi) { return {lo, hi, true, false}; }
-constexpr OptionRange open(double lo, double hi) { return {lo, hi, true, true}; }
 
 /** @brief One parameter of ChuteConfig, described once: its option (command
  *  line, `--config` file, `--print-config`), the values it takes (checked
