@@ -53,6 +53,9 @@ struct AnalyzeCli {
         "the run's pair contact forces beside the dumps, one file a dump, '*' its timestep (the columns of this "
         "project's LAMMPS deck: docs/chute.md, 'analyze'): the contact stress, mu and the basal traction");
     add("wall-contacts", po::value<std::string>(), "with --contacts: the flat wall's contact forces, '*' the timestep");
+    add("basal-force", po::value<std::string>(),
+        "the run's force on the base at every step, averaged over intervals (the file of this project's LAMMPS "
+        "deck's 'fix basal ... ave/time': docs/chute.md, 'analyze'): the basal traction from it, not the dumps' contacts");
     add("tilt-time", po::value<double>(), "the time of the tilt, s (default: the first snapshot's); earlier "
                                           "snapshots are skipped");
     add("window", po::value<std::string>(), "T0,T1: average the snapshots from T0 to T1 (simulated s) instead of "
@@ -99,6 +102,7 @@ void snapshots_of(const po::variables_map& vm, const AnalyzeCli<Dim>& cli, Analy
   if (vm.count("wall-contacts") && !vm.count("contacts")) throw InputError("--wall-contacts needs --contacts");
   if (vm.count("contacts")) job.contacts = vm["contacts"].as<std::string>();
   if (vm.count("wall-contacts")) job.wall_contacts = vm["wall-contacts"].as<std::string>();
+  if (vm.count("basal-force")) job.basal_force = vm["basal-force"].as<std::string>();
 }
 
 }  // namespace

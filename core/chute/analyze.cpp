@@ -219,11 +219,15 @@ void prepare_output(ChuteExperiment<Dim>& e, const std::string& out_dir) {
   if (earlier) e.add_warning(out_dir + " held the outputs of an earlier analysis: replaced");
 }
 
+/// The (timestep, time) of the snapshots fed, where they have a timestep.
+using TimeStamps = std::vector<std::pair<long long, double>>;
+
 /** Every snapshot, with its contact forces where the job names them, to
  *  the replayed experiment until it is decided. @return the snapshots fed
  *  and those with contacts. */
 template <int Dim>
-std::pair<std::size_t, std::size_t> feed_snapshots(ChuteExperiment<Dim>& e, const AnalyzeJob<Dim>& job) {
+std::pair<std::size_t, std::size_t> feed_snapshots(ChuteExperiment<Dim>& e, const AnalyzeJob<Dim>& job,
+                                                   TimeStamps& stamps) {
   using Files = std::map<long long, std::string>;
   const Files pair_files = job.contacts.empty() ? Files{} : files_by_timestep(job.contacts);
   const Files wall_files = job.wall_contacts.empty() ? Files{} : files_by_timestep(job.wall_contacts);
@@ -243,6 +247,7 @@ std::pair<std::size_t, std::size_t> feed_snapshots(ChuteExperiment<Dim>& e, cons
       ++with_contacts;
     }
     e.observe(s);
+    if (t.timestep) stamps.emplace_back(*t.timestep, time);
     ++k;
     if (job.progress)
       std::cerr << "\r\033[Ksnapshot " << k << " of " << job.snapshots.size() << ", t = " << time << " s, "
@@ -250,6 +255,53 @@ std::pair<std::size_t, std::size_t> feed_snapshots(ChuteExperiment<Dim>& e, cons
   });
   if (job.progress) std::cerr << "\n";
   return {k, with_contacts};
+}
+
+/** The basal traction of the run's own force on the base (job.basal_force)
+ *  over the window of the experiment's rheology, set on it; a warning where
+ *  the file has no interval in that window (the contacts' traction stays). */
+template <int Dim>
+void basal_traction_of_the_run(ChuteExperiment<Dim>& e, const AnalyzeJob<Dim>& job, const TimeStamps& stamps) {
+  const std::string& path = job.basal_force;
+  if (job.frame.scale != 1.0)
+    throw InputError(path + ": forces are read in SI units only (the snapshots' frame scales lengths by " +
+                     std::to_string(job.frame.scale) + ")");
+  const ChuteResult r = e.result();
+  const ChuteConfig& c = e.config();
+  double t0 = 0.0, t1 = 0.0;
+  if (r.rheology_window == "measurement window") t0 = r.measure_start, t1 = r.measure_end;
+  else if (r.rheology_window == "final window")
+    t0 = r.tilt_time + c.max_time - c.measure_window * c.time_unit(), t1 = e.simulation().time();
+  else return;  // the last state: one instant, the contacts' own
+  if (stamps.size() < 2 || stamps.back().first == stamps.front().first)
+    throw InputError(path + ": the snapshots give no timesteps to place its rows in time (dumps with ITEM: TIMESTEP)");
+  const auto [s0, time0] = stamps.front();
+  const double dt = (stamps.back().second - time0) / static_cast<double>(stamps.back().first - s0);
+  typename DimTraits<Dim>::Vec sum = DimTraits<Dim>::Vec::Zero();
+  long long steps = 0, previous = -1;
+  for (const LammpsBasalForce& row : read_lammps_basal_force(path)) {
+    const double t = time0 + static_cast<double>(row.timestep - s0) * dt;
+    const long long interval = previous < 0 ? 0 : row.timestep - previous;
+    previous = row.timestep;
+    if (!(t > t0 + 0.5 * dt && t <= t1 + 0.5 * dt) || interval <= 0) continue;
+    // The row is the mean over its interval's steps: weighted by their number.
+    sum += job.frame.template vector<Dim>(row.force) * static_cast<double>(interval);  // this project's axes
+    steps += interval;
+  }
+  if (steps == 0) {
+    e.add_warning(path + ": no interval within the " + r.rheology_window + " (" + std::to_string(t0) + " to " +
+                  std::to_string(t1) + " s): the basal traction is the snapshots' contacts'");
+    return;
+  }
+  const double area = e.base().box.lateral_measure();
+  BasalTraction b;
+  b.normal = -sum[1] / (static_cast<double>(steps) * area);
+  b.tangential = sum[0] / (static_cast<double>(steps) * area);
+  b.ratio = b.normal > 0.0 ? b.tangential / b.normal : 0.0;
+  b.measured = true;
+  b.sampled = "every step";
+  b.samples = static_cast<std::size_t>(steps);
+  e.set_basal_traction(b);
 }
 
 }  // namespace
@@ -282,8 +334,10 @@ ChuteResult analyze_snapshots(AnalyzeJob<Dim> job) {
             << ", R_a = " << options.base.ra << ", predicted " << options.base.predicted_class << "\nsnapshots: "
             << refs.size() << " from t = " << refs.front().time << " to " << refs.back().time << " s, " << n_flow
             << " flow particles of d_p = " << c.dp << " m\n";
-  const auto [frames, with_contacts] = feed_snapshots(e, job);
+  TimeStamps stamps;
+  const auto [frames, with_contacts] = feed_snapshots(e, job, stamps);
   e.finish_replay();
+  if (!job.basal_force.empty()) basal_traction_of_the_run(e, job, stamps);
   options.replay = ReplaySource{job.dumps, frames, to_string(refs.front().format), refs.front().time, refs.back().time,
                                 job.vertical};
   const ChuteResult r = write_chute_results(e, options, job.files);

@@ -35,6 +35,11 @@ struct AnalyzeJob {
   /// dumps' timesteps: the pairs and the wall's; empty: none (the stress is
   /// then the kinetic part alone).
   std::string contacts, wall_contacts;
+  /// The force on the base at every step, averaged over intervals (the
+  /// deck's `fix ave/time`, lammps_contacts.hpp); empty: none. With it the
+  /// basal traction is its average over the rheology's window, not the
+  /// snapshots' contacts'.
+  std::string basal_force;
   std::string vertical;              ///< the files' vertical and why, for the summary
   bool progress = false;
   bool lock_output = true;           ///< false: the caller holds the folder's OutputLock

@@ -302,6 +302,12 @@ void ChuteExperiment<Dim>::finish_replay() {
 }
 
 template <int Dim>
+void ChuteExperiment<Dim>::set_basal_traction(const BasalTraction& t) {
+  if (!replay_ || !done()) throw std::logic_error("set_basal_traction() is for finished replays");
+  result_.basal = t;
+}
+
+template <int Dim>
 void ChuteExperiment<Dim>::record() {
   const Particles<Dim>& p = sim_.particles();
   TimeseriesRow r;

@@ -133,6 +133,11 @@ class ChuteExperiment {
   void set_replay_window(double t0, double t1);
   /** @brief Ends a replay whose snapshots ran out before it was decided. */
   void finish_replay();
+  /** @brief A replay's basal traction measured by the run itself (LAMMPS's
+   *  force on the base at every step, averaged over the rheology's window)
+   *  instead of from its snapshots' contacts.
+   *  @throws std::logic_error for an experiment that is not a finished replay. */
+  void set_basal_traction(const BasalTraction& t);
 
   /** @brief The number of flow particles the constructor inserts: the
    *  packing times the height H d_p over the base area, in particles. */

@@ -247,7 +247,9 @@ std::string chute_summary_json(const ChuteExperiment<Dim>& e, const ChuteResult&
       {"froude", finite_or_null(rm.froude)},
       {"basal_traction", r.basal.measured ? json{{"normal", r.basal.normal},
                                                  {"tangential", r.basal.tangential},
-                                                 {"ratio", r.basal.ratio}}
+                                                 {"ratio", r.basal.ratio},
+                                                 {"sampled", r.basal.sampled},
+                                                 {"samples", r.basal.samples}}
                                           : json()},
       {"weight_per_area", {{"normal", r.weight_normal}, {"tangential", r.weight_tangential}}},
       {"balance", balance}};

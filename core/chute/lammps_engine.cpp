@@ -243,6 +243,7 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
   job.dumps = (dir / "dumps" / "dump.*.gz").string();
   job.contacts = (dir / deck.contacts_pattern).string();
   if (deck.wall_y) job.wall_contacts = (dir / deck.wall_contacts_pattern).string();
+  job.basal_force = (dir / deck.basal_file).string();
   job.vertical = "y (this project's frame)";
   job.warnings = e.result().warnings;
   job.progress = progress;

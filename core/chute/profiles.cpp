@@ -240,6 +240,7 @@ BasalTraction ProfileAccumulator<Dim>::basal_traction() const {
   t.tangential = base_force_[0] * scale;
   t.ratio = t.normal > 0.0 ? t.tangential / t.normal : 0.0;
   t.measured = true;
+  t.samples = n_contact_samples_;
   return t;
 }
 

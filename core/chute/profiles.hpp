@@ -81,6 +81,11 @@ struct Profile {
 struct BasalTraction {
   double normal = 0.0, tangential = 0.0, ratio = 0.0;  ///< Pa (2D: N/m)
   bool measured = false;
+  /// How often it was sampled: "contact samples" (this engine's every
+  /// stress_interval steps, or a replay's snapshots), "every step" (a
+  /// LAMMPS run's own average, `fix ave/time`).
+  const char* sampled = "contact samples";
+  std::size_t samples = 0;  ///< the samples (steps, for "every step") averaged
 };
 
 /** @brief Accumulates the sums of Profile over samples; a checkpoint saves

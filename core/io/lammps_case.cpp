@@ -83,10 +83,21 @@ void write_contact_dumps(std::ostream& out, const LammpsDeck& k) {
       << "dump            contacts all local " << k.dump_every << ' ' << k.contacts_pattern;
   for (const char* c : lammps_pair_columns) out << ' ' << c;
   out << "\ndump_modify     contacts first yes format float %.10g\n";
-  if (!k.wall_y) return;
-  out << "dump            walls flow custom " << k.dump_every << ' ' << k.wall_contacts_pattern;
-  for (const char* c : lammps_wall_columns) out << ' ' << c;
-  out << "\ndump_modify     walls first yes format float %.10g\n";
+  if (k.wall_y) {
+    out << "dump            walls flow custom " << k.dump_every << ' ' << k.wall_contacts_pattern;
+    for (const char* c : lammps_wall_columns) out << ' ' << c;
+    out << "\ndump_modify     walls first yes format float %.10g\n";
+  }
+  // The force on the base at every step (the vector of the fix that holds
+  // it, and the wall's force on the flow summed), averaged over each dump
+  // interval: the basal traction without the dumps' sampling.
+  const char* hold = k.base_turns ? "hold" : "frozen";
+  if (k.wall_y) out << "compute         wallf flow reduce sum f_wall[2] f_wall[3] f_wall[4]\n";
+  out << "fix             basal all ave/time 1 " << k.dump_every << ' ' << k.dump_every;
+  for (int a = 1; a <= 3; ++a) out << " f_" << hold << '[' << a << ']';
+  if (k.wall_y)
+    for (int a = 1; a <= 3; ++a) out << " c_wallf[" << a << ']';
+  out << " file " << k.basal_file << " format \" %.10g\"\n";
 }
 
 }  // namespace

@@ -69,6 +69,9 @@ struct LammpsDeck {
   std::string dump_pattern = "dumps/dump.*.gz";  ///< with '*' the timestep; .gz compressed
   /// With each dump, the contact forces (lammps_contacts.hpp): the pairs and, with a wall, the wall's.
   std::string contacts_pattern = "dumps/contacts.*.gz", wall_contacts_pattern = "dumps/wall.*.gz";
+  /// The force on the base at every step, averaged over each dump interval
+  /// (`fix ave/time`; lammps_contacts.hpp, read_lammps_basal_force).
+  std::string basal_file = "dumps/basal.txt";
   int replicate = 1;               ///< tile the 3D state K x K in x and z (-var rep, benchmark)
   /// The base held in place but free to turn (`chute --base-spin free`):
   /// `setforce 0 0 0` and `nve/sphere` on type 2 instead of `fix freeze`.

@@ -86,6 +86,28 @@ def test_the_contact_stress_and_the_basal_traction_come_from_the_contact_dumps(o
     assert r["basal_traction"]["normal"] > 0 and r["mu_bulk"] is not None, r
 
 
+def test_the_basal_traction_is_lammps_own_force_on_the_base_at_every_step(one):
+    # Averaged over every step of the window (fix ave/time), not sampled at
+    # the dumps: the base carries the flow's weight to within a few per cent
+    # (measured: 0.6 %), where a dozen dumps' contacts scatter by tens.
+    r = summary(one)["rheology"]
+    b = r["basal_traction"]
+    assert b["sampled"] == "every step" and b["samples"] >= 1000, b
+    assert abs(r["balance"]["normal"]) < 0.03, r["balance"]
+
+
+def test_analyze_takes_the_runs_basal_force_and_without_it_the_contacts(one, tmp_path):
+    dumps = one / "lammps" / "dumps"
+    args = ["analyze", "--dump", f"{dumps}/dump.*.gz", "--base", one / "base.csv", "--contacts", f"{dumps}/contacts.*.gz",
+            "--wall-contacts", f"{dumps}/wall.*.gz", "--tilt-time", summary(one)["tilt_time"], "--steady-window", 2,
+            "--measure-window", 1, "--quiet", "--no-plots"]
+    expect_ok(2, *args, "--basal-force", dumps / "basal.txt", "--out", tmp_path / "with")
+    expect_ok(2, *args, "--out", tmp_path / "without")
+    own, with_file = summary(one)["rheology"]["basal_traction"], summary(tmp_path / "with")["rheology"]["basal_traction"]
+    assert all(abs(own[k] - with_file[k]) <= 1e-9 * abs(own[k]) for k in ("normal", "tangential")), (own, with_file)
+    assert summary(tmp_path / "without")["rheology"]["basal_traction"]["sampled"] == "contact samples"
+
+
 def test_the_base_it_keeps_is_the_base_of_the_summary(one):
     r = json.loads(expect_ok(2, "roughness", "--base", one / "base.csv", "--phi", 1, "--json").stdout)
     s = summary(one)

@@ -88,4 +88,29 @@ std::vector<LammpsWallContact> read_lammps_wall_contacts(const std::string& path
   return walls;
 }
 
+std::vector<LammpsBasalForce> read_lammps_basal_force(const std::string& path) {
+  TextFile file(path);
+  std::vector<LammpsBasalForce> rows;
+  std::string_view line;
+  std::vector<std::string_view> fields;
+  while (file.next_line(line)) {
+    line = trim(line);
+    if (line.empty() || line.front() == '#') continue;
+    split_fields(line, ' ', fields);
+    if (fields.size() != 4 && fields.size() != 1 + lammps_basal_values)
+      file.fail("expected the timestep and 3 or 6 numbers (the base's force, the wall's), got " +
+                std::to_string(fields.size()) + " fields");
+    LammpsBasalForce r;
+    if (!parse_integer(fields[0], r.timestep)) file.fail("the timestep '" + std::string(fields[0]) + "' is not an integer");
+    if (!rows.empty() && r.timestep <= rows.back().timestep) file.fail("the timesteps do not increase");
+    std::array<double, lammps_basal_values> v{};
+    for (std::size_t c = 1; c < fields.size(); ++c)
+      if (!parse_double(fields[c], v[c - 1])) file.fail("'" + std::string(fields[c]) + "' is not a number");
+    for (int a = 0; a < 3; ++a) r.force[a] = v[a] - v[3 + a];  // the wall's force on the flow, turned round
+    rows.push_back(r);
+  }
+  if (rows.empty()) file.fail("no row (the run wrote none: was it shorter than one interval?)");
+  return rows;
+}
+
 }  // namespace dem

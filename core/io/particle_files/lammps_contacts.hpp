@@ -11,6 +11,9 @@
  * the separation x_1 - x_2 of the periodic images in contact (`p10 p11
  * p12`). A wall file's `ITEM: ATOMS` are lammps_wall_columns: the atom id,
  * the contact flag, the wall's force on the atom and the contact point.
+ * The basal-force file is the deck's `fix ave/time` of the force on the
+ * base at every step (read_lammps_basal_force): the basal traction without
+ * the sampling of the dumps.
  * pair granular's single() evaluates the forces at the dump's step from the
  * stored contact history and the velocities at the end of the step (the
  * run's force used them half a step earlier), so the dumped damping part is
@@ -48,6 +51,27 @@ struct LammpsContactFrame {
   long long timestep = 0;
   std::vector<LammpsPairContact> pairs;
 };
+
+/** @brief The force on the base over one interval of a run, as the deck's
+ *  `fix ave/time` writes it (lammps_basal_columns): the flow's force on
+ *  the base particles (the vector of `fix freeze`, or of `fix setforce`
+ *  for a base free to turn) and on the flat wall (minus the wall's force on
+ *  the flow, summed over the atoms), each the mean over every step of the
+ *  interval that ends at `timestep`, file units. */
+struct LammpsBasalForce {
+  long long timestep = 0;
+  std::array<double, 3> force{};  ///< on the base particles and the wall together
+};
+/// The values of a row of the basal-force file after its timestep: the base
+/// particles' force (3), then the wall's force on the flow (3, absent
+/// without a wall).
+inline constexpr std::size_t lammps_basal_values = 6;
+
+/** @brief Reads the deck's basal-force file (`# ...` comment lines, then one
+ *  row an interval: the timestep and 3 or 6 numbers), in timestep order.
+ *  @throws InputError `path:line:` for a row of another width, a bad
+ *  number, timesteps that do not increase, no row; IoError. */
+std::vector<LammpsBasalForce> read_lammps_basal_force(const std::string& path);
 
 /** @brief Reads a pair file (one frame). @throws InputError `path:line:`
  *  for another layout than lammps_pair_columns, a bad number, a truncated

@@ -90,5 +90,43 @@ TEST(FilesByTimestep, TheStarIsTheTimestep) {
   EXPECT_THROW(files_by_timestep((tmp.path() / "contacts.*.gz").string()), InputError);
 }
 
+// The deck's basal-force file (fix ave/time): comment lines skipped; the
+// force on the base is the base particles' less the wall's force on the
+// flow (the flow's force on the wall); rows without a wall have 3 numbers.
+TEST(LammpsContacts, BasalForceRowsGiveTheForceOnBaseAndWall) {
+  TempDir tmp;
+  const auto path = (tmp.path() / "basal.txt").string();
+  std::ofstream(path) << "# Time-averaged data for fix basal\n"
+                      << "# TimeStep f_frozen[1] f_frozen[2] f_frozen[3] c_wallf[1] c_wallf[2] c_wallf[3]\n"
+                      << "21000 0.5 -2 0 0.25 0.5 0\n"
+                      << "21500 1 -4 0.125 0 0 0\n";
+  const auto rows = read_lammps_basal_force(path);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].timestep, 21000);
+  EXPECT_EQ(rows[0].force, (std::array<double, 3>{0.25, -2.5, 0.0}));
+  EXPECT_EQ(rows[1].force, (std::array<double, 3>{1.0, -4.0, 0.125}));
+  std::ofstream(path) << "# no wall\n100 1 2 3\n";
+  EXPECT_EQ(read_lammps_basal_force(path).at(0).force, (std::array<double, 3>{1.0, 2.0, 3.0}));
+}
+
+TEST(LammpsContacts, BadBasalForceFilesAreRefusedWithTheLine) {
+  TempDir tmp;
+  auto refused = [&](const std::string& text, const std::string& words) {
+    const auto path = (tmp.path() / "basal.txt").string();
+    std::ofstream(path) << text;
+    try {
+      read_lammps_basal_force(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  refused("# header\n100 1 2\n", "3 or 6 numbers");
+  refused("100 1 2 3\n100 1 2 3\n", ":2: the timesteps do not increase");
+  refused("100 1 x 3\n", "'x' is not a number");
+  refused("1.5 1 2 3\n", "is not an integer");
+  refused("# only comments\n", "no row");
+}
+
 }  // namespace
 }  // namespace dem
