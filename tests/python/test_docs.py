@@ -2,6 +2,7 @@
 `--help`, in both dimensions, is documented where that command is; the
 Python page's signatures and numbers; every shell example run, or
 accounted for."""
+import json
 import os
 import re
 import subprocess
@@ -166,3 +167,29 @@ def test_a_shell_example_runs_and_prints_what_it_quotes(tmp_path, doc, first):
         assert p.returncode == 0, (command, p.stderr[-1000:])
         if quoted:
             assert "R_a = " + quoted.group(1) + " " in p.stdout, (command, p.stdout[-600:])
+
+
+# --- The quick start's numbers ------------------------------------------------
+
+
+def test_the_quick_start_prints_what_the_readme_says(tmp_path):
+    """scripts/example.sh's base and chute commands, run as the script runs
+    them: the README's R_a, predicted class and "about" ratio."""
+    readme = open(os.path.join(ROOT, "README.md")).read()
+    said = readme[readme.index("`scripts/example.sh` generates"):]
+    said = said[:said.index("\n\n")]
+    ra = re.search(r"`R_a = ([0-9.]+)`, predicted ([a-z-]+)\)", said)
+    about = re.search(r"`v_xb/v_xs` \(about ([0-9.]+) here", said)
+    assert ra and about, said
+    script = open(os.path.join(ROOT, "scripts", "example.sh")).read()
+    base = re.search(r'"\$build/dem2d" base (.*?) --out "\$out/base.csv"', script).group(1).split()
+    chute = re.search(r'"\$build/dem2d" chute --base "\$out/base.csv" (.*?) --out "\$out/chute"', script).group(1).split()
+    subprocess.run([program(2), "base", *base, "--out", str(tmp_path / "base.csv")], check=True, capture_output=True)
+    subprocess.run([program(2), "chute", "--base", str(tmp_path / "base.csv"), *chute, "--out", str(tmp_path / "chute"),
+                    "--quiet", "--no-plots", "--snapshot-interval", "0"], check=True, capture_output=True, timeout=600)
+    s = json.load(open(tmp_path / "chute" / "summary.json"))
+    decimals = len(ra.group(1).split(".")[1])
+    assert round(s["Ra"], decimals) == float(ra.group(1)), s["Ra"]
+    assert s["predicted_class"] == ra.group(2), s["predicted_class"]
+    # "about": within a quarter (a realisation's scatter: 0.0655 +- 0.0027 here, 0.073 on LAMMPS).
+    assert s["steady"] and abs(s["ratio"] - float(about.group(1))) <= 0.25 * float(about.group(1)), s["ratio"]
