@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The two engines on the same flows (issue: "the two engines checked against
-# each other"): each case settled by this engine, then run after the tilt by
+# The two engines on the same flows, checked against each other: each case
+# settled by this engine, then run after the tilt by
 # this engine and by LAMMPS (chute --engine lammps) from the same state, same
 # law, same dt; the results collected into data/results/lammps_validation/
 # and compared by validation/lammps/compare.py.
