@@ -17,8 +17,11 @@
 #
 #   key/      not a folder: the Phi = 2 and Phi = 1 cases of fig4 first
 #             (the screening's decisive bases), into fig4/;
+#   long/     the Phi = 2, H_b = 1.8 d base to 14 s after the tilt (at 6 s
+#             its slip had not set in; at the reduced size it did, late):
+#             not in the default PARTS;
 #
-#   [JOBS=N] [PARTS="key fig4 seeds fig15"] bash paper/discrepancies_3d/run_turning_base.sh [work_dir]   # resumable
+#   [JOBS=N] [PARTS="key fig4 seeds fig15 long"] bash paper/discrepancies_3d/run_turning_base.sh [work_dir]   # resumable
 #
 # Wall time on the 2-core development machine: 30-60 min a case on one
 # core at 30 deg (a flow that slides whole runs faster than one that
@@ -28,9 +31,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/../lib/runs.sh"  # $root, $build, pin_pro
 work="${1:-$build/paper_results}/turning_base"
 pin_programs "$work"
 keep="$root/data/results/paper_3d/turning_base"
-opts=(--base-spin free --time 6 --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
-sweep_into() {  # sweep_into NAME [cases] SWEEP_ARGS...: one sweep, resumed from what data/results keeps
+sweep_into() {  # [AFTER_TILT=S] sweep_into NAME [cases] SWEEP_ARGS...: one sweep, resumed from what data/results keeps
   local name=$1 what=
+  # (the options' order is the cases' command, which a resumed sweep must repeat)
+  local opts=(--base-spin free --time "${AFTER_TILT:-6}" --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
   shift
   if [ "$1" = cases ]; then what=cases; shift; fi
   restore_sweep "$keep/$name" "$work/$name"
@@ -47,7 +51,8 @@ for part in ${PARTS:-key fig4 seeds fig15}; do
         sweep_into "fig15_phi1_hb1.0_$axis" --set 10 --vary phi=1 --vary hb=1.0 --vary theta=30 --vary "$axis=0.1,0.5,1"
         sweep_into "fig15_phi2_$axis" --set 10 --vary phi=2 --vary hb=1.0,1.8 --vary theta=30 --vary "$axis=0.1,0.5,1"
       done ;;
-    *) echo "paper/discrepancies_3d/run_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15" >&2; exit 2 ;;
+    long) AFTER_TILT=14 sweep_into long --set 10 --vary phi=2 --vary hb=1.8 --vary theta=30 ;;
+    *) echo "paper/discrepancies_3d/run_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15, long" >&2; exit 2 ;;
   esac
 done
 python3 "$root/paper/discrepancies_3d/table_turning_base.py" "$keep/fig4" "$root/data/results/fig4_3d/theta30" >/dev/null
