@@ -277,15 +277,19 @@ void basal_traction_of_the_run(ChuteExperiment<Dim>& e, const AnalyzeJob<Dim>& j
     throw InputError(path + ": the snapshots give no timesteps to place its rows in time (dumps with ITEM: TIMESTEP)");
   const auto [s0, time0] = stamps.front();
   const double dt = (stamps.back().second - time0) / static_cast<double>(stamps.back().first - s0);
+  // Each row is the mean over the interval since the row before (the first
+  // row's: as long as the next gap); the rows whose whole interval lies in
+  // the window are averaged, each weighted by its steps.
+  const std::vector<LammpsBasalForce> rows = read_lammps_basal_force(path);
   typename DimTraits<Dim>::Vec sum = DimTraits<Dim>::Vec::Zero();
-  long long steps = 0, previous = -1;
-  for (const LammpsBasalForce& row : read_lammps_basal_force(path)) {
-    const double t = time0 + static_cast<double>(row.timestep - s0) * dt;
-    const long long interval = previous < 0 ? 0 : row.timestep - previous;
-    previous = row.timestep;
-    if (!(t > t0 + 0.5 * dt && t <= t1 + 0.5 * dt) || interval <= 0) continue;
-    // The row is the mean over its interval's steps: weighted by their number.
-    sum += job.frame.template vector<Dim>(row.force) * static_cast<double>(interval);  // this project's axes
+  long long steps = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const long long interval = k > 0 ? rows[k].timestep - rows[k - 1].timestep
+                                     : (rows.size() > 1 ? rows[1].timestep - rows[0].timestep : 0);
+    const double end = time0 + static_cast<double>(rows[k].timestep - s0) * dt;
+    const double start = end - static_cast<double>(interval) * dt;
+    if (interval <= 0 || start < t0 - 0.5 * dt || end > t1 + 0.5 * dt) continue;
+    sum += job.frame.template vector<Dim>(rows[k].force) * static_cast<double>(interval);  // this project's axes
     steps += interval;
   }
   if (steps == 0) {

@@ -45,8 +45,8 @@ def rows(path):
     return list(csv.DictReader(open(path)))
 
 
-def print_config(dim, *args):
-    return expect_ok(dim, "chute", *args, "--print-config").stdout.splitlines()
+def print_config(dim, *args, timeout=600):
+    return expect_ok(dim, "chute", *args, "--print-config", timeout=timeout).stdout.splitlines()
 
 
 @pytest.fixture(scope="module", params=[2, 3], ids=["2D", "3D"])
@@ -202,7 +202,7 @@ def test_a_2d_run_over_a_lammps_data_file(tmp_path):
 def test_what_needs_no_base_is_said_before_a_base_is_poured():
     p = run(3, "chute", "--set", 4, "--hb", 1.4, timeout=10)
     assert p.returncode == 2 and "--out DIR is required" in p.stderr, described(p)
-    lines = print_config(3, "--set", 4, "--hb", 1.4, "--pour-mu", 0)
+    lines = print_config(3, "--set", 4, "--hb", 1.4, "--pour-mu", 0, timeout=10)  # at once: nothing poured
     assert "hb = 1.4" in lines and "pour-mu = 0" in lines
 
 
@@ -318,6 +318,7 @@ def test_a_signal_writes_the_checkpoint_and_the_restart_ends_as_the_unbroken_run
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == rc and "--restart" in err and (out / "checkpoint.bin").stat().st_size > 0, err
     expect_ok(2, "chute", "--restart", out, "--quiet", "--no-plots")
+    assert (out / "summary.json").stat().st_size > 0
     assert (out / "profile.csv").read_bytes() == (unbroken / "profile.csv").read_bytes()
 
 

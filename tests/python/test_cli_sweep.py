@@ -189,7 +189,8 @@ def test_quiet_is_passed_to_each_case_once(tmp_path):
 ], ids=["3D set in 2D", "seed", "negative seed", "unknown chute option", "bad chute value"])
 def test_bad_sweeps_are_refused_before_a_folder_is_made(tmp_path, dim, words, args):
     out = tmp_path / "never"
-    p = subprocess.run([program(dim), "sweep", *map(str, args), "--out", str(out)], capture_output=True, text=True)
+    where = [] if "--list" in args else ["--out", str(out)]  # --list writes nothing anywhere
+    p = subprocess.run([program(dim), "sweep", *map(str, args), *where], capture_output=True, text=True)
     assert p.returncode == 2 and words in p.stderr, described(p)
     assert not out.exists()
 

@@ -93,6 +93,7 @@ std::vector<LammpsBasalForce> read_lammps_basal_force(const std::string& path) {
   std::vector<LammpsBasalForce> rows;
   std::string_view line;
   std::vector<std::string_view> fields;
+  std::size_t width = 0;  // the first row's: every row the same
   while (file.next_line(line)) {
     line = trim(line);
     if (line.empty() || line.front() == '#') continue;
@@ -100,6 +101,9 @@ std::vector<LammpsBasalForce> read_lammps_basal_force(const std::string& path) {
     if (fields.size() != 4 && fields.size() != 1 + lammps_basal_values)
       file.fail("expected the timestep and 3 or 6 numbers (the base's force, the wall's), got " +
                 std::to_string(fields.size()) + " fields");
+    if (width == 0) width = fields.size();
+    if (fields.size() != width)
+      file.fail("a row of " + std::to_string(fields.size()) + " fields after rows of " + std::to_string(width));
     LammpsBasalForce r;
     if (!parse_integer(fields[0], r.timestep)) file.fail("the timestep '" + std::string(fields[0]) + "' is not an integer");
     if (!rows.empty() && r.timestep <= rows.back().timestep) file.fail("the timesteps do not increase");

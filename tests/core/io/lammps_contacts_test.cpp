@@ -126,6 +126,7 @@ TEST(LammpsContacts, BadBasalForceFilesAreRefusedWithTheLine) {
   refused("100 1 x 3\n", "'x' is not a number");
   refused("1.5 1 2 3\n", "is not an integer");
   refused("# only comments\n", "no row");
+  refused("100 1 2 3\n200 1 2 3 4 5 6\n", "after rows of 4");
 }
 
 }  // namespace
