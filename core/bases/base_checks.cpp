@@ -1,5 +1,7 @@
 #include "core/bases/base_checks.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -105,7 +107,10 @@ struct ColumnGrid {
     sorted.resize(n);
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {parts[i].centre, static_cast<int>(i)};
-    for (std::size_t c = 0; c < n_cols; ++c)
+    // Each column on its own (the order is a total one: the same on any thread count).
+    const long n_cols_l = static_cast<long>(n_cols);
+#pragma omp parallel for schedule(static) if (n > 50000)
+    for (long c = 0; c < n_cols_l; ++c)
       std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
                 [](const Entry& a, const Entry& b) { return a.c[y] < b.c[y] || (a.c[y] == b.c[y] && a.index < b.index); });
   }
@@ -126,6 +131,19 @@ struct ColumnGrid {
   }
 };
 
+/// `b`'s pairs added to `a`: the counts summed, the first pairs by input order kept.
+void merge(OverlapReport& a, const OverlapReport& b) {
+  if (b.n_pairs > 0 && (a.n_pairs == 0 || b.first_i < a.first_i || (b.first_i == a.first_i && b.first_j < a.first_j)))
+    a.first_i = b.first_i, a.first_j = b.first_j;
+  if (b.coincident_i >= 0 && (a.coincident_i < 0 || b.coincident_i < a.coincident_i ||
+                              (b.coincident_i == a.coincident_i && b.coincident_j < a.coincident_j)))
+    a.coincident_i = b.coincident_i, a.coincident_j = b.coincident_j;
+  a.n_pairs += b.n_pairs;
+  a.n_coincident += b.n_coincident;
+  a.max_overlap = std::max(a.max_overlap, b.max_overlap);
+  a.complete = a.complete && b.complete;
+}
+
 /// A pair closer than `limit` into the report: its overlap, the first by input order, a pair at one place.
 void count_overlap(OverlapReport& report, int i, int j, double r, double d) {
   if (r < 1e-9 * d) {
@@ -142,29 +160,23 @@ void count_overlap(OverlapReport& report, int i, int j, double r, double d) {
   report.max_overlap = std::max(report.max_overlap, (d - r) / d);
 }
 
-}  // namespace
-
+/** The pairs closer than `limit` of the particles of columns [c0, c1) with
+ *  those of the columns around them (each pair once, under its lower index),
+ *  into `report`; counting stops after `max_checks` candidates. A
+ *  particle's candidates are those of the columns around it within d in
+ *  height, found by binary search, so a particle far above the others
+ *  costs nothing. */
 template <int Dim>
-OverlapReport find_overlaps(const Base<Dim>& base, double d) {
-  // A particle's candidates are those of the columns around it within d in
-  // height, found by binary search, so a particle far above the others
-  // costs nothing. O(n log n); the pair count is capped for degenerate
-  // input (thousands of coincident particles).
+void scan_columns(const Base<Dim>& base, double d, const ColumnGrid<Dim>& grid, std::size_t c0, std::size_t c1,
+                  double limit, std::size_t max_checks, std::size_t& checks, std::vector<long>& neighbours,
+                  OverlapReport& report) {
   using Vec = typename DimTraits<Dim>::Vec;
+  using Entry = typename ColumnGrid<Dim>::Entry;
   constexpr int nl = DimTraits<Dim>::n_lateral;
   constexpr int y = DimTraits<Dim>::vertical_axis;
-  OverlapReport report;
-  const std::size_t n = base.particles.size();
-  if (n < 2) return report;
-  const ColumnGrid<Dim> grid(base, d);
-  using Entry = typename ColumnGrid<Dim>::Entry;
   const auto& sorted = grid.sorted;
   const auto& start = grid.start;
-  const double limit = d * (1.0 - 1e-6);
-  const std::size_t max_checks = 64 * n + 1000000;  // degenerate input: stop counting
-  std::size_t checks = 0;
-  std::vector<long> neighbours;
-  for (std::size_t home_col = 0; home_col < grid.columns() && report.complete; ++home_col) {
+  for (std::size_t home_col = c0; home_col < c1 && report.complete; ++home_col) {
     if (start[home_col] == start[home_col + 1]) continue;
     grid.around(home_col, neighbours);
     for (std::size_t a = start[home_col]; a < start[home_col + 1] && report.complete; ++a) {
@@ -195,6 +207,35 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d) {
       }
     }
   }
+}
+
+
+}  // namespace
+
+template <int Dim>
+OverlapReport find_overlaps(const Base<Dim>& base, double d) {
+  // O(n log n) (scan_columns); the pair count is capped for degenerate
+  // input (thousands of coincident particles).
+  OverlapReport report;
+  const std::size_t n = base.particles.size();
+  if (n < 2) return report;
+  const ColumnGrid<Dim> grid(base, d);
+  const double limit = d * (1.0 - 1e-6);
+  // Blocks of columns on the threads, each with its own report, merged (the
+  // same report on any thread count, but for where a degenerate input's
+  // counting stops: each block stops after max_checks).
+  const std::size_t max_checks = 64 * n + 1000000;  // degenerate input: stop counting
+  const int blocks = n > 50000 ? std::max(1, omp_get_max_threads()) : 1;
+  std::vector<OverlapReport> of_block(blocks);
+#pragma omp parallel for schedule(static) if (blocks > 1)
+  for (int b = 0; b < blocks; ++b) {
+    OverlapReport& r = of_block[b];
+    std::size_t checks = 0;
+    std::vector<long> neighbours;
+    const std::size_t c0 = grid.columns() * b / blocks, c1 = grid.columns() * (b + 1) / blocks;
+    scan_columns(base, d, grid, c0, c1, limit, max_checks, checks, neighbours, r);
+  }
+  for (const OverlapReport& r : of_block) merge(report, r);
   return report;
 }
 

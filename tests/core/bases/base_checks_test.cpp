@@ -1,14 +1,17 @@
 /** @file
  * @brief fit_base_to_box: a base repeated to fill the chute box a whole
- *  number of periods, refused otherwise.
+ *  number of periods, refused otherwise; find_overlaps the same on any
+ *  thread count.
  */
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 #include <vector>
 
 #include "core/bases/base_checks.hpp"
 #include "core/common/errors.hpp"
+#include "core/engine/threads.hpp"
 
 namespace dem {
 namespace {
@@ -58,6 +61,48 @@ TEST(FitBaseToBox, KeepsItsOwnBoxAndRefusesWhatDoesNotFit) {
   }
   fit_base_to_box(boxless, {BoxLength{0.03, "length"}}, warnings);
   EXPECT_DOUBLE_EQ(boxless.box.length[0], 0.03);
+}
+
+// A sparse layer of 80,000 spheres (columns scanned in blocks, one a
+// thread) with overlapping pairs and copies in several blocks: the report
+// of two threads is the one of one thread, the first pairs by input order.
+TEST(FindOverlaps, TheReportIsTheSameOnAnyThreadCount) {
+  Base<3> b;
+  const double d = 1.0, L = 400.0;
+  b.box.length = {L, L};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, L);
+  for (int i = 0; i < 80000; ++i) {
+    BaseParticle<3> p;
+    p.centre = Eigen::Vector3d(u(rng), 0.0, u(rng));
+    p.diameter = d;
+    b.particles.push_back(p);
+  }
+  for (const int k : {7, 31000, 52000, 79000}) {  // a copy, and a half-overlapping neighbour
+    BaseParticle<3> copy = b.particles[k], near = b.particles[k];
+    near.centre[0] += 0.5 * d;
+    b.particles.push_back(copy);
+    b.particles.push_back(near);
+  }
+  OverlapReport one, two;
+  {
+    ThreadCountScope scope(1);
+    one = find_overlaps(b, d);
+  }
+  {
+    ThreadCountScope scope(2);
+    two = find_overlaps(b, d);
+  }
+  EXPECT_GE(one.n_pairs, 12u);
+  EXPECT_EQ(one.n_coincident, 4u);
+  EXPECT_EQ(two.n_pairs, one.n_pairs);
+  EXPECT_EQ(two.n_coincident, one.n_coincident);
+  EXPECT_EQ(two.max_overlap, one.max_overlap);
+  EXPECT_EQ(two.first_i, one.first_i);
+  EXPECT_EQ(two.first_j, one.first_j);
+  EXPECT_EQ(two.coincident_i, one.coincident_i);
+  EXPECT_EQ(two.coincident_j, one.coincident_j);
+  EXPECT_TRUE(two.complete && one.complete);
 }
 
 }  // namespace
