@@ -61,30 +61,35 @@ gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.paper_sweeps
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper/sweeps_test.sh $<TARGET_FILE:dem2d>)
 
-# The command-line tests (pytest, cli_*): the executables on good and bad
-# input (exit codes, messages, outputs), each check its own test. They need
-# an interpreter with pytest, not the module: registered with or without it.
+# A pytest suite of tests/python, against the programs (DEM2D, DEM3D), with
+# the module's build folder on PYTHONPATH where it is built.
+function(add_pytest_suite suite)
+  set(env "DEM2D=$<TARGET_FILE:dem2d>;DEM3D=$<TARGET_FILE:dem3d>;DEM_DATA_DIR=${DEM_DATA_DIR}")
+  if(DEM_WITH_PYTHON)
+    list(PREPEND env "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  endif()
+  add_test(NAME python.${suite}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+  set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${env}")
+endfunction()
+
+# The command-line tests (cli_*): the executables on good and bad input
+# (exit codes, messages, outputs), each check its own test. They need an
+# interpreter with pytest, not the module: registered with or without it.
 if(NOT Python3_Interpreter_FOUND)
   find_package(Python3 COMPONENTS Interpreter)
 endif()
 if(Python3_Interpreter_FOUND)
   foreach(suite cli_roughness cli_chute cli_sweep cli_analyze cli_kill_anywhere cli_lammps)
-    add_test(NAME python.${suite}
-             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
-    set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
-      "DEM2D=$<TARGET_FILE:dem2d>;DEM3D=$<TARGET_FILE:dem3d>;DEM_DATA_DIR=${DEM_DATA_DIR}")
+    add_pytest_suite(${suite})
   endforeach()
 endif()
 
 # The Python module (pytest), against the programs.
 if(DEM_WITH_PYTHON)
   foreach(suite roughness files chute figure_scripts docs pip_install)
-    add_test(NAME python.${suite}
-             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
-    set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DEM2D=$<TARGET_FILE:dem2d>;DEM3D=$<TARGET_FILE:dem3d>;DEM_DATA_DIR=${DEM_DATA_DIR}")
+    add_pytest_suite(${suite})
   endforeach()
   # The example script: a poured base drawn to a PNG (matplotlib).
   add_test(NAME python.example
