@@ -16,6 +16,19 @@ std::string header(const char* count, const char* rows, long n, const std::strin
          "\nITEM: BOX BOUNDS pp mm pp\n0 1\n0 1\n0 1\nITEM: " + rows + " " + columns + "\n";
 }
 
+/// `read` of a file holding `text` throws an InputError naming `words`.
+template <class Read>
+void expect_refused(const TempDir& tmp, Read read, const std::string& text, const std::string& words) {
+  const auto path = (tmp.path() / "refused.txt").string();
+  std::ofstream(path) << text;
+  try {
+    read(path);
+    ADD_FAILURE() << "accepted: " << text;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+
 std::string pair_columns() {
   std::string c;
   for (const char* n : lammps_pair_columns) c += (c.empty() ? "" : " ") + std::string(n);
@@ -44,14 +57,7 @@ TEST(LammpsContacts, PairRowsGiveTheTotalForceAndTheBranch) {
 TEST(LammpsContacts, OtherLayoutsAndCutFramesAreRefused) {
   TempDir tmp;
   auto refused = [&](const std::string& text, const std::string& words) {
-    const auto path = (tmp.path() / "c.txt").string();
-    std::ofstream(path) << text;
-    try {
-      read_lammps_pair_contacts(path);
-      ADD_FAILURE() << "accepted: " << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-    }
+    expect_refused(tmp, read_lammps_pair_contacts, text, words);
   };
   refused(header("NUMBER OF ENTRIES", "ENTRIES", 1, "c_1[1] c_1[2]") + "1 2\n", "expected the columns");
   refused(header("NUMBER OF ENTRIES", "ENTRIES", 2, pair_columns()) + "1 2 3 4 5 6 7 8 9 10 11\n", "(truncated)");
@@ -112,14 +118,7 @@ TEST(LammpsContacts, BasalForceRowsGiveTheForceOnBaseAndWall) {
 TEST(LammpsContacts, BadBasalForceFilesAreRefusedWithTheLine) {
   TempDir tmp;
   auto refused = [&](const std::string& text, const std::string& words) {
-    const auto path = (tmp.path() / "basal.txt").string();
-    std::ofstream(path) << text;
-    try {
-      read_lammps_basal_force(path);
-      ADD_FAILURE() << "accepted: " << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-    }
+    expect_refused(tmp, read_lammps_basal_force, text, words);
   };
   refused("# header\n100 1 2\n", "3 or 6 numbers");
   refused("100 1 2 3\n100 1 2 3\n", ":2: the timesteps do not increase");
