@@ -9,6 +9,15 @@ namespace dem {
 
 namespace {
 
+/// "'FIELD' is not a number" (built by appending: GCC 12 warns, wrongly, of
+/// an overlapping copy in the operator+ chain of a string_view's copy).
+std::string not_a_number(std::string_view field) {
+  std::string m = "'";
+  m.append(field);
+  m += "' is not a number";
+  return m;
+}
+
 std::string_view next_or_fail(TextFile& file, const char* what) {
   std::string_view line;
   if (!file.next_line(line)) file.fail(std::string("the file ends before ") + what);
@@ -46,7 +55,7 @@ std::array<double, N> read_row(TextFile& file, std::size_t k, std::size_t n) {
   if (fields.size() != N) file.fail("expected " + std::to_string(N) + " numbers, got " + std::to_string(fields.size()));
   std::array<double, N> v{};
   for (std::size_t c = 0; c < N; ++c)
-    if (!parse_double(fields[c], v[c])) file.fail("'" + std::string(fields[c]) + "' is not a number");
+    if (!parse_double(fields[c], v[c])) file.fail(not_a_number(fields[c]));
   return v;
 }
 
@@ -109,7 +118,7 @@ std::vector<LammpsBasalForce> read_lammps_basal_force(const std::string& path) {
     if (!rows.empty() && r.timestep <= rows.back().timestep) file.fail("the timesteps do not increase");
     std::array<double, lammps_basal_values> v{};
     for (std::size_t c = 1; c < fields.size(); ++c)
-      if (!parse_double(fields[c], v[c - 1])) file.fail("'" + std::string(fields[c]) + "' is not a number");
+      if (!parse_double(fields[c], v[c - 1])) file.fail(not_a_number(fields[c]));
     for (int a = 0; a < 3; ++a) r.force[a] = v[a] - v[3 + a];  // the wall's force on the flow, turned round
     rows.push_back(r);
   }
