@@ -239,20 +239,20 @@ Base<3> other_base_3d(const BaseRequest& r, double d, const DimTraits<3>::Latera
   Base<3> base;
   if (r.type == BaseType::arcs) {
     base = hex_in_box(d, (1.0 + r.eps) * d, box, r.orientation);
-    base.wall = -r.delta * d;
-    base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
-    g.method = "spherical caps of height " + number_text(r.delta) +
+    base.wall = -r.delta_value() * d;
+    base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta_value()};
+    g.method = "spherical caps of height " + number_text(r.delta_value()) +
                " d (Fig. 17a in 3D; hemispheres at 0.5): a hexagonal layer cut by the plane, spacing " +
                number_text(1.0 + r.eps) + " d";
   } else if (r.type == BaseType::staggered) {
-    const double side = dim3::staggered_spacing(r.delta, d);
+    const double side = dim3::staggered_spacing(r.delta_value(), d);
     const int across = r.orientation == HexOrientation::streamwise ? 0 : 1;
     const int rows = std::max(2, 2 * static_cast<int>(std::lround(box[across] / (std::numbers::sqrt3 * side))));
     const int per = std::max(1, static_cast<int>(std::lround(box[1 - across] / side)));
-    base = staggered_planes(d, r.delta, rows, per, r.orientation);
+    base = staggered_planes(d, r.delta_value(), rows, per, r.orientation);
     base.wall = base.wall_height();
-    base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
-    g.method = "staggered double layer of thickness " + number_text(r.delta) +
+    base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta_value()};
+    g.method = "staggered double layer of thickness " + number_text(r.delta_value()) +
                " d (Fig. 18c in 3D: the upper plane in the lower one's holes), spacing " +
                number_text(side / d) + " d";
   } else if (r.type == BaseType::layer) {
@@ -285,20 +285,20 @@ Base<3> other_base_3d(const BaseRequest& r, double d, const DimTraits<3>::Latera
 /// The other 2D bases: section IV.D's staggered rows and arcs.
 Base<2> other_base_2d(const BaseRequest& r, double d, const DimTraits<2>::Lateral& box, GeneratedBase<2>& g) {
   Base<2> base;
-  const double spacing = r.type == BaseType::staggered ? dim2::staggered_spacing(r.delta, d)
+  const double spacing = r.type == BaseType::staggered ? dim2::staggered_spacing(r.delta_value(), d)
                                                        : (1.0 + r.eps) * d;
   const int n = std::max(1, static_cast<int>(std::lround(box[0] / spacing)));
   if (r.type == BaseType::staggered) {
-    base = staggered_rows(d, r.delta, n);
+    base = staggered_rows(d, r.delta_value(), n);
     base.wall = base.wall_height();
-    base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta};
-    g.method = "staggered layer of thickness " + number_text(r.delta) + " d (Fig. 18c), spacing " +
+    base.critical = CriticalModel{CriticalModel::Kind::staggered, r.delta_value()};
+    g.method = "staggered layer of thickness " + number_text(r.delta_value()) + " d (Fig. 18c), spacing " +
                number_text(spacing / d) + " d (Eq. 16)";
   } else {  // arcs
     base = disc_line(d, spacing, n, 0.0, -d / 2.0);
-    base.wall = -r.delta * d;
-    base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta};
-    g.method = "arcs of height " + number_text(r.delta) + " d (Fig. 17a): discs cut by the plane, spacing " +
+    base.wall = -r.delta_value() * d;
+    base.critical = CriticalModel{CriticalModel::Kind::arcs, r.delta_value()};
+    g.method = "arcs of height " + number_text(r.delta_value()) + " d (Fig. 17a): discs cut by the plane, spacing " +
                number_text(1.0 + r.eps) + " d";
   }
   return base;

@@ -88,11 +88,11 @@ ProfileBaseReport profile_base_report(const BaseRequest& r, const SlipThresholds
   j["phi"] = r.phi;
   j["d"] = d;
   if (r.type == BaseType::triangles) {
-    const dim2::AsperityRoughness a = dim2::triangular_asperity_roughness({r.phi, r.delta, r.eps});
+    const dim2::AsperityRoughness a = dim2::triangular_asperity_roughness({r.phi, r.delta_value(), r.eps});
     ra = a.ra;
     j["method"] = "triangular asperities (Fig. 17b): isosceles teeth of width b = d and height delta b, apex "
                   "spacing (1 + eps) b, on the flat plane; lengths in b (docs/definitions.md)";
-    j["delta"] = r.delta;
+    j["delta"] = r.delta_value();
     j["eps"] = r.eps;
     j["flank_angle_deg"] = a.flank_angle_deg;
     j["L_m"] = a.l_m;
@@ -105,7 +105,7 @@ ProfileBaseReport profile_base_report(const BaseRequest& r, const SlipThresholds
     j["cap"] = a.cap;
     j["w"] = a.w;
     text << "base type     triangles (2D, section IV.D, Fig. 17b)\n"
-         << "teeth         width b = d = " << d << " m, height " << r.delta << " b (flank angle "
+         << "teeth         width b = d = " << d << " m, height " << r.delta_value() << " b (flank angle "
          << a.flank_angle_deg << " deg), apex spacing L_ij = " << a.l_ij << " b\n"
          << "flow          Phi = d_p/b = " << r.phi << "\n"
          << "lengths       L_m = " << a.l_m << " b, L_flank = " << a.l_flank << " b (flank contact beyond), L_cr = "

@@ -242,6 +242,14 @@ def test_base_staggered_is_delta_d_thick():
     assert abs(j["Hb_over_d"] - 1.2) < 1e-9 and j["roughness"]["critical"]["model"] == "staggered"
 
 
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("model,delta", [("arcs", 0.5), ("staggered", 1.2)])
+def test_a_base_without_delta_takes_its_types_own(dim, model, delta):
+    j = expect_json(dim, "base", "--type", model, "--json")
+    assert j["roughness"]["critical"] == {"model": model, "delta": delta}, j["roughness"]["critical"]
+    assert abs(j["Hb_over_d"] - delta) < 1e-9, j["Hb_over_d"]
+
+
 @pytest.mark.parametrize("eps,open_fraction", [(1, 1), (0.4, 0)])
 def test_a_line_whose_voids_trap_a_flow_particle_says_so(eps, open_fraction):
     p = expect_ok(2, "base", "--type", "line", "--eps", eps, "--json")
