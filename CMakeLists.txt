@@ -190,7 +190,8 @@ target_link_libraries(dem_core INTERFACE dem_chute)
 
 # --- The option layer: the options' tables shared by the commands and the ----
 # Python module (options/; the module includes nothing of apps/) ------------
-add_library(dem_options STATIC options/base_file_options.cpp options/base_request_options.cpp)
+add_library(dem_options STATIC options/base_file_options.cpp options/base_request_options.cpp
+            options/engine_options.cpp options/sweep_options.cpp)
 target_link_libraries(dem_options PUBLIC dem_core Boost::program_options)
 target_compile_options(dem_options PRIVATE ${DEM_WARNINGS})
 

@@ -18,6 +18,7 @@
 
 #include "options/base_file_options.hpp"
 #include "apps/cli_output.hpp"
+#include "options/engine_options.hpp"
 #include "options/parse.hpp"
 #include "apps/config_options.hpp"
 #include "core/chute/lammps_engine.hpp"
@@ -93,6 +94,7 @@ struct ChuteCli {
   ChuteConfig c;
   double phi = 0.0;
   int threads = 1;
+  options::EngineOptions engine;
   std::string out_dir, restart_dir, config_file;
   po::options_description config_opts{"configuration (command line or --config file)"};
   po::options_description run_opts;
@@ -119,20 +121,7 @@ struct ChuteCli {
     add("max-particles", with_default<double>(2e7),
         "refuse a run of more particles than this (about 600 B each; raise it for a large machine)");
     add("max-steps", with_default<double>(1e10), "refuse a run of more time steps than this");
-    add("engine", po::value<std::string>()->default_value("dem"),
-        "dem: this engine | lammps: settle here, run the flow after the tilt on LAMMPS, analyse its dumps");
-    add("ranks", po::value<int>()->default_value(1), "--engine lammps: MPI ranks");
-    add("lammps-command", po::value<std::string>(),
-        "--engine lammps: the command, {N} the ranks (default: lmp, or mpirun --oversubscribe -np {N} lmp; e.g. "
-        "\"srun lmp\")");
-    add("lammps-damping", po::value<std::string>()->default_value("tsuji"),
-        "--engine lammps: tsuji (any LAMMPS; e mapped so that the damping is this engine's) | coeff_restitution "
-        "(LAMMPS from 2024 on)");
-    add("dump-interval", po::value<double>(), "--engine lammps: s between LAMMPS dumps (default 0.05 in 3D, 0.02 in 2D)");
-    add("lammps-stall", po::value<double>(),
-        "--engine lammps: wall s without a thermo line before LAMMPS's first after which it is stopped as stalled "
-        "(default 600; after the first, 20 times its usual interval, at least 60 s)");
-    add("dry-run", "--engine lammps: only write the LAMMPS data file and deck (DIR/lammps/)");
+    options::add_engine_options(run_opts, engine);
     run_opts.add(config_opts);
   }
 };
@@ -217,41 +206,6 @@ void restart_run(const std::string& program, const ChuteCli<Dim>& cli, const po:
   report_run(run_chute(e, options), e.config(), options, progress, program + " chute");
 }
 
-/// --engine and the LAMMPS engine's options, checked (those of LAMMPS refused for this engine).
-LammpsRun lammps_options(const po::variables_map& vm, const ChuteConfig& c, const std::string& engine) {
-  if (engine != "dem" && engine != "lammps") throw InputError("--engine: expected dem or lammps, got '" + engine + "'");
-  for (const char* o : {"lammps-command", "dump-interval", "dry-run", "lammps-stall"})
-    if (vm.count(o) && engine != "lammps") throw InputError(std::string("--") + o + " is for --engine lammps");
-  for (const char* o : {"ranks", "lammps-damping"})
-    if (!vm[o].defaulted() && engine != "lammps") throw InputError(std::string("--") + o + " is for --engine lammps");
-  LammpsRun lammps;
-  lammps.ranks = vm["ranks"].as<int>();
-  if (lammps.ranks < 1) throw InputError("--ranks must be at least 1");
-  if (vm.count("lammps-command")) lammps.command = vm["lammps-command"].as<std::string>();
-  if (vm.count("lammps-stall")) {
-    lammps.stall_seconds = vm["lammps-stall"].as<double>();
-    if (!(lammps.stall_seconds > 0.0)) throw InputError("--lammps-stall must be positive (seconds)");
-  }
-  if (vm.count("dump-interval")) {
-    lammps.dump_interval = vm["dump-interval"].as<double>();
-    if (!(lammps.dump_interval > 0.0)) throw InputError("--dump-interval must be positive");
-  }
-  lammps.dry_run = vm.count("dry-run") > 0;
-  if (const std::string d = vm["lammps-damping"].as<std::string>(); d == "tsuji") lammps.damping = LammpsDamping::tsuji;
-  else if (d == "coeff_restitution") lammps.damping = LammpsDamping::coeff_restitution;
-  else throw InputError("--lammps-damping: expected tsuji or coeff_restitution, got '" + d + "'");
-  if (c.damping == Damping::paper_literal) {  // the paper's form: LAMMPS's damping mass_velocity
-    if (!vm["lammps-damping"].defaulted())
-      throw InputError("--lammps-damping maps the restitution damping; with --damping paper-literal the deck has "
-                       "damping mass_velocity: leave --lammps-damping out");
-    lammps.damping = LammpsDamping::mass_velocity;
-  }
-  if (engine == "lammps" && lammps.damping == LammpsDamping::tsuji)  // before settling: e reachable?
-    for (const double e_pair : {c.e_flow, c.e_base})
-      if (e_pair < 1.0) lammps_tsuji_restitution(e_pair, c.law);
-  return lammps;
-}
-
 /** The base of a new run, its d, then d_p (from --phi) and the box in d_p:
  *  a generated base (--base-type) is made for d_p and Phi, in the box of
  *  --length/--width; a file or the example gives d, and d_p = Phi d.
@@ -308,8 +262,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
     return 0;
   }
   options.base = summarize_base(base, d, c.dp / d, warnings);
-  const std::string engine = vm["engine"].as<std::string>();
-  const LammpsRun lammps = lammps_options(vm, c, engine);
+  const LammpsRun lammps = options::lammps_run(vm, cli.engine, c);
   const RunSize size = chute_run_size(c, base);
   check_run_size(size, vm["max-particles"].as<double>(), vm["max-steps"].as<double>());
   if (!vm.count("quiet"))
@@ -322,7 +275,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   // Said here, not kept in the summary: a run resumed after a kill ends as the unbroken run.
   print_warning(program + " chute", lock.warning());
   announce_run(program, e, options.base, warnings);
-  if (engine == "lammps") {
+  if (cli.engine.on_lammps()) {
     for (const auto& w : warnings) e.add_warning(w);
     run_on_lammps(e, lammps, options, program + " chute", progress);
     return 0;

@@ -18,6 +18,7 @@
 #include "core/chute/sweep_runner.hpp"
 #include "core/common/errors.hpp"
 #include "options/parse.hpp"
+#include "options/sweep_options.hpp"
 
 namespace po = boost::program_options;
 
@@ -25,39 +26,14 @@ namespace dem::apps {
 
 namespace {
 
-/// What the sweep's own options set (the rest go to every case).
-struct SweepOptions {
-  int set = 0, jobs = 0, slurm_cpus = 0;
-  std::string out_dir, seeds = "1", emit;
-  std::vector<std::string> vary, only;
-  SlurmSettings slurm;
-};
+using options::SweepOptions;
 
 po::options_description sweep_options(const std::string& program, SweepOptions& o) {
   po::options_description opts(
       program + " sweep: a Table I set's parameter list as chute runs, several at once, resumable; "
                 "results.csv and figures. Options it does not know go to every chute run.");
-  auto add = opts.add_options();
-  add("help,h", "this help");
-  add("set", po::value(&o.set), "the Table I set (data/presets: its parameter list, '#@' lines)");
-  add("vary", po::value(&o.vary)->composing(),
-      "NAME=V1,V2,...: vary a chute option (replaces the set's axis of that name; repeatable)");
-  add("seeds", with_default(&o.seeds), "seeds of every case (insertion and base)");
-  add("jobs", po::value(&o.jobs), "cases at once (default: the number of cores)");
-  add("out", po::value(&o.out_dir), "sweep directory: cases/NAME/, results.csv, figures");
-  add("only", po::value(&o.only)->composing(), "run only the cases whose name contains this (repeatable: any of them)");
-  add("list", "print the cases and exit");
-  add("collect", "run nothing: write results.csv and the figures from the cases already in --out");
-  add("emit", po::value(&o.emit),
-      "commands|slurm: run nothing, write --out/cases.txt (one resumable command a case; run them anywhere, "
-      "e.g. xargs -P 4 -I{} sh -c {} < cases.txt) and, for slurm, --out/sweep.sbatch (a job array over them); "
-      "then the same sweep with --collect");
-  add("slurm-array-max", with_default(&o.slurm.array_max), "slurm: array tasks at once (--array=1-N%M)");
-  add("slurm-time", with_default(&o.slurm.time), "slurm: time limit of a case");
-  add("slurm-cpus", po::value(&o.slurm_cpus), "slurm: cpus per case (default: the cases' --threads, else 1)");
-  add("slurm-mem", with_default(&o.slurm.mem), "slurm: memory of a case");
-  add("slurm-partition", po::value(&o.slurm.partition), "slurm: the partition");
-  add("slurm-account", po::value(&o.slurm.account), "slurm: the account");
+  opts.add_options()("help,h", "this help");
+  options::add_option_rows(opts, options::sweep_option_rows(), o);
   return opts;
 }
 
@@ -104,10 +80,11 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
   const auto parsed = parse_options(opts, args, vm, "", {}, true);
   if (!parsed) return 0;
   const std::vector<std::string> passthrough = po::collect_unrecognized(parsed->options, po::include_positional);
+  options::check_option_rows(vm, options::sweep_option_rows(), o);
   check_passthrough<Dim>(program, passthrough);
   if (!vm.count("set")) throw InputError("--set N is required (the Table I set to sweep)");
   const std::vector<SweepCase> cases = sweep_cases(Dim, o);
-  if (vm.count("list")) {
+  if (o.list) {
     for (const auto& c : cases) {
       std::cout << c.name << ": chute --set " << o.set;
       for (const auto& a : c.args) std::cout << ' ' << a;
@@ -117,14 +94,12 @@ int sweep_command(const std::string& program, const std::vector<std::string>& ar
     return 0;
   }
   if (o.out_dir.empty()) throw InputError("--out DIR is required");
-  const SweepRun run{program, "/proc/self/exe", Dim, o.set, cases, passthrough, o.out_dir, vm.count("collect") > 0};
-  if (!vm.count("emit")) {
+  const SweepRun run{program, "/proc/self/exe", Dim, o.set, cases, passthrough, o.out_dir, o.collect};
+  if (o.emit.empty()) {
     const int jobs = vm.count("jobs") ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     return run_sweep(run, jobs, std::cout, std::cerr);
   }
-  if (o.emit != "commands" && o.emit != "slurm") throw InputError("--emit: expected commands or slurm, got '" + o.emit + "'");
-  if (vm.count("slurm-cpus")) o.slurm.cpus = o.slurm_cpus;
-  emit_sweep(run, o.emit == "slurm" ? std::optional(o.slurm) : std::nullopt, std::cout);
+  emit_sweep(run, o.emit == "slurm" ? std::optional(o.slurm(vm)) : std::nullopt, std::cout);
   return 0;
 }
 

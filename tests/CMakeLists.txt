@@ -8,6 +8,7 @@ add_executable(dem_tests
   core/roughness/closed_forms_test.cpp
   core/roughness/layers_test.cpp
   core/common/allocation_test.cpp
+  options/option_table_test.cpp
   core/io/base_csv_test.cpp
   core/io/base_vtk_test.cpp
   core/io/gnuplot_test.cpp
@@ -50,7 +51,7 @@ add_executable(dem_tests
   dim3/critical_area_test.cpp
 )
 target_include_directories(dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dem_tests PRIVATE dem_core GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})
+target_link_libraries(dem_tests PRIVATE dem_core dem_options GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})
 target_compile_options(dem_tests PRIVATE ${DEM_WARNINGS})
 target_compile_definitions(dem_tests PRIVATE DEM_TEST_DATA_DIR="${DEM_DATA_DIR}"
                                             DEM_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -25,7 +25,8 @@ struct OptionRange {
 /// The ranges most options take.
 inline constexpr OptionRange any_number{}, positive{0.0, std::numeric_limits<double>::infinity(), true, true},
     non_negative{0.0, std::numeric_limits<double>::infinity(), false, true};
-/// [lo, hi], (lo, hi], (lo, hi).
+/// [lo, inf), [lo, hi], (lo, hi], (lo, hi).
+constexpr OptionRange at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, true}; }
 constexpr OptionRange closed(double lo, double hi) { return {lo, hi, false, false}; }
 constexpr OptionRange open_closed(double lo, double hi) { return {lo, hi, true, false}; }
 constexpr OptionRange open(double lo, double hi) { return {lo, hi, true, true}; }

@@ -433,9 +433,18 @@ def test_a_checkpoint_of_an_unknown_format_is_refused_with_the_range_read(tmp_pa
     (2, "--law linear", ["--stiffness", "1e5"]),
     (2, "give one", ["--law", "linear", "--stiffness", "1e5", "--collision-time", "1e-4"]),
     (2, "--law", ["--law", "hooke"]),
+    (2, "--engine: expected dem | lammps", ["--engine", "lmp"]),
+    (2, "--ranks is for --engine lammps", ["--ranks", 2]),
+    (3, "--dry-run is for --engine lammps", ["--dry-run"]),
+    (2, "--dump-interval is for --engine lammps", ["--dump-interval", 0.1]),
+    (2, "--ranks must be at least 1", ["--engine", "lammps", "--ranks", 0]),
+    (2, "--lammps-stall must be positive", ["--engine", "lammps", "--lammps-stall", 0]),
+    (2, "--lammps-damping: expected tsuji | coeff_restitution", ["--engine", "lammps", "--lammps-damping", "x"]),
 ], ids=["theta 0", "theta 90", "theta -5", "phi 0", "phi -1", "base wider (2D)", "base wider (3D)",
         "height holds no particle", "unknown option", "3D set in 2D", "unknown set", "base and base-type",
-        "stiffness without linear", "stiffness and collision time", "unknown law"])
+        "stiffness without linear", "stiffness and collision time", "unknown law", "unknown engine",
+        "ranks on this engine", "dry run on this engine", "dumps on this engine", "no rank", "no stall time",
+        "unknown lammps damping"])
 def test_bad_input_is_refused_and_nothing_written(tmp_path, dim, words, args):
     out = tmp_path / "never"
     p = run(dim, "chute", *TINY, *args, "--out", out)

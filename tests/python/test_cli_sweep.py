@@ -21,6 +21,25 @@ LONG = ["sweep", "--set", "11", "--vary", "phi=1", "--vary", "eps=0.4,0.8", "--h
         "--no-plots", "--jobs", "2"]
 
 
+@pytest.mark.parametrize("args,words", [
+    (["--jobs", 0], "--jobs must be at least 1, got 0"),
+    (["--emit", "make"], "--emit: expected commands | slurm, got 'make'"),
+    (["--slurm-time", "01:00:00"], "--slurm-time is for --emit slurm"),
+    (["--emit", "commands", "--slurm-mem", "8G"], "--slurm-mem is for --emit slurm"),
+    (["--emit", "slurm", "--slurm-cpus", 0], "--slurm-cpus must be at least 1"),
+    (["--emit", "slurm", "--slurm-array-max", -1], "--slurm-array-max must be at least 1"),
+], ids=["no job", "unknown emit", "slurm time without slurm", "slurm mem with commands", "no cpu",
+        "negative array"])
+def test_a_sweep_option_it_does_not_take_is_refused_before_anything_is_written(tmp_path, args, words):
+    out = tmp_path / "never"
+    expect_error(2, words, *SWEEP, *args, "--out", out)
+    assert not out.exists()
+
+
+def test_a_set_below_1_is_refused():
+    expect_error(2, "--set must be at least 1, got 0", "sweep", "--set", 0, "--list")
+
+
 def rows(path):
     return list(csv.DictReader(open(path)))
 
