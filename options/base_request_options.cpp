@@ -1,5 +1,6 @@
 #include "options/base_request_options.hpp"
 
+#include <cmath>
 #include <ostream>
 #include <string>
 #include <type_traits>
@@ -25,7 +26,11 @@ void add_generator_options(po::options_description& opts) {
         [&](auto get) {
           using T = std::remove_reference_t<decltype(get(std::declval<BaseRequest&>()))>;
           if constexpr (std::is_enum_v<T>) add(p.option, po::value<std::string>()->default_value(text), p.help(Dim));
-          else if constexpr (std::is_floating_point_v<T>) add(p.option, with_default<double>(get(r)), p.help(Dim));
+          else if constexpr (std::is_floating_point_v<T>)
+            add(p.option,
+                std::isnan(get(r)) ? po::value<double>()->default_value(get(r), "the type's own")  // unset
+                                   : with_default<double>(get(r)),
+                p.help(Dim));
           else add(p.option, po::value<T>()->default_value(get(r)), p.help(Dim));
         },
         p.ref);
@@ -73,9 +78,14 @@ void print_generator_options(std::ostream& out, const po::variables_map& vm) {
     std::visit(
         [&](auto get) {
           using T = std::remove_reference_t<decltype(get(std::declval<BaseRequest&>()))>;
-          out << p.option << " = ";
-          if constexpr (std::is_enum_v<T>) out << vm[p.option].as<std::string>() << "\n";
-          else out << vm[p.option].as<T>() << "\n";
+          if constexpr (std::is_enum_v<T>) {
+            out << p.option << " = " << vm[p.option].as<std::string>() << "\n";
+          } else {
+            const T v = vm[p.option].as<T>();
+            if constexpr (std::is_floating_point_v<T>)
+              if (std::isnan(v)) return;  // unset: the type's own, as when read back
+            out << p.option << " = " << v << "\n";
+          }
         },
         p.ref);
 }

@@ -51,10 +51,10 @@ std::array<BaseParameter, 10> table() {
        {{{base_types({T::hex, T::line, T::arcs}), non_negative, "spacing L_ij = (1 + eps) d"}}}},
       {"delta", 0, +[](R& r) -> double& { return r.delta; },
        "staggered: thickness delta*d (1..1.866, up to close packing); arcs: height delta*d (0..1]; "
-       "triangles: tooth height delta*b (b = d, the tooth width); 0: the type's own (staggered, triangles 1.2; "
-       "arcs 0.5)",
+       "triangles: tooth height delta*b (b = d, the tooth width) (the type's own: staggered, "
+       "triangles 1.2; arcs 0.5)",
        "staggered: thickness delta*d (1..1.816, up to close packing); arcs: height delta*d (0..1], "
-       "hemispheres at 0.5; 0: the type's own (staggered 1.2, arcs 0.5)",
+       "hemispheres at 0.5 (the type's own: staggered 1.2, arcs 0.5)",
        {{{base_types({T::arcs}), open_closed(0.0, 1.0), "arcs: height delta*d"},
          {base_types({T::staggered}), closed(1.0, delta_max + 1e-12),
           Dim == 2 ? "staggered: Eq. 16, up to close packing" : "staggered: Eq. 16's 3D form, up to close packing"}}}},

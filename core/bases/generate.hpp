@@ -4,7 +4,9 @@
  *  of each type, the box made commensurate where a lattice needs it, the top
  *  of the base at y = 0 and the flat plane under it.
  */
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,9 +59,9 @@ struct BaseRequest {
   double eta = 0.3;    ///< layer: eta; two-layer: eta_s of the upper layer
   HexOrientation orientation = HexOrientation::streamwise;  ///< hex, optimal
   double eps = 0.0;    ///< spacing eps = L_ij / d - 1 (hex, line, arcs)
-  /// staggered: thickness / d; arcs, triangles: height / d; 0: the type's
-  /// own (delta_value)
-  double delta = 0.0;
+  /// staggered: thickness / d; arcs, triangles: height / d; NaN (unset):
+  /// the type's own (delta_value)
+  double delta = std::numeric_limits<double>::quiet_NaN();
   double drum_radius = 0.0;  ///< drum: radius of the drum wall, m
   /// hex, line, optimal: 1, the regular layer on the flat plane; 2, resting
   /// on a dense layer (rotated by 30 deg in 3D, as Fig. 10b)
@@ -71,9 +73,9 @@ struct BaseRequest {
 
   double base_diameter() const { return d > 0.0 ? d : 0.005 / phi; }
   double flow_diameter() const { return phi * base_diameter(); }
-  /// `delta`, or where it is 0 the type's own: arcs 0.5 (hemispheres),
+  /// `delta`, or where it is unset the type's own: arcs 0.5 (hemispheres),
   /// staggered and triangles 1.2.
-  double delta_value() const { return delta != 0.0 ? delta : type == BaseType::arcs ? 0.5 : 1.2; }
+  double delta_value() const { return !std::isnan(delta) ? delta : type == BaseType::arcs ? 0.5 : 1.2; }
   /** @throws InputError naming the bad value (negative eta, eta above close
    *  packing, H_b < d, a box smaller than a particle, ...). */
   template <int Dim>

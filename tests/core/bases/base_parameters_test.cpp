@@ -30,7 +30,6 @@ constexpr BaseType all_types[] = {BaseType::poured, BaseType::layer, BaseType::t
 BaseRequest request_of(BaseType t) {
   BaseRequest r;
   r.type = t;
-  if (t == BaseType::arcs) r.delta = 0.5;
   return r;
 }
 
@@ -109,17 +108,22 @@ TYPED_TEST(BaseParameters, EachRangeRefusesValuesOutsideItForTheTypesItNames) {
   EXPECT_GE(checked, Dim == 3 ? 16 : 12);
 }
 
-TYPED_TEST(BaseParameters, TheDefaultsPassForEveryTypeButArcsDelta) {
+TYPED_TEST(BaseParameters, TheDefaultsPassForEveryType) {
   constexpr int Dim = TypeParam::value;
   for (const BaseType t : all_types) {
     BaseRequest r;
     r.type = t;
-    if (t == BaseType::arcs) {
-      EXPECT_THROW(check_base_parameters<Dim>(r), InputError);  // the default delta, 1.2, is a staggered layer's
-      r.delta = 0.5;
-    }
     EXPECT_NO_THROW(check_base_parameters<Dim>(r)) << static_cast<int>(t);
   }
+  // An unset delta is the type's own; a delta given is checked as given.
+  BaseRequest r;
+  r.type = BaseType::arcs;
+  EXPECT_EQ(r.delta_value(), 0.5);
+  r.type = BaseType::staggered;
+  EXPECT_EQ(r.delta_value(), 1.2);
+  r.type = BaseType::arcs;
+  r.delta = 0.0;
+  EXPECT_THROW(check_base_parameters<Dim>(r), InputError);
 }
 
 TYPED_TEST(BaseParameters, ChoicesByNameAndAnUnknownOneNamesThoseThereAre) {
