@@ -58,7 +58,7 @@ struct BaseCli {
     add("help,h", "this help");
     static const std::string type_help = base_type_names(Dim) + " (docs/table1-bases.md)";
     add("type", po::value(&type), type_help.c_str());
-    add_request_options<Dim>(opts, r);
+    add_request_options<Dim>(opts);
     add("target-ra", po::value(&target),
         "design mode: a wanted R_a, or 'optimal' (the roughest base at this Phi); replaces --type");
     add("out", po::value(&out_csv),

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <ostream>
+#include <span>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -16,52 +17,28 @@ namespace po = boost::program_options;
 
 namespace dem::options {
 
-template <int Dim>
-void add_generator_options(po::options_description& opts) {
+namespace {
+
+/// Declares the rows' options, with the defaults of a default request.
+void add_rows(po::options_description& opts, std::span<const BaseParameter> rows, int dim) {
   BaseRequest r;  // the defaults
   auto add = opts.add_options();
-  for (const BaseParameter& p : base_parameters<Dim>()) {
-    const std::string text = parameter_text(p, r);
+  for (const BaseParameter& p : rows) {
+    const std::string text = p.default_text ? p.default_text : parameter_text(p, r);
     std::visit(
         [&](auto get) {
           using T = std::remove_reference_t<decltype(get(std::declval<BaseRequest&>()))>;
-          if constexpr (std::is_enum_v<T>) add(p.option, po::value<std::string>()->default_value(text), p.help(Dim));
-          else if constexpr (std::is_floating_point_v<T>)
-            add(p.option,
-                std::isnan(get(r)) ? po::value<double>()->default_value(get(r), "the type's own")  // unset
-                                   : with_default<double>(get(r)),
-                p.help(Dim));
-          else add(p.option, po::value<T>()->default_value(get(r)), p.help(Dim));
+          if constexpr (std::is_enum_v<T>) add(p.option, po::value<std::string>()->default_value(text), p.help(dim));
+          else if (p.default_text) add(p.option, po::value<T>()->default_value(get(r), text), p.help(dim));
+          else add(p.option, with_default<T>(get(r)), p.help(dim));
         },
         p.ref);
   }
 }
 
-template <int Dim>
-void add_request_options(po::options_description& opts, BaseRequest& r) {
-  auto add = opts.add_options();
-  add("phi", with_default(&r.phi), "size ratio Phi = d_p/d");
-  add("d", po::value(&r.d), "base particle diameter d, m (default d_p/Phi with the paper's d_p = 5 mm)");
-  add("box-x", po::value(&r.box_x), "box length L along x, m (default 30 d_p)");
-  if constexpr (Dim == 3) add("box-z", po::value(&r.box_z), "box width W along z, m (default 10 d_p)");
-  add_generator_options<Dim>(opts);
-  if constexpr (Dim == 2)
-    add("drum-radius", po::value(&r.drum_radius),
-        "drum: radius of the drum wall, m (beads of diameter d touching it inside)");
-  add("base-seed", with_default(&r.seed), "seed of a random base (poured, random types), as chute's --base-seed");
-  add("seed", po::value(&r.seed), "old name of --base-seed, the same option");
-}
-
-template <int Dim>
-void read_request_options(const po::variables_map& vm, BaseRequest& r) {
-  if (vm.count("seed") && vm.count("base-seed") && !vm["base-seed"].defaulted())
-    throw InputError("give --base-seed or its old name --seed, not both");
-  read_generator_options<Dim>(vm, r);
-}
-
-template <int Dim>
-void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
-  for (const BaseParameter& p : base_parameters<Dim>())
+/// The rows' values in `vm` into `r`.
+void read_rows(const po::variables_map& vm, std::span<const BaseParameter> rows, BaseRequest& r) {
+  for (const BaseParameter& p : rows)
     std::visit(
         [&](auto get) {
           auto& v = get(r);
@@ -70,6 +47,34 @@ void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
           else v = vm[p.option].as<T>();
         },
         p.ref);
+}
+
+}  // namespace
+
+template <int Dim>
+void add_generator_options(po::options_description& opts) {
+  add_rows(opts, base_parameters<Dim>(), Dim);
+}
+
+template <int Dim>
+void add_request_options(po::options_description& opts) {
+  add_rows(opts, base_request_parameters<Dim>(), Dim);
+  add_generator_options<Dim>(opts);
+  opts.add_options()("seed", po::value<unsigned>(), "another name of --base-seed, the same option");
+}
+
+template <int Dim>
+void read_request_options(const po::variables_map& vm, BaseRequest& r) {
+  if (vm.count("seed") && !vm["base-seed"].defaulted())
+    throw InputError("give --base-seed or its other name --seed, not both");
+  read_rows(vm, base_request_parameters<Dim>(), r);
+  if (vm.count("seed")) r.seed = vm["seed"].as<unsigned>();
+  read_generator_options<Dim>(vm, r);
+}
+
+template <int Dim>
+void read_generator_options(const po::variables_map& vm, BaseRequest& r) {
+  read_rows(vm, base_parameters<Dim>(), r);
 }
 
 template <int Dim>
@@ -92,8 +97,8 @@ void print_generator_options(std::ostream& out, const po::variables_map& vm) {
 
 template void add_generator_options<2>(po::options_description&);
 template void add_generator_options<3>(po::options_description&);
-template void add_request_options<2>(po::options_description&, BaseRequest&);
-template void add_request_options<3>(po::options_description&, BaseRequest&);
+template void add_request_options<2>(po::options_description&);
+template void add_request_options<3>(po::options_description&);
 template void read_generator_options<2>(const po::variables_map&, BaseRequest&);
 template void read_generator_options<3>(const po::variables_map&, BaseRequest&);
 template void read_request_options<2>(const po::variables_map&, BaseRequest&);

@@ -18,11 +18,12 @@ namespace dem::options {
 template <int Dim>
 void add_generator_options(boost::program_options::options_description& opts);
 
-/** @brief Declares what a generated base is made of, bound to `r`: `--phi`,
- *  `--d`, `--box-x` (and `--box-z`), the generator options and `--base-seed`
- *  (`base`, and the Python module's generate_base). The type is the caller's. */
+/** @brief Declares what a generated base is made of: the rows of
+ *  base_request_parameters (`--phi`, `--d`, the box, `--base-seed`) and of
+ *  the generators, and `--seed`, another name of `--base-seed` (`base`, and
+ *  the Python module's generate_base). The type is the caller's. */
 template <int Dim>
-void add_request_options(boost::program_options::options_description& opts, BaseRequest& r);
+void add_request_options(boost::program_options::options_description& opts);
 
 /** @brief The generator parameters of `vm` in `r` (type, Phi, d, box and
  *  seed are the caller's): every row of base_parameters<Dim>().
@@ -30,8 +31,8 @@ void add_request_options(boost::program_options::options_description& opts, Base
 template <int Dim>
 void read_generator_options(const boost::program_options::variables_map& vm, BaseRequest& r);
 
-/** @brief The options of add_request_options in `r`: read_generator_options,
- *  and `--base-seed` or its old name `--seed` (not both).
+/** @brief The options of add_request_options in `r`: both tables' rows,
+ *  and `--base-seed` or its other name `--seed` (not both).
  *  @throws InputError. */
 template <int Dim>
 void read_request_options(const boost::program_options::variables_map& vm, BaseRequest& r);
@@ -43,7 +44,7 @@ void print_generator_options(std::ostream& out, const boost::program_options::va
 
 extern template void add_generator_options<2>(boost::program_options::options_description&);
 extern template void add_generator_options<3>(boost::program_options::options_description&);
-extern template void add_request_options<2>(boost::program_options::options_description&, BaseRequest&);
-extern template void add_request_options<3>(boost::program_options::options_description&, BaseRequest&);
+extern template void add_request_options<2>(boost::program_options::options_description&);
+extern template void add_request_options<3>(boost::program_options::options_description&);
 
 }  // namespace dem::options

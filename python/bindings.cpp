@@ -312,7 +312,7 @@ template <int Dim>
 py::dict generate_base_of(const std::string& type, const std::vector<std::string>& words, const std::string& thresholds) {
   BaseRequest request;
   po::options_description opts;
-  options::add_request_options<Dim>(opts, request);
+  options::add_request_options<Dim>(opts);
   options::read_request_options<Dim>(parse_words(opts, words), request);
   request.type = parse_base_type<Dim>(type);
   GeneratedBase<Dim> g;
@@ -332,7 +332,7 @@ std::string profile_base_of(const std::string& type, const std::vector<std::stri
                             const std::string& thresholds) {
   BaseRequest request;
   po::options_description opts;
-  options::add_request_options<2>(opts, request);
+  options::add_request_options<2>(opts);
   options::read_request_options<2>(parse_words(opts, words), request);
   request.type = parse_base_type<2>(type);
   return profile_base_report(request, load_slip_thresholds(thresholds)).json;

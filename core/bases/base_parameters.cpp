@@ -51,13 +51,14 @@ std::array<BaseParameter, 10> table() {
        {{{base_types({T::hex, T::line, T::arcs}), non_negative, "spacing L_ij = (1 + eps) d"}}}},
       {"delta", 0, +[](R& r) -> double& { return r.delta; },
        "staggered: thickness delta*d (1..1.866, up to close packing); arcs: height delta*d (0..1]; "
-       "triangles: tooth height delta*b (b = d, the tooth width) (the type's own: staggered, "
-       "triangles 1.2; arcs 0.5)",
+       "triangles: tooth height delta*b (b = d, the tooth width) (unset: staggered, triangles 1.2; "
+       "arcs 0.5)",
        "staggered: thickness delta*d (1..1.816, up to close packing); arcs: height delta*d (0..1], "
-       "hemispheres at 0.5 (the type's own: staggered 1.2, arcs 0.5)",
+       "hemispheres at 0.5 (unset: staggered 1.2, arcs 0.5)",
        {{{base_types({T::arcs}), open_closed(0.0, 1.0), "arcs: height delta*d"},
          {base_types({T::staggered}), closed(1.0, delta_max + 1e-12),
-          Dim == 2 ? "staggered: Eq. 16, up to close packing" : "staggered: Eq. 16's 3D form, up to close packing"}}}},
+          Dim == 2 ? "staggered: Eq. 16, up to close packing" : "staggered: Eq. 16's 3D form, up to close packing"}}},
+       "the type's own"},
       {"layers", 0, +[](R& r) -> int& { return r.layers; },
        "line, optimal: 1 on the flat plane, 2 resting on a dense line",
        "hex, optimal: 1 on the flat plane, 2 resting on a dense layer",
@@ -65,17 +66,46 @@ std::array<BaseParameter, 10> table() {
   }};
 }
 
+template <int Dim>
+std::array<BaseParameter, 6> request_table() {
+  using R = BaseRequest;
+  return {{
+      {"phi", 0, +[](R& r) -> double& { return r.phi; }, "size ratio Phi = d_p/d", nullptr,
+       {{{every_base_type, positive}}}},
+      {"d", 0, +[](R& r) -> double& { return r.d; }, "base particle diameter d, m", nullptr,
+       {{{every_base_type, non_negative}}}, "d_p/Phi, the paper's d_p = 5 mm"},
+      {"box-x", 0, +[](R& r) -> double& { return r.box_x; }, "box length L along x, m", nullptr,
+       {{{every_base_type, non_negative}}}, "30 d_p"},
+      {"box-z", 3, +[](R& r) -> double& { return r.box_z; }, "box width W along z, m", nullptr,
+       {{{every_base_type, non_negative}}}, "10 d_p"},
+      {"drum-radius", 2, +[](R& r) -> double& { return r.drum_radius; },
+       "drum: radius of the drum wall, m (beads of diameter d touching it inside)", nullptr,
+       {{{every_base_type, non_negative}}}},
+      {"base-seed", 0, +[](R& r) -> unsigned& { return r.seed; },
+       "seed of a random base (poured, random types), as chute's --base-seed", nullptr},
+  }};
+}
+
+/// The rows of `all` that exist in dimension Dim.
+template <int Dim, std::size_t N>
+std::vector<BaseParameter> in_dimension(const std::array<BaseParameter, N>& all) {
+  std::vector<BaseParameter> v;
+  for (const BaseParameter& p : all)
+    if (p.in(Dim)) v.push_back(p);
+  return v;
+}
+
 }  // namespace
 
 template <int Dim>
 std::span<const BaseParameter> base_parameters() {
-  static const std::array<BaseParameter, 10> all = table<Dim>();
-  static const auto mine = [] {
-    std::vector<BaseParameter> v;
-    for (const BaseParameter& p : all)
-      if (p.in(Dim)) v.push_back(p);
-    return v;
-  }();
+  static const std::vector<BaseParameter> mine = in_dimension<Dim>(table<Dim>());
+  return mine;
+}
+
+template <int Dim>
+std::span<const BaseParameter> base_request_parameters() {
+  static const std::vector<BaseParameter> mine = in_dimension<Dim>(request_table<Dim>());
   return mine;
 }
 
@@ -128,7 +158,8 @@ void check_base_parameters(const BaseRequest& r) {
   const BaseTypes type = base_types({r.type});
   BaseRequest m = r;  // the accessors give references into a request they may write
   m.delta = r.delta_value();  // the value the generator uses
-  for (const BaseParameter& p : base_parameters<Dim>())
+  for (const auto& rows : {base_request_parameters<Dim>(), base_parameters<Dim>()})
+    for (const BaseParameter& p : rows)
     for (const BaseParameterCheck& c : p.checks) {
       if (!(c.types & type)) continue;
       const double v = std::visit(
@@ -146,6 +177,8 @@ void check_base_parameters(const BaseRequest& r) {
 
 template std::span<const BaseParameter> base_parameters<2>();
 template std::span<const BaseParameter> base_parameters<3>();
+template std::span<const BaseParameter> base_request_parameters<2>();
+template std::span<const BaseParameter> base_request_parameters<3>();
 template void check_base_parameters<2>(const BaseRequest&);
 template void check_base_parameters<3>(const BaseRequest&);
 

@@ -2,7 +2,8 @@
 /** @file
  * @brief The parameters of the base generators (`--hb`, `--pour-mu`,
  *  `--pour-e`, `--trim`, `--eta`, `--orientation`, `--mc-sweeps`, `--eps`,
- *  `--delta`, `--layers`), each described once: its option, the dimensions
+ *  `--delta`, `--layers`) and the request's own (`--phi`, `--d`, the box,
+ *  the seed), each described once: its option, the dimensions
  *  it exists in, where it lives in a BaseRequest, its help, and the values
  *  it takes for the base types it applies to. The table drives the
  *  options' declaration and reading (options/base_request_options), a
@@ -40,13 +41,15 @@ struct BaseParameterCheck {
 struct BaseParameter {
   /// Where the value lives in a request (a number, or a named choice).
   using Ref = std::variant<double& (*)(BaseRequest&), int& (*)(BaseRequest&), long& (*)(BaseRequest&),
-                           Trim& (*)(BaseRequest&), HexOrientation& (*)(BaseRequest&)>;
+                           unsigned& (*)(BaseRequest&), Trim& (*)(BaseRequest&), HexOrientation& (*)(BaseRequest&)>;
   const char* option;  ///< without the leading `--`
   int dims;            ///< 0: both dimensions; 2 or 3: that one only
   Ref ref;
   const char* help_2d;  ///< --help text in 2D
   const char* help_3d;  ///< in 3D (nullptr: help_2d)
   std::array<BaseParameterCheck, 2> checks{};
+  /// --help shows this instead of the default's digits (nullptr: the digits).
+  const char* default_text = nullptr;
 
   bool in(int dim) const { return dims == 0 || dims == dim; }
   const char* help(int dim) const { return dim == 3 && help_3d ? help_3d : help_2d; }
@@ -56,6 +59,13 @@ struct BaseParameter {
  *  `--print-config`. */
 template <int Dim>
 std::span<const BaseParameter> base_parameters();
+
+/** @brief What a generated base is made of besides the generators'
+ *  parameters (`--phi`, `--d`, `--box-x`, `--box-z`, `--drum-radius`,
+ *  `--base-seed`), rows of the same kind: `base` and the Python module's
+ *  generate_base declare them (chute has its own --phi and box). */
+template <int Dim>
+std::span<const BaseParameter> base_request_parameters();
 
 /** @brief The names of a choice's values ("top", "centre"; "streamwise",
  *  "spanwise"), and the name of a value. */
@@ -67,7 +77,7 @@ std::string parameter_text(const BaseParameter& p, const BaseRequest& r);
  *  @throws InputError naming the option: a choice it does not have. */
 void set_choice(const BaseParameter& p, BaseRequest& r, const std::string& name);
 
-/** @brief The checks of the table for `r`'s base type.
+/** @brief The checks of both tables for `r`'s base type.
  *  @throws InputError naming the option, the range, why, and the value. */
 template <int Dim>
 void check_base_parameters(const BaseRequest& r);

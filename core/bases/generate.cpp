@@ -163,14 +163,10 @@ void BaseRequest::validate() const {
   for (const auto& n : type_names) known = known || (n.type == type && valid_in(n, Dim));
   if (!known)
     throw InputError("--type " + base_type_name(type) + " is not a " + DimTraits<Dim>::name + " base type");
-  if (!(phi > 0.0) || !std::isfinite(phi))
-    throw InputError("--phi must be positive, got " + number_text(phi));
-  if (!(d >= 0.0) || !std::isfinite(d)) throw InputError("--d must be positive, got " + number_text(d));
+  check_base_parameters<Dim>(*this);  // each parameter's range: the tables' rows
   const double dd = base_diameter();
   for (auto [option, value] : {std::pair{"--box-x", box_x}, std::pair{"--box-z", box_z}}) {
     if (Dim == 2 && std::string(option) == "--box-z") continue;
-    if (!(value >= 0.0) || !std::isfinite(value))
-      throw InputError(std::string(option) + " must be positive, got " + number_text(value));
     if (value > 0.0 && value < dd)
       throw InputError(std::string(option) + " " + number_text(value) +
                        " m is smaller than a base particle (d = " + number_text(dd) + " m)");
@@ -179,7 +175,6 @@ void BaseRequest::validate() const {
     throw InputError("--type " + base_type_name(type) +
                      ": not a periodic base of particles on a plane (section IV.D); 'dem2d base --type " +
                      base_type_name(type) + "' reports its R_a, the engine and 'roughness' do not take it");
-  check_base_parameters<Dim>(*this);  // the generators' parameters: their table's ranges
   // The size before anything is made (a 10 m box of 5 mm spheres ran for hours).
   {
     const double L = box_x > 0.0 ? box_x : 30.0 * flow_diameter();

@@ -47,7 +47,8 @@ bool set_number(const BaseParameter& p, BaseRequest& r, double v) {
 }
 
 bool is_integer(const BaseParameter& p) {
-  return std::holds_alternative<int& (*)(BaseRequest&)>(p.ref) || std::holds_alternative<long& (*)(BaseRequest&)>(p.ref);
+  return std::holds_alternative<int& (*)(BaseRequest&)>(p.ref) || std::holds_alternative<long& (*)(BaseRequest&)>(p.ref) ||
+         std::holds_alternative<unsigned& (*)(BaseRequest&)>(p.ref);
 }
 
 /// A value just outside the range, below (or above) it (a whole number for
@@ -70,7 +71,8 @@ bool other_check_applies(const BaseParameter& p, const BaseParameterCheck& c, Ba
 TYPED_TEST(BaseParameters, EachRangeRefusesValuesOutsideItForTheTypesItNames) {
   constexpr int Dim = TypeParam::value;
   int checked = 0;
-  for (const BaseParameter& p : base_parameters<Dim>())
+  for (const auto& rows : {base_request_parameters<Dim>(), base_parameters<Dim>()})
+    for (const BaseParameter& p : rows)
     for (const BaseParameterCheck& c : p.checks) {
       if (!c.types) continue;
       for (const BaseType t : all_types) {
@@ -105,7 +107,7 @@ TYPED_TEST(BaseParameters, EachRangeRefusesValuesOutsideItForTheTypesItNames) {
         EXPECT_NO_THROW(check_base_parameters<Dim>(r)) << p.option << " type " << static_cast<int>(t);
       }
     }
-  EXPECT_GE(checked, Dim == 3 ? 16 : 12);
+  EXPECT_GE(checked, Dim == 3 ? 20 : 16);  // the request's phi, d and box rows among them
 }
 
 TYPED_TEST(BaseParameters, TheDefaultsPassForEveryType) {
