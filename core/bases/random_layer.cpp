@@ -85,6 +85,92 @@ class DiscGrid {
 
 double wrap(double x, double L) { return PeriodicBox<3>::wrap(x, L); }
 
+/// `n` discs of diameter `d` placed one by one at random where they overlap none before.
+std::vector<Lateral> random_sequential_addition(const Lateral& box, double d, std::size_t n, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Lateral> x;
+  DiscGrid grid(box, d);
+  const long max_tries = 1000L * static_cast<long>(n) + 100000L;
+  for (long t = 0; x.size() < n && t < max_tries; ++t) {
+    const Lateral p(unit(rng) * box[0], unit(rng) * box[1]);
+    if (grid.overlaps(p, x, -1)) continue;
+    grid.insert(static_cast<int>(x.size()), p);
+    x.push_back(p);
+  }
+  if (x.size() < n)
+    throw InputError("random layer: random sequential addition placed only " + std::to_string(x.size()) + " of " +
+                     std::to_string(n) + " particles");
+  return x;
+}
+
+/** `n` sites, drawn at random, of the triangular lattice (rows along z) of
+ *  fewest sites at spacing >= d in `out.box`; where none fits, the box made
+ *  commensurate with the close-packed lattice (`out.box`, `box_adjusted`)
+ *  and `n` counted again by `count`. */
+template <class Count>
+std::vector<Lateral> lattice_with_vacancies(RandomLayer& out, double d, double eta, std::size_t n, const Count& count,
+                                            std::mt19937_64& rng) {
+  const Lateral box = out.box;
+  int rows = 0, per = 0;
+  auto fits = [&](const Lateral& b, int r, int p) {
+    const double gap = b[0] / r, along = b[1] / p;
+    return std::min(along, std::hypot(gap, along / 2.0)) >= d * (1.0 - 1e-12);
+  };
+  double best = std::numeric_limits<double>::infinity();
+  const int max_r = static_cast<int>(box[0] / (d * std::numbers::sqrt3 / 2.0)) + 1;
+  const int max_p = static_cast<int>(box[1] / d) + 1;
+  for (int r = 2; r <= max_r; r += 2)
+    for (int p = 1; p <= max_p; ++p) {
+      if (static_cast<std::size_t>(r) * p < n || !fits(box, r, p)) continue;
+      const double sites = static_cast<double>(r) * p;
+      if (sites < best) best = sites, rows = r, per = p;
+    }
+  if (rows == 0) {
+    // Make the box commensurate with the close-packed lattice.
+    rows = std::max(2, 2 * static_cast<int>(std::lround(box[0] / (std::numbers::sqrt3 * d))));
+    per = std::max(1, static_cast<int>(std::lround(box[1] / d)));
+    out.box = Lateral(rows * std::numbers::sqrt3 / 2.0 * d, per * d);
+    out.box_adjusted = true;
+    n = count(out.box);
+    if (n > static_cast<std::size_t>(rows) * per)
+      throw InputError("random layer: eta = " + std::to_string(eta) +
+                       " does not fit this box even as a close-packed layer");
+  }
+  const double gap = out.box[0] / rows, along = out.box[1] / per;
+  std::vector<Lateral> sites;
+  for (int r = 0; r < rows; ++r)
+    for (int k = 0; k < per; ++k) sites.emplace_back(r * gap, wrap((k + 0.5 * (r % 2)) * along, out.box[1]));
+  std::shuffle(sites.begin(), sites.end(), rng);
+  return {sites.begin(), sites.begin() + static_cast<long>(n)};
+}
+
+/// `sweeps` sweeps of hard-disc Monte Carlo over `x` in `box`: randomises
+/// the start without ever overlapping; the last sweep's acceptance.
+double hard_disc_monte_carlo(std::vector<Lateral>& x, const Lateral& box, double d, long sweeps,
+                             std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  DiscGrid grid(box, d);
+  for (std::size_t i = 0; i < x.size(); ++i) grid.insert(static_cast<int>(i), x[i]);
+  double step = 0.5 * d, acceptance = 0.0;
+  std::uniform_int_distribution<std::size_t> pick(0, x.size() - 1);
+  for (long s = 0; s < sweeps; ++s) {
+    std::size_t accepted = 0;
+    for (std::size_t m = 0; m < x.size(); ++m) {
+      const std::size_t i = pick(rng);
+      const Lateral trial(wrap(x[i][0] + step * (2.0 * unit(rng) - 1.0), box[0]),
+                          wrap(x[i][1] + step * (2.0 * unit(rng) - 1.0), box[1]));
+      if (grid.overlaps(trial, x, static_cast<int>(i))) continue;
+      grid.erase(static_cast<int>(i), x[i]);
+      x[i] = trial;
+      grid.insert(static_cast<int>(i), x[i]);
+      ++accepted;
+    }
+    acceptance = static_cast<double>(accepted) / static_cast<double>(x.size());
+    step = std::clamp(step * (acceptance > 0.4 ? 1.1 : 0.9), 1e-6 * d, 0.5 * d);
+  }
+  return acceptance;
+}
+
 }  // namespace
 
 RandomLayer random_layer(double d, double eta, Lateral box, unsigned seed, long sweeps) {
@@ -99,85 +185,16 @@ RandomLayer random_layer(double d, double eta, Lateral box, unsigned seed, long 
   RandomLayer out;
   out.box = box;
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double c = 1.5 * eta;
   auto count = [&](const Lateral& b) {
     return static_cast<std::size_t>(std::llround(c * b[0] * b[1] / (std::numbers::pi * d * d / 4.0)));
   };
-  std::size_t n = count(box);
+  const std::size_t n = count(box);
   if (n == 0) throw InputError("random layer: eta and the box give no particle");
-
-  std::vector<Lateral> x;
-  if (c <= 0.45) {
-    out.method = "random sequential addition";
-    DiscGrid grid(box, d);
-    const long max_tries = 1000L * static_cast<long>(n) + 100000L;
-    for (long t = 0; x.size() < n && t < max_tries; ++t) {
-      const Lateral p(unit(rng) * box[0], unit(rng) * box[1]);
-      if (grid.overlaps(p, x, -1)) continue;
-      grid.insert(static_cast<int>(x.size()), p);
-      x.push_back(p);
-    }
-    if (x.size() < n)
-      throw InputError("random layer: random sequential addition placed only " +
-                       std::to_string(x.size()) + " of " + std::to_string(n) + " particles");
-  } else {
-    out.method = "lattice with vacancies";
-    // A triangular lattice (rows along z) of rows x per sites, spacing >= d.
-    int rows = 0, per = 0;
-    auto fits = [&](const Lateral& b, int r, int p) {
-      const double gap = b[0] / r, along = b[1] / p;
-      return std::min(along, std::hypot(gap, along / 2.0)) >= d * (1.0 - 1e-12);
-    };
-    double best = std::numeric_limits<double>::infinity();
-    const int max_r = static_cast<int>(box[0] / (d * std::numbers::sqrt3 / 2.0)) + 1;
-    const int max_p = static_cast<int>(box[1] / d) + 1;
-    for (int r = 2; r <= max_r; r += 2)
-      for (int p = 1; p <= max_p; ++p) {
-        if (static_cast<std::size_t>(r) * p < n || !fits(box, r, p)) continue;
-        const double sites = static_cast<double>(r) * p;
-        if (sites < best) best = sites, rows = r, per = p;
-      }
-    if (rows == 0) {
-      // Make the box commensurate with the close-packed lattice.
-      rows = std::max(2, 2 * static_cast<int>(std::lround(box[0] / (std::numbers::sqrt3 * d))));
-      per = std::max(1, static_cast<int>(std::lround(box[1] / d)));
-      out.box = Lateral(rows * std::numbers::sqrt3 / 2.0 * d, per * d);
-      out.box_adjusted = true;
-      n = count(out.box);
-      if (n > static_cast<std::size_t>(rows) * per)
-        throw InputError("random layer: eta = " + std::to_string(eta) +
-                         " does not fit this box even as a close-packed layer");
-    }
-    const double gap = out.box[0] / rows, along = out.box[1] / per;
-    std::vector<Lateral> sites;
-    for (int r = 0; r < rows; ++r)
-      for (int k = 0; k < per; ++k)
-        sites.emplace_back(r * gap, wrap((k + 0.5 * (r % 2)) * along, out.box[1]));
-    std::shuffle(sites.begin(), sites.end(), rng);
-    x.assign(sites.begin(), sites.begin() + static_cast<long>(n));
-  }
-
-  // Hard-disc Monte Carlo: randomises the start without ever overlapping.
-  DiscGrid grid(out.box, d);
-  for (std::size_t i = 0; i < x.size(); ++i) grid.insert(static_cast<int>(i), x[i]);
-  double step = 0.5 * d;
-  std::uniform_int_distribution<std::size_t> pick(0, x.size() - 1);
-  for (long s = 0; s < sweeps; ++s) {
-    std::size_t accepted = 0;
-    for (std::size_t m = 0; m < x.size(); ++m) {
-      const std::size_t i = pick(rng);
-      const Lateral trial(wrap(x[i][0] + step * (2.0 * unit(rng) - 1.0), out.box[0]),
-                          wrap(x[i][1] + step * (2.0 * unit(rng) - 1.0), out.box[1]));
-      if (grid.overlaps(trial, x, static_cast<int>(i))) continue;
-      grid.erase(static_cast<int>(i), x[i]);
-      x[i] = trial;
-      grid.insert(static_cast<int>(i), x[i]);
-      ++accepted;
-    }
-    out.acceptance = static_cast<double>(accepted) / static_cast<double>(x.size());
-    step = std::clamp(step * (out.acceptance > 0.4 ? 1.1 : 0.9), 1e-6 * d, 0.5 * d);
-  }
+  out.method = c <= 0.45 ? "random sequential addition" : "lattice with vacancies";
+  std::vector<Lateral> x = c <= 0.45 ? random_sequential_addition(box, d, n, rng)
+                                     : lattice_with_vacancies(out, d, eta, n, count, rng);
+  if (sweeps > 0) out.acceptance = hard_disc_monte_carlo(x, out.box, d, sweeps, rng);
   out.mc_sweeps = sweeps;
   out.centres = std::move(x);
   out.eta = static_cast<double>(out.centres.size()) * std::numbers::pi * d * d / 6.0 /
