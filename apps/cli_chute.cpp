@@ -223,6 +223,16 @@ double run_base(const po::variables_map& vm, ChuteCli<Dim>& cli, Base<Dim>& base
   return d;
 }
 
+/// --config FILE, then --protocol's and --set's files: a preset is a config
+/// file stored last, so that what the command line or --config gave wins
+/// (Boost keeps the first value stored).
+template <int Dim>
+void store_config_files(po::variables_map& vm, const po::options_description& config_opts) {
+  if (vm.count("config")) store_config_file(vm["config"].as<std::string>(), config_opts, vm);
+  if (vm.count("protocol")) store_config_file(protocol_path(vm["protocol"].as<std::string>()), config_opts, vm);
+  if (vm.count("set")) store_config_file(preset_path(Dim, vm["set"].as<int>()), config_opts, vm);
+}
+
 }  // namespace
 
 template <int Dim>
@@ -230,14 +240,7 @@ int chute_command(const std::string& program, const std::vector<std::string>& ar
   ChuteCli<Dim> cli(program);
   ChuteConfig& c = cli.c;
   po::variables_map vm;
-  const auto config_files = [&] {
-    if (vm.count("config")) store_config_file(vm["config"].as<std::string>(), cli.config_opts, vm);
-    // A preset is a config file stored last: what the command line or
-    // --config gave wins (Boost keeps the first value stored).
-    if (vm.count("protocol")) store_config_file(protocol_path(vm["protocol"].as<std::string>()), cli.config_opts, vm);
-    if (vm.count("set")) store_config_file(preset_path(Dim, vm["set"].as<int>()), cli.config_opts, vm);
-  };
-  if (!parse_options(cli.run_opts, args, vm, "", config_files)) return 0;
+  if (!parse_options(cli.run_opts, args, vm, "", [&] { store_config_files<Dim>(vm, cli.config_opts); })) return 0;
   ChuteOutputOptions options;
   options.threads = cli.threads;
   options.thread_placement = use_threads(cli.threads);

@@ -52,12 +52,12 @@ int run(int argc, char** argv) {
     return rc;
   };
   try {
-    if (command == "roughness") return checked(roughness_command<Dim>(program, args));
-    if (command == "bounds") return checked(bounds_command<Dim>(program, args));
-    if (command == "base") return checked(base_command<Dim>(program, args));
-    if (command == "chute") return checked(chute_command<Dim>(program, args));
-    if (command == "sweep") return checked(sweep_command<Dim>(program, args));
-    if (command == "analyze") return checked(analyze_command<Dim>(program, args));
+    using Command = int (*)(const std::string&, const std::vector<std::string>&);
+    for (const auto& [name, f] : {std::pair<const char*, Command>{"roughness", roughness_command<Dim>},
+                                  {"bounds", bounds_command<Dim>}, {"base", base_command<Dim>},
+                                  {"chute", chute_command<Dim>}, {"sweep", sweep_command<Dim>},
+                                  {"analyze", analyze_command<Dim>}})
+      if (command == name) return checked(f(program, args));
     if (command == "--help" || command == "-h" || command == "help") {
       usage<Dim>(std::cout, program);
       return checked(0);
@@ -76,14 +76,10 @@ int run(int argc, char** argv) {
     for (const auto& a : args) risky = risky || a.find('%') != std::string::npos;
     std::cerr << where << ": error: " << option_error_text(e, risky) << " (see '" << where << " --help')\n";
     return 2;
-  } catch (const SimulationError& e) {
-    std::cerr << where << ": error: " << e.what() << "\n";
-    return 1;
-  } catch (const IoError& e) {
-    std::cerr << where << ": error: " << e.what() << "\n";
-    return 1;
-  } catch (const OutOfMemoryError& e) {
-    std::cerr << where << ": error: " << e.what() << "\n";
+  } catch (const std::runtime_error& e) {  // SimulationError, IoError, OutOfMemoryError: said as errors
+    const bool ours = dynamic_cast<const SimulationError*>(&e) || dynamic_cast<const IoError*>(&e) ||
+                      dynamic_cast<const OutOfMemoryError*>(&e);
+    std::cerr << where << (ours ? ": error: " : ": internal error: ") << e.what() << "\n";
     return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << where << ": error: out of memory: the run asked for more than this machine has (check the sizes: "
