@@ -168,6 +168,7 @@ add_library(dem_chute STATIC
   core/chute/chute_experiment.cpp
   core/chute/chute_experiment_checkpoint.cpp
   core/chute/chute_measurements.cpp
+  core/chute/chute_phases.cpp
   core/chute/sweep_plan.cpp
   core/chute/sweep_runner.cpp
   core/chute/run_size.cpp

@@ -36,6 +36,7 @@ add_executable(dem_tests
   core/chute/chute_config_test.cpp
   core/chute/chute_experiment_test.cpp
   core/chute/chute_measurements_test.cpp
+  core/chute/chute_phases_test.cpp
   core/chute/steady_state_test.cpp
   core/chute/measures_test.cpp
   core/chute/sweep_plan_test.cpp

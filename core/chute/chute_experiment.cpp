@@ -18,21 +18,10 @@
 
 namespace dem {
 
-std::string to_string(ChutePhase p) {
-  switch (p) {
-    case ChutePhase::settle: return "settling";
-    case ChutePhase::flow: return "flowing";
-    case ChutePhase::measure: return "measuring";
-    case ChutePhase::done: return "done";
-  }
-  return "unknown";
-}
-
 namespace {
 
 constexpr int flow_species = 0, base_species = 1;
 constexpr double loose_packing = 0.3;  ///< insertion packing, below RSA jamming in 2D and 3D
-constexpr double arrest_level = 1e-6;  ///< kinetic energy per particle / (m g d_p): stopped
 constexpr double order_cutoff = 1.2;   ///< neighbours for the order parameter, in d_p
 
 long steps_for(double seconds, double dt) {
@@ -395,10 +384,11 @@ template <int Dim>
 void ChuteExperiment<Dim>::after_sample() {
   record();
   const double t = sim_.time();
+  const PhaseSample sample{t, rows_.back(), window_t0_};
   switch (phase_) {
-    case ChutePhase::settle: after_settle_sample(t); break;
-    case ChutePhase::flow: after_flow_sample(t); break;
-    case ChutePhase::measure: after_measure_sample(t); break;
+    case ChutePhase::settle: enter(settling_step(config_, sample, result_)); break;
+    case ChutePhase::flow: enter(steady_search_step(config_, sample, search_, result_)); break;
+    case ChutePhase::measure: enter(measuring_step(config_, sample, search_, result_)); break;
     case ChutePhase::done: break;
   }
   checkpoint_due_ = samples_per_checkpoint_ > 0 && n_samples_ % samples_per_checkpoint_ == 0;
@@ -406,93 +396,13 @@ void ChuteExperiment<Dim>::after_sample() {
 }
 
 template <int Dim>
-void ChuteExperiment<Dim>::after_settle_sample(double t) {
-  // At rest (or out of time): tilt.
-  const ChuteConfig& c = config_;
-  const double ratio = rows_.back().energy_ratio;
-  const bool rest = ratio < c.settle_tolerance;
-  if (rest || t >= c.settle_max_time) {
-    result_.settled = rest;
-    result_.settle_time = t;
-    if (!rest) {
-      std::ostringstream msg;
-      msg << "the sample did not come to rest in " << c.settle_max_time
-          << " s (kinetic energy per particle " << ratio << " m g d_p, tolerance "
-          << c.settle_tolerance << "); tilted anyway";
-      result_.warnings.push_back(msg.str());
-    }
-    sim_.set_gravity(c.g, c.theta_for(Dim) * std::numbers::pi / 180.0);
-    result_.tilt_time = t;
-    phase_ = ChutePhase::flow;
-  }
-}
-
-template <int Dim>
-void ChuteExperiment<Dim>::after_flow_sample(double t) {
-  // Steady: start the measurement window; arrested, or out of time: done.
-  const ChuteConfig& c = config_;
-  const double tu = c.time_unit();
-  search_.push(rows_.back());
-  const bool last = t - result_.tilt_time >= c.max_time;
-  SteadyVerdict& verdict = search_.verdict;
-  search_.judge(result_.tilt_time, c.steady_window * tu, c.steady_tolerance, arrest_level, last);
-  if (window_t0_ >= 0.0) verdict.state = t >= window_t0_ ? FlowState::steady : FlowState::running;
-  if (verdict.state == FlowState::steady) {
-    result_.state = FlowState::steady;
-    result_.steady_time = t - result_.tilt_time;
-    result_.measure_start = t;
-    measurement_.start(profile_grid());
-    phase_ = ChutePhase::measure;
-  } else if (verdict.state != FlowState::running) {
-    result_.state = verdict.state;
-    finish_profile();
-    phase_ = ChutePhase::done;
-  }
-}
-
-template <int Dim>
-void ChuteExperiment<Dim>::after_measure_sample(double t) {
-  // The window full: average it if steady, else discard it and search on.
-  const ChuteConfig& c = config_;
-  const double tu = c.time_unit();
-  search_.push(rows_.back());
-  const double window = c.measure_window * tu;
-  if (t - result_.measure_start < window * (1.0 - 1e-9)) return;
-  // The averaged window must itself pass the steady-state test: a flow
-  // that still drifts is not averaged, the search goes on.
-  const SteadyVerdict check = steady_state(search_.t, search_.e, search_.q, result_.measure_start, window,
-                                           c.steady_tolerance, arrest_level, false);
-  if (window_t0_ >= 0.0 && check.state != FlowState::steady) {
-    std::ostringstream msg;
-    msg << "the given window is not steady by the criterion (kinetic energy changed by "
-        << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
-        << " % between its halves): averaged as asked, reported as not steady";
-    result_.warnings.push_back(msg.str());
-    result_.state = FlowState::forced_unsteady;
-  }
-  if (check.state == FlowState::steady || window_t0_ >= 0.0) {
-    result_.measure_end = t;
-    finish_profile();
-    phase_ = ChutePhase::done;
-    return;
-  }
-  std::ostringstream msg;
-  msg << "the measurement window from " << result_.measure_start - result_.tilt_time << " s to "
-      << t - result_.tilt_time << " s after the tilt was not steady (kinetic energy changed by "
-      << 100.0 * check.energy_change << " %, flow rate by " << 100.0 * check.flow_change
-      << " % between its halves): discarded";
-  measurement_.discard();
-  if (t - result_.tilt_time >= c.max_time) {
-    result_.state = check.energy_change > c.steady_tolerance ? FlowState::accelerating
-                                                              : FlowState::unsteady;
-    result_.warnings.push_back(msg.str() + "; the maximum time is reached");
-    finish_profile();
-    phase_ = ChutePhase::done;
-  } else {
-    result_.warnings.push_back(msg.str() + "; the search for a steady state goes on");
-    result_.state = FlowState::running;
-    phase_ = ChutePhase::flow;
-  }
+void ChuteExperiment<Dim>::enter(const PhaseStep& step) {
+  if (step.discard_window) measurement_.discard();
+  if (step.next == phase_) return;
+  if (phase_ == ChutePhase::settle) sim_.set_gravity(config_.g, config_.theta_for(Dim) * std::numbers::pi / 180.0);
+  if (step.next == ChutePhase::measure) measurement_.start(profile_grid());
+  if (step.next == ChutePhase::done) finish_profile();
+  phase_ = step.next;
 }
 
 template <int Dim>

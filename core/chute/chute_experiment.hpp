@@ -5,7 +5,8 @@
  *
  * A scenario composed of the engine and core/chute's pieces, stepped by a
  * driver (core/chute/chute_output.hpp) that writes the outputs. Its phases
- * (settle, flow, measure) hand over at a sample; the flow phase's state is
+ * (settle, flow, measure) hand over at a sample, each decided by its step
+ * (core/chute/chute_phases.hpp); the flow phase's state is
  * a SteadyStateSearch, the measure phase's a MeasurementWindow, and the
  * final window's a FinalWindow (core/chute/chute_measurements.hpp): a new
  * measurement is a type there and one entry of the state list here. Its whole state
@@ -22,6 +23,7 @@
 #include "core/geometry/base.hpp"
 #include "core/chute/chute_config.hpp"
 #include "core/chute/chute_measurements.hpp"
+#include "core/chute/chute_phases.hpp"
 #include "core/chute/measures.hpp"
 #include "core/chute/profiles.hpp"
 #include "core/engine/simulation.hpp"
@@ -29,9 +31,6 @@
 #include "core/io/binary_stream.hpp"
 
 namespace dem {
-
-enum class ChutePhase : int { settle = 0, flow = 1, measure = 2, done = 3 };
-std::string to_string(ChutePhase p);
 
 /** @brief Everything the summary reports. */
 struct ChuteResult {
@@ -204,11 +203,9 @@ class ChuteExperiment {
   void measure_restitution();
   /** The phase logic after a sample (shared by advance() and observe()). */
   void after_sample();
-  /// The phase handlers of after_sample(): each decides whether its phase
-  /// ends at this sample (time `t`) and sets up the next.
-  void after_settle_sample(double t);
-  void after_flow_sample(double t);
-  void after_measure_sample(double t);
+  /// What the phase that follows a step needs (core/chute/chute_phases.hpp):
+  /// the tilt after settling, the window opened, discarded or finished.
+  void enter(const PhaseStep& step);
   /** Whether time `t` (default: now) lies in the run's final window. */
   bool in_final_window(double t = -1.0) const;
   /** An empty profile accumulator on the grid of the current state: from
