@@ -45,16 +45,24 @@ TEST(ChutePhases, SettlingTiltsAtRestOrAtItsTimeWithAWarning) {
   EXPECT_NE(late.warnings[0].find("did not come to rest"), std::string::npos);
 }
 
-/// The search over samples every 0.01 s after a tilt at 0: `energy(t)`, a constant flow rate.
+/// Samples every 0.01 s after `t0` (kinetic energy `energy(t)`, a constant
+/// flow rate) through `step` until it leaves `phase`: its last step and time.
+template <class Energy, class Step>
+std::pair<PhaseStep, double> until_it_leaves(ChutePhase phase, double t0, Energy energy, double window_t0, Step step) {
+  for (int k = 1;; ++k) {
+    const double t = t0 + 0.01 * k;
+    const TimeseriesRow sample = row(t, energy(t), 1.0);
+    const PhaseStep s = step(PhaseSample{t, sample, window_t0});
+    if (s.next != phase) return {s, t};
+  }
+}
+
+/// The search after a tilt at 0.
 template <class Energy>
 std::pair<PhaseStep, double> search_until_it_ends(const ChuteConfig& c, SteadyStateSearch& search, ChuteResult& r,
                                                   Energy energy, double window_t0 = -1.0) {
-  for (int k = 1;; ++k) {
-    const double t = 0.01 * k;
-    const TimeseriesRow sample = row(t, energy(t), 1.0);
-    const PhaseStep step = steady_search_step(c, {t, sample, window_t0}, search, r);
-    if (step.next != ChutePhase::flow) return {step, t};
-  }
+  return until_it_leaves(ChutePhase::flow, 0.0, energy, window_t0,
+                         [&](const PhaseSample& s) { return steady_search_step(c, s, search, r); });
 }
 
 TEST(ChutePhases, TheSearchEndsSteadyOnceItsWindowIsFlatArrestedOrAtItsTime) {
@@ -93,17 +101,13 @@ TEST(ChutePhases, TheSearchEndsSteadyOnceItsWindowIsFlatArrestedOrAtItsTime) {
   }
 }
 
-/// A window opened at `t0` on `search`'s samples, fed `energy(t)` until its step leaves it.
+/// A window opened at `t0` on `search`'s samples.
 template <class Energy>
 std::pair<PhaseStep, double> measure_until_it_ends(const ChuteConfig& c, SteadyStateSearch& search, ChuteResult& r,
                                                    double t0, Energy energy, double window_t0 = -1.0) {
   r.measure_start = t0;
-  for (int k = 1;; ++k) {
-    const double t = t0 + 0.01 * k;
-    const TimeseriesRow sample = row(t, energy(t), 1.0);
-    const PhaseStep step = measuring_step(c, {t, sample, window_t0}, search, r);
-    if (step.next != ChutePhase::measure) return {step, t};
-  }
+  return until_it_leaves(ChutePhase::measure, t0, energy, window_t0,
+                         [&](const PhaseSample& s) { return measuring_step(c, s, search, r); });
 }
 
 TEST(ChutePhases, AWindowIsAveragedIfSteadyElseDiscardedAndTheSearchGoesOn) {
