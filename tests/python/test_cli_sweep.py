@@ -28,8 +28,10 @@ LONG = ["sweep", "--set", "11", "--vary", "phi=1", "--vary", "eps=0.4,0.8", "--h
     (["--emit", "commands", "--slurm-mem", "8G"], "--slurm-mem is for --emit slurm"),
     (["--emit", "slurm", "--slurm-cpus", 0], "--slurm-cpus must be at least 1"),
     (["--emit", "slurm", "--slurm-array-max", -1], "--slurm-array-max must be at least 1"),
+    (["--emit", "commands", "--jobs", 2], "--jobs is for a sweep run here"),
+    (["--emit", "slurm", "--collect"], "--collect is for a sweep's own folder"),
 ], ids=["no job", "unknown emit", "slurm time without slurm", "slurm mem with commands", "no cpu",
-        "negative array"])
+        "negative array", "jobs with emit", "collect with emit"])
 def test_a_sweep_option_it_does_not_take_is_refused_before_anything_is_written(tmp_path, args, words):
     out = tmp_path / "never"
     expect_error(2, words, *SWEEP, *args, "--out", out)
