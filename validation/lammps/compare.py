@@ -162,6 +162,41 @@ def compare_seeds(prefix, title, seeds=(1, 2, 3)):
                       f"{q.get('name', '')} {num(q.get('mean'), '.2f')}", num(r["s"].get("phi_bulk"), ".3f")]
         print(f"| {s} | " + " | ".join(cells) + " |")
     print()
+    compare_rheology(prefix, seeds)
+
+
+def compare_rheology(prefix, seeds):
+    """The contact stress and the basal traction of each engine's runs (the
+    summaries' `rheology`): mu_bulk, I_bulk, the base's tangential over
+    normal traction against tan(theta), the normal traction against the
+    flow's weight. Runs without a contact stress (LAMMPS runs analysed
+    before the dumps had their contacts) are left out."""
+    rows = {}
+    for engine in ("dem", "lammps"):
+        rh = [(load(f"{prefix}_s{s}_{engine}") or {}).get("s", {}).get("rheology") or {} for s in seeds]
+        rows[engine] = [r for r in rh if r.get("mu_bulk") is not None]
+    if not rows["dem"] or not rows["lammps"]:
+        return
+    tan = rows["dem"][0].get("tan_theta")
+    print(f"Contact stress and basal traction (tan theta = {num(tan, '.4f')}; mean +- sd over the seeds):\n")
+    print("| engine | runs | mu_bulk | I_bulk | basal T/N | basal N / weight | basal traction sampled |")
+    print("|---|---|---|---|---|---|---|")
+
+    def ms(v, f=".4f"):
+        v = [x for x in v if isinstance(x, (int, float))]
+        if not v:
+            return "-"
+        return f"{statistics.mean(v):{f}} +- {statistics.stdev(v):{f}}" if len(v) > 1 else f"{v[0]:{f}}"
+    for engine, rh in rows.items():
+        basal = [r.get("basal_traction") or {} for r in rh]
+        weight = [(r.get("weight_per_area") or {}).get("normal") for r in rh]
+        over_weight = [b.get("normal") / w for b, w in zip(basal, weight) if b.get("normal") and w]
+        sampled = sorted({b.get("sampled", "-") for b in basal})
+        print(f"| {engine} | {len(rh)} | {ms([r.get('mu_bulk') for r in rh])} | "
+              f"{ms([r.get('inertial_number_bulk') for r in rh])} | {ms([b.get('ratio') for b in basal])} | "
+              f"{ms(over_weight)} | {', '.join(sampled)} |")
+    print()
+
 
 def compare_realisations(a_names, b_names, title):
     """Mean and scatter of several realisations a side at every 0.1 s: the
