@@ -440,11 +440,12 @@ def test_a_checkpoint_of_an_unknown_format_is_refused_with_the_range_read(tmp_pa
     (2, "--ranks must be at least 1", ["--engine", "lammps", "--ranks", 0]),
     (2, "--lammps-stall must be positive", ["--engine", "lammps", "--lammps-stall", 0]),
     (2, "--lammps-damping: expected tsuji | coeff_restitution", ["--engine", "lammps", "--lammps-damping", "x"]),
+    (2, "leave --lammps-damping out", ["--engine", "lammps", "--damping", "paper-literal", "--lammps-damping", "tsuji"]),
 ], ids=["theta 0", "theta 90", "theta -5", "phi 0", "phi -1", "base wider (2D)", "base wider (3D)",
         "height holds no particle", "unknown option", "3D set in 2D", "unknown set", "base and base-type",
         "stiffness without linear", "stiffness and collision time", "unknown law", "unknown engine",
         "ranks on this engine", "dry run on this engine", "dumps on this engine", "no rank", "no stall time",
-        "unknown lammps damping"])
+        "unknown lammps damping", "lammps damping with the paper's damping"])
 def test_bad_input_is_refused_and_nothing_written(tmp_path, dim, words, args):
     out = tmp_path / "never"
     p = run(dim, "chute", *TINY, *args, "--out", out)
