@@ -196,12 +196,20 @@ Check images_attempt(const std::vector<Point>& pts, double lx, double lz, double
     if (e) std::rethrow_exception(e);
   for (const Check c : check)
     if (c != Check::ok) return c;
-  out = std::move(part[0]);
   double area_sum = area[0];
-  for (int s = 1; s < strips; ++s) {
-    out.size.insert(out.size.end(), part[s].size.begin(), part[s].size.end());
-    out.vertices.insert(out.vertices.end(), part[s].vertices.begin(), part[s].vertices.end());
-    area_sum += area[s];
+  if (strips == 1) {
+    out = std::move(part[0]);
+  } else {  // into arrays of the whole size at once (appending strip by strip reallocated them each time)
+    std::size_t total = 0;
+    for (const VoidSet<3>& v : part) total += v.size.size();
+    out = VoidSet<3>{};
+    out.size.reserve(total);
+    out.vertices.reserve(total);
+    for (int s = 0; s < strips; ++s) {
+      out.size.insert(out.size.end(), part[s].size.begin(), part[s].size.end());
+      out.vertices.insert(out.vertices.end(), part[s].vertices.begin(), part[s].vertices.end());
+      if (s > 0) area_sum += area[s];
+    }
   }
   if (out.n_voids() != 2 * pts.size() || std::abs(area_sum - lx * lz) > 1e-9 * lx * lz)
     return Check::inconsistent;
