@@ -87,7 +87,9 @@ std::vector<int> assign_layers(const Base<Dim>& base, double d, double tolerance
     floors.push_back(next);
   }
   n_layers = static_cast<int>(floors.size());
-  for (std::size_t i = 0; i < n; ++i)
+  const long n_l = static_cast<long>(n);
+#pragma omp parallel for schedule(static) if (n > 50000)
+  for (long i = 0; i < n_l; ++i)
     layer[i] = static_cast<int>(std::upper_bound(floors.begin(), floors.end(), base.particles[i].centre[y]) -
                                 floors.begin()) - 1;
   return layer;

@@ -85,6 +85,11 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
   int n_layers = 0;
   report.particle_layer = assign_layers(base, d, options.layer_tolerance, n_layers);
   std::vector<std::vector<int>> members(n_layers);
+  {
+    std::vector<std::size_t> count(n_layers, 0);
+    for (const int l : report.particle_layer) ++count[l];
+    for (int j = 0; j < n_layers; ++j) members[j].reserve(count[j]);
+  }
   for (std::size_t i = 0; i < base.n_particles(); ++i)
     members[report.particle_layer[i]].push_back(static_cast<int>(i));
 
@@ -98,16 +103,17 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
   for (int j = 0; j < n_layers; ++j) {
     const CriticalModel model = layer_model(options.critical, j, options.substrate);
     const VoidScale<Dim> scale(options.phi, d, options.convention, model);
-    std::vector<typename DimTraits<Dim>::Lateral> centres;
-    centres.reserve(members[j].size());
+    // The layer's lateral centres, written on the threads (the array's
+    // first touch shared), and its mean height, summed in order.
+    const std::vector<int>& in_layer = members[j];
+    const long n_in = static_cast<long>(in_layer.size());
+    std::vector<typename DimTraits<Dim>::Lateral> centres(in_layer.size());  // Eigen's: not zeroed
+#pragma omp parallel for schedule(static) if (n_in > 50000)
+    for (long k = 0; k < n_in; ++k)
+      for (int a = 0; a < DimTraits<Dim>::n_lateral; ++a)
+        centres[k][a] = base.particles[in_layer[k]].centre[DimTraits<Dim>::lateral_axes[a]];
     double height = 0.0;
-    for (int i : members[j]) {
-      typename DimTraits<Dim>::Lateral c;
-      for (int k = 0; k < DimTraits<Dim>::n_lateral; ++k)
-        c[k] = base.particles[i].centre[DimTraits<Dim>::lateral_axes[k]];
-      centres.push_back(c);
-      height += base.particles[i].centre[DimTraits<Dim>::vertical_axis];
-    }
+    for (const int i : in_layer) height += base.particles[i].centre[DimTraits<Dim>::vertical_axis];
     VoidSet<Dim> voids;
     try {
       voids = allocating("the triangulation of base layer " + std::to_string(j + 2), static_cast<double>(centres.size()),
@@ -122,7 +128,11 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
     if (nv == 0)
       throw InputError(base.origin + ": layer " + std::to_string(j + 2) +
                        " (paper numbering) has no void inside the bounded box");
-    std::vector<double> r(nv), w(nv);
+    // Each void's R_aij and w kept only when the report keeps the voids.
+    std::vector<double> r(options.keep_voids ? nv : 0), w(options.keep_voids ? nv : 0);
+    double* const r_out = r.data();
+    double* const w_out = w.data();
+    const bool keep = options.keep_voids;
     double sum_r = 0.0, sum_r2 = 0.0, sum_w = 0.0, sum_rai = 0.0;
     double r_min = std::numeric_limits<double>::infinity(), r_max = 0.0;
     std::size_t n_capped = 0, n_open = 0;
@@ -131,16 +141,16 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
     for (std::size_t v = 0; v < nv; ++v) {
       const double size = voids.size[v];
       const double rai = scale.local(size);
-      r[v] = std::min(rai, scale.cap);
-      w[v] = scale.weight(size);
+      const double rv = std::min(rai, scale.cap), wv = scale.weight(size);
+      if (keep) r_out[v] = rv, w_out[v] = wv;
       sum_rai += rai;
-      sum_r += r[v];
-      sum_r2 += r[v] * r[v];
-      sum_w += w[v];
+      sum_r += rv;
+      sum_r2 += rv * rv;
+      sum_w += wv;
       n_capped += size > scale.critical ? 1 : 0;
       n_open += size >= open_void ? 1 : 0;
-      r_min = std::min(r_min, r[v]);
-      r_max = std::max(r_max, r[v]);
+      r_min = std::min(r_min, rv);
+      r_max = std::max(r_max, rv);
     }
     LayerRoughness s;
     s.index = j + 2;
