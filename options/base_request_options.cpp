@@ -11,6 +11,7 @@
 #include "core/bases/base_parameters.hpp"
 
 #include "core/common/errors.hpp"
+#include "options/option_table.hpp"
 #include "options/parse.hpp"
 
 namespace po = boost::program_options;
@@ -65,7 +66,7 @@ void add_request_options(po::options_description& opts) {
 
 template <int Dim>
 void read_request_options(const po::variables_map& vm, BaseRequest& r) {
-  if (vm.count("seed") && !vm["base-seed"].defaulted())
+  if (vm.count("seed") && given(vm, "base-seed"))
     throw InputError("give --base-seed or its other name --seed, not both");
   read_rows(vm, base_request_parameters<Dim>(), r);
   if (vm.count("seed")) r.seed = vm["seed"].as<unsigned>();

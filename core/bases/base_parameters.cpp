@@ -160,19 +160,19 @@ void check_base_parameters(const BaseRequest& r) {
   m.delta = r.delta_value();  // the value the generator uses
   for (const auto& rows : {base_request_parameters<Dim>(), base_parameters<Dim>()})
     for (const BaseParameter& p : rows)
-    for (const BaseParameterCheck& c : p.checks) {
-      if (!(c.types & type)) continue;
-      const double v = std::visit(
-          [&](auto get) -> double {
-            const auto x = get(m);
-            if constexpr (std::is_enum_v<decltype(x)>) return 0.0;
-            else return static_cast<double>(x);
-          },
-          p.ref);
-      if (!c.range.contains(v))
-        throw InputError("--" + std::string(p.option) + " " + c.range.rule() +
-                         (c.why ? " (" + std::string(c.why) + ")" : std::string()) + ", got " + number_text(v));
-    }
+      for (const BaseParameterCheck& c : p.checks) {
+        if (!(c.types & type)) continue;
+        const double v = std::visit(
+            [&](auto get) -> double {
+              const auto x = get(m);
+              if constexpr (std::is_enum_v<decltype(x)>) return 0.0;
+              else return static_cast<double>(x);
+            },
+            p.ref);
+        if (!c.range.contains(v))
+          throw InputError("--" + std::string(p.option) + " " + c.range.rule() +
+                           (c.why ? " (" + std::string(c.why) + ")" : std::string()) + ", got " + number_text(v));
+      }
 }
 
 template std::span<const BaseParameter> base_parameters<2>();

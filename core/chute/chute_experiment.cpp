@@ -273,21 +273,19 @@ void ChuteExperiment<Dim>::finish_replay() {
   if (window_t0_ >= 0.0 && phase_ == ChutePhase::measure && measurement_.samples() > 0) {
     // A given window that the snapshots end in (or at): averaged to its last one.
     result_.measure_end = sim_.time();
-    finish_profile();
-    phase_ = ChutePhase::done;
+    enter({ChutePhase::done});
     return;
   }
-  if (phase_ == ChutePhase::measure) {
+  const bool in_window = phase_ == ChutePhase::measure;
+  if (in_window) {
     std::ostringstream msg;
     msg << "the snapshots end " << sim_.time() - result_.measure_start << " s into the measurement window of "
         << config_.measure_window * config_.time_unit() << " s: not averaged";
     result_.warnings.push_back(msg.str());
-    measurement_.discard();
   }
   result_.state = search_.verdict.energy_change > config_.steady_tolerance ? FlowState::accelerating : FlowState::unsteady;
   if (rows_.empty()) throw InputError("analyze: no snapshot after the tilt");
-  finish_profile();
-  phase_ = ChutePhase::done;
+  enter({ChutePhase::done, in_window});
 }
 
 template <int Dim>
