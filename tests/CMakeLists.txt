@@ -8,6 +8,7 @@ add_executable(dem_tests
   core/roughness/closed_forms_test.cpp
   core/roughness/layers_test.cpp
   core/common/allocation_test.cpp
+  core/geometry/bond_order_test.cpp
   options/option_table_test.cpp
   core/io/base_csv_test.cpp
   core/io/base_vtk_test.cpp
