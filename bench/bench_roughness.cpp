@@ -13,7 +13,8 @@
  * Files: `BM_ReadDump3D` reads the 3D monolayer from a LAMMPS text dump
  * (`ITEM: ATOMS id type x y z radius`, z up, 17 digits; written once to
  * the temporary directory), `BM_DumpToRoughness3D` reads it and computes
- * R_a as `roughness --base` does (read, base checks, R_a).
+ * R_a as `roughness --base` does (read, base checks, R_a), `BM_CheckBase3D`
+ * times the base checks alone and `BM_FindOverlaps3D` their overlap scan.
  *
  * `BM_BaseFileRoughness3D`, only when `$DEM_BENCH_BASE` names a base file:
  * that base (read once, not timed) through the base checks and R_a with
@@ -239,6 +240,12 @@ void BM_CheckBase3D(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
 }
 
+void BM_FindOverlaps3D(benchmark::State& state) {
+  const dem::BaseFile<3> file = dem::read_base_file<3>(dump3(static_cast<std::size_t>(state.range(0))));
+  for (auto _ : state) benchmark::DoNotOptimize(dem::find_overlaps(file.base, d).n_pairs);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+
 void BM_BaseFileRoughness3D(benchmark::State& state, const std::string& path) {
   const dem::BaseFile<3> file = dem::read_base_file<3>(path);
   state.SetLabel(path);
@@ -277,6 +284,7 @@ BENCHMARK(BM_Roughness2D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_ReadDump3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_DumpToRoughness3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 BENCHMARK(BM_CheckBase3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
+BENCHMARK(BM_FindOverlaps3D)->Apply(common)->Arg(1'000'000)->Iterations(3);
 
 
 int main(int argc, char** argv) {

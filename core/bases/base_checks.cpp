@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <tuple>
 #include <vector>
@@ -58,36 +60,37 @@ std::size_t wrap_into_box(Base<Dim>& base) {
 
 namespace {
 
-/** The particles in the columns of a lateral grid (cells at least d wide, at
- *  most about 4 per particle), each column sorted by height, then input
- *  order, as compact records: a scan walks memory nearly in order. */
+/** The particles in the columns of a lateral grid (columns at least d wide,
+ *  about one particle each at most; an axis of fewer than three is one
+ *  column), each column sorted by height, then input order, as compact
+ *  records: a scan walks memory nearly in order. */
 template <int Dim>
 struct ColumnGrid {
   using Vec = typename DimTraits<Dim>::Vec;
+  static constexpr int nl = DimTraits<Dim>::n_lateral;
+  static constexpr int y = DimTraits<Dim>::vertical_axis;
   struct Entry {
     Vec c;
-    int index;
+    std::uint32_t index;
   };
   std::array<long, 2> nc{1, 1};
-  std::vector<std::size_t> start;  ///< column c holds sorted[start[c], start[c + 1])
-  std::vector<Entry> sorted;
+  std::vector<std::uint32_t> start;  ///< column c holds sorted[start[c], start[c + 1])
+  std::unique_ptr<Entry[]> sorted;   ///< written once by the binning, never zeroed
 
   ColumnGrid(const Base<Dim>& base, double d) {
-    constexpr int nl = DimTraits<Dim>::n_lateral;
-    constexpr int y = DimTraits<Dim>::vertical_axis;
     const auto& parts = base.particles;
     const std::size_t n = parts.size();
-    double n_columns = 1.0;
-    for (int k = 0; k < nl; ++k) {
-      nc[k] = std::max(1L, static_cast<long>(std::floor(base.box.length[k] / d)));
-      n_columns *= static_cast<double>(nc[k]);
-    }
-    const double limit_columns = 4.0 * static_cast<double>(n) + 1024.0;
-    if (n_columns > limit_columns) {  // a sparse base: wider columns
+    if (n >= std::numeric_limits<std::uint32_t>::max())
+      throw InputError(base.origin + ": more than 4e9 particles");
+    for (int k = 0; k < nl; ++k) nc[k] = std::max(1L, static_cast<long>(std::floor(base.box.length[k] / d)));
+    const double limit_columns = static_cast<double>(n) + 64.0;
+    if (const double n_columns = static_cast<double>(nc[0] * nc[1]); n_columns > limit_columns) {
       const double shrink = std::pow(n_columns / limit_columns, 1.0 / nl);
-      for (int k = 0; k < nl; ++k)
-        nc[k] = std::max(1L, static_cast<long>(std::floor(static_cast<double>(nc[k]) / shrink)));
+      for (int k = 0; k < nl; ++k) nc[k] = std::max(1L, static_cast<long>(std::floor(static_cast<double>(nc[k]) / shrink)));
     }
+    // Two columns along an axis would be each other's neighbour on both sides.
+    for (int k = 0; k < nl; ++k)
+      if (nc[k] < 3) nc[k] = 1;
     auto column_of = [&](const Vec& c) {
       long col = 0;
       for (int k = nl - 1; k >= 0; --k) {
@@ -97,37 +100,38 @@ struct ColumnGrid {
         i = std::clamp(i, 0L, nc[k] - 1);
         col = col * nc[k] + i;
       }
-      return col;
+      return static_cast<std::uint32_t>(col);
     };
     const std::size_t n_cols = columns();
     start.assign(n_cols + 1, 0);
-    std::vector<long> col(n);
+    std::vector<std::uint32_t> col(n);
     for (std::size_t i = 0; i < n; ++i) ++start[(col[i] = column_of(parts[i].centre)) + 1];
     for (std::size_t c = 0; c < n_cols; ++c) start[c + 1] += start[c];
-    sorted.resize(n);
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {parts[i].centre, static_cast<int>(i)};
+    sorted.reset(new Entry[n]);
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {parts[i].centre, static_cast<std::uint32_t>(i)};
     // Each column on its own (the order is a total one: the same on any thread count).
     const long n_cols_l = static_cast<long>(n_cols);
 #pragma omp parallel for schedule(static) if (n > 50000)
     for (long c = 0; c < n_cols_l; ++c)
-      std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
+      std::sort(&sorted[start[c]], &sorted[start[c + 1]],
                 [](const Entry& a, const Entry& b) { return a.c[y] < b.c[y] || (a.c[y] == b.c[y] && a.index < b.index); });
   }
   std::size_t columns() const { return static_cast<std::size_t>(nc[0] * nc[1]); }
-  /// The 3 (2D) or 3 x 3 (3D) columns around column `home`, each once.
-  void around(std::size_t home_col, std::vector<long>& out) const {
-    constexpr int nl = DimTraits<Dim>::n_lateral;
-    const std::array<long, 2> home{static_cast<long>(home_col) % nc[0], static_cast<long>(home_col) / nc[0]};
-    const bool distinct = nc[0] >= 3 && (nl == 1 || nc[1] >= 3);  // three or more a side: all distinct
-    out.clear();
-    for (int dz = (nl == 2 ? -1 : 0); dz <= (nl == 2 ? 1 : 0); ++dz)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const long cx = ((home[0] + dx) % nc[0] + nc[0]) % nc[0];
-        const long cz = ((home[1] + dz) % nc[1] + nc[1]) % nc[1];
-        const long c = cx + nc[0] * cz;
-        if (distinct || std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
-      }
+  /** The columns after `home` in a half stencil: of each pair of opposite
+   *  neighbours one, so that each pair of neighbouring columns is met once
+   *  ((+1, 0), (-1, +1), (0, +1), (+1, +1) in 3D, +1 in 2D; only the
+   *  offsets along axes of three columns or more, all distinct). */
+  int forward(long home_col, std::array<long, 4>& out) const {
+    const long hx = home_col % nc[0], hz = home_col / nc[0];
+    static constexpr int offsets[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+    int m = 0;
+    for (const auto& o : offsets) {
+      if ((o[0] != 0 && nc[0] == 1) || (o[1] != 0 && (nl == 1 || nc[1] == 1))) continue;
+      const long cx = (hx + o[0] + nc[0]) % nc[0], cz = (hz + o[1]) % nc[1];
+      out[m++] = cx + nc[0] * cz;
+    }
+    return m;
   }
 };
 
@@ -145,12 +149,12 @@ void merge(OverlapReport& a, const OverlapReport& b) {
 }
 
 /// A pair closer than `limit` into the report: its overlap, the first by input order, a pair at one place.
-void count_overlap(OverlapReport& report, int i, int j, double r, double d) {
+void count_overlap(OverlapReport& report, std::uint32_t a, std::uint32_t b, double r, double d) {
+  const int i = static_cast<int>(std::min(a, b)), j = static_cast<int>(std::max(a, b));
   if (r < 1e-9 * d) {
     ++report.n_coincident;
-    const int lo = std::min(i, j), hi = std::max(i, j);
-    if (report.coincident_i < 0 || lo < report.coincident_i || (lo == report.coincident_i && hi < report.coincident_j))
-      report.coincident_i = lo, report.coincident_j = hi;
+    if (report.coincident_i < 0 || i < report.coincident_i || (i == report.coincident_i && j < report.coincident_j))
+      report.coincident_i = i, report.coincident_j = j;
   }
   if (report.n_pairs == 0 || i < report.first_i || (i == report.first_i && j < report.first_j)) {
     report.first_i = i;
@@ -161,54 +165,56 @@ void count_overlap(OverlapReport& report, int i, int j, double r, double d) {
 }
 
 /** The pairs closer than `limit` of the particles of columns [c0, c1) with
- *  those of the columns around them (each pair once, under its lower index),
- *  into `report`; counting stops after `max_checks` candidates. A
- *  particle's candidates are those of the columns around it within d in
- *  height, found by binary search, so a particle far above the others
- *  costs nothing. */
+ *  the later particles of their own column and those of the half stencil
+ *  (ColumnGrid::forward): each pair once. Counting stops after `max_checks`
+ *  candidates. A particle's candidates are those within d in height, found
+ *  by binary search, so a particle far above the others costs nothing. */
 template <int Dim>
 void scan_columns(const Base<Dim>& base, double d, const ColumnGrid<Dim>& grid, std::size_t c0, std::size_t c1,
-                  double limit, std::size_t max_checks, std::size_t& checks, std::vector<long>& neighbours,
-                  OverlapReport& report) {
+                  double limit, std::size_t max_checks, OverlapReport& report) {
   using Vec = typename DimTraits<Dim>::Vec;
   using Entry = typename ColumnGrid<Dim>::Entry;
   constexpr int nl = DimTraits<Dim>::n_lateral;
   constexpr int y = DimTraits<Dim>::vertical_axis;
-  const auto& sorted = grid.sorted;
+  const Entry* sorted = grid.sorted.get();
   const auto& start = grid.start;
+  std::size_t checks = 0;
+  // The candidates of `ei` from `it` on, up to d above it.
+  auto scan = [&](const Entry& ei, const Entry* it, const Entry* last) {
+    for (; it != last && it->c[y] <= ei.c[y] + d; ++it) {
+      if (++checks > max_checks) {
+        report.complete = false;
+        return;
+      }
+      Vec diff = it->c - ei.c;
+      for (int k = 0; k < nl; ++k) {
+        const int ax = DimTraits<Dim>::lateral_axes[k];
+        diff[ax] = base.box.minimum_image(diff[ax], k);
+      }
+      const double r = diff.norm();
+      if (r < limit) count_overlap(report, ei.index, it->index, r, d);
+    }
+  };
+  std::array<long, 4> next{};
   for (std::size_t home_col = c0; home_col < c1 && report.complete; ++home_col) {
     if (start[home_col] == start[home_col + 1]) continue;
-    grid.around(home_col, neighbours);
+    const int n_next = grid.forward(static_cast<long>(home_col), next);
     for (std::size_t a = start[home_col]; a < start[home_col + 1] && report.complete; ++a) {
       const Entry& ei = sorted[a];
-      for (const long c : neighbours) {
-        auto first = sorted.begin() + start[c], last = sorted.begin() + start[c + 1];
+      scan(ei, sorted + a + 1, sorted + start[home_col + 1]);
+      for (int q = 0; q < n_next && report.complete; ++q) {
+        const Entry *first = sorted + start[next[q]], *last = sorted + start[next[q] + 1];
         // The first within d below: a walk in a short column, a binary search in a long one.
         const double from = ei.c[y] - d;
-        auto it = first;
+        const Entry* it = first;
         if (last - first > 16) it = std::lower_bound(first, last, from, [](const Entry& e, double v) { return e.c[y] < v; });
         else
           while (it != last && it->c[y] < from) ++it;
-        for (; it != last && it->c[y] <= ei.c[y] + d; ++it) {
-          if (it->index <= ei.index) continue;
-          if (++checks > max_checks) {
-            report.complete = false;
-            break;
-          }
-          Vec diff = it->c - ei.c;
-          for (int k = 0; k < nl; ++k) {
-            const int ax = DimTraits<Dim>::lateral_axes[k];
-            diff[ax] = base.box.minimum_image(diff[ax], k);
-          }
-          const double r = diff.norm();
-          if (r < limit) count_overlap(report, ei.index, it->index, r, d);
-        }
-        if (!report.complete) break;
+        scan(ei, it, last);
       }
     }
   }
 }
-
 
 }  // namespace
 
@@ -229,11 +235,8 @@ OverlapReport find_overlaps(const Base<Dim>& base, double d) {
   std::vector<OverlapReport> of_block(blocks);
 #pragma omp parallel for schedule(static) if (blocks > 1)
   for (int b = 0; b < blocks; ++b) {
-    OverlapReport& r = of_block[b];
-    std::size_t checks = 0;
-    std::vector<long> neighbours;
     const std::size_t c0 = grid.columns() * b / blocks, c1 = grid.columns() * (b + 1) / blocks;
-    scan_columns(base, d, grid, c0, c1, limit, max_checks, checks, neighbours, r);
+    scan_columns(base, d, grid, c0, c1, limit, max_checks, of_block[b]);
   }
   for (const OverlapReport& r : of_block) merge(report, r);
   return report;
@@ -303,6 +306,42 @@ void check_vertical_gaps(const Base<Dim>& base, double d) {
   throw InputError(msg.str());
 }
 
+/** Particles standing proud of the base top: the top (Base::top_height,
+ *  the highest particle's) is then theirs, and v_xb is read above them,
+ *  with flow particles below counted as trapped. Warned, naming the
+ *  highest: more than a quarter of d above the top of the highest 2 %. */
+template <int Dim>
+void warn_proud_particles(const Base<Dim>& base, double d, std::vector<std::string>& warnings) {
+  constexpr int y = DimTraits<Dim>::vertical_axis;
+  const std::size_t n = base.n_particles();
+  if (n < 10) return;
+  auto top_of = [&](std::size_t i) { return base.particles[i].centre[y] + base.particles[i].diameter / 2.0; };
+  const std::size_t k = std::max<std::size_t>(1, n / 50);
+  // None stands proud when more than k tops lie within d/4 of the highest
+  // (the (k+1)-th highest is then among them): two passes, no copy.
+  double highest = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) highest = std::max(highest, top_of(i));
+  std::size_t near_highest = 0;
+  for (std::size_t i = 0; i < n; ++i) near_highest += top_of(i) >= highest - 0.25 * d ? 1 : 0;
+  if (near_highest > k) return;
+  std::vector<std::pair<double, int>> tops;
+  tops.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) tops.emplace_back(top_of(i), static_cast<int>(i));
+  // The (k+1)-th highest top, and the highest: selections, not a sort.
+  std::nth_element(tops.begin(), tops.end() - 1 - static_cast<std::ptrdiff_t>(k), tops.end());
+  const double reference = tops[tops.size() - 1 - k].first;
+  std::size_t proud = 0;
+  for (const auto& t : tops) proud += t.first > reference + 0.25 * d ? 1 : 0;
+  if (proud == 0 || proud > k) return;
+  const auto& [top, i] = *std::max_element(tops.begin(), tops.end());
+  std::ostringstream msg;
+  msg << base.origin << ": " << proud << " particle(s) stand proud of the base top, the highest (particle " << i + 1
+      << " in input order) " << (top - reference) / d << " d above the rest, its top at y = " << top
+      << " m: the base top (where v_xb is read, below which flow particles count as trapped) is theirs; "
+         "remove them if they do not belong to the base";
+  warnings.push_back(msg.str());
+}
+
 }  // namespace
 
 template <int Dim>
@@ -316,32 +355,7 @@ double check_base(Base<Dim>& base, bool allow_mean, std::vector<std::string>& wa
       throw InputError(base.origin + ": the periodic box is smaller than one particle");
   // Particles cut off from the base by a vertical gap of more than 2 d.
   check_vertical_gaps(base, d);
-  // Particles standing proud of the base top: the top (Base::top_height,
-  // the highest particle's) is then theirs, and v_xb is read above them,
-  // with flow particles below counted as trapped. Warned, naming the
-  // highest: more than a quarter of d above the top of the highest 2 %.
-  if (base.n_particles() >= 10) {
-    constexpr int y = DimTraits<Dim>::vertical_axis;
-    std::vector<std::pair<double, int>> tops;
-    tops.reserve(base.n_particles());
-    for (std::size_t i = 0; i < base.n_particles(); ++i)
-      tops.emplace_back(base.particles[i].centre[y] + base.particles[i].diameter / 2.0, static_cast<int>(i));
-    // The (k+1)-th highest top, and the highest: selections, not a sort.
-    const std::size_t k = std::max<std::size_t>(1, tops.size() / 50);
-    std::nth_element(tops.begin(), tops.end() - 1 - static_cast<std::ptrdiff_t>(k), tops.end());
-    const double reference = tops[tops.size() - 1 - k].first;
-    std::size_t proud = 0;
-    for (const auto& t : tops) proud += t.first > reference + 0.25 * d ? 1 : 0;
-    if (proud > 0 && proud <= k) {
-      const auto& [top, i] = *std::max_element(tops.begin(), tops.end());
-      std::ostringstream msg;
-      msg << base.origin << ": " << proud << " particle(s) stand proud of the base top, the highest (particle " << i + 1
-          << " in input order) " << (top - reference) / d << " d above the rest, its top at y = " << top
-          << " m: the base top (where v_xb is read, below which flow particles count as trapped) is theirs; "
-             "remove them if they do not belong to the base";
-      warnings.push_back(msg.str());
-    }
-  }
+  warn_proud_particles(base, d, warnings);
   // A poured base keeps the elastic overlaps of its contacts (~1e-5 d):
   // those are not worth a warning.
   // Copies of a particle (the same centre) among them: the first pair by input order.
