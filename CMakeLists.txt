@@ -203,7 +203,7 @@ add_library(dem_apps STATIC apps/run.cpp apps/cli_roughness.cpp apps/cli_bounds.
 target_link_libraries(dem_apps PUBLIC dem_core dem_options PRIVATE Boost::program_options)
 target_compile_options(dem_apps PRIVATE ${DEM_WARNINGS})
 foreach(dim 2 3)
-  add_executable(dem${dim}d apps/dem${dim}d.cpp)
+  add_executable(dem${dim}d apps/dem${dim}d.cpp apps/huge_pages.cpp)
   target_link_libraries(dem${dim}d PRIVATE dem_apps)
   target_compile_options(dem${dim}d PRIVATE ${DEM_WARNINGS})
 endforeach()

@@ -59,6 +59,16 @@ target_compile_definitions(dem_tests PRIVATE DEM_TEST_DATA_DIR="${DEM_DATA_DIR}"
                                             DEM_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
 
+# The programs' allocation functions, in an executable of their own (they
+# replace operator new for the whole program); not under the sanitizers,
+# whose allocator they would hide.
+if(NOT DEM_SANITIZE)
+  add_executable(huge_pages_test apps/huge_pages_test.cpp ${PROJECT_SOURCE_DIR}/apps/huge_pages.cpp)
+  target_link_libraries(huge_pages_test PRIVATE GTest::gtest GTest::gtest_main)
+  target_compile_options(huge_pages_test PRIVATE ${DEM_WARNINGS})
+  gtest_discover_tests(huge_pages_test)
+endif()
+
 # The sweep functions of the figure scripts (paper/lib/sweeps.sh), which run
 # dem2d (a command-line test: not in the sanitizer build, which has no programs).
 add_test(NAME cli.paper_sweeps
