@@ -109,6 +109,23 @@ def test_a_window_over_the_transient_is_averaged_but_not_called_steady(run, tmp_
     assert j["flow_state"] == "forced window, not steady" and j["steady"] is False and j["ratio"] is None
 
 
+def test_snapshots_that_end_inside_the_measurement_window_are_not_averaged(run, tmp_path):
+    # The search finds the flow steady, but the window (1000 tu, 22.6 s) runs
+    # past the last snapshot: the run is reported as the last state, not averaged.
+    folder, base, s = run
+    p = expect_ok(2, "analyze", "--dump", folder / "chute.pvd", "--base", base, "--tilt-time", repr(s["tilt_time"]),
+                  "--measure-window", 1000, "--out", tmp_path / "w", "--quiet", "--no-plots")
+    j = json.load(open(tmp_path / "w" / "summary.json"))
+    assert [w for w in j["warnings"] if "into the measurement window of 22.5" in w and w.endswith("not averaged")], j
+    assert "not averaged" in p.stderr
+    assert j["steady"] is False and j["flow_state"] in ("accelerating", "unsteady"), j["flow_state"]
+    for k in ("ratio", "v_xb", "v_xs", "flow_height", "flow_rate", "measure_window"):
+        assert j[k] is None, k
+    last = j["last_state"]
+    assert 0 < last["v_xb"] < last["v_xs"] and math.isclose(last["ratio"], last["v_xb"] / last["v_xs"], rel_tol=1e-12)
+    assert (tmp_path / "w" / "profile.csv").stat().st_size > 0
+
+
 def test_a_base_shifted_down_is_refused(run, tmp_path):
     # It gave a ratio of 0; another box: tests/python/test_cli_lammps.py, with dumps that state their box.
     folder, _, _ = run
