@@ -251,7 +251,7 @@ Base<3> other_base_3d(const BaseRequest& r, double d, const DimTraits<3>::Latera
                " d (Fig. 18c in 3D: the upper plane in the lower one's holes), spacing " +
                number_text(side / d) + " d";
   } else if (r.type == BaseType::layer) {
-    const RandomLayer layer = random_layer(d, r.eta, box, r.seed, r.mc_sweeps);
+    const RandomLayer layer = random_layer(d, r.eta, box, r.seed, r.mc_sweeps, r.progress);
     base.box.length = layer.box;
     for (const auto& c : layer.centres) {
       BaseParticle<3> p;

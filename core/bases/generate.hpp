@@ -68,7 +68,7 @@ struct BaseRequest {
   int layers = 1;
   unsigned seed = 1;   ///< random types
   long mc_sweeps = 2000;  ///< layer: hard-disc Monte Carlo sweeps
-  /// Lines of progress of a long generation (the pour); empty: none.
+  /// Lines of progress of a long generation (the pour, a random layer's Monte Carlo); empty: none.
   std::function<void(const std::string&)> progress;
 
   double base_diameter() const { return d > 0.0 ? d : 0.005 / phi; }

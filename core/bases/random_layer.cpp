@@ -1,6 +1,9 @@
 #include "core/bases/random_layer.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <sstream>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -147,7 +150,8 @@ std::vector<Lateral> lattice_with_vacancies(RandomLayer& out, double d, double e
 /// `sweeps` sweeps of hard-disc Monte Carlo over `x` in `box`: randomises
 /// the start without ever overlapping; the last sweep's acceptance.
 double hard_disc_monte_carlo(std::vector<Lateral>& x, const Lateral& box, double d, long sweeps,
-                             std::mt19937_64& rng) {
+                             std::mt19937_64& rng, const std::function<void(const std::string&)>& progress) {
+  const auto started = std::chrono::steady_clock::now();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   DiscGrid grid(box, d);
   for (std::size_t i = 0; i < x.size(); ++i) grid.insert(static_cast<int>(i), x[i]);
@@ -167,13 +171,22 @@ double hard_disc_monte_carlo(std::vector<Lateral>& x, const Lateral& box, double
     }
     acceptance = static_cast<double>(accepted) / static_cast<double>(x.size());
     step = std::clamp(step * (acceptance > 0.4 ? 1.1 : 0.9), 1e-6 * d, 0.5 * d);
+    if (progress) {
+      const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::ostringstream line;
+      line << "randomising the layer of " << x.size() << " discs: Monte Carlo sweep " << s + 1 << " of " << sweeps
+           << ", acceptance " << std::setprecision(2) << acceptance << ", ETA " << std::fixed << std::setprecision(0)
+           << spent / static_cast<double>(s + 1) * static_cast<double>(sweeps - s - 1) << " s";
+      progress(line.str());
+    }
   }
   return acceptance;
 }
 
 }  // namespace
 
-RandomLayer random_layer(double d, double eta, Lateral box, unsigned seed, long sweeps) {
+RandomLayer random_layer(double d, double eta, Lateral box, unsigned seed, long sweeps,
+                         const std::function<void(const std::string&)>& progress) {
   if (!(d > 0.0)) throw InputError("random layer: the diameter d must be positive");
   if (!(eta > 0.0)) throw InputError("--eta must be positive, got " + std::to_string(eta));
   if (!(eta <= 2.0 / 3.0 * c_close))
@@ -194,7 +207,7 @@ RandomLayer random_layer(double d, double eta, Lateral box, unsigned seed, long 
   out.method = c <= 0.45 ? "random sequential addition" : "lattice with vacancies";
   std::vector<Lateral> x = c <= 0.45 ? random_sequential_addition(box, d, n, rng)
                                      : lattice_with_vacancies(out, d, eta, n, count, rng);
-  if (sweeps > 0) out.acceptance = hard_disc_monte_carlo(x, out.box, d, sweeps, rng);
+  if (sweeps > 0) out.acceptance = hard_disc_monte_carlo(x, out.box, d, sweeps, rng, progress);
   out.mc_sweeps = sweeps;
   out.centres = std::move(x);
   out.eta = static_cast<double>(out.centres.size()) * std::numbers::pi * d * d / 6.0 /

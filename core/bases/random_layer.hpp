@@ -4,6 +4,7 @@
  *  at a packing density eta, and random layers in the pockets of a dense
  *  layer (Set 7, two layers).
  */
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,10 +37,12 @@ struct RandomLayer {
  *  create an overlap; the step adapts to ~40 % acceptance), so the layer is
  *  as disordered as hard discs at that density are: liquid below c ~ 0.70,
  *  ordered above. The result reports the achieved eta and psi_6.
+ *  `progress`, if set, gets a line after each sweep (the sweep, the
+ *  acceptance and the time left at the pace so far).
  *  @throws InputError for eta <= 0 or above close packing (0.6046), a box
  *  smaller than a particle, or fewer than one particle. */
 RandomLayer random_layer(double d, double eta, DimTraits<3>::Lateral box, unsigned seed,
-                         long sweeps = 2000);
+                         long sweeps = 2000, const std::function<void(const std::string&)>& progress = {});
 
 /** @brief Lateral positions of `n` particles chosen at random among the
  *  pockets (both kinds) of a dense hexagonal layer `lower` of diameter `d`,

@@ -295,6 +295,21 @@ TEST(BaseGenerators3D, RandomLayersReachEveryEtaOfSet7WithoutOverlap) {
   }
 }
 
+TEST(BaseGenerators3D, ARandomLayersMonteCarloReportsEachSweep) {
+  BaseRequest r;
+  r.type = BaseType::layer;
+  r.mc_sweeps = 25;
+  std::vector<std::string> lines;
+  r.progress = [&](const std::string& line) { lines.push_back(line); };
+  const auto g = make<3>(r);
+  ASSERT_EQ(lines.size(), 25u);
+  const std::string n = std::to_string(g.base.n_particles());
+  EXPECT_NE(lines.front().find("layer of " + n + " discs: Monte Carlo sweep 1 of 25, acceptance"), std::string::npos)
+      << lines.front();
+  EXPECT_NE(lines.back().find("sweep 25 of 25"), std::string::npos) << lines.back();
+  EXPECT_NE(lines.back().find("ETA 0 s"), std::string::npos) << lines.back();
+}
+
 TEST(BaseGenerators3D, TwoLayersPutTheUpperOneInPockets) {
   BaseRequest r;
   r.type = BaseType::two_layer;
