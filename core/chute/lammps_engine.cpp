@@ -185,7 +185,10 @@ void run_on_lammps(ChuteExperiment<Dim>& e, const LammpsRun& run, ChuteOutputOpt
       continue;
     }
     if (ready < 0 || !std::fgets(buf, sizeof buf, pipe)) break;  // the end of its output
-    const std::string_view line = trim(buf);
+    // LAMMPS ends its thermo lines with a space before the newline: both off.
+    std::string_view line(buf);
+    while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.remove_suffix(1);
+    line = trim(line);
     error |= line.rfind("ERROR", 0) == 0;
     finished |= line.rfind("Total wall time", 0) == 0;
     tail.emplace_back(line);

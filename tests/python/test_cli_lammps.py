@@ -159,6 +159,21 @@ def test_a_lammps_that_prints_nothing_is_stopped_as_stalled(case, tmp_path):
         subprocess.run(["pkill", "-f", str(script)])
 
 
+def test_thermo_lines_as_lammps_prints_them_keep_a_long_run_alive(case, tmp_path):
+    # LAMMPS's thermo lines: right-aligned columns, a space before the
+    # newline. Printed every 1.2 s (longer than the second chute waits for
+    # output before it looks at the time) for 6 s, past a --lammps-stall of
+    # 2 s (the limit until the first thermo line is read): not stopped as stalled.
+    script = tmp_path / "prints.sh"
+    script.write_text('#!/bin/sh\necho "Step Time Atoms c_flowke "\n'
+                      'for k in $(seq 5); do printf "   %8d   %10.5f    14135 3.314901e-06 \\n" $k 0.5; sleep 1.2; done\n')
+    script.chmod(0o755)
+    p = run(2, "chute", *case, "--engine", "lammps", "--lammps-command", script, "--lammps-stall", 2,
+            "--out", tmp_path / "long", timeout=120)
+    assert "no thermo line" not in p.stderr, described(p)
+    assert p.returncode != 0 and "dump" in p.stderr.lower(), described(p)  # no dumps written: nothing to analyse
+
+
 def test_sigterm_during_the_lammps_phase_stops_lammps(case, tmp_path):
     script = tmp_path / "runs.sh"
     script.write_text('#!/bin/sh\nwhile true; do echo "1 0.5 100 0.1"; sleep 0.2; done\n')
