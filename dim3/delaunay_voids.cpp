@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "core/common/errors.hpp"
+#include "core/common/huge_pages.hpp"
 #include "core/roughness/void_model.hpp"
 #include "dim3/hero.hpp"
 
@@ -96,6 +97,41 @@ double jitter(std::uint64_t i) {
 
 enum class Check { ok, margin_too_small, inconsistent };
 
+/** The periodic images of the centres within `margin` of the box, block by
+ *  block of image offsets (a lx, b lz), a and b from -k to k, each block in
+ *  the centres' order. */
+std::vector<Indexed> margin_images(const std::vector<Point>& pts, double lx, double lz, double margin) {
+  const int n = static_cast<int>(pts.size());
+  const int kx = static_cast<int>(std::ceil(margin / lx));
+  const int kz = static_cast<int>(std::ceil(margin / lz));
+  std::vector<Indexed> images;
+  for (int a = -kx; a <= kx; ++a)
+    for (int b = -kz; b <= kz; ++b) {
+      if (a == 0 && b == 0) continue;
+      for (int i = 0; i < n; ++i) {
+        const double x = pts[i].x() + a * lx;
+        const double z = pts[i].y() + b * lz;
+        if (x >= -margin && x <= lx + margin && z >= -margin && z <= lz + margin) images.emplace_back(Point(x, z), i);
+      }
+    }
+  return images;
+}
+
+/** The points the triangulation of [lo, hi] in x takes: of the centres,
+ *  then of their images (margin_images), those with x in [lo, hi], in that
+ *  order: for any strip the order of the whole list (the triangles' order,
+ *  and so the last bit of R_a's sums, follows it). */
+void strip_points(const std::vector<Point>& pts, const std::vector<Indexed>& images, double lo, double hi,
+                  double lx, std::vector<Indexed>& out) {
+  const int n = static_cast<int>(pts.size());
+  const double share = std::min(1.0, (hi - lo) / lx);  // of the centres, about
+  reserve_on_huge_pages(out, static_cast<std::size_t>(share * n) + images.size() + 64);
+  for (int i = 0; i < n; ++i)
+    if (pts[i].x() >= lo && pts[i].x() <= hi) out.emplace_back(pts[i], i);
+  for (const auto& q : images)
+    if (q.first.x() >= lo && q.first.x() <= hi) out.push_back(q);
+}
+
 /// The triangles of one strip [x0, x1) of [0, lx): the Delaunay
 /// triangulation of the points within the margin of it, each triangle kept
 /// when its lexicographically smallest vertex is an original centre in the
@@ -103,17 +139,14 @@ enum class Check { ok, margin_too_small, inconsistent };
 /// smallest vertex lies in; its circumdisk must lie where the strip's points
 /// cover (then it is empty of every periodic copy, a Delaunay triangle of
 /// the whole set). The whole box is one strip, [0, lx).
-Check strip_triangles(const std::vector<Indexed>& all, std::vector<Indexed>* whole, double x0, double x1, double lx,
-                      double lz, double margin, VoidSet<3>& out, double& area_sum) {
+Check strip_triangles(const std::vector<Point>& pts, const std::vector<Indexed>& images, double x0, double x1,
+                      double lx, double lz, double margin, VoidSet<3>& out, double& area_sum) {
   // The box's edges have the images' margin; a strip's inner edges twice
   // that (a triangle whose smallest vertex lies just inside the strip
   // reaches up to its circumdiameter beyond it).
   const double lo = x0 <= 0.0 ? -margin : x0 - 2.0 * margin, hi = x1 >= lx ? lx + margin : x1 + 2.0 * margin;
-  std::vector<Indexed> part;
-  if (!whole)
-    for (const auto& q : all)
-      if (q.first.x() >= lo && q.first.x() <= hi) part.push_back(q);
-  std::vector<Indexed>& strip = whole ? *whole : part;  // the whole box: all of them, sorted in place
+  std::vector<Indexed> strip;
+  strip_points(pts, images, lo, hi, lx, strip);
   hilbert_sort(strip);
   Delaunay dt;
   Delaunay::Face_handle hint;
@@ -157,25 +190,10 @@ int strip_count(std::size_t n, double lx, double margin) {
 /// One attempt of the image method with a given margin.
 Check images_attempt(const std::vector<Point>& pts, double lx, double lz, double margin,
                      VoidSet<3>& out) {
-  const int n = static_cast<int>(pts.size());
-  const int kx = static_cast<int>(std::ceil(margin / lx));
-  const int kz = static_cast<int>(std::ceil(margin / lz));
-  std::vector<Indexed> all;
-  all.reserve(pts.size() + pts.size() / 8 + 64);
-  for (int i = 0; i < n; ++i) all.emplace_back(pts[i], i);
-  for (int a = -kx; a <= kx; ++a)
-    for (int b = -kz; b <= kz; ++b) {
-      if (a == 0 && b == 0) continue;
-      for (int i = 0; i < n; ++i) {
-        const double x = pts[i].x() + a * lx;
-        const double z = pts[i].y() + b * lz;
-        if (x >= -margin && x <= lx + margin && z >= -margin && z <= lz + margin)
-          all.emplace_back(Point(x, z), i);
-      }
-    }
-  // Strips along x triangulated in parallel, merged in strip order (the
-  // same voids for any number of strips; their order, and so the last bit
-  // of R_a's sums, depend on it).
+  // Strips along x triangulated in parallel, each gathering its own points
+  // (strip_points), merged in strip order (the same voids for any number of
+  // strips; their order, and so the last bit of R_a's sums, depend on it).
+  const std::vector<Indexed> images = margin_images(pts, lx, lz, margin);
   const int strips = strip_count(pts.size(), lx, margin);
   std::vector<VoidSet<3>> part(strips);
   std::vector<double> area(strips, 0.0);
@@ -185,9 +203,9 @@ Check images_attempt(const std::vector<Point>& pts, double lx, double lz, double
   for (int s = 0; s < strips; ++s) {
     try {
       const double x0 = lx * s / strips, x1 = s + 1 == strips ? lx : lx * (s + 1) / strips;
-      part[s].size.reserve(2 * pts.size() / strips + 64);
-      part[s].vertices.reserve(2 * pts.size() / strips + 64);
-      check[s] = strip_triangles(all, strips == 1 ? &all : nullptr, x0, x1, lx, lz, margin, part[s], area[s]);
+      reserve_on_huge_pages(part[s].size, 2 * pts.size() / strips + 64);
+      reserve_on_huge_pages(part[s].vertices, 2 * pts.size() / strips + 64);
+      check[s] = strip_triangles(pts, images, x0, x1, lx, lz, margin, part[s], area[s]);
     } catch (...) {
       failed[s] = std::current_exception();
     }
@@ -203,8 +221,8 @@ Check images_attempt(const std::vector<Point>& pts, double lx, double lz, double
     std::size_t total = 0;
     for (const VoidSet<3>& v : part) total += v.size.size();
     out = VoidSet<3>{};
-    out.size.reserve(total);
-    out.vertices.reserve(total);
+    reserve_on_huge_pages(out.size, total);
+    reserve_on_huge_pages(out.vertices, total);
     for (int s = 0; s < strips; ++s) {
       out.size.insert(out.size.end(), part[s].size.begin(), part[s].size.end());
       out.vertices.insert(out.vertices.end(), part[s].vertices.begin(), part[s].vertices.end());
@@ -314,7 +332,7 @@ VoidSet<3> find_voids<3>(const std::vector<DimTraits<3>::Lateral>& centres,
     return out;
   }
   std::vector<Point> pts;
-  pts.reserve(centres.size());
+  reserve_on_huge_pages(pts, centres.size());
   for (const auto& c : centres)
     pts.emplace_back(PeriodicBox<3>::wrap(c[0], lx), PeriodicBox<3>::wrap(c[1], lz));
   return method == Triangulation::images ? images_voids(std::move(pts), lx, lz)

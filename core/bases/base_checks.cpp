@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/common/errors.hpp"
+#include "core/common/huge_pages.hpp"
 
 namespace dem {
 
@@ -104,10 +105,13 @@ struct ColumnGrid {
     };
     const std::size_t n_cols = columns();
     start.assign(n_cols + 1, 0);
-    std::vector<std::uint32_t> col(n);
+    std::vector<std::uint32_t> col;
+    reserve_on_huge_pages(col, n);
+    col.resize(n);
     for (std::size_t i = 0; i < n; ++i) ++start[(col[i] = column_of(parts[i].centre)) + 1];
     for (std::size_t c = 0; c < n_cols; ++c) start[c + 1] += start[c];
     sorted.reset(new Entry[n]);
+    advise_huge_pages(sorted.get(), n * sizeof(Entry));
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {parts[i].centre, static_cast<std::uint32_t>(i)};
     // Each column on its own (the order is a total one: the same on any thread count).

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/common/allocation.hpp"
+#include "core/common/huge_pages.hpp"
 #include "core/common/errors.hpp"
 #include "core/roughness/fold.hpp"
 #include "core/roughness/layers.hpp"
@@ -108,6 +109,7 @@ RoughnessReport<Dim> compute_roughness(const Base<Dim>& base, double d,
     const std::vector<int>& in_layer = members[j];
     const long n_in = static_cast<long>(in_layer.size());
     std::vector<typename DimTraits<Dim>::Lateral> centres(in_layer.size());  // Eigen's: not zeroed
+    advise_huge_pages(centres.data(), centres.size() * sizeof(centres[0]));
 #pragma omp parallel for schedule(static) if (n_in > 50000)
     for (long k = 0; k < n_in; ++k)
       for (int a = 0; a < DimTraits<Dim>::n_lateral; ++a)
