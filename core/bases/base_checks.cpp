@@ -104,16 +104,40 @@ struct ColumnGrid {
       return static_cast<std::uint32_t>(col);
     };
     const std::size_t n_cols = columns();
-    start.assign(n_cols + 1, 0);
+    // Binned on the threads: each counts and places the particles of its
+    // own share of the input, into slots after those of the threads before
+    // it in every column (the order within a column is sorted below).
+    const int threads = n > 50000 ? std::max(1, omp_get_max_threads()) : 1;
     std::vector<std::uint32_t> col;
     reserve_on_huge_pages(col, n);
     col.resize(n);
-    for (std::size_t i = 0; i < n; ++i) ++start[(col[i] = column_of(parts[i].centre)) + 1];
-    for (std::size_t c = 0; c < n_cols; ++c) start[c + 1] += start[c];
+    std::vector<std::vector<std::uint32_t>> count(threads);  // then each thread's first slot in each column
     sorted.reset(new Entry[n]);
     advise_huge_pages(sorted.get(), n * sizeof(Entry));
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {parts[i].centre, static_cast<std::uint32_t>(i)};
+    start.assign(n_cols + 1, 0);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+      const int t = omp_get_thread_num();
+      const std::size_t i0 = n * t / threads, i1 = n * (t + 1) / threads;
+      std::vector<std::uint32_t>& mine = count[t];
+      mine.assign(n_cols, 0);
+      for (std::size_t i = i0; i < i1; ++i) ++mine[col[i] = column_of(parts[i].centre)];
+#pragma omp barrier
+#pragma omp single
+      {
+        std::uint32_t at = 0;
+        for (std::size_t c = 0; c < n_cols; ++c) {
+          start[c] = at;
+          for (int k = 0; k < threads; ++k) {
+            const std::uint32_t m = count[k][c];
+            count[k][c] = at;
+            at += m;
+          }
+        }
+        start[n_cols] = at;
+      }
+      for (std::size_t i = i0; i < i1; ++i) sorted[mine[col[i]]++] = {parts[i].centre, static_cast<std::uint32_t>(i)};
+    }
     // Each column on its own (the order is a total one: the same on any thread count).
     const long n_cols_l = static_cast<long>(n_cols);
 #pragma omp parallel for schedule(static) if (n > 50000)
