@@ -63,6 +63,18 @@ TEST(FitBaseToBox, KeepsItsOwnBoxAndRefusesWhatDoesNotFit) {
   EXPECT_DOUBLE_EQ(boxless.box.length[0], 0.03);
 }
 
+/// Every field of two overlap reports equal, both complete.
+void expect_same_report(const OverlapReport& got, const OverlapReport& want) {
+  EXPECT_EQ(got.n_pairs, want.n_pairs);
+  EXPECT_EQ(got.n_coincident, want.n_coincident);
+  EXPECT_EQ(got.max_overlap, want.max_overlap);
+  EXPECT_EQ(got.first_i, want.first_i);
+  EXPECT_EQ(got.first_j, want.first_j);
+  EXPECT_EQ(got.coincident_i, want.coincident_i);
+  EXPECT_EQ(got.coincident_j, want.coincident_j);
+  EXPECT_TRUE(got.complete && want.complete);
+}
+
 // A sparse layer of 80,000 spheres (columns scanned in blocks, one a
 // thread) with overlapping pairs and copies in several blocks: the report
 // of two threads is the one of one thread, the first pairs by input order.
@@ -95,14 +107,7 @@ TEST(FindOverlaps, TheReportIsTheSameOnAnyThreadCount) {
   }
   EXPECT_GE(one.n_pairs, 12u);
   EXPECT_EQ(one.n_coincident, 4u);
-  EXPECT_EQ(two.n_pairs, one.n_pairs);
-  EXPECT_EQ(two.n_coincident, one.n_coincident);
-  EXPECT_EQ(two.max_overlap, one.max_overlap);
-  EXPECT_EQ(two.first_i, one.first_i);
-  EXPECT_EQ(two.first_j, one.first_j);
-  EXPECT_EQ(two.coincident_i, one.coincident_i);
-  EXPECT_EQ(two.coincident_j, one.coincident_j);
-  EXPECT_TRUE(two.complete && one.complete);
+  expect_same_report(two, one);
 }
 
 /** The pairs closer than d (1 - 1e-6) over all pairs, minimum image. */
@@ -152,14 +157,7 @@ void expect_overlaps_as_over_all_pairs() {
       const OverlapReport want = brute_overlaps(b, d), got = find_overlaps(b, d);
       SCOPED_TRACE(::testing::Message() << Dim << "D, side " << side << " d, " << layers << " layers, " << n << " particles");
       EXPECT_GE(want.n_pairs, 1u);
-      EXPECT_EQ(got.n_pairs, want.n_pairs);
-      EXPECT_EQ(got.n_coincident, want.n_coincident);
-      EXPECT_EQ(got.max_overlap, want.max_overlap);
-      EXPECT_EQ(got.first_i, want.first_i);
-      EXPECT_EQ(got.first_j, want.first_j);
-      EXPECT_EQ(got.coincident_i, want.coincident_i);
-      EXPECT_EQ(got.coincident_j, want.coincident_j);
-      EXPECT_TRUE(got.complete);
+      expect_same_report(got, want);
     }
 }
 
