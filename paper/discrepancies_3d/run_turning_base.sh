@@ -20,8 +20,14 @@
 #   long/     the Phi = 2, H_b = 1.8 d base to 14 s after the tilt (at 6 s
 #             its slip had not set in; at the reduced size it did, late):
 #             not in the default PARTS;
+#   lammps/   the decisive case on LAMMPS: fig4's Phi = 2, H_b = 1.8 d run
+#             (the one the turning base does not make slip as the paper's)
+#             settled here as that run was, then run by LAMMPS (--ranks
+#             RANKS, default 2: both cores, about half an hour; a LAMMPS run
+#             does not resume, a stopped one starts again): not in the
+#             default PARTS;
 #
-#   [JOBS=N] [PARTS="key fig4 seeds fig15 long"] bash paper/discrepancies_3d/run_turning_base.sh [work_dir]   # resumable
+#   [JOBS=N] [PARTS="key fig4 seeds fig15 long lammps"] bash paper/discrepancies_3d/run_turning_base.sh [work_dir]   # resumable
 #
 # Wall time on the 2-core development machine: 30-60 min a case on one
 # core at 30 deg (a flow that slides whole runs faster than one that
@@ -52,7 +58,21 @@ for part in ${PARTS:-key fig4 seeds fig15}; do
         sweep_into "fig15_phi2_$axis" --set 10 --vary phi=2 --vary hb=1.0,1.8 --vary theta=30 --vary "$axis=0.1,0.5,1"
       done ;;
     long) AFTER_TILT=14 sweep_into long --set 10 --vary phi=2 --vary hb=1.8 --vary theta=30 ;;
-    *) echo "paper/discrepancies_3d/run_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15, long" >&2; exit 2 ;;
+    lammps)
+      case_dir=lammps/phi-2_hb-1.8_theta-30_seed1
+      if [ ! -s "$work/$case_dir/summary.json" ]; then
+        rm -rf "$work/$case_dir"
+        "$dem3d" chute --set 10 --phi 2 --hb 1.8 --theta 30 --seed 1 --base-seed 1 --base-spin free --time 6 \
+          --snapshot-interval 0 --checkpoint-interval 0 --engine lammps --ranks "${RANKS:-2}" --no-plots \
+          --out "$work/$case_dir" || true
+      fi
+      if [ -s "$work/$case_dir/summary.json" ]; then
+        mkdir -p "$keep/$case_dir"
+        cp "$work/$case_dir"/{summary.json,timeseries.csv,profile.csv,base.csv} "$keep/$case_dir/"
+        cp "$work/$case_dir/lammps/in.chute" "$keep/$case_dir/"
+        grep -E "^Loop time|MPI processor grid|^Total wall" "$work/$case_dir/lammps/log.lammps" > "$keep/$case_dir/lammps_timing.txt" || true
+      fi ;;
+    *) echo "paper/discrepancies_3d/run_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15, long, lammps" >&2; exit 2 ;;
   esac
 done
 python3 "$root/paper/discrepancies_3d/table_turning_base.py" "$keep/fig4" "$root/data/results/fig4_3d/theta30" >/dev/null
