@@ -122,6 +122,7 @@ def compare_steady(a_name, b_name, title):
               f"{num(s.get('ratio_layer'), '.4f')} | {num(s['v_xs'], '.3f')} | {num(s.get('flow_height_dp'), '.1f')} | "
               f"{num(s.get('phi_bulk'), '.3f')} | {q.get('name', '')} {num(q.get('mean'), '.3f')} |")
     print()
+    rheology_table({f"`{name}`": [r["s"].get("rheology") or {}] for name, r in runs}, "over each run's window")
 
 
 def compare_seeds(prefix, title, seeds=(1, 2, 3)):
@@ -166,20 +167,26 @@ def compare_seeds(prefix, title, seeds=(1, 2, 3)):
 
 
 def compare_rheology(prefix, seeds):
-    """The contact stress and the basal traction of each engine's runs (the
-    summaries' `rheology`): mu_bulk, I_bulk, the base's tangential over
-    normal traction against tan(theta), the normal traction against the
-    flow's weight. Runs without a contact stress (LAMMPS runs analysed
-    before the dumps had their contacts) are left out."""
+    """The contact stress and the basal traction of each engine's runs of a
+    case over its seeds (mean +- sd; rheology_table)."""
     rows = {}
     for engine in ("dem", "lammps"):
-        rh = [(load(f"{prefix}_s{s}_{engine}") or {}).get("s", {}).get("rheology") or {} for s in seeds]
-        rows[engine] = [r for r in rh if r.get("mu_bulk") is not None]
-    if not rows["dem"] or not rows["lammps"]:
+        rows[engine] = [(load(f"{prefix}_s{s}_{engine}") or {}).get("s", {}).get("rheology") or {} for s in seeds]
+    rheology_table(rows, "mean +- sd over the seeds")
+
+
+def rheology_table(rows, how):
+    """mu_bulk, I_bulk, the base's tangential over normal traction against
+    tan(theta) and the normal traction against the flow's weight, of the
+    summaries' `rheology` (rows: label -> list of them). Runs without a
+    contact stress (LAMMPS runs analysed before the dumps had their
+    contacts) are left out; nothing is printed unless two labels have some."""
+    rows = {k: [r for r in v if r.get("mu_bulk") is not None] for k, v in rows.items()}
+    if sum(1 for v in rows.values() if v) < 2:
         return
-    tan = rows["dem"][0].get("tan_theta")
-    print(f"Contact stress and basal traction (tan theta = {num(tan, '.4f')}; mean +- sd over the seeds):\n")
-    print("| engine | runs | mu_bulk | I_bulk | basal T/N | basal N / weight | basal traction sampled |")
+    tan = next(v for v in rows.values() if v)[0].get("tan_theta")
+    print(f"Contact stress and basal traction (tan theta = {num(tan, '.4f')}; {how}):\n")
+    print("| run | runs | mu_bulk | I_bulk | basal T/N | basal N / weight | basal traction sampled |")
     print("|---|---|---|---|---|---|---|")
 
     def ms(v, f=".4f"):
@@ -187,12 +194,12 @@ def compare_rheology(prefix, seeds):
         if not v:
             return "-"
         return f"{statistics.mean(v):{f}} +- {statistics.stdev(v):{f}}" if len(v) > 1 else f"{v[0]:{f}}"
-    for engine, rh in rows.items():
+    for label, rh in rows.items():
         basal = [r.get("basal_traction") or {} for r in rh]
         weight = [(r.get("weight_per_area") or {}).get("normal") for r in rh]
         over_weight = [b.get("normal") / w for b, w in zip(basal, weight) if b.get("normal") and w]
         sampled = sorted({b.get("sampled", "-") for b in basal})
-        print(f"| {engine} | {len(rh)} | {ms([r.get('mu_bulk') for r in rh])} | "
+        print(f"| {label} | {len(rh)} | {ms([r.get('mu_bulk') for r in rh])} | "
               f"{ms([r.get('inertial_number_bulk') for r in rh])} | {ms([b.get('ratio') for b in basal])} | "
               f"{ms(over_weight)} | {', '.join(sampled)} |")
     print()
