@@ -14,23 +14,22 @@
  * (and tests/apps/huge_pages_test.cpp, which checks them): the libraries,
  * the Python module and the unit tests keep the system's.
  */
-#include <sys/mman.h>
-
 #include <cstddef>
 #include <cstdlib>
 #include <new>
 
+#include "core/common/huge_pages.hpp"
+
 namespace {
 
-constexpr std::size_t huge_page = std::size_t{2} << 20;
 constexpr std::size_t large_block = std::size_t{4} << 20;
 
 /// One try: a large block 2 MiB-aligned and advised, a small one malloc's.
 void* try_allocate(std::size_t n) {
   if (n < large_block) return std::malloc(n == 0 ? 1 : n);
   void* p = nullptr;
-  if (posix_memalign(&p, huge_page, n) != 0) return nullptr;
-  madvise(p, n & ~(huge_page - 1), MADV_HUGEPAGE);  // advice only: a refusal changes nothing
+  if (posix_memalign(&p, dem::huge_page_bytes, n) != 0) return nullptr;
+  dem::advise_huge_pages(p, n);
   return p;
 }
 

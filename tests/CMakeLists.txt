@@ -65,7 +65,7 @@ gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
 # whose allocator they would hide.
 if(NOT DEM_SANITIZE)
   add_executable(huge_pages_test apps/huge_pages_test.cpp ${PROJECT_SOURCE_DIR}/apps/huge_pages.cpp)
-  target_include_directories(huge_pages_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(huge_pages_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
   target_link_libraries(huge_pages_test PRIVATE GTest::gtest GTest::gtest_main)
   target_compile_options(huge_pages_test PRIVATE ${DEM_WARNINGS})
   gtest_discover_tests(huge_pages_test)
