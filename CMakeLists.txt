@@ -94,19 +94,23 @@ add_library(dem_engine STATIC
   core/engine/law_pass_scalar.cpp
   core/engine/law_pass_sse2.cpp
   core/engine/law_pass_avx2.cpp
+  core/engine/law_pass_avx512.cpp
   core/engine/velocity_verlet.cpp
   core/engine/simulation.cpp
   core/engine/sampling.cpp
   core/engine/impact.cpp
   core/engine/material.cpp
 )
-# The contact law's vector pass, four lanes: this one file is compiled for
-# AVX2 + FMA (called only where the CPU has both, core/engine/law_pass.cpp);
-# the rest of the program stays portable x86-64. xsimd is header-only.
+# The contact law's vector pass: one file compiled for AVX2 + FMA (four
+# lanes), one for AVX-512 (eight), each called only where the CPU has its
+# instructions (core/engine/law_pass.cpp); the rest of the program stays
+# portable x86-64. xsimd is header-only.
 find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
 target_include_directories(dem_engine PRIVATE ${XSIMD_INCLUDE_DIR})
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(core/engine/law_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(core/engine/law_pass_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw")
 endif()
 target_link_libraries(dem_engine PUBLIC dem_geometry OpenMP::OpenMP_CXX)
 

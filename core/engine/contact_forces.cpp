@@ -43,7 +43,11 @@ static_assert(sizeof(LawCoefficients<double>) == LawCoefficients<double>::size *
 
 template <int Dim>
 ContactForces<Dim>::ContactForces(const InteractionTable& table, std::size_t prefetch_from_bytes, SimdIsa isa)
-    : n_species_(table.n_species()), law_(table.law()), prefetch_from_bytes_(prefetch_from_bytes), isa_(isa) {
+    : n_species_(table.n_species()),
+      law_(table.law()),
+      prefetch_from_bytes_(prefetch_from_bytes),
+      isa_(isa),
+      lanes_(simd_lanes(isa)) {
   coeff_.resize(n_species_ * n_species_);
   for (int a = 0; a < n_species_; ++a)
     for (int b = 0; b < n_species_; ++b) {
@@ -113,9 +117,7 @@ std::size_t ContactForces<Dim>::touching_pairs(const Particles<Dim>& p, Neighbor
       for (int a = 0; a < Dim; ++a) cdx[a][n_c] = dx[a];
       if constexpr (Prefetch) {  // what the contact law reads and writes of a touching neighbour
         const int jt = touch ? j : static_cast<int>(i);  // no branch
-        __builtin_prefetch(&p.v[jt]);
-        __builtin_prefetch(&p.w[jt]);
-        __builtin_prefetch(&p.inv_mass[jt]);
+        __builtin_prefetch(&motion_[static_cast<std::size_t>(jt) * LawPassArgs<Dim>::motion_stride]);
         __builtin_prefetch(&p.species[jt]);
         __builtin_prefetch(&p.f[jt], 1);
         __builtin_prefetch(&p.torque[jt], 1);
@@ -192,11 +194,7 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
   // them to the particles in pair order.
   constexpr std::size_t chunk = 64;
   LawPassArgs<Dim> args;
-  args.v = p.v.data()->data();
-  if constexpr (Dim == 3) args.w = p.w.data()->data();
-  else args.w = p.w.data();
-  args.radius = p.radius.data();
-  args.inv_mass = p.inv_mass.data();
+  args.motion = motion_.data();
   args.species = p.species.data();
   args.coefficients = &coeff_.data()->k_n;
   args.n_species = n_species_;
@@ -211,7 +209,7 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
     if (n_c == 0) continue;
     // Padding lanes repeat the last contact; their forces are not used.
     std::size_t n_padded = n_c;
-    for (; n_padded % max_lanes != 0; ++n_padded) {
+    for (; n_padded % lanes_ != 0; ++n_padded) {
       scratch.contact_i[n_padded] = scratch.contact_i[n_c - 1];
       scratch.contact_j[n_padded] = scratch.contact_j[n_c - 1];
       scratch.contact_e[n_padded] = scratch.contact_e[n_c - 1];
@@ -234,6 +232,22 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
     scatter(p, list, n_c, i_end, scratch, st);
   }
   out = st;
+}
+
+template <int Dim>
+void ContactForces<Dim>::write_motion(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end) {
+  using Args = LawPassArgs<Dim>;
+  for (std::size_t i = i_begin; i < i_end; ++i) {
+    double* const r = &motion_[i * Args::motion_stride];
+    for (int a = 0; a < Dim; ++a) r[Args::slot_v + a] = p.v[i][a];
+    if constexpr (Dim == 3)
+      for (int a = 0; a < 3; ++a) r[Args::slot_w + a] = p.w[i][a];
+    else
+      r[Args::slot_w] = p.w[i];
+    r[Args::slot_radius] = p.radius[i];
+    r[Args::slot_inv_mass] = p.inv_mass[i];
+    for (int s = Args::slot_inv_mass + 1; s < Args::motion_stride; ++s) r[s] = 0.0;
+  }
 }
 
 template <int Dim>
@@ -264,9 +278,14 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
     split[t] = lo;
   }
   const bool prefetch = p.memory_bytes() + list.memory_bytes() >= prefetch_from_bytes_;
+  motion_.resize(n * LawPassArgs<Dim>::motion_stride);
   parallel_region(n_threads, [&] {
     const int tid = omp_get_thread_num();
     const std::size_t b = split[tid], e = split[tid + 1];
+    write_motion(p, b, e);
+    if (n_threads > 1) {
+#pragma omp barrier
+    }
     scratch_[tid].remote.clear();
     pair_forces(p, list, b, e, dt, prefetch, scratch_[tid], per_thread[tid]);
     if (n_threads > 1) {

@@ -144,6 +144,9 @@ class ContactForces {
   /// particles (or queued for those beyond `i_end`), in pair order.
   void scatter(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t n_c, std::size_t i_end, Scratch& scratch,
                ContactStats& st) const;
+  /// The law pass's motion records (LawPassArgs::motion) of particles
+  /// [i_begin, i_end), from `p`.
+  void write_motion(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end);
   /// Contacts with the walls (each particle against each plane).
   void wall_forces(Particles<Dim>& p, const std::vector<PlaneWall>& walls, double dt, ContactStats& stats);
 
@@ -153,11 +156,13 @@ class ContactForces {
   std::vector<LawCoefficients<double>> coeff_;
   std::size_t prefetch_from_bytes_;
   SimdIsa isa_;
+  std::size_t lanes_;  ///< the law pass's batch: the contacts are padded to a multiple of it
   LawPass<Dim> law_pass_;
   std::vector<Scratch> scratch_;     ///< per thread
   std::vector<ContactStats> per_thread_;
   std::vector<std::size_t> split_;  ///< particle ranges of the threads
   std::vector<std::vector<Vec>> wall_xi_;  ///< per wall, per particle
+  std::vector<double> motion_;  ///< LawPassArgs::motion of every particle, written at the start of each pass
 };
 
 extern template class ContactForces<2>;

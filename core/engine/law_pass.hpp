@@ -6,8 +6,9 @@
  *
  * Arrays in, arrays out (raw pointers, no Eigen): the per-ISA kernels are
  * compiled in their own translation units (law_pass_sse2.cpp,
- * law_pass_avx2.cpp with -mavx2 -mfma) and share no inline function with
- * the rest of the program, so no AVX2 code can leak into the portable one.
+ * law_pass_avx2.cpp with -mavx2 -mfma, law_pass_avx512.cpp with -mavx512f
+ * -mavx512cd -mavx512dq -mavx512bw) and share no inline function with the rest of the
+ * program, so no AVX2 or AVX-512 code can leak into the portable one.
  */
 #include <array>
 #include <cstddef>
@@ -17,37 +18,45 @@
 
 namespace dem {
 
-/// The widest batch of any kernel: the caller pads its contact arrays to a
-/// multiple of this, the padding lanes repeating the last contact (so each
-/// kernel's last batch reads lanes that exist; they write the last
-/// contact's spring again, to the same value, in the same batch).
-inline constexpr std::size_t max_lanes = 4;
+/// The widest batch of any kernel: the caller reserves this many lanes
+/// beyond its contacts and pads its contact arrays to a multiple of the
+/// kernel's batch (simd_lanes()), the padding lanes repeating the last
+/// contact (so each kernel's last batch reads lanes that exist; they write
+/// the last contact's spring again, to the same value, in the same batch).
+inline constexpr std::size_t max_lanes = 8;
 
 /** @brief The instruction sets the contact law is compiled for. */
-enum class SimdIsa { scalar, sse2, avx2_fma };
+enum class SimdIsa { scalar, sse2, avx2_fma, avx512 };
 
 /** @brief The best instruction set of this machine among those built
- *  (AVX2 with FMA where the CPU and the OS support it, else SSE2 on
- *  x86-64, else scalar), unless the environment variable `DEM_SIMD`
- *  (`scalar`, `sse2`, `avx2`) names another; read once.
+ *  (AVX-512 F + CD + DQ + BW where the CPU and the OS support them, else AVX2
+ *  with FMA, else SSE2 on x86-64, else scalar), unless the environment
+ *  variable `DEM_SIMD` (`scalar`, `sse2`, `avx2`, `avx512`) names another;
+ *  read once.
  *  @throws InputError for a `DEM_SIMD` this build or machine cannot run. */
 SimdIsa simd_isa();
-/** @brief `scalar`, `sse2`, `avx2+fma`. */
+/** @brief `scalar`, `sse2`, `avx2+fma`, `avx512`. */
 const char* simd_isa_name(SimdIsa isa);
 
 /** @brief The touching pairs of a chunk and where the law reads and writes. */
 template <int Dim>
 struct LawPassArgs {
   static constexpr int n_omega = Dim == 3 ? 3 : 1;
-  std::size_t n = 0;                    ///< contacts (the arrays hold them padded to a multiple of max_lanes)
+  std::size_t n = 0;                    ///< contacts (the arrays hold them padded to a multiple of simd_lanes())
   const int* i = nullptr;               ///< the particle the force acts on
   const int* j = nullptr;               ///< the other one
   const std::size_t* entry = nullptr;   ///< the pair's neighbour-list entry (its spring)
   std::array<const double*, Dim> dx{};  ///< x_i - x_j (image of j), per axis
-  const double* v = nullptr;            ///< velocities, Dim per particle
-  const double* w = nullptr;            ///< angular velocities, n_omega per particle
-  const double* radius = nullptr;
-  const double* inv_mass = nullptr;
+  /// What the law reads of each particle, one record of motion_stride
+  /// doubles (64 bytes, a cache line) a particle: velocity at slot_v, angular
+  /// velocity at slot_w, radius, inverse mass; the rest zero. One load a
+  /// record and a transpose fill the lanes (law_pass_avx2.cpp,
+  /// law_pass_avx512.cpp), where one value at a time took a load and an
+  /// insert each.
+  const double* motion = nullptr;
+  static constexpr int motion_stride = 8;
+  static constexpr int slot_v = 0, slot_w = Dim, slot_radius = Dim + n_omega, slot_inv_mass = slot_radius + 1;
+  static_assert(slot_inv_mass < motion_stride);
   const int* species = nullptr;
   const double* coefficients = nullptr;  ///< LawCoefficients<double> of species pair (a, b) at a n_species + b
   int n_species = 1;
@@ -73,5 +82,9 @@ template <int Dim>
 LawPass<Dim> law_pass_sse2(ContactLaw law, int features);
 template <int Dim>
 LawPass<Dim> law_pass_avx2(ContactLaw law, int features);
+template <int Dim>
+LawPass<Dim> law_pass_avx512(ContactLaw law, int features);
+/// The contacts one batch of `isa`'s kernel takes (1 for scalar).
+std::size_t simd_lanes(SimdIsa isa);
 
 }  // namespace dem

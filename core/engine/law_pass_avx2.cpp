@@ -4,7 +4,33 @@
 #include "core/engine/law_pass_impl.hpp"
 
 #if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+
 #include <xsimd/xsimd.hpp>
+
+namespace dem::law_pass_detail {
+
+/// Four motion records, two 256-bit loads each, transposed four slots at a
+/// time (two rounds of four shuffles per half).
+template <>
+struct MotionRecords<xsimd::batch<double, xsimd::fma3<xsimd::avx2>>> {
+  using T = xsimd::batch<double, xsimd::fma3<xsimd::avx2>>;
+  static constexpr int stride = 8;
+  [[gnu::always_inline]] static void load(const double* motion, const int* idx, T (&out)[stride]) {
+    for (int half = 0; half < 2; ++half) {
+      __m256d r[4];
+      for (int l = 0; l < 4; ++l) r[l] = _mm256_loadu_pd(motion + static_cast<std::size_t>(idx[l]) * stride + 4 * half);
+      const __m256d t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);
+      const __m256d t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
+      out[4 * half + 0] = T(_mm256_permute2f128_pd(t0, t2, 0x20));
+      out[4 * half + 1] = T(_mm256_permute2f128_pd(t1, t3, 0x20));
+      out[4 * half + 2] = T(_mm256_permute2f128_pd(t0, t2, 0x31));
+      out[4 * half + 3] = T(_mm256_permute2f128_pd(t1, t3, 0x31));
+    }
+  }
+};
+
+}  // namespace dem::law_pass_detail
 #endif
 
 namespace dem {

@@ -40,8 +40,23 @@ template <class T>
   if constexpr (std::is_same_v<T, double>) *p = x;
   else x.store_unaligned(p);
 }
+/// The motion records (LawPassArgs::motion) of the particles `idx[0..W)`,
+/// slot by slot: out[s] holds slot s of each lane's record. One value at a
+/// time here; the AVX2 and AVX-512 translation units specialise it with a
+/// load per record and a transpose.
+template <class T>
+struct MotionRecords {
+  static constexpr int stride = 8;
+  [[gnu::always_inline]] static void load(const double* motion, const int* idx, T (&out)[stride]) {
+    for (int s = 0; s < stride; ++s)
+      out[s] = lanes_of<T>([&](std::size_t l) { return motion[static_cast<std::size_t>(idx[l]) * stride + s]; });
+  }
+};
+
 template <class T, class Law, int Features, int Dim>
 void run(const LawPassArgs<Dim>& a) {
+  using Args = LawPassArgs<Dim>;
+  static_assert(MotionRecords<T>::stride == Args::motion_stride);
   constexpr std::size_t W = width<T>();
   constexpr int NW = LawPassArgs<Dim>::n_omega;
   constexpr int K = LawCoefficients<double>::size;
@@ -52,8 +67,11 @@ void run(const LawPassArgs<Dim>& a) {
     const std::size_t* const ce = a.entry + k;
     LaneVec<T, Dim> dx;
     for (int d = 0; d < Dim; ++d) dx[d] = load_lanes<T>(a.dx[d] + k);
-    const T ri = lanes_of<T>([&](std::size_t l) { return a.radius[ci[l]]; });
-    const T rj = lanes_of<T>([&](std::size_t l) { return a.radius[cj[l]]; });
+    T mi[Args::motion_stride], mj[Args::motion_stride];
+    MotionRecords<T>::load(a.motion, ci, mi);
+    MotionRecords<T>::load(a.motion, cj, mj);
+    const T ri = mi[Args::slot_radius];
+    const T rj = mj[Args::slot_radius];
     const T r = lane_sqrt(dot(dx, dx));
     const T inv_r = T(1.0) / r;
     LaneVec<T, Dim> n;
@@ -61,14 +79,14 @@ void run(const LawPassArgs<Dim>& a) {
     const T overlap = ri + rj - r;
     LaneOmega<T, Dim> wi, wj, w_sum;
     for (int d = 0; d < NW; ++d) {
-      wi[d] = lanes_of<T>([&](std::size_t l) { return a.w[ci[l] * NW + d]; });
-      wj[d] = lanes_of<T>([&](std::size_t l) { return a.w[cj[l] * NW + d]; });
+      wi[d] = mi[Args::slot_w + d];
+      wj[d] = mj[Args::slot_w + d];
       w_sum[d] = ri * wi[d] + rj * wj[d];
     }
     LaneVec<T, Dim> vi, vj;
     for (int d = 0; d < Dim; ++d) {
-      vi[d] = lanes_of<T>([&](std::size_t l) { return a.v[ci[l] * Dim + d]; });
-      vj[d] = lanes_of<T>([&](std::size_t l) { return a.v[cj[l] * Dim + d]; });
+      vi[d] = mi[Args::slot_v + d];
+      vj[d] = mj[Args::slot_v + d];
     }
     const LaneVec<T, Dim> wxn = cross_wr<T, Dim>(w_sum, n);
     LaneVec<T, Dim> v_rel;
@@ -88,8 +106,7 @@ void run(const LawPassArgs<Dim>& a) {
       c.rolling_friction = lanes_of<T>([&](std::size_t l) { return pair[l][5]; });
     // R* and m* (a fixed particle has infinite mass: m* is the moving one's).
     const T r_eff = ri * rj / (ri + rj);
-    const T m_eff = T(1.0) / (lanes_of<T>([&](std::size_t l) { return a.inv_mass[ci[l]]; }) +
-                              lanes_of<T>([&](std::size_t l) { return a.inv_mass[cj[l]]; }));
+    const T m_eff = T(1.0) / (mi[Args::slot_inv_mass] + mj[Args::slot_inv_mass]);
     LaneVec<T, Dim> xi;
     for (int d = 0; d < Dim; ++d) xi[d] = lanes_of<T>([&](std::size_t l) { return a.springs[ce[l] * Dim + d]; });
     LaneOmega<T, Dim> w_rel;

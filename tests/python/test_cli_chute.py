@@ -527,7 +527,7 @@ def test_the_linear_law_and_rolling_friction_are_in_the_summary_and_kept_by_a_re
         assert abs(i["collision_time_s"] - 1e-4) < 1e-9, i["collision_time_s"]
         assert i["stiffness_N_m"] > 0 and abs(i["tangential_stiffness_ratio"] - 2 / 7) < 1e-12, i
         assert i["rolling_friction_flow"] == 0.05 and i["rolling_friction_base"] == 0.05, i
-        assert i["simd"] in ("scalar", "sse2", "avx2+fma"), i["simd"]
+        assert i["simd"] in ("scalar", "sse2", "avx2+fma", "avx512"), i["simd"]
 
 
 def test_print_config_carries_the_law_and_both_rolling_frictions():

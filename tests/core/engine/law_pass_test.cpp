@@ -31,6 +31,7 @@ struct Contacts {
   std::array<std::vector<double>, Dim> dx, force;
   std::array<std::vector<double>, NW> normal_torque, rolling;
   std::vector<double> v, w, radius, inv_mass, springs, overlap;
+  std::vector<double> motion;  ///< LawPassArgs::motion of v, w, radius, inv_mass
   std::vector<LawCoefficients<double>> coefficients;
 
   Contacts(std::size_t n_contacts, ContactLaw law, unsigned seed) : n(n_contacts) {
@@ -95,7 +96,17 @@ struct Contacts {
     a.i = i.data(), a.j = j.data(), a.entry = entry.data();
     for (int d = 0; d < Dim; ++d) a.dx[d] = dx[d].data(), a.force[d] = force[d].data();
     for (int d = 0; d < NW; ++d) a.normal_torque[d] = normal_torque[d].data(), a.rolling[d] = rolling[d].data();
-    a.v = v.data(), a.w = w.data(), a.radius = radius.data(), a.inv_mass = inv_mass.data();
+    using Args = LawPassArgs<Dim>;
+    const std::size_t n_particles = radius.size();
+    motion.assign(n_particles * Args::motion_stride, 0.0);
+    for (std::size_t k = 0; k < n_particles; ++k) {
+      double* const r = &motion[k * Args::motion_stride];
+      for (int d = 0; d < Dim; ++d) r[Args::slot_v + d] = v[k * Dim + d];
+      for (int d = 0; d < NW; ++d) r[Args::slot_w + d] = w[k * NW + d];
+      r[Args::slot_radius] = radius[k];
+      r[Args::slot_inv_mass] = inv_mass[k];
+    }
+    a.motion = motion.data();
     a.species = species.data();
     a.coefficients = &coefficients.data()->k_n;
     a.n_species = 2;
@@ -170,6 +181,23 @@ TYPED_TEST(LawPassTest, Avx2IsTheScalarPassToRoundOff) {
       !__builtin_cpu_supports("fma"))
     GTEST_SKIP() << "no AVX2+FMA kernel in this build or on this machine";
   compare<Dim>(SimdIsa::avx2_fma, 1e-9);
+}
+
+TYPED_TEST(LawPassTest, Avx512IsTheScalarPassToRoundOff) {
+  constexpr int Dim = TypeParam::value;
+  if (law_pass_avx512<Dim>(ContactLaw::hertz_mindlin, 0) == nullptr || !__builtin_cpu_supports("avx512f") ||
+      !__builtin_cpu_supports("avx512cd") || !__builtin_cpu_supports("avx512dq") || !__builtin_cpu_supports("avx512bw"))
+    GTEST_SKIP() << "no AVX-512 kernel in this build or on this machine";
+  compare<Dim>(SimdIsa::avx512, 1e-9);
+}
+
+TYPED_TEST(LawPassTest, LanesAreEachKernelsBatch) {
+  EXPECT_EQ(simd_lanes(SimdIsa::scalar), 1u);
+  EXPECT_EQ(simd_lanes(SimdIsa::sse2), 2u);
+  EXPECT_EQ(simd_lanes(SimdIsa::avx2_fma), 4u);
+  EXPECT_EQ(simd_lanes(SimdIsa::avx512), 8u);
+  for (SimdIsa isa : {SimdIsa::scalar, SimdIsa::sse2, SimdIsa::avx2_fma, SimdIsa::avx512})
+    EXPECT_EQ(max_lanes % simd_lanes(isa), 0u) << simd_isa_name(isa);
 }
 
 TYPED_TEST(LawPassTest, PassIsTheLawOfOneContact) {
