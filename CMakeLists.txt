@@ -95,6 +95,7 @@ add_library(dem_engine STATIC
   core/engine/law_pass_sse2.cpp
   core/engine/law_pass_avx2.cpp
   core/engine/law_pass_avx512.cpp
+  core/engine/narrow_phase_avx512.cpp
   core/engine/velocity_verlet.cpp
   core/engine/simulation.cpp
   core/engine/sampling.cpp
@@ -109,8 +110,13 @@ find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
 target_include_directories(dem_engine PRIVATE ${XSIMD_INCLUDE_DIR})
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(core/engine/law_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-  set_source_files_properties(core/engine/law_pass_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                              "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw")
+  # GCC 12's AVX-512 headers set off -Wmaybe-uninitialized on their own
+  # _mm512_undefined_* (GCC bug 105593, fixed in GCC 13).
+  set(DEM_AVX512 -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl -Wno-maybe-uninitialized)
+  set_source_files_properties(core/engine/law_pass_avx512.cpp PROPERTIES COMPILE_OPTIONS "${DEM_AVX512}")
+  # -ffp-contract=off: the narrow phase rounds as the scalar one does (narrow_phase_avx512.cpp).
+  set_source_files_properties(core/engine/narrow_phase_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "${DEM_AVX512};-ffp-contract=off")
 endif()
 target_link_libraries(dem_engine PUBLIC dem_geometry OpenMP::OpenMP_CXX)
 

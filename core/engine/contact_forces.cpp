@@ -47,7 +47,8 @@ ContactForces<Dim>::ContactForces(const InteractionTable& table, std::size_t pre
       law_(table.law()),
       prefetch_from_bytes_(prefetch_from_bytes),
       isa_(isa),
-      lanes_(simd_lanes(isa)) {
+      lanes_(simd_lanes(isa)),
+      narrow_(isa == SimdIsa::avx512 ? narrow_phase_avx512<Dim>() : nullptr) {
   coeff_.resize(n_species_ * n_species_);
   for (int a = 0; a < n_species_; ++a)
     for (int b = 0; b < n_species_; ++b) {
@@ -127,10 +128,37 @@ std::size_t ContactForces<Dim>::touching_pairs(const Particles<Dim>& p, Neighbor
       n_s += loaded & (touch ^ 1);  // no short-circuit: no branch
     }
   }
-  for (std::size_t k = 0; k < n_s; ++k) {  // apart: no history
-    list.spring(stale[k]).setZero();
-    list.held(stale[k]) = 0;
+  clear_stale(list, scratch, n_s);
+  return n_c;
+}
+
+template <int Dim>
+void ContactForces<Dim>::clear_stale(NeighborList<Dim>& list, const Scratch& scratch, std::size_t n_stale) {
+  for (std::size_t k = 0; k < n_stale; ++k) {  // apart: no history
+    list.spring(scratch.stale[k]).setZero();
+    list.held(scratch.stale[k]) = 0;
   }
+}
+
+template <int Dim>
+std::size_t ContactForces<Dim>::touching_pairs_vector(NeighborList<Dim>& list, std::size_t c0, std::size_t c1,
+                                                      Scratch& scratch) const {
+  NarrowPhaseArgs<Dim> a;
+  a.position = position_.data();
+  a.offsets = list.offsets_data();
+  a.neighbors = list.neighbors_data();
+  a.owners = list.owners_data();
+  a.images = list.images_data();
+  a.held = list.held_data();
+  a.shift_table = shift_table_.data();
+  a.c0 = c0, a.c1 = c1;
+  a.contact_i = scratch.contact_i.data();
+  a.contact_j = scratch.contact_j.data();
+  a.contact_e = scratch.contact_e.data();
+  for (int d = 0; d < Dim; ++d) a.dx[d] = scratch.dx[d].data();
+  a.stale = scratch.stale.data();
+  const std::size_t n_c = narrow_(a);
+  clear_stale(list, scratch, a.n_stale);
   return n_c;
 }
 
@@ -203,8 +231,9 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
   for (std::size_t c0 = i_begin; c0 < i_end; c0 += chunk) {
     const std::size_t c1 = std::min(i_end, c0 + chunk);
     scratch.reserve(list.begin(c1) - list.begin(c0) + max_lanes);  // + padding lanes
-    const std::size_t n_c = prefetch ? touching_pairs<true>(p, list, c0, c1, i_end, scratch)
-                                     : touching_pairs<false>(p, list, c0, c1, i_end, scratch);
+    const std::size_t n_c = prefetch  ? touching_pairs<true>(p, list, c0, c1, i_end, scratch)
+                            : narrow_ ? touching_pairs_vector(list, c0, c1, scratch)
+                                      : touching_pairs<false>(p, list, c0, c1, i_end, scratch);
     st.n_contacts += n_c;
     if (n_c == 0) continue;
     // Padding lanes repeat the last contact; their forces are not used.
@@ -235,8 +264,17 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
 }
 
 template <int Dim>
-void ContactForces<Dim>::write_motion(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end) {
+void ContactForces<Dim>::write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end) {
   using Args = LawPassArgs<Dim>;
+  if (narrow_) {
+    constexpr int S = NarrowPhaseArgs<Dim>::position_stride;
+    for (std::size_t i = i_begin; i < i_end; ++i) {
+      double* const r = &position_[i * S];
+      for (int a = 0; a < Dim; ++a) r[a] = p.x[i][a];
+      r[Dim] = p.radius[i];
+      for (int s = Dim + 1; s < S; ++s) r[s] = 0.0;
+    }
+  }
   for (std::size_t i = i_begin; i < i_end; ++i) {
     double* const r = &motion_[i * Args::motion_stride];
     for (int a = 0; a < Dim; ++a) r[Args::slot_v + a] = p.v[i][a];
@@ -279,10 +317,15 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
   }
   const bool prefetch = p.memory_bytes() + list.memory_bytes() >= prefetch_from_bytes_;
   motion_.resize(n * LawPassArgs<Dim>::motion_stride);
+  if (narrow_) {
+    position_.resize(n * NarrowPhaseArgs<Dim>::position_stride);
+    for (int code = 0; code < 27; ++code)
+      for (int a = 0; a < Dim; ++a) shift_table_[a * 32 + code] = list.image_shift(code)[a];
+  }
   parallel_region(n_threads, [&] {
     const int tid = omp_get_thread_num();
     const std::size_t b = split[tid], e = split[tid + 1];
-    write_motion(p, b, e);
+    write_records(p, b, e);
     if (n_threads > 1) {
 #pragma omp barrier
     }

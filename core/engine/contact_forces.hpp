@@ -10,6 +10,7 @@
 #include "core/engine/contact_law.hpp"
 #include "core/engine/law_pass.hpp"
 #include "core/engine/material.hpp"
+#include "core/engine/narrow_phase.hpp"
 #include "core/engine/neighbor_list.hpp"
 #include "core/engine/particles.hpp"
 #include "core/engine/plane_wall.hpp"
@@ -140,13 +141,18 @@ class ContactForces {
   template <bool Prefetch>
   std::size_t touching_pairs(const Particles<Dim>& p, NeighborList<Dim>& list, std::size_t c0, std::size_t c1,
                              std::size_t i_end, Scratch& scratch) const;
+  /// The same through the vector narrow phase (narrow_), without prefetch.
+  std::size_t touching_pairs_vector(NeighborList<Dim>& list, std::size_t c0, std::size_t c1, Scratch& scratch) const;
+  /// Clears the springs of the `n_stale` entries of `scratch.stale` (pairs apart).
+  static void clear_stale(NeighborList<Dim>& list, const Scratch& scratch, std::size_t n_stale);
   /// The law's forces of the first `n_c` touching pairs added to the
   /// particles (or queued for those beyond `i_end`), in pair order.
   void scatter(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t n_c, std::size_t i_end, Scratch& scratch,
                ContactStats& st) const;
-  /// The law pass's motion records (LawPassArgs::motion) of particles
-  /// [i_begin, i_end), from `p`.
-  void write_motion(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end);
+  /// The law pass's motion records (LawPassArgs::motion) and, with the
+  /// vector narrow phase, the position records (NarrowPhaseArgs::position)
+  /// of particles [i_begin, i_end), from `p`.
+  void write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end);
   /// Contacts with the walls (each particle against each plane).
   void wall_forces(Particles<Dim>& p, const std::vector<PlaneWall>& walls, double dt, ContactStats& stats);
 
@@ -163,6 +169,9 @@ class ContactForces {
   std::vector<std::size_t> split_;  ///< particle ranges of the threads
   std::vector<std::vector<Vec>> wall_xi_;  ///< per wall, per particle
   std::vector<double> motion_;  ///< LawPassArgs::motion of every particle, written at the start of each pass
+  NarrowPhase<Dim> narrow_ = nullptr;  ///< the vector narrow phase, where the instruction set has one
+  std::vector<double> position_;       ///< its NarrowPhaseArgs::position, written with motion_
+  std::array<double, Dim * 32> shift_table_{};  ///< its NarrowPhaseArgs::shift_table
 };
 
 extern template class ContactForces<2>;

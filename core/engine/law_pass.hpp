@@ -7,7 +7,7 @@
  * Arrays in, arrays out (raw pointers, no Eigen): the per-ISA kernels are
  * compiled in their own translation units (law_pass_sse2.cpp,
  * law_pass_avx2.cpp with -mavx2 -mfma, law_pass_avx512.cpp with -mavx512f
- * -mavx512cd -mavx512dq -mavx512bw) and share no inline function with the rest of the
+ * -mavx512cd -mavx512dq -mavx512bw -mavx512vl) and share no inline function with the rest of the
  * program, so no AVX2 or AVX-512 code can leak into the portable one.
  */
 #include <array>
@@ -29,7 +29,7 @@ inline constexpr std::size_t max_lanes = 8;
 enum class SimdIsa { scalar, sse2, avx2_fma, avx512 };
 
 /** @brief The best instruction set of this machine among those built
- *  (AVX-512 F + CD + DQ + BW where the CPU and the OS support them, else AVX2
+ *  (AVX-512 F + CD + DQ + BW + VL where the CPU and the OS support them, else AVX2
  *  with FMA, else SSE2 on x86-64, else scalar), unless the environment
  *  variable `DEM_SIMD` (`scalar`, `sse2`, `avx2`, `avx512`) names another;
  *  read once.

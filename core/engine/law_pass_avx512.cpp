@@ -1,8 +1,9 @@
-// The law pass eight contacts at a time (AVX-512 F, CD, DQ and BW, the set
-// of every AVX-512 CPU since Skylake-SP and Zen 4; FMA is part of F):
-// compiled with -mavx512f -mavx512cd -mavx512dq -mavx512bw where the
-// compiler targets x86-64, called only on machines that have all four
-// (simd_isa()). xsimd's AVX-512 DQ batches need BW at compile time.
+// The law pass eight contacts at a time (AVX-512 F, CD, DQ, BW and VL, the
+// set of every AVX-512 CPU since Skylake-SP and Zen 4; FMA is part of F):
+// compiled with -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl where
+// the compiler targets x86-64, called only on machines that have all five
+// (simd_isa(); the narrow phase, narrow_phase_avx512.cpp, needs VL). xsimd's
+// AVX-512 DQ batches need BW at compile time.
 #include "core/engine/law_pass_impl.hpp"
 
 #if defined(__AVX512F__) && defined(__AVX512CD__) && defined(__AVX512DQ__) && defined(__AVX512BW__)

@@ -304,6 +304,14 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
 }
 
 template <int Dim>
+void NeighborList<Dim>::set_owners(std::size_t n) {
+  owner_.resize(offsets_[n]);
+  for (std::size_t i = 0; i < n; ++i)
+    std::fill(owner_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
+              owner_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]), static_cast<int>(i));
+}
+
+template <int Dim>
 void NeighborList<Dim>::sort_entries(std::size_t n) {
   auto& found = found_;
   // Counting sort by lower index, in thread order (deterministic).
@@ -311,6 +319,7 @@ void NeighborList<Dim>::sort_entries(std::size_t n) {
   for (const auto& out : found)
     for (const Found& f : out) ++offsets_[f.i + 1];
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  set_owners(n);
   const std::size_t n_found = offsets_[n];
   j_.resize(n_found);
   image_.resize(n_found);
@@ -395,6 +404,7 @@ void NeighborList<Dim>::permute(const std::vector<std::size_t>& order) {
     held_[e] = xi_[e] != Vec::Zero() ? 1 : 0;
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  set_owners(n);
   if (x_build_.size() != n) return;  // after set_history: no reference positions yet
   std::vector<Vec> x_old = x_build_;
   for (std::size_t k = 0; k < n; ++k) x_build_[k] = x_old[order[k]];
@@ -445,13 +455,14 @@ void NeighborList<Dim>::set_history(const Particles<Dim>& p, const std::vector<P
     held_[e] = xi_[e] != Vec::Zero() ? 1 : 0;
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  set_owners(n);
   x_build_.clear();  // needs_rebuild() is true until the next build
   drift_centre_ = Vec::Zero();
 }
 
 template <int Dim>
 std::size_t NeighborList<Dim>::memory_bytes() const {
-  return offsets_.capacity() * sizeof(std::size_t) + j_.capacity() * sizeof(int) +
+  return offsets_.capacity() * sizeof(std::size_t) + (j_.capacity() + owner_.capacity()) * sizeof(int) +
          image_.capacity() + held_.capacity() + xi_.capacity() * sizeof(Vec) + x_build_.capacity() * sizeof(Vec) +
          (cell_of_.capacity() + cell_start_.capacity() + cell_particles_.capacity() +
           old_j_.capacity()) * sizeof(int) +

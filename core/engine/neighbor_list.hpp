@@ -129,6 +129,15 @@ class NeighborList {
   /// the springs of pairs that came apart without reading them all.
   std::uint8_t& held(std::size_t e) { return held_[e]; }
   std::size_t n_entries() const { return j_.size(); }
+  /// The arrays behind begin(), neighbor(), the image codes and held(), for
+  /// the vector narrow phase (narrow_phase.hpp).
+  const std::size_t* offsets_data() const { return offsets_.data(); }
+  const int* neighbors_data() const { return j_.data(); }
+  const int* owners_data() const { return owner_.data(); }  ///< per entry, the particle it is listed under
+  const std::uint8_t* images_data() const { return image_.data(); }
+  const std::uint8_t* held_data() const { return held_.data(); }
+  /// The shift of image code `code` (shift(e) is that of entry e's code).
+  const Vec& image_shift(int code) const { return shifts_[code]; }
   long n_builds() const { return n_builds_; }
   /// Bytes held by the list (entries, history, cells, reference positions).
   std::size_t memory_bytes() const;
@@ -138,6 +147,7 @@ class NeighborList {
   long n_builds_ = 0;
   std::vector<std::size_t> offsets_;
   std::vector<int> j_;
+  std::vector<int> owner_;  ///< per entry, i of begin(i) <= e < end(i)
   std::vector<std::uint8_t> image_;
   std::vector<Vec> xi_;
   std::vector<std::uint8_t> held_;
@@ -173,6 +183,8 @@ class NeighborList {
   void search_pairs(const Particles<Dim>& p, const SimulationBox<Dim>& box, const Grid& g);
   /// offsets_, j_, image_ from found_: by owner, then neighbour (each pair is found once).
   void sort_entries(std::size_t n);
+  /// owner_ from offsets_.
+  void set_owners(std::size_t n);
   /// xi_, held_: the springs of the old list for the pairs still in it.
   void carry_history(std::size_t n, std::size_t n_old, bool have_old);
 
