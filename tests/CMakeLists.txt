@@ -19,6 +19,7 @@ add_executable(dem_tests
   core/io/lammps_contacts_test.cpp
   core/engine/contact_law_test.cpp
   core/engine/law_pass_test.cpp
+  core/engine/narrow_phase_test.cpp
   core/engine/linear_law_test.cpp
   core/engine/rolling_resistance_test.cpp
   core/engine/threads_test.cpp
