@@ -69,9 +69,11 @@ void ContactForces<Dim>::Scratch::reserve(std::size_t n) {
   contact_e.resize(n);
   stale.resize(n);
   overlap.resize(n);
+  d_min.resize(n);
   for (auto& d : dx) d.resize(n);
   for (auto& d : force) d.resize(n);
-  for (auto& d : normal_torque) d.resize(n);
+  for (auto& d : lever_i) d.resize(n);
+  for (auto& d : lever_j) d.resize(n);
   for (auto& d : rolling) d.resize(n);
 }
 
@@ -168,42 +170,42 @@ void ContactForces<Dim>::scatter(Particles<Dim>& p, NeighborList<Dim>& list, std
   const bool rolling = (features_ & rolling_resistance) != 0;
   Vec* const f = p.f.data();
   Omega* const torque = p.torque.data();
-  const double* const radius = p.radius.data();
   const int* const ci = scratch.contact_i.data();
   // One flat loop over the contacts, in pair order: a particle has one or
   // two contacts on average, so a loop per particle (its force held in
   // registers over its run) costs a mispredicted exit per particle, more
-  // than the reloads it saves (docs/engine-speed.md).
+  // than the reloads it saves (docs/engine-speed.md). The law pass gave the
+  // levers r n x F, so no radius is read here.
   for (std::size_t k = 0; k < n_c; ++k) {
     const std::size_t i = static_cast<std::size_t>(ci[k]);
-    const double ri = radius[i];
     const int j = scratch.contact_j[k];
     list.held(scratch.contact_e[k]) = 1;
     Vec force;
     for (int a = 0; a < Dim; ++a) force[a] = scratch.force[a][k];
-    Omega tn, tr;
+    Omega li, lj, tr;
     if constexpr (Dim == 3) {
       for (int a = 0; a < 3; ++a) {
-        tn[a] = scratch.normal_torque[a][k];
+        li[a] = scratch.lever_i[a][k];
+        lj[a] = scratch.lever_j[a][k];
         tr[a] = rolling ? scratch.rolling[a][k] : 0.0;
       }
     } else {
-      tn = scratch.normal_torque[0][k];
+      li = scratch.lever_i[0][k];
+      lj = scratch.lever_j[0][k];
       tr = rolling ? scratch.rolling[0][k] : 0.0;
     }
-    const double rj = radius[j];
     f[i] += force;
-    if (rolling) torque[i] += Omega(tr - ri * tn);
-    else torque[i] -= ri * tn;
+    if (rolling) torque[i] += Omega(tr - li);
+    else torque[i] -= li;
     if (static_cast<std::size_t>(j) < i_end) [[likely]] {  // j > i: in this range unless beyond its end
       f[j] -= force;
-      if (rolling) torque[j] -= Omega(tr + rj * tn);
-      else torque[j] -= rj * tn;
+      if (rolling) torque[j] -= Omega(tr + lj);
+      else torque[j] -= lj;
     } else {
-      scratch.remote.push_back({j, Vec(-force), rolling ? Omega(-(tr + rj * tn)) : Omega(-rj * tn)});
+      scratch.remote.push_back({j, Vec(-force), rolling ? Omega(-(tr + lj)) : Omega(-lj)});
     }
     const double overlap = scratch.overlap[k];
-    const double d_min = 2.0 * std::min(ri, rj);
+    const double d_min = scratch.d_min[k];
     if (overlap > st.max_overlap * d_min) [[unlikely]] {
       st.max_overlap = overlap / d_min;
       st.i = static_cast<int>(i);
@@ -252,11 +254,13 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
       args.dx[a] = scratch.dx[a].data();
       args.force[a] = scratch.force[a].data();
     }
-    for (std::size_t a = 0; a < args.normal_torque.size(); ++a) {
-      args.normal_torque[a] = scratch.normal_torque[a].data();
+    for (std::size_t a = 0; a < args.lever_i.size(); ++a) {
+      args.lever_i[a] = scratch.lever_i[a].data();
+      args.lever_j[a] = scratch.lever_j[a].data();
       args.rolling[a] = scratch.rolling[a].data();
     }
     args.overlap = scratch.overlap.data();
+    args.d_min = scratch.d_min.data();
     law_pass_(args);
     scatter(p, list, n_c, i_end, scratch, st);
   }

@@ -125,8 +125,8 @@ class ContactForces {
     std::vector<int> contact_i, contact_j;
     std::vector<std::size_t> contact_e;
     std::array<std::vector<double>, Dim> dx, force;
-    std::array<std::vector<double>, Dim == 3 ? 3 : 1> normal_torque, rolling;
-    std::vector<double> overlap;
+    std::array<std::vector<double>, Dim == 3 ? 3 : 1> lever_i, lever_j, rolling;
+    std::vector<double> overlap, d_min;
     std::vector<std::size_t> stale;  ///< entries apart with a spring left
     void reserve(std::size_t n);
   };

@@ -63,7 +63,10 @@ struct LawPassArgs {
   double dt = 0.0;
   double* springs = nullptr;  ///< tangential springs, Dim per list entry (read and advanced)
   std::array<double*, Dim> force{};        ///< out: force on i
-  std::array<double*, n_omega> normal_torque{};  ///< out: n x force (torque on i: -r_i n x F)
+  /// out: r_i n x F and r_j n x F, the levers of the force on i and on j
+  /// (torque on i: -r_i n x F, on j: -r_j n x F, besides the rolling torque)
+  std::array<double*, n_omega> lever_i{}, lever_j{};
+  double* d_min = nullptr;  ///< out: the smaller diameter, 2 min(r_i, r_j)
   std::array<double*, n_omega> rolling{};  ///< out: rolling torque on i (with ContactFeature::rolling_resistance)
   double* overlap = nullptr;               ///< out
 };

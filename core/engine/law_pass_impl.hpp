@@ -127,10 +127,12 @@ void run(const LawPassArgs<Dim>& a) {
       }
     }
     for (int d = 0; d < NW; ++d) {
-      store_lanes(a.normal_torque[d] + k, tn[d]);
+      store_lanes(a.lever_i[d] + k, ri * tn[d]);
+      store_lanes(a.lever_j[d] + k, rj * tn[d]);
       if constexpr ((Features & rolling_resistance) != 0) store_lanes(a.rolling[d] + k, f.rolling[d]);
     }
     store_lanes(a.overlap + k, overlap);
+    store_lanes(a.d_min + k, T(2.0) * lane_min(ri, rj));
   }
 }
 

@@ -29,8 +29,8 @@ struct Contacts {
   std::vector<int> i, j, species;
   std::vector<std::size_t> entry;
   std::array<std::vector<double>, Dim> dx, force;
-  std::array<std::vector<double>, NW> normal_torque, rolling;
-  std::vector<double> v, w, radius, inv_mass, springs, overlap;
+  std::array<std::vector<double>, NW> lever_i, lever_j, rolling;
+  std::vector<double> v, w, radius, inv_mass, springs, overlap, d_min;
   std::vector<double> motion;  ///< LawPassArgs::motion of v, w, radius, inv_mass
   std::vector<LawCoefficients<double>> coefficients;
 
@@ -75,8 +75,9 @@ struct Contacts {
       dx[a].resize(padded, dx[a][n - 1]);
       force[a].assign(padded, 0.0);
     }
-    for (int a = 0; a < NW; ++a) normal_torque[a].assign(padded, 0.0), rolling[a].assign(padded, 0.0);
+    for (int a = 0; a < NW; ++a) lever_i[a].assign(padded, 0.0), lever_j[a].assign(padded, 0.0), rolling[a].assign(padded, 0.0);
     overlap.assign(padded, 0.0);
+    d_min.assign(padded, 0.0);
     const Material m;
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b) {
@@ -95,7 +96,9 @@ struct Contacts {
     a.n = n;
     a.i = i.data(), a.j = j.data(), a.entry = entry.data();
     for (int d = 0; d < Dim; ++d) a.dx[d] = dx[d].data(), a.force[d] = force[d].data();
-    for (int d = 0; d < NW; ++d) a.normal_torque[d] = normal_torque[d].data(), a.rolling[d] = rolling[d].data();
+    for (int d = 0; d < NW; ++d)
+      a.lever_i[d] = lever_i[d].data(), a.lever_j[d] = lever_j[d].data(), a.rolling[d] = rolling[d].data();
+    a.d_min = d_min.data();
     using Args = LawPassArgs<Dim>;
     const std::size_t n_particles = radius.size();
     motion.assign(n_particles * Args::motion_stride, 0.0);
@@ -153,11 +156,13 @@ void compare(SimdIsa isa, double tolerance) {
       };
       for (int a = 0; a < Dim; ++a) check(ref.force[a], vec.force[a], n, "force");
       for (int a = 0; a < Contacts<Dim>::NW; ++a) {
-        check(ref.normal_torque[a], vec.normal_torque[a], n, "n x F");
+        check(ref.lever_i[a], vec.lever_i[a], n, "r_i n x F");
+        check(ref.lever_j[a], vec.lever_j[a], n, "r_j n x F");
         check(ref.rolling[a], vec.rolling[a], n, "rolling torque");
       }
       check(ref.springs, vec.springs, n * Dim, "springs");
       check(ref.overlap, vec.overlap, n, "overlap");
+      check(ref.d_min, vec.d_min, n, "d_min");
       if (tolerance == 0.0) EXPECT_EQ(worst, 0.0) << what << ": " << where;
       else EXPECT_LT(worst, tolerance) << what << ": " << where;
       // Something happened: forces, sliding springs, rolling torques where asked.
@@ -186,7 +191,8 @@ TYPED_TEST(LawPassTest, Avx2IsTheScalarPassToRoundOff) {
 TYPED_TEST(LawPassTest, Avx512IsTheScalarPassToRoundOff) {
   constexpr int Dim = TypeParam::value;
   if (law_pass_avx512<Dim>(ContactLaw::hertz_mindlin, 0) == nullptr || !__builtin_cpu_supports("avx512f") ||
-      !__builtin_cpu_supports("avx512cd") || !__builtin_cpu_supports("avx512dq") || !__builtin_cpu_supports("avx512bw"))
+      !__builtin_cpu_supports("avx512cd") || !__builtin_cpu_supports("avx512dq") || !__builtin_cpu_supports("avx512bw") ||
+      !__builtin_cpu_supports("avx512vl"))
     GTEST_SKIP() << "no AVX-512 kernel in this build or on this machine";
   compare<Dim>(SimdIsa::avx512, 1e-9);
 }
@@ -234,6 +240,14 @@ TYPED_TEST(LawPassTest, PassIsTheLawOfOneContact) {
           EXPECT_NEAR(c.springs[k * Dim + a], xi[a], 1e-15 + 1e-9 * std::abs(xi[a])) << k;
         }
         for (int a = 0; a < NW; ++a) EXPECT_NEAR(c.rolling[a][k], f.rolling[a], 1e-12 + 1e-9 * std::abs(f.rolling[a]));
+        // The levers r n x F of the force on i and on j, and the smaller diameter.
+        const LaneOmega<double, Dim> nxf = cross_rf<double, Dim>(n, f.force);
+        for (int a = 0; a < NW; ++a) {
+          const double scale = 1e-12 + 1e-9 * c.radius[i] * std::sqrt(dot(f.force, f.force));
+          EXPECT_NEAR(c.lever_i[a][k], c.radius[i] * nxf[a], scale) << k;
+          EXPECT_NEAR(c.lever_j[a][k], c.radius[j] * nxf[a], scale) << k;
+        }
+        EXPECT_EQ(c.d_min[k], 2.0 * std::min(c.radius[i], c.radius[j])) << k;
       }
     });
   }

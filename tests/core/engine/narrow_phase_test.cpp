@@ -124,7 +124,9 @@ TYPED_TEST(NarrowPhases, Avx512IsTheTestOfOneEntryAtATime) {
     }
     EXPECT_GT(touching, n / 2) << cells << " cells";
     EXPECT_GT(stale_total, n / 2) << cells << " cells";
-    if constexpr (Dim == 3) EXPECT_GT(upper_images, 0) << "no touching pair through an image code of 16 or more";
+    if constexpr (Dim == 3) {
+      EXPECT_GT(upper_images, 0) << "no touching pair through an image code of 16 or more";
+    }
   }
 }
 
