@@ -167,47 +167,63 @@ std::size_t ContactForces<Dim>::touching_pairs_vector(NeighborList<Dim>& list, s
 template <int Dim>
 void ContactForces<Dim>::scatter(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t n_c, std::size_t i_end,
                                  Scratch& scratch, ContactStats& st) const {
-  const bool rolling = (features_ & rolling_resistance) != 0;
-  Vec* const f = p.f.data();
-  Omega* const torque = p.torque.data();
-  const int* const ci = scratch.contact_i.data();
   // One flat loop over the contacts, in pair order: a particle has one or
   // two contacts on average, so a loop per particle (its force held in
   // registers over its run) costs a mispredicted exit per particle, more
   // than the reloads it saves (docs/engine-speed.md). The law pass gave the
-  // levers r n x F, so no radius is read here.
+  // levers r n x F, so no radius is read here. Component by component
+  // through plain pointers: built from Eigen vectors, the levers went
+  // through the stack as two 8-byte stores read back by one 16-byte load,
+  // which the store buffer cannot forward (a stall per contact).
+  constexpr int W = Dim == 3 ? 3 : 1;  // components of a torque
+  const bool rolling = (features_ & rolling_resistance) != 0;
+  double* const __restrict f = p.f.data()->data();
+  double* const __restrict torque = reinterpret_cast<double*>(p.torque.data());
+  const int* const __restrict ci = scratch.contact_i.data();
+  const int* const __restrict cj = scratch.contact_j.data();
+  const std::size_t* const __restrict ce = scratch.contact_e.data();
+  std::uint8_t* const __restrict held = list.held_data();
+  const double* const __restrict overlap = scratch.overlap.data();
+  const double* const __restrict d_min = scratch.d_min.data();
+  std::array<const double* __restrict, Dim> force;
+  for (int a = 0; a < Dim; ++a) force[a] = scratch.force[a].data();
+  std::array<const double* __restrict, W> lever_i, lever_j, roll;
+  for (int a = 0; a < W; ++a) {
+    lever_i[a] = scratch.lever_i[a].data();
+    lever_j[a] = scratch.lever_j[a].data();
+    roll[a] = scratch.rolling[a].data();
+  }
   for (std::size_t k = 0; k < n_c; ++k) {
     const std::size_t i = static_cast<std::size_t>(ci[k]);
-    const int j = scratch.contact_j[k];
-    list.held(scratch.contact_e[k]) = 1;
-    Vec force;
-    for (int a = 0; a < Dim; ++a) force[a] = scratch.force[a][k];
-    Omega li, lj, tr;
-    if constexpr (Dim == 3) {
-      for (int a = 0; a < 3; ++a) {
-        li[a] = scratch.lever_i[a][k];
-        lj[a] = scratch.lever_j[a][k];
-        tr[a] = rolling ? scratch.rolling[a][k] : 0.0;
+    const int j = cj[k];
+    held[ce[k]] = 1;
+    double fk[Dim], ti[W], tj[W];  // the force on i; the torques on i and j
+    for (int a = 0; a < Dim; ++a) fk[a] = force[a][k];
+    for (int a = 0; a < W; ++a) {
+      if (rolling) {
+        ti[a] = roll[a][k] - lever_i[a][k];
+        tj[a] = -(roll[a][k] + lever_j[a][k]);
+      } else {
+        ti[a] = -lever_i[a][k];
+        tj[a] = -lever_j[a][k];
       }
-    } else {
-      li = scratch.lever_i[0][k];
-      lj = scratch.lever_j[0][k];
-      tr = rolling ? scratch.rolling[0][k] : 0.0;
     }
-    f[i] += force;
-    if (rolling) torque[i] += Omega(tr - li);
-    else torque[i] -= li;
+    for (int a = 0; a < Dim; ++a) f[i * Dim + a] += fk[a];
+    for (int a = 0; a < W; ++a) torque[i * W + a] += ti[a];
     if (static_cast<std::size_t>(j) < i_end) [[likely]] {  // j > i: in this range unless beyond its end
-      f[j] -= force;
-      if (rolling) torque[j] -= Omega(tr + lj);
-      else torque[j] -= lj;
+      for (int a = 0; a < Dim; ++a) f[static_cast<std::size_t>(j) * Dim + a] -= fk[a];
+      for (int a = 0; a < W; ++a) torque[static_cast<std::size_t>(j) * W + a] += tj[a];
     } else {
-      scratch.remote.push_back({j, Vec(-force), rolling ? Omega(-(tr + lj)) : Omega(-lj)});
+      Remote r{j, Vec(), Omega()};
+      for (int a = 0; a < Dim; ++a) r.f[a] = -fk[a];
+      if constexpr (Dim == 3)
+        for (int a = 0; a < 3; ++a) r.t[a] = tj[a];
+      else
+        r.t = tj[0];
+      scratch.remote.push_back(r);
     }
-    const double overlap = scratch.overlap[k];
-    const double d_min = scratch.d_min[k];
-    if (overlap > st.max_overlap * d_min) [[unlikely]] {
-      st.max_overlap = overlap / d_min;
+    if (overlap[k] > st.max_overlap * d_min[k]) [[unlikely]] {
+      st.max_overlap = overlap[k] / d_min[k];
       st.i = static_cast<int>(i);
       st.j = j;
     }

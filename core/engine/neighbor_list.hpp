@@ -136,6 +136,7 @@ class NeighborList {
   const int* owners_data() const { return owner_.data(); }  ///< per entry, the particle it is listed under
   const std::uint8_t* images_data() const { return image_.data(); }
   const std::uint8_t* held_data() const { return held_.data(); }
+  std::uint8_t* held_data() { return held_.data(); }
   /// The shift of image code `code` (shift(e) is that of entry e's code).
   const Vec& image_shift(int code) const { return shifts_[code]; }
   long n_builds() const { return n_builds_; }
