@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/engine/laws/laws.hpp"
 #include "core/engine/threads.hpp"
@@ -284,8 +285,8 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
 }
 
 template <int Dim>
-void ContactForces<Dim>::write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end) {
-  using Args = LawPassArgs<Dim>;
+void ContactForces<Dim>::write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end,
+                                       bool motion_written) {
   if (narrow_) {
     constexpr int S = NarrowPhaseArgs<Dim>::position_stride;
     for (std::size_t i = i_begin; i < i_end; ++i) {
@@ -295,22 +296,19 @@ void ContactForces<Dim>::write_records(const Particles<Dim>& p, std::size_t i_be
       for (int s = Dim + 1; s < S; ++s) r[s] = 0.0;
     }
   }
+  if (motion_written) return;
   for (std::size_t i = i_begin; i < i_end; ++i) {
-    double* const r = &motion_[i * Args::motion_stride];
-    for (int a = 0; a < Dim; ++a) r[Args::slot_v + a] = p.v[i][a];
-    if constexpr (Dim == 3)
-      for (int a = 0; a < 3; ++a) r[Args::slot_w + a] = p.w[i][a];
-    else
-      r[Args::slot_w] = p.w[i];
-    r[Args::slot_radius] = p.radius[i];
-    r[Args::slot_inv_mass] = p.inv_mass[i];
-    for (int s = Args::slot_inv_mass + 1; s < Args::motion_stride; ++s) r[s] = 0.0;
+    const double* w;
+    if constexpr (Dim == 3) w = p.w[i].data();
+    else w = &p.w[i];
+    MotionRecord<Dim>::write(&motion_[i * MotionRecord<Dim>::stride], p.v[i].data(), w, p.radius[i],
+                             p.inv_mass[i]);
   }
 }
 
 template <int Dim>
 ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& list,
-                                         const std::vector<PlaneWall>& walls, double dt) {
+                                         const std::vector<PlaneWall>& walls, double dt, bool motion_written) {
   const std::size_t n = p.size();
   const int n_threads = threads_for(n);
   ContactStats stats;
@@ -336,7 +334,9 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
     split[t] = lo;
   }
   const bool prefetch = p.memory_bytes() + list.memory_bytes() >= prefetch_from_bytes_;
-  motion_.resize(n * LawPassArgs<Dim>::motion_stride);
+  if (!motion_written) motion_.resize(n * MotionRecord<Dim>::stride);
+  else if (motion_.size() != n * MotionRecord<Dim>::stride)
+    throw std::logic_error("ContactForces::compute: motion records written for another particle count");
   if (narrow_) {
     position_.resize(n * NarrowPhaseArgs<Dim>::position_stride);
     for (int code = 0; code < 27; ++code)
@@ -345,7 +345,7 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
   parallel_region(n_threads, [&] {
     const int tid = omp_get_thread_num();
     const std::size_t b = split[tid], e = split[tid + 1];
-    write_records(p, b, e);
+    write_records(p, b, e, motion_written);
     if (n_threads > 1) {
 #pragma omp barrier
     }

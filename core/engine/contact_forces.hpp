@@ -71,9 +71,22 @@ class ContactForces {
                          SimdIsa isa = simd_isa());
 
   /** @brief Computes every contact force of this step and advances the
-   *  tangential springs by `dt`. */
+   *  tangential springs by `dt`.
+   *  @param motion_written the motion records (motion_records()) already
+   *  hold every particle's present velocities, radius and inverse mass,
+   *  written since the last change of `p` by whoever changed it (the
+   *  integrator's kick-drift pass): the pass does not write them again. */
   ContactStats compute(Particles<Dim>& p, NeighborList<Dim>& list,
-                       const std::vector<PlaneWall>& walls, double dt);
+                       const std::vector<PlaneWall>& walls, double dt, bool motion_written = false);
+
+  /** @brief The law pass's motion records (MotionRecord, stride
+   *  MotionRecord<Dim>::stride) sized for `n` particles, for a pass that
+   *  changes the velocities to write as it goes (then compute() with
+   *  `motion_written`). */
+  double* motion_records(std::size_t n) {
+    motion_.resize(n * MotionRecord<Dim>::stride);
+    return motion_.data();
+  }
 
   /** @brief Energy stored in the normal and tangential springs of every
    *  contact at the current positions (changes nothing). */
@@ -149,10 +162,11 @@ class ContactForces {
   /// particles (or queued for those beyond `i_end`), in pair order.
   void scatter(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t n_c, std::size_t i_end, Scratch& scratch,
                ContactStats& st) const;
-  /// The law pass's motion records (LawPassArgs::motion) and, with the
-  /// vector narrow phase, the position records (NarrowPhaseArgs::position)
-  /// of particles [i_begin, i_end), from `p`.
-  void write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end);
+  /// With the vector narrow phase, the position records
+  /// (NarrowPhaseArgs::position) of particles [i_begin, i_end) from `p`;
+  /// and unless `motion_written`, the law pass's motion records
+  /// (LawPassArgs::motion).
+  void write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end, bool motion_written);
   /// Contacts with the walls (each particle against each plane).
   void wall_forces(Particles<Dim>& p, const std::vector<PlaneWall>& walls, double dt, ContactStats& stats);
 

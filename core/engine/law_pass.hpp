@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/engine/material.hpp"
+#include "core/engine/motion_record.hpp"
 
 namespace dem {
 
@@ -47,16 +48,16 @@ struct LawPassArgs {
   const int* j = nullptr;               ///< the other one
   const std::size_t* entry = nullptr;   ///< the pair's neighbour-list entry (its spring)
   std::array<const double*, Dim> dx{};  ///< x_i - x_j (image of j), per axis
-  /// What the law reads of each particle, one record of motion_stride
-  /// doubles (64 bytes, a cache line) a particle: velocity at slot_v, angular
-  /// velocity at slot_w, radius, inverse mass; the rest zero. One load a
-  /// record and a transpose fill the lanes (law_pass_avx2.cpp,
-  /// law_pass_avx512.cpp), where one value at a time took a load and an
-  /// insert each.
+  /// What the law reads of each particle, one MotionRecord of
+  /// motion_stride doubles (64 bytes, a cache line) a particle: velocity at
+  /// slot_v, angular velocity at slot_w, radius, inverse mass; the rest
+  /// zero. One load a record and a transpose fill the lanes
+  /// (law_pass_avx2.cpp, law_pass_avx512.cpp), where one value at a time
+  /// took a load and an insert each.
   const double* motion = nullptr;
-  static constexpr int motion_stride = 8;
-  static constexpr int slot_v = 0, slot_w = Dim, slot_radius = Dim + n_omega, slot_inv_mass = slot_radius + 1;
-  static_assert(slot_inv_mass < motion_stride);
+  static constexpr int motion_stride = MotionRecord<Dim>::stride;
+  static constexpr int slot_v = MotionRecord<Dim>::slot_v, slot_w = MotionRecord<Dim>::slot_w,
+                       slot_radius = MotionRecord<Dim>::slot_radius, slot_inv_mass = MotionRecord<Dim>::slot_inv_mass;
   const int* species = nullptr;
   const double* coefficients = nullptr;  ///< LawCoefficients<double> of species pair (a, b) at a n_species + b
   int n_species = 1;

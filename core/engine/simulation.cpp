@@ -111,10 +111,12 @@ void Simulation<Dim>::compute_forces(const DriftStats<Dim>* drift) {
   }
   const bool rebuild = rebuild_requested_ || (drift ? list_.needs_rebuild(n, drift->d2_max, drift->d2_centred_max)
                                                      : list_.needs_rebuild(p_));
+  bool motion_written = drift != nullptr;  // by the drift pass, unless reordered since
   if (config_.reorder_interval > 0 && steps_ % config_.reorder_interval == 0 &&
       steps_ != last_reorder_step_) {
     last_reorder_step_ = steps_;
     sort_particles();  // the list, its history and reference positions follow: no rebuild
+    motion_written = false;
   }
   if (rebuild) {
     rebuild_requested_ = false;
@@ -125,7 +127,7 @@ void Simulation<Dim>::compute_forces(const DriftStats<Dim>* drift) {
   // A recomputation at the same positions (the first step, or after adding
   // particles or walls) does not advance the tangential springs: they hold
   // the displacement of the steps so far.
-  stats_ = forces_.compute(p_, list_, walls_, drift ? config_.dt : 0.0);
+  stats_ = forces_.compute(p_, list_, walls_, drift ? config_.dt : 0.0, motion_written);
   if (stats_.max_overlap > config_.overlap_limit) {
     std::ostringstream what;
     what << "overlap " << stats_.max_overlap << " d exceeds the limit " << config_.overlap_limit
@@ -174,8 +176,9 @@ void Simulation<Dim>::sort_particles() {
 
 template <int Dim>
 void Simulation<Dim>::advance(int kicks) {
-  const DriftStats<Dim> drift = VelocityVerlet<Dim>::kick_drift_reset(p_, config_.dt, kicks, gravity_,
-                                                                      list_.reference_positions(), list_.drift_centre());
+  const DriftStats<Dim> drift =
+      VelocityVerlet<Dim>::kick_drift_reset(p_, config_.dt, kicks, gravity_, list_.reference_positions(),
+                                            list_.drift_centre(), forces_.motion_records(p_.size()));
   const double v2_max = drift.v2_max;
   ++steps_;
   time_ += config_.dt;

@@ -155,7 +155,8 @@ class Simulation {
 
  private:
   /// Forces of the current positions; `drift` given: the drift pass has
-  /// already reset the forces and measured the displacements.
+  /// already reset the forces, measured the displacements and written the
+  /// contact pass's motion records.
   void compute_forces(const DriftStats<Dim>* drift = nullptr);
   /// Kicks (1 or 2, see VelocityVerlet::kick_drift_reset), drift, clock,
   /// blow-up checks and the new forces: all of a step but its last kick.

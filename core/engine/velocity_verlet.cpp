@@ -1,9 +1,11 @@
-#include "core/engine/threads.hpp"
 #include "core/engine/velocity_verlet.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "core/engine/motion_record.hpp"
+#include "core/engine/threads.hpp"
 
 namespace dem {
 
@@ -23,7 +25,8 @@ void VelocityVerlet<Dim>::kick(Particles<Dim>& p, double dt) {
 
 template <int Dim>
 DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double dt, int kicks, const Vec& gravity,
-                                                      const std::vector<Vec>& x_ref, const Vec& centre) {
+                                                      const std::vector<Vec>& x_ref, const Vec& centre,
+                                                      double* motion) {
   const std::size_t n = p.size();
   const double h = 0.5 * dt;
   const bool have_ref = x_ref.size() == n;
@@ -48,6 +51,17 @@ DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double 
     const double* const __restrict inv_i = p.inv_inertia.data();
     const std::uint8_t* const __restrict fixed = p.fixed.data();
     const Vec* const __restrict ref = x_ref.data();
+    const double* const __restrict radius = p.radius.data();
+    double* const __restrict record = motion;
+    constexpr int S = MotionRecord<Dim>::stride;
+    // The record of particle i from its velocities held in registers.
+    auto write_record = [&](std::size_t i, const Vec& v, const Omega& w) {
+      if (record == nullptr) return;
+      const double* wp;
+      if constexpr (Dim == 3) wp = w.data();
+      else wp = &w;
+      MotionRecord<Dim>::write(record + i * S, v.data(), wp, radius[i], inv_m[i]);
+    };
 #pragma omp for schedule(static) reduction(max : v2_max, d2_max, d2c_max, hi0, hi1, hi2) \
     reduction(min : lo0, lo1, lo2) reduction(+ : v2_sum, x_sum)
     for (std::size_t i = 0; i < n; ++i) {
@@ -60,6 +74,7 @@ DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double 
           w += b * pt[i];
           pw[i] = w;
         }
+        write_record(i, pv[i], pw[i]);
         pf[i] = Vec::Zero();
         pt[i] = DimTraits<Dim>::zero_omega();
       } else {
@@ -78,6 +93,7 @@ DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double 
         pv[i] = v;
         pw[i] = w;
         px[i] = x;
+        write_record(i, v, w);
         pf[i] = gravity / inv_m[i];
         pt[i] = DimTraits<Dim>::zero_omega();
         const double v2 = v.squaredNorm();

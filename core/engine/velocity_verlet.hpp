@@ -41,9 +41,13 @@ struct VelocityVerlet {
    *  reference positions: its largest length, its largest distance from
    *  `centre`, and the box of the displacements), and the forces and
    *  torques reset to gravity \f$m g\f$ (zero for fixed particles) for
-   *  the next force pass. */
+   *  the next force pass. With `motion` (not null), it also writes each
+   *  particle's MotionRecord there (stride MotionRecord<Dim>::stride) with
+   *  the velocities after the kicks, which it holds: the force pass's
+   *  records (ContactForces::motion_records) without a pass of their own. */
   static DriftStats<Dim> kick_drift_reset(Particles<Dim>& p, double dt, int kicks, const Vec& gravity,
-                                          const std::vector<Vec>& x_ref, const Vec& centre);
+                                          const std::vector<Vec>& x_ref, const Vec& centre,
+                                          double* motion = nullptr);
 };
 
 extern template struct VelocityVerlet<2>;

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "core/common/errors.hpp"
+#include "core/engine/motion_record.hpp"
+#include "core/engine/velocity_verlet.hpp"
 #include "core/io/checkpoint.hpp"
 #include "dims.hpp"
 #include "engine_setup.hpp"
@@ -328,6 +330,49 @@ TYPED_TEST(Conservation, RunIsBitwiseStepByStepOnOneAndTwoThreads) {
     ASSERT_EQ(wa.size(), 2u);
     for (std::size_t w = 0; w < 2; ++w)
       for (std::size_t i = 0; i < pa.size(); ++i) ASSERT_EQ(wa[w][i], wb[w][i]) << "wall " << w;
+  }
+}
+
+TYPED_TEST(Conservation, KickDriftWritesTheContactPassRecordsOfItsVelocities) {
+  // The drift pass writes the law pass's motion records as it goes
+  // (Simulation::advance; ContactForces::compute then writes none): each
+  // record must be the particle's state after the pass, free, held and
+  // turning particles alike, on one and two threads.
+  constexpr int Dim = TypeParam::value;
+  using Vec = typename DimTraits<Dim>::Vec;
+  using R = MotionRecord<Dim>;
+  const RestoreThreads restore;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Particles<Dim> p;
+    const std::size_t n = 3000;  // two threads (threads_for)
+    for (std::size_t k = 0; k < n; ++k) {
+      Vec x, v;
+      for (int a = 0; a < Dim; ++a) x[a] = u(rng), v[a] = u(rng);
+      const bool fixed = k % 5 == 0;
+      const std::size_t i = p.add(x, v, dp * (1.0 + 0.2 * u(rng)), 2500.0, 0, fixed, Inertia::sphere, k % 10 == 0);
+      for (int a = 0; a < Dim; ++a) p.f[i][a] = 1e-3 * u(rng);
+      if constexpr (Dim == 3)
+        for (int a = 0; a < 3; ++a) p.torque[i][a] = 1e-6 * u(rng), p.w[i][a] = 10.0 * u(rng);
+      else
+        p.torque[i] = 1e-6 * u(rng), p.w[i] = 10.0 * u(rng);
+    }
+    std::vector<double> records(n * R::stride, -1.0);
+    VelocityVerlet<Dim>::kick_drift_reset(p, 1e-5, 2, vec<Dim>(0.0, -9.81), {}, Vec::Zero(), records.data());
+    std::size_t turning = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double expected[R::stride];
+      const double* w;
+      if constexpr (Dim == 3) w = p.w[i].data();
+      else w = &p.w[i];
+      R::write(expected, p.v[i].data(), w, p.radius[i], p.inv_mass[i]);
+      for (int s = 0; s < R::stride; ++s)
+        ASSERT_EQ(records[i * R::stride + s], expected[s]) << "particle " << i << ", slot " << s;
+      turning += p.fixed[i] == Particles<Dim>::turning && DimTraits<Dim>::squared_norm(p.w[i]) > 0.0;
+    }
+    EXPECT_GT(turning, 0u);  // the turning particles' spins were kicked, and recorded
   }
 }
 
