@@ -1,4 +1,3 @@
-#include "core/engine/threads.hpp"
 #include "core/engine/neighbor_list.hpp"
 
 #include <omp.h>
@@ -11,6 +10,7 @@
 #include <string>
 
 #include "core/common/errors.hpp"
+#include "core/engine/threads.hpp"
 
 namespace dem {
 
@@ -33,7 +33,15 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   // Named steps: the grid, the particles binned in its cells, the pairs of
   // a half stencil of cells, the entries sorted by owner and neighbour,
   // the history of the old list carried over.
-  for (auto& x : p.x) box.wrap(x);
+  // Every per-particle pass of a build runs on the threads' particle
+  // ranges (schedule(static), as the drift pass): each thread writes the
+  // particles, entries and reference positions it reads in the next step,
+  // so that no cache line moves between cores for them.
+  const std::size_t n = p.size();
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) box.wrap(p.x[i]);
+  });
   build_wrapped(p, box);
 }
 
@@ -74,7 +82,12 @@ void NeighborList<Dim>::build_wrapped(Particles<Dim>& p, const SimulationBox<Dim
   search_pairs(p, box, grid);
   sort_entries(p.size());
   carry_history(p.size(), n_old, have_old);
-  x_build_ = p.x;
+  const std::size_t n = p.size();
+  x_build_.resize(n);
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) x_build_[i] = p.x[i];
+  });
   drift_centre_ = Vec::Zero();
   ++n_builds_;
 }
@@ -306,9 +319,12 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
 template <int Dim>
 void NeighborList<Dim>::set_owners(std::size_t n) {
   owner_.resize(offsets_[n]);
-  for (std::size_t i = 0; i < n; ++i)
-    std::fill(owner_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
-              owner_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]), static_cast<int>(i));
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      std::fill(owner_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
+                owner_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]), static_cast<int>(i));
+  });
 }
 
 template <int Dim>
@@ -350,11 +366,15 @@ void NeighborList<Dim>::sort_entries(std::size_t n) {
 template <int Dim>
 void NeighborList<Dim>::carry_history(std::size_t n, std::size_t n_old, bool have_old) {
   const std::size_t write = j_.size();
-  xi_.assign(write, Vec::Zero());
-  held_.assign(write, 0);
+  xi_.resize(write);  // each entry written below, by the thread of its particle
+  held_.resize(write);
   parallel_region(threads_for(n), [&] {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
+        xi_[a] = Vec::Zero();
+        held_[a] = 0;
+      }
       if (have_old && i < n_old) {  // carry the history over (both lists sorted by j)
         std::size_t o = old_offsets_[i];
         for (std::size_t a = offsets_[i]; a < offsets_[i + 1]; ++a) {
