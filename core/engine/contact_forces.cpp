@@ -286,8 +286,8 @@ void ContactForces<Dim>::pair_forces(Particles<Dim>& p, NeighborList<Dim>& list,
 
 template <int Dim>
 void ContactForces<Dim>::write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end,
-                                       bool motion_written) {
-  if (narrow_) {
+                                       bool positions, bool motion_written) {
+  if (positions) {
     constexpr int S = NarrowPhaseArgs<Dim>::position_stride;
     for (std::size_t i = i_begin; i < i_end; ++i) {
       double* const r = &position_[i * S];
@@ -337,7 +337,7 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
   if (!motion_written) motion_.resize(n * MotionRecord<Dim>::stride);
   else if (motion_.size() != n * MotionRecord<Dim>::stride)
     throw std::logic_error("ContactForces::compute: motion records written for another particle count");
-  if (narrow_) {
+  if (narrow_ && !prefetch) {  // the prefetching narrow phase reads the particles
     position_.resize(n * NarrowPhaseArgs<Dim>::position_stride);
     for (int code = 0; code < 27; ++code)
       for (int a = 0; a < Dim; ++a) shift_table_[a * 32 + code] = list.image_shift(code)[a];
@@ -345,7 +345,7 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
   parallel_region(n_threads, [&] {
     const int tid = omp_get_thread_num();
     const std::size_t b = split[tid], e = split[tid + 1];
-    write_records(p, b, e, motion_written);
+    write_records(p, b, e, narrow_ && !prefetch, motion_written);
     if (n_threads > 1) {
 #pragma omp barrier
     }

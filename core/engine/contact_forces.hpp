@@ -162,11 +162,12 @@ class ContactForces {
   /// particles (or queued for those beyond `i_end`), in pair order.
   void scatter(Particles<Dim>& p, NeighborList<Dim>& list, std::size_t n_c, std::size_t i_end, Scratch& scratch,
                ContactStats& st) const;
-  /// With the vector narrow phase, the position records
+  /// With `positions` (the vector narrow phase runs), the position records
   /// (NarrowPhaseArgs::position) of particles [i_begin, i_end) from `p`;
   /// and unless `motion_written`, the law pass's motion records
   /// (LawPassArgs::motion).
-  void write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end, bool motion_written);
+  void write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end, bool positions,
+                     bool motion_written);
   /// Contacts with the walls (each particle against each plane).
   void wall_forces(Particles<Dim>& p, const std::vector<PlaneWall>& walls, double dt, ContactStats& stats);
 
