@@ -96,6 +96,7 @@ add_library(dem_engine STATIC
   core/engine/law_pass_avx2.cpp
   core/engine/law_pass_avx512.cpp
   core/engine/narrow_phase_avx512.cpp
+  core/engine/kick_drift_avx512.cpp
   core/engine/velocity_verlet.cpp
   core/engine/simulation.cpp
   core/engine/sampling.cpp
@@ -114,9 +115,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   # _mm512_undefined_* (GCC bug 105593, fixed in GCC 13).
   set(DEM_AVX512 -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl -Wno-maybe-uninitialized)
   set_source_files_properties(core/engine/law_pass_avx512.cpp PROPERTIES COMPILE_OPTIONS "${DEM_AVX512}")
-  # -ffp-contract=off: the narrow phase rounds as the scalar one does (narrow_phase_avx512.cpp).
-  set_source_files_properties(core/engine/narrow_phase_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                              "${DEM_AVX512};-ffp-contract=off")
+  # -ffp-contract=off: the narrow phase and the drift pass round as their
+  # one-at-a-time forms do (narrow_phase_avx512.cpp, kick_drift_avx512.cpp).
+  set_source_files_properties(core/engine/narrow_phase_avx512.cpp core/engine/kick_drift_avx512.cpp
+                              PROPERTIES COMPILE_OPTIONS "${DEM_AVX512};-ffp-contract=off")
 endif()
 target_link_libraries(dem_engine PUBLIC dem_geometry OpenMP::OpenMP_CXX)
 

@@ -20,6 +20,7 @@ add_executable(dem_tests
   core/engine/contact_law_test.cpp
   core/engine/law_pass_test.cpp
   core/engine/narrow_phase_test.cpp
+  core/engine/kick_drift_test.cpp
   core/engine/linear_law_test.cpp
   core/engine/rolling_resistance_test.cpp
   core/engine/threads_test.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/engine/kick_drift.hpp"
 #include "core/engine/motion_record.hpp"
 #include "core/engine/threads.hpp"
 
@@ -26,7 +27,7 @@ void VelocityVerlet<Dim>::kick(Particles<Dim>& p, double dt) {
 template <int Dim>
 DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double dt, int kicks, const Vec& gravity,
                                                       const std::vector<Vec>& x_ref, const Vec& centre,
-                                                      double* motion) {
+                                                      double* motion, SimdIsa isa) {
   const std::size_t n = p.size();
   const double h = 0.5 * dt;
   const bool have_ref = x_ref.size() == n;
@@ -38,6 +39,29 @@ DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double 
   // The sum of the moved positions' coordinates: not finite when a position
   // is (v2_sum catches the velocities, and an overflowing speed).
   double x_sum = 0.0;
+  // Blocks of particles, in order over the threads (as a static schedule
+  // of the particles would give them, to a block): each through the vector
+  // pass where there is one, its last few (and every particle where there
+  // is none) one at a time below, the same arithmetic.
+  constexpr std::size_t block = 64;
+  const std::size_t n_blocks = (n + block - 1) / block;
+  const KickDriftKernel<Dim> kernel = isa == SimdIsa::avx512 ? kick_drift_avx512<Dim>() : nullptr;
+  KickDriftArgs<Dim> common;
+  if (kernel) {
+    common.x = p.x.data()->data();
+    common.v = p.v.data()->data();
+    common.f = p.f.data()->data();
+    common.w = reinterpret_cast<double*>(p.w.data());
+    common.torque = reinterpret_cast<double*>(p.torque.data());
+    common.inv_mass = p.inv_mass.data();
+    common.inv_inertia = p.inv_inertia.data();
+    common.radius = p.radius.data();
+    common.fixed = p.fixed.data();
+    common.x_ref = have_ref ? x_ref.data()->data() : nullptr;
+    common.motion = motion;
+    common.h = h, common.dt = dt, common.kicks = kicks;
+    for (int a = 0; a < Dim; ++a) common.gravity[a] = gravity[a], common.centre[a] = centre[a];
+  }
   parallel_region(threads_for(n), [&] {
     // The arrays' addresses held in registers (the stores through them
     // cannot move them).
@@ -64,7 +88,25 @@ DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double 
     };
 #pragma omp for schedule(static) reduction(max : v2_max, d2_max, d2c_max, hi0, hi1, hi2) \
     reduction(min : lo0, lo1, lo2) reduction(+ : v2_sum, x_sum)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t blk = 0; blk < n_blocks; ++blk) {
+     const std::size_t i1 = std::min(n, (blk + 1) * block);
+     std::size_t i = blk * block;
+     if (kernel) {
+       KickDriftArgs<Dim> args = common;
+       args.i0 = i, args.i1 = i1;
+       i += kernel(args);
+       v2_max = std::max(v2_max, args.v2_max);
+       v2_sum += args.v2_sum;
+       x_sum += args.x_sum;
+       if (have_ref) {
+         d2_max = std::max(d2_max, args.d2_max);
+         d2c_max = std::max(d2c_max, args.d2c_max);
+         lo0 = std::min(lo0, args.lo[0]), hi0 = std::max(hi0, args.hi[0]);
+         lo1 = std::min(lo1, args.lo[1]), hi1 = std::max(hi1, args.hi[1]);
+         if constexpr (Dim == 3) lo2 = std::min(lo2, args.lo[2]), hi2 = std::max(hi2, args.hi[2]);
+       }
+     }
+     for (; i < i1; ++i) {
       Vec x = px[i];
       if (fixed[i]) {
         if (fixed[i] == Particles<Dim>::turning) {  // held in place, turned by its torque
@@ -109,6 +151,7 @@ DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double 
         lo1 = std::min(lo1, d[1]), hi1 = std::max(hi1, d[1]);
         if constexpr (Dim == 3) lo2 = std::min(lo2, d[2]), hi2 = std::max(hi2, d[2]);
       }
+     }
     }
   });
   DriftStats<Dim> st;

@@ -4,6 +4,7 @@
  */
 #include <vector>
 
+#include "core/engine/law_pass.hpp"
 #include "core/engine/particles.hpp"
 
 namespace dem {
@@ -44,10 +45,12 @@ struct VelocityVerlet {
    *  the next force pass. With `motion` (not null), it also writes each
    *  particle's MotionRecord there (stride MotionRecord<Dim>::stride) with
    *  the velocities after the kicks, which it holds: the force pass's
-   *  records (ContactForces::motion_records) without a pass of their own. */
+   *  records (ContactForces::motion_records) without a pass of their own.
+   *  `isa`: SimdIsa::avx512 runs the 3D pass eight particles at a time
+   *  (kick_drift.hpp), bitwise the same; any other, one at a time. */
   static DriftStats<Dim> kick_drift_reset(Particles<Dim>& p, double dt, int kicks, const Vec& gravity,
                                           const std::vector<Vec>& x_ref, const Vec& centre,
-                                          double* motion = nullptr);
+                                          double* motion = nullptr, SimdIsa isa = simd_isa());
 };
 
 extern template struct VelocityVerlet<2>;
