@@ -10,7 +10,7 @@
 #             0.67, 1, 1.25, 2) at H_b = 1.0, 1.4, 1.8, 2.0 d (Set 10's
 #             generation, Set 1's Phi added), 30 deg, 6 s after the tilt;
 #   seeds/    the second seed of Sets 3-5 (Phi = 0.67, 1, 1.25), for Fig.
-#             11a's error bars;
+#             11a's error bars (seeds/table.md, seeds/fig11a/);
 #   fig15_*/  Fig. 15: mu-base and e-base at 0.1, 0.5, 1 on the poured
 #             bases Phi = 1, 2 at H_b = 1.0 d and Phi = 2 at 1.8 d (the flat
 #             plane has no particle to turn: fig15_3d's runs are its).
@@ -31,7 +31,7 @@
 #
 # Wall time on the 2-core development machine: 30-60 min a case on one
 # core at 30 deg (a flow that slides whole runs faster than one that
-# shears: fewer contacts); 24 cases for fig4, 6 for seeds, 15 for fig15.
+# shears: fewer contacts); 24 cases for fig4, 12 for seeds, 15 for fig15.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib/runs.sh"  # $root, $build, pin_programs, the sweep helpers
 work="${1:-$build/paper_results}/turning_base"
@@ -76,4 +76,7 @@ for part in ${PARTS:-key fig4 seeds fig15}; do
   esac
 done
 python3 "$root/paper/discrepancies_3d/table_turning_base.py" "$keep/fig4" "$root/data/results/fig4_3d/theta30" >/dev/null
-echo "data/results/paper_3d/turning_base updated from $work (fig4/table.md)"
+if [ -d "$keep/seeds/cases" ]; then
+  DEM_DATA_DIR="$root/data" python3 "$root/paper/discrepancies_3d/table_seeds.py" "$keep/fig4" "$keep/seeds" >/dev/null
+fi
+echo "data/results/paper_3d/turning_base updated from $work (fig4/table.md, seeds/table.md)"

@@ -381,3 +381,27 @@ def test_paper_3d_turning_table_sets_each_base_beside_the_held_one(tmp_path):
     assert p2[8] == "0.800" and p2[9] == "0.290", p2
     assert rows[1][9] == "-", rows[1]  # no held run of that base
     assert p2[10] == "accelerating", p2
+
+
+def test_paper_3d_seeds_table_sets_the_two_seeds_side_by_side_with_their_error_bar(tmp_path):
+    fig4, seeds = str(tmp_path / "fig4"), str(tmp_path / "seeds")
+    screen_case(fig4, "phi-1_hb-1.0_theta-30_seed1", 0.4, lambda t: 0.1 * t, ra=0.68)
+    screen_case(seeds, "phi-1_hb-1.0_theta-30_seed2", 0.3, lambda t: 0.05 * t, ra=0.70)
+    screen_case(fig4, "phi-2_hb-1.8_theta-30_seed1", 0.3, lambda t: 0.13, ra=0.64)  # one seed only
+    env = dict(os.environ, DEM_DATA_DIR=os.path.join(ROOT, "data"))
+    out = subprocess.run([sys.executable, os.path.join(ROOT, "paper/discrepancies_3d/table_seeds.py"), fig4, seeds],
+                         check=True, capture_output=True, text=True, env=env).stdout
+    table = open(os.path.join(seeds, "table.md")).read()
+    assert out.strip() == table.strip()
+    rows = {(r[0], r[1]): r for r in ([c.strip() for c in l.strip("|").split("|")] for l in table.splitlines()
+                                      if l.startswith("| 1 ") or l.startswith("| 2 "))}
+    two = rows[("1", "1.0")]
+    assert two[2:5] == ["0.680", "0.700", "0.690 ± 0.010"], two
+    # 0.1 t and 0.05 t, their means over +-0.1 s: 0.6 and 0.3 at 6 s; mean 0.45, half the difference 0.15.
+    assert two[9] == "0.600, 0.300" and two[10] == "0.450 ± 0.150", two
+    one = rows[("2", "1.8")]
+    assert one[3] == "-" and one[10] == "0.130", one  # no second seed: no error bar
+    data = [l.split() for l in open(os.path.join(seeds, "fig11a", "ratio_vs_Ra.dat")) if not l.startswith("#")]
+    got = sorted((float(r[0]), float(r[3]), int(r[4])) for r in data)
+    assert [(ra, n) for ra, _, n in got] == [(0.64, 1), (0.69, 2)], data
+    assert got[0][1] == 0.0 and abs(got[1][1] - 0.15) < 0.002, data  # the error bar of the ratio
