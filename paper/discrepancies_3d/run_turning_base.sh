@@ -77,6 +77,6 @@ for part in ${PARTS:-key fig4 seeds fig15}; do
 done
 python3 "$root/paper/discrepancies_3d/table_turning_base.py" "$keep/fig4" "$root/data/results/fig4_3d/theta30" >/dev/null
 if [ -d "$keep/seeds/cases" ]; then
-  DEM_DATA_DIR="$root/data" python3 "$root/paper/discrepancies_3d/table_seeds.py" "$keep/fig4" "$keep/seeds" >/dev/null
+  python3 "$root/paper/discrepancies_3d/table_seeds.py" "$keep/fig4" "$keep/seeds" >/dev/null
 fi
 echo "data/results/paper_3d/turning_base updated from $work (fig4/table.md, seeds/table.md)"

@@ -8,7 +8,7 @@ import os
 import shutil
 import subprocess
 
-DATA = os.environ.get("DEM_DATA_DIR", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data"))
+DATA = os.environ.get("DEM_DATA_DIR", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data"))
 
 
 def slip_thresholds():

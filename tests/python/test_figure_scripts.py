@@ -388,7 +388,7 @@ def test_paper_3d_seeds_table_sets_the_two_seeds_side_by_side_with_their_error_b
     screen_case(fig4, "phi-1_hb-1.0_theta-30_seed1", 0.4, lambda t: 0.1 * t, ra=0.68)
     screen_case(seeds, "phi-1_hb-1.0_theta-30_seed2", 0.3, lambda t: 0.05 * t, ra=0.70)
     screen_case(fig4, "phi-2_hb-1.8_theta-30_seed1", 0.3, lambda t: 0.13, ra=0.64)  # one seed only
-    env = dict(os.environ, DEM_DATA_DIR=os.path.join(ROOT, "data"))
+    env = {k: v for k, v in os.environ.items() if k != "DEM_DATA_DIR"}  # the thresholds found from the script's place
     out = subprocess.run([sys.executable, os.path.join(ROOT, "paper/discrepancies_3d/table_seeds.py"), fig4, seeds],
                          check=True, capture_output=True, text=True, env=env).stdout
     table = open(os.path.join(seeds, "table.md")).read()
