@@ -173,9 +173,9 @@ void ContactForces<Dim>::scatter(Particles<Dim>& p, NeighborList<Dim>& list, std
   // registers over its run) costs a mispredicted exit per particle, more
   // than the reloads it saves (docs/engine-speed.md). The law pass gave the
   // levers r n x F, so no radius is read here. Component by component
-  // through plain pointers: built from Eigen vectors, the levers went
-  // through the stack as two 8-byte stores read back by one 16-byte load,
-  // which the store buffer cannot forward (a stall per contact).
+  // through plain pointers: Eigen temporaries of the levers are spilled as
+  // two 8-byte stores read back by one 16-byte load, which the store
+  // buffer cannot forward (a stall per contact).
   constexpr int W = Dim == 3 ? 3 : 1;  // components of a torque
   const bool rolling = (features_ & rolling_resistance) != 0;
   double* const __restrict f = p.f.data()->data();

@@ -2,9 +2,13 @@
 /** @file
  * @brief The drift pass of VelocityVerlet::kick_drift_reset on AVX-512:
  *  eight particles at a time, the same operations in the same order as the
- *  one-particle form (velocity_verlet.cpp), so the same trajectories,
- *  bitwise. Raw arrays: compiled in its own translation unit with the
- *  AVX-512 flags, called only where simd_isa() is SimdIsa::avx512.
+ *  one-particle form (velocity_verlet.cpp), so the same particles, records,
+ *  largest displacements and largest speed, bitwise, hence the same
+ *  trajectories (the sums, only tested for being finite, add in another
+ *  order; the box of the displacements can differ in the sign of a zero).
+ *  Raw arrays: compiled in its own translation unit with the AVX-512 flags,
+ *  called only where the CPU has them (VelocityVerlet::kick_drift_reset's
+ *  `isa`).
  */
 #include <cstddef>
 #include <cstdint>
@@ -14,12 +18,11 @@ namespace dem {
 /** @brief What the pass reads and writes for particles [i0, i1), and what it saw. */
 template <int Dim>
 struct KickDriftArgs {
-  static constexpr int n_omega = Dim == 3 ? 3 : 1;
   double* x = nullptr;       ///< Dim a particle
   double* v = nullptr;       ///< Dim a particle
   double* f = nullptr;       ///< Dim a particle: read, then set to the weight (zero for fixed particles)
-  double* w = nullptr;       ///< n_omega a particle
-  double* torque = nullptr;  ///< n_omega a particle: read, then zeroed
+  double* w = nullptr;       ///< 3 a particle in 3D, 1 in 2D
+  double* torque = nullptr;  ///< as w: read, then zeroed
   const double* inv_mass = nullptr;
   const double* inv_inertia = nullptr;
   const double* radius = nullptr;

@@ -6,9 +6,6 @@
 // arithmetic and merged back for the stores.
 #include "core/engine/kick_drift.hpp"
 
-#include <algorithm>
-#include <array>
-
 #include "core/engine/motion_record.hpp"
 
 #if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
@@ -22,12 +19,14 @@ namespace dem {
 namespace {
 
 /// Index vectors of the splits and merges of eight 3-vectors (24 doubles,
-/// flat index 3 k + c for particle k, axis c, in three registers).
+/// flat index 3 k + c for particle k, axis c, in three registers). Plain
+/// arrays, no library template: nothing compiled here may be shared with
+/// the portable code.
 struct Interleave3 {
   // split: axis c of the 8 particles, from (r0, r1) then (that, r2)
-  std::array<std::array<long long, 8>, 3> split_a{}, split_b{};
+  long long split_a[3][8] = {}, split_b[3][8] = {};
   // merge: register r of the flat layout, from (X, Y) then (that, Z)
-  std::array<std::array<long long, 8>, 3> merge_a{}, merge_b{};
+  long long merge_a[3][8] = {}, merge_b[3][8] = {};
   constexpr Interleave3() {
     for (int c = 0; c < 3; ++c)
       for (int k = 0; k < 8; ++k) {
@@ -45,9 +44,7 @@ struct Interleave3 {
 };
 constexpr Interleave3 interleave3{};
 
-[[gnu::always_inline]] inline __m512i index(const std::array<long long, 8>& a) {
-  return _mm512_loadu_si512(a.data());
-}
+[[gnu::always_inline]] inline __m512i index(const long long (&a)[8]) { return _mm512_loadu_si512(a); }
 
 /// Loads eight 3-vectors from `p` (24 doubles) as one register an axis.
 [[gnu::always_inline]] inline void load3(const double* p, __m512d (&out)[3]) {
@@ -170,14 +167,18 @@ std::size_t kick_drift(KickDriftArgs<3>& a) {
   }
   // The lanes reduced through memory (GCC 12's _mm512_reduce_* set off
   // -Wuninitialized on its own headers, GCC bug 105593).
-  a.v2_max = lanes(v2_max, [](double p, double q) { return std::max(p, q); });
-  a.v2_sum = lanes(v2_sum, [](double p, double q) { return p + q; });
-  a.x_sum = lanes(x_sum, [](double p, double q) { return p + q; });
-  a.d2_max = lanes(d2_max, [](double p, double q) { return std::max(p, q); });
-  a.d2c_max = lanes(d2c_max, [](double p, double q) { return std::max(p, q); });
+  // (std::max and std::min written out: no library template here.)
+  const auto max = [](double p, double q) { return p < q ? q : p; };
+  const auto min = [](double p, double q) { return q < p ? q : p; };
+  const auto sum = [](double p, double q) { return p + q; };
+  a.v2_max = lanes(v2_max, max);
+  a.v2_sum = lanes(v2_sum, sum);
+  a.x_sum = lanes(x_sum, sum);
+  a.d2_max = lanes(d2_max, max);
+  a.d2c_max = lanes(d2c_max, max);
   for (int c = 0; c < 3; ++c) {
-    a.lo[c] = lanes(lo[c], [](double p, double q) { return std::min(p, q); });
-    a.hi[c] = lanes(hi[c], [](double p, double q) { return std::max(p, q); });
+    a.lo[c] = lanes(lo[c], min);
+    a.hi[c] = lanes(hi[c], max);
   }
   return count;
 }

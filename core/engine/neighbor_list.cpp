@@ -33,10 +33,10 @@ void NeighborList<Dim>::build(Particles<Dim>& p, const SimulationBox<Dim>& box) 
   // Named steps: the grid, the particles binned in its cells, the pairs of
   // a half stencil of cells, the entries sorted by owner and neighbour,
   // the history of the old list carried over.
-  // Every per-particle pass of a build runs on the threads' particle
-  // ranges (schedule(static), as the drift pass): each thread writes the
-  // particles, entries and reference positions it reads in the next step,
-  // so that no cache line moves between cores for them.
+  // Every per-particle pass of a build runs in parallel over the
+  // particles in order (schedule(static)), so that each thread writes
+  // about the particles, entries and reference positions it reads in the
+  // next step's passes, whose ranges lie close to these.
   const std::size_t n = p.size();
   parallel_region(threads_for(n), [&] {
 #pragma omp for schedule(static)

@@ -1,18 +1,18 @@
-#include "core/engine/threads.hpp"
 #include "core/engine/simulation.hpp"
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
-#include <utility>
 #include <cmath>
+#include <cstdint>
+#include <iomanip>
 #include <limits>
 #include <numbers>
-#include <iomanip>
 #include <sstream>
+#include <utility>
 
 #include "core/common/errors.hpp"
 #include "core/engine/laws/laws.hpp"
+#include "core/engine/threads.hpp"
 
 namespace dem {
 
@@ -178,7 +178,7 @@ template <int Dim>
 void Simulation<Dim>::advance(int kicks) {
   const DriftStats<Dim> drift =
       VelocityVerlet<Dim>::kick_drift_reset(p_, config_.dt, kicks, gravity_, list_.reference_positions(),
-                                            list_.drift_centre(), forces_.motion_records(p_.size()));
+                                            list_.drift_centre(), forces_.motion_records(p_.size()), config_.isa);
   const double v2_max = drift.v2_max;
   ++steps_;
   time_ += config_.dt;

@@ -89,69 +89,69 @@ DriftStats<Dim> VelocityVerlet<Dim>::kick_drift_reset(Particles<Dim>& p, double 
 #pragma omp for schedule(static) reduction(max : v2_max, d2_max, d2c_max, hi0, hi1, hi2) \
     reduction(min : lo0, lo1, lo2) reduction(+ : v2_sum, x_sum)
     for (std::size_t blk = 0; blk < n_blocks; ++blk) {
-     const std::size_t i1 = std::min(n, (blk + 1) * block);
-     std::size_t i = blk * block;
-     if (kernel) {
-       KickDriftArgs<Dim> args = common;
-       args.i0 = i, args.i1 = i1;
-       i += kernel(args);
-       v2_max = std::max(v2_max, args.v2_max);
-       v2_sum += args.v2_sum;
-       x_sum += args.x_sum;
-       if (have_ref) {
-         d2_max = std::max(d2_max, args.d2_max);
-         d2c_max = std::max(d2c_max, args.d2c_max);
-         lo0 = std::min(lo0, args.lo[0]), hi0 = std::max(hi0, args.hi[0]);
-         lo1 = std::min(lo1, args.lo[1]), hi1 = std::max(hi1, args.hi[1]);
-         if constexpr (Dim == 3) lo2 = std::min(lo2, args.lo[2]), hi2 = std::max(hi2, args.hi[2]);
-       }
-     }
-     for (; i < i1; ++i) {
-      Vec x = px[i];
-      if (fixed[i]) {
-        if (fixed[i] == Particles<Dim>::turning) {  // held in place, turned by its torque
-          const double b = h * inv_i[i];
-          Omega w = pw[i];
-          if (kicks == 2) w += b * pt[i];
-          w += b * pt[i];
-          pw[i] = w;
+      const std::size_t i1 = std::min(n, (blk + 1) * block);
+      std::size_t i = blk * block;
+      if (kernel) {
+        KickDriftArgs<Dim> args = common;
+        args.i0 = i, args.i1 = i1;
+        i += kernel(args);
+        v2_max = std::max(v2_max, args.v2_max);
+        v2_sum += args.v2_sum;
+        x_sum += args.x_sum;
+        if (have_ref) {
+          d2_max = std::max(d2_max, args.d2_max);
+          d2c_max = std::max(d2c_max, args.d2c_max);
+          lo0 = std::min(lo0, args.lo[0]), hi0 = std::max(hi0, args.hi[0]);
+          lo1 = std::min(lo1, args.lo[1]), hi1 = std::max(hi1, args.hi[1]);
+          if constexpr (Dim == 3) lo2 = std::min(lo2, args.lo[2]), hi2 = std::max(hi2, args.hi[2]);
         }
-        write_record(i, pv[i], pw[i]);
-        pf[i] = Vec::Zero();
-        pt[i] = DimTraits<Dim>::zero_omega();
-      } else {
-        const double a = h * inv_m[i], b = h * inv_i[i];
-        Vec v = pv[i];
-        const Vec f = pf[i];
-        Omega w = pw[i];
-        const Omega t = pt[i];
-        if (kicks == 2) {
+      }
+      for (; i < i1; ++i) {
+        Vec x = px[i];
+        if (fixed[i]) {
+          if (fixed[i] == Particles<Dim>::turning) {  // held in place, turned by its torque
+            const double b = h * inv_i[i];
+            Omega w = pw[i];
+            if (kicks == 2) w += b * pt[i];
+            w += b * pt[i];
+            pw[i] = w;
+          }
+          write_record(i, pv[i], pw[i]);
+          pf[i] = Vec::Zero();
+          pt[i] = DimTraits<Dim>::zero_omega();
+        } else {
+          const double a = h * inv_m[i], b = h * inv_i[i];
+          Vec v = pv[i];
+          const Vec f = pf[i];
+          Omega w = pw[i];
+          const Omega t = pt[i];
+          if (kicks == 2) {
+            v += a * f;
+            w += b * t;
+          }
           v += a * f;
           w += b * t;
+          x += dt * v;
+          pv[i] = v;
+          pw[i] = w;
+          px[i] = x;
+          write_record(i, v, w);
+          pf[i] = gravity / inv_m[i];
+          pt[i] = DimTraits<Dim>::zero_omega();
+          const double v2 = v.squaredNorm();
+          v2_max = std::max(v2_max, v2);
+          v2_sum += v2;
+          x_sum += x.sum();
         }
-        v += a * f;
-        w += b * t;
-        x += dt * v;
-        pv[i] = v;
-        pw[i] = w;
-        px[i] = x;
-        write_record(i, v, w);
-        pf[i] = gravity / inv_m[i];
-        pt[i] = DimTraits<Dim>::zero_omega();
-        const double v2 = v.squaredNorm();
-        v2_max = std::max(v2_max, v2);
-        v2_sum += v2;
-        x_sum += x.sum();
+        if (have_ref) {  // the displacement from the reference position
+          const Vec d = x - ref[i];
+          d2_max = std::max(d2_max, d.squaredNorm());
+          d2c_max = std::max(d2c_max, (d - centre).squaredNorm());
+          lo0 = std::min(lo0, d[0]), hi0 = std::max(hi0, d[0]);
+          lo1 = std::min(lo1, d[1]), hi1 = std::max(hi1, d[1]);
+          if constexpr (Dim == 3) lo2 = std::min(lo2, d[2]), hi2 = std::max(hi2, d[2]);
+        }
       }
-      if (have_ref) {  // the displacement from the reference position
-        const Vec d = x - ref[i];
-        d2_max = std::max(d2_max, d.squaredNorm());
-        d2c_max = std::max(d2c_max, (d - centre).squaredNorm());
-        lo0 = std::min(lo0, d[0]), hi0 = std::max(hi0, d[0]);
-        lo1 = std::min(lo1, d[1]), hi1 = std::max(hi1, d[1]);
-        if constexpr (Dim == 3) lo2 = std::min(lo2, d[2]), hi2 = std::max(hi2, d[2]);
-      }
-     }
     }
   });
   DriftStats<Dim> st;

@@ -46,11 +46,13 @@ struct VelocityVerlet {
    *  particle's MotionRecord there (stride MotionRecord<Dim>::stride) with
    *  the velocities after the kicks, which it holds: the force pass's
    *  records (ContactForces::motion_records) without a pass of their own.
-   *  `isa`: SimdIsa::avx512 runs the 3D pass eight particles at a time
-   *  (kick_drift.hpp), bitwise the same; any other, one at a time. */
+   *  `isa` (one this machine runs: simd_isa(), or a run's
+   *  SimulationConfig::isa): SimdIsa::avx512 runs the 3D pass eight
+   *  particles at a time (kick_drift.hpp), bitwise the same; any other, one
+   *  at a time. */
   static DriftStats<Dim> kick_drift_reset(Particles<Dim>& p, double dt, int kicks, const Vec& gravity,
-                                          const std::vector<Vec>& x_ref, const Vec& centre,
-                                          double* motion = nullptr, SimdIsa isa = simd_isa());
+                                          const std::vector<Vec>& x_ref, const Vec& centre, double* motion,
+                                          SimdIsa isa);
 };
 
 extern template struct VelocityVerlet<2>;

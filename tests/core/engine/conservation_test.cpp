@@ -360,7 +360,8 @@ TYPED_TEST(Conservation, KickDriftWritesTheContactPassRecordsOfItsVelocities) {
         p.torque[i] = 1e-6 * u(rng), p.w[i] = 10.0 * u(rng);
     }
     std::vector<double> records(n * R::stride, -1.0);
-    VelocityVerlet<Dim>::kick_drift_reset(p, 1e-5, 2, vec<Dim>(0.0, -9.81), {}, Vec::Zero(), records.data());
+    VelocityVerlet<Dim>::kick_drift_reset(p, 1e-5, 2, vec<Dim>(0.0, -9.81), {}, Vec::Zero(), records.data(),
+                                          simd_isa());
     std::size_t turning = 0;
     for (std::size_t i = 0; i < n; ++i) {
       double expected[R::stride];

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "core/engine/kick_drift.hpp"
@@ -43,6 +44,14 @@ Particles<3> random_particles(std::size_t n, unsigned seed) {
     const Eigen::Vector3d x(u(rng), u(rng), u(rng)), v(u(rng), u(rng), u(rng));
     const bool fixed = k % 7 == 3 || k % 11 == 0;
     const std::size_t i = p.add(x, v, dp * (1.0 + 0.3 * u(rng)), 2500.0, 0, fixed, Inertia::sphere, k % 3 == 0);
+    if (fixed) {
+      // What add() zeroes for a fixed particle set anyway: both forms must
+      // leave it in place (and a held one unturned) by its flag, not
+      // because its velocity or inverse mass or inertia happen to be zero.
+      p.v[i] = v;
+      p.inv_mass[i] = 1.0 / (1.0 + u(rng) * u(rng));
+      p.inv_inertia[i] = 1e3 * p.inv_mass[i];
+    }
     for (int a = 0; a < 3; ++a) {
       p.f[i][a] = 1e-3 * u(rng);
       p.torque[i][a] = 1e-7 * u(rng);
@@ -52,10 +61,17 @@ Particles<3> random_particles(std::size_t n, unsigned seed) {
   return p;
 }
 
+/// Restores the OpenMP thread setting at the end of a test that changes it,
+/// also when an assertion returns early.
+struct RestoreThreads {
+  int threads = omp_get_max_threads();
+  ~RestoreThreads() { omp_set_num_threads(threads); }
+};
+
 TEST(KickDrift, Avx512IsTheOneParticleForm) {
   if (kick_drift_avx512<3>() == nullptr || !cpu_has_avx512())
     GTEST_SKIP() << "no AVX-512 drift pass in this build or on this machine";
-  const int threads_before = omp_get_max_threads();
+  const RestoreThreads restore;
   using R = MotionRecord<3>;
   const std::size_t n = 2 * 1024 + 64 * 3 + 13;  // two threads (threads_for), a tail within a block
   const Eigen::Vector3d gravity(4.9, -8.5, 0.3), centre(1e-4, -2e-4, 3e-4);
@@ -105,12 +121,18 @@ TEST(KickDrift, Avx512IsTheOneParticleForm) {
         for (std::size_t i = 0; i < n; ++i) {
           moved += one.x[i] != start.x[i];
           turned += one.fixed[i] == Particles<3>::turning && one.w[i] != start.w[i];
+          if (one.fixed[i]) {  // in place; a held one unturned
+            ASSERT_EQ(one.x[i], start.x[i]) << i << ", " << where;
+            ASSERT_EQ(one.v[i], start.v[i]) << i << ", " << where;
+            if (one.fixed[i] == Particles<3>::held) {
+              ASSERT_EQ(one.w[i], start.w[i]) << i << ", " << where;
+            }
+          }
         }
         EXPECT_GT(moved, n / 2) << where;
         EXPECT_GT(turned, 0u) << where;
         ++checked;
       }
-  omp_set_num_threads(threads_before);
   EXPECT_EQ(checked, 8u);
 }
 
