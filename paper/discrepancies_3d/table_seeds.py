@@ -10,9 +10,7 @@ each time, as paper/discrepancies_3d/table_screen.py reads them), and at
 
     python3 paper/discrepancies_3d/table_seeds.py FIG4_DIR SEEDS_DIR   # writes SEEDS_DIR/table.md and SEEDS_DIR/fig11a/ (ratio_vs_Ra.svg, its data and figures.gp)
 """
-import json
 import os
-import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -20,25 +18,15 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
 import figure_files  # noqa: E402
 from table_screen import TIMES, num, ratios_at  # noqa: E402
+from table_turning_base import cases, in_repo  # noqa: E402
 
-NAME = re.compile(r"phi-([0-9.]+)_hb-([0-9.]+)_theta-30_seed([0-9]+)$")
 LAST = TIMES[-1]
 
 
-def runs(root):
-    """{(phi, hb, seed): (R_a, {t: ratio})} of the finished cases of a sweep folder."""
-    out = {}
-    d = os.path.join(root, "cases")
-    for name in sorted(os.listdir(d)) if os.path.isdir(d) else []:
-        m = NAME.match(name)
-        path = os.path.join(d, name, "summary.json")
-        if not m or not os.path.isfile(path):
-            continue
-        with open(path) as f:
-            s = json.load(f)
-        out[(float(m.group(1)), float(m.group(2)), int(m.group(3)))] = (
-            s.get("Ra"), ratios_at(os.path.join(d, name), s["tilt_time"]))
-    return out
+def runs(root, seed):
+    """{(phi, hb, seed): (R_a, {t: ratio})} of the finished cases of `seed` of a sweep folder."""
+    return {key + (seed,): (s.get("Ra"), ratios_at(folder, s["tilt_time"]))
+            for key, (folder, s) in cases(root, seed).items()}
 
 
 def mean_and_half_range(values):
@@ -49,14 +37,14 @@ def mean_and_half_range(values):
 
 
 def main(fig4_dir, seeds_dir):
-    found = runs(fig4_dir)
-    found.update(runs(seeds_dir))
+    found = runs(fig4_dir, 1)
+    found.update(runs(seeds_dir, 2))
     bases = sorted({(phi, hb) for phi, hb, _ in found}, key=lambda k: (-k[0], k[1]))
     lines = ["# Fig. 11a in 3D at the paper's size under the turning base, with seed error bars", "",
              "Written by `python3 paper/discrepancies_3d/table_seeds.py %s %s` (30 x 10 d_p, 40 d_p of flow, 30 deg, "
              "`--base-spin free`). Seed 2 pours another base and inserts another flow. `s1`, `s2`: v_xb/v_xs of each "
              "seed at t s after the tilt; `6 s`: the mean of the seeds and half their difference (the error bar of "
-             "`fig11a/ratio_vs_Ra.svg`); `R_a`: each seed's and the mean with half the difference." % (fig4_dir, seeds_dir),
+             "`fig11a/ratio_vs_Ra.svg`); `R_a`: each seed's and the mean with half the difference." % (in_repo(fig4_dir), in_repo(seeds_dir)),
              "",
              "| Phi | H_b/d | R_a s1 | R_a s2 | R_a | " + " | ".join("s1, s2 at %g s" % t for t in TIMES)
              + " | %g s |" % LAST,

@@ -18,17 +18,17 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from table_screen import TIMES, num, ratios_at  # noqa: E402
 
-NAME = re.compile(r"phi-([0-9.]+)_hb-([0-9.]+)_theta-30_seed1$")
+NAME = re.compile(r"phi-([0-9.]+)_hb-([0-9.]+)_theta-30_seed([0-9]+)$")
 
 
-def cases(root):
-    """{(phi, hb): (case folder, summary)} of the finished cases of a sweep folder."""
+def cases(root, seed=1):
+    """{(phi, hb): (case folder, summary)} of the finished cases of `seed` of a sweep folder."""
     out = {}
     d = os.path.join(root, "cases")
     for name in sorted(os.listdir(d)) if os.path.isdir(d) else []:
         m = NAME.match(name)
         path = os.path.join(d, name, "summary.json")
-        if m and os.path.isfile(path):
+        if m and int(m.group(3)) == seed and os.path.isfile(path):
             with open(path) as f:
                 out[(float(m.group(1)), float(m.group(2)))] = (os.path.join(d, name), json.load(f))
     return out
@@ -41,12 +41,20 @@ def last_ratio(summary):
     return (summary.get("last_state") or {}).get("ratio")
 
 
+def in_repo(path):
+    """`path` relative to the repository when it lies in it (for the tables' "Written by" lines)."""
+    root = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+    full = os.path.abspath(path)
+    return os.path.relpath(full, root) if full.startswith(root + os.sep) else path
+
+
 def main(turning_dir, default_dir):
     turning, default = cases(turning_dir), cases(default_dir)
     lines = ["# Fig. 4 in 3D at the paper's size: the turning base beside the held one", "",
              "Written by `python3 paper/discrepancies_3d/table_turning_base.py %s %s` (30 x 10 d_p, 40 d_p of flow, 30 deg, 6 s "
              "after the tilt). `turning, t s`: v_xb/v_xs under `--base-spin free` at t s after the tilt; `last`: the "
-             "steady ratio, else the last state's, under each protocol; `state`: the turning-base run's flow state." % (turning_dir, default_dir),
+             "steady ratio, else the last state's, under each protocol; `state`: the turning-base run's flow state."
+             % (in_repo(turning_dir), in_repo(default_dir)),
              "",
              "| Phi | H_b/d | R_a | " + " | ".join("turning, %g s" % t for t in TIMES) + " | turning, last | held, last | state |",
              "|---|---|---|" + "---|" * (len(TIMES) + 3)]
