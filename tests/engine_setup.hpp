@@ -3,6 +3,8 @@
  * @brief Test helpers for the engine: small simulations, the same call in
  *  both dimensions.
  */
+#include <omp.h>
+
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -13,6 +15,21 @@
 namespace dem::testing {
 
 constexpr double dp = 0.005;  ///< particle diameter of the engine tests
+
+/// Whether this CPU (and OS) runs the AVX-512 kernels (F, CD, DQ, BW, VL).
+inline bool cpu_has_avx512() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
+         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
+         __builtin_cpu_supports("avx512vl");
+}
+
+/// Restores the OpenMP thread setting at the end of a test that changes it,
+/// also when an assertion returns early.
+struct RestoreThreads {
+  int threads = omp_get_max_threads();
+  ~RestoreThreads() { omp_set_num_threads(threads); }
+};
 
 template <int Dim>
 typename DimTraits<Dim>::Vec vec(double x, double y, double z = 0.0) {

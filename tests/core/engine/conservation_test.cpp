@@ -26,14 +26,8 @@ namespace dem {
 namespace {
 
 using testing::dp;
+using testing::RestoreThreads;
 using testing::vec;
-
-/// Restores the OpenMP thread setting at the end of a test that changes it,
-/// also when an assertion returns early.
-struct RestoreThreads {
-  int threads = omp_get_max_threads();
-  ~RestoreThreads() { omp_set_num_threads(threads); }
-};
 
 /// Where two particle states first differ, bitwise (id, position,
 /// velocity, force, spin), or "" when they are the same.

@@ -25,13 +25,8 @@ namespace dem {
 namespace {
 
 using testing::dp;
-
-bool cpu_has_avx512() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
-         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512vl");
-}
+using testing::RestoreThreads;
+using testing::cpu_has_avx512;
 
 /// Bitwise equality of two doubles (NaN and the sign of zero included).
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -60,13 +55,6 @@ Particles<3> random_particles(std::size_t n, unsigned seed) {
   }
   return p;
 }
-
-/// Restores the OpenMP thread setting at the end of a test that changes it,
-/// also when an assertion returns early.
-struct RestoreThreads {
-  int threads = omp_get_max_threads();
-  ~RestoreThreads() { omp_set_num_threads(threads); }
-};
 
 TEST(KickDrift, Avx512IsTheOneParticleForm) {
   if (kick_drift_avx512<3>() == nullptr || !cpu_has_avx512())

@@ -22,15 +22,9 @@ namespace dem {
 namespace {
 
 using testing::dp;
+using testing::cpu_has_avx512;
 
 DEM_TYPED_SUITE(NarrowPhases);
-
-bool cpu_has_avx512() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
-         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512vl");
-}
 
 TYPED_TEST(NarrowPhases, Avx512IsTheTestOfOneEntryAtATime) {
   constexpr int Dim = TypeParam::value;
