@@ -26,6 +26,23 @@ struct SimulationBox {
       if (periodic[a]) x[a] = lower[a] + PeriodicBox<Dim>::wrap(x[a] - lower[a], length[a]);
   }
 
+  /** The axes from the slowest to the fastest of the engine's spatial
+   *  orders (the particles' sort, the list's cells): the open axes first,
+   *  then the periodic ones, the first fastest. In a chute (x, z periodic,
+   *  y up) that is y, z, x: horizontal layers, so that ranges of particles
+   *  or cells in that order (the threads' shares) meet across one layer,
+   *  the smallest section of the box, not across the periodic z in two
+   *  places, as a z-slowest order would have them. */
+  std::array<int, Dim> slowest_first() const {
+    std::array<int, Dim> order{};
+    int k = 0;
+    for (int a = 0; a < Dim; ++a)
+      if (!periodic[a]) order[k++] = a;
+    for (int a = Dim - 1; a >= 0; --a)
+      if (periodic[a]) order[k++] = a;
+    return order;
+  }
+
   /** A chute box: periodic along the lateral axes, open along y. */
   static SimulationBox chute(const Vec& lengths) {
     SimulationBox b;

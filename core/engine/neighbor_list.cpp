@@ -8,11 +8,75 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "core/common/errors.hpp"
 #include "core/engine/threads.hpp"
 
 namespace dem {
+
+namespace {
+
+/// Thread `t`'s share [b, e) of n items split in `n_threads` contiguous
+/// ranges in order (the static schedule of OpenMP's loops over particles).
+std::pair<std::size_t, std::size_t> share_of(std::size_t n, int t, int n_threads) {
+  const std::size_t q = n / n_threads, r = n % n_threads, k = static_cast<std::size_t>(t);
+  const std::size_t b = k * q + std::min(k, r);
+  return {b, b + q + (k < r ? 1 : 0)};
+}
+
+/// A stable counting sort of the items of the calling team's threads by
+/// their keys in [0, n_keys), called by every thread of a parallel region
+/// (or outside one, as one thread): `for_counts(count)` calls count(key)
+/// for each of the calling thread's items, `for_places(place)` calls
+/// place(key) for each again, in the same order, and puts the item at the
+/// position returned. On return `starts` (n_keys + 1) holds the first
+/// position of each key; a key's items lie in the order of the threads,
+/// then of each thread's calls: the order of one thread counting every
+/// thread's items in turn. Every thread counts and places its own items
+/// and prefix-sums its share of the keys; `counts` (one array of keys per
+/// thread) and `partial` are scratch kept by the caller.
+template <class Offset, class ForCounts, class ForPlaces>
+void counting_sort(std::size_t n_keys, std::vector<Offset>& starts, std::vector<std::vector<Offset>>& counts,
+                   std::vector<Offset>& partial, ForCounts&& for_counts, ForPlaces&& for_places) {
+  const int t = omp_get_thread_num(), n_threads = omp_get_num_threads();
+  std::vector<Offset>& mine = counts[t];
+  mine.assign(n_keys, 0);
+#pragma omp single
+  partial.assign(n_threads + 1, 0);  // (the single's barrier: every count array set)
+  for_counts([&](std::size_t key) { ++mine[key]; });
+#pragma omp barrier
+  // Each key's count over the threads, and thread k's first place in it
+  // relative to the key's start; then the keys' prefix sum, in two levels.
+  const auto [k0, k1] = share_of(n_keys, t, n_threads);
+  Offset sum = 0;
+  for (std::size_t key = k0; key < k1; ++key) {
+    Offset before = 0;
+    for (int k = 0; k < n_threads; ++k) {
+      const Offset c = counts[k][key];
+      counts[k][key] = before;
+      before += c;
+    }
+    starts[key] = before;  // the key's count, until the prefix sum below
+    sum += before;
+  }
+  partial[t + 1] = sum;
+#pragma omp barrier
+  Offset run = 0;
+  for (int k = 0; k < t; ++k) run += partial[k + 1];
+  for (std::size_t key = k0; key < k1; ++key) {
+    const Offset c = starts[key];
+    starts[key] = run;
+    for (int k = 0; k < n_threads; ++k) counts[k][key] += run;
+    run += c;
+  }
+  if (t == n_threads - 1) starts[n_keys] = run;
+#pragma omp barrier
+  for_places([&](std::size_t key) { return mine[key]++; });
+#pragma omp barrier
+}
+
+}  // namespace
 
 template <int Dim>
 bool NeighborList<Dim>::needs_rebuild(const Particles<Dim>& p) const {
@@ -96,8 +160,26 @@ template <int Dim>
 typename NeighborList<Dim>::Grid NeighborList<Dim>::set_up_grid(const Particles<Dim>& p,
                                                                const SimulationBox<Dim>& box) const {
   const std::size_t n = p.size();
+  // The largest radius and the particles' extent, in parallel (a serial
+  // pass would read the other threads' particles every build).
   double r_max = 0.0;
-  for (double r : p.radius) r_max = std::max(r_max, r);
+  std::array<double, Dim> x_lo_all, x_hi_all;
+  x_lo_all.fill(std::numeric_limits<double>::infinity());
+  x_hi_all.fill(-std::numeric_limits<double>::infinity());
+  {
+    double* const x_lo_a = x_lo_all.data();
+    double* const x_hi_a = x_hi_all.data();
+    parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static) reduction(max : r_max) reduction(min : x_lo_a[:Dim]) reduction(max : x_hi_a[:Dim])
+      for (std::size_t i = 0; i < n; ++i) {
+        r_max = std::max(r_max, p.radius[i]);
+        for (int a = 0; a < Dim; ++a) {
+          x_lo_a[a] = std::min(x_lo_a[a], p.x[i][a]);
+          x_hi_a[a] = std::max(x_hi_a[a], p.x[i][a]);
+        }
+      }
+    });
+  }
   const double range = 2.0 * r_max + skin_;
   // Cells at least `range` wide; periodic axes wrap.
   Grid g;
@@ -117,11 +199,7 @@ typename NeighborList<Dim>::Grid NeighborList<Dim>::set_up_grid(const Particles<
       n_cells[a] = std::max(1, static_cast<int>(std::floor(box.length[a] / range)));
       cell[a] = box.length[a] / n_cells[a];
     } else {
-      double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo;
-      for (const auto& x : p.x) {
-        x_lo = std::min(x_lo, x[a]);
-        x_hi = std::max(x_hi, x[a]);
-      }
+      double x_lo = x_lo_all[a], x_hi = x_hi_all[a];
       if (n == 0) x_lo = x_hi = 0.0;
       lo[a] = x_lo;
       n_cells[a] = static_cast<int>(std::floor((x_hi - x_lo) / range)) + 1;
@@ -142,26 +220,35 @@ typename NeighborList<Dim>::Grid NeighborList<Dim>::set_up_grid(const Particles<
       }
     }
 
+  int stride = 1;
+  const std::array<int, Dim> slowest_first = box.slowest_first();
+  for (int k = Dim - 1; k >= 0; --k) {
+    g.stride[slowest_first[k]] = stride;
+    stride *= n_cells[slowest_first[k]];
+  }
   return g;
 }
 
 template <int Dim>
 void NeighborList<Dim>::bin(const Particles<Dim>& p, const Grid& g) {
   const std::size_t n = p.size();
-  const std::size_t total = g.total;
-  cell_of_.assign(n, 0);
-  cell_start_.assign(total + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_of_[i] = g.index(g.coords(p.x[i]));
-    ++cell_start_[cell_of_[i] + 1];
-  }
-  for (std::size_t c = 0; c < total; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_of_.resize(n);
+  cell_start_.resize(g.total + 1);
   cell_particles_.resize(n);
-  {
-    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[cell_of_[i]]++] = static_cast<int>(i);
-  }
-
+  const int n_threads = threads_for(n);
+  sort_counts_.resize(n_threads);
+  parallel_region(n_threads, [&] {
+    const auto [b, e] = share_of(n, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = b; i < e; ++i) cell_of_[i] = g.index(g.coords(p.x[i]));
+    counting_sort(
+        g.total, cell_start_, sort_counts_, sort_partial_,
+        [&](auto&& count) {
+          for (std::size_t i = b; i < e; ++i) count(cell_of_[i]);
+        },
+        [&](auto&& place) {
+          for (std::size_t i = b; i < e; ++i) cell_particles_[place(cell_of_[i])] = static_cast<int>(i);
+        });
+  });
 }
 
 namespace {
@@ -285,22 +372,27 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
   found.resize(n_threads);
   const PairSearchInput<Vec> in{p.x.data(), p.radius.data(), p.fixed.data(), cell_particles_.data(), skin_};
   const int* const start = cell_start_.data();
+  int team = 1;  // the threads the region got (found_ holds one list each)
   parallel_region(n_threads, [&] {
-    auto& out = found[omp_get_thread_num()];
+    const int t = omp_get_thread_num(), n_team = omp_get_num_threads();
+    if (t == 0) team = n_team;
+    auto& out = found[t];
     std::size_t n_out = 0;
     const Vec zero = Vec::Zero();
     const std::uint8_t centre = image_code<Dim>(std::array<int, Dim>{});
-#pragma omp for schedule(static)
-    for (std::size_t c = 0; c < g.total; ++c) {
+    // The thread's cells: from the first holding particle n t / T (the
+    // cells are numbered in the particles' order: its share of them holds
+    // about its share of the particles of the other passes).
+    const auto first_cell = [&](int k) {
+      const int at = static_cast<int>(share_of(p.size(), k, n_team).first);
+      return static_cast<std::size_t>(std::lower_bound(start, start + g.total, at) - start);
+    };
+    const std::size_t c0 = t == 0 ? 0 : first_cell(t), c1 = t == n_team - 1 ? g.total : first_cell(t + 1);
+    for (std::size_t c = c0; c < c1; ++c) {
       const int b0 = start[c], b1 = start[c + 1];
       if (b0 == b1) continue;
       n_out = collect_pairs(in, b0, b1, b0, b1, true, zero, zero, centre, centre, out, n_out);
-      std::array<int, Dim> cc{};
-      int rest = static_cast<int>(c);
-      for (int a = 0; a < Dim; ++a) {
-        cc[a] = rest % g.n_cells[a];
-        rest /= g.n_cells[a];
-      }
+      const std::array<int, Dim> cc = g.coords_of(static_cast<int>(c));
       for (const auto& off : stencil) {
         std::array<int, Dim> nb{}, s{}, minus_s{};
         if (!neighbour_cell<Dim>(cc, off, box.periodic, g.n_cells, nb, s)) continue;
@@ -314,6 +406,7 @@ void NeighborList<Dim>::search_pairs(const Particles<Dim>& p, const SimulationBo
     }
     out.resize(n_out);
   });
+  found.resize(team);
 }
 
 template <int Dim>
@@ -330,27 +423,34 @@ void NeighborList<Dim>::set_owners(std::size_t n) {
 template <int Dim>
 void NeighborList<Dim>::sort_entries(std::size_t n) {
   auto& found = found_;
-  // Counting sort by lower index, in thread order (deterministic).
-  offsets_.assign(n + 1, 0);
-  for (const auto& out : found)
-    for (const Found& f : out) ++offsets_[f.i + 1];
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  set_owners(n);
-  const std::size_t n_found = offsets_[n];
+  std::size_t n_found = 0;
+  for (const auto& out : found) n_found += out.size();
+  offsets_.resize(n + 1);
+  owner_.resize(n_found);
   j_.resize(n_found);
   image_.resize(n_found);
-  {
-    std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
-    for (const auto& out : found)
-      for (const Found& f : out) {
-        j_[fill[f.i]] = f.j;
-        image_[fill[f.i]] = f.image;
-        ++fill[f.i];
-      }
-  }
-  // Per particle: sort by neighbour index (in parallel). The search finds
-  // each pair once (search_pairs), so there is nothing to remove.
-  parallel_region(threads_for(n), [&] {
+  const int n_threads = static_cast<int>(found.size());  // search_pairs's threads
+  entry_counts_.resize(n_threads);
+  parallel_region(n_threads, [&] {
+    // By owner: each thread places the pairs it found (counting_sort; the
+    // lists t, t + T, ... should the team be smaller than the search's).
+    const int t = omp_get_thread_num(), n_team = omp_get_num_threads();
+    counting_sort(
+        n, offsets_, entry_counts_, entry_partial_,
+        [&](auto&& count) {
+          for (int k = t; k < n_threads; k += n_team)
+            for (const Found& f : found[k]) count(static_cast<std::size_t>(f.i));
+        },
+        [&](auto&& place) {
+          for (int k = t; k < n_threads; k += n_team)
+            for (const Found& f : found[k]) {
+              const std::size_t at = place(static_cast<std::size_t>(f.i));
+              j_[at] = f.j;
+              image_[at] = f.image;
+            }
+        });
+    // Per particle: by neighbour index, and the owners. The search finds
+    // each pair once (search_pairs), so there is nothing to remove.
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t b = offsets_[i], e = offsets_[i + 1];
@@ -359,6 +459,8 @@ void NeighborList<Dim>::sort_entries(std::size_t n) {
           std::swap(j_[c - 1], j_[c]);
           std::swap(image_[c - 1], image_[c]);
         }
+      std::fill(owner_.begin() + static_cast<std::ptrdiff_t>(b), owner_.begin() + static_cast<std::ptrdiff_t>(e),
+                static_cast<int>(i));
     }
   });
 }

@@ -156,10 +156,14 @@ class NeighborList {
   Vec drift_centre_ = Vec::Zero();
   std::array<Vec, 27> shifts_{};
   /// The linked cells of a build: at least one interaction range wide,
-  /// periodic axes wrapped, open ones spanning the particles.
+  /// periodic axes wrapped, open ones spanning the particles; numbered in
+  /// the box's spatial order (SimulationBox::slowest_first(), that of the
+  /// particles' sort), so that the threads' shares of the cells hold about
+  /// the particles of their shares of the other passes.
   struct Grid {
     Vec lo, cell;
     std::array<int, Dim> n_cells{};
+    std::array<int, Dim> stride{};  ///< of each axis in the cells' numbering
     std::size_t total = 1;
     std::array<int, Dim> coords(const Vec& x) const {
       std::array<int, Dim> c{};
@@ -169,8 +173,14 @@ class NeighborList {
     }
     int index(const std::array<int, Dim>& c) const {
       int k = 0;
-      for (int a = Dim - 1; a >= 0; --a) k = k * n_cells[a] + c[a];
+      for (int a = 0; a < Dim; ++a) k += c[a] * stride[a];
       return k;
+    }
+    /// The cell coordinates of cell number k.
+    std::array<int, Dim> coords_of(int k) const {
+      std::array<int, Dim> c{};
+      for (int a = 0; a < Dim; ++a) c[a] = k / stride[a] % n_cells[a];
+      return c;
     }
   };
   /// build() of positions already in the box.
@@ -196,6 +206,10 @@ class NeighborList {
   };
   std::vector<std::vector<Found>> found_;
   std::vector<int> cell_of_, cell_start_, cell_particles_;
+  std::vector<std::vector<int>> sort_counts_;  ///< bin(): per thread, per cell
+  std::vector<int> sort_partial_;
+  std::vector<std::vector<std::size_t>> entry_counts_;  ///< sort_entries(): per thread, per particle
+  std::vector<std::size_t> entry_partial_;
   std::vector<std::size_t> old_offsets_;
   std::vector<int> old_j_;
   std::vector<Vec> old_xi_;

@@ -141,20 +141,9 @@ void Simulation<Dim>::compute_forces(const DriftStats<Dim>* drift) {
 
 template <int Dim>
 void Simulation<Dim>::sort_particles() {
-  // Order of the cells of side 2 d_max: the open (non-periodic) axes
-  // slowest, then the periodic ones, the first fastest; ties by current
-  // index. In a chute (x, z periodic, y up) that is y, z, x: horizontal
-  // layers, so that the particle ranges of the threads meet across one
-  // layer, the smallest section of the box (not across the periodic z in
-  // two places, as a z-slowest order would have it).
-  std::array<int, Dim> slowest_first{};
-  {
-    int k = 0;
-    for (int a = 0; a < Dim; ++a)
-      if (!box_.periodic[a]) slowest_first[k++] = a;
-    for (int a = Dim - 1; a >= 0; --a)
-      if (box_.periodic[a]) slowest_first[k++] = a;
-  }
+  // Order of the cells of side 2 d_max along SimulationBox::slowest_first()
+  // (horizontal layers in a chute); ties by current index.
+  const std::array<int, Dim> slowest_first = box_.slowest_first();
   const std::size_t n = p_.size();
   Vec lo = p_.x.empty() ? Vec::Zero() : p_.x[0];
   for (const auto& x : p_.x) lo = lo.cwiseMin(x);

@@ -6,6 +6,7 @@
  *  layer.
  */
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <array>
@@ -23,6 +24,7 @@ namespace dem {
 namespace {
 
 using testing::dp;
+using testing::RestoreThreads;
 
 DEM_TYPED_SUITE(NeighborLists);
 
@@ -97,6 +99,80 @@ TYPED_TEST(NeighborLists, HoldExactlyThePairsWithinReachThroughTheirImage) {
   }
 }
 
+
+// The build's passes run on the threads' shares of the particles, cells
+// and pairs (above 1024 particles a thread): the list must not depend on
+// the thread count. A random layer of 3,200 particles (fixed ones
+// among them, some outside the box), built on 1, 2 and 3 threads: the same
+// entries, images, owners and springs carried over from a list before,
+// and the same as the brute-force search.
+TYPED_TEST(NeighborLists, AreTheSameOnAnyThreadCount) {
+  constexpr int Dim = TypeParam::value;
+  using Vec = typename DimTraits<Dim>::Vec;
+  const RestoreThreads restore;
+  const double skin = 0.1 * dp;
+  const int n = 3200;  // 3 threads from 3072 (threads_for)
+  Vec length = Vec::Constant(Dim == 2 ? 60.0 * dp : 12.0 * dp);
+  length[1] = 1.0;  // open
+  const SimulationBox<Dim> box = SimulationBox<Dim>::chute(length);
+  const double height = Dim == 2 ? n / 60.0 * dp : n / 144.0 * dp;
+  auto particles = [&](double jitter) {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Particles<Dim> p;
+    for (int k = 0; k < n; ++k) {
+      Vec x;
+      for (int a = 0; a < Dim; ++a) x[a] = (a == 1 ? height : length[a]) * u(rng);
+      x[0] += (k % 7 == 0 ? 1.0 : 0.0) * length[0] + jitter * dp * (u(rng) - 0.5);
+      const double d = dp * (0.8 + 0.4 * u(rng));
+      p.add(x, Vec::Zero(), d, 2500.0, 0, x[1] < 1.5 * dp, Inertia::sphere);
+    }
+    return p;
+  };
+  struct Entry {
+    int owner, j;
+    std::array<double, Dim> shift, spring;
+    bool operator==(const Entry&) const = default;
+  };
+  auto entries_on = [&](int threads) {
+    omp_set_num_threads(threads);
+    NeighborList<Dim> list(skin);
+    Particles<Dim> p = particles(0.0);
+    list.build(p, box);
+    // Springs on every third entry, then a build of moved positions: the
+    // pairs still in the list keep theirs.
+    for (std::size_t e = 0; e < list.n_entries(); e += 3) {
+      list.spring(e) = Vec::Constant(1e-6 * static_cast<double>(e % 97 + 1));
+      list.held(e) = 1;
+    }
+    Particles<Dim> q = particles(0.05);
+    list.build(q, box);
+    std::vector<Entry> out;
+    for (std::size_t i = 0; i < q.size(); ++i)
+      for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+        Entry en{list.owners_data()[e], list.neighbor(e), {}, {}};
+        EXPECT_EQ(en.owner, static_cast<int>(i));
+        for (int a = 0; a < Dim; ++a) en.shift[a] = list.shift(e)[a], en.spring[a] = list.spring(e)[a];
+        out.push_back(en);
+      }
+    return std::pair{out, q};
+  };
+  const auto [one, q] = entries_on(1);
+  const auto expected = brute_force(q, box, skin);
+  ASSERT_EQ(one.size(), expected.size());
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    ASSERT_EQ(one[k].owner, std::get<0>(expected[k])) << k;
+    ASSERT_EQ(one[k].j, std::get<1>(expected[k])) << k;
+    ASSERT_EQ(one[k].shift, std::get<2>(expected[k])) << k;
+  }
+  std::size_t carried = 0;
+  for (const Entry& en : one) carried += en.spring[0] != 0.0 ? 1 : 0;
+  EXPECT_GT(carried, one.size() / 5) << "springs carried over";
+  for (const int threads : {2, 3}) {
+    const auto [many, q_many] = entries_on(threads);
+    EXPECT_TRUE(many == one) << threads << " threads";
+  }
+}
 
 /// A loose periodic layer of spheres (discs) moving at `u(y)` along x with
 /// random velocities of up to `thermal` on top, over a fixed layer when

@@ -26,7 +26,8 @@ TEST(Threads, TwoThreadsAreBoundToTwoCoresOneThreadIsNot) {
   if (std::getenv("OMP_PROC_BIND") || std::getenv("OMP_PLACES")) GTEST_SKIP() << "the environment binds the threads";
   EXPECT_EQ(set_threads(1), "unbound (one thread)");
   EXPECT_EQ(omp_get_max_threads(), 1);
-  if (allowed_cores() < 2) GTEST_SKIP() << "one core";
+  const int process = allowed_cores();
+  if (process < 2) GTEST_SKIP() << "one core";
   const std::string placement = set_threads(2);
   EXPECT_EQ(placement.rfind("cores ", 0), 0u) << placement;
   std::set<int> cores;
@@ -45,8 +46,15 @@ TEST(Threads, TwoThreadsAreBoundToTwoCoresOneThreadIsNot) {
   }
   EXPECT_EQ(single, 2);
   EXPECT_EQ(cores.size(), 2u);
-  const std::string more = set_threads(allowed_cores() + 1);
+  // One thread again: the calling thread free of its core, and two threads
+  // after it bound again (not "2 threads on 1 core").
+  EXPECT_EQ(set_threads(1), "unbound (one thread)");
+  EXPECT_EQ(allowed_cores(), process);
+  const std::string again = set_threads(2);
+  EXPECT_EQ(again.rfind("cores ", 0), 0u) << again;
+  const std::string more = set_threads(process + 1);
   EXPECT_EQ(more.rfind("unbound (", 0), 0u) << more;
+  set_threads(1);
 }
 
 TEST(Threads, TheUsersBindingIsLeftAlone) {
