@@ -11,9 +11,15 @@
 #             generation, Set 1's Phi added), 30 deg, 6 s after the tilt;
 #   seeds/    the second seed of Sets 3-5 (Phi = 0.67, 1, 1.25), for Fig.
 #             11a's error bars (seeds/table.md, seeds/fig11a/);
-#   fig15_*/  Fig. 15: mu-base and e-base at 0.1, 0.5, 1 on the poured
-#             bases Phi = 1, 2 at H_b = 1.0 d and Phi = 2 at 1.8 d (the flat
-#             plane has no particle to turn: fig15_3d's runs are its).
+#   fig15/    Fig. 15: mu-base and e-base at 0.1, 0.5, 1 on the poured
+#             bases Phi = 1, 2 at H_b = 1.0 d and Phi = 2 at 1.8 d, one
+#             sweep an axis (fig15/mu-base, fig15/e-base; PARTS fig15-mu-base
+#             or fig15-e-base for one of them, so that two instances can
+#             run the two at once with JOBS=1); the 0.5 cases are fig4's
+#             (Set 10's mu-base = e-base = 0.5: the same run, bitwise),
+#             copied, not run again; fig15/table.md by paper/fig15/table.py
+#             with the flat plane of fig15_3d (a flat plane has no particle
+#             to turn: those runs are its);
 #
 #   key/      not a folder: the Phi = 2 and Phi = 1 cases of fig4 first
 #             (the screening's decisive bases), into fig4/;
@@ -31,16 +37,20 @@
 #
 # Wall time on the 2-core development machine: 30-60 min a case on one
 # core at 30 deg (a flow that slides whole runs faster than one that
-# shears: fewer contacts); 24 cases for fig4, 12 for seeds, 15 for fig15.
+# shears: fewer contacts); 24 cases for fig4, 12 for seeds, 12 for fig15
+# (18 less fig4's 6).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib/runs.sh"  # $root, $build, pin_programs, the sweep helpers
 work="${1:-$build/paper_results}/turning_base"
 pin_programs "$work"
 keep="$root/data/results/paper_3d/turning_base"
+case_options() {  # [AFTER_TILT=S] case_options: `opts`, the options of every case
+  # (their order is the cases' command, which a resumed sweep and copy_default must repeat)
+  opts=(--base-spin free --time "${AFTER_TILT:-6}" --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
+}
 sweep_into() {  # [AFTER_TILT=S] sweep_into NAME [cases] SWEEP_ARGS...: one sweep, resumed from what data/results keeps
-  local name=$1 what=
-  # (the options' order is the cases' command, which a resumed sweep must repeat)
-  local opts=(--base-spin free --time "${AFTER_TILT:-6}" --snapshot-interval 0 --checkpoint-interval 0.25 --retry-dt 1)
+  local name=$1 what= opts
+  case_options
   shift
   if [ "$1" = cases ]; then what=cases; shift; fi
   restore_sweep "$keep/$name" "$work/$name"
@@ -52,11 +62,19 @@ for part in ${PARTS:-key fig4 seeds fig15}; do
     key) sweep_into fig4 cases --set 10 --vary phi=2,1 --vary hb=1.0,1.8,1.4,2.0 --vary theta=30 ;;
     fig4) sweep_into fig4 --set 10 --vary phi=0.4,0.5,0.67,1,1.25,2 --vary hb=1.0,1.4,1.8,2.0 --vary theta=30 ;;
     seeds) sweep_into seeds --set 10 --vary phi=0.67,1,1.25 --vary hb=1.0,1.4,1.8,2.0 --vary theta=30 --seeds 2 ;;
-    fig15)
-      for axis in mu-base e-base; do
-        sweep_into "fig15_phi1_hb1.0_$axis" --set 10 --vary phi=1 --vary hb=1.0 --vary theta=30 --vary "$axis=0.1,0.5,1"
-        sweep_into "fig15_phi2_$axis" --set 10 --vary phi=2 --vary hb=1.0,1.8 --vary theta=30 --vary "$axis=0.1,0.5,1"
-      done ;;
+    fig15 | fig15-mu-base | fig15-e-base)
+      axes="mu-base e-base"
+      [ "$part" = fig15 ] || axes=${part#fig15-}
+      poured=(--set 10 --vary phi=1,2 --vary hb=1.0,1.8 --vary theta=30)
+      three=(--only phi-1_hb-1.0_ --only phi-2_hb-1.0_ --only phi-2_hb-1.8_)
+      restore_sweep "$keep/fig4" "$work/fig4"
+      for axis in $axes; do
+        mkdir -p "$work/fig15/$axis/cases"
+        case_options
+        copy_default dem3d "${poured[@]}" "${three[@]}" -- "$work/fig4/cases" "" "$work/fig15/$axis" "$axis"
+        sweep_into "fig15/$axis" "${poured[@]}" --vary "$axis=0.1,0.5,1" "${three[@]}"
+      done
+      python3 "$root/paper/fig15/table.py" --dim 3 --flat "$root/data/results/fig15_3d/theta30" "$keep/fig15" >/dev/null ;;
     long) AFTER_TILT=14 sweep_into long --set 10 --vary phi=2 --vary hb=1.8 --vary theta=30 ;;
     lammps)
       case_dir=lammps/phi-2_hb-1.8_theta-30_seed1
@@ -72,7 +90,7 @@ for part in ${PARTS:-key fig4 seeds fig15}; do
         cp "$work/$case_dir/lammps/in.chute" "$keep/$case_dir/"
         grep -E "^Loop time|MPI processor grid|^Total wall" "$work/$case_dir/lammps/log.lammps" > "$keep/$case_dir/lammps_timing.txt" || true
       fi ;;
-    *) echo "paper/discrepancies_3d/run_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15, long, lammps" >&2; exit 2 ;;
+    *) echo "paper/discrepancies_3d/run_turning_base.sh: PARTS: '$part' is not one of key, fig4, seeds, fig15, fig15-mu-base, fig15-e-base, long, lammps" >&2; exit 2 ;;
   esac
 done
 python3 "$root/paper/discrepancies_3d/table_turning_base.py" "$keep/fig4" "$root/data/results/fig4_3d/theta30" >/dev/null

@@ -9,10 +9,12 @@ row a flow: its state, ratios, surface velocity, order parameter (q6 in
 where the sweep kept it, else from results.csv), figures.gp and the SVG
 gnuplot makes from it (sigma_mu_e_vs_Ra.svg).
 
-  python3 paper/fig15/table.py [--dim 2|3] DIR
+  python3 paper/fig15/table.py [--dim 2|3] [--flat FLAT_DIR] DIR
 
 Reads DIR/{flat_mu-base,flat_e-base,mu-base,e-base}/results.csv (those
-there). A base is the sweep's configuration less the axis: its type, Phi,
+there; the flat plane's from FLAT_DIR instead where given: the turning
+base's table, data/results/paper_3d/turning_base/fig15, takes
+fig15_3d/theta30's, as a flat plane has no particle to turn). A base is the sweep's configuration less the axis: its type, Phi,
 and eps (2D lines) or H_b (3D poured bases). A base's sigma is empty where
 one of its three flows arrested (no ratio) or is not run yet; a flow that
 accelerated for the whole run enters by its last state, as in the sweeps
@@ -29,15 +31,21 @@ import figure_files  # noqa: E402
 
 parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 parser.add_argument("--dim", type=int, choices=(2, 3), default=2, help="the bases' dimension (the figure's title)")
+parser.add_argument("--flat", help="the folder of the flat plane's sweeps (default: DIR)")
 parser.add_argument("dir")
 args = parser.parse_args()
 out = args.dir
+
+
+def sweep_dir(name):
+    """The folder of sweep `name`: the flat plane's under --flat where given."""
+    return os.path.join(args.flat if args.flat and name.startswith("flat_") else out, name)
 LIMITS = figure_files.slip_thresholds()
 VALUES = ("0.1", "0.5", "1")
 
 
 def read(name):
-    path = os.path.join(out, name, "results.csv")
+    path = os.path.join(sweep_dir(name), "results.csv")
     return list(csv.DictReader(open(path))) if os.path.exists(path) else []
 
 
@@ -54,7 +62,7 @@ def key(r):
 
 def case_flow(name, r):
     """The flow of one case: its summary's (figure_files.flow) where kept, else results.csv's columns."""
-    path = os.path.join(out, name, "cases", r["case"], "summary.json")
+    path = os.path.join(sweep_dir(name), "cases", r["case"], "summary.json")
     if os.path.exists(path):
         with open(path) as f:
             return figure_files.flow(json.load(f))

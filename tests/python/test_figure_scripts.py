@@ -142,6 +142,25 @@ def test_fig15_table_joins_the_sweeps_by_base(tmp_path):
     assert table[4] == "| Phi 1, H_b 1.8 d | 0.840 | 0.010 | 0.040 / 0.030 / 0.030 | - | 0.020 / - / arrested |"
 
 
+def test_fig15_table_takes_the_flat_plane_from_another_folder(tmp_path):
+    """--flat: the flat plane's sweeps from another figure's folder (the turning base's table takes the
+    default protocol's flat plane), the poured bases' from DIR; the flat ones in DIR are not read."""
+    flat_dir, out = str(tmp_path / "default"), str(tmp_path / "turning")
+    flat = [f15("mu-base", v, 1, "", 0.0, "accelerating", last=x, sigma=0.2) for v, x in ((0.1, 1.0), (0.5, 0.5), (1, 0.6))]
+    fig15_sweep(os.path.join(flat_dir, "flat_mu-base"), "mu-base", flat)
+    stray = [f15("mu-base", 0.1, 1, "", 0.0, "accelerating", last=0.9, sigma=0.7)]
+    fig15_sweep(os.path.join(out, "flat_mu-base"), "mu-base", stray)
+    poured = [f15("mu-base", v, 2, "1.0", 0.46, "accelerating", last=x, sigma=0.05) for v, x in ((0.1, 0.3), (1, 0.2))]
+    fig15_sweep(os.path.join(out, "mu-base"), "mu-base", poured)
+    subprocess.run([sys.executable, os.path.join(ROOT, "paper/fig15/table.py"), "--dim", "3", "--flat", flat_dir, out],
+                   check=True, capture_output=True, text=True)
+    with open(os.path.join(out, "bases.csv")) as f:
+        bases = {(r["base_type"], r["Phi"], r["hb"]): r for r in csv.DictReader(f)}
+    assert set(bases) == {("flat", "1", "0"), ("poured", "2", "1")}
+    assert bases[("flat", "1", "0")]["sigma_mu"] == "0.2" and bases[("flat", "1", "0")]["mu_0.5_ratio"] == "0.5"
+    assert not os.path.exists(os.path.join(flat_dir, "table.md"))  # written into DIR only
+
+
 def test_fig15_cases_table_reads_each_kept_summary(tmp_path):
     """cases.md: one row a flow, from the case's summary.json where the sweep kept it (the last state's
     ratios and v_xs, q6, the time step a blow-up halved), else from results.csv."""
