@@ -307,6 +307,38 @@ void ContactForces<Dim>::write_records(const Particles<Dim>& p, std::size_t i_be
 }
 
 template <int Dim>
+void ContactForces<Dim>::prefetch_reach(const NeighborList<Dim>& list, std::size_t i_begin, std::size_t i_end,
+                                        bool positions, Scratch& scratch) const {
+  // The particles reached: the neighbours past the range's end of its
+  // last owners (in the spatial order only the owners of the range's last
+  // layers reach past it), each once; found again for a new list or range.
+  if (i_end <= i_begin) return;
+  if (scratch.reach_build != list.n_builds() || scratch.reach_from != i_end) {
+    constexpr std::size_t owners = 1024;
+    const int* const j = list.neighbors_data();
+    const std::size_t from = i_end > i_begin + owners ? i_end - owners : i_begin;
+    std::size_t last = i_end;
+    for (std::size_t i = from; i < i_end; ++i)
+      if (list.end(i) > list.begin(i)) last = std::max(last, static_cast<std::size_t>(j[list.end(i) - 1]) + 1);
+    scratch.reached.assign(last - i_end, 0);
+    scratch.reach.clear();
+    for (std::size_t e = list.begin(from); e < list.end(i_end - 1); ++e) {
+      const std::size_t k = static_cast<std::size_t>(j[e]);
+      if (k >= i_end && !scratch.reached[k - i_end]) {
+        scratch.reached[k - i_end] = 1;
+        scratch.reach.push_back(j[e]);
+      }
+    }
+    scratch.reach_from = i_end;
+    scratch.reach_build = list.n_builds();
+  }
+  for (const int k : scratch.reach) {
+    __builtin_prefetch(&motion_[static_cast<std::size_t>(k) * MotionRecord<Dim>::stride], 0, 3);
+    if (positions) __builtin_prefetch(&position_[static_cast<std::size_t>(k) * NarrowPhaseArgs<Dim>::position_stride], 0, 3);
+  }
+}
+
+template <int Dim>
 ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& list,
                                          const std::vector<PlaneWall>& walls, double dt, bool motion_written) {
   const std::size_t n = p.size();
@@ -350,6 +382,8 @@ ContactStats ContactForces<Dim>::compute(Particles<Dim>& p, NeighborList<Dim>& l
 #pragma omp barrier
     }
     scratch_[tid].remote.clear();
+    if (n_threads > 1 && tid + 1 < n_threads && !prefetch)
+      prefetch_reach(list, b, e, narrow_ != nullptr, scratch_[tid]);
     pair_forces(p, list, b, e, dt, prefetch, scratch_[tid], per_thread[tid]);
     if (n_threads > 1) {
 #pragma omp barrier

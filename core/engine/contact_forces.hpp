@@ -141,6 +141,13 @@ class ContactForces {
     std::array<std::vector<double>, Dim == 3 ? 3 : 1> lever_i, lever_j, rolling;
     std::vector<double> overlap, d_min;
     std::vector<std::size_t> stale;  ///< entries apart with a spring left
+    /// The particles after the thread's range that its entries reach, as
+    /// found for the range ending at reach_from in the list of build
+    /// reach_build; `reached` marks them, from reach_from.
+    std::vector<int> reach;
+    std::vector<std::uint8_t> reached;
+    std::size_t reach_from = 0;
+    long reach_build = -1;
     void reserve(std::size_t n);
   };
   /// Pair forces of particles [i_begin, i_end): added into p.f / p.torque
@@ -168,6 +175,13 @@ class ContactForces {
   /// (LawPassArgs::motion).
   void write_records(const Particles<Dim>& p, std::size_t i_begin, std::size_t i_end, bool positions,
                      bool motion_written);
+  /// Asks the cache for the records of the particles after [i_begin, i_end)
+  /// that the range's entries reach (the layer where the next thread's
+  /// range begins), before the pass needs them at its end: written by
+  /// the other thread, they would otherwise cross between the cores one
+  /// demand miss at a time. `positions`: the position records too.
+  void prefetch_reach(const NeighborList<Dim>& list, std::size_t i_begin, std::size_t i_end, bool positions,
+                      Scratch& scratch) const;
   /// Contacts with the walls (each particle against each plane).
   void wall_forces(Particles<Dim>& p, const std::vector<PlaneWall>& walls, double dt, ContactStats& stats);
 
